@@ -1,0 +1,95 @@
+cmake_minimum_required(VERSION 3.16)
+project(VTKIllustration VERSION 0.1.0 LANGUAGES C CXX)
+
+# Illustrative line drawings for VTK: feature lines, exact visibility, vector and
+# raster export.  Builds as an external VTK module set against an installed VTK 9.1.
+
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if (CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(ILLUSTRATION_WRAP_PYTHON "Wrap the modules for Python" ON)
+option(BUILD_TESTING "Build the tests" ON)
+option(ILLUSTRATION_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+set(_illustration_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms CommonSystem
+  FiltersCore FiltersGeneral FiltersModeling FiltersSources
+  IOCore IOGeometry IOPLY IOXML IOLegacy
+  RenderingCore)
+if (ILLUSTRATION_WRAP_PYTHON)
+  list(APPEND _illustration_vtk_components Python WrappingPythonCore)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${_illustration_vtk_components})
+
+# Third-party libraries, all from Debian's packages.
+find_package(embree 3 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO target lists /usr/include/opencv4 even when OpenCV's
+# headers are absent; drop include directories that do not exist.
+foreach (_oiio_target IN ITEMS OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if (TARGET ${_oiio_target})
+    get_target_property(_oiio_inc ${_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+    if (_oiio_inc)
+      set(_oiio_kept)
+      foreach (_dir IN LISTS _oiio_inc)
+        if (EXISTS "${_dir}" OR _dir MATCHES "\\$<")
+          list(APPEND _oiio_kept "${_dir}")
+        endif ()
+      endforeach ()
+      set_target_properties(${_oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_kept}")
+    endif ()
+  endif ()
+endforeach ()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(nlohmann_json 3 REQUIRED)
+
+vtk_module_scan(
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  REQUEST_MODULES
+    Illustration::Filters
+    Illustration::Rendering
+  PROVIDES_MODULES illustration_modules
+  ENABLE_TESTS OFF)
+
+vtk_module_build(
+  MODULES ${illustration_modules}
+  INSTALL_EXPORT IllustrationModules
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkillustration"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkillustration"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 1)
+
+if (ILLUSTRATION_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif ()
+
+add_subdirectory(Examples)
+
+if (BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

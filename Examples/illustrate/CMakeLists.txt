@@ -1,0 +1,19 @@
+# The command-line program `illustrate`: mesh files in, a line drawing out.
+add_executable(illustrate
+  illustrate.cxx
+  IllustrateScene.cxx)
+target_link_libraries(illustrate
+  PRIVATE
+    Illustration::Filters
+    Illustration::Rendering
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonSystem
+    VTK::FiltersCore
+    VTK::IOCore
+    VTK::IOGeometry
+    VTK::IOPLY
+    VTK::IOXML
+    VTK::RenderingCore
+    nlohmann_json::nlohmann_json)
+install(TARGETS illustrate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,475 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "IllustrateScene.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkDataArray.h"
+#include "vtkGLTFReader.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sys/stat.h>
+
+namespace illustrate
+{
+namespace
+{
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string Extension(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  return Lower(path.substr(dot + 1));
+}
+
+std::string BaseName(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = base.find_last_of('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
+// Checks one object; returns an empty string when it can be drawn.
+std::string CheckObject(vtkPolyData* pd, long& triangles)
+{
+  if (!pd || pd->GetNumberOfPoints() == 0)
+  {
+    return "the mesh is empty (no points)";
+  }
+  if (pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
+  {
+    return "the mesh has no polygons";
+  }
+  vtkPoints* pts = pd->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    pts->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      return "point " + std::to_string(i) + " has a NaN or infinite coordinate";
+    }
+  }
+  const vtkIdType np = pd->GetNumberOfPoints();
+  vtkCellArray* polys = pd->GetPolys();
+  const vtkIdType numIds = polys->GetNumberOfConnectivityIds();
+  for (vtkIdType i = 0; i < numIds; ++i)
+  {
+    const vtkIdType id = polys->GetConnectivityArray()->GetComponent(i, 0);
+    if (id < 0 || id >= np)
+    {
+      return "a polygon refers to point " + std::to_string(id) + ", which does not exist";
+    }
+  }
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    triangles += std::max<vtkIdType>(0, npts - 2);
+  }
+  vtkCellArray* strips = pd->GetStrips();
+  for (strips->InitTraversal(); strips->GetNextCell(npts, ids);)
+  {
+    triangles += std::max<vtkIdType>(0, npts - 2);
+  }
+  return std::string();
+}
+}
+
+//------------------------------------------------------------------------------
+bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triangles, std::string& error)
+{
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0)
+  {
+    error = "no such file";
+    return false;
+  }
+  if (!S_ISREG(st.st_mode))
+  {
+    error = "not a regular file";
+    return false;
+  }
+  if (st.st_size == 0)
+  {
+    error = "the file is empty";
+    return false;
+  }
+  const std::string ext = Extension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == "ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == "stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    r->MergingOff(); // welding is done, exactly, by the extractor
+    reader = r;
+  }
+  else if (ext == "obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == "vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (ext == "gltf" || ext == "glb")
+  {
+    auto r = vtkSmartPointer<vtkGLTFReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    error = "unknown mesh format '." + ext + "' (use .ply, .stl, .obj, .vtp, .gltf or .glb)";
+    return false;
+  }
+  vtkNew<MessageCatcher> catcher;
+  reader->AddObserver(vtkCommand::ErrorEvent, catcher);
+  reader->AddObserver(vtkCommand::WarningEvent, catcher);
+  reader->Update();
+  if (!catcher->Message.empty() || reader->GetErrorCode() != 0)
+  {
+    error = "cannot read the file" + (catcher->Message.empty() ? std::string() : ": " + catcher->Message);
+    return false;
+  }
+  vtkDataObject* out = reader->GetOutputDataObject(0);
+  const std::string base = BaseName(path);
+  if (auto* pd = vtkPolyData::SafeDownCast(out))
+  {
+    std::string why = CheckObject(pd, triangles);
+    if (!why.empty())
+    {
+      error = why;
+      return false;
+    }
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(pd);
+    const unsigned int b = scene->GetNumberOfBlocks();
+    scene->SetBlock(b, copy);
+    scene->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), base.c_str());
+    return true;
+  }
+  auto* cds = vtkCompositeDataSet::SafeDownCast(out);
+  if (!cds)
+  {
+    error = "cannot read the file";
+    return false;
+  }
+  auto it = vtk::TakeSmartPointer(cds->NewIterator());
+  it->SkipEmptyNodesOn();
+  int added = 0;
+  std::set<std::string> used;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    if (!pd || pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
+    {
+      continue;
+    }
+    std::string why = CheckObject(pd, triangles);
+    if (!why.empty())
+    {
+      error = why;
+      return false;
+    }
+    std::string name = base;
+    if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
+    {
+      name += "/" + std::string(it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()));
+    }
+    std::string unique = name;
+    for (int k = 2; used.count(unique); ++k)
+    {
+      unique = name + "#" + std::to_string(k);
+    }
+    used.insert(unique);
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(pd);
+    const unsigned int b = scene->GetNumberOfBlocks();
+    scene->SetBlock(b, copy);
+    scene->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), unique.c_str());
+    ++added;
+  }
+  if (added == 0)
+  {
+    error = "the scene has no meshes with polygons";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* NamedViews()
+{
+  return "front, back, left, right, top, bottom, iso";
+}
+
+//------------------------------------------------------------------------------
+bool MakeNamedView(const std::string& view, vtkMultiBlockDataSet* scene, double aspect,
+  bool parallel, vtkCamera* camera, std::string& error)
+{
+  double b[6];
+  scene->GetBounds(b);
+  double dir[3], up[3] = { 0, 1, 0 };
+  if (view == "front")
+  {
+    dir[0] = 0, dir[1] = 0, dir[2] = 1;
+  }
+  else if (view == "back")
+  {
+    dir[0] = 0, dir[1] = 0, dir[2] = -1;
+  }
+  else if (view == "left")
+  {
+    dir[0] = -1, dir[1] = 0, dir[2] = 0;
+  }
+  else if (view == "right")
+  {
+    dir[0] = 1, dir[1] = 0, dir[2] = 0;
+  }
+  else if (view == "top")
+  {
+    dir[0] = 0, dir[1] = 1, dir[2] = 0;
+    up[0] = 0, up[1] = 0, up[2] = -1;
+  }
+  else if (view == "bottom")
+  {
+    dir[0] = 0, dir[1] = -1, dir[2] = 0;
+    up[0] = 0, up[1] = 0, up[2] = 1;
+  }
+  else if (view == "iso")
+  {
+    const double s = 1.0 / std::sqrt(3.0);
+    dir[0] = s, dir[1] = s, dir[2] = s;
+  }
+  else
+  {
+    error = "unknown view '" + view + "' (use " + NamedViews() + ")";
+    return false;
+  }
+  // Camera axes: right = up x back, true up = back x right (back = dir, towards viewer).
+  const double* back = dir;
+  double right[3] = { up[1] * back[2] - up[2] * back[1], up[2] * back[0] - up[0] * back[2],
+    up[0] * back[1] - up[1] * back[0] };
+  const double rl = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+  for (double& v : right)
+  {
+    v /= rl;
+  }
+  const double trueUp[3] = { back[1] * right[2] - back[2] * right[1],
+    back[2] * right[0] - back[0] * right[2], back[0] * right[1] - back[1] * right[0] };
+  const double c0[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  auto forEachPoint = [&](auto&& fn) {
+    auto it = vtk::TakeSmartPointer(scene->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+      if (!pd || !pd->GetPoints())
+      {
+        continue;
+      }
+      vtkPoints* pts = pd->GetPoints();
+      for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+      {
+        double p[3];
+        pts->GetPoint(i, p);
+        const double d[3] = { p[0] - c0[0], p[1] - c0[1], p[2] - c0[2] };
+        fn(d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
+          d[0] * trueUp[0] + d[1] * trueUp[1] + d[2] * trueUp[2],
+          d[0] * back[0] + d[1] * back[1] + d[2] * back[2]);
+      }
+    }
+  };
+  // Centre the projected extents, then fit them.
+  double rMin = HUGE_VAL, rMax = -HUGE_VAL, uMin = HUGE_VAL, uMax = -HUGE_VAL;
+  forEachPoint([&](double r, double u, double) {
+    rMin = std::min(rMin, r);
+    rMax = std::max(rMax, r);
+    uMin = std::min(uMin, u);
+    uMax = std::max(uMax, u);
+  });
+  if (!(rMax >= rMin))
+  {
+    rMin = uMin = -1;
+    rMax = uMax = 1;
+  }
+  const double rc = 0.5 * (rMin + rMax), uc = 0.5 * (uMin + uMax);
+  const double c[3] = { c0[0] + rc * right[0] + uc * trueUp[0], c0[1] + rc * right[1] + uc * trueUp[1],
+    c0[2] + rc * right[2] + uc * trueUp[2] };
+  const double viewAngle = 30.0;
+  const double margin = 1.05;
+  const double tanV = std::tan(0.5 * viewAngle * M_PI / 180.0);
+  const double tanH = tanV * aspect;
+  double extent = std::max(1e-9, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
+  // Perspective: the distance at which every point lies inside the frustum.
+  double dist = 0.0;
+  forEachPoint([&](double r, double u, double z) {
+    dist = std::max(dist, z + margin * std::fabs(r - rc) / tanH);
+    dist = std::max(dist, z + margin * std::fabs(u - uc) / tanV);
+  });
+  dist = std::max(dist, margin * extent / tanV);
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0] + dist * dir[0], c[1] + dist * dir[1], c[2] + dist * dir[2]);
+  camera->SetViewUp(trueUp[0], trueUp[1], trueUp[2]);
+  camera->SetViewAngle(viewAngle);
+  camera->SetParallelProjection(parallel ? 1 : 0);
+  camera->SetParallelScale(margin * extent);
+  ResetClippingRange(camera, b);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool ReadCameraJson(const std::string& path, vtkCamera* camera, std::string& error)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    error = "cannot open the file";
+    return false;
+  }
+  nlohmann::json j;
+  try
+  {
+    in >> j;
+  }
+  catch (const std::exception& e)
+  {
+    error = std::string("malformed JSON: ") + e.what();
+    return false;
+  }
+  if (!j.is_object())
+  {
+    error = "the camera must be a JSON object";
+    return false;
+  }
+  static const std::set<std::string> known = { "position", "focal_point", "view_up", "view_angle",
+    "parallel", "parallel_scale" };
+  for (auto it = j.begin(); it != j.end(); ++it)
+  {
+    if (!known.count(it.key()))
+    {
+      error = "unknown key '" + it.key() + "'";
+      return false;
+    }
+  }
+  auto vec3 = [&](const char* key, double out[3], bool required) {
+    if (!j.contains(key))
+    {
+      if (required)
+      {
+        error = std::string("missing key '") + key + "'";
+      }
+      return !required;
+    }
+    const auto& v = j[key];
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+    {
+      error = std::string("'") + key + "' must be an array of three numbers";
+      return false;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      out[i] = v[i].get<double>();
+    }
+    return true;
+  };
+  double position[3], focal[3], up[3] = { 0, 1, 0 };
+  if (!vec3("position", position, true) || !vec3("focal_point", focal, true) ||
+    !vec3("view_up", up, false))
+  {
+    return false;
+  }
+  double angle = 30.0, scale = 1.0;
+  bool parallel = false;
+  if (j.contains("view_angle"))
+  {
+    if (!j["view_angle"].is_number())
+    {
+      error = "'view_angle' must be a number";
+      return false;
+    }
+    angle = j["view_angle"].get<double>();
+  }
+  if (j.contains("parallel"))
+  {
+    if (!j["parallel"].is_boolean())
+    {
+      error = "'parallel' must be true or false";
+      return false;
+    }
+    parallel = j["parallel"].get<bool>();
+  }
+  if (j.contains("parallel_scale"))
+  {
+    if (!j["parallel_scale"].is_number())
+    {
+      error = "'parallel_scale' must be a number";
+      return false;
+    }
+    scale = j["parallel_scale"].get<double>();
+  }
+  camera->SetPosition(position);
+  camera->SetFocalPoint(focal);
+  camera->SetViewUp(up);
+  camera->SetViewAngle(angle);
+  camera->SetParallelProjection(parallel ? 1 : 0);
+  camera->SetParallelScale(scale);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void ResetClippingRange(vtkCamera* camera, const double b[6])
+{
+  double pos[3], dop[3];
+  camera->GetPosition(pos);
+  camera->GetDirectionOfProjection(dop);
+  double nearest = HUGE_VAL, farthest = -HUGE_VAL;
+  for (int i = 0; i < 8; ++i)
+  {
+    const double p[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
+    const double d = (p[0] - pos[0]) * dop[0] + (p[1] - pos[1]) * dop[1] + (p[2] - pos[2]) * dop[2];
+    nearest = std::min(nearest, d);
+    farthest = std::max(farthest, d);
+  }
+  const double span = std::max(farthest - nearest, 1e-6);
+  farthest += 0.01 * span;
+  nearest = std::max(nearest - 0.01 * span, farthest * 1e-4);
+  camera->SetClippingRange(nearest, farthest);
+}
+}

@@ -1,0 +1,13 @@
+set(classes
+  vtkFeatureLineChainer
+  vtkFeatureLineExtractor
+  vtkLineVisibilityFilter)
+
+set(headers
+  vtkIllustrationArrayNames.h
+  vtkIllustrationProjection.h)
+
+vtk_module_add_module(Illustration::Filters
+  CLASSES ${classes}
+  HEADERS ${headers})
+vtk_module_link(Illustration::Filters PRIVATE embree)

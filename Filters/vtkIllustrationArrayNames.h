@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkIllustrationArrayNames.h
+ * @brief  Names of the data arrays that the illustration filters read and write.
+ *
+ * Every filter of the module refers to its arrays through these names, so that a
+ * pipeline (or a user script) can rely on one spelling:
+ *
+ * | name              | where        | type            | meaning                                      |
+ * |-------------------|--------------|-----------------|----------------------------------------------|
+ * | EdgeType          | point, cell  | unsigned char   | vtkFeatureLineExtractor::EdgeTypes value     |
+ * | EdgeFlags         | cell         | unsigned char   | bit (1 << type) for every type the edge has  |
+ * | ObjectId          | point, cell  | int             | index of the scene object the line lies on   |
+ * | FaceIds           | cell         | vtkIdType x 2   | surface triangles beside the edge (-1: none) |
+ * | SegmentFaceIds    | point        | vtkIdType x 2   | FaceIds of the segment that starts here      |
+ * | PathId            | point, cell  | vtkIdType       | index of the chained path                    |
+ * | PathParameter     | point        | double          | arc length from the path's start (world)     |
+ * | PathLength        | cell         | double          | length of the whole, unbroken path (world)   |
+ * | Closed            | cell         | unsigned char   | 1 for a closed loop                          |
+ * | Visible           | point, cell  | unsigned char   | 1 visible, 0 hidden                          |
+ * | QuantitativeInvisibility | point, cell | int      | number of surfaces in front of the point     |
+ * | Normals           | point, cell  | float x 3       | surface normal beside the line               |
+ * | ObjectNames       | field        | string          | name of each object, indexed by ObjectId     |
+ * | Width, Saturation, Opacity, Color | point | float | drawing attributes read by the exporters     |
+ */
+#ifndef vtkIllustrationArrayNames_h
+#define vtkIllustrationArrayNames_h
+
+namespace vtkIllustration
+{
+constexpr const char* EdgeTypeArray = "EdgeType";
+constexpr const char* EdgeFlagsArray = "EdgeFlags";
+constexpr const char* ObjectIdArray = "ObjectId";
+constexpr const char* FaceIdsArray = "FaceIds";
+constexpr const char* SegmentFaceIdsArray = "SegmentFaceIds";
+constexpr const char* PathIdArray = "PathId";
+constexpr const char* PathParameterArray = "PathParameter";
+constexpr const char* PathLengthArray = "PathLength";
+constexpr const char* ClosedArray = "Closed";
+constexpr const char* VisibleArray = "Visible";
+constexpr const char* QuantitativeInvisibilityArray = "QuantitativeInvisibility";
+constexpr const char* NormalsArray = "Normals";
+constexpr const char* ObjectNamesArray = "ObjectNames";
+constexpr const char* WidthArray = "Width";
+constexpr const char* SaturationArray = "Saturation";
+constexpr const char* OpacityArray = "Opacity";
+constexpr const char* ColorArray = "Color";
+}
+
+#endif
