@@ -194,7 +194,7 @@ int vtkFeatureLineChainer::RequestData(
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToDouble();
   vtkNew<vtkCellArray> outLines;
-  vtkNew<vtkIdTypeArray> pathIdP;
+  vtkNew<vtkIntArray> pathIdP;
   pathIdP->SetName(vtkIllustration::PathIdArray);
   vtkNew<vtkDoubleArray> paramP;
   paramP->SetName(vtkIllustration::PathParameterArray);
@@ -209,7 +209,7 @@ int vtkFeatureLineChainer::RequestData(
   facesP->SetName(vtkIllustration::SegmentFaceIdsArray);
   facesP->SetNumberOfComponents(2);
 
-  vtkNew<vtkIdTypeArray> pathIdC;
+  vtkNew<vtkIntArray> pathIdC;
   pathIdC->SetName(vtkIllustration::PathIdArray);
   vtkNew<vtkUnsignedCharArray> typeC;
   typeC->SetName(vtkIllustration::EdgeTypeArray);
@@ -222,7 +222,7 @@ int vtkFeatureLineChainer::RequestData(
 
   std::vector<char> visited(static_cast<size_t>(numSegs), 0);
   std::vector<vtkIdType> pathPts, pathSegs;
-  vtkIdType pathId = 0;
+  int pathId = 0;
   for (vtkIdType s0 = 0; s0 < numSegs; ++s0)
   {
     if (visited[s0])

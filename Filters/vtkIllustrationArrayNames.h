@@ -13,7 +13,7 @@
  * | ObjectId          | point, cell  | int             | index of the scene object the line lies on   |
  * | FaceIds           | cell         | vtkIdType x 2   | surface triangles beside the edge (-1: none) |
  * | SegmentFaceIds    | point        | vtkIdType x 2   | FaceIds of the segment that starts here      |
- * | PathId            | point, cell  | vtkIdType       | index of the chained path                    |
+ * | PathId            | point, cell  | int             | index of the chained path                    |
  * | PathParameter     | point        | double          | arc length from the path's start (world)     |
  * | PathLength        | cell         | double          | length of the whole, unbroken path (world)   |
  * | Closed            | cell         | unsigned char   | 1 for a closed loop                          |

@@ -30,6 +30,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -94,6 +96,157 @@ void RayFilter(const RTCFilterFunctionNArguments* args)
     }
   }
 }
+
+// A hash of the occluders' coordinates and triangles.
+uint64_t HashBytes(uint64_t h, const void* data, size_t bytes)
+{
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  size_t i = 0;
+  for (; i + 8 <= bytes; i += 8)
+  {
+    uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    h = (h ^ w) * 0x100000001b3ull;
+    h ^= h >> 29;
+  }
+  for (; i < bytes; ++i)
+  {
+    h = (h ^ p[i]) * 0x100000001b3ull;
+  }
+  return h;
+}
+
+uint64_t Fingerprint(const std::vector<vtkSmartPointer<vtkPolyData>>& leaves)
+{
+  uint64_t h = 1469598103934665603ull;
+  for (const auto& leaf : leaves)
+  {
+    vtkDataArray* pts = leaf->GetPoints()->GetData();
+    const uint64_t sizes[3] = { static_cast<uint64_t>(pts->GetNumberOfValues()),
+      static_cast<uint64_t>(pts->GetDataType()), static_cast<uint64_t>(leaf->GetNumberOfPolys()) };
+    h = HashBytes(h, sizes, sizeof(sizes));
+    h = HashBytes(h, pts->GetVoidPointer(0), static_cast<size_t>(pts->GetNumberOfValues()) * pts->GetDataTypeSize());
+    vtkDataArray* conn = leaf->GetPolys()->GetConnectivityArray();
+    h = HashBytes(h, conn->GetVoidPointer(0), static_cast<size_t>(conn->GetNumberOfValues()) * conn->GetDataTypeSize());
+  }
+  return h;
+}
+
+struct OutPoint
+{
+  vtkIdType Segment; // input segment start (point index within the cell)
+  double U;          // parameter along that segment
+  int Value;         // surfaces in front (-1 behind the eye)
+  bool StartsRun;    // first point of a new piece
+};
+
+// Pieces shorter than minLength pixels take the value of a neighbouring piece (the one
+// on the far side of a path end, the one both neighbours share, or the longer one),
+// and neighbours of equal value are joined. This removes the slivers left where a line
+// ends exactly on an occluding contour.
+template <typename ScreenFn>
+void AbsorbShortPieces(std::vector<OutPoint>& out, double minLength, ScreenFn&& screen)
+{
+  std::vector<std::vector<OutPoint>> runs;
+  for (const OutPoint& op : out)
+  {
+    if (op.StartsRun || runs.empty())
+    {
+      runs.emplace_back();
+    }
+    runs.back().push_back(op);
+  }
+  if (runs.size() < 2)
+  {
+    return;
+  }
+  auto length = [&](const std::vector<OutPoint>& run) {
+    double total = 0.0, px = 0, py = 0;
+    bool have = false;
+    for (const OutPoint& op : run)
+    {
+      double x, y;
+      if (!screen(op, x, y))
+      {
+        return HUGE_VAL; // behind the eye: never absorbed
+      }
+      if (have)
+      {
+        total += std::hypot(x - px, y - py);
+      }
+      px = x;
+      py = y;
+      have = true;
+    }
+    return total;
+  };
+  std::vector<double> lengths;
+  for (const auto& run : runs)
+  {
+    lengths.push_back(length(run));
+  }
+  while (runs.size() > 1)
+  {
+    size_t shortest = 0;
+    for (size_t r = 1; r < runs.size(); ++r)
+    {
+      if (lengths[r] < lengths[shortest])
+      {
+        shortest = r;
+      }
+    }
+    if (!(lengths[shortest] < minLength))
+    {
+      break;
+    }
+    size_t nb;
+    if (shortest == 0)
+    {
+      nb = 1;
+    }
+    else if (shortest + 1 == runs.size())
+    {
+      nb = shortest - 1;
+    }
+    else if (runs[shortest - 1][0].Value == runs[shortest + 1][0].Value)
+    {
+      nb = shortest - 1;
+    }
+    else
+    {
+      nb = lengths[shortest - 1] >= lengths[shortest + 1] ? shortest - 1 : shortest + 1;
+    }
+    const int value = runs[nb][0].Value;
+    for (OutPoint& op : runs[shortest])
+    {
+      op.Value = value;
+    }
+    // Join every pair of neighbours that now share a value.
+    for (size_t r = 0; r + 1 < runs.size();)
+    {
+      if (runs[r][0].Value == runs[r + 1][0].Value)
+      {
+        runs[r].insert(runs[r].end(), runs[r + 1].begin() + 1, runs[r + 1].end());
+        lengths[r] += lengths[r + 1];
+        runs.erase(runs.begin() + r + 1);
+        lengths.erase(lengths.begin() + r + 1);
+      }
+      else
+      {
+        ++r;
+      }
+    }
+  }
+  out.clear();
+  for (auto& run : runs)
+  {
+    for (size_t k = 0; k < run.size(); ++k)
+    {
+      run[k].StartsRun = k == 0;
+      out.push_back(run[k]);
+    }
+  }
+}
 }
 
 struct vtkLineVisibilityFilter::Internals
@@ -103,6 +256,7 @@ struct vtkLineVisibilityFilter::Internals
   vtkMTimeType BuiltFor = 0;
   vtkDataObject* BuiltData = nullptr;
   int BuiltQuality = -1;
+  uint64_t Fingerprint = 0;
   double Diagonal = 1.0;
   vtkIdType NumTriangles = 0;
 
@@ -189,11 +343,51 @@ int vtkLineVisibilityFilter::RequestData(
     return 1;
   }
 
-  // ---- (Re)build the Embree scene when the occluders changed.
+  // ---- (Re)build the Embree scene when the occluders changed: same object and time,
+  // or else the same content (an upstream filter that re-executes for a new camera
+  // produces equal surfaces; the BVH is kept for them).
   Internals& impl = *this->Impl;
+  std::vector<vtkSmartPointer<vtkPolyData>> leaves;
+  auto addLeaf = [&](vtkPolyData* pd) {
+    if (!pd || pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
+    {
+      return;
+    }
+    bool triangles = pd->GetNumberOfStrips() == 0 && pd->GetPolys()->IsHomogeneous() == 3;
+    if (triangles)
+    {
+      leaves.emplace_back(pd);
+      return;
+    }
+    vtkNew<vtkTriangleFilter> tri;
+    tri->SetInputData(pd);
+    tri->PassVertsOff();
+    tri->PassLinesOff();
+    tri->Update();
+    leaves.emplace_back(tri->GetOutput());
+  };
   const vtkMTimeType occluderTime = occluders ? occluders->GetMTime() : 0;
-  if (!impl.Scene || impl.BuiltData != occluders || impl.BuiltFor != occluderTime ||
-    impl.BuiltQuality != this->BuildQuality)
+  const bool sameObject = impl.Scene && impl.BuiltData == occluders && impl.BuiltFor == occluderTime &&
+    impl.BuiltQuality == this->BuildQuality;
+  uint64_t fingerprint = 0;
+  if (!sameObject)
+  {
+    if (auto* pd = vtkPolyData::SafeDownCast(occluders))
+    {
+      addLeaf(pd);
+    }
+    else if (auto* cds = vtkCompositeDataSet::SafeDownCast(occluders))
+    {
+      auto it = vtk::TakeSmartPointer(cds->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        addLeaf(vtkPolyData::SafeDownCast(it->GetCurrentDataObject()));
+      }
+    }
+    fingerprint = Fingerprint(leaves);
+  }
+  if (!sameObject &&
+    (!impl.Scene || impl.Fingerprint != fingerprint || impl.BuiltQuality != this->BuildQuality))
   {
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
@@ -215,38 +409,6 @@ int vtkLineVisibilityFilter::RequestData(
       : (this->BuildQuality == MEDIUM_QUALITY ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
     rtcSetSceneBuildQuality(impl.Scene, quality);
 
-    // Collect the occluder leaves, triangulating where needed.
-    std::vector<vtkSmartPointer<vtkPolyData>> leaves;
-    auto addLeaf = [&](vtkPolyData* pd) {
-      if (!pd || pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
-      {
-        return;
-      }
-      bool triangles = pd->GetNumberOfStrips() == 0 && pd->GetPolys()->IsHomogeneous() == 3;
-      if (triangles)
-      {
-        leaves.emplace_back(pd);
-        return;
-      }
-      vtkNew<vtkTriangleFilter> tri;
-      tri->SetInputData(pd);
-      tri->PassVertsOff();
-      tri->PassLinesOff();
-      tri->Update();
-      leaves.emplace_back(tri->GetOutput());
-    };
-    if (auto* pd = vtkPolyData::SafeDownCast(occluders))
-    {
-      addLeaf(pd);
-    }
-    else if (auto* cds = vtkCompositeDataSet::SafeDownCast(occluders))
-    {
-      auto it = vtk::TakeSmartPointer(cds->NewIterator());
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        addLeaf(vtkPolyData::SafeDownCast(it->GetCurrentDataObject()));
-      }
-    }
     vtkIdType numVerts = 0, numTris = 0;
     for (auto& leaf : leaves)
     {
@@ -318,12 +480,13 @@ int vtkLineVisibilityFilter::RequestData(
           (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
           (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]))
       : 1.0;
-    impl.BuiltData = occluders;
-    impl.BuiltFor = occluderTime;
+    impl.Fingerprint = fingerprint;
     impl.BuiltQuality = this->BuildQuality;
     timer->StopTimer();
     this->BuildTime = timer->GetElapsedTime();
   }
+  impl.BuiltData = occluders;
+  impl.BuiltFor = occluderTime;
   this->UpdateProgress(0.2);
 
   // ---- Trace.
@@ -400,13 +563,6 @@ int vtkLineVisibilityFilter::RequestData(
     return rh.ray.tfar < 0.f ? 1 : 0;
   };
 
-  struct OutPoint
-  {
-    vtkIdType Segment; // input segment start (point index within the cell)
-    double U;          // parameter along that segment
-    int Value;         // surfaces in front (-1 behind the eye)
-    bool StartsRun;    // first point of a new piece
-  };
   const vtkIdType numCells = input->GetNumberOfCells();
   std::vector<std::vector<OutPoint>> results(static_cast<size_t>(numCells));
   std::vector<std::vector<vtkIdType>> cellPointIds(static_cast<size_t>(numCells));
@@ -424,6 +580,7 @@ int vtkLineVisibilityFilter::RequestData(
   std::atomic<vtkIdType> rays(0);
   const double spacing = this->SampleSpacing;
   const double tol = this->Tolerance;
+  const double minPiece = this->MinimumPieceLength;
   const std::thread::id mainThread = std::this_thread::get_id();
   std::atomic<bool> aborted(false);
 
@@ -549,6 +706,24 @@ int vtkLineVisibilityFilter::RequestData(
         }
         out.push_back({ static_cast<vtkIdType>(i + 1), 0.0, vertexValue[i + 1], false });
       }
+      if (minPiece > 0.0)
+      {
+        auto screen = [&](const OutPoint& op, double& x, double& y) {
+          double a[3], b[3], p[3];
+          inPoints->GetPoint(ids[op.Segment], a);
+          if (op.U == 0.0)
+          {
+            return proj.ToImage(a, x, y);
+          }
+          inPoints->GetPoint(ids[op.Segment + 1], b);
+          for (int k = 0; k < 3; ++k)
+          {
+            p[k] = a[k] + op.U * (b[k] - a[k]);
+          }
+          return proj.ToImage(p, x, y);
+        };
+        AbsorbShortPieces(out, minPiece, screen);
+      }
     }
     rays += localRays;
   });
@@ -659,6 +834,7 @@ void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "MinimumPieceLength: " << this->MinimumPieceLength << "\n";
   os << indent << "RelativeOffset: " << this->RelativeOffset << "\n";
   os << indent << "ComputeQuantitativeInvisibility: " << this->ComputeQuantitativeInvisibility << "\n";
   os << indent << "UseFaceIds: " << this->UseFaceIds << "\n";

@@ -12,7 +12,8 @@
  *
  * Input port 0: polylines, typically from vtkFeatureLineChainer. All point data is
  * interpolated onto the new points (PathParameter therefore stays that of the whole,
- * unbroken path), cell data is copied to every piece.
+ * unbroken path), except vtkIdType arrays such as SegmentFaceIds, which VTK does not
+ * interpolate; cell data is copied to every piece.
  * Input port 1: the occluders, a vtkPolyData or composite data set of polygons
  * (triangulated on the fly), typically output 1 of vtkFeatureLineExtractor. When the
  * lines carry SegmentFaceIds (indices of the triangles beside each segment in that
@@ -89,6 +90,14 @@ public:
   ///@}
 
   ///@{
+  /// Pieces shorter than this many pixels take the visibility of a neighbouring piece
+  /// (slivers where a line ends exactly on an occluding contour). Default: 0.5.
+  /// Range: [0, 100]; 0 keeps every piece.
+  vtkSetClampMacro(MinimumPieceLength, double, 0.0, 100.0);
+  vtkGetMacro(MinimumPieceLength, double);
+  ///@}
+
+  ///@{
   /// Hits closer to the line than this fraction of the occluder's bounding-box
   /// diagonal are ignored. Default: 1e-5. Range: [0, 0.1].
   vtkSetClampMacro(RelativeOffset, double, 0.0, 0.1);
@@ -137,6 +146,7 @@ protected:
   int ImageSize[2] = { 1024, 1024 };
   double SampleSpacing = 2.0;
   double Tolerance = 0.01;
+  double MinimumPieceLength = 0.5;
   double RelativeOffset = 1e-5;
   bool ComputeQuantitativeInvisibility = false;
   bool UseFaceIds = true;

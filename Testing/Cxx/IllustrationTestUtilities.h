@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Small helpers shared by the C++ tests: checks that report and count failures,
+// the shared data folder, simple scenes and cameras.
+#ifndef IllustrationTestUtilities_h
+#define IllustrationTestUtilities_h
+
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFeatureLineChainer.h"
+#include "vtkFeatureLineExtractor.h"
+#include "vtkLineVisibilityFilter.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <string>
+#include <sys/stat.h>
+
+namespace test
+{
+inline int& Failures()
+{
+  static int failures = 0;
+  return failures;
+}
+
+#define CHECK(cond)                                                                                \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl;          \
+      ++test::Failures();                                                                          \
+    }                                                                                              \
+  } while (0)
+
+#define CHECK_EQ(a, b)                                                                             \
+  do                                                                                               \
+  {                                                                                                \
+    const auto va = (a);                                                                           \
+    const auto vb = (b);                                                                           \
+    if (!(va == vb))                                                                               \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK_EQ failed: " #a " == " #b " (" << va   \
+                << " vs " << vb << ")" << std::endl;                                               \
+      ++test::Failures();                                                                          \
+    }                                                                                              \
+  } while (0)
+
+#define CHECK_NEAR(a, b, tol)                                                                      \
+  do                                                                                               \
+  {                                                                                                \
+    const double va = (a);                                                                         \
+    const double vb = (b);                                                                         \
+    if (!(std::fabs(va - vb) <= (tol)))                                                            \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK_NEAR failed: " #a " ~ " #b " (" << va  \
+                << " vs " << vb << ", tol " << (tol) << ")" << std::endl;                         \
+      ++test::Failures();                                                                          \
+    }                                                                                              \
+  } while (0)
+
+inline int Result(const char* name)
+{
+  if (Failures())
+  {
+    std::cerr << name << ": " << Failures() << " check(s) failed" << std::endl;
+    return EXIT_FAILURE;
+  }
+  std::cout << name << ": all checks passed" << std::endl;
+  return EXIT_SUCCESS;
+}
+
+/// The shared test data folder (../shared/data beside the source tree).
+inline std::string DataDir()
+{
+  const char* env = std::getenv("ILLUSTRATION_DATA_DIR");
+  return env ? env : ILLUSTRATION_DATA_DIR;
+}
+
+inline bool Exists(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+/// Counts cells per value of an integer cell array.
+inline std::map<int, int> CountCells(vtkPolyData* pd, const char* array)
+{
+  std::map<int, int> counts;
+  vtkDataArray* a = pd->GetCellData()->GetArray(array);
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+  {
+    ++counts[static_cast<int>(a->GetComponent(i, 0))];
+  }
+  return counts;
+}
+
+/// A camera at `eye` looking at `focal` with +Y up (perspective, 30 degrees).
+inline vtkSmartPointer<vtkCamera> MakeCamera(const double eye[3], const double focal[3],
+  const double up[3] = nullptr)
+{
+  auto cam = vtkSmartPointer<vtkCamera>::New();
+  cam->SetPosition(eye[0], eye[1], eye[2]);
+  cam->SetFocalPoint(focal[0], focal[1], focal[2]);
+  if (up)
+  {
+    cam->SetViewUp(up[0], up[1], up[2]);
+  }
+  else
+  {
+    cam->SetViewUp(0, 1, 0);
+  }
+  cam->SetViewAngle(30);
+  cam->OrthogonalizeViewUp();
+  return cam;
+}
+
+/// The three stages run on one input: extract -> chain -> visibility.
+struct Pipeline
+{
+  vtkNew<vtkFeatureLineExtractor> Extractor;
+  vtkNew<vtkFeatureLineChainer> Chainer;
+  vtkNew<vtkLineVisibilityFilter> Visibility;
+
+  Pipeline(vtkDataObject* input, vtkCamera* camera, int w = 1024, int h = 1024)
+  {
+    this->Extractor->SetInputData(input);
+    this->Extractor->SetCamera(camera);
+    this->Chainer->SetInputConnection(this->Extractor->GetOutputPort(0));
+    this->Visibility->SetInputConnection(this->Chainer->GetOutputPort());
+    this->Visibility->SetOccluderConnection(this->Extractor->GetOutputPort(1));
+    this->Visibility->SetCamera(camera);
+    this->Visibility->SetImageSize(w, h);
+  }
+  vtkPolyData* Run()
+  {
+    this->Visibility->Update();
+    return this->Visibility->GetOutput();
+  }
+};
+
+/// Total length of the cells with Visible == visible and, if type >= 0, that EdgeType.
+inline double Length(vtkPolyData* pd, int visible, int type = -1)
+{
+  vtkDataArray* vis = pd->GetCellData()->GetArray("Visible");
+  vtkDataArray* et = pd->GetCellData()->GetArray("EdgeType");
+  double total = 0;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkIdType c = 0;
+  vtkCellArray* lines = pd->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids); ++c)
+  {
+    if (vis && static_cast<int>(vis->GetComponent(c, 0)) != visible)
+    {
+      continue;
+    }
+    if (type >= 0 && et && static_cast<int>(et->GetComponent(c, 0)) != type)
+    {
+      continue;
+    }
+    for (vtkIdType i = 0; i + 1 < n; ++i)
+    {
+      double a[3], b[3];
+      pd->GetPoint(ids[i], a);
+      pd->GetPoint(ids[i + 1], b);
+      total += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2]));
+    }
+  }
+  return total;
+}
+}
+
+#endif

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Set-up and build for a fresh Debian 12 machine (run as root, or with sudo).
+#
+#   ./setup.sh demo   install packages, build, draw the bundled foot bones to build/demo/
+#   ./setup.sh test   install packages, build, run the whole test suite (ctest)
+#   ./setup.sh build  install packages and build only
+#   ./setup.sh deps   install packages only
+#
+# Environment: BUILD_DIR (default build), JOBS (default: number of cores).
+set -euo pipefail
+cd "$(dirname "$0")"
+ROOT=$(pwd)
+BUILD_DIR=${BUILD_DIR:-build}
+JOBS=${JOBS:-$(nproc)}
+
+PACKAGES=(
+  build-essential cmake ccache pkg-config git
+  libvtk9-dev python3-vtk9 python3
+  libembree-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
+  libopenimageio-dev openimageio-tools libcairo2-dev
+  xvfb xauth
+)
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "setup: installing ${missing[*]}"
+    local SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build() {
+  deps
+  export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release \
+    -DPython3_EXECUTABLE=/usr/bin/python3 -DBUILD_TESTING=ON
+  cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+case "${1:-}" in
+  deps) deps ;;
+  build) build ;;
+  demo)
+    build
+    mkdir -p "$BUILD_DIR/demo"
+    "$BUILD_DIR/bin/illustrate" render Examples/Data/foot_bones_26.ply --view iso \
+      --hidden dashed --size 1600x1200 -o "$BUILD_DIR/demo/foot_bones.svg" \
+      --stats "$BUILD_DIR/demo/foot_bones.json"
+    "$BUILD_DIR/bin/illustrate" render Examples/Data/foot_bones_26.ply --view iso \
+      --size 1600x1200 -o "$BUILD_DIR/demo/foot_bones.png" --quiet >/dev/null
+    echo "setup: drawing written to $ROOT/$BUILD_DIR/demo/foot_bones.svg (and .png)"
+    ;;
+  test)
+    build
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    ;;
+  *)
+    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    exit 2
+    ;;
+esac
