@@ -22,7 +22,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+#include <vector>
 #include <set>
 #include <sys/stat.h>
 
@@ -53,6 +58,259 @@ std::string BaseName(const std::string& path)
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   const size_t dot = base.find_last_of('.');
   return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
+// vtkPLYReader (VTK 9.1) can crash on a truncated or inconsistent file, so every PLY
+// file is walked once before it is read: the header must parse, and the body must hold
+// every element it announces. Returns an empty string when the file is sound.
+std::string CheckPly(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (data.compare(0, 3, "ply") != 0 || (data.size() > 3 && data[3] != '\n' && data[3] != '\r'))
+  {
+    return "not a PLY file (no 'ply' magic line)";
+  }
+  const size_t end = data.find("end_header");
+  if (end == std::string::npos)
+  {
+    return "malformed PLY header (no end_header)";
+  }
+  size_t body = data.find('\n', end);
+  if (body == std::string::npos)
+  {
+    return "the file is truncated (nothing after the header)";
+  }
+  ++body;
+  struct Property
+  {
+    int Size = 0;      // scalar size, or item size of a list
+    int CountSize = 0; // > 0 for a list
+  };
+  struct Element
+  {
+    std::string Name;
+    long long Count = 0;
+    std::vector<Property> Properties;
+  };
+  auto typeSize = [](const std::string& t) {
+    if (t == "char" || t == "int8" || t == "uchar" || t == "uint8")
+    {
+      return 1;
+    }
+    if (t == "short" || t == "int16" || t == "ushort" || t == "uint16")
+    {
+      return 2;
+    }
+    if (t == "int" || t == "int32" || t == "uint" || t == "uint32" || t == "float" || t == "float32")
+    {
+      return 4;
+    }
+    if (t == "double" || t == "float64")
+    {
+      return 8;
+    }
+    return 0;
+  };
+  std::vector<Element> elements;
+  std::string format;
+  std::istringstream header(data.substr(0, end));
+  std::string line;
+  std::getline(header, line);
+  while (std::getline(header, line))
+  {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "format")
+    {
+      words >> format;
+    }
+    else if (key == "element")
+    {
+      Element e;
+      words >> e.Name >> e.Count;
+      if (!words || e.Count < 0 || e.Count > (1ll << 31))
+      {
+        return "malformed PLY header line '" + line + "'";
+      }
+      elements.push_back(e);
+    }
+    else if (key == "property")
+    {
+      std::string type;
+      words >> type;
+      Property prop;
+      if (type == "list")
+      {
+        std::string countType, itemType;
+        words >> countType >> itemType;
+        prop.CountSize = typeSize(countType);
+        prop.Size = typeSize(itemType);
+        if (!prop.CountSize || !prop.Size)
+        {
+          return "malformed PLY header line '" + line + "'";
+        }
+      }
+      else if (!(prop.Size = typeSize(type)))
+      {
+        return "malformed PLY header line '" + line + "'";
+      }
+      if (elements.empty())
+      {
+        return "malformed PLY header: a property before any element";
+      }
+      elements.back().Properties.push_back(prop);
+    }
+    else if (!key.empty() && key != "comment" && key != "obj_info")
+    {
+      return "malformed PLY header line '" + line + "'";
+    }
+  }
+  const size_t size = data.size();
+  if (format == "ascii")
+  {
+    size_t pos = body;
+    auto token = [&](double& v) {
+      while (pos < size && std::isspace(static_cast<unsigned char>(data[pos])))
+      {
+        ++pos;
+      }
+      if (pos >= size)
+      {
+        return false;
+      }
+      const char* startPtr = data.c_str() + pos;
+      char* endPtr = nullptr;
+      v = std::strtod(startPtr, &endPtr);
+      if (endPtr == startPtr)
+      {
+        return false;
+      }
+      pos += static_cast<size_t>(endPtr - startPtr);
+      return true;
+    };
+    for (const Element& e : elements)
+    {
+      for (long long i = 0; i < e.Count; ++i)
+      {
+        for (const Property& prop : e.Properties)
+        {
+          double v;
+          if (!token(v))
+          {
+            return "the file is truncated or malformed (element '" + e.Name + "' " + std::to_string(i) + ")";
+          }
+          if (prop.CountSize)
+          {
+            if (!(v >= 0 && v <= 1e6))
+            {
+              return "malformed list length in element '" + e.Name + "'";
+            }
+            for (long long k = 0; k < static_cast<long long>(v); ++k)
+            {
+              double item;
+              if (!token(item))
+              {
+                return "the file is truncated (element '" + e.Name + "' " + std::to_string(i) + ")";
+              }
+            }
+          }
+        }
+      }
+    }
+    return std::string();
+  }
+  if (format != "binary_little_endian" && format != "binary_big_endian")
+  {
+    return "unknown PLY format '" + format + "'";
+  }
+  const bool little = format == "binary_little_endian";
+  auto readCount = [&](size_t at, int bytes) {
+    uint64_t v = 0;
+    for (int k = 0; k < bytes; ++k)
+    {
+      const uint64_t byte = static_cast<unsigned char>(data[at + (little ? k : bytes - 1 - k)]);
+      v |= byte << (8 * k);
+    }
+    return v;
+  };
+  size_t pos = body;
+  for (const Element& e : elements)
+  {
+    bool fixed = true;
+    size_t row = 0;
+    for (const Property& prop : e.Properties)
+    {
+      fixed &= prop.CountSize == 0;
+      row += static_cast<size_t>(prop.Size);
+    }
+    if (fixed)
+    {
+      if ((size - pos) / std::max<size_t>(row, 1) < static_cast<size_t>(e.Count))
+      {
+        return "the file is truncated (element '" + e.Name + "' ends early)";
+      }
+      pos += row * static_cast<size_t>(e.Count);
+      continue;
+    }
+    for (long long i = 0; i < e.Count; ++i)
+    {
+      for (const Property& prop : e.Properties)
+      {
+        if (!prop.CountSize)
+        {
+          pos += static_cast<size_t>(prop.Size);
+          continue;
+        }
+        if (pos + static_cast<size_t>(prop.CountSize) > size)
+        {
+          return "the file is truncated (element '" + e.Name + "' ends early)";
+        }
+        const uint64_t n = readCount(pos, prop.CountSize);
+        if (n > 1000000)
+        {
+          return "malformed list length in element '" + e.Name + "'";
+        }
+        pos += static_cast<size_t>(prop.CountSize) + static_cast<size_t>(n) * prop.Size;
+      }
+      if (pos > size)
+      {
+        return "the file is truncated (element '" + e.Name + "' ends early)";
+      }
+    }
+  }
+  if (pos > size)
+  {
+    return "the file is truncated";
+  }
+  return std::string();
+}
+
+// A binary STL must hold exactly the triangles its header announces (VTK reads a
+// truncated one silently); an ASCII one starts with "solid".
+std::string CheckStl(const std::string& path, long long fileSize)
+{
+  std::ifstream in(path, std::ios::binary);
+  char head[84] = {};
+  in.read(head, sizeof(head));
+  const long long got = in.gcount();
+  if (got >= 84)
+  {
+    const uint32_t n = static_cast<uint32_t>(static_cast<unsigned char>(head[80])) |
+      (static_cast<uint32_t>(static_cast<unsigned char>(head[81])) << 8) |
+      (static_cast<uint32_t>(static_cast<unsigned char>(head[82])) << 16) |
+      (static_cast<uint32_t>(static_cast<unsigned char>(head[83])) << 24);
+    if (84 + 50ll * n == fileSize)
+    {
+      return n == 0 ? "the mesh has no triangles" : std::string();
+    }
+  }
+  if (got >= 5 && std::string(head, 5) == "solid")
+  {
+    return std::string();
+  }
+  return "truncated or malformed binary STL (its header does not match its size)";
 }
 
 // Checks one object; returns an empty string when it can be drawn.
@@ -125,12 +383,24 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == "ply")
   {
+    const std::string why = CheckPly(path);
+    if (!why.empty())
+    {
+      error = why;
+      return false;
+    }
     auto r = vtkSmartPointer<vtkPLYReader>::New();
     r->SetFileName(path.c_str());
     reader = r;
   }
   else if (ext == "stl")
   {
+    const std::string why = CheckStl(path, static_cast<long long>(st.st_size));
+    if (!why.empty())
+    {
+      error = why;
+      return false;
+    }
     auto r = vtkSmartPointer<vtkSTLReader>::New();
     r->SetFileName(path.c_str());
     r->MergingOff(); // welding is done, exactly, by the extractor

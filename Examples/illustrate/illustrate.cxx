@@ -19,6 +19,7 @@
 #include "vtkIntArray.h"
 #include "vtkLineDrawingWriter.h"
 #include "vtkLineVisibilityFilter.h"
+#include "vtkLogger.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -359,6 +360,7 @@ int main(int argc, char* argv[])
 
   vtkNew<QuietOutputWindow> quietWindow;
   vtkOutputWindow::SetInstance(quietWindow);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   if (threads > 0)
   {
     vtkSMPTools::Initialize(static_cast<int>(threads));

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark of the line-drawing stages (not a test): meshes from ~10k to ~1M triangles,
+// made by refining shared meshes with vtkLoopSubdivisionFilter. Prints one JSON object
+// with the time of each stage and triangles per second.
+//
+//   BenchmarkPipeline [--data DIR] [--max-triangles N] [--threads N]
+//   BenchmarkPipeline --write-suzanne OUT.ply   (Suzanne, Loop-subdivided 5 times, binary PLY)
+#include "vtkCamera.h"
+#include "vtkFeatureLineChainer.h"
+#include "vtkFeatureLineExtractor.h"
+#include "vtkLineDrawingWriter.h"
+#include "vtkLineVisibilityFilter.h"
+#include "vtkLoopSubdivisionFilter.h"
+#include "vtkNew.h"
+#include "vtkPLYReader.h"
+#include "vtkPLYWriter.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+vtkSmartPointer<vtkPolyData> Read(const std::string& path)
+{
+  vtkNew<vtkPLYReader> r;
+  r->SetFileName(path.c_str());
+  r->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->ShallowCopy(r->GetOutput());
+  return pd;
+}
+
+vtkSmartPointer<vtkPolyData> Subdivide(vtkPolyData* in, int levels)
+{
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputData(in);
+  vtkNew<vtkLoopSubdivisionFilter> loop;
+  loop->SetInputConnection(tri->GetOutputPort());
+  loop->SetNumberOfSubdivisions(levels);
+  loop->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->ShallowCopy(levels > 0 ? loop->GetOutput() : tri->GetOutput());
+  return pd;
+}
+
+vtkSmartPointer<vtkCamera> Frame(vtkPolyData* pd)
+{
+  double b[6];
+  pd->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                     (b[5] - b[4]) * (b[5] - b[4]));
+  auto cam = vtkSmartPointer<vtkCamera>::New();
+  cam->SetFocalPoint(c);
+  cam->SetPosition(c[0] + 1.6 * r, c[1] + 1.6 * r, c[2] + 2.6 * r);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetViewAngle(30);
+  return cam;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  std::string data = ILLUSTRATION_DATA_DIR;
+  long maxTriangles = 1100000;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--data" && i + 1 < argc)
+    {
+      data = argv[++i];
+    }
+    else if (a == "--max-triangles" && i + 1 < argc)
+    {
+      maxTriangles = std::atol(argv[++i]);
+    }
+    else if (a == "--threads" && i + 1 < argc)
+    {
+      vtkSMPTools::Initialize(std::atoi(argv[++i]));
+    }
+    else if (a == "--write-suzanne" && i + 1 < argc)
+    {
+      auto s = Subdivide(Read(data + "/meshes/suzanne_quads.ply"), 5);
+      vtkNew<vtkPLYWriter> w;
+      w->SetInputData(s);
+      w->SetFileName(argv[++i]);
+      w->SetFileTypeToBinary();
+      w->Write();
+      std::cout << "{\"written\": \"" << argv[i] << "\", \"triangles\": " << s->GetNumberOfPolys()
+                << "}" << std::endl;
+      return 0;
+    }
+    else
+    {
+      std::cerr << "usage: BenchmarkPipeline [--data DIR] [--max-triangles N] [--threads N] | "
+                   "--write-suzanne OUT.ply"
+                << std::endl;
+      return 2;
+    }
+  }
+
+  struct Case
+  {
+    const char* File;
+    int Levels;
+  };
+  const std::vector<Case> cases = { { "meshes/fandisk.ply", 0 }, { "meshes/spot.ply", 1 },
+    { "meshes/fandisk.ply", 2 }, { "meshes/stanford_bunny.ply", 0 }, { "meshes/spot.ply", 3 },
+    { "meshes/suzanne_quads.ply", 5 }, { "meshes/stanford_bunny.ply", 2 } };
+  std::cout << "{\"threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << ", \"cases\": [";
+  bool first = true;
+  for (const Case& c : cases)
+  {
+    const std::string path = data + "/" + c.File;
+    auto input = Subdivide(Read(path), c.Levels);
+    const long tris = input->GetNumberOfPolys();
+    if (tris > maxTriangles)
+    {
+      continue;
+    }
+    // Round-trip through a binary PLY so "read" is timed on a real file.
+    const std::string ply = "/tmp/illustration-bench-" + std::to_string(getpid()) + ".ply";
+    {
+      vtkNew<vtkPLYWriter> w;
+      w->SetInputData(input);
+      w->SetFileName(ply.c_str());
+      w->SetFileTypeToBinary();
+      w->Write();
+    }
+    auto camera = Frame(input);
+    auto t = Clock::now();
+    auto mesh = Read(ply);
+    const double tRead = Since(t);
+    std::remove(ply.c_str());
+
+    vtkNew<vtkFeatureLineExtractor> ex;
+    ex->SetInputData(mesh);
+    ex->SetCamera(camera);
+    t = Clock::now();
+    ex->Update();
+    const double tExtract = Since(t);
+    vtkNew<vtkFeatureLineChainer> ch;
+    ch->SetInputConnection(ex->GetOutputPort(0));
+    t = Clock::now();
+    ch->Update();
+    const double tChain = Since(t);
+    vtkNew<vtkLineVisibilityFilter> vis;
+    vis->SetInputConnection(ch->GetOutputPort());
+    vis->SetOccluderConnection(ex->GetOutputPort(1));
+    vis->SetCamera(camera);
+    t = Clock::now();
+    vis->Update();
+    const double tVis = Since(t);
+    vtkNew<vtkLineDrawingWriter> w;
+    w->SetInputConnection(vis->GetOutputPort());
+    w->SetCamera(camera);
+    const std::string svg = "/tmp/illustration-bench-" + std::to_string(getpid()) + ".svg";
+    w->SetFileName(svg.c_str());
+    t = Clock::now();
+    w->Write();
+    const double tWrite = Since(t);
+    std::remove(svg.c_str());
+    // A second visibility pass after a camera move: the BVH is kept.
+    camera->Azimuth(10);
+    t = Clock::now();
+    vis->Update();
+    const double tRetrace = Since(t);
+
+    const double total = tRead + tExtract + tChain + tVis + tWrite;
+    char buf[1024];
+    std::snprintf(buf, sizeof(buf),
+      "%s\n  {\"mesh\": \"%s\", \"subdivisions\": %d, \"triangles\": %ld, \"edges\": %lld, "
+      "\"paths\": %lld, \"rays\": %lld, \"read\": %.4f, \"extract\": %.4f, \"chain\": %.4f, "
+      "\"visibility\": %.4f, \"bvh_build\": %.4f, \"write_svg\": %.4f, \"total\": %.4f, "
+      "\"retrace_after_camera_move\": %.4f, \"triangles_per_second\": %.0f}",
+      first ? "" : ",", c.File, c.Levels, tris,
+      static_cast<long long>(ex->GetOutput()->GetNumberOfLines()),
+      static_cast<long long>(ch->GetOutput()->GetNumberOfLines()),
+      static_cast<long long>(vis->GetNumberOfRays()), tRead, tExtract, tChain, tVis,
+      vis->GetBuildTime(), tWrite, total, tRetrace, tris / total);
+    std::cout << buf << std::flush;
+    first = false;
+  }
+  std::cout << "\n]}" << std::endl;
+  return 0;
+}

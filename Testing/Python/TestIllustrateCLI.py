@@ -1,0 +1,152 @@
+"""The `illustrate` program: a real run with all outputs, and bad input that must give a
+one-line error naming the file, a non-zero exit, and no output file."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ILLUSTRATE = sys.argv[1]
+DATA = sys.argv[2]
+EXAMPLE = sys.argv[3]
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("CHECK failed:", what, file=sys.stderr)
+
+
+def run(*args):
+    p = subprocess.run([ILLUSTRATE, *args], capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+def expect_error(what, args, name, code=1, out=None):
+    rc, stdout, stderr = run(*args)
+    lines = [l for l in stderr.splitlines() if l.strip()]
+    check(rc == code, "%s: exit %d (got %d: %s)" % (what, code, rc, stderr.strip()))
+    check(len(lines) >= 1 and lines[0].startswith("illustrate: error: "),
+          "%s: error line (got %r)" % (what, stderr))
+    if code == 1:
+        check(len(lines) == 1, "%s: exactly one line (got %r)" % (what, stderr))
+    check(name in stderr, "%s: names %s (got %r)" % (what, name, stderr))
+    if out:
+        check(not os.path.exists(out), "%s: no output file" % what)
+        folder = os.path.dirname(out) or "."
+        leftovers = [f for f in os.listdir(folder) if ".part" in f]
+        check(not leftovers, "%s: no temporary files (%s)" % (what, leftovers))
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    svg = os.path.join(tmp, "foot.svg")
+    lines_vtp = os.path.join(tmp, "foot.vtp")
+    stats_json = os.path.join(tmp, "foot.json")
+    rc, stdout, stderr = run("render", EXAMPLE, "-o", svg, "--hidden", "dashed", "--size",
+                             "800x600", "--lines", lines_vtp, "--stats", stats_json, "--quiet")
+    check(rc == 0, "render succeeds (%s)" % stderr)
+    check(stdout.strip() == svg, "prints the output path")
+    check(os.path.exists(svg) and open(svg).read().rstrip().endswith("</svg>"), "complete SVG")
+    stats = json.load(open(stats_json))
+    for key in ("triangles", "paths", "visible_length", "hidden_length", "time"):
+        check(key in stats, "stats has " + key)
+    check(stats["triangles"] == 4204, "4204 triangles")
+    for stage in ("read", "extract", "chain", "visibility", "write"):
+        check(stage in stats["time"], "time of " + stage)
+    check(stats["visible_length"] > 0 and stats["hidden_length"] > 0, "visible and hidden lines")
+    svg_text = open(svg).read()
+    check(svg_text.count("stroke-dasharray") == stats["hidden_pieces"], "dashed hidden pieces")
+    check(svg_text.count("<path") == stats["pieces"], "one path per piece")
+
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(lines_vtp)
+    reader.Update()
+    pd = reader.GetOutput()
+    check(pd.GetNumberOfLines() == stats["pieces"], "lines.vtp has every piece")
+    for name in ("Visible", "EdgeType", "ObjectId", "PathId", "PathParameter"):
+        check(pd.GetPointData().GetArray(name) is not None, "lines.vtp point array " + name)
+    check(pd.GetFieldData().GetArray("CameraPosition") is not None, "camera in field data")
+
+    # Other formats and inputs.
+    for ext in ("pdf", "eps", "png", "tiff"):
+        out = os.path.join(tmp, "foot." + ext)
+        rc, _, stderr = run("render", EXAMPLE, "-o", out, "--quiet", "--view", "top")
+        check(rc == 0 and os.path.getsize(out) > 100, "writes ." + ext + " " + stderr)
+    cam = os.path.join(tmp, "cam.json")
+    json.dump({"position": [300, 200, 400], "focal_point": [0, 0, 0], "view_up": [0, 1, 0],
+               "view_angle": 30, "parallel": False, "parallel_scale": 1}, open(cam, "w"))
+    rc, _, stderr = run("render", EXAMPLE, "-o", os.path.join(tmp, "cam.svg"), "--camera", cam,
+                        "--quiet")
+    check(rc == 0, "camera file accepted " + stderr)
+    if os.path.isdir(DATA):
+        soup = os.path.join(DATA, "meshes", "mcad_spur_gears_soup.stl")
+        glb = os.path.join(DATA, "anatomy", "spl_brain_deep_structures_and_orbits.glb")
+        for mesh in (soup, glb):
+            out = os.path.join(tmp, os.path.basename(mesh) + ".svg")
+            rc, _, stderr = run("render", mesh, "-o", out, "--quiet")
+            check(rc == 0 and os.path.getsize(out) > 1000, "renders " + mesh + " " + stderr)
+        # Two objects from two files: one layer each.
+        out = os.path.join(tmp, "two.svg")
+        rc, _, _ = run("render", EXAMPLE, os.path.join(DATA, "anatomy", "femur_proximal.ply"),
+                       "-o", out, "--quiet")
+        text = open(out).read() if rc == 0 else ""
+        check('inkscape:label="foot_bones_26"' in text and
+              'inkscape:label="femur_proximal"' in text, "a layer per file")
+
+    # Bad input.
+    out = os.path.join(tmp, "bad.svg")
+    expect_error("missing mesh", ["render", os.path.join(tmp, "nope.ply"), "-o", out],
+                 "nope.ply", out=out)
+    garbage = os.path.join(tmp, "garbage.ply")
+    open(garbage, "wb").write(b"this is not a PLY file\n" * 20)
+    expect_error("malformed PLY", ["render", garbage, "-o", out], "garbage.ply", out=out)
+    truncated = os.path.join(tmp, "truncated.ply")
+    blob = open(EXAMPLE, "rb").read()
+    open(truncated, "wb").write(blob[: len(blob) // 3])
+    expect_error("truncated PLY", ["render", truncated, "-o", out], "truncated", out=out)
+    if os.path.isdir(DATA):
+        stl = os.path.join(tmp, "cut.stl")
+        blob = open(os.path.join(DATA, "meshes", "mcad_spur_gears_soup.stl"), "rb").read()
+        open(stl, "wb").write(blob[:3000])
+        expect_error("truncated STL", ["render", stl, "-o", out], "cut.stl", out=out)
+        glb = os.path.join(tmp, "cut.glb")
+        open(glb, "wb").write(open(os.path.join(DATA, "gltf", "Fox.glb"), "rb").read()[:300])
+        expect_error("truncated GLB", ["render", glb, "-o", out], "cut.glb", out=out)
+    nan = os.path.join(tmp, "nan.ply")
+    open(nan, "w").write("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                         "property float y\nproperty float z\nelement face 1\n"
+                         "property list uchar int vertex_indices\nend_header\n"
+                         "0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n")
+    expect_error("NaN coordinate", ["render", nan, "-o", out], "nan.ply", out=out)
+    empty = os.path.join(tmp, "empty.ply")
+    open(empty, "w").write("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+                           "property float y\nproperty float z\nelement face 0\n"
+                           "property list uchar int vertex_indices\nend_header\n")
+    expect_error("empty mesh", ["render", empty, "-o", out], "empty.ply", out=out)
+    badcam = os.path.join(tmp, "badcam.json")
+    json.dump({"position": [1, 2, 3], "focal_point": [1, 2, 3]}, open(badcam, "w"))
+    expect_error("degenerate camera", ["render", EXAMPLE, "-o", out, "--camera", badcam],
+                 "badcam.json", out=out)
+    open(badcam, "w").write("{\"position\": [1, 2")
+    expect_error("malformed camera", ["render", EXAMPLE, "-o", out, "--camera", badcam],
+                 "badcam.json", out=out)
+    json.dump({"position": [1, 2, 3], "focal_point": [0, 0, 0], "zoom": 2}, open(badcam, "w"))
+    expect_error("unknown camera key", ["render", EXAMPLE, "-o", out, "--camera", badcam],
+                 "zoom", out=out)
+    expect_error("unknown output extension",
+                 ["render", EXAMPLE, "-o", os.path.join(tmp, "bad.xyz")], "bad.xyz",
+                 out=os.path.join(tmp, "bad.xyz"))
+    odd = os.path.join(tmp, "mesh.abc")
+    open(odd, "w").write("x")
+    expect_error("unknown mesh extension", ["render", odd, "-o", out], "mesh.abc", out=out)
+    missing_dir = os.path.join(tmp, "no", "such", "dir", "out.svg")
+    expect_error("missing output folder", ["render", EXAMPLE, "-o", missing_dir], "out.svg")
+    expect_error("bad size", ["render", EXAMPLE, "-o", out, "--size", "0x10"], "--size",
+                 code=2, out=out)
+    expect_error("unknown view", ["render", EXAMPLE, "-o", out, "--view", "diagonal"],
+                 "diagonal", code=2, out=out)
+
+print("TestIllustrateCLI: %d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)

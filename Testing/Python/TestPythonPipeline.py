@@ -1,0 +1,79 @@
+"""The module from Python: build the pipeline, check counts and arrays, write a drawing."""
+import os
+import sys
+import tempfile
+
+from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
+from vtkmodules.vtkRenderingCore import vtkCamera
+
+import vtkillustration
+from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor,
+                             vtkLineDrawingWriter, vtkLineVisibilityFilter)
+
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("CHECK failed:", what, file=sys.stderr)
+
+
+cube = vtkCubeSource()
+cube.Update()
+camera = vtkCamera()
+camera.SetPosition(3.0, 2.5, 2.0)
+camera.SetFocalPoint(0, 0, 0)
+camera.SetViewUp(0, 1, 0)
+
+extractor = vtkFeatureLineExtractor()
+extractor.SetInputConnection(cube.GetOutputPort())
+extractor.SetCamera(camera)
+chainer = vtkFeatureLineChainer()
+chainer.SetInputConnection(extractor.GetOutputPort(0))
+visibility = vtkLineVisibilityFilter()
+visibility.SetInputConnection(chainer.GetOutputPort())
+visibility.SetOccluderConnection(extractor.GetOutputPort(1))
+visibility.SetCamera(camera)
+visibility.Update()
+
+edges = extractor.GetOutput()
+check(edges.GetNumberOfLines() == 12, "12 cube edges")
+types = edges.GetCellData().GetArray("EdgeType")
+contours = sum(1 for i in range(types.GetNumberOfTuples())
+               if types.GetValue(i) == vtkFeatureLineExtractor.CONTOUR)
+check(contours == 6, "6 contour edges")
+check(vtkFeatureLineExtractor.GetEdgeTypeName(vtkFeatureLineExtractor.CREASE) == "crease",
+      "edge type names")
+
+out = visibility.GetOutput()
+vis = out.GetCellData().GetArray("Visible")
+check(vis is not None, "Visible array")
+visible = [vis.GetValue(i) for i in range(vis.GetNumberOfTuples())]
+# One closed hexagon of contours and three creases visible, three creases hidden.
+check(visible.count(1) == 4 and visible.count(0) == 3, "4 visible, 3 hidden pieces: %s" % visible)
+for name in ("PathId", "PathParameter", "EdgeType", "ObjectId", "Visible"):
+    check(out.GetPointData().GetArray(name) is not None, "point array " + name)
+
+# A camera move re-executes extraction and visibility, not the source.
+source_time = cube.GetOutput().GetMTime()
+camera.SetPosition(-3.0, 2.5, 2.0)
+visibility.Update()
+check(cube.GetOutput().GetMTime() == source_time, "the source is not re-executed")
+check(extractor.GetOutput().GetMTime() > source_time, "extraction re-executed")
+
+with tempfile.TemporaryDirectory() as tmp:
+    writer = vtkLineDrawingWriter()
+    writer.SetInputConnection(visibility.GetOutputPort())
+    writer.SetCamera(camera)
+    writer.SetImageSize(400, 300)
+    path = os.path.join(tmp, "cube.svg")
+    writer.SetFileName(path)
+    writer.Write()
+    check(writer.GetErrorCode() == 0, "write succeeded")
+    text = open(path).read()
+    check(text.count("<path") == 4, "4 paths in the SVG")
+
+print("TestPythonPipeline: module %s, %d failure(s)" % (vtkillustration.__name__, len(failures)))
+sys.exit(1 if failures else 0)
