@@ -6,4 +6,13 @@ vtk_module_add_module(Illustration::Rendering
 vtk_module_link(Illustration::Rendering
   PRIVATE
     PkgConfig::CAIRO
-    OpenImageIO::OpenImageIO)
+    ${CMAKE_DL_LIBS})
+
+# Raster output through OpenImageIO, loaded on demand by vtkLineDrawingWriter (see
+# vtkIllustrationRasterIO.cxx). It lives beside the module's library.
+add_library(vtkIllustrationRasterIO MODULE vtkIllustrationRasterIO.cxx)
+target_link_libraries(vtkIllustrationRasterIO PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(vtkIllustrationRasterIO PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS vtkIllustrationRasterIO LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+add_dependencies(Rendering vtkIllustrationRasterIO)

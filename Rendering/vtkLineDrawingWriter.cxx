@@ -22,7 +22,7 @@
 #include <cairo-ps.h>
 #include <cairo.h>
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -32,6 +32,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -321,6 +322,47 @@ public:
 private:
   cairo_t* CR;
 };
+
+// The raster plug-in (vtkIllustrationRasterIO.cxx), loaded once, from the folder of
+// this library first, then from the loader's search path.
+using WriteRasterFunction = int (*)(const char*, int, int, int, const unsigned char*, float, char*, int);
+WriteRasterFunction LoadRasterWriter(std::string& error)
+{
+  static std::once_flag once;
+  static WriteRasterFunction function = nullptr;
+  static std::string loadError;
+  std::call_once(once, [] {
+    const char* name = "libvtkIllustrationRasterIO.so";
+    void* handle = nullptr;
+    Dl_info info;
+    if (dladdr(reinterpret_cast<void*>(&LoadRasterWriter), &info) && info.dli_fname)
+    {
+      std::string self = info.dli_fname;
+      const size_t slash = self.find_last_of('/');
+      if (slash != std::string::npos)
+      {
+        handle = dlopen((self.substr(0, slash + 1) + name).c_str(), RTLD_NOW | RTLD_LOCAL);
+      }
+    }
+    if (!handle)
+    {
+      handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    }
+    if (!handle)
+    {
+      const char* why = dlerror();
+      loadError = std::string("cannot load the raster writer (") + (why ? why : name) + ")";
+      return;
+    }
+    function = reinterpret_cast<WriteRasterFunction>(dlsym(handle, "vtkIllustrationWriteRaster"));
+    if (!function)
+    {
+      loadError = "the raster writer plug-in has no vtkIllustrationWriteRaster";
+    }
+  });
+  error = loadError;
+  return function;
+}
 
 std::string Lower(std::string s)
 {
@@ -781,27 +823,21 @@ void vtkLineDrawingWriter::WriteData()
           }
         }
       }
-      auto image = OIIO::ImageOutput::create(temp);
-      if (!image)
+      std::string loadError;
+      WriteRasterFunction writeRaster = LoadRasterWriter(loadError);
+      if (!writeRaster)
       {
         ok = false;
-        failure = "no image writer for this format";
+        failure = loadError;
       }
       else
       {
-        OIIO::ImageSpec spec(W, H, channels, OIIO::TypeDesc::UINT8);
-        spec.attribute("XResolution", static_cast<float>(this->DPI));
-        spec.attribute("YResolution", static_cast<float>(this->DPI));
-        spec.attribute("ResolutionUnit", "in");
-        if (format == TIFF)
-        {
-          spec.attribute("compression", "zip");
-        }
-        ok = image->open(temp, spec) && image->write_image(OIIO::TypeDesc::UINT8, pixels.data()) &&
-          image->close();
+        char reason[512] = "";
+        ok = writeRaster(temp.c_str(), W, H, channels, pixels.data(), static_cast<float>(this->DPI),
+               reason, sizeof(reason)) != 0;
         if (!ok)
         {
-          failure = image->geterror();
+          failure = reason;
         }
       }
     }

@@ -4,7 +4,10 @@
 // with the time of each stage and triangles per second.
 //
 //   BenchmarkPipeline [--data DIR] [--max-triangles N] [--threads N]
-//   BenchmarkPipeline --write-suzanne OUT.ply   (Suzanne, Loop-subdivided 5 times, binary PLY)
+//   BenchmarkPipeline --write-large OUT.ply   (the bunny Loop-subdivided twice: 1,111,216
+//                                              triangles, binary PLY, for timing `illustrate`)
+// VTK 9.1's vtkLoopSubdivisionFilter refuses Suzanne (a boundary vertex it cannot
+// subdivide), so the ~1M case is the twice-subdivided bunny.
 #include "vtkCamera.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
@@ -19,7 +22,13 @@
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
+#include "vtkCellArray.h"
+
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <map>
+#include <set>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -46,16 +55,54 @@ vtkSmartPointer<vtkPolyData> Read(const std::string& path)
   return pd;
 }
 
+// Triangulate, drop repeated triangles (Suzanne has one, which Loop subdivision
+// refuses as non-manifold), then Loop-subdivide.
 vtkSmartPointer<vtkPolyData> Subdivide(vtkPolyData* in, int levels)
 {
   vtkNew<vtkTriangleFilter> tri;
   tri->SetInputData(in);
+  tri->Update();
+  vtkNew<vtkPolyData> unique;
+  unique->SetPoints(tri->GetOutput()->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  std::set<std::array<vtkIdType, 3>> seen;
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edgeUses;
+  std::vector<std::array<vtkIdType, 3>> kept;
+  vtkIdType n;
+  const vtkIdType* ids;
+  for (tri->GetOutput()->GetPolys()->InitTraversal(); tri->GetOutput()->GetPolys()->GetNextCell(n, ids);)
+  {
+    std::array<vtkIdType, 3> key = { ids[0], ids[1], ids[2] };
+    std::sort(key.begin(), key.end());
+    if (seen.insert(key).second)
+    {
+      kept.push_back({ ids[0], ids[1], ids[2] });
+      for (int k = 0; k < 3; ++k)
+      {
+        ++edgeUses[std::minmax(ids[k], ids[(k + 1) % 3])];
+      }
+    }
+  }
+  // Loop subdivision needs a manifold: leave out triangles on edges of 3+ faces.
+  for (const auto& t : kept)
+  {
+    bool manifold = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      manifold &= edgeUses[std::minmax(t[k], t[(k + 1) % 3])] <= 2;
+    }
+    if (manifold)
+    {
+      polys->InsertNextCell(3, t.data());
+    }
+  }
+  unique->SetPolys(polys);
   vtkNew<vtkLoopSubdivisionFilter> loop;
-  loop->SetInputConnection(tri->GetOutputPort());
+  loop->SetInputData(unique);
   loop->SetNumberOfSubdivisions(levels);
   loop->Update();
   auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->ShallowCopy(levels > 0 ? loop->GetOutput() : tri->GetOutput());
+  pd->ShallowCopy(levels > 0 ? loop->GetOutput() : unique.GetPointer());
   return pd;
 }
 
@@ -78,7 +125,7 @@ vtkSmartPointer<vtkCamera> Frame(vtkPolyData* pd)
 int main(int argc, char* argv[])
 {
   std::string data = ILLUSTRATION_DATA_DIR;
-  long maxTriangles = 1100000;
+  long maxTriangles = 1200000;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -94,9 +141,9 @@ int main(int argc, char* argv[])
     {
       vtkSMPTools::Initialize(std::atoi(argv[++i]));
     }
-    else if (a == "--write-suzanne" && i + 1 < argc)
+    else if (a == "--write-large" && i + 1 < argc)
     {
-      auto s = Subdivide(Read(data + "/meshes/suzanne_quads.ply"), 5);
+      auto s = Subdivide(Read(data + "/meshes/stanford_bunny.ply"), 2);
       vtkNew<vtkPLYWriter> w;
       w->SetInputData(s);
       w->SetFileName(argv[++i]);
@@ -109,7 +156,7 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: BenchmarkPipeline [--data DIR] [--max-triangles N] [--threads N] | "
-                   "--write-suzanne OUT.ply"
+                   "--write-large OUT.ply"
                 << std::endl;
       return 2;
     }
@@ -122,7 +169,7 @@ int main(int argc, char* argv[])
   };
   const std::vector<Case> cases = { { "meshes/fandisk.ply", 0 }, { "meshes/spot.ply", 1 },
     { "meshes/fandisk.ply", 2 }, { "meshes/stanford_bunny.ply", 0 }, { "meshes/spot.ply", 3 },
-    { "meshes/suzanne_quads.ply", 5 }, { "meshes/stanford_bunny.ply", 2 } };
+{ "meshes/stanford_bunny.ply", 2 } };
   std::cout << "{\"threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << ", \"cases\": [";
   bool first = true;
   for (const Case& c : cases)
@@ -176,6 +223,7 @@ int main(int argc, char* argv[])
     w->Write();
     const double tWrite = Since(t);
     std::remove(svg.c_str());
+    const double tBuild = vis->GetBuildTime();
     // A second visibility pass after a camera move: the BVH is kept.
     camera->Azimuth(10);
     t = Clock::now();
@@ -193,7 +241,7 @@ int main(int argc, char* argv[])
       static_cast<long long>(ex->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(ch->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(vis->GetNumberOfRays()), tRead, tExtract, tChain, tVis,
-      vis->GetBuildTime(), tWrite, total, tRetrace, tris / total);
+      tBuild, tWrite, total, tRetrace, tris / total);
     std::cout << buf << std::flush;
     first = false;
   }
