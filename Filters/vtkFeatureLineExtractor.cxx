@@ -18,6 +18,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkTypeInt32Array.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -87,8 +88,75 @@ struct PointKeyHash
       std::memcpy(&b, &c, sizeof(b));
       h ^= b + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
     }
+    // Final avalanche (splitmix64): coordinates read from floats have zero low bits,
+    // and the table indexes by the low bits.
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebull;
+    h ^= h >> 31;
     return static_cast<size_t>(h);
   }
+};
+
+// Open-addressing table from exact positions to welded point ids.
+class WeldTable
+{
+public:
+  explicit WeldTable(size_t expected)
+  {
+    size_t n = 16;
+    while (n < 2 * expected)
+    {
+      n <<= 1;
+    }
+    this->Slots.assign(n, -1);
+    this->Mask = n - 1;
+  }
+  // Id of the point at x, adding it to `points` when new.
+  int Insert(const double x[3], std::vector<std::array<double, 3>>& points)
+  {
+    size_t h = PointKeyHash()(PointKey{ { x[0], x[1], x[2] } }) & this->Mask;
+    for (;;)
+    {
+      const int id = this->Slots[h];
+      if (id < 0)
+      {
+        const int added = static_cast<int>(points.size());
+        points.push_back({ x[0], x[1], x[2] });
+        this->Slots[h] = added;
+        if (2 * points.size() > this->Slots.size())
+        {
+          this->Grow(points);
+        }
+        return added;
+      }
+      const auto& p = points[id];
+      if (p[0] == x[0] && p[1] == x[1] && p[2] == x[2])
+      {
+        return id;
+      }
+      h = (h + 1) & this->Mask;
+    }
+  }
+
+private:
+  void Grow(const std::vector<std::array<double, 3>>& points)
+  {
+    this->Slots.assign(this->Slots.size() * 2, -1);
+    this->Mask = this->Slots.size() - 1;
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      size_t h = PointKeyHash()(PointKey{ { points[i][0], points[i][1], points[i][2] } }) & this->Mask;
+      while (this->Slots[h] >= 0)
+      {
+        h = (h + 1) & this->Mask;
+      }
+      this->Slots[h] = static_cast<int>(i);
+    }
+  }
+  std::vector<int> Slots;
+  size_t Mask = 0;
 };
 
 struct Leaf
@@ -288,13 +356,12 @@ int vtkFeatureLineExtractor::RequestData(
   // ---- Weld exactly coincident points and triangulate every polygon.
   Scene scene;
   {
-    std::unordered_map<PointKey, int, PointKeyHash> weld;
     vtkIdType total = 0;
     for (const Leaf& leaf : leaves)
     {
       total += leaf.Data->GetNumberOfPoints();
     }
-    weld.reserve(static_cast<size_t>(total));
+    WeldTable weld(static_cast<size_t>(total));
     scene.Points.reserve(static_cast<size_t>(total));
     vtkNew<vtkPolygon> polygon;
     vtkNew<vtkIdList> triIds;
@@ -318,17 +385,14 @@ int vtkFeatureLineExtractor::RequestData(
                         << " has a non-finite coordinate.");
           return 0;
         }
-        PointKey key{ { x[0] == 0.0 ? 0.0 : x[0], x[1] == 0.0 ? 0.0 : x[1], x[2] == 0.0 ? 0.0 : x[2] } };
-        auto ins = weld.emplace(key, static_cast<int>(scene.Points.size()));
-        if (ins.second)
-        {
-          scene.Points.push_back({ key.X[0], key.X[1], key.X[2] });
-        }
-        globalId[i] = ins.first->second;
+        const double key[3] = { x[0] == 0.0 ? 0.0 : x[0], x[1] == 0.0 ? 0.0 : x[1],
+          x[2] == 0.0 ? 0.0 : x[2] };
+        globalId[i] = weld.Insert(key, scene.Points);
       }
 
       vtkDataArray* labels = nullptr;
-      if (this->LabelArrayName && *this->LabelArrayName)
+      const bool useLabels = this->LabelArrayName && *this->LabelArrayName;
+      if (useLabels)
       {
         labels = pd->GetCellData()->GetArray(this->LabelArrayName);
         if (!labels)
@@ -353,7 +417,10 @@ int vtkFeatureLineExtractor::RequestData(
         }
         scene.Tris.push_back({ ga, gb, gc });
         scene.TriObject.push_back(static_cast<int>(objectId));
-        scene.TriLabel.push_back(labels ? labels->GetComponent(cellId, 0) : 0.0);
+        if (useLabels)
+        {
+          scene.TriLabel.push_back(labels ? labels->GetComponent(cellId, 0) : 0.0);
+        }
       };
 
       if (vtkCellArray* polys = pd->GetPolys())
@@ -466,20 +533,26 @@ int vtkFeatureLineExtractor::RequestData(
     }
   }
 
-  // ---- Area-weighted vertex normals.
+  // ---- Area-weighted vertex normals (a serial scatter: deterministic sums).
   std::vector<Vec3> vertexNormals(static_cast<size_t>(numPoints), Vec3{ 0, 0, 0 });
+  for (int f = 0; f < numTris; ++f)
+  {
+    const auto& t = scene.Tris[f];
+    const Vec3 n = Cross(Sub(scene.Points[t[1]], scene.Points[t[0]]), Sub(scene.Points[t[2]], scene.Points[t[0]]));
+    for (int k = 0; k < 3; ++k)
+    {
+      Vec3& v = vertexNormals[t[k]];
+      v[0] += n[0];
+      v[1] += n[1];
+      v[2] += n[2];
+    }
+  }
   vtkSMPTools::For(0, numPoints, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
-      Vec3 s{ 0, 0, 0 };
-      for (int j = rowStart[v]; j < rowStart[v + 1]; ++j)
-      {
-        const auto& t = scene.Tris[vertexFaces[j]];
-        Vec3 n = Cross(Sub(scene.Points[t[1]], scene.Points[t[0]]), Sub(scene.Points[t[2]], scene.Points[t[0]]));
-        s = { s[0] + n[0], s[1] + n[1], s[2] + n[2] };
-      }
-      double l = Norm(s);
-      vertexNormals[v] = l > 0 ? Vec3{ s[0] / l, s[1] / l, s[2] / l } : Vec3{ 0, 0, 0 };
+      Vec3& s = vertexNormals[v];
+      const double l = Norm(s);
+      s = l > 0 ? Vec3{ s[0] / l, s[1] / l, s[2] / l } : Vec3{ 0, 0, 0 };
     }
   });
   this->UpdateProgress(0.4);
@@ -557,7 +630,8 @@ int vtkFeatureLineExtractor::RequestData(
           const int f1 = inc[i].Face, f2 = inc[i + 1].Face;
           e.Flip = inc[i].Forward == inc[i + 1].Forward;
           if (this->ExtractBorders &&
-            (scene.TriObject[f1] != scene.TriObject[f2] || scene.TriLabel[f1] != scene.TriLabel[f2]))
+            (scene.TriObject[f1] != scene.TriObject[f2] ||
+              (!scene.TriLabel.empty() && scene.TriLabel[f1] != scene.TriLabel[f2])))
           {
             flags |= 1u << BORDER;
           }
@@ -758,39 +832,54 @@ int vtkFeatureLineExtractor::RequestData(
   lines->GetFieldData()->AddArray(names);
 
   // ---- Output 1: the welded, triangulated surface.
-  vtkNew<vtkPoints> surfPoints;
-  surfPoints->SetDataTypeToFloat();
-  surfPoints->SetNumberOfPoints(numPoints);
+  vtkNew<vtkFloatArray> surfCoords;
+  surfCoords->SetNumberOfComponents(3);
+  surfCoords->SetNumberOfTuples(numPoints);
   vtkNew<vtkFloatArray> surfNormals;
   surfNormals->SetName(vtkIllustration::NormalsArray);
   surfNormals->SetNumberOfComponents(3);
   surfNormals->SetNumberOfTuples(numPoints);
-  vtkSMPTools::For(0, numPoints, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v)
-    {
-      surfPoints->SetPoint(v, scene.Points[v].data());
-      surfNormals->SetTuple(v, vertexNormals[v].data());
-    }
-  });
-  vtkNew<vtkIdTypeArray> offsets;
+  {
+    float* xyz = surfCoords->GetPointer(0);
+    float* nrm = surfNormals->GetPointer(0);
+    vtkSMPTools::For(0, numPoints, [&](int begin, int end) {
+      for (int v = begin; v < end; ++v)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          xyz[3 * static_cast<size_t>(v) + k] = static_cast<float>(scene.Points[v][k]);
+          nrm[3 * static_cast<size_t>(v) + k] = static_cast<float>(vertexNormals[v][k]);
+        }
+      }
+    });
+  }
+  vtkNew<vtkPoints> surfPoints;
+  surfPoints->SetData(surfCoords);
+  // 32-bit cell storage: half the memory of vtkIdType for the same triangles.
+  vtkNew<vtkTypeInt32Array> offsets;
   offsets->SetNumberOfValues(numTris + 1);
-  vtkNew<vtkIdTypeArray> conn;
+  vtkNew<vtkTypeInt32Array> conn;
   conn->SetNumberOfValues(3 * static_cast<vtkIdType>(numTris));
   vtkNew<vtkIntArray> surfObject;
   surfObject->SetName(vtkIllustration::ObjectIdArray);
   surfObject->SetNumberOfValues(numTris);
-  vtkSMPTools::For(0, numTris, [&](int begin, int end) {
-    for (int f = begin; f < end; ++f)
-    {
-      offsets->SetValue(f, 3 * static_cast<vtkIdType>(f));
-      for (int k = 0; k < 3; ++k)
+  {
+    int* off = offsets->GetPointer(0);
+    int* cn = conn->GetPointer(0);
+    int* obj = surfObject->GetPointer(0);
+    vtkSMPTools::For(0, numTris, [&](int begin, int end) {
+      for (int f = begin; f < end; ++f)
       {
-        conn->SetValue(3 * static_cast<vtkIdType>(f) + k, scene.Tris[f][k]);
+        off[f] = 3 * f;
+        for (int k = 0; k < 3; ++k)
+        {
+          cn[3 * static_cast<size_t>(f) + k] = scene.Tris[f][k];
+        }
+        obj[f] = scene.TriObject[f];
       }
-      surfObject->SetValue(f, scene.TriObject[f]);
-    }
-  });
-  offsets->SetValue(numTris, 3 * static_cast<vtkIdType>(numTris));
+    });
+  }
+  offsets->SetValue(numTris, 3 * numTris);
   vtkNew<vtkCellArray> surfPolys;
   surfPolys->SetData(offsets, conn);
   surface->SetPoints(surfPoints);

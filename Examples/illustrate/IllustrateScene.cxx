@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -65,8 +66,17 @@ std::string BaseName(const std::string& path)
 // every element it announces. Returns an empty string when the file is sound.
 std::string CheckPly(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string data;
+  if (FILE* f = std::fopen(path.c_str(), "rb"))
+  {
+    std::fseek(f, 0, SEEK_END);
+    const long n = std::ftell(f);
+    std::fseek(f, 0, SEEK_SET);
+    data.resize(n > 0 ? static_cast<size_t>(n) : 0);
+    const size_t got = data.empty() ? 0 : std::fread(&data[0], 1, data.size(), f);
+    std::fclose(f);
+    data.resize(got);
+  }
   if (data.compare(0, 3, "ply") != 0 || (data.size() > 3 && data[3] != '\n' && data[3] != '\r'))
   {
     return "not a PLY file (no 'ply' magic line)";
@@ -336,21 +346,28 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
   }
   const vtkIdType np = pd->GetNumberOfPoints();
   vtkCellArray* polys = pd->GetPolys();
-  const vtkIdType numIds = polys->GetNumberOfConnectivityIds();
-  for (vtkIdType i = 0; i < numIds; ++i)
-  {
-    const vtkIdType id = polys->GetConnectivityArray()->GetComponent(i, 0);
-    if (id < 0 || id >= np)
+  auto checkIds = [&](auto* conn) -> std::string {
+    const auto* ids = conn->GetPointer(0);
+    const vtkIdType n = conn->GetNumberOfValues();
+    for (vtkIdType i = 0; i < n; ++i)
     {
-      return "a polygon refers to point " + std::to_string(id) + ", which does not exist";
+      if (ids[i] < 0 || ids[i] >= np)
+      {
+        return "a polygon refers to point " + std::to_string(ids[i]) + ", which does not exist";
+      }
     }
+    return std::string();
+  };
+  const std::string bad = polys->IsStorage64Bit() ? checkIds(polys->GetConnectivityArray64())
+                                                  : checkIds(polys->GetConnectivityArray32());
+  if (!bad.empty())
+  {
+    return bad;
   }
+  // Fan triangulation of an n-gon gives n - 2 triangles.
+  triangles += std::max<vtkIdType>(0, polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells());
   vtkIdType npts;
   const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-  {
-    triangles += std::max<vtkIdType>(0, npts - 2);
-  }
   vtkCellArray* strips = pd->GetStrips();
   for (strips->InitTraversal(); strips->GetNextCell(npts, ids);)
   {
