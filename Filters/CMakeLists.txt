@@ -5,6 +5,7 @@ set(classes
 
 set(headers
   vtkIllustrationArrayNames.h
+  vtkIllustrationObjects.h
   vtkIllustrationProjection.h)
 
 vtk_module_add_module(Illustration::Filters

@@ -2,6 +2,7 @@
 #include "vtkFeatureLineExtractor.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationObjects.h"
 #include "vtkIllustrationProjection.h"
 
 #include "vtkCamera.h"
@@ -159,12 +160,6 @@ private:
   size_t Mask = 0;
 };
 
-struct Leaf
-{
-  vtkPolyData* Data;
-  std::string Name;
-};
-
 struct FeatureEdge
 {
   int A, B;     // welded vertex ids, A < B
@@ -308,36 +303,12 @@ int vtkFeatureLineExtractor::RequestData(
   const std::thread::id mainThread = std::this_thread::get_id();
 
   // ---- Collect the objects (leaves) of all input connections.
-  std::vector<Leaf> leaves;
+  std::vector<vtkIllustration::SceneObject> leaves;
   const int numConnections = inputVector[0]->GetNumberOfInformationObjects();
   for (int c = 0; c < numConnections; ++c)
   {
-    vtkDataObject* obj = inputVector[0]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT());
-    if (auto* pd = vtkPolyData::SafeDownCast(obj))
-    {
-      leaves.push_back({ pd, "object " + std::to_string(leaves.size()) });
-    }
-    else if (auto* cd = vtkCompositeDataSet::SafeDownCast(obj))
-    {
-      vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(cd->NewIterator());
-      it->SkipEmptyNodesOn();
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        if (auto* leafPd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-        {
-          std::string name;
-          if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
-          {
-            name = it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME());
-          }
-          if (name.empty())
-          {
-            name = "object " + std::to_string(leaves.size());
-          }
-          leaves.push_back({ leafPd, name });
-        }
-      }
-    }
+    vtkIllustration::CollectObjects(
+      inputVector[0]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT()), leaves);
   }
 
   const bool wantContours = this->ExtractContours || this->ExtractSmoothContours;
@@ -357,7 +328,7 @@ int vtkFeatureLineExtractor::RequestData(
   Scene scene;
   {
     vtkIdType total = 0;
-    for (const Leaf& leaf : leaves)
+    for (const auto& leaf : leaves)
     {
       total += leaf.Data->GetNumberOfPoints();
     }
@@ -598,9 +569,64 @@ int vtkFeatureLineExtractor::RequestData(
           inc.push_back({ prev, f, false });
         }
       }
-      std::sort(inc.begin(), inc.end(), [](const Incident& x, const Incident& y) {
-        return x.Other < y.Other || (x.Other == y.Other && x.Face < y.Face);
+      // Group by the other end point, then by object: topology is per object, so two
+      // objects that touch along coincident points do not make non-manifold edges.
+      std::sort(inc.begin(), inc.end(), [&](const Incident& x, const Incident& y) {
+        if (x.Other != y.Other)
+        {
+          return x.Other < y.Other;
+        }
+        const int ox = scene.TriObject[x.Face], oy = scene.TriObject[y.Face];
+        return ox < oy || (ox == oy && x.Face < y.Face);
       });
+      auto emit = [&](const Incident& x, const Incident* y, unsigned char flags) {
+        if (!flags)
+        {
+          return;
+        }
+        FeatureEdge e{ a, x.Other, x.Face, y ? y->Face : -1, y ? x.Forward == y->Forward : false, 0,
+          flags };
+        for (unsigned char type = BOUNDARY; type <= CREASE; ++type)
+        {
+          if (flags & (1u << type))
+          {
+            e.Type = type;
+            break;
+          }
+        }
+        out.push_back(e);
+      };
+      // Flags of an edge between two faces.
+      auto pair = [&](const Incident& x, const Incident& y) {
+        unsigned char flags = 0;
+        const int f1 = x.Face, f2 = y.Face;
+        const bool flip = x.Forward == y.Forward;
+        if (this->ExtractBorders &&
+          (scene.TriObject[f1] != scene.TriObject[f2] ||
+            (!scene.TriLabel.empty() && scene.TriLabel[f1] != scene.TriLabel[f2])))
+        {
+          flags |= 1u << BORDER;
+        }
+        if (this->ExtractContours)
+        {
+          const bool f1Front = front[f1] != 0;
+          const bool f2Front = (front[f2] != 0) != flip;
+          if (f1Front != f2Front)
+          {
+            flags |= 1u << CONTOUR;
+          }
+        }
+        if (this->ExtractCreases)
+        {
+          const double c = (flip ? -1.0 : 1.0) * Dot(faceNormals[f1], faceNormals[f2]);
+          if (c < cosCrease)
+          {
+            flags |= 1u << CREASE;
+          }
+        }
+        return flags;
+      };
+      std::vector<size_t> singles;
       for (size_t i = 0; i < inc.size();)
       {
         size_t j = i + 1;
@@ -608,67 +634,40 @@ int vtkFeatureLineExtractor::RequestData(
         {
           ++j;
         }
-        const size_t count = j - i;
-        FeatureEdge e{ a, inc[i].Other, inc[i].Face, count > 1 ? inc[i + 1].Face : -1, false, 0, 0 };
-        unsigned char flags = 0;
-        if (count == 1)
+        singles.clear();
+        for (size_t p = i; p < j;)
         {
-          if (this->ExtractBoundaries)
+          const int object = scene.TriObject[inc[p].Face];
+          size_t q = p + 1;
+          while (q < j && scene.TriObject[inc[q].Face] == object)
           {
-            flags |= 1u << BOUNDARY;
+            ++q;
           }
+          if (q - p == 1)
+          {
+            singles.push_back(p);
+          }
+          else if (q - p == 2)
+          {
+            emit(inc[p], &inc[p + 1], pair(inc[p], inc[p + 1]));
+          }
+          else if (this->ExtractNonManifold)
+          {
+            emit(inc[p], &inc[p + 1], 1u << NON_MANIFOLD);
+          }
+          p = q;
         }
-        else if (count > 2)
+        if (singles.size() == 2 && this->ExtractBorders)
         {
-          if (this->ExtractNonManifold)
-          {
-            flags |= 1u << NON_MANIFOLD;
-          }
+          // Two objects meet along their open edges: a border between them.
+          emit(inc[singles[0]], &inc[singles[1]], pair(inc[singles[0]], inc[singles[1]]));
         }
-        else
+        else if (this->ExtractBoundaries)
         {
-          const int f1 = inc[i].Face, f2 = inc[i + 1].Face;
-          e.Flip = inc[i].Forward == inc[i + 1].Forward;
-          if (this->ExtractBorders &&
-            (scene.TriObject[f1] != scene.TriObject[f2] ||
-              (!scene.TriLabel.empty() && scene.TriLabel[f1] != scene.TriLabel[f2])))
+          for (size_t p : singles)
           {
-            flags |= 1u << BORDER;
+            emit(inc[p], nullptr, 1u << BOUNDARY);
           }
-          if (this->ExtractContours)
-          {
-            const bool f1Front = front[f1] != 0;
-            const bool f2Front = (front[f2] != 0) != e.Flip;
-            if (f1Front != f2Front)
-            {
-              flags |= 1u << CONTOUR;
-            }
-          }
-          if (this->ExtractCreases)
-          {
-            double c = Dot(faceNormals[f1], faceNormals[f2]);
-            if (e.Flip)
-            {
-              c = -c;
-            }
-            if (c < cosCrease)
-            {
-              flags |= 1u << CREASE;
-            }
-          }
-        }
-        if (flags)
-        {
-          e.Flags = flags;
-          for (unsigned char type = BOUNDARY; type <= CREASE; ++type)
-          {
-            if (flags & (1u << type))
-            {
-              e.Type = type;
-              break;
-            }
-          }
-          out.push_back(e);
         }
         i = j;
       }
@@ -684,7 +683,7 @@ int vtkFeatureLineExtractor::RequestData(
     edges.insert(edges.end(), v.begin(), v.end());
   }
   std::sort(edges.begin(), edges.end(), [](const FeatureEdge& x, const FeatureEdge& y) {
-    return x.A < y.A || (x.A == y.A && x.B < y.B);
+    return x.A < y.A || (x.A == y.A && (x.B < y.B || (x.B == y.B && x.F1 < y.F1)));
   });
   this->UpdateProgress(0.7);
 

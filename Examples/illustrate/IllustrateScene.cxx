@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IllustrateScene.h"
 
+#include "vtkIllustrationObjects.h"
+
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
@@ -478,14 +480,13 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
     error = "cannot read the file";
     return false;
   }
-  auto it = vtk::TakeSmartPointer(cds->NewIterator());
-  it->SkipEmptyNodesOn();
+  std::vector<vtkIllustration::SceneObject> objects;
+  vtkIllustration::CollectObjects(cds, objects, base);
   int added = 0;
-  std::set<std::string> used;
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  for (const auto& object : objects)
   {
-    auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-    if (!pd || pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
+    vtkPolyData* pd = object.Data;
+    if (pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
     {
       continue;
     }
@@ -495,22 +496,12 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
       error = why;
       return false;
     }
-    std::string name = base;
-    if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
-    {
-      name += "/" + std::string(it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()));
-    }
-    std::string unique = name;
-    for (int k = 2; used.count(unique); ++k)
-    {
-      unique = name + "#" + std::to_string(k);
-    }
-    used.insert(unique);
     auto copy = vtkSmartPointer<vtkPolyData>::New();
     copy->ShallowCopy(pd);
     const unsigned int b = scene->GetNumberOfBlocks();
     scene->SetBlock(b, copy);
-    scene->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), unique.c_str());
+    const std::string name = object.Name == base ? base : base + "/" + object.Name;
+    scene->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), name.c_str());
     ++added;
   }
   if (added == 0)

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkIllustrationObjects.h
+ * @brief  The objects of a scene: the vtkPolyData leaves of a data object, named.
+ *
+ * A vtkPolyData is one object. In a composite data set every non-empty vtkPolyData
+ * leaf is one object, named after its own block name or, when it has none, after its
+ * nearest named ancestor block (vtkGLTFReader names nodes and meshes, not the leaves);
+ * repeated names get "#2", "#3", ... Objects keep the order of a depth-first walk, which
+ * is the order of ObjectId. Not wrapped: an internal helper of the module.
+ */
+#ifndef vtkIllustrationObjects_h
+#define vtkIllustrationObjects_h
+
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiPieceDataSet.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vtkIllustration
+{
+struct SceneObject
+{
+  vtkPolyData* Data;
+  std::string Name;
+};
+
+namespace detail
+{
+inline std::string BlockName(vtkCompositeDataSet* parent, unsigned int i)
+{
+  vtkInformation* md = nullptr;
+  if (auto* mb = vtkMultiBlockDataSet::SafeDownCast(parent))
+  {
+    md = mb->HasMetaData(i) ? mb->GetMetaData(i) : nullptr;
+  }
+  else if (auto* mp = vtkMultiPieceDataSet::SafeDownCast(parent))
+  {
+    md = mp->HasMetaData(i) ? mp->GetMetaData(i) : nullptr;
+  }
+  if (md && md->Has(vtkCompositeDataSet::NAME()))
+  {
+    return md->Get(vtkCompositeDataSet::NAME());
+  }
+  return std::string();
+}
+
+inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneObject>& out)
+{
+  if (!obj)
+  {
+    return;
+  }
+  if (auto* pd = vtkPolyData::SafeDownCast(obj))
+  {
+    if (pd->GetNumberOfPoints() > 0 || pd->GetNumberOfCells() > 0)
+    {
+      out.push_back({ pd, name });
+    }
+    return;
+  }
+  if (auto* mb = vtkMultiBlockDataSet::SafeDownCast(obj))
+  {
+    for (unsigned int i = 0; i < mb->GetNumberOfBlocks(); ++i)
+    {
+      const std::string own = BlockName(mb, i);
+      Walk(mb->GetBlock(i), own.empty() ? name : own, out);
+    }
+    return;
+  }
+  if (auto* mp = vtkMultiPieceDataSet::SafeDownCast(obj))
+  {
+    for (unsigned int i = 0; i < mp->GetNumberOfPieces(); ++i)
+    {
+      const std::string own = BlockName(mp, i);
+      Walk(mp->GetPieceAsDataObject(i), own.empty() ? name : own, out);
+    }
+    return;
+  }
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(obj))
+  {
+    auto it = vtk::TakeSmartPointer(cds->NewIterator());
+    it->SkipEmptyNodesOn();
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      std::string own;
+      if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
+      {
+        own = it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME());
+      }
+      Walk(it->GetCurrentDataObject(), own.empty() ? name : own, out);
+    }
+  }
+}
+}
+
+/// Append the objects of `obj` to `out`; unnamed ones get `fallback` (or "object N").
+inline void CollectObjects(vtkDataObject* obj, std::vector<SceneObject>& out,
+  const std::string& fallback = std::string())
+{
+  const size_t first = out.size();
+  detail::Walk(obj, fallback, out);
+  std::map<std::string, int> seen;
+  for (size_t i = 0; i < out.size(); ++i)
+  {
+    ++seen[out[i].Name];
+  }
+  std::map<std::string, int> counter;
+  for (size_t i = first; i < out.size(); ++i)
+  {
+    if (out[i].Name.empty())
+    {
+      out[i].Name = "object " + std::to_string(i);
+      continue;
+    }
+    if (seen[out[i].Name] > 1)
+    {
+      const int k = ++counter[out[i].Name];
+      if (k > 1)
+      {
+        out[i].Name += "#" + std::to_string(k);
+      }
+    }
+  }
+}
+}
+
+#endif
