@@ -15,3 +15,20 @@ if (ILLUSTRATION_WRAP_PYTHON)
   set_tests_properties(TestPythonPipeline TestIllustrateCLI PROPERTIES
     ENVIRONMENT "${_pyenv}" TIMEOUT 300)
 endif ()
+
+# The examples run, and the C++ and Python pipelines draw the same SVG, byte for byte.
+add_test(NAME ExampleDrawMeshCxx
+  COMMAND DrawMesh "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" example_cxx.svg
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+if (ILLUSTRATION_WRAP_PYTHON)
+  add_test(NAME ExampleDrawMeshPython
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/draw_mesh.py"
+      "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" example_py.svg
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  add_test(NAME ExampleDrawMeshSame
+    COMMAND "${CMAKE_COMMAND}" -E compare_files example_cxx.svg example_py.svg
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(ExampleDrawMeshPython PROPERTIES ENVIRONMENT "${_pyenv}")
+  set_tests_properties(ExampleDrawMeshSame PROPERTIES
+    DEPENDS "ExampleDrawMeshCxx;ExampleDrawMeshPython")
+endif ()

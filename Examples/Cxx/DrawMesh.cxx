@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The smallest complete pipeline: a PLY mesh in, an SVG line drawing out.
+//
+//   DrawMesh mesh.ply drawing.svg
+#include "vtkCamera.h"
+#include "vtkFeatureLineChainer.h"
+#include "vtkFeatureLineExtractor.h"
+#include "vtkLineDrawingWriter.h"
+#include "vtkLineVisibilityFilter.h"
+#include "vtkNew.h"
+#include "vtkPLYReader.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <iostream>
+
+int main(int argc, char* argv[])
+{
+  if (argc != 3)
+  {
+    std::cerr << "usage: DrawMesh mesh.ply drawing.svg" << std::endl;
+    return 2;
+  }
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(argv[1]);
+  reader->Update();
+
+  // A camera looking at the mesh from the front-right, above.
+  double b[6];
+  reader->GetOutput()->GetBounds(b);
+  const double c[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
+  const double r = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                     (b[5] - b[4]) * (b[5] - b[4])) / 2;
+  vtkNew<vtkCamera> camera;
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0] + 1.5 * r, c[1] + 1.5 * r, c[2] + 3.0 * r);
+  camera->SetViewUp(0, 1, 0);
+
+  // Feature lines -> paths -> visibility -> drawing.
+  vtkNew<vtkFeatureLineExtractor> lines;
+  lines->SetInputConnection(reader->GetOutputPort());
+  lines->SetCamera(camera);
+  lines->SetCreaseAngle(60);
+
+  vtkNew<vtkFeatureLineChainer> paths;
+  paths->SetInputConnection(lines->GetOutputPort(0));
+
+  vtkNew<vtkLineVisibilityFilter> visibility;
+  visibility->SetInputConnection(paths->GetOutputPort());
+  visibility->SetOccluderConnection(lines->GetOutputPort(1)); // the welded surface
+  visibility->SetCamera(camera);
+  visibility->SetImageSize(1024, 768);
+
+  vtkNew<vtkLineDrawingWriter> writer;
+  writer->SetInputConnection(visibility->GetOutputPort());
+  writer->SetCamera(camera);
+  writer->SetImageSize(1024, 768);
+  writer->SetHiddenLineMode(vtkLineDrawingWriter::HIDDEN_DASHED);
+  writer->SetFileName(argv[2]);
+  writer->Write();
+  if (writer->GetErrorCode())
+  {
+    std::cerr << writer->GetLastError() << std::endl;
+    return 1;
+  }
+  std::cout << argv[2] << ": " << writer->GetNumberOfVisibleStrokes() << " visible and "
+            << writer->GetNumberOfHiddenStrokes() << " hidden strokes" << std::endl;
+  return 0;
+}
