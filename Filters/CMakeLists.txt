@@ -1,7 +1,17 @@
 set(classes
+  vtkBoxEffect
+  vtkCameraEffect
+  vtkDepthCueEffect
   vtkFeatureLineChainer
   vtkFeatureLineExtractor
-  vtkLineVisibilityFilter)
+  vtkIllustrativeEffect
+  vtkIllustrativeEffectFilter
+  vtkIllustrativeEffectGroup
+  vtkImplicitFunctionEffect
+  vtkLineVisibilityFilter
+  vtkLitVolumeEffect
+  vtkPlaneSweepEffect
+  vtkSphereEffect)
 
 set(headers
   vtkIllustrationArrayNames.h

@@ -5,6 +5,7 @@ set(ILLUSTRATION_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 set(illustration_cxx_tests
   TestChainer
   TestCubeFeatureLines
+  TestIllustrativeEffects
   TestLineDrawingWriter
   TestRealMeshes
   TestSphereBehindBox)
@@ -19,6 +20,7 @@ foreach (name IN LISTS illustration_cxx_tests)
       VTK::CommonDataModel
       VTK::FiltersCore
       VTK::FiltersSources
+      VTK::CommonDataModel
       VTK::IOGeometry
       VTK::IOPLY
       OpenImageIO::OpenImageIO)

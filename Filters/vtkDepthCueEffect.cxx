@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDepthCueEffect.h"
+
+#include "vtkIllustrationProjection.h"
+
+#include "vtkCamera.h"
+#include "vtkObjectFactory.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkDepthCueEffect);
+vtkCxxSetObjectMacro(vtkDepthCueEffect, Camera, vtkCamera);
+
+vtkDepthCueEffect::~vtkDepthCueEffect()
+{
+  this->SetCamera(nullptr);
+}
+
+void vtkDepthCueEffect::SetRange(double nearDistance, double farDistance)
+{
+  if (this->Range[0] != nearDistance || this->Range[1] != farDistance || !this->UseManualRange)
+  {
+    this->Range[0] = nearDistance;
+    this->Range[1] = farDistance;
+    this->UseManualRange = true;
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkDepthCueEffect::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->Camera)
+  {
+    t = std::max(t, this->Camera->GetMTime());
+  }
+  return t;
+}
+
+int vtkDepthCueEffect::PrepareEffect(const PrepareContext& context)
+{
+  const std::string why = vtkIllustration::Projection::Validate(this->Camera);
+  if (!why.empty())
+  {
+    this->LastError = std::string(this->Name ? this->Name : "depth_cue") + ": camera: " + why;
+    return 0;
+  }
+  this->Camera->GetPosition(this->Eye);
+  this->Camera->GetDirectionOfProjection(this->Direction);
+  if (this->UseManualRange)
+  {
+    this->ActiveRange[0] = this->Range[0];
+    this->ActiveRange[1] = this->Range[1];
+  }
+  else if (!this->ProjectedRange(context, this->Eye, this->Direction, this->ActiveRange[0], this->ActiveRange[1]))
+  {
+    this->ActiveRange[0] = 0;
+    this->ActiveRange[1] = 1;
+  }
+  return 1;
+}
+
+double vtkDepthCueEffect::ComputeT(const double x[3], const double*) const
+{
+  const double d = (x[0] - this->Eye[0]) * this->Direction[0] + (x[1] - this->Eye[1]) * this->Direction[1] +
+    (x[2] - this->Eye[2]) * this->Direction[2];
+  const double len = this->ActiveRange[1] - this->ActiveRange[0];
+  if (len == 0.0)
+  {
+    return d < this->ActiveRange[0] ? 0.0 : 1.0;
+  }
+  return std::min(1.0, std::max(0.0, (d - this->ActiveRange[0]) / len));
+}
+
+void vtkDepthCueEffect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "UseManualRange: " << this->UseManualRange << " Range: " << this->Range[0] << " "
+     << this->Range[1] << "\n";
+}

@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkIllustrativeEffectGroup.h"
+
+#include "vtkObjectFactory.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkIllustrativeEffectGroup);
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrativeEffectGroup::GetBlendFunctionName(int blend)
+{
+  switch (blend)
+  {
+    case MAX:
+      return "max";
+    case MIN:
+      return "min";
+    case SUM:
+      return "sum";
+    case MULTIPLY:
+      return "multiply";
+    case AVERAGE:
+      return "average";
+    case WEIGHTED_AVERAGE:
+      return "weighted_average";
+    case REPLACE:
+      return "replace";
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrativeEffectGroup::AddEffect(vtkIllustrativeEffect* effect)
+{
+  if (effect && effect != this)
+  {
+    this->Effects.emplace_back(effect);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrativeEffectGroup::RemoveAllEffects()
+{
+  if (!this->Effects.empty())
+  {
+    this->Effects.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkIllustrativeEffect* vtkIllustrativeEffectGroup::GetEffect(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->Effects.size()) ? this->Effects[i].Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+double vtkIllustrativeEffectGroup::ComputeT(const double*, const double*) const
+{
+  return 0.0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkIllustrativeEffectGroup::IsThreadSafe() const
+{
+  for (const auto& e : this->Effects)
+  {
+    if (!e->IsThreadSafe())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkIllustrativeEffectGroup::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (const auto& e : this->Effects)
+  {
+    t = std::max(t, e->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrativeEffectGroup::PrepareEffect(const PrepareContext& context)
+{
+  for (const auto& e : this->Effects)
+  {
+    if (!e->PrepareInScope(context))
+    {
+      this->LastError = e->GetLastError();
+      return 0;
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrativeEffectGroup::GetDrivenAttributes(std::set<std::string>& attributes) const
+{
+  for (const auto& e : this->Effects)
+  {
+    e->GetDrivenAttributes(attributes);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkIllustrativeEffectGroup::Evaluate(const std::string& attribute, int objectId,
+  const double x[3], const double n[3], double& value) const
+{
+  if (!this->InScope(objectId))
+  {
+    return false;
+  }
+  int count = 0;
+  double acc = 0.0, weights = 0.0;
+  for (const auto& e : this->Effects)
+  {
+    double v;
+    if (this->BlendFunction == WEIGHTED_AVERAGE)
+    {
+      // The child's weight weighs, it does not scale.
+      const double w = e->GetWeight();
+      if (!e->Evaluate(attribute, objectId, x, n, v))
+      {
+        continue;
+      }
+      const double unweighted = w > 0 ? v / w : 0.0;
+      acc += w * unweighted;
+      weights += w;
+      ++count;
+      continue;
+    }
+    if (!e->Evaluate(attribute, objectId, x, n, v))
+    {
+      continue;
+    }
+    if (count == 0)
+    {
+      acc = v;
+    }
+    else
+    {
+      switch (this->BlendFunction)
+      {
+        case MAX:
+          acc = std::max(acc, v);
+          break;
+        case MIN:
+          acc = std::min(acc, v);
+          break;
+        case SUM:
+        case AVERAGE:
+          acc += v;
+          break;
+        case MULTIPLY:
+          acc *= v;
+          break;
+        case REPLACE:
+          acc = v;
+          break;
+        default:
+          break;
+      }
+    }
+    ++count;
+  }
+  if (count == 0)
+  {
+    return false;
+  }
+  if (this->BlendFunction == SUM)
+  {
+    acc = std::min(1.0, std::max(0.0, acc));
+  }
+  else if (this->BlendFunction == AVERAGE)
+  {
+    acc /= count;
+  }
+  else if (this->BlendFunction == WEIGHTED_AVERAGE)
+  {
+    if (!(weights > 0))
+    {
+      return false;
+    }
+    acc /= weights;
+  }
+  value = this->Weight * this->MapT(acc);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrativeEffectGroup::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BlendFunction: " << GetBlendFunctionName(this->BlendFunction) << "\n";
+  os << indent << "Effects: " << this->Effects.size() << "\n";
+  for (const auto& e : this->Effects)
+  {
+    e->PrintSelf(os, indent.GetNextIndent());
+  }
+}
