@@ -166,9 +166,43 @@ int vtkIllustrativeEffectFilter::RequestData(
   vtkPoints* points = input->GetPoints();
   const bool parallel = !this->Effect || this->Effect->IsThreadSafe();
 
-  int done = 0;
-  for (const std::string& name : attributes)
+  // One pass over the points evaluates every attribute: position, normal and object
+  // are read once per point.
+  const std::vector<std::string> names(attributes.begin(), attributes.end());
+  const size_t numAttributes = names.size();
+  std::vector<double> influence(static_cast<size_t>(n) * numAttributes, 0.0);
+  auto evaluate = [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double x[3], nrm[3] = { 0, 0, 0 };
+      points->GetPoint(i, x);
+      if (normals)
+      {
+        normals->GetTuple(i, nrm);
+      }
+      const int object = objects ? static_cast<int>(objects->GetComponent(i, 0)) : 0;
+      for (size_t a = 0; a < numAttributes; ++a)
+      {
+        double v = 0.0;
+        if (this->Effect && this->Effect->Evaluate(names[a], object, x, nrm, v))
+        {
+          influence[i * numAttributes + a] = std::min(1.0, std::max(0.0, std::isfinite(v) ? v : 0.0));
+        }
+      }
+    }
+  };
+  if (parallel)
   {
+    vtkSMPTools::For(0, n, evaluate);
+  }
+  else
+  {
+    evaluate(0, n);
+  }
+  this->UpdateProgress(0.8);
+  for (size_t a = 0; a < numAttributes; ++a)
+  {
+    const std::string& name = names[a];
     const double base = this->GetAttributeBase(name.c_str());
     const double maximum = this->GetAttributeMaximum(name.c_str());
     const bool isColor = name == vtkIllustration::ColorArray;
@@ -177,38 +211,13 @@ int vtkIllustrativeEffectFilter::RequestData(
     values->SetNumberOfComponents(isColor ? 3 : 1);
     values->SetNumberOfTuples(n);
     float* out = values->GetPointer(0);
-    std::vector<double> influence(static_cast<size_t>(n), 0.0);
-    auto evaluate = [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        double x[3], nrm[3] = { 0, 0, 0 };
-        points->GetPoint(i, x);
-        if (normals)
-        {
-          normals->GetTuple(i, nrm);
-        }
-        const int object = objects ? static_cast<int>(objects->GetComponent(i, 0)) : 0;
-        double v = 0.0;
-        if (this->Effect && this->Effect->Evaluate(name, object, x, nrm, v))
-        {
-          influence[i] = std::min(1.0, std::max(0.0, std::isfinite(v) ? v : 0.0));
-        }
-      }
-    };
-    if (parallel)
-    {
-      vtkSMPTools::For(0, n, evaluate);
-    }
-    else
-    {
-      evaluate(0, n);
-    }
     for (vtkIdType i = 0; i < n; ++i)
     {
+      const double f = influence[i * numAttributes + a];
       if (isColor)
       {
         double rgb[3];
-        this->ColorTransferFunction->GetColor(influence[i], rgb);
+        this->ColorTransferFunction->GetColor(f, rgb);
         for (int k = 0; k < 3; ++k)
         {
           out[3 * i + k] = static_cast<float>(rgb[k]);
@@ -216,16 +225,12 @@ int vtkIllustrativeEffectFilter::RequestData(
       }
       else
       {
-        out[i] = static_cast<float>(base + (maximum - base) * influence[i]);
+        out[i] = static_cast<float>(base + (maximum - base) * f);
       }
     }
     output->GetPointData()->AddArray(values);
-    this->UpdateProgress(static_cast<double>(++done) / attributes.size());
-    if (this->GetAbortExecute())
-    {
-      break;
-    }
   }
+  this->UpdateProgress(1.0);
   return 1;
 }
 

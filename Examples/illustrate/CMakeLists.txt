@@ -1,6 +1,7 @@
 # The command-line program `illustrate`: mesh files in, a line drawing out.
 add_executable(illustrate
   illustrate.cxx
+  IllustrateEffects.cxx
   IllustrateScene.cxx)
 target_link_libraries(illustrate
   PRIVATE

@@ -5,6 +5,7 @@
 //
 // Runs vtkFeatureLineExtractor -> vtkFeatureLineChainer -> vtkLineVisibilityFilter ->
 // vtkLineDrawingWriter on the given meshes. See `illustrate --help`.
+#include "IllustrateEffects.h"
 #include "IllustrateScene.h"
 
 #include "vtkCamera.h"
@@ -16,6 +17,7 @@
 #include "vtkFieldData.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationProjection.h"
+#include "vtkIllustrativeEffectFilter.h"
 #include "vtkIntArray.h"
 #include "vtkLineDrawingWriter.h"
 #include "vtkLineVisibilityFilter.h"
@@ -77,6 +79,7 @@ void Usage(std::ostream& os)
         "                           leave that kind of line out\n"
         "  --label-array NAME       cell array of part labels; borders between parts\n"
         "  --hidden MODE            omit|dashed|faint (default omit)\n"
+        "  --effects FILE.json      spatial effects driving Width, Saturation, Opacity, Color\n"
         "  --line-width W           stroke width in px (pt for PDF/EPS; default 1.5)\n"
         "  --lines FILE.vtp         also write the 3D lines with their arrays\n"
         "  --stats FILE.json        also write counts, lengths and time per stage\n"
@@ -188,7 +191,8 @@ int main(int argc, char* argv[])
   }
 
   std::vector<std::string> meshes;
-  std::string output, view = "iso", cameraFile, hidden = "omit", linesFile, statsFile, labelArray;
+  std::string output, view = "iso", cameraFile, hidden = "omit", linesFile, statsFile, labelArray,
+    effectsFile;
   int width = 1024, height = 1024;
   double dpi = 96, crease = 60, lineWidth = 1.5;
   long threads = 0;
@@ -274,6 +278,13 @@ int main(int argc, char* argv[])
       if (!value(hidden) || (hidden != "omit" && hidden != "dashed" && hidden != "faint"))
       {
         return UsageError("--hidden must be omit, dashed or faint");
+      }
+    }
+    else if (a == "--effects")
+    {
+      if (!value(effectsFile))
+      {
+        return UsageError("--effects needs a file name");
       }
     }
     else if (a == "--lines")
@@ -489,8 +500,30 @@ int main(int argc, char* argv[])
   }
   const auto tVisibility = Clock::now();
 
+  // ---- Effects (optional): attribute arrays on the visible and hidden lines.
+  vtkAlgorithm* last = visibility;
+  vtkNew<vtkIllustrativeEffectFilter> effects;
+  if (!effectsFile.empty())
+  {
+    if (!illustrate::ReadEffects(effectsFile, camera, effects, error))
+    {
+      return Fail(effectsFile, error);
+    }
+    effects->SetInputConnection(visibility->GetOutputPort());
+    effects->SetSurfaceConnection(extractor->GetOutputPort(1));
+    if (!run(effects, "effects", error))
+    {
+      const std::string prefix = "Effect hierarchy: ";
+      return Fail(effectsFile, error.find(prefix) != std::string::npos
+          ? error.substr(error.find(prefix) + prefix.size())
+          : error);
+    }
+    last = effects;
+  }
+  const auto tEffects = Clock::now();
+
   vtkNew<vtkLineDrawingWriter> writer;
-  writer->SetInputConnection(visibility->GetOutputPort());
+  writer->SetInputConnection(last->GetOutputPort());
   writer->SetFileName(output.c_str());
   writer->SetCamera(camera);
   writer->SetImageSize(width, height);
@@ -522,7 +555,7 @@ int main(int argc, char* argv[])
       return Fail(output, msg.empty() ? catcher->Message : msg);
     }
   }
-  vtkPolyData* lines = visibility->GetOutput();
+  vtkPolyData* lines = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
 
   if (!linesFile.empty())
   {
@@ -592,7 +625,8 @@ int main(int argc, char* argv[])
     s["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
     s["time"] = { { "read", seconds(t0, tRead) }, { "extract", seconds(tRead, tExtract) },
       { "chain", seconds(tExtract, tChain) }, { "visibility", seconds(tChain, tVisibility) },
-      { "bvh_build", visibility->GetBuildTime() }, { "write", seconds(tVisibility, tWrite) },
+      { "bvh_build", visibility->GetBuildTime() }, { "effects", seconds(tVisibility, tEffects) },
+      { "write", seconds(tEffects, tWrite) },
       { "total", seconds(t0, Clock::now()) } };
     const std::string temp = TempNameFor(statsFile);
     {

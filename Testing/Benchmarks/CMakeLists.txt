@@ -10,4 +10,7 @@ if (ILLUSTRATION_BUILD_BENCHMARKS)
       VTK::FiltersModeling
       VTK::IOPLY)
   target_compile_definitions(BenchmarkPipeline PRIVATE "ILLUSTRATION_DATA_DIR=\"${ILLUSTRATION_DATA_DIR}\"")
+  add_executable(BenchmarkEffects BenchmarkEffects.cxx)
+  target_link_libraries(BenchmarkEffects
+    PRIVATE Illustration::Filters Illustration::Rendering VTK::CommonCore VTK::RenderingCore)
 endif ()

@@ -95,6 +95,60 @@ with tempfile.TemporaryDirectory() as tmp:
         check('inkscape:label="foot_bones_26"' in text and
               'inkscape:label="femur_proximal"' in text, "a layer per file")
 
+
+    # Effects: a hierarchy from JSON drives Width; errors name the key path.
+    effects_dir = os.path.join(os.path.dirname(EXAMPLE), "..", "Effects")
+    joints = os.path.join(effects_dir, "foot_joints.json")
+    fx_svg = os.path.join(tmp, "fx.svg")
+    fx_vtp = os.path.join(tmp, "fx.vtp")
+    rc, _, stderr = run("render", EXAMPLE, "-o", fx_svg, "--effects", joints, "--lines", fx_vtp,
+                        "--quiet")
+    check(rc == 0, "effects render " + stderr)
+    reader.SetFileName(fx_vtp)
+    reader.Update()
+    width = reader.GetOutput().GetPointData().GetArray("Width")
+    check(width is not None, "lines.vtp carries Width")
+    if width is not None:
+        lo, hi = width.GetRange()
+        check(abs(lo - 0.5) < 1e-6 and hi > 2.0, "Width spans base to near max: %s" % ((lo, hi),))
+    check('fill-rule="nonzero"' in open(fx_svg).read(), "variable width as filled outlines")
+
+    def bad_effects(what, doc, needle):
+        path = os.path.join(tmp, "bad_effects.json")
+        if isinstance(doc, str):
+            open(path, "w").write(doc)
+        else:
+            json.dump(doc, open(path, "w"))
+        out_svg = os.path.join(tmp, "bad_fx.svg")
+        expect_error(what, ["render", EXAMPLE, "-o", out_svg, "--effects", path], needle,
+                     out=out_svg)
+        _, _, stderr = run("render", EXAMPLE, "-o", out_svg, "--effects", path)
+        check("bad_effects.json" in stderr, what + ": names the file")
+
+    sphere = {"type": "sphere", "center": [0, 0, 0], "radius": 1.0}
+    group = lambda *children: {"version": 1, "effects": {"type": "group", "blend": "max",
+                                                          "children": list(children)}}
+    bad_effects("negative radius", group(dict(sphere, radius=-1)), "effects.children[0].radius")
+    bad_effects("unknown key", group(dict(sphere, colour=1)), "effects.children[0].colour")
+    bad_effects("wrong type", group(dict(sphere, center="middle")), "effects.children[0].center")
+    bad_effects("unknown effect", group({"type": "fog"}), "effects.children[0].type")
+    bad_effects("unknown blend", {"effects": {"type": "group", "blend": "mean", "children": []}},
+                "effects.blend")
+    bad_effects("fP not increasing", group(dict(sphere, fP=[[0.5, 1], [0.2, 0]])),
+                "effects.children[0].fP[1][0]")
+    bad_effects("version", {"version": 2, "effects": sphere}, "version")
+    bad_effects("attribute range", {"attributes": {"Saturation": {"base": 0, "max": 3}},
+                                    "effects": sphere}, "attributes.Saturation")
+    bad_effects("malformed", "{\"effects\": [", "malformed JSON")
+    # The issue's own example: its scope names an object this scene does not have.
+    bad_effects("unknown scope object", {
+        "attributes": {"Width": {"base": 0.3, "max": 3.0}, "Saturation": {"base": 0.15, "max": 1.0}},
+        "effects": {"type": "group", "blend": "max", "children": [
+            {"type": "plane_sweep", "origin": [0, 0, 0], "direction": [0, 0, 1],
+             "attribute": "Width", "fP": [[0, 0], [1, 1]]},
+            {"type": "sphere", "center": [0, 0, 0], "radius": 0.1, "attribute": "Saturation",
+             "fP": [[0, 1], [1, 0]], "scope": ["left_tibia"]}]}}, "left_tibia")
+
     # Bad input.
     out = os.path.join(tmp, "bad.svg")
     expect_error("missing mesh", ["render", os.path.join(tmp, "nope.ply"), "-o", out],

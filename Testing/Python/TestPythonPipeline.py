@@ -63,6 +63,22 @@ visibility.Update()
 check(cube.GetOutput().GetMTime() == source_time, "the source is not re-executed")
 check(extractor.GetOutput().GetMTime() > source_time, "extraction re-executed")
 
+# Effects from Python: a sphere on Width, re-evaluated alone when it changes.
+from vtkillustration import vtkIllustrativeEffectFilter, vtkSphereEffect
+sphere = vtkSphereEffect()
+sphere.SetCenter(0.5, 0.5, 0.5)
+sphere.SetRadius(1.0)
+effects = vtkIllustrativeEffectFilter()
+effects.SetInputConnection(visibility.GetOutputPort())
+effects.SetEffect(sphere)
+effects.Update()
+width = effects.GetOutput().GetPointData().GetArray("Width")
+check(width is not None and abs(width.GetRange()[1] - 3.0) < 1e-6, "Width from a sphere effect")
+before = visibility.GetOutput().GetMTime()
+sphere.SetRadius(2.0)
+effects.Update()
+check(visibility.GetOutput().GetMTime() == before, "visibility not re-executed for an effect change")
+
 with tempfile.TemporaryDirectory() as tmp:
     writer = vtkLineDrawingWriter()
     writer.SetInputConnection(visibility.GetOutputPort())
