@@ -8,6 +8,8 @@ set(classes
   vtkIllustrativeEffectFilter
   vtkIllustrativeEffectGroup
   vtkImplicitFunctionEffect
+  vtkLineStyle
+  vtkLineStyleFilter
   vtkLineVisibilityFilter
   vtkLitVolumeEffect
   vtkPlaneSweepEffect

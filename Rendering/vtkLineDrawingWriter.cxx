@@ -61,6 +61,7 @@ struct Piece
   std::vector<double> Widths;
   RGBA Color;
   bool Varying;
+  bool Butt = false; // flat ends instead of round ones
 };
 
 struct Layer
@@ -92,7 +93,7 @@ Outline MakeOutline(const Piece& piece, double scale)
   for (size_t i = 0; i < n; ++i)
   {
     const double r = 0.5 * piece.Widths[i] * scale;
-    if (r > 0)
+    if (r > 0 && !(piece.Butt && (i == 0 || i + 1 == n)))
     {
       o.Discs.push_back({ piece.Points[i], r });
     }
@@ -136,7 +137,8 @@ public:
   virtual ~Canvas() = default;
   virtual void BeginGroup(const std::string& id, const std::string& label) = 0;
   virtual void EndGroup() = 0;
-  virtual void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, bool dashed) = 0;
+  virtual void StrokePolyline(
+    const std::vector<P2>& pts, double width, const RGBA& c, bool dashed, bool butt) = 0;
   virtual void FillOutline(const Outline& o, const RGBA& c) = 0;
 };
 
@@ -213,7 +215,8 @@ public:
              << XmlEscape(label) << "\">\n";
   }
   void EndGroup() override { this->OS << "</g>\n"; }
-  void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, bool dashed) override
+  void StrokePolyline(
+    const std::vector<P2>& pts, double width, const RGBA& c, bool dashed, bool butt) override
   {
     this->OS << "<path d=\"";
     for (size_t i = 0; i < pts.size(); ++i)
@@ -221,7 +224,7 @@ public:
       this->OS << (i == 0 ? "M" : " L") << Num(pts[i].X) << ' ' << Num(pts[i].Y);
     }
     this->OS << "\" fill=\"none\" stroke=\"" << Hex(c) << "\" stroke-width=\"" << Num(width)
-             << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
+             << "\" stroke-linecap=\"" << (butt ? "butt" : "round") << "\" stroke-linejoin=\"round\"";
     if (c.A < 1.0)
     {
       this->OS << " stroke-opacity=\"" << Num(c.A) << "\"";
@@ -273,7 +276,8 @@ public:
   }
   void BeginGroup(const std::string&, const std::string&) override {}
   void EndGroup() override {}
-  void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, bool dashed) override
+  void StrokePolyline(
+    const std::vector<P2>& pts, double width, const RGBA& c, bool dashed, bool butt) override
   {
     cairo_new_path(this->CR);
     cairo_move_to(this->CR, pts[0].X, pts[0].Y);
@@ -283,7 +287,7 @@ public:
     }
     cairo_set_source_rgba(this->CR, c.R, c.G, c.B, c.A);
     cairo_set_line_width(this->CR, width);
-    cairo_set_line_cap(this->CR, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_cap(this->CR, butt ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(this->CR, CAIRO_LINE_JOIN_ROUND);
     if (dashed)
     {
@@ -482,7 +486,11 @@ void vtkLineDrawingWriter::WriteData()
       vtkErrorCode::UnrecognizedFileTypeError);
     return;
   }
-  const std::string why = vtkIllustration::Projection::Validate(this->Camera);
+  // Strokes of vtkLineStyleFilter are already in image coordinates.
+  vtkDataArray* imageSpaceFlag = input->GetFieldData()->GetArray("ImageSpace");
+  const bool imageSpace = imageSpaceFlag && imageSpaceFlag->GetNumberOfTuples() > 0 &&
+    imageSpaceFlag->GetComponent(0, 0) != 0;
+  const std::string why = imageSpace ? std::string() : vtkIllustration::Projection::Validate(this->Camera);
   if (!why.empty())
   {
     this->Fail(fileName + ": " + why + ".", vtkErrorCode::UserError);
@@ -496,7 +504,12 @@ void vtkLineDrawingWriter::WriteData()
   }
 
   // ---- Build the layers of strokes.
-  const vtkIllustration::Projection proj(this->Camera, W, H);
+  vtkIllustration::Projection proj;
+  if (!imageSpace)
+  {
+    proj.Set(this->Camera, W, H);
+  }
+  vtkDataArray* lineEndC = input->GetCellData()->GetArray("LineEnd");
   vtkPointData* pd = input->GetPointData();
   vtkCellData* cd = input->GetCellData();
   vtkDataArray* visibleP = pd->GetArray(vtkIllustration::VisibleArray);
@@ -556,6 +569,7 @@ void vtkLineDrawingWriter::WriteData()
       {
         object = static_cast<int>(objectP->GetComponent(ids[0], 0));
       }
+      const bool butt = lineEndC && static_cast<int>(lineEndC->GetComponent(cellId, 0)) == 0;
       Layer& layer = layers[{ object, visible }];
       layer.Object = object;
       layer.Visible = visible != 0;
@@ -591,6 +605,7 @@ void vtkLineDrawingWriter::WriteData()
             piece.Color = current;
             const auto mm = std::minmax_element(piece.Widths.begin(), piece.Widths.end());
             piece.Varying = *mm.second - *mm.first > 1e-3 * std::max(*mm.second, 1e-6);
+            piece.Butt = butt;
             if (current.A > 0.0 && *mm.second > 0.0)
             {
               layer.Pieces.push_back(std::move(piece));
@@ -608,7 +623,12 @@ void vtkLineDrawingWriter::WriteData()
         double x[3];
         input->GetPoint(ids[j], x);
         P2 p;
-        if (!proj.ToImage(x, p.X, p.Y))
+        if (imageSpace)
+        {
+          p.X = x[0];
+          p.Y = x[1];
+        }
+        else if (!proj.ToImage(x, p.X, p.Y))
         {
           emit();
           continue;
@@ -694,7 +714,7 @@ void vtkLineDrawingWriter::WriteData()
             mean += w;
           }
           mean /= piece.Widths.size();
-          canvas.StrokePolyline(piece.Points, mean * widthScale, piece.Color, dashed);
+          canvas.StrokePolyline(piece.Points, mean * widthScale, piece.Color, dashed, piece.Butt);
         }
       }
       canvas.EndGroup();

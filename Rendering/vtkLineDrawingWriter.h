@@ -19,6 +19,10 @@
  * array ObjectNames, holding one sub-layer per visibility class: "hidden" (drawn first)
  * and "visible". Hidden lines are omitted (default), dashed or faint (HiddenLineMode).
  *
+ * Lines whose field data has ImageSpace = 1 (the strokes of vtkLineStyleFilter) are
+ * already in image coordinates and are drawn as they are (no camera needed); their
+ * cell array LineEnd (0 butt) selects flat ends.
+ *
  * The file is written under a temporary name in the same folder and renamed when
  * complete, so a failed write never leaves a partial file. On failure Write() sets
  * the error code and GetLastError() returns a one-line reason.

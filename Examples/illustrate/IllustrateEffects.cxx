@@ -12,6 +12,8 @@
 #include "vtkImplicitBoolean.h"
 #include "vtkImplicitFunctionEffect.h"
 #include "vtkLight.h"
+#include "vtkLineStyle.h"
+#include "vtkLineStyleFilter.h"
 #include "vtkLitVolumeEffect.h"
 #include "vtkBox.h"
 #include "vtkPiecewiseFunction.h"
@@ -226,6 +228,148 @@ vtkSmartPointer<vtkImplicitFunction> Implicit(const json& j, const std::string& 
   }
   throw Failure(path + ".type", "unknown function type '" + type +
       "' (use plane, sphere, cylinder, box, union, intersection, difference)");
+}
+
+// A style: a library name, or an object whose "base" names the library style to start
+// from and whose other keys set its parameters.
+vtkSmartPointer<vtkLineStyle> Style(const json& j, const std::string& path)
+{
+  if (j.is_string())
+  {
+    auto s = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle(j.get<std::string>().c_str()));
+    if (!s)
+    {
+      throw Failure(path, "unknown style '" + j.get<std::string>() + "' (use " + vtkLineStyle::GetNamedStyles() + ")");
+    }
+    return s;
+  }
+  Keys(j, path, { "base", "interpolation", "mapping", "period", "amplitude", "control_vertices", "strokes",
+    "stroke_spacing", "stroke_phase", "tool_angle", "calligraphy", "line_end", "taper_length", "overshoot",
+    "dash", "width", "color", "randomness" });
+  vtkSmartPointer<vtkLineStyle> s;
+  if (j.contains("base"))
+  {
+    s = Style(j["base"], path + ".base");
+  }
+  else
+  {
+    s = vtkSmartPointer<vtkLineStyle>::New();
+  }
+  auto choice = [&](const char* key, std::initializer_list<const char*> names) {
+    const std::string v = String(j[key], path + "." + key);
+    int i = 0;
+    std::string all;
+    for (const char* n : names)
+    {
+      if (v == n)
+      {
+        return i;
+      }
+      all += (i ? ", " : "") + std::string(n);
+      ++i;
+    }
+    throw Failure(path + "." + key, "unknown value '" + v + "' (use " + all + ")");
+  };
+  if (j.contains("interpolation"))
+  {
+    s->SetInterpolation(choice("interpolation", { "polyline", "bspline", "chordal_spline" }));
+  }
+  if (j.contains("mapping"))
+  {
+    s->SetMapping(choice("mapping", { "stretch", "repeat" }));
+  }
+  if (j.contains("line_end"))
+  {
+    s->SetLineEnd(choice("line_end", { "butt", "round", "tapered", "overshoot" }));
+  }
+  if (j.contains("period"))
+  {
+    s->SetPeriod(Number(j["period"], path + ".period", 0, HUGE_VAL, true));
+  }
+  if (j.contains("amplitude"))
+  {
+    s->SetAmplitude(Number(j["amplitude"], path + ".amplitude"));
+  }
+  if (j.contains("control_vertices"))
+  {
+    const json& cv = j["control_vertices"];
+    if (!cv.is_array())
+    {
+      throw Failure(path + ".control_vertices", "must be an array of [s, v] pairs");
+    }
+    s->RemoveAllControlVertices();
+    for (size_t i = 0; i < cv.size(); ++i)
+    {
+      const std::string p = path + ".control_vertices[" + std::to_string(i) + "]";
+      double sv[2];
+      Vector(cv[i], p, sv, 2);
+      if (sv[0] < 0 || sv[0] > 1)
+      {
+        throw Failure(p + "[0]", "s must lie in [0, 1]");
+      }
+      s->AddControlVertex(sv[0], sv[1]);
+    }
+  }
+  if (j.contains("strokes"))
+  {
+    s->SetNumberOfStrokes(static_cast<int>(Number(j["strokes"], path + ".strokes", 1, 16)));
+  }
+  if (j.contains("stroke_spacing"))
+  {
+    s->SetStrokeSpacing(Number(j["stroke_spacing"], path + ".stroke_spacing", 0, 1000));
+  }
+  if (j.contains("stroke_phase"))
+  {
+    s->SetStrokePhase(Number(j["stroke_phase"], path + ".stroke_phase"));
+  }
+  if (j.contains("tool_angle"))
+  {
+    s->SetToolAngle(Number(j["tool_angle"], path + ".tool_angle"));
+  }
+  if (j.contains("calligraphy"))
+  {
+    s->SetCalligraphy(Number(j["calligraphy"], path + ".calligraphy", 0, 1));
+  }
+  if (j.contains("taper_length"))
+  {
+    s->SetTaperLength(Number(j["taper_length"], path + ".taper_length", 0));
+  }
+  if (j.contains("overshoot"))
+  {
+    s->SetOvershoot(Number(j["overshoot"], path + ".overshoot", 0));
+  }
+  if (j.contains("dash"))
+  {
+    double d[2];
+    Vector(j["dash"], path + ".dash", d, 2);
+    if (d[0] < 0 || d[1] < 0)
+    {
+      throw Failure(path + ".dash", "lengths must not be negative");
+    }
+    s->SetDash(d);
+  }
+  if (j.contains("width"))
+  {
+    s->SetWidth(Number(j["width"], path + ".width", 0, 1000));
+  }
+  if (j.contains("color"))
+  {
+    double c[3];
+    Vector(j["color"], path + ".color", c, 3);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (c[k] < 0 || c[k] > 1)
+      {
+        throw Failure(path + ".color[" + std::to_string(k) + "]", "colour components lie in [0, 1]");
+      }
+    }
+    s->SetColor(c);
+  }
+  if (j.contains("randomness"))
+  {
+    s->SetRandomness(Number(j["randomness"], path + ".randomness", 0));
+  }
+  return s;
 }
 
 vtkSmartPointer<vtkIllustrativeEffect> Effect(const json& j, const std::string& path, vtkCamera* viewCamera)
@@ -561,7 +705,7 @@ bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrative
   }
   try
   {
-    Keys(j, "(top level)", { "version", "attributes", "effects" });
+    Keys(j, "(top level)", { "version", "attributes", "effects", "styles", "objects" });
     if (j.contains("version") && Number(j["version"], "version") != 1)
     {
       throw Failure("version", "unsupported version (this program reads version 1)");
@@ -619,11 +763,14 @@ bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrative
         filter->SetAttributeRange(it.key().c_str(), base, max);
       }
     }
-    if (!j.contains("effects"))
+    if (j.contains("effects"))
+    {
+      filter->SetEffect(Effect(j["effects"], "effects", viewCamera));
+    }
+    else if (!j.contains("styles") && !j.contains("objects"))
     {
       throw Failure("effects", "missing");
     }
-    filter->SetEffect(Effect(j["effects"], "effects", viewCamera));
   }
   catch (const Failure& f)
   {
@@ -636,5 +783,115 @@ bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrative
     return false;
   }
   return true;
+}
+//------------------------------------------------------------------------------
+bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes, bool& found, std::string& error)
+{
+  found = false;
+  std::ifstream in(path);
+  json j;
+  try
+  {
+    in >> j;
+  }
+  catch (const std::exception& e)
+  {
+    error = std::string("malformed JSON: ") + e.what();
+    return false;
+  }
+  try
+  {
+    if (j.contains("styles"))
+    {
+      found = true;
+      const json& st = j["styles"];
+      if (!st.is_object())
+      {
+        throw Failure("styles", "must be an object of object names to styles");
+      }
+      for (auto it = st.begin(); it != st.end(); ++it)
+      {
+        auto style = Style(it.value(), "styles." + it.key());
+        if (it.key() == "default")
+        {
+          strokes->SetDefaultStyle(style);
+        }
+        else
+        {
+          strokes->SetObjectStyle(it.key().c_str(), style);
+        }
+      }
+    }
+    if (j.contains("objects"))
+    {
+      found = true;
+      const json& ob = j["objects"];
+      if (!ob.is_object())
+      {
+        throw Failure("objects", "must be an object of object names to settings");
+      }
+      for (auto it = ob.begin(); it != ob.end(); ++it)
+      {
+        const std::string p = "objects." + it.key();
+        Keys(it.value(), p, { "parent", "width", "saturation", "randomness" });
+        const json& o = it.value();
+        if (o.contains("parent"))
+        {
+          strokes->SetObjectParent(it.key().c_str(), String(o["parent"], p + ".parent").c_str());
+        }
+        if (o.contains("width"))
+        {
+          strokes->SetObjectWidth(it.key().c_str(), Number(o["width"], p + ".width", 0));
+        }
+        if (o.contains("saturation"))
+        {
+          strokes->SetObjectSaturation(it.key().c_str(), Number(o["saturation"], p + ".saturation", 0, 1));
+        }
+        if (o.contains("randomness"))
+        {
+          strokes->SetObjectRandomness(it.key().c_str(), Number(o["randomness"], p + ".randomness", 0));
+        }
+      }
+    }
+  }
+  catch (const Failure& f)
+  {
+    error = f.what();
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkLineStyle* MakeStyle(const std::string& nameOrFile, std::string& error)
+{
+  if (vtkLineStyle* named = vtkLineStyle::NewNamedStyle(nameOrFile.c_str()))
+  {
+    return named;
+  }
+  std::ifstream in(nameOrFile);
+  if (!in)
+  {
+    error = "'" + nameOrFile + "' is neither a style (" + std::string(vtkLineStyle::GetNamedStyles()) +
+      ") nor a readable style file";
+    return nullptr;
+  }
+  json j;
+  try
+  {
+    in >> j;
+    auto s = Style(j, "(style)");
+    s->Register(nullptr);
+    return s;
+  }
+  catch (const Failure& f)
+  {
+    error = nameOrFile + ": " + f.what();
+  }
+  catch (const std::exception& e)
+  {
+    error = nameOrFile + ": malformed JSON: " + e.what();
+  }
+  return nullptr;
 }
 }

@@ -8,15 +8,26 @@
 
 class vtkCamera;
 class vtkIllustrativeEffectFilter;
+class vtkLineStyle;
+class vtkLineStyleFilter;
 
 namespace illustrate
 {
 /// Read `path` and configure `filter` (effect hierarchy, attribute ranges, colours).
-/// `viewCamera` is the drawing's camera (for depth cues). Returns false with a reason
+/// `viewCamera` is the drawing's camera (for depth cues). A file without an "effects"
+/// section configures nothing (it may hold only styles). Returns false with a reason
 /// that starts with the key path of the offending value (e.g.
 /// "effects.children[1].radius: must be a positive number").
 bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrativeEffectFilter* filter,
   std::string& error);
+
+/// The "styles" and "objects" sections of a scene file, if any, applied to `strokes`.
+/// Returns false with a key-path reason; `found` tells whether the file had either.
+bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes, bool& found, std::string& error);
+
+/// `--style`: a library name ("clean", "sketchy", "calligraphic", "dashed") or a style
+/// JSON file. The caller owns the result; nullptr with a reason on failure.
+vtkLineStyle* MakeStyle(const std::string& nameOrFile, std::string& error);
 }
 
 #endif

@@ -20,6 +20,8 @@
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIntArray.h"
 #include "vtkLineDrawingWriter.h"
+#include "vtkLineStyle.h"
+#include "vtkLineStyleFilter.h"
 #include "vtkLineVisibilityFilter.h"
 #include "vtkLogger.h"
 #include "vtkMultiBlockDataSet.h"
@@ -79,7 +81,11 @@ void Usage(std::ostream& os)
         "                           leave that kind of line out\n"
         "  --label-array NAME       cell array of part labels; borders between parts\n"
         "  --hidden MODE            omit|dashed|faint (default omit)\n"
-        "  --effects FILE.json      spatial effects driving Width, Saturation, Opacity, Color\n"
+        "  --effects FILE.json      spatial effects driving Width, Saturation, Opacity, Color;\n"
+        "                           its \"styles\" and \"objects\" set styles per object\n"
+        "  --style NAME|FILE.json   line style: clean, sketchy, calligraphic, dashed, or a file\n"
+        "  --frame N                frame number (seeds a style's randomness; default 0)\n"
+        "  --strokes FILE.vtp       also write the styled strokes (image coordinates)\n"
         "  --line-width W           stroke width in px (pt for PDF/EPS; default 1.5)\n"
         "  --lines FILE.vtp         also write the 3D lines with their arrays\n"
         "  --stats FILE.json        also write counts, lengths and time per stage\n"
@@ -192,7 +198,8 @@ int main(int argc, char* argv[])
 
   std::vector<std::string> meshes;
   std::string output, view = "iso", cameraFile, hidden = "omit", linesFile, statsFile, labelArray,
-    effectsFile;
+    effectsFile, styleName, strokesFile;
+  long frame = 0;
   int width = 1024, height = 1024;
   double dpi = 96, crease = 60, lineWidth = 1.5;
   long threads = 0;
@@ -287,6 +294,27 @@ int main(int argc, char* argv[])
         return UsageError("--effects needs a file name");
       }
     }
+    else if (a == "--style")
+    {
+      if (!value(styleName))
+      {
+        return UsageError("--style needs a style name or file");
+      }
+    }
+    else if (a == "--strokes")
+    {
+      if (!value(strokesFile))
+      {
+        return UsageError("--strokes needs a file name");
+      }
+    }
+    else if (a == "--frame")
+    {
+      if (!value(v) || !ParseInt(v, frame) || frame < 0 || frame > 100000000)
+      {
+        return UsageError("--frame must be a whole number from 0");
+      }
+    }
     else if (a == "--lines")
     {
       if (!value(linesFile))
@@ -364,9 +392,22 @@ int main(int argc, char* argv[])
   {
     return Fail(output, "unknown output extension (use .svg, .pdf, .eps, .png, .tif or .tiff)");
   }
-  if (!linesFile.empty() && (linesFile.size() < 4 || linesFile.substr(linesFile.size() - 4) != ".vtp"))
+  for (const std::string* f : { &linesFile, &strokesFile })
   {
-    return Fail(linesFile, "the --lines file must end in .vtp");
+    if (!f->empty() && (f->size() < 4 || f->substr(f->size() - 4) != ".vtp"))
+    {
+      return Fail(*f, "the --lines and --strokes files must end in .vtp");
+    }
+  }
+  vtkSmartPointer<vtkLineStyle> defaultStyle;
+  if (!styleName.empty())
+  {
+    std::string error;
+    defaultStyle = vtk::TakeSmartPointer(illustrate::MakeStyle(styleName, error));
+    if (!defaultStyle)
+    {
+      return UsageError(error);
+    }
   }
 
   vtkNew<QuietOutputWindow> quietWindow;
@@ -522,8 +563,37 @@ int main(int argc, char* argv[])
   }
   const auto tEffects = Clock::now();
 
+  // ---- Styles (optional): strokes in image space, the style kept on each whole path.
+  vtkNew<vtkLineStyleFilter> strokes;
+  bool styled = static_cast<bool>(defaultStyle);
+  if (!effectsFile.empty())
+  {
+    bool found = false;
+    if (!illustrate::ReadStyles(effectsFile, strokes, found, error))
+    {
+      return Fail(effectsFile, error);
+    }
+    styled |= found;
+  }
+  if (styled)
+  {
+    if (defaultStyle)
+    {
+      strokes->SetDefaultStyle(defaultStyle);
+    }
+    strokes->SetInputConnection(last->GetOutputPort());
+    strokes->SetCamera(camera);
+    strokes->SetImageSize(width, height);
+    strokes->SetFrame(static_cast<int>(frame));
+    strokes->SetIncludeHidden(hidden != "omit");
+    if (!run(strokes, "style", error))
+    {
+      return Fail("", error);
+    }
+  }
+
   vtkNew<vtkLineDrawingWriter> writer;
-  writer->SetInputConnection(last->GetOutputPort());
+  writer->SetInputConnection(styled ? strokes->GetOutputPort() : last->GetOutputPort());
   writer->SetFileName(output.c_str());
   writer->SetCamera(camera);
   writer->SetImageSize(width, height);
@@ -557,12 +627,12 @@ int main(int argc, char* argv[])
   }
   vtkPolyData* lines = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
 
-  if (!linesFile.empty())
-  {
+  // The 3D lines (world coordinates, with the camera) and the strokes (image space).
+  auto writeVtp = [&](vtkPolyData* data, const std::string& file) {
     vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(lines);
+    copy->ShallowCopy(data);
     vtkNew<vtkFieldData> fd;
-    fd->ShallowCopy(lines->GetFieldData());
+    fd->ShallowCopy(data->GetFieldData());
     auto addVec = [&](const char* name, const double* v, int n) {
       vtkNew<vtkDoubleArray> a;
       a->SetName(name);
@@ -578,19 +648,46 @@ int main(int argc, char* argv[])
     addVec("CameraViewAngle", &angle, 1);
     addVec("CameraParallelProjection", &par, 1);
     addVec("CameraParallelScale", &scale, 1);
-    const double size[2] = { static_cast<double>(width), static_cast<double>(height) };
-    addVec("ImageSize", size, 2);
+    if (!fd->GetArray("ImageSize"))
+    {
+      const double size[2] = { static_cast<double>(width), static_cast<double>(height) };
+      addVec("ImageSize", size, 2);
+    }
     copy->SetFieldData(fd);
-    const std::string temp = TempNameFor(linesFile);
+    const std::string temp = TempNameFor(file);
     vtkNew<vtkXMLPolyDataWriter> lw;
     lw->SetInputData(copy);
     lw->SetFileName(temp.c_str());
     lw->SetDataModeToAppended();
     lw->EncodeAppendedDataOff();
-    if (!lw->Write() || std::rename(temp.c_str(), linesFile.c_str()) != 0)
+    if (!lw->Write() || std::rename(temp.c_str(), file.c_str()) != 0)
     {
       std::remove(temp.c_str());
-      return Fail(linesFile, "cannot write the file");
+      return false;
+    }
+    return true;
+  };
+  if (!linesFile.empty() && !writeVtp(lines, linesFile))
+  {
+    return Fail(linesFile, "cannot write the file");
+  }
+  if (!strokesFile.empty())
+  {
+    if (!styled)
+    {
+      strokes->SetInputConnection(last->GetOutputPort());
+      strokes->SetCamera(camera);
+      strokes->SetImageSize(width, height);
+      strokes->SetFrame(static_cast<int>(frame));
+      strokes->SetIncludeHidden(hidden != "omit");
+      if (!run(strokes, "style", error))
+      {
+        return Fail("", error);
+      }
+    }
+    if (!writeVtp(strokes->GetOutput(), strokesFile))
+    {
+      return Fail(strokesFile, "cannot write the file");
     }
   }
   const auto tWrite = Clock::now();
