@@ -7,6 +7,7 @@ set(illustration_cxx_tests
   TestCubeFeatureLines
   TestIllustrativeEffects
   TestLineDrawingWriter
+  TestLineStyles
   TestRealMeshes
   TestSphereBehindBox)
 
