@@ -32,3 +32,13 @@ if (ILLUSTRATION_WRAP_PYTHON)
   set_tests_properties(ExampleDrawMeshSame PROPERTIES
     DEPENDS "ExampleDrawMeshCxx;ExampleDrawMeshPython")
 endif ()
+
+# Style morphing from Python (the wrapped vtkLineStyle::Morph), on a shared CAD part.
+if (ILLUSTRATION_WRAP_PYTHON AND EXISTS "${ILLUSTRATION_DATA_DIR}/meshes/cad_joint.ply")
+  add_test(NAME ExampleStyleMorphPython
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Styles/style_morph.py"
+      "${ILLUSTRATION_DATA_DIR}/meshes/cad_joint.ply" morph
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(ExampleStyleMorphPython PROPERTIES ENVIRONMENT "${_pyenv}"
+    PASS_REGULAR_EXPRESSION "morph_1.png")
+endif ()

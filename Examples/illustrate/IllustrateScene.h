@@ -45,6 +45,10 @@ public:
 /// Returns false with a one-line reason (without the file name) in `error`.
 bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triangles, std::string& error);
 
+/// Replace every object made of several connected parts (sharing no point position) by
+/// one object per part, named "NAME/part N" in the order of their first polygon.
+void SplitParts(vtkMultiBlockDataSet* scene);
+
 /// Names accepted by MakeNamedView.
 const char* NamedViews();
 

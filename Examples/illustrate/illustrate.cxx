@@ -73,6 +73,7 @@ void Usage(std::ostream& os)
         "                           \"view_up\":[x,y,z],\"view_angle\":30,\"parallel\":false,\n"
         "                           \"parallel_scale\":1}\n"
         "  --parallel               parallel projection for a named view\n"
+        "  --split-parts            one object per connected part (e.g. each bone)\n"
         "  --size WxH               image size in pixels (default 1024x1024)\n"
         "  --dpi N                  resolution (default 96): physical size is size/dpi\n"
         "  --crease DEG             crease angle between face normals (default 60)\n"
@@ -203,7 +204,7 @@ int main(int argc, char* argv[])
   int width = 1024, height = 1024;
   double dpi = 96, crease = 60, lineWidth = 1.5;
   long threads = 0;
-  bool quiet = false, parallel = false, smooth = false, contours = true, creases = true,
+  bool quiet = false, parallel = false, smooth = false, splitParts = false, contours = true, creases = true,
        boundaries = true, borders = true;
   for (size_t i = 1; i < args.size(); ++i)
   {
@@ -351,6 +352,10 @@ int main(int argc, char* argv[])
     {
       parallel = true;
     }
+    else if (a == "--split-parts")
+    {
+      splitParts = true;
+    }
     else if (a == "--smooth-contours")
     {
       smooth = true;
@@ -443,6 +448,10 @@ int main(int argc, char* argv[])
       }
       return Fail(m, error);
     }
+  }
+  if (splitParts)
+  {
+    illustrate::SplitParts(scene);
   }
   double bounds[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
   for (unsigned int b = 0; b < scene->GetNumberOfBlocks(); ++b)

@@ -149,6 +149,52 @@ with tempfile.TemporaryDirectory() as tmp:
             {"type": "sphere", "center": [0, 0, 0], "radius": 0.1, "attribute": "Saturation",
              "fP": [[0, 1], [1, 0]], "scope": ["left_tibia"]}]}}, "left_tibia")
 
+
+    # Styles: named styles and style files; strokes in image space; frame coherence.
+    strokes_vtp = os.path.join(tmp, "strokes.vtp")
+    sk_svg = os.path.join(tmp, "sketchy.svg")
+    rc, _, stderr = run("render", EXAMPLE, "-o", sk_svg, "--style", "sketchy", "--strokes",
+                        strokes_vtp, "--quiet", "--size", "600x400")
+    check(rc == 0, "sketchy render " + stderr)
+    reader.SetFileName(strokes_vtp)
+    reader.Update()
+    st = reader.GetOutput()
+    for name in ("PathId", "StrokeIndex", "Width", "Color"):
+        check(st.GetPointData().GetArray(name) is not None, "strokes.vtp point array " + name)
+    ks = st.GetCellData().GetArray("StrokeIndex")
+    check(ks is not None and ks.GetRange() == (0.0, 2.0), "three strokes per path")
+    x0, x1, y0, y1, _, _ = st.GetBounds()
+    check(x0 > -20 and x1 < 620 and y0 > -20 and y1 < 420, "strokes in image coordinates")
+    again = os.path.join(tmp, "sketchy2.svg")
+    run("render", EXAMPLE, "-o", again, "--style", "sketchy", "--quiet", "--size", "600x400")
+    check(open(sk_svg).read() == open(again).read(), "same scene, camera, frame: identical SVG")
+    style_file = os.path.join(tmp, "mystyle.json")
+    json.dump({"base": "sketchy", "interpolation": "bspline", "strokes": 2, "randomness": 1.5,
+               "color": [0.2, 0.2, 0.6]}, open(style_file, "w"))
+    f0, f1 = os.path.join(tmp, "f0.svg"), os.path.join(tmp, "f1.svg")
+    run("render", EXAMPLE, "-o", f0, "--style", style_file, "--frame", "0", "--quiet")
+    rc, _, stderr = run("render", EXAMPLE, "-o", f1, "--style", style_file, "--frame", "1",
+                        "--quiet")
+    check(rc == 0 and open(f0).read() != open(f1).read(), "randomness differs between frames")
+    check("#333399" in open(f0).read(), "style colour in the SVG")
+    # Per-object styles and settings in a scene file, with --split-parts.
+    scene = os.path.join(tmp, "scene.json")
+    json.dump({"version": 1, "styles": {"foot_bones_26/part 15": "calligraphic"},
+               "objects": {"foot_bones_26/part 3": {"width": 0}}}, open(scene, "w"))
+    parts_svg = os.path.join(tmp, "parts.svg")
+    rc, _, stderr = run("render", EXAMPLE, "--split-parts", "-o", parts_svg, "--effects", scene,
+                        "--quiet")
+    text = open(parts_svg).read() if rc == 0 else ""
+    check(rc == 0 and 'inkscape:label="foot_bones_26/part 15 visible"' in text, "parts " + stderr)
+    check('id="object-2-visible"' not in text, "width 0 hides part 3")
+    bad_style = os.path.join(tmp, "badstyle.json")
+    json.dump({"base": "sketchy", "interpolation": "wobbly"}, open(bad_style, "w"))
+    out = os.path.join(tmp, "badstyle.svg")
+    expect_error("bad style value", ["render", EXAMPLE, "-o", out, "--style", bad_style],
+                 "interpolation", code=2, out=out)
+    expect_error("unknown style", ["render", EXAMPLE, "-o", out, "--style", "fuzzy"], "fuzzy",
+                 code=2, out=out)
+
     # Bad input.
     out = os.path.join(tmp, "bad.svg")
     expect_error("missing mesh", ["render", os.path.join(tmp, "nope.ply"), "-o", out],

@@ -31,4 +31,6 @@ __all__ = [
     "vtkCameraEffect",
     "vtkLitVolumeEffect",
     "vtkDepthCueEffect",
+    "vtkLineStyle",
+    "vtkLineStyleFilter",
 ]
