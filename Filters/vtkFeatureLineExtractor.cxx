@@ -334,6 +334,21 @@ int vtkFeatureLineExtractor::RequestData(
     }
     WeldTable weld(static_cast<size_t>(total));
     scene.Points.reserve(static_cast<size_t>(total));
+    vtkIdType polyEstimate = 0;
+    for (const auto& leaf : leaves)
+    {
+      if (vtkCellArray* polys = leaf.Data->GetPolys())
+      {
+        // Fan triangulation: n - 2 triangles per polygon.
+        polyEstimate += std::max<vtkIdType>(0, polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells());
+      }
+      if (vtkCellArray* strips = leaf.Data->GetStrips())
+      {
+        polyEstimate += std::max<vtkIdType>(0, strips->GetNumberOfConnectivityIds() - 2 * strips->GetNumberOfCells());
+      }
+    }
+    scene.Tris.reserve(static_cast<size_t>(polyEstimate));
+    scene.TriObject.reserve(static_cast<size_t>(polyEstimate));
     vtkNew<vtkPolygon> polygon;
     vtkNew<vtkIdList> triIds;
     std::vector<std::array<vtkIdType, 3>> localTris;
