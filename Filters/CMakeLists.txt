@@ -17,6 +17,7 @@ set(classes
 
 set(headers
   vtkIllustrationArrayNames.h
+  vtkIllustrationFiles.h
   vtkIllustrationObjects.h
   vtkIllustrationProjection.h)
 

@@ -2,6 +2,7 @@
 #include "vtkLineDrawingWriter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationFiles.h"
 #include "vtkIllustrationProjection.h"
 
 #include "vtkCamera.h"
@@ -374,18 +375,6 @@ std::string Lower(std::string s)
   return s;
 }
 
-// "dir/name.ext" -> "dir/.name.part<pid>.ext": same folder (rename is atomic), same
-// extension (OpenImageIO picks its format from it).
-std::string TemporaryName(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = base.find_last_of('.');
-  const std::string stem = dot == std::string::npos ? base : base.substr(0, dot);
-  const std::string ext = dot == std::string::npos ? "" : base.substr(dot);
-  return dir + "." + stem + ".part" + std::to_string(static_cast<long>(getpid())) + ext;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -726,7 +715,7 @@ void vtkLineDrawingWriter::WriteData()
     }
   };
 
-  const std::string temp = TemporaryName(fileName);
+  const std::string temp = vtkIllustration::TemporaryFileName(fileName);
   const RGBA bg{ this->BackgroundColor[0], this->BackgroundColor[1], this->BackgroundColor[2], 1.0 };
   bool ok = true;
   std::string failure;

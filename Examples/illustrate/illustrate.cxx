@@ -16,6 +16,7 @@
 #include "vtkFeatureLineExtractor.h"
 #include "vtkFieldData.h"
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationFiles.h"
 #include "vtkIllustrationProjection.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIntArray.h"
@@ -107,13 +108,6 @@ int UsageError(const std::string& what)
   return 2;
 }
 
-std::string TempNameFor(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  return dir + "." + base + ".part" + std::to_string(static_cast<long>(getpid()));
-}
 
 // Prints "illustrate: STAGE  NN%" on stderr while a filter runs.
 class ProgressPrinter : public vtkCommand
@@ -663,7 +657,7 @@ int main(int argc, char* argv[])
       addVec("ImageSize", size, 2);
     }
     copy->SetFieldData(fd);
-    const std::string temp = TempNameFor(file);
+    const std::string temp = vtkIllustration::TemporaryFileName(file);
     vtkNew<vtkXMLPolyDataWriter> lw;
     lw->SetInputData(copy);
     lw->SetFileName(temp.c_str());
@@ -734,7 +728,7 @@ int main(int argc, char* argv[])
       { "bvh_build", visibility->GetBuildTime() }, { "effects", seconds(tVisibility, tEffects) },
       { "write", seconds(tEffects, tWrite) },
       { "total", seconds(t0, Clock::now()) } };
-    const std::string temp = TempNameFor(statsFile);
+    const std::string temp = vtkIllustration::TemporaryFileName(statsFile);
     {
       std::ofstream os(temp);
       os << s.dump(2) << "\n";
