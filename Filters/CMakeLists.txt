@@ -4,6 +4,7 @@ set(classes
   vtkDepthCueEffect
   vtkFeatureLineChainer
   vtkFeatureLineExtractor
+  vtkIllustrationObjectHierarchy
   vtkIllustrativeEffect
   vtkIllustrativeEffectFilter
   vtkIllustrativeEffectGroup

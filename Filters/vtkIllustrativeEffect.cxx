@@ -2,6 +2,7 @@
 #include "vtkIllustrativeEffect.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationObjectHierarchy.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -123,9 +124,10 @@ bool vtkIllustrativeEffect::InScope(int objectId) const
 }
 
 //------------------------------------------------------------------------------
-int vtkIllustrativeEffect::Prepare(vtkPolyData* lines, vtkDataObject* surfaces)
+int vtkIllustrativeEffect::Prepare(
+  vtkPolyData* lines, vtkDataObject* surfaces, vtkIllustrationObjectHierarchy* hierarchy)
 {
-  PrepareContext context{ lines, surfaces, nullptr };
+  PrepareContext context{ lines, surfaces, nullptr, hierarchy };
   return this->PrepareInScope(context);
 }
 
@@ -183,12 +185,16 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
       bool found = false;
       for (vtkIdType i = 0; names && i < names->GetNumberOfValues(); ++i)
       {
-        if (names->GetValue(i) == name)
+        const std::string object = names->GetValue(i);
+        if (object == name ||
+          (parent.Hierarchy && parent.Hierarchy->IsWithin(object.c_str(), name.c_str())))
         {
           this->ResolvedScope.insert(static_cast<int>(i));
           found = true;
         }
       }
+      // A group of the hierarchy with no object below it is an empty scope, not an error.
+      found |= parent.Hierarchy && parent.Hierarchy->HasNode(name.c_str());
       if (!found)
       {
         this->LastError = who + ": scope names object '" + name + "', which the scene does not have";
@@ -217,7 +223,8 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
     }
     this->HasScope = true;
   }
-  PrepareContext context{ parent.Lines, parent.Surfaces, this->HasScope ? &this->ResolvedScope : nullptr };
+  PrepareContext context{ parent.Lines, parent.Surfaces, this->HasScope ? &this->ResolvedScope : nullptr,
+    parent.Hierarchy };
   if (!this->PrepareEffect(context))
   {
     if (this->LastError.empty())

@@ -32,6 +32,7 @@
 #include <vector> // for std::vector
 
 class vtkDataObject;
+class vtkIllustrationObjectHierarchy;
 class vtkPiecewiseFunction;
 class vtkPolyData;
 
@@ -68,8 +69,9 @@ public:
   ///@}
 
   ///@{
-  /// Restrict the effect to objects, by name (as in the ObjectNames field array) or by
-  /// ObjectId. Default: empty, every object.
+  /// Restrict the effect to objects, by name (as in the ObjectNames field array, or a
+  /// node of the object hierarchy: then its whole sub-tree) or by ObjectId. Default:
+  /// empty, every object.
   void AddScopeObject(const char* name);
   void AddScopeObjectId(int objectId);
   void RemoveAllScopeObjects();
@@ -90,7 +92,8 @@ public:
   /// given, the scene surfaces: resolves the scope and computes what depends on the
   /// scene (such as a plane sweep's active segment). Returns 0 with GetLastError() set
   /// when the effect cannot be evaluated.
-  int Prepare(vtkPolyData* lines, vtkDataObject* surfaces);
+  int Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
+    vtkIllustrationObjectHierarchy* hierarchy = nullptr);
 
   /// Why the last Prepare() failed.
   const char* GetLastError() const { return this->LastError.c_str(); }
@@ -115,6 +118,7 @@ protected:
     vtkPolyData* Lines;
     vtkDataObject* Surfaces;
     const std::set<int>* Scope; // effective scope (nullptr: every object)
+    vtkIllustrationObjectHierarchy* Hierarchy;
   };
 
   vtkIllustrativeEffect();

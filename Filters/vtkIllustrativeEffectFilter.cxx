@@ -3,6 +3,7 @@
 
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrativeEffect.h"
+#include "vtkIllustrationObjectHierarchy.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -24,6 +25,7 @@
 vtkStandardNewMacro(vtkIllustrativeEffectFilter);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, Effect, vtkIllustrativeEffect);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, ColorTransferFunction, vtkColorTransferFunction);
+vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 
 namespace
 {
@@ -52,6 +54,7 @@ vtkIllustrativeEffectFilter::~vtkIllustrativeEffectFilter()
 {
   this->SetEffect(nullptr);
   this->SetColorTransferFunction(nullptr);
+  this->SetObjectHierarchy(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -105,6 +108,10 @@ vtkMTimeType vtkIllustrativeEffectFilter::GetMTime()
   {
     t = std::max(t, this->ColorTransferFunction->GetMTime());
   }
+  if (this->ObjectHierarchy)
+  {
+    t = std::max(t, this->ObjectHierarchy->GetMTime());
+  }
   return t;
 }
 
@@ -136,7 +143,7 @@ int vtkIllustrativeEffectFilter::RequestData(
   std::set<std::string> attributes;
   if (this->Effect)
   {
-    if (!this->Effect->Prepare(input, surfaces))
+    if (!this->Effect->Prepare(input, surfaces, this->ObjectHierarchy))
     {
       vtkErrorMacro(<< "Effect hierarchy: " << this->Effect->GetLastError() << ".");
       return 0;

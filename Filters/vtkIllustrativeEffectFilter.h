@@ -34,6 +34,7 @@
 #include <utility> // for std::pair
 
 class vtkColorTransferFunction;
+class vtkIllustrationObjectHierarchy;
 class vtkIllustrativeEffect;
 
 class VTKILLUSTRATIONFILTERS_EXPORT vtkIllustrativeEffectFilter : public vtkPolyDataAlgorithm
@@ -69,7 +70,13 @@ public:
   vtkGetObjectMacro(ColorTransferFunction, vtkColorTransferFunction);
   ///@}
 
-  /// Includes the effect hierarchy and the colour transfer function.
+  ///@{
+  /// The object hierarchy: a scope naming a node covers its sub-tree. Default: none.
+  virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* h);
+  vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
+  ///@}
+
+  /// Includes the effect hierarchy, the object hierarchy and the colour transfer function.
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -81,6 +88,7 @@ protected:
 
   vtkIllustrativeEffect* Effect = nullptr;
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
+  vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   std::map<std::string, std::pair<double, double>> Ranges;
 
 private:

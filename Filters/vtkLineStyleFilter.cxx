@@ -2,6 +2,7 @@
 #include "vtkLineStyleFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationProjection.h"
 #include "vtkLineStyle.h"
 
@@ -31,6 +32,7 @@
 
 vtkStandardNewMacro(vtkLineStyleFilter);
 vtkCxxSetObjectMacro(vtkLineStyleFilter, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkLineStyleFilter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 
 namespace
 {
@@ -96,6 +98,7 @@ vtkLineStyleFilter::vtkLineStyleFilter()
 vtkLineStyleFilter::~vtkLineStyleFilter()
 {
   this->SetCamera(nullptr);
+  this->SetObjectHierarchy(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -145,15 +148,6 @@ void vtkLineStyleFilter::SetObjectRandomness(const char* object, double e0)
   }
 }
 
-void vtkLineStyleFilter::SetObjectParent(const char* child, const char* parent)
-{
-  if (child)
-  {
-    this->Objects[child].Parent = parent ? parent : "";
-    this->Modified();
-  }
-}
-
 void vtkLineStyleFilter::RemoveAllObjectSettings()
 {
   if (!this->Objects.empty())
@@ -174,6 +168,10 @@ vtkMTimeType vtkLineStyleFilter::GetMTime()
   if (this->DefaultStyle)
   {
     t = std::max(t, this->DefaultStyle->GetMTime());
+  }
+  if (this->ObjectHierarchy)
+  {
+    t = std::max(t, this->ObjectHierarchy->GetMTime());
   }
   for (auto& kv : this->Objects)
   {
@@ -260,12 +258,14 @@ int vtkLineStyleFilter::RequestData(
     {
       key = std::to_string(object);
     }
-    for (int depth = 0; depth < 64 && !key.empty(); ++depth)
+    for (int depth = 0; depth < 1024 && !key.empty(); ++depth)
     {
       auto o = this->Objects.find(key);
+      const char* parent = this->ObjectHierarchy ? this->ObjectHierarchy->GetParent(key.c_str()) : nullptr;
       if (o == this->Objects.end())
       {
-        break;
+        key = parent ? parent : "";
+        continue;
       }
       const ObjectSettings& s = o->second;
       if (!r.Style && s.Style)
@@ -284,7 +284,7 @@ int vtkLineStyleFilter::RequestData(
       {
         r.Randomness = s.Randomness;
       }
-      key = s.Parent;
+      key = parent ? parent : "";
     }
     if (!r.Style)
     {

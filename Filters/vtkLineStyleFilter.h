@@ -17,7 +17,7 @@
  * the same scene, camera and frame give identical strokes.
  *
  * Styles are set per object (by name or ObjectId) and inherited through an object
- * hierarchy (SetObjectParent): an object without a style of its own takes its parent's,
+ * hierarchy (SetObjectHierarchy): an object without a style of its own takes its parent's,
  * then the default style. Width, saturation and randomness factors per object are
  * inherited the same way; width 0 makes an object vanish. Randomness moves control
  * vertices and path ends pseudo-randomly, seeded by object, path, stroke and Frame.
@@ -41,6 +41,8 @@
 
 class vtkCamera;
 
+
+class vtkIllustrationObjectHierarchy;
 
 class VTKILLUSTRATIONFILTERS_EXPORT vtkLineStyleFilter : public vtkPolyDataAlgorithm
 {
@@ -76,8 +78,14 @@ public:
   void SetObjectWidth(const char* object, double factor);
   void SetObjectSaturation(const char* object, double factor);
   void SetObjectRandomness(const char* object, double e0);
-  void SetObjectParent(const char* child, const char* parent);
   void RemoveAllObjectSettings();
+  ///@}
+
+  ///@{
+  /// The object hierarchy through which settings are inherited. Default: none (every
+  /// object a root).
+  virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* h);
+  vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   ///@}
 
   ///@{
@@ -113,10 +121,10 @@ protected:
     double Width = -1;      // < 0: inherit
     double Saturation = -1; // < 0: inherit
     double Randomness = -1; // < 0: inherit
-    std::string Parent;
   };
 
   vtkCamera* Camera = nullptr;
+  vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   int ImageSize[2] = { 1024, 1024 };
   int Frame = 0;
   vtkSmartPointer<vtkLineStyle> DefaultStyle;

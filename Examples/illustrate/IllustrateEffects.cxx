@@ -7,6 +7,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCylinder.h"
 #include "vtkDepthCueEffect.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIllustrativeEffectGroup.h"
 #include "vtkImplicitBoolean.h"
@@ -785,7 +786,8 @@ bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrative
   return true;
 }
 //------------------------------------------------------------------------------
-bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes, bool& found, std::string& error)
+bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes,
+  vtkIllustrationObjectHierarchy* hierarchy, bool& found, std::string& error)
 {
   found = false;
   std::ifstream in(path);
@@ -824,7 +826,6 @@ bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes, bool& foun
     }
     if (j.contains("objects"))
     {
-      found = true;
       const json& ob = j["objects"];
       if (!ob.is_object())
       {
@@ -835,9 +836,13 @@ bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes, bool& foun
         const std::string p = "objects." + it.key();
         Keys(it.value(), p, { "parent", "width", "saturation", "randomness" });
         const json& o = it.value();
+        found |= o.contains("width") || o.contains("saturation") || o.contains("randomness");
         if (o.contains("parent"))
         {
-          strokes->SetObjectParent(it.key().c_str(), String(o["parent"], p + ".parent").c_str());
+          if (!hierarchy->SetParent(it.key().c_str(), String(o["parent"], p + ".parent").c_str()))
+          {
+            throw Failure(p + ".parent", "would make the hierarchy a cycle");
+          }
         }
         if (o.contains("width"))
         {

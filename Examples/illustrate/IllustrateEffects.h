@@ -8,6 +8,7 @@
 
 class vtkCamera;
 class vtkIllustrativeEffectFilter;
+class vtkIllustrationObjectHierarchy;
 class vtkLineStyle;
 class vtkLineStyleFilter;
 
@@ -21,9 +22,11 @@ namespace illustrate
 bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrativeEffectFilter* filter,
   std::string& error);
 
-/// The "styles" and "objects" sections of a scene file, if any, applied to `strokes`.
-/// Returns false with a key-path reason; `found` tells whether the file had either.
-bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes, bool& found, std::string& error);
+/// The "styles" and "objects" sections of a scene file, if any, applied to `strokes`;
+/// the objects' "parent" keys fill `hierarchy`. Returns false with a key-path reason;
+/// `found` tells whether the file had styles or per-object settings.
+bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes,
+  vtkIllustrationObjectHierarchy* hierarchy, bool& found, std::string& error);
 
 /// `--style`: a library name ("clean", "sketchy", "calligraphic", "dashed") or a style
 /// JSON file. The caller owns the result; nullptr with a reason on failure.

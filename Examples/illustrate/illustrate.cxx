@@ -17,6 +17,7 @@
 #include "vtkFieldData.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFiles.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationProjection.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIntArray.h"
@@ -544,9 +545,25 @@ int main(int argc, char* argv[])
   }
   const auto tVisibility = Clock::now();
 
+  // ---- Scene file: object hierarchy, styles and per-object settings.
+  vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
+  vtkNew<vtkLineStyleFilter> strokes;
+  strokes->SetObjectHierarchy(hierarchy);
+  bool styled = static_cast<bool>(defaultStyle);
+  if (!effectsFile.empty())
+  {
+    bool found = false;
+    if (!illustrate::ReadStyles(effectsFile, strokes, hierarchy, found, error))
+    {
+      return Fail(effectsFile, error);
+    }
+    styled |= found;
+  }
+
   // ---- Effects (optional): attribute arrays on the visible and hidden lines.
   vtkAlgorithm* last = visibility;
   vtkNew<vtkIllustrativeEffectFilter> effects;
+  effects->SetObjectHierarchy(hierarchy);
   if (!effectsFile.empty())
   {
     if (!illustrate::ReadEffects(effectsFile, camera, effects, error))
@@ -567,17 +584,6 @@ int main(int argc, char* argv[])
   const auto tEffects = Clock::now();
 
   // ---- Styles (optional): strokes in image space, the style kept on each whole path.
-  vtkNew<vtkLineStyleFilter> strokes;
-  bool styled = static_cast<bool>(defaultStyle);
-  if (!effectsFile.empty())
-  {
-    bool found = false;
-    if (!illustrate::ReadStyles(effectsFile, strokes, found, error))
-    {
-      return Fail(effectsFile, error);
-    }
-    styled |= found;
-  }
   if (styled)
   {
     if (defaultStyle)

@@ -16,6 +16,7 @@
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIllustrativeEffectGroup.h"
 #include "vtkImplicitFunctionEffect.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
 #include "vtkLitVolumeEffect.h"
@@ -353,6 +354,26 @@ int main()
       CHECK_NEAR(color->GetComponent(0, 2), 1.0, 1e-6);
       CHECK_NEAR(color->GetComponent(2, 0), 1.0, 1e-6);
     }
+    // A scope naming a node of the object hierarchy covers its sub-tree.
+    vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
+    hierarchy->SetParent("right", "limb");
+    hierarchy->SetParent("limb", "body");
+    sphere->RemoveAllScopeObjects();
+    sphere->AddScopeObject("body");
+    filter->SetObjectHierarchy(hierarchy);
+    filter->Update();
+    saturation = filter->GetOutput()->GetPointData()->GetArray("Saturation");
+    CHECK(saturation != nullptr);
+    if (saturation)
+    {
+      CHECK_NEAR(saturation->GetComponent(3, 0), 1.0, 1e-6);  // "right", below "body"
+      CHECK_NEAR(saturation->GetComponent(0, 0), 0.15, 1e-6); // "left" is not
+    }
+    hierarchy->SetParent("left", "body"); // the hierarchy changing re-executes the filter
+    filter->Update();
+    saturation = filter->GetOutput()->GetPointData()->GetArray("Saturation");
+    CHECK(saturation && saturation->GetComponent(0, 0) > 0.15);
+
     // An unknown object in a scope is an error naming it.
     sphere->AddScopeObject("middle");
     filter->GlobalWarningDisplayOff();

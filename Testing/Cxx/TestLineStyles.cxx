@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
 #include "vtkFieldData.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIntArray.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
@@ -304,7 +305,14 @@ int main()
     auto lines = Lines({ Segment(-8, -4, 8, -4, 8), Segment(-8, 4, 8, 4, 8), Segment(-8, 0, 8, 0, 8) },
       { 0, 1, 2 }, { "wheel", "car", "road" });
     StylePipeline p(lines, nothing, cam);
-    p.Strokes->SetObjectParent("wheel", "car");
+    vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
+    CHECK(hierarchy->SetParent("wheel", "car"));
+    CHECK(hierarchy->SetParent("car", "vehicle"));
+    hierarchy->GlobalWarningDisplayOff();
+    CHECK(!hierarchy->SetParent("vehicle", "wheel")); // a cycle is refused
+    hierarchy->GlobalWarningDisplayOn();
+    CHECK(hierarchy->IsWithin("wheel", "vehicle") && !hierarchy->IsWithin("road", "vehicle"));
+    p.Strokes->SetObjectHierarchy(hierarchy);
     p.Strokes->SetObjectWidth("car", 0.5);
     p.Strokes->SetObjectWidth("road", 0.0);
     vtkNew<vtkLineStyle> thick;
