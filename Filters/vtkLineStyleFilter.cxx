@@ -65,6 +65,7 @@ struct Node
   double Width;    // < 0: none
   double Saturation;
   double Opacity;
+  double Randomness; // < 0: none (use the object's)
   double Color[3];
 };
 
@@ -240,6 +241,8 @@ int vtkLineStyleFilter::RequestData(
     colorP = nullptr;
   }
   const double colorScale = colorP && colorP->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  // An effect may drive the randomness point by point (output units).
+  vtkDataArray* randomP = pd->GetArray("Randomness");
   auto* names = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray));
 
   // ---- Per-object settings, resolved through the hierarchy.
@@ -405,6 +408,7 @@ int vtkLineStyleFilter::RequestData(
           node.Width = widthP ? widthP->GetComponent(id, 0) : -1.0;
           node.Saturation = satP ? satP->GetComponent(id, 0) : 1.0;
           node.Opacity = opP ? opP->GetComponent(id, 0) : 1.0;
+          node.Randomness = randomP ? std::max(0.0, randomP->GetComponent(id, 0)) : -1.0;
           for (int c = 0; c < 3; ++c)
           {
             node.Color[c] = colorP ? colorP->GetComponent(id, c) * colorScale : style->GetColor()[c];
@@ -443,6 +447,7 @@ int vtkLineStyleFilter::RequestData(
         r.Width = a.Width < 0 ? -1.0 : a.Width + u * (b.Width - a.Width);
         r.Saturation = a.Saturation + u * (b.Saturation - a.Saturation);
         r.Opacity = a.Opacity + u * (b.Opacity - a.Opacity);
+        r.Randomness = a.Randomness < 0 ? -1.0 : a.Randomness + u * (b.Randomness - a.Randomness);
         return r;
       };
 
@@ -523,19 +528,24 @@ int vtkLineStyleFilter::RequestData(
       for (int k = 0; k < strokes; ++k)
       {
         const uint64_t seed = Seed(object, path, frame, k);
-        std::vector<double> cvV = style->GetV();
+        // Every interpolation is linear in the control values, so the randomised style
+        // is the style plus e0 times the style of unit random values: e0 may then vary
+        // along the path (a Randomness array from an effect) at no extra cost.
+        const std::vector<double>& cvV = style->GetV();
+        std::vector<double> cvR(cvV.size());
         double jitter[4] = { 0, 0, 0, 0 };
-        if (e0 > 0)
+        const bool random = e0 > 0 || randomP;
+        if (random)
         {
-          for (size_t c = 0; c < cvV.size(); ++c)
+          for (size_t c = 0; c < cvR.size(); ++c)
           {
-            cvV[c] += e0 * Random(seed, c);
+            cvR[c] = Random(seed, c);
           }
           if (!closed)
           {
             for (int c = 0; c < 4; ++c)
             {
-              jitter[c] = e0 * Random(seed, 1000 + c);
+              jitter[c] = Random(seed, 1000 + c);
             }
           }
         }
@@ -547,12 +557,19 @@ int vtkLineStyleFilter::RequestData(
           const double t = ts[i];
           const double u = (t - t0) / std::max(L, 1e-300);
           double s = (repeat ? u * periods : u) + k * style->GetStrokePhase();
-          const double v = style->GetAmplitude() *
+          const double e = samples[i].Randomness >= 0 ? samples[i].Randomness : e0;
+          double v = style->GetAmplitude() *
               vtkLineStyle::EvaluateValues(cvS, cvV, style->GetInterpolation(), s, cyclic) +
             lateral;
+          if (random && e > 0)
+          {
+            // e0 is in output units: the amplitude does not scale it.
+            v += e * vtkLineStyle::EvaluateValues(cvS, cvR, style->GetInterpolation(), s, cyclic);
+          }
           const double fu = closed ? 0.0 : u;
-          qx[i] = px[i] + v * nx[i] + (1 - fu) * jitter[0] + fu * jitter[2];
-          qy[i] = py[i] + v * ny[i] + (1 - fu) * jitter[1] + fu * jitter[3];
+          const double je = random ? e : 0.0;
+          qx[i] = px[i] + v * nx[i] + je * ((1 - fu) * jitter[0] + fu * jitter[2]);
+          qy[i] = py[i] + v * ny[i] + je * ((1 - fu) * jitter[1] + fu * jitter[3]);
           double w = samples[i].Width >= 0 ? samples[i].Width : style->GetWidth();
           w *= ro.Width;
           if (style->GetCalligraphy() > 0)

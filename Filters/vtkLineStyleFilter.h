@@ -21,6 +21,9 @@
  * then the default style. Width, saturation and randomness factors per object are
  * inherited the same way; width 0 makes an object vanish. Randomness moves control
  * vertices and path ends pseudo-randomly, seeded by object, path, stroke and Frame.
+ * Effects can drive style parameters point by point: a Width array is the base width,
+ * Saturation and Color pass through, and a Randomness point array (output units)
+ * replaces the object's randomness e0 along the path.
  *
  * Output: stroke polylines in image coordinates (x right, y down, z = 0, pixels of
  * ImageSize), with point arrays PathId, StrokeIndex, ObjectId, Visible, Width, Color,

@@ -8,6 +8,10 @@
 #include "vtkCubeSource.h"
 #include "vtkFieldData.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkFloatArray.h"
+#include "vtkIllustrativeEffectFilter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkSphereEffect.h"
 #include "vtkIntArray.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
@@ -294,6 +298,28 @@ int main()
       worst = std::max(worst, std::fabs(f8[i] - coherent[i]));
     }
     CHECK(worst > 0.1 && worst <= 2 * 3.0 + 1e-9); // CV moves plus end moves, each <= e0
+    // An effect can drive e0 point by point: a Randomness of 0 is coherent, one of 3 px
+    // the same as e0 = 3 on the style.
+    {
+      vtkNew<vtkSphereEffect> everywhere;
+      everywhere->SetAttribute("Randomness");
+      everywhere->SetRadius(1000);
+      vtkNew<vtkPiecewiseFunction> level;
+      everywhere->SetTransferFunction(level);
+      vtkNew<vtkIllustrativeEffectFilter> effects;
+      effects->SetInputConnection(p.Visibility->GetOutputPort());
+      effects->SetEffect(everywhere);
+      effects->SetAttributeRange("Randomness", 0.0, 3.0);
+      p.Strokes->SetInputConnection(effects->GetOutputPort());
+      level->AddPoint(0, 0);
+      level->AddPoint(1, 0);
+      CHECK(points() == coherent);
+      level->RemoveAllPoints();
+      level->AddPoint(0, 1);
+      level->AddPoint(1, 1);
+      CHECK(points() == f8);
+      p.Strokes->SetInputConnection(p.Visibility->GetOutputPort());
+    }
     // Only chosen objects: randomness set per object.
     s->SetRandomness(0.0);
     p.Strokes->SetObjectRandomness("0", 3.0);
