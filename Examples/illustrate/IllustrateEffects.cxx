@@ -244,11 +244,34 @@ vtkSmartPointer<vtkLineStyle> Style(const json& j, const std::string& path)
     }
     return s;
   }
-  Keys(j, path, { "base", "interpolation", "mapping", "period", "amplitude", "control_vertices", "strokes",
-    "stroke_spacing", "stroke_phase", "tool_angle", "calligraphy", "line_end", "taper_length", "overshoot",
-    "dash", "width", "color", "randomness" });
+  Keys(j, path, { "base", "morph", "interpolation", "mapping", "period", "amplitude", "control_vertices",
+    "strokes", "stroke_spacing", "stroke_phase", "tool_angle", "calligraphy", "line_end", "taper_length",
+    "overshoot", "dash", "width", "color", "randomness" });
   vtkSmartPointer<vtkLineStyle> s;
-  if (j.contains("base"))
+  if (j.contains("morph"))
+  {
+    // {"from": STYLE, "to": STYLE, "weight": w}: paper 001's style morphing.
+    const json& m = j["morph"];
+    const std::string mp = path + ".morph";
+    Keys(m, mp, { "from", "to", "weight" });
+    if (!m.contains("from") || !m.contains("to") || !m.contains("weight"))
+    {
+      throw Failure(mp, "needs \"from\", \"to\" and \"weight\"");
+    }
+    auto from = Style(m["from"], mp + ".from");
+    auto to = Style(m["to"], mp + ".to");
+    const double w = Number(m["weight"], mp + ".weight", 0, 1);
+    s = vtk::TakeSmartPointer(vtkLineStyle::Morph(from, to, w));
+    if (!s)
+    {
+      throw Failure(mp, vtkLineStyle::GetLastMorphError());
+    }
+    if (j.contains("base"))
+    {
+      throw Failure(path + ".base", "a style is either a morph or built on a base, not both");
+    }
+  }
+  else if (j.contains("base"))
   {
     s = Style(j["base"], path + ".base");
   }

@@ -187,6 +187,16 @@ with tempfile.TemporaryDirectory() as tmp:
     text = open(parts_svg).read() if rc == 0 else ""
     check(rc == 0 and 'inkscape:label="foot_bones_26/part 15 visible"' in text, "parts " + stderr)
     check('id="object-2-visible"' not in text, "width 0 hides part 3")
+    morph = os.path.join(tmp, "morph.json")
+    json.dump({"morph": {"from": {"base": "clean", "interpolation": "chordal_spline"},
+                         "to": "sketchy", "weight": 0.5}}, open(morph, "w"))
+    rc, _, stderr = run("render", EXAMPLE, "-o", os.path.join(tmp, "morph.svg"), "--style", morph,
+                        "--quiet")
+    check(rc == 0, "morphed style " + stderr)
+    json.dump({"morph": {"from": "clean", "to": "sketchy", "weight": 0.5}}, open(morph, "w"))
+    expect_error("morph of different interpolations", ["render", EXAMPLE, "-o",
+                 os.path.join(tmp, "nomorph.svg"), "--style", morph], "interpolation", code=2,
+                 out=os.path.join(tmp, "nomorph.svg"))
     bad_style = os.path.join(tmp, "badstyle.json")
     json.dump({"base": "sketchy", "interpolation": "wobbly"}, open(bad_style, "w"))
     out = os.path.join(tmp, "badstyle.svg")
