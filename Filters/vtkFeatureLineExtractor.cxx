@@ -473,6 +473,13 @@ int vtkFeatureLineExtractor::RequestData(
   }
   this->UpdateProgress(0.25);
 
+  if (scene.Points.size() > static_cast<size_t>(INT32_MAX / 4) ||
+    scene.Tris.size() > static_cast<size_t>(INT32_MAX / 4))
+  {
+    vtkErrorMacro(<< "The scene is too large (" << scene.Tris.size() << " triangles, "
+                  << scene.Points.size() << " points; at most " << INT32_MAX / 4 << " each).");
+    return 0;
+  }
   const int numPoints = static_cast<int>(scene.Points.size());
   const int numTris = static_cast<int>(scene.Tris.size());
 

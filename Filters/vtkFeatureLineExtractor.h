@@ -13,12 +13,13 @@
  * - BOUNDARY: edges used by one face;
  * - NON_MANIFOLD: edges used by more than two faces;
  * - BORDER: edges between faces of different labels (the cell array named by
- *   LabelArrayName) or of different objects that share the edge;
+ *   LabelArrayName), and seams where two objects meet along their open edges;
  * - CREASE: edges whose adjacent face normals differ by more than CreaseAngle.
  *
  * Polygons of any size are triangulated; exactly coincident points are welded first
  * (so STL triangle soups work); faces of zero area are dropped. Faces whose winding
- * disagrees across an edge are handled (the facing test then flips).
+ * disagrees across an edge are handled (the facing test then flips). Topology is per
+ * object: objects that touch along coincident points make no non-manifold edges.
  *
  * Output port 0: the feature edges as two-point line cells with the cell arrays
  * EdgeType (the first of BOUNDARY, NON_MANIFOLD, BORDER, CONTOUR, SMOOTH_CONTOUR,
