@@ -20,6 +20,7 @@ set(headers
   vtkIllustrationArrayNames.h
   vtkIllustrationFiles.h
   vtkIllustrationObjects.h
+  vtkIllustrationPieces.h
   vtkIllustrationProjection.h)
 
 vtk_module_add_module(Illustration::Filters

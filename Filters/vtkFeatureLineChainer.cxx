@@ -2,6 +2,7 @@
 #include "vtkFeatureLineChainer.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationPieces.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -220,6 +221,8 @@ int vtkFeatureLineChainer::RequestData(
   vtkNew<vtkUnsignedCharArray> closedC;
   closedC->SetName(vtkIllustration::ClosedArray);
 
+  int piece = 0, pieces = 1;
+  vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces);
   std::vector<char> visited(static_cast<size_t>(numSegs), 0);
   std::vector<vtkIdType> pathPts, pathSegs;
   int pathId = 0;
@@ -277,6 +280,11 @@ int vtkFeatureLineChainer::RequestData(
       cur = t;
     }
     closed = pathPts.size() > 2 && pathPts.front() == pathPts.back();
+    if (pathId % pieces != piece)
+    {
+      ++pathId; // another piece's path: PathId stays that of the whole drawing
+      continue;
+    }
 
     // Emit the polyline.
     const size_t n = pathPts.size();
@@ -354,6 +362,22 @@ int vtkFeatureLineChainer::RequestData(
   ocd->AddArray(lengthC);
   ocd->AddArray(closedC);
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFeatureLineChainer::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkIllustration::CanHandlePieces(outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFeatureLineChainer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkIllustration::RequestWholeInput(inputVector[0]);
   return 1;
 }
 

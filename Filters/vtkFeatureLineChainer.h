@@ -22,6 +22,9 @@
  * ObjectId, PathLength, Closed. Field data is passed. The output is deterministic:
  * paths are ordered by their first input segment.
  *
+ * Pieces: the chainer reads the whole input and, asked for piece p of n, keeps the paths
+ * with PathId % n == p (PathId and PathParameter stay those of the whole drawing).
+ *
  * @sa vtkFeatureLineExtractor vtkLineVisibilityFilter
  */
 #ifndef vtkFeatureLineChainer_h
@@ -50,6 +53,8 @@ protected:
   ~vtkFeatureLineChainer() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool MergeEdgeTypes = false;
 

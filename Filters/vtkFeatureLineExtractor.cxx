@@ -2,6 +2,7 @@
 #include "vtkFeatureLineExtractor.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationPieces.h"
 #include "vtkIllustrationObjects.h"
 #include "vtkIllustrationProjection.h"
 
@@ -910,6 +911,15 @@ int vtkFeatureLineExtractor::RequestData(
   surface->GetFieldData()->AddArray(names);
 
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFeatureLineExtractor::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Lines and visibility need the whole scene: every piece is the whole.
+  vtkIllustration::RequestWholeInput(inputVector[0]);
   return 1;
 }
 

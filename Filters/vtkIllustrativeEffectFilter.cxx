@@ -2,6 +2,7 @@
 #include "vtkIllustrativeEffectFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationPieces.h"
 #include "vtkIllustrativeEffect.h"
 #include "vtkIllustrationObjectHierarchy.h"
 
@@ -238,6 +239,23 @@ int vtkIllustrativeEffectFilter::RequestData(
     output->GetPointData()->AddArray(values);
   }
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrativeEffectFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkIllustration::CanHandlePieces(outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrativeEffectFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkIllustration::RequestSamePiece(inputVector[0], outputVector->GetInformationObject(0));
+  vtkIllustration::RequestWholeInput(inputVector[1]); // the surfaces, for scope extents
   return 1;
 }
 

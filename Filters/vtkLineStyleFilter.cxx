@@ -2,6 +2,7 @@
 #include "vtkLineStyleFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationPieces.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationProjection.h"
 #include "vtkLineStyle.h"
@@ -743,6 +744,14 @@ int vtkLineStyleFilter::RequestData(
   size->SetNumberOfComponents(2);
   size->InsertNextTuple2(W, H);
   output->GetFieldData()->AddArray(size);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineStyleFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkIllustration::CanHandlePieces(outputVector);
   return 1;
 }
 

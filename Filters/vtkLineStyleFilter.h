@@ -117,6 +117,7 @@ protected:
   ~vtkLineStyleFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   struct ObjectSettings
   {

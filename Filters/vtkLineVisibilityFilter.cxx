@@ -2,6 +2,7 @@
 #include "vtkLineVisibilityFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
 
 #include "vtkCamera.h"
@@ -823,6 +824,23 @@ int vtkLineVisibilityFilter::RequestData(
   traceTimer->StopTimer();
   this->TraceTime = traceTimer->GetElapsedTime();
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineVisibilityFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkIllustration::CanHandlePieces(outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineVisibilityFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkIllustration::RequestSamePiece(inputVector[0], outputVector->GetInformationObject(0));
+  vtkIllustration::RequestWholeInput(inputVector[1]); // every occluder
   return 1;
 }
 

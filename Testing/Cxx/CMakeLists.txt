@@ -8,6 +8,7 @@ set(illustration_cxx_tests
   TestIllustrativeEffects
   TestLineDrawingWriter
   TestLineStyles
+  TestPieces
   TestRealMeshes
   TestSphereBehindBox)
 

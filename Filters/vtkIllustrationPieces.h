@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkIllustrationPieces.h
+ * @brief  How the line filters take part in VTK's streaming by pieces.
+ *
+ * Paths are the unit of a piece: vtkFeatureLineChainer reads the whole scene and keeps
+ * the paths whose PathId modulo the number of pieces is the piece number (so PathId
+ * and PathParameter are those of the whole drawing); the filters after it process the
+ * piece they are given, and read occluders and surfaces whole, since visibility needs
+ * every surface. vtkFeatureLineExtractor always produces the whole scene. Not wrapped.
+ */
+#ifndef vtkIllustrationPieces_h
+#define vtkIllustrationPieces_h
+
+#include "vtkAlgorithm.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+namespace vtkIllustration
+{
+/// Ask an input for everything (piece 0 of 1, no ghosts).
+inline void RequestWholeInput(vtkInformationVector* inputs)
+{
+  for (int i = 0; i < inputs->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* in = inputs->GetInformationObject(i);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+}
+
+/// Ask an input for the piece the output was asked for.
+inline void RequestSamePiece(vtkInformationVector* inputs, vtkInformation* out)
+{
+  const int piece = out->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    ? out->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    : 0;
+  const int pieces = out->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? out->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  for (int i = 0; i < inputs->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* in = inputs->GetInformationObject(i);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), piece);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), pieces);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+}
+
+/// The piece an output was asked for: (piece, number of pieces).
+inline void RequestedPiece(vtkInformation* out, int& piece, int& pieces)
+{
+  piece = out->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    ? out->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    : 0;
+  pieces = out->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? out->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  if (pieces < 1 || piece < 0 || piece >= pieces)
+  {
+    piece = 0;
+    pieces = 1;
+  }
+}
+
+/// Declare that an output can produce any piece.
+inline void CanHandlePieces(vtkInformationVector* outputs)
+{
+  for (int i = 0; i < outputs->GetNumberOfInformationObjects(); ++i)
+  {
+    outputs->GetInformationObject(i)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  }
+}
+}
+
+#endif
