@@ -57,7 +57,46 @@ struct RayContext
   int NumHits = 0;
   float Hits[64];
   float MergeDistance = 0.f;
+  // The ray in double precision and the triangles, to confirm Embree's float hits.
+  const float* Vertices = nullptr;
+  const unsigned int* Indices = nullptr;
+  double Org[3], Dir[3];
+  double TNear = 0, TFar = 0;
 };
+
+// Does the double-precision ray of `rc` cross triangle `prim` in (TNear, TFar)? Embree
+// works in float: where a line runs along a silhouette the ray grazes the neighbouring
+// faces, and float rounding can report hits that are not there.
+bool ExactHit(const RayContext* rc, unsigned int prim, double& t)
+{
+  const unsigned int* tri = rc->Indices + 3 * static_cast<size_t>(prim);
+  double a[3], e1[3], e2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    a[k] = rc->Vertices[3 * static_cast<size_t>(tri[0]) + k];
+    e1[k] = rc->Vertices[3 * static_cast<size_t>(tri[1]) + k] - a[k];
+    e2[k] = rc->Vertices[3 * static_cast<size_t>(tri[2]) + k] - a[k];
+  }
+  const double* d = rc->Dir;
+  const double h[3] = { d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2], d[0] * e2[1] - d[1] * e2[0] };
+  const double det = e1[0] * h[0] + e1[1] * h[1] + e1[2] * h[2];
+  if (det == 0.0)
+  {
+    return false;
+  }
+  const double inv = 1.0 / det;
+  const double s[3] = { rc->Org[0] - a[0], rc->Org[1] - a[1], rc->Org[2] - a[2] };
+  const double u = inv * (s[0] * h[0] + s[1] * h[1] + s[2] * h[2]);
+  const double q[3] = { s[1] * e1[2] - s[2] * e1[1], s[2] * e1[0] - s[0] * e1[2], s[0] * e1[1] - s[1] * e1[0] };
+  const double v = inv * (d[0] * q[0] + d[1] * q[1] + d[2] * q[2]);
+  const double eps = 1e-9; // keeps rays through shared edges and vertices
+  if (u < -eps || v < -eps || u + v > 1.0 + eps)
+  {
+    return false;
+  }
+  t = inv * (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]);
+  return t > rc->TNear && t < rc->TFar;
+}
 
 void RayFilter(const RTCFilterFunctionNArguments* args)
 {
@@ -79,11 +118,17 @@ void RayFilter(const RTCFilterFunctionNArguments* args)
       args->valid[i] = 0;
       continue;
     }
+    double exact = 0.0;
+    if (rc->Vertices && !ExactHit(rc, prim, exact))
+    {
+      args->valid[i] = 0;
+      continue;
+    }
     if (rc->Count)
     {
       // Keep traversing: record the hit and reject it. A ray through a shared edge
       // reports both triangles at the same distance: count them once.
-      const float t = RTCRayN_tfar(args->ray, args->N, i);
+      const float t = rc->Vertices ? static_cast<float>(exact) : RTCRayN_tfar(args->ray, args->N, i);
       bool seen = false;
       for (int k = 0; k < rc->NumHits && !seen; ++k)
       {
@@ -260,6 +305,8 @@ struct vtkLineVisibilityFilter::Internals
   uint64_t Fingerprint = 0;
   double Diagonal = 1.0;
   vtkIdType NumTriangles = 0;
+  const float* Vertices = nullptr; // owned by the Embree geometry (alive with Scene)
+  const unsigned int* Indices = nullptr;
 
   ~Internals() { this->Release(); }
   void Release()
@@ -269,6 +316,8 @@ struct vtkLineVisibilityFilter::Internals
       rtcReleaseScene(this->Scene);
       this->Scene = nullptr;
     }
+    this->Vertices = nullptr;
+    this->Indices = nullptr;
     if (this->Device)
     {
       rtcReleaseDevice(this->Device);
@@ -464,6 +513,8 @@ int vtkLineVisibilityFilter::RequestData(
         tOffset += leaf->GetNumberOfPolys();
       }
       v[3 * numVerts] = 0.f;
+      impl.Vertices = v;
+      impl.Indices = idx;
       rtcSetGeometryBuildQuality(geom, quality);
       rtcCommitGeometry(geom);
       rtcAttachGeometry(impl.Scene, geom);
@@ -540,6 +591,15 @@ int vtkLineVisibilityFilter::RequestData(
     }
     rc.Count = countQI;
     rc.MergeDistance = merge;
+    rc.Vertices = impl.Vertices;
+    rc.Indices = impl.Indices;
+    for (int k = 0; k < 3; ++k)
+    {
+      rc.Org[k] = p[k];
+      rc.Dir[k] = dir[k];
+    }
+    rc.TNear = tnear;
+    rc.TFar = std::isfinite(dist) ? dist : HUGE_VAL;
     RTCRayHit rh;
     rh.ray.org_x = static_cast<float>(p[0]);
     rh.ray.org_y = static_cast<float>(p[1]);

@@ -10,7 +10,8 @@ set(illustration_cxx_tests
   TestLineStyles
   TestPieces
   TestRealMeshes
-  TestSphereBehindBox)
+  TestSphereBehindBox
+  TestVisibilityOracle)
 
 foreach (name IN LISTS illustration_cxx_tests)
   add_executable(${name} ${name}.cxx)
