@@ -32,8 +32,44 @@ vtkIllustrativeEffect::vtkIllustrativeEffect()
 vtkIllustrativeEffect::~vtkIllustrativeEffect()
 {
   this->SetName(nullptr);
-  this->SetAttribute(nullptr);
   this->SetTransferFunction(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrativeEffect::SetAttribute(const char* name)
+{
+  std::vector<std::string> next;
+  if (name && *name)
+  {
+    next.emplace_back(name);
+  }
+  if (next != this->Attributes)
+  {
+    this->Attributes.swap(next);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrativeEffect::AddAttribute(const char* name)
+{
+  if (name && *name && std::find(this->Attributes.begin(), this->Attributes.end(), name) == this->Attributes.end())
+  {
+    this->Attributes.emplace_back(name);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrativeEffect::GetAttribute() const
+{
+  return this->Attributes.empty() ? nullptr : this->Attributes[0].c_str();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrativeEffect::GetAttributeName(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->Attributes.size()) ? this->Attributes[i].c_str() : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -325,17 +361,15 @@ bool vtkIllustrativeEffect::ProjectedRange(const PrepareContext& context, const 
 //------------------------------------------------------------------------------
 void vtkIllustrativeEffect::GetDrivenAttributes(std::set<std::string>& attributes) const
 {
-  if (this->Attribute && *this->Attribute)
-  {
-    attributes.insert(this->Attribute);
-  }
+  attributes.insert(this->Attributes.begin(), this->Attributes.end());
 }
 
 //------------------------------------------------------------------------------
 bool vtkIllustrativeEffect::Evaluate(const std::string& attribute, int objectId, const double x[3],
   const double n[3], double& value) const
 {
-  if (!this->Attribute || attribute != this->Attribute || !this->InScope(objectId))
+  if (!this->InScope(objectId) ||
+    std::find(this->Attributes.begin(), this->Attributes.end(), attribute) == this->Attributes.end())
   {
     return false;
   }
@@ -348,7 +382,12 @@ void vtkIllustrativeEffect::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Name: " << (this->Name ? this->Name : "(none)") << "\n";
-  os << indent << "Attribute: " << (this->Attribute ? this->Attribute : "(none)") << "\n";
+  os << indent << "Attributes:";
+  for (const auto& a : this->Attributes)
+  {
+    os << " " << a;
+  }
+  os << "\n";
   os << indent << "Weight: " << this->Weight << "\n";
   os << indent << "TransferFunction: " << this->TransferFunction << "\n";
   os << indent << "Scope:";

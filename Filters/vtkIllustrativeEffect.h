@@ -62,10 +62,14 @@ public:
   ///@}
 
   ///@{
-  /// The attribute this effect drives. Default: "Width". Ignored by groups, which pass
-  /// on each attribute their children drive.
-  vtkSetStringMacro(Attribute);
-  vtkGetStringMacro(Attribute);
+  /// The attribute(s) this effect drives. SetAttribute makes `name` the only one,
+  /// AddAttribute adds another (the same influence drives each). Default: "Width".
+  /// Ignored by groups, which pass on each attribute their children drive.
+  void SetAttribute(const char* name);
+  void AddAttribute(const char* name);
+  const char* GetAttribute() const;
+  int GetNumberOfAttributes() const { return static_cast<int>(this->Attributes.size()); }
+  const char* GetAttributeName(int i) const;
   ///@}
 
   ///@{
@@ -138,7 +142,7 @@ protected:
   char* Name = nullptr;
   vtkPiecewiseFunction* TransferFunction = nullptr;
   double Weight = 1.0;
-  char* Attribute = nullptr;
+  std::vector<std::string> Attributes;
   std::vector<std::string> ScopeNames;
   std::vector<int> ScopeIds;
   std::string LastError;

@@ -664,12 +664,33 @@ vtkSmartPointer<vtkIllustrativeEffect> Effect(const json& j, const std::string& 
   }
   if (j.contains("attribute"))
   {
-    const std::string a = String(j["attribute"], path + ".attribute");
-    if (a.empty())
+    // One attribute, or several driven by the same influence.
+    const json& a = j["attribute"];
+    std::vector<std::string> names;
+    if (a.is_array())
     {
-      throw Failure(path + ".attribute", "must not be empty");
+      for (size_t i = 0; i < a.size(); ++i)
+      {
+        names.push_back(String(a[i], path + ".attribute[" + std::to_string(i) + "]"));
+      }
     }
-    effect->SetAttribute(a.c_str());
+    else
+    {
+      names.push_back(String(a, path + ".attribute"));
+    }
+    if (names.empty())
+    {
+      throw Failure(path + ".attribute", "must name at least one attribute");
+    }
+    effect->SetAttribute(nullptr);
+    for (const std::string& n : names)
+    {
+      if (n.empty())
+      {
+        throw Failure(path + ".attribute", "must not be empty");
+      }
+      effect->AddAttribute(n.c_str());
+    }
   }
   if (j.contains("weight"))
   {

@@ -340,6 +340,27 @@ int main()
     CHECK_NEAR(saturation->GetComponent(3, 0), 1.0, 1e-6);
     CHECK_NEAR(saturation->GetComponent(0, 0), 0.15, 1e-6); // "left": out of scope
 
+    // One effect can drive several attributes with the same influence.
+    {
+      vtkNew<vtkPlaneSweepEffect> both;
+      both->SetDirection(0, 0, 1);
+      both->SetSegment(0, 10);
+      both->AddAttribute("Opacity");
+      CHECK_EQ(both->GetNumberOfAttributes(), 2);
+      vtkNew<vtkIllustrativeEffectFilter> f2;
+      f2->SetInputData(two);
+      f2->SetEffect(both);
+      f2->Update();
+      vtkDataArray* w2 = f2->GetOutput()->GetPointData()->GetArray("Width");
+      vtkDataArray* o2 = f2->GetOutput()->GetPointData()->GetArray("Opacity");
+      CHECK(w2 && o2);
+      if (w2 && o2)
+      {
+        CHECK_NEAR(w2->GetComponent(1, 0), 0.3 + 2.7 * 0.5, 1e-6);
+        CHECK_NEAR(o2->GetComponent(1, 0), 0.15 + 0.85 * 0.5, 1e-6);
+      }
+    }
+
     // Colour through a transfer function.
     vtkNew<vtkColorTransferFunction> ctf;
     ctf->AddRGBPoint(0, 0, 0, 1);
