@@ -87,6 +87,8 @@ struct ResolvedObject
 {
   vtkLineStyle* Style;
   double Width, Saturation, Randomness;
+  vtkLineStyle* MorphTarget;
+  double MorphWeight;
 };
 }
 
@@ -150,6 +152,16 @@ void vtkLineStyleFilter::SetObjectRandomness(const char* object, double e0)
   }
 }
 
+void vtkLineStyleFilter::SetObjectMorph(const char* object, vtkLineStyle* target, double weight)
+{
+  if (object)
+  {
+    this->Objects[object].MorphTarget = target;
+    this->Objects[object].MorphWeight = std::min(1.0, std::max(0.0, weight));
+    this->Modified();
+  }
+}
+
 void vtkLineStyleFilter::RemoveAllObjectSettings()
 {
   if (!this->Objects.empty())
@@ -180,6 +192,10 @@ vtkMTimeType vtkLineStyleFilter::GetMTime()
     if (kv.second.Style)
     {
       t = std::max(t, kv.second.Style->GetMTime());
+    }
+    if (kv.second.MorphTarget)
+    {
+      t = std::max(t, kv.second.MorphTarget->GetMTime());
     }
   }
   return t;
@@ -254,7 +270,7 @@ int vtkLineStyleFilter::RequestData(
     {
       return it->second;
     }
-    ResolvedObject r{ nullptr, -1, -1, -1 };
+    ResolvedObject r{ nullptr, -1, -1, -1, nullptr, -1 };
     std::string key = names && object >= 0 && object < names->GetNumberOfValues()
       ? std::string(names->GetValue(object))
       : std::to_string(object);
@@ -287,6 +303,11 @@ int vtkLineStyleFilter::RequestData(
       if (r.Randomness < 0 && s.Randomness >= 0)
       {
         r.Randomness = s.Randomness;
+      }
+      if (!r.MorphTarget && s.MorphTarget)
+      {
+        r.MorphTarget = s.MorphTarget;
+        r.MorphWeight = s.MorphWeight;
       }
       key = parent ? parent : "";
     }
@@ -359,6 +380,49 @@ int vtkLineStyleFilter::RequestData(
     resolve(kv.second);
   }
 
+  // ---- Style morphing: one morphed style per object and weight (1/64 steps).
+  vtkDataArray* morphP = pd->GetArray("StyleMorph");
+  std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>> morphs;
+  std::map<int, vtkLineStyle*> pathStyle;
+  for (const auto& kv : paths)
+  {
+    const int path = kv.first;
+    const ResolvedObject& ro = resolved.at(pathObject.at(path));
+    if (!ro.MorphTarget)
+    {
+      pathStyle[path] = ro.Style;
+      continue;
+    }
+    double w = ro.MorphWeight;
+    if (morphP)
+    {
+      double sum = 0;
+      long count = 0;
+      for (const auto& piece : kv.second)
+      {
+        for (vtkIdType id : piece.Ids)
+        {
+          sum += morphP->GetComponent(id, 0);
+          ++count;
+        }
+      }
+      w = count ? sum / count : w;
+    }
+    const int level = static_cast<int>(std::lround(std::min(1.0, std::max(0.0, w)) * 64));
+    auto& m = morphs[{ pathObject.at(path), level }];
+    if (!m)
+    {
+      m = vtk::TakeSmartPointer(vtkLineStyle::Morph(ro.Style, ro.MorphTarget, level / 64.0));
+      if (!m)
+      {
+        vtkErrorMacro(<< "Cannot morph the style of object " << pathObject.at(path) << ": "
+                      << vtkLineStyle::GetLastMorphError() << ".");
+        return 0;
+      }
+    }
+    pathStyle[path] = m;
+  }
+
   const vtkIllustration::Projection proj(this->Camera, W, H);
   const double ppw = PixelsPerWorldUnit(this->Camera, H);
   const double step = this->SampleSpacing / ppw;
@@ -381,7 +445,7 @@ int vtkLineStyleFilter::RequestData(
       const bool closed = pathClosed.at(path);
       const int object = pathObject.at(path);
       const ResolvedObject& ro = resolved.at(object);
-      vtkLineStyle* style = ro.Style;
+      vtkLineStyle* style = pathStyle.at(path);
       if (!(L > 0) || ro.Width <= 0)
       {
         continue; // a point-like path, or an object drawn with width 0

@@ -23,7 +23,9 @@
  * vertices and path ends pseudo-randomly, seeded by object, path, stroke and Frame.
  * Effects can drive style parameters point by point: a Width array is the base width,
  * Saturation and Color pass through, and a Randomness point array (output units)
- * replaces the object's randomness e0 along the path.
+ * replaces the object's randomness e0 along the path; a StyleMorph point array sets
+ * the morph weight of objects that have a morph target (its mean over each path: the
+ * style of a path is one morph, computed at 1/64 steps of the weight).
  *
  * Output: stroke polylines in image coordinates (x right, y down, z = 0, pixels of
  * ImageSize), with point arrays PathId, StrokeIndex, ObjectId, Visible, Width, Color,
@@ -81,6 +83,9 @@ public:
   void SetObjectWidth(const char* object, double factor);
   void SetObjectSaturation(const char* object, double factor);
   void SetObjectRandomness(const char* object, double e0);
+  /// Style morphing: draw the object in its style morphed towards `target` by `weight`
+  /// in [0, 1] (vtkLineStyle::Morph; both styles must share their interpolation).
+  void SetObjectMorph(const char* object, vtkLineStyle* target, double weight);
   void RemoveAllObjectSettings();
   ///@}
 
@@ -125,6 +130,8 @@ protected:
     double Width = -1;      // < 0: inherit
     double Saturation = -1; // < 0: inherit
     double Randomness = -1; // < 0: inherit
+    vtkSmartPointer<vtkLineStyle> MorphTarget;
+    double MorphWeight = -1; // < 0: inherit
   };
 
   vtkCamera* Camera = nullptr;

@@ -878,9 +878,19 @@ bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes,
       for (auto it = ob.begin(); it != ob.end(); ++it)
       {
         const std::string p = "objects." + it.key();
-        Keys(it.value(), p, { "parent", "width", "saturation", "randomness" });
+        Keys(it.value(), p, { "parent", "width", "saturation", "randomness", "morph_to", "morph_weight" });
         const json& o = it.value();
-        found |= o.contains("width") || o.contains("saturation") || o.contains("randomness");
+        found |= o.contains("width") || o.contains("saturation") || o.contains("randomness") ||
+          o.contains("morph_to");
+        if (o.contains("morph_to"))
+        {
+          const double w = o.contains("morph_weight") ? Number(o["morph_weight"], p + ".morph_weight", 0, 1) : 0.0;
+          strokes->SetObjectMorph(it.key().c_str(), Style(o["morph_to"], p + ".morph_to"), w);
+        }
+        else if (o.contains("morph_weight"))
+        {
+          throw Failure(p + ".morph_weight", "needs a \"morph_to\" style");
+        }
         if (o.contains("parent"))
         {
           if (!hierarchy->SetParent(it.key().c_str(), String(o["parent"], p + ".parent").c_str()))

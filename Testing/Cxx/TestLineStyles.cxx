@@ -361,6 +361,59 @@ int main()
     CHECK_EQ(test::CountCells(out, "ObjectId")[2], 1);
   }
 
+  // ---- Style morphing per object, and driven by an effect (StyleMorph).
+  {
+    auto lines = Lines({ Segment(-8, 1, 8, 1, 24) }, { 0 }, { "part" });
+    StylePipeline p(lines, nothing, cam);
+    auto sketchy = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("sketchy"));
+    vtkNew<vtkLineStyle> calm;
+    calm->SetInterpolation(vtkLineStyle::CHORDAL_SPLINE);
+    calm->AddControlVertex(0.0, 0.0);
+    calm->SetNumberOfStrokes(3);
+    auto coords = [&](vtkPolyData* out) {
+      std::vector<double> v;
+      for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+      {
+        double x[3];
+        out->GetPoint(i, x);
+        v.push_back(x[0]);
+        v.push_back(x[1]);
+      }
+      return v;
+    };
+    p.Strokes->SetDefaultStyle(calm);
+    const auto calmStrokes = coords(p.Run());
+    p.Strokes->SetDefaultStyle(sketchy);
+    const auto sketchyStrokes = coords(p.Run());
+    p.Strokes->SetDefaultStyle(calm);
+    p.Strokes->SetObjectMorph("part", sketchy, 0.0);
+    CHECK(coords(p.Run()) == calmStrokes);
+    p.Strokes->SetObjectMorph("part", sketchy, 1.0);
+    CHECK(coords(p.Run()) == sketchyStrokes);
+    p.Strokes->SetObjectMorph("part", sketchy, 0.5);
+    const auto halfway = coords(p.Run());
+    CHECK(halfway != calmStrokes && halfway != sketchyStrokes);
+    // An effect drives the weight: StyleMorph = 1 everywhere gives the target.
+    vtkNew<vtkSphereEffect> everywhere;
+    everywhere->SetAttribute("StyleMorph");
+    everywhere->SetRadius(1000);
+    vtkNew<vtkPiecewiseFunction> one;
+    one->AddPoint(0, 1);
+    one->AddPoint(1, 1);
+    everywhere->SetTransferFunction(one);
+    vtkNew<vtkIllustrativeEffectFilter> effects;
+    effects->SetInputConnection(p.Visibility->GetOutputPort());
+    effects->SetEffect(everywhere);
+    p.Strokes->SetInputConnection(effects->GetOutputPort());
+    CHECK(coords(p.Run()) == sketchyStrokes);
+    // Styles of different interpolations cannot morph: a clear error, no strokes.
+    vtkNew<vtkLineStyle> poly;
+    p.Strokes->SetObjectMorph("part", poly, 0.5);
+    p.Strokes->GlobalWarningDisplayOff();
+    CHECK_EQ(p.Run()->GetNumberOfLines(), 0);
+    p.Strokes->GlobalWarningDisplayOn();
+  }
+
   // ---- A closed path has no seam.
   {
     std::vector<std::array<double, 3>> circle;

@@ -179,8 +179,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check("#333399" in open(f0).read(), "style colour in the SVG")
     # Per-object styles and settings in a scene file, with --split-parts.
     scene = os.path.join(tmp, "scene.json")
-    json.dump({"version": 1, "styles": {"foot_bones_26/part 15": "calligraphic"},
-               "objects": {"foot_bones_26/part 3": {"width": 0}}}, open(scene, "w"))
+    json.dump({"version": 1, "styles": {"foot_bones_26/part 15": "calligraphic",
+                                        "foot_bones_26/part 9": {"base": "clean",
+                                                                 "interpolation": "chordal_spline"}},
+               "objects": {"foot_bones_26/part 3": {"width": 0},
+                           "foot_bones_26/part 9": {"morph_to": "sketchy", "morph_weight": 0.7}}},
+              open(scene, "w"))
     parts_svg = os.path.join(tmp, "parts.svg")
     rc, _, stderr = run("render", EXAMPLE, "--split-parts", "-o", parts_svg, "--effects", scene,
                         "--quiet")
