@@ -22,6 +22,11 @@
  * | Normals           | point, cell  | float x 3       | surface normal beside the line               |
  * | ObjectNames       | field        | string          | name of each object, indexed by ObjectId     |
  * | Width, Saturation, Opacity, Color | point | float | drawing attributes read by the exporters     |
+ * | Randomness        | point        | float           | style randomness e0 (output units), by effect |
+ * | StyleMorph        | point        | float           | style morph weight in [0,1], by effect       |
+ * | StrokeIndex       | point, cell  | int             | stroke of a multi-stroke style               |
+ * | LineEnd           | cell         | unsigned char   | vtkLineStyle::LineEnds of a stroke           |
+ * | ImageSpace        | field        | int             | 1: points are image coordinates (strokes)    |
  */
 #ifndef vtkIllustrationArrayNames_h
 #define vtkIllustrationArrayNames_h
@@ -45,6 +50,11 @@ constexpr const char* WidthArray = "Width";
 constexpr const char* SaturationArray = "Saturation";
 constexpr const char* OpacityArray = "Opacity";
 constexpr const char* ColorArray = "Color";
+constexpr const char* RandomnessArray = "Randomness";
+constexpr const char* StyleMorphArray = "StyleMorph";
+constexpr const char* StrokeIndexArray = "StrokeIndex";
+constexpr const char* LineEndArray = "LineEnd";
+constexpr const char* ImageSpaceArray = "ImageSpace";
 }
 
 #endif

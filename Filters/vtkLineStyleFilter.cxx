@@ -259,7 +259,7 @@ int vtkLineStyleFilter::RequestData(
   }
   const double colorScale = colorP && colorP->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
   // An effect may drive the randomness point by point (output units).
-  vtkDataArray* randomP = pd->GetArray("Randomness");
+  vtkDataArray* randomP = pd->GetArray(vtkIllustration::RandomnessArray);
   auto* names = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray));
 
   // ---- Per-object settings, resolved through the hierarchy.
@@ -381,7 +381,7 @@ int vtkLineStyleFilter::RequestData(
   }
 
   // ---- Style morphing: one morphed style per object and weight (1/64 steps).
-  vtkDataArray* morphP = pd->GetArray("StyleMorph");
+  vtkDataArray* morphP = pd->GetArray(vtkIllustration::StyleMorphArray);
   std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>> morphs;
   std::map<int, vtkLineStyle*> pathStyle;
   for (const auto& kv : paths)
@@ -737,12 +737,12 @@ int vtkLineStyleFilter::RequestData(
   vtkNew<vtkCellArray> cells;
   vtkNew<vtkIntArray> pathP, strokeP, objP, pathC, strokeC, objC;
   vtkNew<vtkUnsignedCharArray> visP, visC, endC;
-  endC->SetName("LineEnd");
+  endC->SetName(vtkIllustration::LineEndArray);
   vtkNew<vtkFloatArray> widthO, satO, opO, colorO;
   pathP->SetName(vtkIllustration::PathIdArray);
   pathC->SetName(vtkIllustration::PathIdArray);
-  strokeP->SetName("StrokeIndex");
-  strokeC->SetName("StrokeIndex");
+  strokeP->SetName(vtkIllustration::StrokeIndexArray);
+  strokeC->SetName(vtkIllustration::StrokeIndexArray);
   objP->SetName(vtkIllustration::ObjectIdArray);
   objC->SetName(vtkIllustration::ObjectIdArray);
   visP->SetName(vtkIllustration::VisibleArray);
@@ -800,7 +800,7 @@ int vtkLineStyleFilter::RequestData(
   ocd->AddArray(endC);
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkNew<vtkIntArray> imageSpace;
-  imageSpace->SetName("ImageSpace");
+  imageSpace->SetName(vtkIllustration::ImageSpaceArray);
   imageSpace->InsertNextValue(1);
   output->GetFieldData()->AddArray(imageSpace);
   vtkNew<vtkIntArray> size;

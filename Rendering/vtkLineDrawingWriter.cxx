@@ -476,7 +476,7 @@ void vtkLineDrawingWriter::WriteData()
     return;
   }
   // Strokes of vtkLineStyleFilter are already in image coordinates.
-  vtkDataArray* imageSpaceFlag = input->GetFieldData()->GetArray("ImageSpace");
+  vtkDataArray* imageSpaceFlag = input->GetFieldData()->GetArray(vtkIllustration::ImageSpaceArray);
   const bool imageSpace = imageSpaceFlag && imageSpaceFlag->GetNumberOfTuples() > 0 &&
     imageSpaceFlag->GetComponent(0, 0) != 0;
   const std::string why = imageSpace ? std::string() : vtkIllustration::Projection::Validate(this->Camera);
@@ -498,7 +498,7 @@ void vtkLineDrawingWriter::WriteData()
   {
     proj.Set(this->Camera, W, H);
   }
-  vtkDataArray* lineEndC = input->GetCellData()->GetArray("LineEnd");
+  vtkDataArray* lineEndC = input->GetCellData()->GetArray(vtkIllustration::LineEndArray);
   vtkPointData* pd = input->GetPointData();
   vtkCellData* cd = input->GetCellData();
   vtkDataArray* visibleP = pd->GetArray(vtkIllustration::VisibleArray);
