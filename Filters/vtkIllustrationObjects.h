@@ -12,6 +12,7 @@
 #ifndef vtkIllustrationObjects_h
 #define vtkIllustrationObjects_h
 
+#include "vtkAlgorithm.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkInformation.h"
@@ -99,6 +100,14 @@ inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneO
     }
   }
 }
+}
+
+/// Input port information for a scene: a vtkPolyData or a composite data set of them.
+inline void AcceptScene(vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
 }
 
 /// Append the objects of `obj` to `out`; unnamed ones get `fallback` (or "object N").

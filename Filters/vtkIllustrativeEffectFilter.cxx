@@ -2,6 +2,7 @@
 #include "vtkIllustrativeEffectFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationObjects.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrativeEffect.h"
 #include "vtkIllustrationObjectHierarchy.h"
@@ -124,9 +125,7 @@ int vtkIllustrativeEffectFilter::FillInputPortInformation(int port, vtkInformati
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
     return 1;
   }
-  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  vtkIllustration::AcceptScene(info);
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }

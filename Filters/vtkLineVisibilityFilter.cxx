@@ -2,6 +2,7 @@
 #include "vtkLineVisibilityFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationObjects.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
 
@@ -358,9 +359,7 @@ int vtkLineVisibilityFilter::FillInputPortInformation(int port, vtkInformation* 
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
     return 1;
   }
-  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  vtkIllustration::AcceptScene(info);
   return 1;
 }
 
