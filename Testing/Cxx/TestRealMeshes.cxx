@@ -21,6 +21,7 @@
 #include "vtkSphereSource.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <set>
@@ -272,7 +273,66 @@ int main()
     ex->Update();
     CHECK(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::CREASE] < creases60);
   }
-  // Suzanne: quads and triangles, 968 triangles after triangulation, 42 open edges.
+  // Fandisk cut in two by a label (which half of the box each face's centroid lies in):
+  // the border edges
+  // are exactly the edges between faces of different labels, counted independently.
+  {
+    auto fandisk = ReadPLY(data + "/meshes/fandisk.ply");
+    vtkNew<vtkIntArray> label;
+    label->SetName("Half");
+    std::map<std::pair<vtkIdType, vtkIdType>, std::vector<int>> edgeLabels;
+    double fb[6];
+    fandisk->GetBounds(fb);
+    const double midX = 0.5 * (fb[0] + fb[1]);
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (fandisk->GetPolys()->InitTraversal(); fandisk->GetPolys()->GetNextCell(n, ids);)
+    {
+      double cx = 0;
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        cx += fandisk->GetPoint(ids[k])[0] / n;
+      }
+      const int l = cx < midX ? 0 : 1;
+      label->InsertNextValue(l);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        edgeLabels[std::minmax(ids[k], ids[(k + 1) % n])].push_back(l);
+      }
+    }
+    fandisk->GetCellData()->AddArray(label);
+    int expected = 0;
+    for (const auto& kv : edgeLabels)
+    {
+      expected += kv.second.size() == 2 && kv.second[0] != kv.second[1];
+    }
+    vtkNew<vtkFeatureLineExtractor> ex;
+    ex->SetInputData(fandisk);
+    ex->ExtractContoursOff();
+    ex->ExtractCreasesOff();
+    ex->SetLabelArrayName("Half");
+    ex->Update();
+    CHECK(expected > 10);
+    CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BORDER], expected);
+  }
+  // Bunny: smooth contours are closed loops or end at the open base, on the silhouette.
+  {
+    auto bunny = ReadPLY(data + "/meshes/stanford_bunny.ply");
+    auto cam = FrontCamera(bunny);
+    vtkNew<vtkFeatureLineExtractor> ex;
+    ex->SetInputData(bunny);
+    ex->SetCamera(cam);
+    ex->ExtractSmoothContoursOn();
+    ex->Update();
+    auto types = test::CountCells(ex->GetOutput(), "EdgeType");
+    CHECK(types[vtkFeatureLineExtractor::SMOOTH_CONTOUR] > 500);
+    vtkNew<vtkFeatureLineChainer> ch;
+    ch->SetInputConnection(ex->GetOutputPort());
+    ch->Update();
+    CHECK(test::CountCells(ch->GetOutput(), "Closed")[1] > 5);
+  }
+  // Suzanne: quads and triangles, 968 triangles after triangulation, 42 open edges, and
+  // one edge of four faces (a repeated triangle in the file): non-manifold.
   {
     auto suzanne = ReadPLY(data + "/meshes/suzanne_quads.ply");
     vtkNew<vtkFeatureLineExtractor> ex;
@@ -281,6 +341,7 @@ int main()
     ex->Update();
     CHECK_EQ(ex->GetSurfaceOutput()->GetNumberOfPolys(), 968);
     CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BOUNDARY], 42);
+    CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::NON_MANIFOLD], 1);
   }
   // Foot bones: 26 closed bones, contours and hidden lines where bones overlap.
   {
