@@ -61,6 +61,7 @@ endforeach ()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 vtk_module_scan(
   MODULE_FILES

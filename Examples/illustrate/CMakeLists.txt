@@ -16,5 +16,6 @@ target_link_libraries(illustrate
     VTK::IOPLY
     VTK::IOXML
     VTK::RenderingCore
-    nlohmann_json::nlohmann_json)
+    nlohmann_json::nlohmann_json
+    TinyGLTF::TinyGLTF)
 install(TARGETS illustrate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -21,6 +21,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
 
 #include <algorithm>
 #include <array>
@@ -485,6 +486,49 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   }
   std::vector<vtkIllustration::SceneObject> objects;
   vtkIllustration::CollectObjects(cds, objects, base);
+  // vtkGLTFReader 9.1 names blocks Node_<i> and Mesh_<i>; the file has real names
+  // (anatomical structures, parts): read them with tinygltf and use them.
+  std::map<std::string, std::string> gltfNames;
+  if (ext == "gltf" || ext == "glb")
+  {
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(
+      [](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+        void*) { return true; },
+      nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool loaded = ext == "glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                                     : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (loaded)
+    {
+      for (size_t i = 0; i < model.meshes.size(); ++i)
+      {
+        if (!model.meshes[i].name.empty())
+        {
+          gltfNames["Mesh_" + std::to_string(i)] = model.meshes[i].name;
+        }
+      }
+      for (size_t i = 0; i < model.nodes.size(); ++i)
+      {
+        if (!model.nodes[i].name.empty())
+        {
+          gltfNames["Node_" + std::to_string(i)] = model.nodes[i].name;
+        }
+      }
+    }
+  }
+  for (auto& object : objects)
+  {
+    // "Mesh_3#2" keeps its suffix.
+    const size_t hash = object.Name.find('#');
+    const std::string stem = object.Name.substr(0, hash);
+    auto it = gltfNames.find(stem);
+    if (it != gltfNames.end())
+    {
+      object.Name = it->second + (hash == std::string::npos ? "" : object.Name.substr(hash));
+    }
+  }
   int added = 0;
   for (const auto& object : objects)
   {

@@ -87,6 +87,10 @@ with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, os.path.basename(mesh) + ".svg")
             rc, _, stderr = run("render", mesh, "-o", out, "--quiet")
             check(rc == 0 and os.path.getsize(out) > 1000, "renders " + mesh + " " + stderr)
+        # glTF objects carry the file's own mesh names (read with tinygltf).
+        text = open(os.path.join(tmp, os.path.basename(glb) + ".svg")).read()
+        check('inkscape:label="spl_brain_deep_structures_and_orbits/51_right_putamen"' in text,
+              "glTF mesh names as layer names")
         # Two objects from two files: one layer each.
         out = os.path.join(tmp, "two.svg")
         rc, _, _ = run("render", EXAMPLE, os.path.join(DATA, "anatomy", "femur_proximal.ply"),
