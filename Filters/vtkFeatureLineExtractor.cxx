@@ -232,8 +232,21 @@ void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts, vtkPo
 }
 }
 
+// The view-independent part of an execution, kept for the next one.
+struct vtkFeatureLineExtractor::Internals
+{
+  bool Valid = false;
+  std::vector<std::pair<vtkPolyData*, vtkMTimeType>> Key;
+  std::string Label;
+  Scene SceneData;
+  std::vector<Vec3> FaceNormals, VertexNormals;
+  std::vector<int> RowStart, VertexFaces;
+  vtkSmartPointer<vtkPolyData> Surface;
+};
+
 //------------------------------------------------------------------------------
 vtkFeatureLineExtractor::vtkFeatureLineExtractor()
+  : Impl(new Internals)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
@@ -242,6 +255,7 @@ vtkFeatureLineExtractor::vtkFeatureLineExtractor()
 //------------------------------------------------------------------------------
 vtkFeatureLineExtractor::~vtkFeatureLineExtractor()
 {
+  this->Impl.reset();
   this->SetCamera(nullptr);
   this->SetLabelArrayName(nullptr);
 }
@@ -323,8 +337,25 @@ int vtkFeatureLineExtractor::RequestData(
     projection.Set(this->Camera, 1, 1);
   }
 
+  // ---- The view-independent scene: reused when the inputs have not changed.
+  Internals& impl = *this->Impl;
+  std::vector<std::pair<vtkPolyData*, vtkMTimeType>> key;
+  for (const auto& leaf : leaves)
+  {
+    key.emplace_back(leaf.Data, leaf.Data->GetMTime());
+  }
+  const std::string label = this->LabelArrayName ? this->LabelArrayName : "";
+  const bool reuse = this->CacheScene && impl.Valid && impl.Key == key && impl.Label == label;
+  impl.Valid = false;
+  Scene& scene = impl.SceneData;
+  std::vector<Vec3>& faceNormals = impl.FaceNormals;
+  std::vector<int>& rowStart = impl.RowStart;
+  std::vector<int>& vertexFaces = impl.VertexFaces;
+  std::vector<Vec3>& vertexNormals = impl.VertexNormals;
+  if (!reuse)
+  {
+  scene = Scene();
   // ---- Weld exactly coincident points and triangulate every polygon.
-  Scene scene;
   {
     vtkIdType total = 0;
     for (const auto& leaf : leaves)
@@ -479,12 +510,12 @@ int vtkFeatureLineExtractor::RequestData(
                   << scene.Points.size() << " points; at most " << INT32_MAX / 4 << " each).");
     return 0;
   }
-  const int numPoints = static_cast<int>(scene.Points.size());
-  const int numTris = static_cast<int>(scene.Tris.size());
+  {
+    const int numPoints = static_cast<int>(scene.Points.size());
+    const int numTris = static_cast<int>(scene.Tris.size());
 
-  // ---- Face normals (unit) and facing.
-  std::vector<Vec3> faceNormals(static_cast<size_t>(numTris));
-  std::vector<unsigned char> front(static_cast<size_t>(numTris), 1);
+  // ---- Face normals (unit).
+  faceNormals.assign(static_cast<size_t>(numTris), Vec3{ 0, 0, 0 });
   vtkSMPTools::For(0, numTris, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
@@ -492,17 +523,11 @@ int vtkFeatureLineExtractor::RequestData(
       Vec3 n = Cross(Sub(scene.Points[t[1]], scene.Points[t[0]]), Sub(scene.Points[t[2]], scene.Points[t[0]]));
       double l = Norm(n);
       faceNormals[f] = { n[0] / l, n[1] / l, n[2] / l };
-      if (wantContours)
-      {
-        double dir[3], dist;
-        projection.TowardsViewer(scene.Points[t[0]].data(), dir, dist);
-        front[f] = Dot(faceNormals[f], { dir[0], dir[1], dir[2] }) > 0.0 ? 1 : 0;
-      }
     }
   });
 
   // ---- Vertex-to-face adjacency (compressed rows).
-  std::vector<int> rowStart(static_cast<size_t>(numPoints) + 1, 0);
+  rowStart.assign(static_cast<size_t>(numPoints) + 1, 0);
   for (const auto& t : scene.Tris)
   {
     ++rowStart[t[0] + 1];
@@ -513,7 +538,7 @@ int vtkFeatureLineExtractor::RequestData(
   {
     rowStart[i + 1] += rowStart[i];
   }
-  std::vector<int> vertexFaces(static_cast<size_t>(rowStart[numPoints]));
+  vertexFaces.assign(static_cast<size_t>(rowStart[numPoints]), 0);
   {
     std::vector<int> fill(rowStart.begin(), rowStart.end() - 1);
     for (int f = 0; f < numTris; ++f)
@@ -526,7 +551,7 @@ int vtkFeatureLineExtractor::RequestData(
   }
 
   // ---- Area-weighted vertex normals (a serial scatter: deterministic sums).
-  std::vector<Vec3> vertexNormals(static_cast<size_t>(numPoints), Vec3{ 0, 0, 0 });
+  vertexNormals.assign(static_cast<size_t>(numPoints), Vec3{ 0, 0, 0 });
   for (int f = 0; f < numTris; ++f)
   {
     const auto& t = scene.Tris[f];
@@ -547,6 +572,24 @@ int vtkFeatureLineExtractor::RequestData(
       s = l > 0 ? Vec3{ s[0] / l, s[1] / l, s[2] / l } : Vec3{ 0, 0, 0 };
     }
   });
+  }
+  }
+  const int numPoints = static_cast<int>(scene.Points.size());
+  const int numTris = static_cast<int>(scene.Tris.size());
+
+  // ---- Facing (depends on the view).
+  std::vector<unsigned char> front(static_cast<size_t>(numTris), 1);
+  if (wantContours)
+  {
+    vtkSMPTools::For(0, numTris, [&](int begin, int end) {
+      for (int f = begin; f < end; ++f)
+      {
+        double dir[3], dist;
+        projection.TowardsViewer(scene.Points[scene.Tris[f][0]].data(), dir, dist);
+        front[f] = Dot(faceNormals[f], { dir[0], dir[1], dir[2] }) > 0.0 ? 1 : 0;
+      }
+    });
+  }
   this->UpdateProgress(0.4);
   if (this->GetAbortExecute())
   {
@@ -851,7 +894,9 @@ int vtkFeatureLineExtractor::RequestData(
   lines->GetCellData()->SetNormals(normalArray);
   lines->GetFieldData()->AddArray(names);
 
-  // ---- Output 1: the welded, triangulated surface.
+  // ---- Output 1: the welded, triangulated surface (built once per scene).
+  if (!reuse || !impl.Surface)
+  {
   vtkNew<vtkFloatArray> surfCoords;
   surfCoords->SetNumberOfComponents(3);
   surfCoords->SetNumberOfTuples(numPoints);
@@ -902,11 +947,27 @@ int vtkFeatureLineExtractor::RequestData(
   offsets->SetValue(numTris, 3 * numTris);
   vtkNew<vtkCellArray> surfPolys;
   surfPolys->SetData(offsets, conn);
-  surface->SetPoints(surfPoints);
-  surface->SetPolys(surfPolys);
-  surface->GetCellData()->AddArray(surfObject);
-  surface->GetPointData()->SetNormals(surfNormals);
-  surface->GetFieldData()->AddArray(names);
+  impl.Surface = vtkSmartPointer<vtkPolyData>::New();
+  impl.Surface->SetPoints(surfPoints);
+  impl.Surface->SetPolys(surfPolys);
+  impl.Surface->GetCellData()->AddArray(surfObject);
+  impl.Surface->GetPointData()->SetNormals(surfNormals);
+  impl.Surface->GetFieldData()->AddArray(names);
+  }
+  surface->ShallowCopy(impl.Surface);
+  impl.Key = key;
+  impl.Label = label;
+  impl.Valid = this->CacheScene;
+  if (!this->CacheScene)
+  {
+    // Free what a later execution will not reuse.
+    impl.SceneData = Scene();
+    impl.FaceNormals.clear();
+    impl.VertexNormals.clear();
+    impl.RowStart.clear();
+    impl.VertexFaces.clear();
+    impl.Surface = nullptr;
+  }
 
   this->UpdateProgress(1.0);
   return 1;

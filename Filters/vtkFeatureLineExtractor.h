@@ -43,6 +43,8 @@
 #include "vtkIllustrationFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class vtkCamera;
 
 class VTKILLUSTRATIONFILTERS_EXPORT vtkFeatureLineExtractor : public vtkPolyDataAlgorithm
@@ -128,6 +130,15 @@ public:
   vtkGetStringMacro(LabelArrayName);
   ///@}
 
+  ///@{
+  /// Keep the welded, triangulated scene between executions while the inputs and the
+  /// label array do not change, so that a camera move only redoes what depends on the
+  /// view (facing, contours). Costs memory of the order of the input. Default: on.
+  vtkSetMacro(CacheScene, bool);
+  vtkGetMacro(CacheScene, bool);
+  vtkBooleanMacro(CacheScene, bool);
+  ///@}
+
   /// Includes the camera's modification time.
   vtkMTimeType GetMTime() override;
 
@@ -151,8 +162,12 @@ protected:
   bool ExtractCreases = true;
   double CreaseAngle = 60.0;
   char* LabelArrayName = nullptr;
+  bool CacheScene = true;
 
 private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+
   vtkFeatureLineExtractor(const vtkFeatureLineExtractor&) = delete;
   void operator=(const vtkFeatureLineExtractor&) = delete;
 };

@@ -217,6 +217,55 @@ int main()
     CHECK(test::Length(out, 0) > 0);
     CHECK_EQ(p.Extractor->GetSurfaceOutput()->GetNumberOfPolys(), 69451);
   }
+  // The scene cache: after a camera move, a cached extractor gives what a fresh one gives;
+  // a changed input is not served from the cache.
+  {
+    auto bunny = ReadPLY(data + "/meshes/stanford_bunny.ply");
+    auto cam = FrontCamera(bunny);
+    vtkNew<vtkFeatureLineExtractor> cached;
+    cached->SetInputData(bunny);
+    cached->SetCamera(cam);
+    cached->Update();
+    cam->Azimuth(25);
+    cached->Update();
+    vtkNew<vtkFeatureLineExtractor> fresh;
+    fresh->SetInputData(bunny);
+    fresh->SetCamera(cam);
+    fresh->CacheSceneOff();
+    fresh->Update();
+    auto same = [](vtkPolyData* a, vtkPolyData* b) {
+      if (a->GetNumberOfPoints() != b->GetNumberOfPoints() || a->GetNumberOfCells() != b->GetNumberOfCells())
+      {
+        return false;
+      }
+      for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+      {
+        double x[3], y[3];
+        a->GetPoint(i, x);
+        b->GetPoint(i, y);
+        if (x[0] != y[0] || x[1] != y[1] || x[2] != y[2])
+        {
+          return false;
+        }
+      }
+      return true;
+    };
+    CHECK(same(cached->GetOutput(), fresh->GetOutput()));
+    CHECK(same(cached->GetSurfaceOutput(), fresh->GetSurfaceOutput()));
+    vtkNew<vtkPolyData> moved;
+    moved->DeepCopy(bunny);
+    cached->SetInputData(moved);
+    cached->Update();
+    double x[3];
+    moved->GetPoint(0, x);
+    x[1] += 0.01;
+    moved->GetPoints()->SetPoint(0, x);
+    moved->Modified();
+    cached->Update();
+    double y[3];
+    cached->GetSurfaceOutput()->GetPoint(0, y);
+    CHECK_NEAR(y[1], x[1], 1e-6);
+  }
   // Teapot: 1036 open edges in the file, but its patches meet at bit-identical points:
   // welding closes those seams. The remaining boundary edges equal an independent count
   // of edges used by one face after merging equal positions.
