@@ -511,6 +511,7 @@ int main(int argc, char* argv[])
   extractor->SetInputData(scene);
   extractor->SetCamera(camera);
   extractor->SetCreaseAngle(crease);
+  extractor->CacheSceneOff(); // one frame: free the welded scene once the lines exist
   extractor->SetExtractContours(contours);
   extractor->SetExtractSmoothContours(smooth);
   extractor->SetExtractCreases(creases);
