@@ -44,6 +44,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -201,6 +202,15 @@ int main(int argc, char* argv[])
   long threads = 0;
   bool quiet = false, parallel = false, smooth = false, splitParts = false, contours = true, creases = true,
        boundaries = true, borders = true;
+  // Options that take a string: where it goes, and what it is.
+  const std::map<std::string, std::pair<std::string*, const char*>> stringOptions = {
+    { "-o", { &output, "a file name" } }, { "--output", { &output, "a file name" } },
+    { "--view", { &view, "a view name" } }, { "--camera", { &cameraFile, "a file name" } },
+    { "--effects", { &effectsFile, "a file name" } },
+    { "--style", { &styleName, "a style name or file" } },
+    { "--strokes", { &strokesFile, "a file name" } }, { "--lines", { &linesFile, "a file name" } },
+    { "--stats", { &statsFile, "a file name" } }, { "--label-array", { &labelArray, "a name" } }
+  };
   for (size_t i = 1; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -213,31 +223,19 @@ int main(int argc, char* argv[])
       return true;
     };
     std::string v;
+    const auto option = stringOptions.find(a);
+    if (option != stringOptions.end())
+    {
+      if (!value(*option->second.first))
+      {
+        return UsageError(a + " needs " + option->second.second);
+      }
+      continue;
+    }
     if (a == "-h" || a == "--help")
     {
       Usage(std::cout);
       return 0;
-    }
-    else if (a == "-o" || a == "--output")
-    {
-      if (!value(output))
-      {
-        return UsageError(a + " needs a file name");
-      }
-    }
-    else if (a == "--view")
-    {
-      if (!value(view))
-      {
-        return UsageError("--view needs a name");
-      }
-    }
-    else if (a == "--camera")
-    {
-      if (!value(cameraFile))
-      {
-        return UsageError("--camera needs a file name");
-      }
     }
     else if (a == "--size")
     {
@@ -283,53 +281,11 @@ int main(int argc, char* argv[])
         return UsageError("--hidden must be omit, dashed or faint");
       }
     }
-    else if (a == "--effects")
-    {
-      if (!value(effectsFile))
-      {
-        return UsageError("--effects needs a file name");
-      }
-    }
-    else if (a == "--style")
-    {
-      if (!value(styleName))
-      {
-        return UsageError("--style needs a style name or file");
-      }
-    }
-    else if (a == "--strokes")
-    {
-      if (!value(strokesFile))
-      {
-        return UsageError("--strokes needs a file name");
-      }
-    }
     else if (a == "--frame")
     {
       if (!value(v) || !ParseInt(v, frame) || frame < 0 || frame > 100000000)
       {
         return UsageError("--frame must be a whole number from 0");
-      }
-    }
-    else if (a == "--lines")
-    {
-      if (!value(linesFile))
-      {
-        return UsageError("--lines needs a file name");
-      }
-    }
-    else if (a == "--stats")
-    {
-      if (!value(statsFile))
-      {
-        return UsageError("--stats needs a file name");
-      }
-    }
-    else if (a == "--label-array")
-    {
-      if (!value(labelArray))
-      {
-        return UsageError("--label-array needs a name");
       }
     }
     else if (a == "--threads")
