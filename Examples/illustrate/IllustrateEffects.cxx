@@ -729,8 +729,7 @@ vtkSmartPointer<vtkIllustrativeEffect> Effect(const json& j, const std::string& 
 }
 
 //------------------------------------------------------------------------------
-bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrativeEffectFilter* filter,
-  std::string& error)
+bool ReadJsonFile(const std::string& path, json& j, std::string& error)
 {
   std::ifstream in(path);
   if (!in)
@@ -738,7 +737,6 @@ bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrative
     error = "cannot open the file";
     return false;
   }
-  json j;
   try
   {
     in >> j;
@@ -748,7 +746,15 @@ bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrative
     error = std::string("malformed JSON: ") + e.what();
     return false;
   }
-  try
+  return true;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// The "attributes" and "effects" sections.
+void ApplyEffects(const json& j, vtkCamera* viewCamera, vtkIllustrativeEffectFilter* filter)
+{
   {
     Keys(j, "(top level)", { "version", "attributes", "effects", "styles", "objects" });
     if (j.contains("version") && Number(j["version"], "version") != 1)
@@ -817,35 +823,13 @@ bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrative
       throw Failure("effects", "missing");
     }
   }
-  catch (const Failure& f)
-  {
-    error = f.what();
-    return false;
-  }
-  catch (const std::exception& e)
-  {
-    error = e.what();
-    return false;
-  }
-  return true;
 }
 //------------------------------------------------------------------------------
-bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes,
-  vtkIllustrationObjectHierarchy* hierarchy, bool& found, std::string& error)
+// The "styles" and "objects" sections; `found`: styles or per-object settings.
+void ApplyStyles(const json& j, vtkLineStyleFilter* strokes, vtkIllustrationObjectHierarchy* hierarchy,
+  bool& found)
 {
   found = false;
-  std::ifstream in(path);
-  json j;
-  try
-  {
-    in >> j;
-  }
-  catch (const std::exception& e)
-  {
-    error = std::string("malformed JSON: ") + e.what();
-    return false;
-  }
-  try
   {
     if (j.contains("styles"))
     {
@@ -913,9 +897,33 @@ bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes,
       }
     }
   }
+}
+}
+
+//------------------------------------------------------------------------------
+bool ReadSceneFile(const std::string& path, vtkCamera* viewCamera, vtkIllustrativeEffectFilter* effects,
+  vtkLineStyleFilter* strokes, vtkIllustrationObjectHierarchy* hierarchy, bool& hasEffects,
+  bool& hasStyles, std::string& error)
+{
+  json j;
+  if (!ReadJsonFile(path, j, error))
+  {
+    return false;
+  }
+  try
+  {
+    ApplyStyles(j, strokes, hierarchy, hasStyles);
+    ApplyEffects(j, viewCamera, effects);
+    hasEffects = j.contains("effects") || j.contains("attributes");
+  }
   catch (const Failure& f)
   {
     error = f.what();
+    return false;
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
     return false;
   }
   return true;
@@ -928,17 +936,18 @@ vtkLineStyle* MakeStyle(const std::string& nameOrFile, std::string& error)
   {
     return named;
   }
-  std::ifstream in(nameOrFile);
-  if (!in)
+  json j;
+  std::string why;
+  if (!ReadJsonFile(nameOrFile, j, why))
   {
-    error = "'" + nameOrFile + "' is neither a style (" + std::string(vtkLineStyle::GetNamedStyles()) +
-      ") nor a readable style file";
+    error = why == "cannot open the file"
+      ? "'" + nameOrFile + "' is neither a style (" + std::string(vtkLineStyle::GetNamedStyles()) +
+        ") nor a readable style file"
+      : nameOrFile + ": " + why;
     return nullptr;
   }
-  json j;
   try
   {
-    in >> j;
     auto s = Style(j, "(style)");
     s->Register(nullptr);
     return s;
@@ -946,10 +955,6 @@ vtkLineStyle* MakeStyle(const std::string& nameOrFile, std::string& error)
   catch (const Failure& f)
   {
     error = nameOrFile + ": " + f.what();
-  }
-  catch (const std::exception& e)
-  {
-    error = nameOrFile + ": malformed JSON: " + e.what();
   }
   return nullptr;
 }

@@ -4,6 +4,8 @@
 #ifndef IllustrateEffects_h
 #define IllustrateEffects_h
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 class vtkCamera;
@@ -14,19 +16,18 @@ class vtkLineStyleFilter;
 
 namespace illustrate
 {
-/// Read `path` and configure `filter` (effect hierarchy, attribute ranges, colours).
-/// `viewCamera` is the drawing's camera (for depth cues). A file without an "effects"
-/// section configures nothing (it may hold only styles). Returns false with a reason
-/// that starts with the key path of the offending value (e.g.
-/// "effects.children[1].radius: must be a positive number").
-bool ReadEffects(const std::string& path, vtkCamera* viewCamera, vtkIllustrativeEffectFilter* filter,
-  std::string& error);
+/// Read a scene file once and configure the stages from it: the effect hierarchy,
+/// attribute ranges and colours (`effects`), the styles and per-object settings
+/// (`strokes`), and the object hierarchy from the objects' "parent" keys. `viewCamera` is
+/// the drawing's camera (for depth cues). `hasEffects` and `hasStyles` tell which parts
+/// the file has. Returns false with a reason that starts with the key path of the
+/// offending value (e.g. "effects.children[1].radius: out of range").
+bool ReadSceneFile(const std::string& path, vtkCamera* viewCamera, vtkIllustrativeEffectFilter* effects,
+  vtkLineStyleFilter* strokes, vtkIllustrationObjectHierarchy* hierarchy, bool& hasEffects,
+  bool& hasStyles, std::string& error);
 
-/// The "styles" and "objects" sections of a scene file, if any, applied to `strokes`;
-/// the objects' "parent" keys fill `hierarchy`. Returns false with a key-path reason;
-/// `found` tells whether the file had styles or per-object settings.
-bool ReadStyles(const std::string& path, vtkLineStyleFilter* strokes,
-  vtkIllustrationObjectHierarchy* hierarchy, bool& found, std::string& error);
+/// Parse a JSON file; false with a one-line reason.
+bool ReadJsonFile(const std::string& path, nlohmann::json& j, std::string& error);
 
 /// `--style`: a library name ("clean", "sketchy", "calligraphic", "dashed") or a style
 /// JSON file. The caller owns the result; nullptr with a reason on failure.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "IllustrateScene.h"
+#include "IllustrateEffects.h"
 
 #include "vtkIllustrationObjects.h"
 
@@ -783,20 +784,9 @@ bool MakeNamedView(const std::string& view, vtkMultiBlockDataSet* scene, double 
 //------------------------------------------------------------------------------
 bool ReadCameraJson(const std::string& path, vtkCamera* camera, std::string& error)
 {
-  std::ifstream in(path);
-  if (!in)
-  {
-    error = "cannot open the file";
-    return false;
-  }
   nlohmann::json j;
-  try
+  if (!ReadJsonFile(path, j, error))
   {
-    in >> j;
-  }
-  catch (const std::exception& e)
-  {
-    error = std::string("malformed JSON: ") + e.what();
     return false;
   }
   if (!j.is_object())

@@ -502,31 +502,27 @@ int main(int argc, char* argv[])
   }
   const auto tVisibility = Clock::now();
 
-  // ---- Scene file: object hierarchy, styles and per-object settings.
+  // ---- Scene file: object hierarchy, styles, per-object settings, effects.
   vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
   vtkNew<vtkLineStyleFilter> strokes;
   strokes->SetObjectHierarchy(hierarchy);
-  bool styled = static_cast<bool>(defaultStyle);
+  vtkNew<vtkIllustrativeEffectFilter> effects;
+  effects->SetObjectHierarchy(hierarchy);
+  bool styled = static_cast<bool>(defaultStyle), hasEffects = false;
   if (!effectsFile.empty())
   {
-    bool found = false;
-    if (!illustrate::ReadStyles(effectsFile, strokes, hierarchy, found, error))
+    bool hasStyles = false;
+    if (!illustrate::ReadSceneFile(effectsFile, camera, effects, strokes, hierarchy, hasEffects, hasStyles, error))
     {
       return Fail(effectsFile, error);
     }
-    styled |= found;
+    styled |= hasStyles;
   }
 
   // ---- Effects (optional): attribute arrays on the visible and hidden lines.
   vtkAlgorithm* last = visibility;
-  vtkNew<vtkIllustrativeEffectFilter> effects;
-  effects->SetObjectHierarchy(hierarchy);
-  if (!effectsFile.empty())
+  if (hasEffects)
   {
-    if (!illustrate::ReadEffects(effectsFile, camera, effects, error))
-    {
-      return Fail(effectsFile, error);
-    }
     effects->SetInputConnection(visibility->GetOutputPort());
     effects->SetSurfaceConnection(extractor->GetOutputPort(1));
     if (!run(effects, "effects", error))
