@@ -184,7 +184,7 @@ double vtkLineStyle::EvaluateValues(const std::vector<double>& S, const std::vec
     return true;
   };
   auto tangent = [&](long k) {
-    double sp, vp, sc, vc, sn, vn;
+    double sp = 0, vp = 0, sc = 0, vc = 0, sn = 0, vn = 0;
     vertex(k, sc, vc);
     const bool hasPrev = vertex(k - 1, sp, vp);
     const bool hasNext = vertex(k + 1, sn, vn);

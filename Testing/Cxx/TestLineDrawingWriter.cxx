@@ -217,14 +217,14 @@ int main()
     {
       double mid[3] = { 0.5, 0.5, 0.5 };
       mid[axis] = 0.0;
-      double x, y;
-      proj.ToImage(mid, x, y);
+      double x = 0, y = 0;
+      CHECK(proj.ToImage(mid, x, y));
       CHECK(gray(x, y) < 128);
     }
     // The centre of the top face is blank.
     const double top[3] = { 0.0, 0.5, 0.0 };
-    double x, y;
-    proj.ToImage(top, x, y);
+    double x = 0, y = 0;
+    CHECK(proj.ToImage(top, x, y));
     CHECK(gray(x, y) > 240);
     (void)corner;
   }
