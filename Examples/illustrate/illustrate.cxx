@@ -537,6 +537,7 @@ int main(int argc, char* argv[])
   const auto tEffects = Clock::now();
 
   // ---- Styles (optional): strokes in image space, the style kept on each whole path.
+  const auto tStyleStart = Clock::now();
   if (styled)
   {
     if (defaultStyle)
@@ -553,6 +554,8 @@ int main(int argc, char* argv[])
       return Fail("", error);
     }
   }
+
+  const auto tStyleEnd = Clock::now();
 
   vtkNew<vtkLineDrawingWriter> writer;
   writer->SetInputConnection(styled ? strokes->GetOutputPort() : last->GetOutputPort());
@@ -685,7 +688,7 @@ int main(int argc, char* argv[])
     s["time"] = { { "read", seconds(t0, tRead) }, { "extract", seconds(tRead, tExtract) },
       { "chain", seconds(tExtract, tChain) }, { "visibility", seconds(tChain, tVisibility) },
       { "bvh_build", visibility->GetBuildTime() }, { "effects", seconds(tVisibility, tEffects) },
-      { "write", seconds(tEffects, tWrite) },
+      { "style", seconds(tStyleStart, tStyleEnd) }, { "write", seconds(tStyleEnd, tWrite) },
       { "total", seconds(t0, Clock::now()) } };
     const std::string temp = vtkIllustration::TemporaryFileName(statsFile);
     {

@@ -172,6 +172,12 @@ with tempfile.TemporaryDirectory() as tmp:
     again = os.path.join(tmp, "sketchy2.svg")
     run("render", EXAMPLE, "-o", again, "--style", "sketchy", "--quiet", "--size", "600x400")
     check(open(sk_svg).read() == open(again).read(), "same scene, camera, frame: identical SVG")
+    # The number of threads changes nothing in the drawing.
+    one, two = os.path.join(tmp, "one.svg"), os.path.join(tmp, "two.svg")
+    for path, n in ((one, "1"), (two, "2")):
+        run("render", EXAMPLE, "-o", path, "--threads", n, "--style", "sketchy", "--hidden",
+            "dashed", "--effects", joints, "--quiet")
+    check(open(one).read() == open(two).read(), "identical drawings with 1 and 2 threads")
     style_file = os.path.join(tmp, "mystyle.json")
     json.dump({"base": "sketchy", "interpolation": "bspline", "strokes": 2, "randomness": 1.5,
                "color": [0.2, 0.2, 0.6]}, open(style_file, "w"))
