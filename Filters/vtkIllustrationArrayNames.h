@@ -31,6 +31,9 @@
 #ifndef vtkIllustrationArrayNames_h
 #define vtkIllustrationArrayNames_h
 
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+
 namespace vtkIllustration
 {
 constexpr const char* EdgeTypeArray = "EdgeType";
@@ -55,6 +58,19 @@ constexpr const char* StyleMorphArray = "StyleMorph";
 constexpr const char* StrokeIndexArray = "StrokeIndex";
 constexpr const char* LineEndArray = "LineEnd";
 constexpr const char* ImageSpaceArray = "ImageSpace";
+
+/// The Color array of `data` when it has one of at least three components, else
+/// nullptr; `scale` maps its values to [0, 1] (1/255 for unsigned char arrays).
+inline vtkDataArray* GetColorArray(vtkFieldData* data, double& scale)
+{
+  vtkDataArray* color = data ? data->GetArray(ColorArray) : nullptr;
+  if (color && color->GetNumberOfComponents() < 3)
+  {
+    color = nullptr;
+  }
+  scale = color && color->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  return color;
+}
 }
 
 #endif

@@ -252,12 +252,8 @@ int vtkLineStyleFilter::RequestData(
   vtkDataArray* widthP = pd->GetArray(vtkIllustration::WidthArray);
   vtkDataArray* satP = pd->GetArray(vtkIllustration::SaturationArray);
   vtkDataArray* opP = pd->GetArray(vtkIllustration::OpacityArray);
-  vtkDataArray* colorP = pd->GetArray(vtkIllustration::ColorArray);
-  if (colorP && colorP->GetNumberOfComponents() < 3)
-  {
-    colorP = nullptr;
-  }
-  const double colorScale = colorP && colorP->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  double colorScale = 1.0;
+  vtkDataArray* colorP = vtkIllustration::GetColorArray(pd, colorScale);
   // An effect may drive the randomness point by point (output units).
   vtkDataArray* randomP = pd->GetArray(vtkIllustration::RandomnessArray);
   auto* names = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray));

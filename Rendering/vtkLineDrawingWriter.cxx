@@ -506,12 +506,8 @@ void vtkLineDrawingWriter::WriteData()
   vtkDataArray* objectP = pd->GetArray(vtkIllustration::ObjectIdArray);
   vtkDataArray* objectC = cd->GetArray(vtkIllustration::ObjectIdArray);
   vtkDataArray* widthP = pd->GetArray(vtkIllustration::WidthArray);
-  vtkDataArray* colorP = pd->GetArray(vtkIllustration::ColorArray);
-  if (colorP && colorP->GetNumberOfComponents() < 3)
-  {
-    colorP = nullptr;
-  }
-  const double colorScale = colorP && colorP->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  double colorScale = 1.0;
+  vtkDataArray* colorP = vtkIllustration::GetColorArray(pd, colorScale);
   vtkDataArray* saturationP = pd->GetArray(vtkIllustration::SaturationArray);
   vtkDataArray* opacityP = pd->GetArray(vtkIllustration::OpacityArray);
   auto* names = vtkStringArray::SafeDownCast(

@@ -537,22 +537,19 @@ int main(int argc, char* argv[])
   const auto tEffects = Clock::now();
 
   // ---- Styles (optional): strokes in image space, the style kept on each whole path.
-  const auto tStyleStart = Clock::now();
-  if (styled)
+  // They are drawn when a style was asked for, and written when --strokes was.
+  if (defaultStyle)
   {
-    if (defaultStyle)
-    {
-      strokes->SetDefaultStyle(defaultStyle);
-    }
-    strokes->SetInputConnection(last->GetOutputPort());
-    strokes->SetCamera(camera);
-    strokes->SetImageSize(width, height);
-    strokes->SetFrame(static_cast<int>(frame));
-    strokes->SetIncludeHidden(hidden != "omit");
-    if (!run(strokes, "style", error))
-    {
-      return Fail("", error);
-    }
+    strokes->SetDefaultStyle(defaultStyle);
+  }
+  strokes->SetInputConnection(last->GetOutputPort());
+  strokes->SetCamera(camera);
+  strokes->SetImageSize(width, height);
+  strokes->SetFrame(static_cast<int>(frame));
+  strokes->SetIncludeHidden(hidden != "omit");
+  if ((styled || !strokesFile.empty()) && !run(strokes, "style", error))
+  {
+    return Fail("", error);
   }
 
   const auto tStyleEnd = Clock::now();
@@ -636,24 +633,9 @@ int main(int argc, char* argv[])
   {
     return Fail(linesFile, "cannot write the file");
   }
-  if (!strokesFile.empty())
+  if (!strokesFile.empty() && !writeVtp(strokes->GetOutput(), strokesFile))
   {
-    if (!styled)
-    {
-      strokes->SetInputConnection(last->GetOutputPort());
-      strokes->SetCamera(camera);
-      strokes->SetImageSize(width, height);
-      strokes->SetFrame(static_cast<int>(frame));
-      strokes->SetIncludeHidden(hidden != "omit");
-      if (!run(strokes, "style", error))
-      {
-        return Fail("", error);
-      }
-    }
-    if (!writeVtp(strokes->GetOutput(), strokesFile))
-    {
-      return Fail(strokesFile, "cannot write the file");
-    }
+    return Fail(strokesFile, "cannot write the file");
   }
   const auto tWrite = Clock::now();
   if (showProgress)
@@ -688,7 +670,7 @@ int main(int argc, char* argv[])
     s["time"] = { { "read", seconds(t0, tRead) }, { "extract", seconds(tRead, tExtract) },
       { "chain", seconds(tExtract, tChain) }, { "visibility", seconds(tChain, tVisibility) },
       { "bvh_build", visibility->GetBuildTime() }, { "effects", seconds(tVisibility, tEffects) },
-      { "style", seconds(tStyleStart, tStyleEnd) }, { "write", seconds(tStyleEnd, tWrite) },
+      { "style", seconds(tEffects, tStyleEnd) }, { "write", seconds(tStyleEnd, tWrite) },
       { "total", seconds(t0, Clock::now()) } };
     const std::string temp = vtkIllustration::TemporaryFileName(statsFile);
     {
