@@ -12,7 +12,12 @@ if (ILLUSTRATION_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestIllustrateCLI.py"
       "$<TARGET_FILE:illustrate>" "${ILLUSTRATION_DATA_DIR}"
       "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply")
-  set_tests_properties(TestPythonPipeline TestIllustrateCLI PROPERTIES
+  # The example commands draw byte-identical SVGs to the committed golden files.
+  add_test(NAME TestGoldenDrawings
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestGoldenDrawings.py"
+      "$<TARGET_FILE:illustrate>" "$<TARGET_FILE:DrawMesh>" "${ILLUSTRATION_DATA_DIR}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(TestPythonPipeline TestIllustrateCLI TestGoldenDrawings PROPERTIES
     ENVIRONMENT "${_pyenv}" TIMEOUT 300)
 endif ()
 

@@ -3,8 +3,9 @@
 style morphed into a sketchy one, at weights 0, 0.5 and 1.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Styles/style_morph.py \
-        MESH.ply OUT_PREFIX
-writes OUT_PREFIX_0.png, OUT_PREFIX_0.5.png, OUT_PREFIX_1.png.
+        MESH.ply OUT_PREFIX [EXTENSION]
+writes OUT_PREFIX_0.png, OUT_PREFIX_0.5.png, OUT_PREFIX_1.png (or another extension:
+svg, pdf, eps, tif).
 """
 import math
 import sys
@@ -16,6 +17,7 @@ from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtk
                              vtkLineStyle, vtkLineStyleFilter, vtkLineVisibilityFilter)
 
 mesh, prefix = sys.argv[1], sys.argv[2]
+extension = sys.argv[3] if len(sys.argv) > 3 else "png"
 reader = vtkPLYReader()
 reader.SetFileName(mesh)
 reader.Update()
@@ -61,7 +63,7 @@ for weight in (0, 0.5, 1):
     if style is None:
         sys.exit(vtkLineStyle.GetLastMorphError())
     strokes.SetDefaultStyle(style)
-    writer.SetFileName("%s_%s.png" % (prefix, weight))
+    writer.SetFileName("%s_%s.%s" % (prefix, weight, extension))
     writer.Write()
     if writer.GetErrorCode():
         sys.exit(writer.GetLastError())
