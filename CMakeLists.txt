@@ -63,15 +63,33 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
+# The modules, one per dependency (as VTK splits IO/ExportPDF from IO/Export):
+#   Filters/Core         Illustration::Core          view, object hierarchy, array names
+#   Filters/Lines        Illustration::Lines         scene surface, feature lines, paths, visibility (Embree)
+#   Filters/Stylization  Illustration::Stylization   spatial effects, line styles
+#   Rendering/Drawing    Illustration::Drawing       SVG/PDF/EPS (Cairo), PNG/TIFF (OpenImageIO plug-in)
+# Each has its own Testing/Cxx (vtk_add_test_cxx).
+set(ILLUSTRATION_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the shared test meshes (see its SOURCES.md)")
+set(illustration_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Lines/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Stylization/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/Drawing/vtk.module")
+if (BUILD_TESTING)
+  enable_testing()
+  include(CTest)
+  include(ExternalData)
+endif ()
 vtk_module_scan(
-  MODULE_FILES
-    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  MODULE_FILES ${illustration_module_files}
   REQUEST_MODULES
-    Illustration::Filters
-    Illustration::Rendering
+    Illustration::Core
+    Illustration::Lines
+    Illustration::Stylization
+    Illustration::Drawing
   PROVIDES_MODULES illustration_modules
-  ENABLE_TESTS OFF)
+  ENABLE_TESTS "${BUILD_TESTING}")
 
 vtk_module_build(
   MODULES ${illustration_modules}
@@ -81,8 +99,14 @@ vtk_module_build(
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkillustration"
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkillustration"
+  TEST_DATA_TARGET IllustrationData
   VERSION "${PROJECT_VERSION}"
   SOVERSION 1)
+if (BUILD_TESTING)
+  # The tests read ../shared/data directly (NO_DATA): nothing is ever downloaded.
+  set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData")
+  ExternalData_add_target(IllustrationData)
+endif ()
 
 if (ILLUSTRATION_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)
@@ -91,6 +115,5 @@ endif ()
 add_subdirectory(Examples)
 
 if (BUILD_TESTING)
-  enable_testing()
   add_subdirectory(Testing)
 endif ()

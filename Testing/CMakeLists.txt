@@ -1,4 +1,3 @@
-add_subdirectory(Cxx)
 add_subdirectory(Benchmarks)
 
 # Python tests run with Debian's interpreter, on the build tree's package.

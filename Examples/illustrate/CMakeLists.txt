@@ -5,8 +5,10 @@ add_executable(illustrate
   IllustrateScene.cxx)
 target_link_libraries(illustrate
   PRIVATE
-    Illustration::Filters
-    Illustration::Rendering
+    Illustration::Core
+    Illustration::Lines
+    Illustration::Stylization
+    Illustration::Drawing
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonSystem

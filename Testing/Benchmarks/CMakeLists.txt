@@ -3,8 +3,10 @@ if (ILLUSTRATION_BUILD_BENCHMARKS)
   add_executable(BenchmarkPipeline BenchmarkPipeline.cxx)
   target_link_libraries(BenchmarkPipeline
     PRIVATE
-      Illustration::Filters
-      Illustration::Rendering
+      Illustration::Core
+    Illustration::Lines
+    Illustration::Stylization
+      Illustration::Drawing
       VTK::CommonCore
       VTK::FiltersCore
       VTK::FiltersModeling
@@ -12,5 +14,5 @@ if (ILLUSTRATION_BUILD_BENCHMARKS)
   target_compile_definitions(BenchmarkPipeline PRIVATE "ILLUSTRATION_DATA_DIR=\"${ILLUSTRATION_DATA_DIR}\"")
   add_executable(BenchmarkEffects BenchmarkEffects.cxx)
   target_link_libraries(BenchmarkEffects
-    PRIVATE Illustration::Filters Illustration::Rendering VTK::CommonCore VTK::RenderingCore)
+    PRIVATE Illustration::Core Illustration::Lines Illustration::Stylization Illustration::Drawing VTK::CommonCore VTK::RenderingCore)
 endif ()

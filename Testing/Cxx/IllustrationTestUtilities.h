@@ -7,9 +7,6 @@
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkFeatureLineChainer.h"
-#include "vtkFeatureLineExtractor.h"
-#include "vtkLineVisibilityFilter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -122,6 +119,13 @@ inline vtkSmartPointer<vtkCamera> MakeCamera(const double eye[3], const double f
   return cam;
 }
 
+#if __has_include("vtkFeatureLineExtractor.h") // tests of modules that see Illustration::Lines
+} // namespace test
+#include "vtkFeatureLineChainer.h"
+#include "vtkFeatureLineExtractor.h"
+#include "vtkLineVisibilityFilter.h"
+namespace test
+{
 /// The three stages run on one input: extract -> chain -> visibility.
 struct Pipeline
 {
@@ -145,6 +149,8 @@ struct Pipeline
     return this->Visibility->GetOutput();
   }
 };
+
+#endif
 
 /// Total length of the cells with Visible == visible and, if type >= 0, that EdgeType.
 inline double Length(vtkPolyData* pd, int visible, int type = -1)

@@ -1,10 +1,14 @@
-"""Illustrative line drawings for VTK.
+"""Illustrative line drawings for VTK, wrapped from the C++ modules.
 
-Feature-line extraction, chaining and exact visibility (vtkIllustrationFilters) and
-vector/raster export (vtkIllustrationRendering), wrapped from the C++ module.
+- vtkIllustrationCore: vtkIllustrationObjectHierarchy (and the shared array names)
+- vtkIllustrationLines: vtkFeatureLineExtractor, vtkFeatureLineChainer, vtkLineVisibilityFilter
+- vtkIllustrationStylization: the effects (vtkSphereEffect, ...), vtkIllustrativeEffectGroup,
+  vtkIllustrativeEffectFilter, vtkLineStyle, vtkLineStyleFilter
+- vtkIllustrationDrawing: vtkLineDrawingWriter
 
-    from vtkillustration import vtkFeatureLineExtractor, vtkFeatureLineChainer
-    from vtkillustration import vtkLineVisibilityFilter, vtkLineDrawingWriter
+Every class is also importable from the package itself:
+
+    from vtkillustration import vtkFeatureLineExtractor, vtkLineDrawingWriter
 """
 # The wrapped classes derive from VTK's own, which must be loaded first.
 import vtkmodules.vtkCommonCore  # noqa: F401
@@ -13,24 +17,15 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkRenderingCore  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 
-from .vtkIllustrationFilters import *  # noqa: F401,F403
-from .vtkIllustrationRendering import *  # noqa: F401,F403
+from . import vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization, vtkIllustrationDrawing
+from .vtkIllustrationCore import *  # noqa: F401,F403
+from .vtkIllustrationLines import *  # noqa: F401,F403
+from .vtkIllustrationStylization import *  # noqa: F401,F403
+from .vtkIllustrationDrawing import *  # noqa: F401,F403
 
-__all__ = [
-    "vtkFeatureLineExtractor",
-    "vtkFeatureLineChainer",
-    "vtkLineVisibilityFilter",
-    "vtkLineDrawingWriter",
-    "vtkIllustrativeEffect",
-    "vtkIllustrativeEffectGroup",
-    "vtkIllustrativeEffectFilter",
-    "vtkPlaneSweepEffect",
-    "vtkSphereEffect",
-    "vtkBoxEffect",
-    "vtkImplicitFunctionEffect",
-    "vtkCameraEffect",
-    "vtkLitVolumeEffect",
-    "vtkDepthCueEffect",
-    "vtkLineStyle",
-    "vtkLineStyleFilter",
-]
+__all__ = sorted(
+    name
+    for module in (vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization,
+                   vtkIllustrationDrawing)
+    for name in dir(module)
+    if name.startswith("vtk"))

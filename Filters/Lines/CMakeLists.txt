@@ -1,0 +1,8 @@
+set(classes
+  vtkFeatureLineChainer
+  vtkFeatureLineExtractor
+  vtkLineVisibilityFilter)
+
+vtk_module_add_module(Illustration::Lines
+  CLASSES ${classes})
+vtk_module_link(Illustration::Lines PRIVATE embree)

@@ -1,0 +1,10 @@
+vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestChainer.cxx
+  TestCubeFeatureLines.cxx
+  TestRealMeshes.cxx
+  TestSphereBehindBox.cxx
+  TestVisibilityOracle.cxx)
+vtk_test_cxx_executable(vtkIllustrationLinesCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
+include("${PROJECT_SOURCE_DIR}/Testing/Cxx/IllustrationTesting.cmake")
+illustration_test_driver(vtkIllustrationLinesCxxTests)

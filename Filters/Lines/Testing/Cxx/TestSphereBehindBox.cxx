@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A sphere behind a box (parallel view along -Z): the sphere's lines are hidden exactly
+// where the box covers them, the visibility changes lie on the box's outline to a small
+// fraction of a pixel, PathParameter stays that of the unbroken path, and quantitative
+// invisibility counts the box's two faces.
+#include "IllustrationTestUtilities.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCubeSource.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkSphereSource.h"
+
+#include <algorithm>
+
+int TestSphereBehindBox(int, char*[])
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0, 0, -3);
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(96);
+  sphere->SetPhiResolution(48);
+  vtkNew<vtkCubeSource> box;
+  box->SetBounds(0.2, 1.2, -0.5, 0.5, -0.5, 0.5);
+  sphere->Update();
+  box->Update();
+  vtkNew<vtkMultiBlockDataSet> scene;
+  scene->SetBlock(0, box->GetOutput());
+  scene->SetBlock(1, sphere->GetOutput());
+
+  const double eye[3] = { 0, 0, 10 }, focal[3] = { 0, 0, 0 };
+  auto camera = test::MakeCamera(eye, focal);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(2.0);
+  const int size = 1024;
+  const double worldPerPixel = 2.0 * 2.0 / size;
+  test::Pipeline p(scene, camera, size, size);
+  p.Visibility->ComputeQuantitativeInvisibilityOn();
+  p.Visibility->SetTolerance(0.01);
+  vtkPolyData* out = p.Run();
+
+  vtkDataArray* object = out->GetPointData()->GetArray("ObjectId");
+  vtkDataArray* visible = out->GetPointData()->GetArray("Visible");
+  vtkDataArray* qi = out->GetPointData()->GetArray("QuantitativeInvisibility");
+  vtkDataArray* param = out->GetPointData()->GetArray("PathParameter");
+  vtkDataArray* pathId = out->GetPointData()->GetArray("PathId");
+  CHECK(object && visible && qi && param && pathId);
+  if (!object || !visible || !qi || !param || !pathId)
+  {
+    return test::Result("TestSphereBehindBox");
+  }
+
+  // Signed distance (world x/y) of a point's image to the box's footprint outline:
+  // negative inside.
+  auto boxDistance = [](const double x[3]) {
+    const double dx = std::max(0.2 - x[0], x[0] - 1.2);
+    const double dy = std::max(-0.5 - x[1], x[1] - 0.5);
+    if (dx > 0 || dy > 0)
+    {
+      return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+    }
+    return std::max(dx, dy);
+  };
+
+  int sphereVisible = 0, sphereHidden = 0, transitions = 0;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkIdType c = 0;
+  for (out->GetLines()->InitTraversal(); out->GetLines()->GetNextCell(n, ids); ++c)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double x[3];
+      out->GetPoint(ids[i], x);
+      if (object->GetComponent(ids[i], 0) != 1)
+      {
+        continue;
+      }
+      // The sphere's poles lie on Z, so its silhouette is its equator (z = -3), where
+      // rays graze the sphere itself: none of them may be taken for occluded.
+      const bool front = x[2] > -3.0 - 1e-9;
+      const double d = boxDistance(x);
+      const int v = static_cast<int>(visible->GetComponent(ids[i], 0));
+      if (front && d > 2 * worldPerPixel)
+      {
+        CHECK_EQ(v, 1);
+      }
+      if (d < -2 * worldPerPixel)
+      {
+        CHECK_EQ(v, 0);
+        if (front)
+        {
+          CHECK_EQ(static_cast<int>(qi->GetComponent(ids[i], 0)), 2);
+        }
+      }
+      (v ? sphereVisible : sphereHidden)++;
+    }
+    // A piece that ends near the box's outline ends on it, to a small fraction of a pixel.
+    if (object->GetComponent(ids[0], 0) == 1)
+    {
+      for (vtkIdType end : { ids[0], ids[n - 1] })
+      {
+        double x[3];
+        out->GetPoint(end, x);
+        const double d = boxDistance(x);
+        if (std::fabs(d) < 3 * worldPerPixel)
+        {
+          ++transitions;
+          CHECK(std::fabs(d) < 0.05 * worldPerPixel);
+        }
+      }
+    }
+  }
+  CHECK(sphereVisible > 0);
+  CHECK(sphereHidden > 0);
+  // The sphere's silhouette crosses the box outline twice (y = +-0.5 at x = 0.866):
+  // each crossing gives two piece ends.
+  CHECK(transitions >= 4);
+
+  // Points at a piece boundary share their PathParameter with the neighbouring piece
+  // of the same path, and the parameter grows along each piece.
+  vtkIdType lastEnd = -1;
+  c = 0;
+  for (out->GetLines()->InitTraversal(); out->GetLines()->GetNextCell(n, ids); ++c)
+  {
+    for (vtkIdType i = 0; i + 1 < n; ++i)
+    {
+      CHECK(param->GetComponent(ids[i + 1], 0) >= param->GetComponent(ids[i], 0));
+    }
+    if (lastEnd >= 0 && pathId->GetComponent(lastEnd, 0) == pathId->GetComponent(ids[0], 0))
+    {
+      CHECK_NEAR(param->GetComponent(lastEnd, 0), param->GetComponent(ids[0], 0), 1e-12);
+      double a[3], b[3];
+      out->GetPoint(lastEnd, a);
+      out->GetPoint(ids[0], b);
+      CHECK_NEAR(a[0], b[0], 1e-12);
+      CHECK_NEAR(a[1], b[1], 1e-12);
+    }
+    lastEnd = ids[n - 1];
+  }
+
+  // Moving the camera re-traces without rebuilding the BVH.
+  camera->SetPosition(0.1, 0, 10);
+  p.Run();
+  CHECK_EQ(p.Visibility->GetBuildTime(), 0.0);
+  CHECK(p.Visibility->GetNumberOfRays() > 0);
+  return test::Result("TestSphereBehindBox");
+}

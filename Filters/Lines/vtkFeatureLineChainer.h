@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkFeatureLineChainer
+ * @brief   join feature edges into long paths and parameterize them by arc length
+ *
+ * vtkFeatureLineChainer reads line cells (typically the two-point edges of
+ * vtkFeatureLineExtractor) and joins them into polylines ("paths"): a path continues
+ * through a point when exactly two segments of the same EdgeType and ObjectId meet
+ * there; it stops at every other point. Closed loops become closed polylines whose
+ * last point repeats the first.
+ *
+ * Every output point records PathId and PathParameter, the arc length (world units)
+ * from the start of its whole, unbroken path. This parameterization is computed
+ * before visibility cuts anything, so a style indexed by it stays put on the model
+ * when an occluder later breaks the path (paper 001, section 5.2).
+ *
+ * Input: vtkPolyData with line cells; the cell arrays EdgeType and ObjectId are used
+ * when present (all 0 otherwise), FaceIds and Normals are carried along.
+ * Output: one polyline per path. Point data: PathId, PathParameter, EdgeType,
+ * ObjectId, Normals (mean of the adjacent segments' normals) and SegmentFaceIds (the
+ * FaceIds of the segment starting at that point). Cell data: PathId, EdgeType,
+ * ObjectId, PathLength, Closed. Field data is passed. The output is deterministic:
+ * paths are ordered by their first input segment.
+ *
+ * Pieces: the chainer reads the whole input and, asked for piece p of n, keeps the paths
+ * with PathId % n == p (PathId and PathParameter stay those of the whole drawing).
+ *
+ * @sa vtkFeatureLineExtractor vtkLineVisibilityFilter
+ */
+#ifndef vtkFeatureLineChainer_h
+#define vtkFeatureLineChainer_h
+
+#include "vtkIllustrationLinesModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKILLUSTRATIONLINES_EXPORT vtkFeatureLineChainer : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFeatureLineChainer* New();
+  vtkTypeMacro(vtkFeatureLineChainer, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Join segments of different EdgeType into one path when they meet end to end at a
+  /// point where no other segment of the object ends. Default: off (a path has one type).
+  vtkSetMacro(MergeEdgeTypes, bool);
+  vtkGetMacro(MergeEdgeTypes, bool);
+  vtkBooleanMacro(MergeEdgeTypes, bool);
+  ///@}
+
+protected:
+  vtkFeatureLineChainer() = default;
+  ~vtkFeatureLineChainer() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool MergeEdgeTypes = false;
+
+private:
+  vtkFeatureLineChainer(const vtkFeatureLineChainer&) = delete;
+  void operator=(const vtkFeatureLineChainer&) = delete;
+};
+
+#endif

@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The exporter: SVG layers and path counts, PDF/EPS headers, PNG/TIFF pixels and DPI,
+// variable width as filled outlines, hidden-line modes, and bad output paths.
+#include "IllustrationTestUtilities.h"
+
+#include "vtkCubeSource.h"
+#include "vtkFloatArray.h"
+#include "vtkIllustrationProjection.h"
+#include "vtkInformation.h"
+#include "vtkLineDrawingWriter.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkSphereSource.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace
+{
+std::string Slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int Count(const std::string& text, const std::string& what)
+{
+  int n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1))
+  {
+    ++n;
+  }
+  return n;
+}
+
+// Number of entries in a folder (to check that no temporary file is left behind).
+int Entries(const std::string& dir)
+{
+  int n = 0;
+  if (DIR* d = opendir(dir.c_str()))
+  {
+    while (dirent* e = readdir(d))
+    {
+      n += std::string(e->d_name) != "." && std::string(e->d_name) != "..";
+    }
+    closedir(d);
+  }
+  return n;
+}
+}
+
+int TestLineDrawingWriter(int, char*[])
+{
+  char tmpl[] = "/tmp/illustration-writer-XXXXXX";
+  const std::string dir = mkdtemp(tmpl);
+
+  // Scene: a cube in front of a sphere, seen from a corner.
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(-1.2, -0.8, -2.5);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  cube->Update();
+  sphere->Update();
+  vtkNew<vtkMultiBlockDataSet> scene;
+  scene->SetBlock(0, cube->GetOutput());
+  scene->SetBlock(1, sphere->GetOutput());
+  scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "cube");
+  scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "ball & <sphere>");
+  const double eye[3] = { 3.0, 2.5, 4.0 }, focal[3] = { -0.3, -0.2, -0.8 };
+  auto camera = test::MakeCamera(eye, focal);
+  const int W = 640, H = 480;
+  test::Pipeline p(scene, camera, W, H);
+  vtkPolyData* lines = p.Run();
+  auto vis = test::CountCells(lines, "Visible");
+  CHECK(vis[1] > 0 && vis[0] > 0);
+  vtkDataArray* visC = lines->GetCellData()->GetArray("Visible");
+  vtkDataArray* objC = lines->GetCellData()->GetArray("ObjectId");
+  int visibleCube = 0, visibleSphere = 0, hiddenAll = 0;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    if (visC->GetComponent(c, 0))
+    {
+      (objC->GetComponent(c, 0) == 0 ? visibleCube : visibleSphere)++;
+    }
+    else
+    {
+      ++hiddenAll;
+    }
+  }
+
+  vtkNew<vtkLineDrawingWriter> writer;
+  writer->SetInputConnection(p.Visibility->GetOutputPort());
+  writer->SetCamera(camera);
+  writer->SetImageSize(W, H);
+
+  // SVG: one layer per object, holding its visible (and hidden) sub-layer.
+  {
+    const std::string svg = dir + "/drawing.svg";
+    writer->SetFileName(svg.c_str());
+    writer->Write();
+    CHECK_EQ(writer->GetErrorCode(), 0ul);
+    const std::string text = Slurp(svg);
+    CHECK(text.rfind("<?xml", 0) == 0);
+    CHECK(text.find("viewBox=\"0 0 640 480\"") != std::string::npos);
+    CHECK(text.find("</svg>") != std::string::npos);
+    CHECK_EQ(Count(text, "inkscape:groupmode=\"layer\""), 4);
+    CHECK(text.find("inkscape:label=\"cube visible\"") != std::string::npos);
+    CHECK(text.find("inkscape:label=\"ball &amp; &lt;sphere&gt; visible\"") != std::string::npos);
+    CHECK_EQ(Count(text, "<path"), visibleCube + visibleSphere);
+    CHECK_EQ(static_cast<int>(writer->GetNumberOfVisibleStrokes()), visibleCube + visibleSphere);
+    CHECK_EQ(Count(text, "stroke-dasharray"), 0);
+    // Paths of the cube's layer: count them between its layer tags.
+    const size_t a = text.find("id=\"object-0-visible\"");
+    const size_t b = text.find("</g>", a);
+    CHECK_EQ(Count(text.substr(a, b - a), "<path"), visibleCube);
+
+    // Hidden lines dashed: extra sub-layers and one dashed path per hidden piece.
+    writer->SetHiddenLineMode(vtkLineDrawingWriter::HIDDEN_DASHED);
+    writer->Write();
+    const std::string dashed = Slurp(svg);
+    CHECK_EQ(Count(dashed, "stroke-dasharray"), hiddenAll);
+    CHECK_EQ(Count(dashed, "<path"), visibleCube + visibleSphere + hiddenAll);
+    CHECK(dashed.find("inkscape:label=\"cube hidden\"") != std::string::npos);
+    writer->SetHiddenLineMode(vtkLineDrawingWriter::HIDDEN_FAINT);
+    writer->Write();
+    const std::string faint = Slurp(svg);
+    CHECK_EQ(Count(faint, "stroke-opacity=\"0.35\""), hiddenAll);
+    writer->SetHiddenLineMode(vtkLineDrawingWriter::HIDDEN_OMIT);
+  }
+
+  // A Width array that varies along strokes: filled outlines instead of strokes.
+  {
+    vtkNew<vtkPolyData> widened;
+    widened->ShallowCopy(lines);
+    vtkNew<vtkFloatArray> width;
+    width->SetName("Width");
+    vtkDataArray* t = lines->GetPointData()->GetArray("PathParameter");
+    for (vtkIdType i = 0; i < lines->GetNumberOfPoints(); ++i)
+    {
+      width->InsertNextValue(static_cast<float>(1.0 + 3.0 * std::fmod(t->GetComponent(i, 0), 1.0)));
+    }
+    widened->GetPointData()->AddArray(width);
+    vtkNew<vtkLineDrawingWriter> w2;
+    w2->SetInputData(widened);
+    w2->SetCamera(camera);
+    w2->SetImageSize(W, H);
+    const std::string svg = dir + "/widths.svg";
+    w2->SetFileName(svg.c_str());
+    w2->Write();
+    const std::string text = Slurp(svg);
+    CHECK(Count(text, "fill-rule=\"nonzero\"") > 0);
+    CHECK(Count(text, " A") > 0); // round joints as arcs
+  }
+
+  // PDF and EPS.
+  {
+    const std::string pdf = dir + "/drawing.pdf";
+    writer->SetFileName(pdf.c_str());
+    writer->Write();
+    CHECK_EQ(writer->GetErrorCode(), 0ul);
+    const std::string text = Slurp(pdf);
+    CHECK(text.rfind("%PDF-", 0) == 0);
+    CHECK(text.find("%%EOF") != std::string::npos);
+    CHECK(text.find("/MediaBox [ 0 0 480 360 ]") != std::string::npos); // 640x480 px at 96 dpi
+    const std::string eps = dir + "/drawing.eps";
+    writer->SetFileName(eps.c_str());
+    writer->Write();
+    const std::string e = Slurp(eps);
+    CHECK(e.rfind("%!PS-Adobe-3.0 EPSF-3.0", 0) == 0);
+    CHECK(e.find("%%BoundingBox:") != std::string::npos);
+  }
+
+  // PNG and TIFF: size, DPI, dark pixels on a visible cube edge, white in a face.
+  for (const char* ext : { "png", "tif" })
+  {
+    const std::string path = dir + "/drawing." + ext;
+    writer->SetFileName(path.c_str());
+    writer->SetDPI(300);
+    writer->Write();
+    writer->SetDPI(96);
+    CHECK_EQ(writer->GetErrorCode(), 0ul);
+    auto in = OIIO::ImageInput::open(path);
+    CHECK(in != nullptr);
+    if (!in)
+    {
+      continue;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    CHECK_EQ(spec.width, W);
+    CHECK_EQ(spec.height, H);
+    CHECK_NEAR(spec.get_float_attribute("XResolution"), 300.0, 1e-3);
+    std::vector<unsigned char> px(static_cast<size_t>(W) * H * spec.nchannels);
+    in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, px.data());
+    in->close();
+    vtkIllustration::Projection proj(camera, W, H);
+    auto gray = [&](double x, double y) {
+      int minimum = 255;
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const int ix = static_cast<int>(x) + dx, iy = static_cast<int>(y) + dy;
+          minimum = std::min<int>(minimum, px[(static_cast<size_t>(iy) * W + ix) * spec.nchannels]);
+        }
+      }
+      return minimum;
+    };
+    // The three cube edges at the corner nearest the eye, (0.5, 0.5, 0.5), are visible.
+    const double corner[3] = { 0.5, 0.5, 0.5 };
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      double mid[3] = { 0.5, 0.5, 0.5 };
+      mid[axis] = 0.0;
+      double x = 0, y = 0;
+      CHECK(proj.ToImage(mid, x, y));
+      CHECK(gray(x, y) < 128);
+    }
+    // The centre of the top face is blank.
+    const double top[3] = { 0.0, 0.5, 0.0 };
+    double x = 0, y = 0;
+    CHECK(proj.ToImage(top, x, y));
+    CHECK(gray(x, y) > 240);
+    (void)corner;
+  }
+
+  // Bad output: unknown extension, missing folder. Nothing is left behind.
+  {
+    const int before = Entries(dir);
+    writer->GlobalWarningDisplayOff();
+    writer->SetFileName((dir + "/drawing.xyz").c_str());
+    writer->Write();
+    CHECK(writer->GetErrorCode() != 0ul);
+    CHECK(std::string(writer->GetLastError()).find("unknown extension") != std::string::npos);
+    writer->SetFileName((dir + "/no/such/folder/drawing.svg").c_str());
+    writer->Write();
+    CHECK(writer->GetErrorCode() != 0ul);
+    writer->SetFileName((dir + "/no/such/folder/drawing.png").c_str());
+    writer->Write();
+    CHECK(writer->GetErrorCode() != 0ul);
+    writer->SetFileName((dir + "/no/such/folder/drawing.pdf").c_str());
+    writer->Write();
+    CHECK(writer->GetErrorCode() != 0ul);
+    writer->GlobalWarningDisplayOn();
+    CHECK_EQ(Entries(dir), before);
+  }
+
+  // Clean up.
+  for (const char* f : { "drawing.svg", "widths.svg", "drawing.pdf", "drawing.eps", "drawing.png",
+         "drawing.tif" })
+  {
+    std::remove((dir + "/" + f).c_str());
+  }
+  rmdir(dir.c_str());
+  return test::Result("TestLineDrawingWriter");
+}
