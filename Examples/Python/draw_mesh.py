@@ -8,10 +8,10 @@ import math
 import sys
 
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkRenderingCore import vtkCamera
 
-from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor,
-                             vtkLineDrawingWriter, vtkLineVisibilityFilter)
+from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationView,
+                             vtkLineDrawingWriter, vtkLineStyleFilter, vtkLineVisibilityFilter,
+                             vtkSceneSurfaceFilter)
 
 mesh, output = sys.argv[1], sys.argv[2]
 reader = vtkPLYReader()
@@ -21,26 +21,31 @@ x0, x1, y0, y1, z0, z1 = reader.GetOutput().GetBounds()
 c = ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2)
 r = math.dist((x0, y0, z0), (x1, y1, z1)) / 2
 
-camera = vtkCamera()
+view = vtkIllustrationView()
+view.SetImageSize(1024, 768)
+camera = view.GetCamera()
 camera.SetFocalPoint(c)
 camera.SetPosition(c[0] + 1.5 * r, c[1] + 1.5 * r, c[2] + 3.0 * r)
 camera.SetViewUp(0, 1, 0)
 
+surface = vtkSceneSurfaceFilter()
+surface.SetInputConnection(reader.GetOutputPort())
 lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(reader.GetOutputPort())
-lines.SetCamera(camera)
+lines.SetInputConnection(surface.GetOutputPort())
+lines.SetView(view)
 paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort(0))
+paths.SetInputConnection(lines.GetOutputPort())
 visibility = vtkLineVisibilityFilter()
 visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(lines.GetOutputPort(1))
-visibility.SetCamera(camera)
-visibility.SetImageSize(1024, 768)
+visibility.SetOccluderConnection(surface.GetOutputPort())
+visibility.SetView(view)
+strokes = vtkLineStyleFilter()
+strokes.SetInputConnection(visibility.GetOutputPort())
+strokes.SetView(view)
+strokes.SetHiddenLineMode(vtkLineStyleFilter.HIDDEN_DASHED)
 writer = vtkLineDrawingWriter()
-writer.SetInputConnection(visibility.GetOutputPort())
-writer.SetCamera(camera)
-writer.SetImageSize(1024, 768)
-writer.SetHiddenLineMode(vtkLineDrawingWriter.HIDDEN_DASHED)
+writer.SetInputConnection(strokes.GetOutputPort())
+writer.SetView(view)
 writer.SetFileName(output)
 writer.Write()
 if writer.GetErrorCode():

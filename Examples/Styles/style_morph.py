@@ -11,10 +11,10 @@ import math
 import sys
 
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkRenderingCore import vtkCamera
 
-from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkLineDrawingWriter,
-                             vtkLineStyle, vtkLineStyleFilter, vtkLineVisibilityFilter)
+from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationView,
+                             vtkLineDrawingWriter, vtkLineStyle, vtkLineStyleFilter,
+                             vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
 
 mesh, prefix = sys.argv[1], sys.argv[2]
 extension = sys.argv[3] if len(sys.argv) > 3 else "png"
@@ -24,22 +24,24 @@ reader.Update()
 x0, x1, y0, y1, z0, z1 = reader.GetOutput().GetBounds()
 c = ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2)
 r = math.dist((x0, y0, z0), (x1, y1, z1)) / 2
-camera = vtkCamera()
+view = vtkIllustrationView()
+view.SetImageSize(500, 500)
+camera = view.GetCamera()
 camera.SetFocalPoint(c)
 camera.SetPosition(c[0] + 1.6 * r, c[1] + 1.4 * r, c[2] + 2.8 * r)
 camera.SetViewUp(0, 1, 0)
-size = (500, 500)
 
+surface = vtkSceneSurfaceFilter()
+surface.SetInputConnection(reader.GetOutputPort())
 lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(reader.GetOutputPort())
-lines.SetCamera(camera)
+lines.SetInputConnection(surface.GetOutputPort())
+lines.SetView(view)
 paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort(0))
+paths.SetInputConnection(lines.GetOutputPort())
 visibility = vtkLineVisibilityFilter()
 visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(lines.GetOutputPort(1))
-visibility.SetCamera(camera)
-visibility.SetImageSize(*size)
+visibility.SetOccluderConnection(surface.GetOutputPort())
+visibility.SetView(view)
 
 # Source: one calm stroke. Target: the library's sketchy style (same interpolation).
 source = vtkLineStyle()
@@ -52,12 +54,10 @@ target.SetAmplitude(2.5)
 
 strokes = vtkLineStyleFilter()
 strokes.SetInputConnection(visibility.GetOutputPort())
-strokes.SetCamera(camera)
-strokes.SetImageSize(*size)
-strokes.IncludeHiddenOff()
+strokes.SetView(view)
 writer = vtkLineDrawingWriter()
 writer.SetInputConnection(strokes.GetOutputPort())
-writer.SetImageSize(*size)
+writer.SetView(view)
 for weight in (0, 0.5, 1):
     style = vtkLineStyle.Morph(source, target, weight)
     if style is None:

@@ -639,7 +639,7 @@ vtkSmartPointer<vtkIllustrativeEffect> Effect(const json& j, const std::string& 
   {
     allowed({ "range" });
     auto e = vtkSmartPointer<vtkDepthCueEffect>::New();
-    e->SetCamera(viewCamera);
+    (void)viewCamera; // the effect filter gives the view
     if (j.contains("range"))
     {
       double r[2];

@@ -18,7 +18,8 @@
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFiles.h"
 #include "vtkIllustrationObjectHierarchy.h"
-#include "vtkIllustrationProjection.h"
+#include "vtkIllustrationView.h"
+#include "vtkSceneSurfaceFilter.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIntArray.h"
 #include "vtkLineDrawingWriter.h"
@@ -417,9 +418,11 @@ int main(int argc, char* argv[])
   }
   const auto tRead = Clock::now();
 
-  // ---- Camera.
-  vtkNew<vtkCamera> camera;
-  const double aspect = static_cast<double>(width) / height;
+  // ---- The view: camera, size, resolution.
+  vtkNew<vtkIllustrationView> theView;
+  theView->SetImageSize(width, height);
+  theView->SetDPI(dpi);
+  vtkCamera* camera = theView->GetCamera();
   {
     std::string error;
     if (!cameraFile.empty())
@@ -428,16 +431,16 @@ int main(int argc, char* argv[])
       {
         return Fail(cameraFile, error);
       }
-      const std::string why = vtkIllustration::Projection::Validate(camera);
+      const std::string why = vtkIllustrationView::ValidateCamera(camera);
       if (!why.empty())
       {
         return Fail(cameraFile, "degenerate camera: " + why);
       }
-      illustrate::ResetClippingRange(camera, bounds);
+      theView->ResetClippingRange(bounds);
     }
-    else if (!illustrate::MakeNamedView(view, scene, aspect, parallel, camera, error))
+    else if (!theView->SetNamedView(view.c_str(), scene, parallel))
     {
-      return UsageError(error);
+      return UsageError("unknown view '" + view + "' (use " + vtkIllustrationView::GetNamedViews() + ")");
     }
   }
 
@@ -463,20 +466,25 @@ int main(int argc, char* argv[])
   };
   std::string error;
 
+  vtkNew<vtkSceneSurfaceFilter> surface;
+  surface->SetInputData(scene);
+  if (!labelArray.empty())
+  {
+    surface->SetLabelArrayName(labelArray.c_str());
+  }
+  if (!run(surface, "scene", error))
+  {
+    return Fail(meshes.size() == 1 ? meshes[0] : "", error);
+  }
   vtkNew<vtkFeatureLineExtractor> extractor;
-  extractor->SetInputData(scene);
-  extractor->SetCamera(camera);
+  extractor->SetInputConnection(surface->GetOutputPort());
+  extractor->SetView(theView);
   extractor->SetCreaseAngle(crease);
-  extractor->CacheSceneOff(); // one frame: free the welded scene once the lines exist
   extractor->SetExtractContours(contours);
   extractor->SetExtractSmoothContours(smooth);
   extractor->SetExtractCreases(creases);
   extractor->SetExtractBoundaries(boundaries);
   extractor->SetExtractBorders(borders);
-  if (!labelArray.empty())
-  {
-    extractor->SetLabelArrayName(labelArray.c_str());
-  }
   if (!run(extractor, "extract", error))
   {
     return Fail(meshes.size() == 1 ? meshes[0] : "", error);
@@ -493,9 +501,8 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkLineVisibilityFilter> visibility;
   visibility->SetInputConnection(chainer->GetOutputPort());
-  visibility->SetOccluderConnection(extractor->GetOutputPort(1));
-  visibility->SetCamera(camera);
-  visibility->SetImageSize(width, height);
+  visibility->SetOccluderConnection(surface->GetOutputPort());
+  visibility->SetView(theView);
   if (!run(visibility, "visibility", error))
   {
     return Fail("", error);
@@ -508,6 +515,7 @@ int main(int argc, char* argv[])
   strokes->SetObjectHierarchy(hierarchy);
   vtkNew<vtkIllustrativeEffectFilter> effects;
   effects->SetObjectHierarchy(hierarchy);
+  effects->SetView(theView);
   bool styled = static_cast<bool>(defaultStyle), hasEffects = false;
   if (!effectsFile.empty())
   {
@@ -524,7 +532,7 @@ int main(int argc, char* argv[])
   if (hasEffects)
   {
     effects->SetInputConnection(visibility->GetOutputPort());
-    effects->SetSurfaceConnection(extractor->GetOutputPort(1));
+    effects->SetSurfaceConnection(surface->GetOutputPort());
     if (!run(effects, "effects", error))
     {
       const std::string prefix = "Effect hierarchy: ";
@@ -536,18 +544,25 @@ int main(int argc, char* argv[])
   }
   const auto tEffects = Clock::now();
 
-  // ---- Styles (optional): strokes in image space, the style kept on each whole path.
-  // They are drawn when a style was asked for, and written when --strokes was.
+  // ---- Strokes in image space: the style kept on each whole path, hidden lines drawn
+  // as asked. Objects are drawn in the "clean" style when a style or a scene file's
+  // styles were asked for, as their lines are otherwise.
   if (defaultStyle)
   {
     strokes->SetDefaultStyle(defaultStyle);
   }
+  else if (styled && !strokes->GetDefaultStyle())
+  {
+    strokes->SetDefaultStyle(vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("clean")));
+  }
   strokes->SetInputConnection(last->GetOutputPort());
-  strokes->SetCamera(camera);
-  strokes->SetImageSize(width, height);
+  strokes->SetView(theView);
   strokes->SetFrame(static_cast<int>(frame));
-  strokes->SetIncludeHidden(hidden != "omit");
-  if ((styled || !strokesFile.empty()) && !run(strokes, "style", error))
+  strokes->SetLineWidth(lineWidth);
+  strokes->SetHiddenLineMode(hidden == "dashed"
+      ? vtkLineStyleFilter::HIDDEN_DASHED
+      : (hidden == "faint" ? vtkLineStyleFilter::HIDDEN_FAINT : vtkLineStyleFilter::HIDDEN_OMIT));
+  if (!run(strokes, "style", error))
   {
     return Fail("", error);
   }
@@ -555,15 +570,9 @@ int main(int argc, char* argv[])
   const auto tStyleEnd = Clock::now();
 
   vtkNew<vtkLineDrawingWriter> writer;
-  writer->SetInputConnection(styled ? strokes->GetOutputPort() : last->GetOutputPort());
+  writer->SetInputConnection(strokes->GetOutputPort());
   writer->SetFileName(output.c_str());
-  writer->SetCamera(camera);
-  writer->SetImageSize(width, height);
-  writer->SetDPI(dpi);
-  writer->SetLineWidth(lineWidth);
-  writer->SetHiddenLineMode(hidden == "dashed"
-      ? vtkLineDrawingWriter::HIDDEN_DASHED
-      : (hidden == "faint" ? vtkLineDrawingWriter::HIDDEN_FAINT : vtkLineDrawingWriter::HIDDEN_OMIT));
+  writer->SetView(theView);
   if (showProgress)
   {
     std::fprintf(stderr, "\rillustrate: %-10s %s", "write", output.c_str());
@@ -656,7 +665,7 @@ int main(int argc, char* argv[])
     s["meshes"] = meshes;
     s["objects"] = scene->GetNumberOfBlocks();
     s["triangles"] = triangles;
-    s["surface_triangles"] = extractor->GetSurfaceOutput()->GetNumberOfPolys();
+    s["surface_triangles"] = surface->GetOutput()->GetNumberOfPolys();
     s["image_size"] = { width, height };
     s["feature_edges"] = extractor->GetOutput()->GetNumberOfLines();
     s["paths"] = chainer->GetOutput()->GetNumberOfLines();

@@ -1,7 +1,9 @@
 set(classes
-  vtkIllustrationObjectHierarchy)
+  vtkIllustrationObjectHierarchy
+  vtkIllustrationView)
 
 set(headers
+  vtkIllustrationAbort.h
   vtkIllustrationArrayNames.h
   vtkIllustrationFiles.h
   vtkIllustrationObjects.h

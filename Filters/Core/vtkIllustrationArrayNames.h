@@ -20,12 +20,16 @@
  * | Visible           | point, cell  | unsigned char   | 1 visible, 0 hidden                          |
  * | QuantitativeInvisibility | point, cell | int      | number of surfaces in front of the point     |
  * | Normals           | point, cell  | float x 3       | surface normal beside the line               |
+ * | Label             | cell         | double          | part label of a scene face (LabelArrayName)  |
+ * | EdgeNeighbors     | cell         | int x 3         | face across each edge of a scene face (-1)   |
+ * | EdgeClasses       | cell         | unsigned char x 3 | vtkSceneSurfaceFilter::EdgeClassBits       |
  * | ObjectNames       | field        | string          | name of each object, indexed by ObjectId     |
  * | Width, Saturation, Opacity, Color | point | float | drawing attributes read by the exporters     |
  * | Randomness        | point        | float           | style randomness e0 (output units), by effect |
  * | StyleMorph        | point        | float           | style morph weight in [0,1], by effect       |
  * | StrokeIndex       | point, cell  | int             | stroke of a multi-stroke style               |
  * | LineEnd           | cell         | unsigned char   | vtkLineStyle::LineEnds of a stroke           |
+ * | Dash              | cell         | double x 2      | dash and gap of a stroke, output units (0: solid) |
  * | ImageSpace        | field        | int             | 1: points are image coordinates (strokes)    |
  */
 #ifndef vtkIllustrationArrayNames_h
@@ -48,6 +52,9 @@ constexpr const char* ClosedArray = "Closed";
 constexpr const char* VisibleArray = "Visible";
 constexpr const char* QuantitativeInvisibilityArray = "QuantitativeInvisibility";
 constexpr const char* NormalsArray = "Normals";
+constexpr const char* LabelArray = "Label";
+constexpr const char* EdgeNeighborsArray = "EdgeNeighbors";
+constexpr const char* EdgeClassesArray = "EdgeClasses";
 constexpr const char* ObjectNamesArray = "ObjectNames";
 constexpr const char* WidthArray = "Width";
 constexpr const char* SaturationArray = "Saturation";
@@ -57,6 +64,7 @@ constexpr const char* RandomnessArray = "Randomness";
 constexpr const char* StyleMorphArray = "StyleMorph";
 constexpr const char* StrokeIndexArray = "StrokeIndex";
 constexpr const char* LineEndArray = "LineEnd";
+constexpr const char* DashArray = "Dash";
 constexpr const char* ImageSpaceArray = "ImageSpace";
 
 /// The Color array of `data` when it has one of at least three components, else

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationObjectHierarchy.h"
 
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+
+#include <cmath>
 
 vtkStandardNewMacro(vtkIllustrationObjectHierarchy);
 
@@ -70,7 +73,7 @@ bool vtkIllustrationObjectHierarchy::HasNode(const char* name) const
   {
     return false;
   }
-  if (this->Parents.count(name))
+  if (this->Parents.count(name) || this->Transforms.count(name))
   {
     return true;
   }
@@ -86,11 +89,140 @@ bool vtkIllustrationObjectHierarchy::HasNode(const char* name) const
 
 void vtkIllustrationObjectHierarchy::RemoveAllNodes()
 {
-  if (!this->Parents.empty())
+  if (!this->Parents.empty() || !this->Transforms.empty())
   {
     this->Parents.clear();
+    this->Transforms.clear();
     this->Modified();
   }
+}
+
+namespace
+{
+const double Identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+bool IsIdentity(const double m[16])
+{
+  for (int i = 0; i < 16; ++i)
+  {
+    if (m[i] != Identity[i])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// c = a * b (row-major 4x4).
+void Multiply(const double a[16], const double b[16], double c[16])
+{
+  double r[16];
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      r[4 * i + j] = a[4 * i] * b[j] + a[4 * i + 1] * b[4 + j] + a[4 * i + 2] * b[8 + j] +
+        a[4 * i + 3] * b[12 + j];
+    }
+  }
+  std::copy(r, r + 16, c);
+}
+}
+
+int vtkIllustrationObjectHierarchy::SetTransform(const char* node, const double m[16])
+{
+  if (!node || !*node || !m)
+  {
+    return 0;
+  }
+  for (int i = 0; i < 16; ++i)
+  {
+    if (!std::isfinite(m[i]))
+    {
+      vtkErrorMacro(<< "The transform of '" << node << "' has a non-finite element.");
+      return 0;
+    }
+  }
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  if (!(std::fabs(det) > 0.0) || m[12] != 0.0 || m[13] != 0.0 || m[14] != 0.0 || m[15] != 1.0)
+  {
+    vtkErrorMacro(<< "The transform of '" << node
+                  << "' must be affine (last row 0 0 0 1) and invertible.");
+    return 0;
+  }
+  auto it = this->Transforms.find(node);
+  if (IsIdentity(m))
+  {
+    if (it != this->Transforms.end())
+    {
+      this->Transforms.erase(it);
+      this->Modified();
+    }
+    return 1;
+  }
+  std::array<double, 16> value;
+  std::copy(m, m + 16, value.begin());
+  if (it == this->Transforms.end() || it->second != value)
+  {
+    this->Transforms[node] = value;
+    this->Modified();
+  }
+  return 1;
+}
+
+int vtkIllustrationObjectHierarchy::SetTransform(const char* node, vtkMatrix4x4* matrix)
+{
+  return matrix ? this->SetTransform(node, matrix->GetData()) : this->SetTransform(node, Identity);
+}
+
+bool vtkIllustrationObjectHierarchy::GetTransform(const char* node, double m[16]) const
+{
+  auto it = this->Transforms.find(node ? node : "");
+  if (it == this->Transforms.end())
+  {
+    std::copy(Identity, Identity + 16, m);
+    return false;
+  }
+  std::copy(it->second.begin(), it->second.end(), m);
+  return true;
+}
+
+void vtkIllustrationObjectHierarchy::RemoveAllTransforms()
+{
+  if (!this->Transforms.empty())
+  {
+    this->Transforms.clear();
+    this->Modified();
+  }
+}
+
+bool vtkIllustrationObjectHierarchy::GetWorldTransform(const char* node, double m[16]) const
+{
+  std::copy(Identity, Identity + 16, m);
+  if (!node || this->Transforms.empty())
+  {
+    return false;
+  }
+  bool any = false;
+  std::string n = node;
+  // From the node up to its root: world = T_root * ... * T_parent * T_node.
+  for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
+  {
+    auto t = this->Transforms.find(n);
+    if (t != this->Transforms.end())
+    {
+      Multiply(t->second.data(), m, m);
+      any = true;
+    }
+    auto p = this->Parents.find(n);
+    if (p == this->Parents.end())
+    {
+      break;
+    }
+    n = p->second;
+  }
+  return any;
 }
 
 void vtkIllustrationObjectHierarchy::PrintSelf(ostream& os, vtkIndent indent)
@@ -99,5 +231,14 @@ void vtkIllustrationObjectHierarchy::PrintSelf(ostream& os, vtkIndent indent)
   for (const auto& kv : this->Parents)
   {
     os << indent << kv.first << " -> " << kv.second << "\n";
+  }
+  for (const auto& kv : this->Transforms)
+  {
+    os << indent << kv.first << " transform:";
+    for (double v : kv.second)
+    {
+      os << " " << v;
+    }
+    os << "\n";
   }
 }

@@ -1,13 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkIllustrationObjectHierarchy
- * @brief   the object hierarchy of a scene: which object (or group) is whose child
+ * @brief   the object hierarchy of a scene: which object (or group) is whose child,
+ *          and where each one is
  *
  * Objects are named as in the lines' ObjectNames field array; a parent may be another
  * object or just a group name that no mesh carries (e.g. "car" above "wheel" and
  * "body"). Effects scoped to a node apply to its whole sub-tree (paper 000, figure 3),
  * and objects take the line style and per-object settings of their nearest ancestor
  * that has some (paper 001, figure 3). A cycle is refused.
+ *
+ * Every node may carry a transform (a 4x4 matrix, identity by default) from its own
+ * coordinates to its parent's; an object's world transform is the product of the
+ * transforms from the root down to it (paper 001, section 7: children move with their
+ * parents). The line filters apply world transforms after the camera-free scene stage,
+ * so moving an object rigidly re-extracts contours and re-traces rays but welds nothing
+ * and rebuilds no object's BVH (vtkEmbreeOccluderLocator moves its instance).
  *
  * @sa vtkIllustrativeEffectFilter vtkLineStyleFilter
  */
@@ -17,8 +25,11 @@
 #include "vtkIllustrationCoreModule.h" // for export macro
 #include "vtkObject.h"
 
+#include <array>  // for std::array
 #include <map>    // for std::map
 #include <string> // for std::string
+
+class vtkMatrix4x4;
 
 class VTKILLUSTRATIONCORE_EXPORT vtkIllustrationObjectHierarchy : public vtkObject
 {
@@ -40,6 +51,24 @@ public:
   /// Whether `name` is a node of the hierarchy (as a child or as a parent).
   bool HasNode(const char* name) const;
 
+  ///@{
+  /// The transform of `node` from its own coordinates to its parent's (row-major 4x4).
+  /// Setting the identity removes it. A matrix with a non-finite element, or an affine
+  /// part that is singular, is refused (returns 0, changing nothing).
+  int SetTransform(const char* node, const double elements[16]);
+  int SetTransform(const char* node, vtkMatrix4x4* matrix);
+  /// False (and the identity) for a node without a transform.
+  bool GetTransform(const char* node, double elements[16]) const;
+  void RemoveAllTransforms();
+  ///@}
+
+  /// The product of the transforms from the root down to `node` (row-major 4x4). Returns
+  /// false, with the identity, when no node on the way has a transform.
+  bool GetWorldTransform(const char* node, double elements[16]) const;
+
+  /// Whether any node has a transform.
+  bool HasTransforms() const { return !this->Transforms.empty(); }
+
   void RemoveAllNodes();
   int GetNumberOfParentLinks() const { return static_cast<int>(this->Parents.size()); }
 
@@ -48,6 +77,7 @@ protected:
   ~vtkIllustrationObjectHierarchy() override = default;
 
   std::map<std::string, std::string> Parents;
+  std::map<std::string, std::array<double, 16>> Transforms;
 
 private:
   vtkIllustrationObjectHierarchy(const vtkIllustrationObjectHierarchy&) = delete;

@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkIllustrationProjection.h
- * @brief  World-to-image projection of a vtkCamera for a given output size.
+ * @brief  The one world-to-image projection of the illustration modules.
  *
- * Used by the visibility filter (to measure lengths in pixels) and by the exporters
- * (to place strokes). Image coordinates have their origin at the top-left corner,
- * x to the right and y down, in pixels of an image of Width x Height.
- * Not wrapped: an internal helper of the module.
+ * Built from a vtkIllustrationView (or a camera and an image size): the visibility
+ * filter measures lengths in pixels with it, the style filter places strokes, the
+ * extractor and the depth cue take the direction towards the viewer from it, and the
+ * camera effect its normalised view coordinates. Image coordinates have their origin
+ * at the top-left corner, x to the right and y down, in pixels of an image of
+ * Width x Height. Not wrapped: an internal helper of the modules.
  */
 #ifndef vtkIllustrationProjection_h
 #define vtkIllustrationProjection_h
 
 #include "vtkCamera.h"
+#include "vtkIllustrationView.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 
@@ -23,62 +26,26 @@ namespace vtkIllustration
 class Projection
 {
 public:
-  /// Check that a camera can be used: finite, distinct position and focal point,
-  /// view-up not parallel to the view direction, sensible angle/scale. Returns an
-  /// empty string when valid, otherwise a one-line reason.
-  static std::string Validate(vtkCamera* camera)
-  {
-    if (!camera)
-    {
-      return "no camera";
-    }
-    double p[3], f[3], up[3];
-    camera->GetPosition(p);
-    camera->GetFocalPoint(f);
-    camera->GetViewUp(up);
-    for (int i = 0; i < 3; ++i)
-    {
-      if (!std::isfinite(p[i]) || !std::isfinite(f[i]) || !std::isfinite(up[i]))
-      {
-        return "camera has non-finite position, focal point or view-up";
-      }
-    }
-    double d[3] = { f[0] - p[0], f[1] - p[1], f[2] - p[2] };
-    double dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (!(dl > 0.0))
-    {
-      return "camera position equals its focal point";
-    }
-    double c[3] = { d[1] * up[2] - d[2] * up[1], d[2] * up[0] - d[0] * up[2],
-      d[0] * up[1] - d[1] * up[0] };
-    double ul = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
-    double cl = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    if (!(ul > 0.0) || cl < 1e-9 * dl * ul)
-    {
-      return "camera view-up is zero or parallel to the view direction";
-    }
-    if (camera->GetParallelProjection())
-    {
-      if (!(camera->GetParallelScale() > 0.0) || !std::isfinite(camera->GetParallelScale()))
-      {
-        return "camera parallel scale must be positive";
-      }
-    }
-    else if (!(camera->GetViewAngle() > 0.0 && camera->GetViewAngle() < 180.0))
-    {
-      return "camera view angle must lie in (0, 180) degrees";
-    }
-    return std::string();
-  }
-
   Projection() = default;
+  explicit Projection(vtkIllustrationView* view) { this->Set(view); }
   Projection(vtkCamera* camera, int width, int height) { this->Set(camera, width, height); }
+
+  void Set(vtkIllustrationView* view)
+  {
+    this->Set(view->GetCamera(), view->GetImageSize()[0], view->GetImageSize()[1]);
+  }
 
   void Set(vtkCamera* camera, int width, int height)
   {
+    this->Set(camera, height > 0 ? static_cast<double>(width) / height : 1.0);
     this->Width = width;
     this->Height = height;
-    double aspect = height > 0 ? static_cast<double>(width) / height : 1.0;
+  }
+
+  /// For normalised view coordinates only: a view of the given aspect (width / height).
+  void Set(vtkCamera* camera, double aspect)
+  {
+    this->Width = this->Height = 1;
     vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
     for (int i = 0; i < 4; ++i)
     {
@@ -108,6 +75,26 @@ public:
     double nx = h[0] / h[3], ny = h[1] / h[3];
     x = (nx + 1.0) * 0.5 * this->Width;
     y = (1.0 - ny) * 0.5 * this->Height;
+    return true;
+  }
+
+  /// Normalised view coordinates of a world point: u, v in [-1, 1] across the view,
+  /// z in [-1, 1] between the clipping planes. Returns false at or behind the eye
+  /// (perspective only).
+  bool ToNormalized(const double p[3], double& u, double& v, double& z) const
+  {
+    double h[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      h[i] = M[i][0] * p[0] + M[i][1] * p[1] + M[i][2] * p[2] + M[i][3];
+    }
+    if (!(h[3] > 0.0) && !this->Parallel)
+    {
+      return false;
+    }
+    u = h[0] / h[3];
+    v = h[1] / h[3];
+    z = h[2] / h[3];
     return true;
   }
 

@@ -1,7 +1,9 @@
 set(classes
+  vtkEmbreeOccluderLocator
   vtkFeatureLineChainer
   vtkFeatureLineExtractor
-  vtkLineVisibilityFilter)
+  vtkLineVisibilityFilter
+  vtkSceneSurfaceFilter)
 
 vtk_module_add_module(Illustration::Lines
   CLASSES ${classes})

@@ -1,41 +1,43 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFeatureLineExtractor
- * @brief   extract the feature lines of polygonal scenes as seen by a camera
+ * @brief   the feature lines of a scene as seen from a view
  *
- * vtkFeatureLineExtractor reads one or more polygonal objects (several input
- * connections on port 0, each a vtkPolyData or a composite data set whose leaves are
- * vtkPolyData; every leaf is one object) and produces the edges an illustrator draws:
+ * vtkFeatureLineExtractor reads the scene surface of vtkSceneSurfaceFilter (welded
+ * triangles with normals and per-object topology) and produces the edges an
+ * illustrator draws:
  *
  * - CONTOUR: mesh contours (silhouettes), edges between a front- and a back-facing face;
  * - SMOOTH_CONTOUR: the zero set of n.v interpolated over faces from vertex normals
  *   (off by default);
  * - BOUNDARY: edges used by one face;
- * - NON_MANIFOLD: edges used by more than two faces;
- * - BORDER: edges between faces of different labels (the cell array named by
- *   LabelArrayName), and seams where two objects meet along their open edges;
+ * - NON_MANIFOLD: edges used by more than two faces of an object;
+ * - BORDER: edges between faces of different labels (the scene's Label array), and
+ *   seams where two objects meet along their open edges;
  * - CREASE: edges whose adjacent face normals differ by more than CreaseAngle.
  *
- * Polygons of any size are triangulated; exactly coincident points are welded first
- * (so STL triangle soups work); faces of zero area are dropped. Faces whose winding
- * disagrees across an edge are handled (the facing test then flips). Topology is per
- * object: objects that touch along coincident points make no non-manifold edges.
+ * Only what depends on the view or on the objects' transforms is computed here (which
+ * faces face the viewer, contours, smooth contours; world positions when the object
+ * hierarchy moves objects); welding, triangulation, normals and adjacency come from the
+ * scene stage, which the pipeline does not re-execute for a new camera. Boundaries,
+ * borders and creases do not depend on the view and keep their place on the model.
  *
- * Output port 0: the feature edges as two-point line cells with the cell arrays
- * EdgeType (the first of BOUNDARY, NON_MANIFOLD, BORDER, CONTOUR, SMOOTH_CONTOUR,
- * CREASE that applies), EdgeFlags (a bit 1 << type for each type that applies),
- * ObjectId, FaceIds (the two triangles of output 1 beside the edge, -1 for none) and
+ * Input: the output of vtkSceneSurfaceFilter (cell arrays ObjectId, Normals,
+ * EdgeNeighbors, EdgeClasses, optionally Label; point array Normals; field array
+ * ObjectNames).
+ * Output: the feature edges as two-point line cells in world coordinates with the cell
+ * arrays EdgeType (the first of BOUNDARY, NON_MANIFOLD, BORDER, CONTOUR,
+ * SMOOTH_CONTOUR, CREASE that applies), EdgeFlags (a bit 1 << type for each type that
+ * applies), ObjectId, FaceIds (the two scene triangles beside the edge, -1 for none) and
  * Normals (the mean normal of those faces; for contours its part perpendicular to the
- * view). Cells are sorted by their end points, so the output is deterministic.
- * Output port 1: the welded, triangulated scene surface (all objects), with cell array
- * ObjectId and point array Normals (area-weighted vertex normals). It is the occluder
- * input the visibility filter expects: FaceIds index its cells.
- * Both outputs carry the field array ObjectNames.
+ * view); field array ObjectNames. Cells are sorted by their end points, so the output
+ * is deterministic.
  *
- * Contours depend on the camera (SetCamera); boundaries, creases and borders do not.
- * The filter is threaded with vtkSMPTools, reports progress and honours AbortExecute.
+ * Contours need a view (SetView). Objects move by the world transforms of the object
+ * hierarchy (SetObjectHierarchy), matched by name. The filter is threaded with
+ * vtkSMPTools, reports progress and honours AbortExecute.
  *
- * @sa vtkFeatureLineChainer vtkLineVisibilityFilter
+ * @sa vtkSceneSurfaceFilter vtkFeatureLineChainer vtkLineVisibilityFilter
  */
 #ifndef vtkFeatureLineExtractor_h
 #define vtkFeatureLineExtractor_h
@@ -43,9 +45,8 @@
 #include "vtkIllustrationLinesModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <memory> // for std::unique_ptr
-
-class vtkCamera;
+class vtkIllustrationObjectHierarchy;
+class vtkIllustrationView;
 
 class VTKILLUSTRATIONLINES_EXPORT vtkFeatureLineExtractor : public vtkPolyDataAlgorithm
 {
@@ -69,9 +70,16 @@ public:
   static const char* GetEdgeTypeName(int type);
 
   ///@{
-  /// The view camera; required when contours are extracted. Default: none.
-  virtual void SetCamera(vtkCamera* camera);
-  vtkGetObjectMacro(Camera, vtkCamera);
+  /// The view; required when contours are extracted. Default: none.
+  virtual void SetView(vtkIllustrationView* view);
+  vtkGetObjectMacro(View, vtkIllustrationView);
+  ///@}
+
+  ///@{
+  /// The object hierarchy whose world transforms move the objects. Default: none (the
+  /// objects stay where the scene has them).
+  virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* hierarchy);
+  vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   ///@}
 
   ///@{
@@ -123,27 +131,8 @@ public:
   vtkGetMacro(CreaseAngle, double);
   ///@}
 
-  ///@{
-  /// Name of a cell array of part labels (e.g. a part id or material). Edges between
-  /// faces of different labels are BORDER edges. Default: none (only objects).
-  vtkSetStringMacro(LabelArrayName);
-  vtkGetStringMacro(LabelArrayName);
-  ///@}
-
-  ///@{
-  /// Keep the welded, triangulated scene between executions while the inputs and the
-  /// label array do not change, so that a camera move only redoes what depends on the
-  /// view (facing, contours). Costs memory of the order of the input. Default: on.
-  vtkSetMacro(CacheScene, bool);
-  vtkGetMacro(CacheScene, bool);
-  vtkBooleanMacro(CacheScene, bool);
-  ///@}
-
-  /// Includes the camera's modification time.
+  /// Includes the view's and the object hierarchy's modification times.
   vtkMTimeType GetMTime() override;
-
-  /// The scene surface (output port 1).
-  vtkPolyData* GetSurfaceOutput();
 
 protected:
   vtkFeatureLineExtractor();
@@ -153,7 +142,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  vtkCamera* Camera = nullptr;
+  vtkIllustrationView* View = nullptr;
+  vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   bool ExtractContours = true;
   bool ExtractSmoothContours = false;
   bool ExtractBoundaries = true;
@@ -161,13 +151,8 @@ protected:
   bool ExtractBorders = true;
   bool ExtractCreases = true;
   double CreaseAngle = 60.0;
-  char* LabelArrayName = nullptr;
-  bool CacheScene = true;
 
 private:
-  struct Internals;
-  std::unique_ptr<Internals> Impl;
-
   vtkFeatureLineExtractor(const vtkFeatureLineExtractor&) = delete;
   void operator=(const vtkFeatureLineExtractor&) = delete;
 };

@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLineVisibilityFilter.h"
 
+#include "vtkEmbreeOccluderLocator.h"
+#include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
-#include "vtkIllustrationObjects.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
+#include "vtkIllustrationView.h"
 
-#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -25,159 +26,22 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
-#include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
-
-#include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cstdint>
-#include <cstring>
 #include <cmath>
-#include <limits>
 #include <string>
-#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkLineVisibilityFilter);
-vtkCxxSetObjectMacro(vtkLineVisibilityFilter, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkLineVisibilityFilter, View, vtkIllustrationView);
+vtkCxxSetObjectMacro(vtkLineVisibilityFilter, Locator, vtkEmbreeOccluderLocator);
+vtkCxxSetObjectMacro(vtkLineVisibilityFilter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 
 namespace
 {
 using vtkIllustration::Projection;
-
-// Intersect context extended with the triangles a ray must ignore and, when counting
-// surfaces, the distinct hit distances seen so far.
-struct RayContext
-{
-  RTCIntersectContext Context;
-  unsigned int Ignore[4];
-  int NumIgnore = 0;
-  bool Count = false;
-  int NumHits = 0;
-  float Hits[64];
-  float MergeDistance = 0.f;
-  // The ray in double precision and the triangles, to confirm Embree's float hits.
-  const float* Vertices = nullptr;
-  const unsigned int* Indices = nullptr;
-  double Org[3], Dir[3];
-  double TNear = 0, TFar = 0;
-};
-
-// Does the double-precision ray of `rc` cross triangle `prim` in (TNear, TFar)? Embree
-// works in float: where a line runs along a silhouette the ray grazes the neighbouring
-// faces, and float rounding can report hits that are not there.
-bool ExactHit(const RayContext* rc, unsigned int prim, double& t)
-{
-  const unsigned int* tri = rc->Indices + 3 * static_cast<size_t>(prim);
-  double a[3], e1[3], e2[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    a[k] = rc->Vertices[3 * static_cast<size_t>(tri[0]) + k];
-    e1[k] = rc->Vertices[3 * static_cast<size_t>(tri[1]) + k] - a[k];
-    e2[k] = rc->Vertices[3 * static_cast<size_t>(tri[2]) + k] - a[k];
-  }
-  const double* d = rc->Dir;
-  const double h[3] = { d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2], d[0] * e2[1] - d[1] * e2[0] };
-  const double det = e1[0] * h[0] + e1[1] * h[1] + e1[2] * h[2];
-  if (det == 0.0)
-  {
-    return false;
-  }
-  const double inv = 1.0 / det;
-  const double s[3] = { rc->Org[0] - a[0], rc->Org[1] - a[1], rc->Org[2] - a[2] };
-  const double u = inv * (s[0] * h[0] + s[1] * h[1] + s[2] * h[2]);
-  const double q[3] = { s[1] * e1[2] - s[2] * e1[1], s[2] * e1[0] - s[0] * e1[2], s[0] * e1[1] - s[1] * e1[0] };
-  const double v = inv * (d[0] * q[0] + d[1] * q[1] + d[2] * q[2]);
-  const double eps = 1e-9; // keeps rays through shared edges and vertices
-  if (u < -eps || v < -eps || u + v > 1.0 + eps)
-  {
-    return false;
-  }
-  t = inv * (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]);
-  return t > rc->TNear && t < rc->TFar;
-}
-
-void RayFilter(const RTCFilterFunctionNArguments* args)
-{
-  RayContext* rc = reinterpret_cast<RayContext*>(args->context);
-  for (unsigned int i = 0; i < args->N; ++i)
-  {
-    if (args->valid[i] != -1)
-    {
-      continue;
-    }
-    const unsigned int prim = RTCHitN_primID(args->hit, args->N, i);
-    bool ignored = false;
-    for (int k = 0; k < rc->NumIgnore; ++k)
-    {
-      ignored |= rc->Ignore[k] == prim;
-    }
-    if (ignored)
-    {
-      args->valid[i] = 0;
-      continue;
-    }
-    double exact = 0.0;
-    if (rc->Vertices && !ExactHit(rc, prim, exact))
-    {
-      args->valid[i] = 0;
-      continue;
-    }
-    if (rc->Count)
-    {
-      // Keep traversing: record the hit and reject it. A ray through a shared edge
-      // reports both triangles at the same distance: count them once.
-      const float t = rc->Vertices ? static_cast<float>(exact) : RTCRayN_tfar(args->ray, args->N, i);
-      bool seen = false;
-      for (int k = 0; k < rc->NumHits && !seen; ++k)
-      {
-        seen = std::fabs(rc->Hits[k] - t) <= rc->MergeDistance;
-      }
-      if (!seen && rc->NumHits < 64)
-      {
-        rc->Hits[rc->NumHits++] = t;
-      }
-      args->valid[i] = 0;
-    }
-  }
-}
-
-// A hash of the occluders' coordinates and triangles.
-uint64_t HashBytes(uint64_t h, const void* data, size_t bytes)
-{
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  size_t i = 0;
-  for (; i + 8 <= bytes; i += 8)
-  {
-    uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    h = (h ^ w) * 0x100000001b3ull;
-    h ^= h >> 29;
-  }
-  for (; i < bytes; ++i)
-  {
-    h = (h ^ p[i]) * 0x100000001b3ull;
-  }
-  return h;
-}
-
-uint64_t Fingerprint(const std::vector<vtkSmartPointer<vtkPolyData>>& leaves)
-{
-  uint64_t h = 1469598103934665603ull;
-  for (const auto& leaf : leaves)
-  {
-    vtkDataArray* pts = leaf->GetPoints()->GetData();
-    const uint64_t sizes[3] = { static_cast<uint64_t>(pts->GetNumberOfValues()),
-      static_cast<uint64_t>(pts->GetDataType()), static_cast<uint64_t>(leaf->GetNumberOfPolys()) };
-    h = HashBytes(h, sizes, sizeof(sizes));
-    h = HashBytes(h, pts->GetVoidPointer(0), static_cast<size_t>(pts->GetNumberOfValues()) * pts->GetDataTypeSize());
-    vtkDataArray* conn = leaf->GetPolys()->GetConnectivityArray();
-    h = HashBytes(h, conn->GetVoidPointer(0), static_cast<size_t>(conn->GetNumberOfValues()) * conn->GetDataTypeSize());
-  }
-  return h;
-}
 
 struct OutPoint
 {
@@ -294,507 +158,188 @@ void AbsorbShortPieces(std::vector<OutPoint>& out, double minLength, ScreenFn&& 
     }
   }
 }
-}
 
-struct vtkLineVisibilityFilter::Internals
+// Number of surfaces in front of a point (binary mode: 0 or 1); -1 behind the eye.
+struct Visibility
 {
-  RTCDevice Device = nullptr;
-  RTCScene Scene = nullptr;
-  vtkMTimeType BuiltFor = 0;
-  vtkDataObject* BuiltData = nullptr;
-  int BuiltQuality = -1;
-  uint64_t Fingerprint = 0;
-  double Diagonal = 1.0;
-  vtkIdType NumTriangles = 0;
-  const float* Vertices = nullptr; // owned by the Embree geometry (alive with Scene)
-  const unsigned int* Indices = nullptr;
+  const Projection& View;
+  const vtkEmbreeOccluderLocator* Locator;
+  bool Count;
+  double TNear, Merge;
 
-  ~Internals() { this->Release(); }
-  void Release()
+  int operator()(const double p[3], const vtkIdType* ignore, int numIgnore) const
   {
-    if (this->Scene)
-    {
-      rtcReleaseScene(this->Scene);
-      this->Scene = nullptr;
-    }
-    this->Vertices = nullptr;
-    this->Indices = nullptr;
-    if (this->Device)
-    {
-      rtcReleaseDevice(this->Device);
-      this->Device = nullptr;
-    }
-  }
-};
-
-//------------------------------------------------------------------------------
-vtkLineVisibilityFilter::vtkLineVisibilityFilter()
-  : Impl(new Internals)
-{
-  this->SetNumberOfInputPorts(2);
-}
-
-//------------------------------------------------------------------------------
-vtkLineVisibilityFilter::~vtkLineVisibilityFilter()
-{
-  this->SetCamera(nullptr);
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkLineVisibilityFilter::GetMTime()
-{
-  vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->Camera)
-  {
-    t = std::max(t, this->Camera->GetMTime());
-  }
-  return t;
-}
-
-//------------------------------------------------------------------------------
-int vtkLineVisibilityFilter::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 0)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-    return 1;
-  }
-  vtkIllustration::AcceptScene(info);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkLineVisibilityFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkDataObject* occluders = vtkDataObject::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  this->NumberOfRays = 0;
-  this->BuildTime = 0.0;
-  this->TraceTime = 0.0;
-
-  std::string why = Projection::Validate(this->Camera);
-  if (!why.empty())
-  {
-    vtkErrorMacro(<< "Cannot compute visibility: " << why << ".");
-    return 0;
-  }
-  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1)
-  {
-    vtkErrorMacro(<< "ImageSize must be at least 1 x 1, got " << this->ImageSize[0] << " x "
-                  << this->ImageSize[1] << ".");
-    return 0;
-  }
-  output->GetFieldData()->PassData(input->GetFieldData());
-  if (!input->GetPoints() || input->GetNumberOfLines() == 0)
-  {
-    return 1;
-  }
-
-  // ---- (Re)build the Embree scene when the occluders changed: same object and time,
-  // or else the same content (an upstream filter that re-executes for a new camera
-  // produces equal surfaces; the BVH is kept for them).
-  Internals& impl = *this->Impl;
-  std::vector<vtkSmartPointer<vtkPolyData>> leaves;
-  auto addLeaf = [&](vtkPolyData* pd) {
-    if (!pd || pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
-    {
-      return;
-    }
-    bool triangles = pd->GetNumberOfStrips() == 0 && pd->GetPolys()->IsHomogeneous() == 3;
-    if (triangles)
-    {
-      leaves.emplace_back(pd);
-      return;
-    }
-    vtkNew<vtkTriangleFilter> tri;
-    tri->SetInputData(pd);
-    tri->PassVertsOff();
-    tri->PassLinesOff();
-    tri->Update();
-    leaves.emplace_back(tri->GetOutput());
-  };
-  const vtkMTimeType occluderTime = occluders ? occluders->GetMTime() : 0;
-  const bool sameObject = impl.Scene && impl.BuiltData == occluders && impl.BuiltFor == occluderTime &&
-    impl.BuiltQuality == this->BuildQuality;
-  uint64_t fingerprint = 0;
-  if (!sameObject)
-  {
-    if (auto* pd = vtkPolyData::SafeDownCast(occluders))
-    {
-      addLeaf(pd);
-    }
-    else if (auto* cds = vtkCompositeDataSet::SafeDownCast(occluders))
-    {
-      auto it = vtk::TakeSmartPointer(cds->NewIterator());
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        addLeaf(vtkPolyData::SafeDownCast(it->GetCurrentDataObject()));
-      }
-    }
-    fingerprint = Fingerprint(leaves);
-  }
-  if (!sameObject &&
-    (!impl.Scene || impl.Fingerprint != fingerprint || impl.BuiltQuality != this->BuildQuality))
-  {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    impl.Release();
-    const std::string config =
-      "threads=" + std::to_string(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
-    impl.Device = rtcNewDevice(config.c_str());
-    if (!impl.Device)
-    {
-      vtkErrorMacro(<< "Cannot create an Embree device (error " << rtcGetDeviceError(nullptr)
-                    << ").");
-      return 0;
-    }
-    impl.Scene = rtcNewScene(impl.Device);
-    rtcSetSceneFlags(impl.Scene,
-      static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
-    const RTCBuildQuality quality = this->BuildQuality == HIGH_QUALITY
-      ? RTC_BUILD_QUALITY_HIGH
-      : (this->BuildQuality == MEDIUM_QUALITY ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
-    rtcSetSceneBuildQuality(impl.Scene, quality);
-
-    vtkIdType numVerts = 0, numTris = 0;
-    for (auto& leaf : leaves)
-    {
-      numVerts += leaf->GetNumberOfPoints();
-      numTris += leaf->GetNumberOfPolys();
-    }
-    impl.NumTriangles = numTris;
-    double bounds[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-    if (numTris > 0)
-    {
-      RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      // One spare float at the end: Embree reads vertex buffers 16 bytes at a time.
-      float* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-        RTC_FORMAT_FLOAT3, 3 * sizeof(float), static_cast<size_t>(numVerts) + 1));
-      unsigned int* idx = static_cast<unsigned int*>(rtcSetNewGeometryBuffer(geom,
-        RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned int), static_cast<size_t>(numTris)));
-      vtkIdType vOffset = 0, tOffset = 0;
-      for (auto& leaf : leaves)
-      {
-        vtkPoints* pts = leaf->GetPoints();
-        const vtkIdType np = leaf->GetNumberOfPoints();
-        vtkSMPTools::For(0, np, [&](vtkIdType b, vtkIdType e) {
-          double x[3];
-          for (vtkIdType i = b; i < e; ++i)
-          {
-            pts->GetPoint(i, x);
-            v[3 * (vOffset + i) + 0] = static_cast<float>(x[0]);
-            v[3 * (vOffset + i) + 1] = static_cast<float>(x[1]);
-            v[3 * (vOffset + i) + 2] = static_cast<float>(x[2]);
-          }
-        });
-        double lb[6];
-        leaf->GetBounds(lb);
-        for (int k = 0; k < 3; ++k)
-        {
-          bounds[2 * k] = std::min(bounds[2 * k], lb[2 * k]);
-          bounds[2 * k + 1] = std::max(bounds[2 * k + 1], lb[2 * k + 1]);
-        }
-        auto iter = vtk::TakeSmartPointer(leaf->GetPolys()->NewIterator());
-        vtkIdType t = 0;
-        for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++t)
-        {
-          vtkIdType n;
-          const vtkIdType* ids;
-          iter->GetCurrentCell(n, ids);
-          for (int k = 0; k < 3; ++k)
-          {
-            idx[3 * (tOffset + t) + k] = static_cast<unsigned int>(vOffset + ids[k]);
-          }
-        }
-        vOffset += np;
-        tOffset += leaf->GetNumberOfPolys();
-      }
-      v[3 * numVerts] = 0.f;
-      impl.Vertices = v;
-      impl.Indices = idx;
-      rtcSetGeometryBuildQuality(geom, quality);
-      rtcCommitGeometry(geom);
-      rtcAttachGeometry(impl.Scene, geom);
-      rtcReleaseGeometry(geom);
-    }
-    rtcCommitScene(impl.Scene);
-    if (rtcGetDeviceError(impl.Device) != RTC_ERROR_NONE)
-    {
-      vtkErrorMacro(<< "Embree failed to build the occluder scene.");
-      impl.Release();
-      return 0;
-    }
-    impl.Diagonal = numTris > 0
-      ? std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-          (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-          (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]))
-      : 1.0;
-    impl.Fingerprint = fingerprint;
-    impl.BuiltQuality = this->BuildQuality;
-    timer->StopTimer();
-    this->BuildTime = timer->GetElapsedTime();
-  }
-  impl.BuiltData = occluders;
-  impl.BuiltFor = occluderTime;
-  this->UpdateProgress(0.2);
-
-  // ---- Trace.
-  vtkNew<vtkTimerLog> traceTimer;
-  traceTimer->StartTimer();
-  const Projection proj(this->Camera, this->ImageSize[0], this->ImageSize[1]);
-  const bool countQI = this->ComputeQuantitativeInvisibility;
-  const float tnear = static_cast<float>(std::max(this->RelativeOffset * impl.Diagonal, 0.0));
-  const float merge = static_cast<float>(std::max(1e-7 * impl.Diagonal, 0.0));
-  vtkPoints* inPoints = input->GetPoints();
-  vtkIdTypeArray* faceIds = this->UseFaceIds
-    ? vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
-    : nullptr;
-  if (faceIds && faceIds->GetNumberOfComponents() != 2)
-  {
-    faceIds = nullptr;
-  }
-  RTCScene scene = impl.Scene;
-  const bool haveOccluders = impl.NumTriangles > 0;
-  const vtkIdType numTriangles = impl.NumTriangles;
-
-  // Number of surfaces in front of p (binary mode: 0 or 1); -1 behind the eye.
-  auto evaluate = [&](const double p[3], const vtkIdType* ignore, int numIgnore) -> int {
     double dir[3], dist;
-    proj.TowardsViewer(p, dir, dist);
-    if (!proj.IsParallel())
+    this->View.TowardsViewer(p, dir, dist);
+    if (!this->View.IsParallel())
     {
       // Behind the eye, or at it: not drawable.
-      const double* d = proj.GetDirection();
-      const double* e = proj.GetEye();
+      const double* d = this->View.GetDirection();
+      const double* e = this->View.GetEye();
       if ((p[0] - e[0]) * d[0] + (p[1] - e[1]) * d[1] + (p[2] - e[2]) * d[2] <= 0.0)
       {
         return -1;
       }
     }
-    if (!haveOccluders)
+    return this->Locator->Occluders(p, dir, this->TNear, dist, ignore, numIgnore, this->Count,
+      this->Merge);
+  }
+};
+
+// ---- Trace every line: sample each segment every Spacing pixels, bisect each change of
+// visibility to Tolerance pixels, absorb slivers.
+struct TraceLines
+{
+  vtkPolyData* Input;
+  const std::vector<std::vector<vtkIdType>>& CellPoints;
+  const Projection& View;
+  const Visibility& Visible;
+  vtkIdTypeArray* FaceIds;
+  double Spacing, Tolerance, MinimumPiece, OffScreenLength;
+  vtkIllustration::AbortCheck& Abort;
+  std::vector<std::vector<OutPoint>>& Results;
+  std::atomic<vtkIdType> Rays{ 0 };
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    vtkIdType rays = 0;
+    for (vtkIdType c = begin; c < end && !this->Abort(); ++c)
+    {
+      rays += this->TraceCell(c);
+    }
+    this->Rays += rays;
+  }
+
+  vtkIdType TraceCell(vtkIdType c)
+  {
+    const std::vector<vtkIdType>& ids = this->CellPoints[c];
+    const size_t n = ids.size();
+    if (n < 2)
     {
       return 0;
     }
-    RayContext rc;
-    rtcInitIntersectContext(&rc.Context);
-    rc.Context.filter = RayFilter;
-    rc.NumIgnore = 0;
-    for (int k = 0; k < numIgnore; ++k)
-    {
-      if (ignore[k] >= 0 && ignore[k] < numTriangles)
+    vtkPoints* inPoints = this->Input->GetPoints();
+    vtkIdType rays = 0;
+    std::vector<OutPoint>& out = this->Results[c];
+    std::vector<double> px(n), py(n);
+    std::vector<char> onScreen(n);
+    std::vector<int> vertexValue(n);
+    auto faces = [&](size_t i, vtkIdType* f) {
+      if (this->FaceIds && i < n - 1)
       {
-        rc.Ignore[rc.NumIgnore++] = static_cast<unsigned int>(ignore[k]);
+        this->FaceIds->GetTypedTuple(ids[i], f);
       }
-    }
-    rc.Count = countQI;
-    rc.MergeDistance = merge;
-    rc.Vertices = impl.Vertices;
-    rc.Indices = impl.Indices;
-    for (int k = 0; k < 3; ++k)
-    {
-      rc.Org[k] = p[k];
-      rc.Dir[k] = dir[k];
-    }
-    rc.TNear = tnear;
-    rc.TFar = std::isfinite(dist) ? dist : HUGE_VAL;
-    RTCRayHit rh;
-    rh.ray.org_x = static_cast<float>(p[0]);
-    rh.ray.org_y = static_cast<float>(p[1]);
-    rh.ray.org_z = static_cast<float>(p[2]);
-    rh.ray.dir_x = static_cast<float>(dir[0]);
-    rh.ray.dir_y = static_cast<float>(dir[1]);
-    rh.ray.dir_z = static_cast<float>(dir[2]);
-    rh.ray.tnear = tnear;
-    rh.ray.tfar = std::isfinite(dist) ? static_cast<float>(dist) : std::numeric_limits<float>::infinity();
-    rh.ray.time = 0.f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    if (countQI)
-    {
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(scene, &rc.Context, &rh);
-      return rc.NumHits;
-    }
-    rtcOccluded1(scene, &rc.Context, &rh.ray);
-    return rh.ray.tfar < 0.f ? 1 : 0;
-  };
-
-  const vtkIdType numCells = input->GetNumberOfCells();
-  std::vector<std::vector<OutPoint>> results(static_cast<size_t>(numCells));
-  std::vector<std::vector<vtkIdType>> cellPointIds(static_cast<size_t>(numCells));
-  {
-    auto iter = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
-    vtkIdType c = input->GetNumberOfVerts();
-    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      iter->GetCurrentCell(n, ids);
-      cellPointIds[c].assign(ids, ids + n);
-    }
-  }
-  std::atomic<vtkIdType> rays(0);
-  const double spacing = this->SampleSpacing;
-  const double tol = this->Tolerance;
-  const double minPiece = this->MinimumPieceLength;
-  const std::thread::id mainThread = std::this_thread::get_id();
-  std::atomic<bool> aborted(false);
-
-  vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType localRays = 0;
-    std::vector<double> px, py;
-    std::vector<char> onScreen;
-    std::vector<int> vertexValue;
-    for (vtkIdType c = begin; c < end && !aborted; ++c)
-    {
-      if (std::this_thread::get_id() == mainThread)
+      else
       {
-        if (this->GetAbortExecute())
-        {
-          aborted = true;
-          break;
-        }
+        f[0] = f[1] = -1;
       }
-      const std::vector<vtkIdType>& ids = cellPointIds[c];
-      const size_t n = ids.size();
-      if (n < 2)
+    };
+    for (size_t i = 0; i < n; ++i)
+    {
+      double p[3];
+      inPoints->GetPoint(ids[i], p);
+      onScreen[i] = this->View.ToImage(p, px[i], py[i]) ? 1 : 0;
+      vtkIdType ignore[4];
+      faces(i, ignore);
+      if (i > 0)
       {
-        continue;
+        faces(i - 1, ignore + 2);
       }
-      std::vector<OutPoint>& out = results[c];
-      px.resize(n);
-      py.resize(n);
-      onScreen.resize(n);
-      vertexValue.resize(n);
-      auto faces = [&](size_t i, vtkIdType* f) {
-        if (faceIds && i < n - 1)
-        {
-          faceIds->GetTypedTuple(ids[i], f);
-        }
-        else
-        {
-          f[0] = f[1] = -1;
-        }
-      };
-      for (size_t i = 0; i < n; ++i)
+      else
       {
+        ignore[2] = ignore[3] = -1;
+      }
+      vertexValue[i] = this->Visible(p, ignore, 4);
+      ++rays;
+    }
+    out.push_back({ 0, 0.0, vertexValue[0], true });
+    for (size_t i = 0; i + 1 < n; ++i)
+    {
+      double a[3], b[3];
+      inPoints->GetPoint(ids[i], a);
+      inPoints->GetPoint(ids[i + 1], b);
+      vtkIdType ignore[2];
+      faces(i, ignore);
+      auto value = [&](double u) {
         double p[3];
-        inPoints->GetPoint(ids[i], p);
-        onScreen[i] = proj.ToImage(p, px[i], py[i]) ? 1 : 0;
-        vtkIdType ign[4];
-        faces(i, ign);
-        if (i > 0)
+        for (int k = 0; k < 3; ++k)
         {
-          faces(i - 1, ign + 2);
+          p[k] = a[k] + u * (b[k] - a[k]);
         }
-        else
-        {
-          ign[2] = ign[3] = -1;
-        }
-        vertexValue[i] = evaluate(p, ign, 4);
-        ++localRays;
-      }
-      out.push_back({ 0, 0.0, vertexValue[0], true });
-      for (size_t i = 0; i + 1 < n; ++i)
+        ++rays;
+        return this->Visible(p, ignore, 2);
+      };
+      const double lengthPx = onScreen[i] && onScreen[i + 1]
+        ? std::hypot(px[i + 1] - px[i], py[i + 1] - py[i])
+        : this->OffScreenLength;
+      const int samples =
+        static_cast<int>(std::min(4096.0, std::max(1.0, std::ceil(lengthPx / this->Spacing))));
+      double uPrev = 0.0;
+      int vPrev = vertexValue[i];
+      for (int k = 1; k <= samples; ++k)
       {
-        double a[3], b[3];
-        inPoints->GetPoint(ids[i], a);
-        inPoints->GetPoint(ids[i + 1], b);
-        vtkIdType ign[2];
-        faces(i, ign);
-        auto at = [&](double u, double* p) {
-          for (int k = 0; k < 3; ++k)
+        const double uNext = static_cast<double>(k) / samples;
+        const int vNext = k == samples ? vertexValue[i + 1] : value(uNext);
+        double lo = uPrev, hi = uNext;
+        int vLo = vPrev;
+        while (vLo != vNext)
+        {
+          // Bisect for the first change after lo.
+          int vHi = vNext;
+          double h = hi;
+          while ((h - lo) * std::max(lengthPx, 1e-9) > this->Tolerance && (h - lo) > 1e-12)
           {
-            p[k] = a[k] + u * (b[k] - a[k]);
-          }
-        };
-        auto value = [&](double u) {
-          double p[3];
-          at(u, p);
-          ++localRays;
-          return evaluate(p, ign, 2);
-        };
-        double lengthPx = 0.0;
-        if (onScreen[i] && onScreen[i + 1])
-        {
-          lengthPx = std::hypot(px[i + 1] - px[i], py[i + 1] - py[i]);
-        }
-        else
-        {
-          lengthPx = 0.5 * (this->ImageSize[0] + this->ImageSize[1]);
-        }
-        const int samples = static_cast<int>(std::min(4096.0, std::max(1.0, std::ceil(lengthPx / spacing))));
-        double uPrev = 0.0;
-        int vPrev = vertexValue[i];
-        for (int k = 1; k <= samples; ++k)
-        {
-          const double uNext = static_cast<double>(k) / samples;
-          const int vNext = k == samples ? vertexValue[i + 1] : value(uNext);
-          double lo = uPrev, hi = uNext;
-          int vLo = vPrev;
-          while (vLo != vNext)
-          {
-            // Bisect for the first change after lo.
-            int vHi = vNext;
-            double h = hi;
-            while ((h - lo) * std::max(lengthPx, 1e-9) > tol && (h - lo) > 1e-12)
+            const double mid = 0.5 * (lo + h);
+            const int vm = value(mid);
+            if (vm == vLo)
             {
-              const double mid = 0.5 * (lo + h);
-              const int vm = value(mid);
-              if (vm == vLo)
-              {
-                lo = mid;
-              }
-              else
-              {
-                h = mid;
-                vHi = vm;
-              }
+              lo = mid;
             }
-            const double u = 0.5 * (lo + h);
-            out.push_back({ static_cast<vtkIdType>(i), u, vLo, false });
-            out.push_back({ static_cast<vtkIdType>(i), u, vHi, true });
-            lo = h;
-            vLo = vHi;
+            else
+            {
+              h = mid;
+              vHi = vm;
+            }
           }
-          uPrev = uNext;
-          vPrev = vNext;
+          const double u = 0.5 * (lo + h);
+          out.push_back({ static_cast<vtkIdType>(i), u, vLo, false });
+          out.push_back({ static_cast<vtkIdType>(i), u, vHi, true });
+          lo = h;
+          vLo = vHi;
         }
-        out.push_back({ static_cast<vtkIdType>(i + 1), 0.0, vertexValue[i + 1], false });
+        uPrev = uNext;
+        vPrev = vNext;
       }
-      if (minPiece > 0.0)
-      {
-        auto screen = [&](const OutPoint& op, double& x, double& y) {
-          double a[3], b[3], p[3];
-          inPoints->GetPoint(ids[op.Segment], a);
-          if (op.U == 0.0)
-          {
-            return proj.ToImage(a, x, y);
-          }
-          inPoints->GetPoint(ids[op.Segment + 1], b);
-          for (int k = 0; k < 3; ++k)
-          {
-            p[k] = a[k] + op.U * (b[k] - a[k]);
-          }
-          return proj.ToImage(p, x, y);
-        };
-        AbsorbShortPieces(out, minPiece, screen);
-      }
+      out.push_back({ static_cast<vtkIdType>(i + 1), 0.0, vertexValue[i + 1], false });
     }
-    rays += localRays;
-  });
-  if (aborted)
-  {
-    return 1;
+    if (this->MinimumPiece > 0.0)
+    {
+      auto screen = [&](const OutPoint& op, double& x, double& y) {
+        double a[3], b[3], p[3];
+        inPoints->GetPoint(ids[op.Segment], a);
+        if (op.U == 0.0)
+        {
+          return this->View.ToImage(a, x, y);
+        }
+        inPoints->GetPoint(ids[op.Segment + 1], b);
+        for (int k = 0; k < 3; ++k)
+        {
+          p[k] = a[k] + op.U * (b[k] - a[k]);
+        }
+        return this->View.ToImage(p, x, y);
+      };
+      AbsorbShortPieces(out, this->MinimumPiece, screen);
+    }
+    return rays;
   }
-  this->NumberOfRays = rays;
-  this->UpdateProgress(0.8);
+};
 
-  // ---- Assemble the pieces.
+// ---- The pieces as polylines: point data interpolated, cell data copied, Visible
+// (and QuantitativeInvisibility) on both.
+void AssemblePieces(vtkPolyData* input, const std::vector<std::vector<vtkIdType>>& cellPoints,
+  const std::vector<std::vector<OutPoint>>& results, bool countQI, vtkPolyData* output)
+{
+  vtkPoints* inPoints = input->GetPoints();
   vtkPointData* inPD = input->GetPointData();
   vtkCellData* inCD = input->GetCellData();
   vtkPointData* outPD = output->GetPointData();
@@ -820,26 +365,25 @@ int vtkLineVisibilityFilter::RequestData(
   qiC->SetName(vtkIllustration::QuantitativeInvisibilityArray);
   vtkNew<vtkCellArray> outLines;
   std::vector<vtkIdType> piece;
-  const vtkIdType cellOffset = input->GetNumberOfVerts();
-  for (vtkIdType c = 0; c < numCells; ++c)
+  for (size_t c = 0; c < results.size(); ++c)
   {
     const std::vector<OutPoint>& r = results[c];
-    const std::vector<vtkIdType>& ids = cellPointIds[c];
+    const std::vector<vtkIdType>& ids = cellPoints[c];
     piece.clear();
     int pieceValue = 0;
     auto flush = [&]() {
       if (piece.size() >= 2)
       {
-        const vtkIdType cellId = outLines->InsertNextCell(static_cast<vtkIdType>(piece.size()), piece.data());
-        outCD->CopyData(inCD, cellOffset + c, cellId);
+        const vtkIdType cellId =
+          outLines->InsertNextCell(static_cast<vtkIdType>(piece.size()), piece.data());
+        outCD->CopyData(inCD, static_cast<vtkIdType>(c), cellId);
         visibleC->InsertNextValue(pieceValue == 0 ? 1 : 0);
         qiC->InsertNextValue(pieceValue);
       }
       piece.clear();
     };
-    for (size_t k = 0; k < r.size(); ++k)
+    for (const OutPoint& op : r)
     {
-      const OutPoint& op = r[k];
       if (op.StartsRun)
       {
         flush();
@@ -880,6 +424,129 @@ int vtkLineVisibilityFilter::RequestData(
     outPD->AddArray(qiP);
     outCD->AddArray(qiC);
   }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkLineVisibilityFilter::vtkLineVisibilityFilter()
+{
+  this->SetNumberOfInputPorts(2);
+  this->Locator = vtkEmbreeOccluderLocator::New();
+}
+
+//------------------------------------------------------------------------------
+vtkLineVisibilityFilter::~vtkLineVisibilityFilter()
+{
+  this->SetView(nullptr);
+  this->SetLocator(nullptr);
+  this->SetObjectHierarchy(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkLineVisibilityFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (vtkObject* o : { static_cast<vtkObject*>(this->View), static_cast<vtkObject*>(this->Locator),
+         static_cast<vtkObject*>(this->ObjectHierarchy) })
+  {
+    if (o)
+    {
+      t = std::max(t, o->GetMTime());
+    }
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineVisibilityFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  (void)port;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineVisibilityFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* occluders = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfRays = 0;
+  this->BuildTime = 0.0;
+  this->TraceTime = 0.0;
+  vtkIllustration::AbortCheck abort(this);
+  const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< "Cannot compute visibility: " << why << ".");
+    return 0;
+  }
+  if (!this->Locator)
+  {
+    this->Locator = vtkEmbreeOccluderLocator::New();
+  }
+  output->GetFieldData()->PassData(input->GetFieldData());
+  if (!input->GetPoints() || input->GetNumberOfLines() == 0)
+  {
+    return 1;
+  }
+
+  // ---- The occluders: the locator rebuilds only what changed.
+  this->Locator->SetDataSet(occluders);
+  this->Locator->SetObjectHierarchy(this->ObjectHierarchy);
+  this->Locator->Update();
+  if (*this->Locator->GetLastError())
+  {
+    vtkErrorMacro(<< "Cannot compute visibility: " << this->Locator->GetLastError() << ".");
+    return 0;
+  }
+  this->BuildTime = this->Locator->GetLastBuildSeconds();
+  this->UpdateProgress(0.2);
+
+  // ---- Trace.
+  vtkNew<vtkTimerLog> traceTimer;
+  traceTimer->StartTimer();
+  const Projection view(this->View);
+  const double diagonal = this->Locator->GetDiagonal();
+  // The hit offset and merge distance are single precision, as Embree's rays are.
+  const double tnear = static_cast<float>(std::max(this->RelativeOffset * diagonal, 0.0));
+  const double merge = static_cast<float>(std::max(1e-7 * diagonal, 0.0));
+  const Visibility visibility{ view, this->Locator, this->ComputeQuantitativeInvisibility, tnear,
+    merge };
+  vtkIdTypeArray* faceIds = this->UseFaceIds
+    ? vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
+    : nullptr;
+  if (faceIds && faceIds->GetNumberOfComponents() != 2)
+  {
+    faceIds = nullptr;
+  }
+  const vtkIdType numCells = input->GetNumberOfCells();
+  std::vector<std::vector<OutPoint>> results(static_cast<size_t>(numCells));
+  std::vector<std::vector<vtkIdType>> cellPoints(static_cast<size_t>(numCells));
+  {
+    auto iter = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+    vtkIdType c = input->GetNumberOfVerts();
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      iter->GetCurrentCell(n, ids);
+      cellPoints[c].assign(ids, ids + n);
+    }
+  }
+  const int* size = this->View->GetImageSize();
+  TraceLines trace{ input, cellPoints, view, visibility, faceIds, this->SampleSpacing,
+    this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]), abort, results };
+  vtkSMPTools::For(0, numCells, trace);
+  if (abort.Aborted())
+  {
+    return 1;
+  }
+  this->NumberOfRays = trace.Rays;
+  this->UpdateProgress(0.8);
+
+  AssemblePieces(input, cellPoints, results, this->ComputeQuantitativeInvisibility, output);
   traceTimer->StopTimer();
   this->TraceTime = traceTimer->GetElapsedTime();
   this->UpdateProgress(1.0);
@@ -907,14 +574,14 @@ int vtkLineVisibilityFilter::RequestUpdateExtent(
 void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Camera: " << this->Camera << "\n";
-  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "View: " << this->View << "\n";
+  os << indent << "Locator: " << this->Locator << "\n";
+  os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MinimumPieceLength: " << this->MinimumPieceLength << "\n";
   os << indent << "RelativeOffset: " << this->RelativeOffset << "\n";
   os << indent << "ComputeQuantitativeInvisibility: " << this->ComputeQuantitativeInvisibility << "\n";
   os << indent << "UseFaceIds: " << this->UseFaceIds << "\n";
-  os << indent << "BuildQuality: " << this->BuildQuality << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
 }

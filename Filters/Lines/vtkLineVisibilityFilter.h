@@ -14,22 +14,23 @@
  * interpolated onto the new points (PathParameter therefore stays that of the whole,
  * unbroken path), except vtkIdType arrays such as SegmentFaceIds, which VTK does not
  * interpolate; cell data is copied to every piece.
- * Input port 1: the occluders, a vtkPolyData or composite data set of polygons
- * (triangulated on the fly), typically output 1 of vtkFeatureLineExtractor. When the
- * lines carry SegmentFaceIds (indices of the triangles beside each segment in that
- * surface), rays ignore those triangles, which makes lines that lie on their own
- * surface robust at grazing angles; a ray also ignores hits closer than
- * RelativeOffset times the occluder's bounding-box diagonal.
+ * Input port 1: the occluders, a vtkPolyData of triangles, typically the output of
+ * vtkSceneSurfaceFilter (the surface the lines were extracted from). When the lines
+ * carry SegmentFaceIds (indices of the triangles beside each segment in that surface),
+ * rays ignore those triangles, which makes lines that lie on their own surface robust
+ * at grazing angles; a ray also ignores hits closer than RelativeOffset times the
+ * occluders' bounding-box diagonal.
  * Output: the pieces as polylines with point and cell array Visible (1/0) and, when
  * ComputeQuantitativeInvisibility is on, QuantitativeInvisibility (number of surfaces
  * in front; pieces are then also split where that number changes). Points behind the
  * eye of a perspective camera are hidden.
  *
- * Rays are traced in parallel (vtkSMPTools); the Embree scene is kept between
- * executions while the occluders do not change (a camera move re-traces, it does not
- * rebuild the BVH).
+ * The view (SetView) gives the camera and the image size in which lengths are measured.
+ * Rays are traced in parallel (vtkSMPTools) against a vtkEmbreeOccluderLocator, which
+ * rebuilds its BVHs only when the occluders change: a camera move re-traces, and an
+ * object moved by the object hierarchy (SetObjectHierarchy) moves its instance.
  *
- * @sa vtkFeatureLineExtractor vtkFeatureLineChainer
+ * @sa vtkFeatureLineExtractor vtkFeatureLineChainer vtkEmbreeOccluderLocator
  */
 #ifndef vtkLineVisibilityFilter_h
 #define vtkLineVisibilityFilter_h
@@ -37,9 +38,9 @@
 #include "vtkIllustrationLinesModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <memory> // for unique_ptr
-
-class vtkCamera;
+class vtkEmbreeOccluderLocator;
+class vtkIllustrationObjectHierarchy;
+class vtkIllustrationView;
 
 class VTKILLUSTRATIONLINES_EXPORT vtkLineVisibilityFilter : public vtkPolyDataAlgorithm
 {
@@ -48,31 +49,30 @@ public:
   vtkTypeMacro(vtkLineVisibilityFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Embree BVH build quality.
-  enum BuildQualities
-  {
-    LOW_QUALITY = 0,
-    MEDIUM_QUALITY = 1,
-    HIGH_QUALITY = 2
-  };
+  ///@{
+  /// The view (required): camera and image size.
+  virtual void SetView(vtkIllustrationView* view);
+  vtkGetObjectMacro(View, vtkIllustrationView);
+  ///@}
 
   ///@{
-  /// The view camera (required).
-  virtual void SetCamera(vtkCamera* camera);
-  vtkGetObjectMacro(Camera, vtkCamera);
+  /// The locator that holds the occluders' BVHs. Default: a vtkEmbreeOccluderLocator
+  /// of the filter's own (never null).
+  virtual void SetLocator(vtkEmbreeOccluderLocator* locator);
+  vtkGetObjectMacro(Locator, vtkEmbreeOccluderLocator);
+  ///@}
+
+  ///@{
+  /// The object hierarchy whose world transforms place the occluding objects (given to
+  /// the locator). Default: none.
+  virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* hierarchy);
+  vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   ///@}
 
   ///@{
   /// Set the occluder input (port 1).
   void SetOccluderConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetOccluderData(vtkDataObject* data) { this->SetInputData(1, data); }
-  ///@}
-
-  ///@{
-  /// Size of the output image in pixels; lengths in pixels refer to it.
-  /// Default: 1024 x 1024. Range: >= 1.
-  vtkSetVector2Macro(ImageSize, int);
-  vtkGetVector2Macro(ImageSize, int);
   ///@}
 
   ///@{
@@ -119,20 +119,14 @@ public:
   ///@}
 
   ///@{
-  /// Embree build quality (LOW_QUALITY, MEDIUM_QUALITY, HIGH_QUALITY). Default: LOW_QUALITY
-  /// (fastest build; tracing a line drawing needs few rays).
-  vtkSetClampMacro(BuildQuality, int, LOW_QUALITY, HIGH_QUALITY);
-  vtkGetMacro(BuildQuality, int);
-  ///@}
-
-  ///@{
-  /// Statistics of the last execution.
+  /// Statistics of the last execution: rays traced, seconds spent building BVHs (0 when
+  /// the locator was up to date) and tracing.
   vtkGetMacro(NumberOfRays, vtkIdType);
   vtkGetMacro(BuildTime, double);
   vtkGetMacro(TraceTime, double);
   ///@}
 
-  /// Includes the camera's modification time.
+  /// Includes the view's, the locator's and the object hierarchy's modification times.
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -144,15 +138,15 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  vtkCamera* Camera = nullptr;
-  int ImageSize[2] = { 1024, 1024 };
+  vtkIllustrationView* View = nullptr;
+  vtkEmbreeOccluderLocator* Locator = nullptr;
+  vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   double SampleSpacing = 2.0;
   double Tolerance = 0.01;
   double MinimumPieceLength = 0.5;
   double RelativeOffset = 1e-5;
   bool ComputeQuantitativeInvisibility = false;
   bool UseFaceIds = true;
-  int BuildQuality = LOW_QUALITY;
   vtkIdType NumberOfRays = 0;
   double BuildTime = 0.0;
   double TraceTime = 0.0;
@@ -160,9 +154,6 @@ protected:
 private:
   vtkLineVisibilityFilter(const vtkLineVisibilityFilter&) = delete;
   void operator=(const vtkLineVisibilityFilter&) = delete;
-
-  struct Internals;
-  std::unique_ptr<Internals> Impl;
 };
 
 #endif

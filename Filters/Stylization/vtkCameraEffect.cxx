@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCameraEffect.h"
 
-#include "vtkIllustrationProjection.h"
+#include "vtkIllustrationView.h"
 
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
@@ -30,36 +30,23 @@ vtkMTimeType vtkCameraEffect::GetMTime()
 
 int vtkCameraEffect::PrepareEffect(const PrepareContext&)
 {
-  const std::string why = vtkIllustration::Projection::Validate(this->EffectCamera);
+  const std::string why = vtkIllustrationView::ValidateCamera(this->EffectCamera);
   if (!why.empty())
   {
     this->LastError = std::string(this->Name ? this->Name : "camera") + ": effect camera: " + why;
     return 0;
   }
-  vtkMatrix4x4* m = this->EffectCamera->GetCompositeProjectionTransformMatrix(this->Aspect, -1, 1);
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      this->M[i][j] = m->GetElement(i, j);
-    }
-  }
-  this->Parallel = this->EffectCamera->GetParallelProjection() != 0;
+  this->Projection.Set(this->EffectCamera, this->Aspect);
   return 1;
 }
 
 double vtkCameraEffect::ComputeT(const double x[3], const double*) const
 {
-  double h[4];
-  for (int i = 0; i < 4; ++i)
-  {
-    h[i] = this->M[i][0] * x[0] + this->M[i][1] * x[1] + this->M[i][2] * x[2] + this->M[i][3];
-  }
-  if (!(h[3] > 0.0) && !this->Parallel)
+  double u, v, z;
+  if (!this->Projection.ToNormalized(x, u, v, z))
   {
     return this->OutsideValue; // behind the effect camera
   }
-  const double u = h[0] / h[3], v = h[1] / h[3], z = h[2] / h[3];
   if (this->UseClippingRange && (z < -1.0 || z > 1.0))
   {
     return this->OutsideValue;

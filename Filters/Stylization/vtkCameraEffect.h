@@ -14,6 +14,7 @@
 #define vtkCameraEffect_h
 
 #include "vtkIllustrationStylizationModule.h" // for export macro
+#include "vtkIllustrationProjection.h" // for vtkIllustration::Projection
 #include "vtkIllustrativeEffect.h"
 
 class vtkCamera;
@@ -63,8 +64,7 @@ protected:
   double Aspect = 1.0;
   double OutsideValue = 1.0;
   bool UseClippingRange = false;
-  double M[4][4] = {};
-  bool Parallel = false;
+  vtkIllustration::Projection Projection; // of the effect camera, set by Prepare()
 
 private:
   vtkCameraEffect(const vtkCameraEffect&) = delete;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDepthCueEffect.h"
 
-#include "vtkIllustrationProjection.h"
+#include "vtkIllustrationView.h"
 
 #include "vtkCamera.h"
 #include "vtkObjectFactory.h"
@@ -9,12 +9,6 @@
 #include <algorithm>
 
 vtkStandardNewMacro(vtkDepthCueEffect);
-vtkCxxSetObjectMacro(vtkDepthCueEffect, Camera, vtkCamera);
-
-vtkDepthCueEffect::~vtkDepthCueEffect()
-{
-  this->SetCamera(nullptr);
-}
 
 void vtkDepthCueEffect::SetRange(double nearDistance, double farDistance)
 {
@@ -27,26 +21,18 @@ void vtkDepthCueEffect::SetRange(double nearDistance, double farDistance)
   }
 }
 
-vtkMTimeType vtkDepthCueEffect::GetMTime()
-{
-  vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->Camera)
-  {
-    t = std::max(t, this->Camera->GetMTime());
-  }
-  return t;
-}
-
 int vtkDepthCueEffect::PrepareEffect(const PrepareContext& context)
 {
-  const std::string why = vtkIllustration::Projection::Validate(this->Camera);
+  vtkCamera* camera = context.View ? context.View->GetCamera() : nullptr;
+  const std::string why =
+    context.View ? vtkIllustrationView::ValidateCamera(camera) : std::string("no view");
   if (!why.empty())
   {
-    this->LastError = std::string(this->Name ? this->Name : "depth_cue") + ": camera: " + why;
+    this->LastError = std::string(this->Name ? this->Name : "depth_cue") + ": view: " + why;
     return 0;
   }
-  this->Camera->GetPosition(this->Eye);
-  this->Camera->GetDirectionOfProjection(this->Direction);
+  camera->GetPosition(this->Eye);
+  camera->GetDirectionOfProjection(this->Direction);
   if (this->UseManualRange)
   {
     this->ActiveRange[0] = this->Range[0];
@@ -75,7 +61,6 @@ double vtkDepthCueEffect::ComputeT(const double x[3], const double*) const
 void vtkDepthCueEffect::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "UseManualRange: " << this->UseManualRange << " Range: " << this->Range[0] << " "
      << this->Range[1] << "\n";
 }

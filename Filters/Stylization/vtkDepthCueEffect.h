@@ -4,9 +4,10 @@
  * @brief   depth cue: distance from the view camera between near and far
  *
  * The classic case, for comparison: t = (d - Near) / (Far - Near), clamped, where d is
- * the distance of the point from the camera along its direction of projection. Unless
- * UseManualRange is on, Near and Far are the smallest and largest d over the objects
- * in scope.
+ * the distance of the point from the view's camera along its direction of projection.
+ * The view is the one given to Prepare() (vtkIllustrativeEffectFilter passes its own).
+ * Unless UseManualRange is on, Near and Far are the smallest and largest d over the
+ * objects in scope.
  */
 #ifndef vtkDepthCueEffect_h
 #define vtkDepthCueEffect_h
@@ -14,20 +15,12 @@
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkIllustrativeEffect.h"
 
-class vtkCamera;
-
 class VTKILLUSTRATIONSTYLIZATION_EXPORT vtkDepthCueEffect : public vtkIllustrativeEffect
 {
 public:
   static vtkDepthCueEffect* New();
   vtkTypeMacro(vtkDepthCueEffect, vtkIllustrativeEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// The view camera (required).
-  virtual void SetCamera(vtkCamera* camera);
-  vtkGetObjectMacro(Camera, vtkCamera);
-  ///@}
 
   ///@{
   /// Hand-set depth range (distances along the view direction), used when
@@ -43,14 +36,12 @@ public:
   vtkGetVector2Macro(ActiveRange, double);
 
   double ComputeT(const double x[3], const double n[3]) const override;
-  vtkMTimeType GetMTime() override;
 
 protected:
   vtkDepthCueEffect() = default;
-  ~vtkDepthCueEffect() override;
+  ~vtkDepthCueEffect() override = default;
   int PrepareEffect(const PrepareContext& context) override;
 
-  vtkCamera* Camera = nullptr;
   double Range[2] = { 0, 1 };
   bool UseManualRange = false;
   double ActiveRange[2] = { 0, 1 };

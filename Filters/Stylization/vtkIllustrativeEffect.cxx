@@ -18,7 +18,9 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 vtkCxxSetObjectMacro(vtkIllustrativeEffect, TransferFunction, vtkPiecewiseFunction);
 
@@ -160,10 +162,10 @@ bool vtkIllustrativeEffect::InScope(int objectId) const
 }
 
 //------------------------------------------------------------------------------
-int vtkIllustrativeEffect::Prepare(
-  vtkPolyData* lines, vtkDataObject* surfaces, vtkIllustrationObjectHierarchy* hierarchy)
+int vtkIllustrativeEffect::Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
+  vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view)
 {
-  PrepareContext context{ lines, surfaces, nullptr, hierarchy };
+  PrepareContext context{ lines, surfaces, nullptr, hierarchy, view, 0 };
   return this->PrepareInScope(context);
 }
 
@@ -259,8 +261,8 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
     }
     this->HasScope = true;
   }
-  PrepareContext context{ parent.Lines, parent.Surfaces, this->HasScope ? &this->ResolvedScope : nullptr,
-    parent.Hierarchy };
+  PrepareContext context{ parent.Lines, parent.Surfaces,
+    this->HasScope ? &this->ResolvedScope : nullptr, parent.Hierarchy, parent.View, parent.Depth };
   if (!this->PrepareEffect(context))
   {
     if (this->LastError.empty())
@@ -289,15 +291,50 @@ bool vtkIllustrativeEffect::ProjectedRange(const PrepareContext& context, const 
     lo = std::min(lo, d);
     hi = std::max(hi, d);
   };
+  // Surface points are in their object's own coordinates: the hierarchy places them.
+  vtkStringArray* objectNames = nullptr;
+  std::map<int, std::array<double, 16>> transforms;
+  auto transformed = [&](int object, double x[3]) {
+    if (!context.Hierarchy || !context.Hierarchy->HasTransforms() || !objectNames)
+    {
+      return;
+    }
+    auto it = transforms.find(object);
+    if (it == transforms.end())
+    {
+      std::array<double, 16> m;
+      const bool moves = object >= 0 && object < objectNames->GetNumberOfValues() &&
+        context.Hierarchy->GetWorldTransform(objectNames->GetValue(object).c_str(), m.data());
+      if (!moves)
+      {
+        m[0] = HUGE_VAL; // marks "not moved"
+      }
+      it = transforms.emplace(object, m).first;
+    }
+    const double* m = it->second.data();
+    if (m[0] == HUGE_VAL)
+    {
+      return;
+    }
+    const double p[3] = { x[0], x[1], x[2] };
+    for (int r = 0; r < 3; ++r)
+    {
+      x[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+    }
+  };
   auto scan = [&](vtkPolyData* pd, bool cellObjects) {
     if (!pd || !pd->GetPoints())
     {
       return;
     }
+    objectNames = cellObjects ? vtkStringArray::SafeDownCast(
+                                  pd->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray))
+                              : nullptr;
     vtkDataArray* objects = cellObjects
       ? pd->GetCellData()->GetArray(vtkIllustration::ObjectIdArray)
       : pd->GetPointData()->GetArray(vtkIllustration::ObjectIdArray);
-    if (!context.Scope || !objects)
+    if ((!context.Scope || !objects) &&
+      (!cellObjects || !objects || !context.Hierarchy || !context.Hierarchy->HasTransforms()))
     {
       for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
       {
@@ -324,7 +361,8 @@ bool vtkIllustrativeEffect::ProjectedRange(const PrepareContext& context, const 
     auto iter = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
     for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cellId)
     {
-      if (!context.Scope->count(static_cast<int>(objects->GetComponent(cellId, 0))))
+      const int object = static_cast<int>(objects->GetComponent(cellId, 0));
+      if (context.Scope && !context.Scope->count(object))
       {
         continue;
       }
@@ -335,6 +373,7 @@ bool vtkIllustrativeEffect::ProjectedRange(const PrepareContext& context, const 
       {
         double x[3];
         pd->GetPoint(ids[k], x);
+        transformed(object, x);
         project(x);
       }
     }

@@ -33,6 +33,7 @@
 
 class vtkDataObject;
 class vtkIllustrationObjectHierarchy;
+class vtkIllustrationView;
 class vtkPiecewiseFunction;
 class vtkPolyData;
 
@@ -93,11 +94,12 @@ public:
   double MapT(double t) const;
 
   /// Get ready to evaluate on a set of lines (with ObjectId, ObjectNames) and, when
-  /// given, the scene surfaces: resolves the scope and computes what depends on the
-  /// scene (such as a plane sweep's active segment). Returns 0 with GetLastError() set
-  /// when the effect cannot be evaluated.
+  /// given, the scene surfaces (placed by the hierarchy's world transforms) and the
+  /// view: resolves the scope and computes what depends on the scene (such as a plane
+  /// sweep's active segment) or on the view (a depth cue's camera). Returns 0 with
+  /// GetLastError() set when the effect cannot be evaluated.
   int Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
-    vtkIllustrationObjectHierarchy* hierarchy = nullptr);
+    vtkIllustrationObjectHierarchy* hierarchy = nullptr, vtkIllustrationView* view = nullptr);
 
   /// Why the last Prepare() failed.
   const char* GetLastError() const { return this->LastError.c_str(); }
@@ -123,6 +125,8 @@ protected:
     vtkDataObject* Surfaces;
     const std::set<int>* Scope; // effective scope (nullptr: every object)
     vtkIllustrationObjectHierarchy* Hierarchy;
+    vtkIllustrationView* View;
+    int Depth; // of this effect in the hierarchy, 0 at the root
   };
 
   vtkIllustrativeEffect();
@@ -135,7 +139,8 @@ protected:
   bool InScope(int objectId) const;
 
   /// For subclasses: min and max of dot(x - origin, dir) over the points of the objects
-  /// in scope (surfaces if given, else the lines). Returns false when there are none.
+  /// in scope (surfaces if given, in world coordinates, else the lines). Returns false
+  /// when there are none.
   bool ProjectedRange(const PrepareContext& context, const double origin[3],
     const double dir[3], double& lo, double& hi) const;
 

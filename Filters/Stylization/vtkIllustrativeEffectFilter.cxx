@@ -6,6 +6,7 @@
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrativeEffect.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationView.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -28,6 +29,7 @@ vtkStandardNewMacro(vtkIllustrativeEffectFilter);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, Effect, vtkIllustrativeEffect);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, ColorTransferFunction, vtkColorTransferFunction);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
+vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, View, vtkIllustrationView);
 
 namespace
 {
@@ -57,6 +59,7 @@ vtkIllustrativeEffectFilter::~vtkIllustrativeEffectFilter()
   this->SetEffect(nullptr);
   this->SetColorTransferFunction(nullptr);
   this->SetObjectHierarchy(nullptr);
+  this->SetView(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -114,6 +117,10 @@ vtkMTimeType vtkIllustrativeEffectFilter::GetMTime()
   {
     t = std::max(t, this->ObjectHierarchy->GetMTime());
   }
+  if (this->View)
+  {
+    t = std::max(t, this->View->GetMTime());
+  }
   return t;
 }
 
@@ -143,7 +150,7 @@ int vtkIllustrativeEffectFilter::RequestData(
   std::set<std::string> attributes;
   if (this->Effect)
   {
-    if (!this->Effect->Prepare(input, surfaces, this->ObjectHierarchy))
+    if (!this->Effect->Prepare(input, surfaces, this->ObjectHierarchy, this->View))
     {
       vtkErrorMacro(<< "Effect hierarchy: " << this->Effect->GetLastError() << ".");
       return 0;

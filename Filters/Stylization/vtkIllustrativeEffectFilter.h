@@ -35,6 +35,7 @@
 
 class vtkColorTransferFunction;
 class vtkIllustrationObjectHierarchy;
+class vtkIllustrationView;
 class vtkIllustrativeEffect;
 
 class VTKILLUSTRATIONSTYLIZATION_EXPORT vtkIllustrativeEffectFilter : public vtkPolyDataAlgorithm
@@ -71,12 +72,20 @@ public:
   ///@}
 
   ///@{
-  /// The object hierarchy: a scope naming a node covers its sub-tree. Default: none.
+  /// The object hierarchy: a scope naming a node covers its sub-tree, and its world
+  /// transforms place the surfaces of port 1. Default: none.
   virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* h);
   vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   ///@}
 
-  /// Includes the effect hierarchy, the object hierarchy and the colour transfer function.
+  ///@{
+  /// The view, for effects that depend on it (vtkDepthCueEffect). Default: none.
+  virtual void SetView(vtkIllustrationView* view);
+  vtkGetObjectMacro(View, vtkIllustrationView);
+  ///@}
+
+  /// Includes the effect hierarchy, the object hierarchy, the view and the colour
+  /// transfer function.
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -91,6 +100,7 @@ protected:
   vtkIllustrativeEffect* Effect = nullptr;
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
+  vtkIllustrationView* View = nullptr;
   std::map<std::string, std::pair<double, double>> Ranges;
 
 private:

@@ -4,6 +4,8 @@
 #include "vtkObjectFactory.h"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkIllustrativeEffectGroup);
 
@@ -32,13 +34,52 @@ const char* vtkIllustrativeEffectGroup::GetBlendFunctionName(int blend)
 }
 
 //------------------------------------------------------------------------------
-void vtkIllustrativeEffectGroup::AddEffect(vtkIllustrativeEffect* effect)
+int vtkIllustrativeEffectGroup::AddEffect(vtkIllustrativeEffect* effect)
 {
-  if (effect && effect != this)
+  if (!effect)
   {
-    this->Effects.emplace_back(effect);
-    this->Modified();
+    return 0;
   }
+  auto* group = vtkIllustrativeEffectGroup::SafeDownCast(effect);
+  if (effect == this || (group && group->Contains(this)))
+  {
+    vtkErrorMacro(<< "Adding " << (effect->GetName() ? effect->GetName() : effect->GetClassName())
+                  << " to this group would make the effect hierarchy a cycle.");
+    return 0;
+  }
+  this->Effects.emplace_back(effect);
+  this->Modified();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkIllustrativeEffectGroup::Contains(vtkIllustrativeEffect* effect) const
+{
+  // Depth-first over the groups below; a cycle cannot exist (AddEffect refuses one),
+  // but the walk is bounded all the same.
+  std::vector<const vtkIllustrativeEffectGroup*> stack{ this };
+  size_t visited = 0;
+  while (!stack.empty() && visited++ < 1000000)
+  {
+    const vtkIllustrativeEffectGroup* g = stack.back();
+    stack.pop_back();
+    if (g == effect)
+    {
+      return true;
+    }
+    for (const auto& child : g->Effects)
+    {
+      if (child == effect)
+      {
+        return true;
+      }
+      if (auto* sub = vtkIllustrativeEffectGroup::SafeDownCast(child))
+      {
+        stack.push_back(sub);
+      }
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -88,8 +129,16 @@ vtkMTimeType vtkIllustrativeEffectGroup::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-int vtkIllustrativeEffectGroup::PrepareEffect(const PrepareContext& context)
+int vtkIllustrativeEffectGroup::PrepareEffect(const PrepareContext& parent)
 {
+  if (parent.Depth >= GetMaximumDepth())
+  {
+    this->LastError = "the effect hierarchy is nested deeper than " +
+      std::to_string(GetMaximumDepth()) + " levels";
+    return 0;
+  }
+  PrepareContext context = parent;
+  ++context.Depth;
   for (const auto& e : this->Effects)
   {
     if (!e->PrepareInScope(context))

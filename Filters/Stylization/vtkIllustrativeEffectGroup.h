@@ -16,6 +16,10 @@
  * The blend then passes through the group's own transfer function and Weight, and a
  * group's scope restricts all its children. A group whose children do not drive an
  * attribute at a point does not drive it either.
+ *
+ * The hierarchy is a tree: AddEffect() refuses a child that is the group itself or that
+ * contains it, directly or through other groups, and Prepare() refuses hierarchies
+ * deeper than GetMaximumDepth() levels.
  */
 #ifndef vtkIllustrativeEffectGroup_h
 #define vtkIllustrativeEffectGroup_h
@@ -54,12 +58,19 @@ public:
   ///@}
 
   ///@{
-  /// Children, evaluated in order.
-  void AddEffect(vtkIllustrativeEffect* effect);
+  /// Children, evaluated in order. AddEffect() returns 0, adding nothing, for a null
+  /// effect or one that would make a cycle.
+  int AddEffect(vtkIllustrativeEffect* effect);
   void RemoveAllEffects();
   int GetNumberOfEffects() const { return static_cast<int>(this->Effects.size()); }
   vtkIllustrativeEffect* GetEffect(int i) const;
   ///@}
+
+  /// Whether `effect` is this group or lies anywhere below it.
+  bool Contains(vtkIllustrativeEffect* effect) const;
+
+  /// The deepest hierarchy Prepare() accepts: 256 levels.
+  static int GetMaximumDepth() { return 256; }
 
   /// Groups compute no t of their own: 0.
   double ComputeT(const double x[3], const double n[3]) const override;

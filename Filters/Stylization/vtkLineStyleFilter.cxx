@@ -2,18 +2,17 @@
 #include "vtkLineStyleFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
-#include "vtkIllustrationPieces.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
+#include "vtkIllustrationView.h"
 #include "vtkLineStyle.h"
 
-#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -29,10 +28,11 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <vector>
 
 vtkStandardNewMacro(vtkLineStyleFilter);
-vtkCxxSetObjectMacro(vtkLineStyleFilter, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkLineStyleFilter, View, vtkIllustrationView);
 vtkCxxSetObjectMacro(vtkLineStyleFilter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 
 namespace
@@ -55,6 +55,12 @@ uint64_t Seed(int object, int path, int frame, int stroke)
     h = (h ^ static_cast<uint32_t>(v)) * 0x100000001b3ull;
   }
   return h;
+}
+
+// Stroke attributes keep float precision.
+inline double F32(double v)
+{
+  return static_cast<double>(static_cast<float>(v));
 }
 
 // A point of a reconstructed path with the attributes the strokes need.
@@ -80,9 +86,12 @@ struct Stroke
 {
   int Path, Index, Object, LineEnd;
   bool Visible;
+  double Dash[2] = { 0.0, 0.0 };
   std::vector<double> X, Y, W, Sat, Op, R, G, B;
 };
 
+// An object's settings after inheritance; Style is null for an object drawn as its
+// lines are.
 struct ResolvedObject
 {
   vtkLineStyle* Style;
@@ -90,253 +99,95 @@ struct ResolvedObject
   vtkLineStyle* MorphTarget;
   double MorphWeight;
 };
-}
 
-//------------------------------------------------------------------------------
-vtkLineStyleFilter::vtkLineStyleFilter()
+// A visibility piece of a path.
+struct Piece
 {
-  this->DefaultStyle = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("clean"));
-}
+  vtkIdType Cell;
+  std::vector<vtkIdType> Ids;
+  bool Visible;
+};
 
-//------------------------------------------------------------------------------
-vtkLineStyleFilter::~vtkLineStyleFilter()
+// The input arrays the strokes read.
+struct Arrays
 {
-  this->SetCamera(nullptr);
-  this->SetObjectHierarchy(nullptr);
-}
+  vtkDataArray *PathId, *Parameter, *VisibleC, *VisibleP, *ObjectC, *ObjectP, *Length, *Closed;
+  vtkDataArray *Width, *Saturation, *Opacity, *Color, *Randomness, *Morph;
+  double ColorScale = 1.0;
+  vtkStringArray* Names;
 
-//------------------------------------------------------------------------------
-void vtkLineStyleFilter::SetDefaultStyle(vtkLineStyle* style)
-{
-  if (style && style != this->DefaultStyle)
+  explicit Arrays(vtkPolyData* input)
   {
-    this->DefaultStyle = style;
-    this->Modified();
+    vtkPointData* pd = input->GetPointData();
+    vtkCellData* cd = input->GetCellData();
+    this->PathId = pd->GetArray(vtkIllustration::PathIdArray);
+    this->Parameter = pd->GetArray(vtkIllustration::PathParameterArray);
+    this->VisibleC = cd->GetArray(vtkIllustration::VisibleArray);
+    this->VisibleP = pd->GetArray(vtkIllustration::VisibleArray);
+    this->ObjectC = cd->GetArray(vtkIllustration::ObjectIdArray);
+    this->ObjectP = pd->GetArray(vtkIllustration::ObjectIdArray);
+    this->Length = cd->GetArray(vtkIllustration::PathLengthArray);
+    this->Closed = cd->GetArray(vtkIllustration::ClosedArray);
+    this->Width = pd->GetArray(vtkIllustration::WidthArray);
+    this->Saturation = pd->GetArray(vtkIllustration::SaturationArray);
+    this->Opacity = pd->GetArray(vtkIllustration::OpacityArray);
+    this->Color = vtkIllustration::GetColorArray(pd, this->ColorScale);
+    // An effect may drive the randomness point by point (output units).
+    this->Randomness = pd->GetArray(vtkIllustration::RandomnessArray);
+    this->Morph = pd->GetArray(vtkIllustration::StyleMorphArray);
+    this->Names = vtkStringArray::SafeDownCast(
+      input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray));
   }
-}
 
-//------------------------------------------------------------------------------
-void vtkLineStyleFilter::SetObjectStyle(const char* object, vtkLineStyle* style)
-{
-  if (object)
+  // The object of a line cell: its cell ObjectId, else its first point's, else 0.
+  int ObjectOf(vtkIdType cell, const vtkIdType* ids) const
   {
-    this->Objects[object].Style = style;
-    this->Modified();
+    return this->ObjectC ? static_cast<int>(this->ObjectC->GetComponent(cell, 0))
+      : this->ObjectP    ? static_cast<int>(this->ObjectP->GetComponent(ids[0], 0))
+                         : 0;
   }
-}
 
-void vtkLineStyleFilter::SetObjectWidth(const char* object, double factor)
-{
-  if (object)
+  // Every object the lines belong to.
+  std::set<int> Objects(vtkPolyData* input) const
   {
-    this->Objects[object].Width = std::max(0.0, factor);
-    this->Modified();
-  }
-}
-
-void vtkLineStyleFilter::SetObjectSaturation(const char* object, double factor)
-{
-  if (object)
-  {
-    this->Objects[object].Saturation = std::min(1.0, std::max(0.0, factor));
-    this->Modified();
-  }
-}
-
-void vtkLineStyleFilter::SetObjectRandomness(const char* object, double e0)
-{
-  if (object)
-  {
-    this->Objects[object].Randomness = std::max(0.0, e0);
-    this->Modified();
-  }
-}
-
-void vtkLineStyleFilter::SetObjectMorph(const char* object, vtkLineStyle* target, double weight)
-{
-  if (object)
-  {
-    this->Objects[object].MorphTarget = target;
-    this->Objects[object].MorphWeight = std::min(1.0, std::max(0.0, weight));
-    this->Modified();
-  }
-}
-
-void vtkLineStyleFilter::RemoveAllObjectSettings()
-{
-  if (!this->Objects.empty())
-  {
-    this->Objects.clear();
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkLineStyleFilter::GetMTime()
-{
-  vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->Camera)
-  {
-    t = std::max(t, this->Camera->GetMTime());
-  }
-  if (this->DefaultStyle)
-  {
-    t = std::max(t, this->DefaultStyle->GetMTime());
-  }
-  if (this->ObjectHierarchy)
-  {
-    t = std::max(t, this->ObjectHierarchy->GetMTime());
-  }
-  for (auto& kv : this->Objects)
-  {
-    if (kv.second.Style)
+    std::set<int> objects;
+    vtkIdType n;
+    const vtkIdType* ids;
+    vtkIdType cell = input->GetNumberOfVerts();
+    vtkCellArray* lines = input->GetLines();
+    for (lines->InitTraversal(); lines->GetNextCell(n, ids); ++cell)
     {
-      t = std::max(t, kv.second.Style->GetMTime());
-    }
-    if (kv.second.MorphTarget)
-    {
-      t = std::max(t, kv.second.MorphTarget->GetMTime());
-    }
-  }
-  return t;
-}
-
-//------------------------------------------------------------------------------
-double vtkLineStyleFilter::PixelsPerWorldUnit(vtkCamera* camera, int imageHeight)
-{
-  if (!camera || imageHeight < 1)
-  {
-    return 1.0;
-  }
-  if (camera->GetParallelProjection())
-  {
-    return imageHeight / (2.0 * std::max(1e-300, camera->GetParallelScale()));
-  }
-  const double d = std::max(1e-300, camera->GetDistance());
-  return imageHeight / (2.0 * d * std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0));
-}
-
-//------------------------------------------------------------------------------
-int vtkLineStyleFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  const std::string why = vtkIllustration::Projection::Validate(this->Camera);
-  if (!why.empty())
-  {
-    vtkErrorMacro(<< "Cannot draw strokes: " << why << ".");
-    return 0;
-  }
-  const int W = this->ImageSize[0], H = this->ImageSize[1];
-  if (W < 1 || H < 1)
-  {
-    vtkErrorMacro(<< "ImageSize must be at least 1 x 1.");
-    return 0;
-  }
-  vtkPointData* pd = input->GetPointData();
-  vtkCellData* cd = input->GetCellData();
-  vtkDataArray* pathIdP = pd->GetArray(vtkIllustration::PathIdArray);
-  vtkDataArray* paramP = pd->GetArray(vtkIllustration::PathParameterArray);
-  if (input->GetNumberOfLines() > 0 && (!pathIdP || !paramP))
-  {
-    vtkErrorMacro(<< "The lines need the point arrays PathId and PathParameter (run "
-                     "vtkFeatureLineChainer first).");
-    return 0;
-  }
-  vtkDataArray* visibleC = cd->GetArray(vtkIllustration::VisibleArray);
-  vtkDataArray* visibleP = pd->GetArray(vtkIllustration::VisibleArray);
-  vtkDataArray* objectP = pd->GetArray(vtkIllustration::ObjectIdArray);
-  vtkDataArray* lengthC = cd->GetArray(vtkIllustration::PathLengthArray);
-  vtkDataArray* closedC = cd->GetArray(vtkIllustration::ClosedArray);
-  vtkDataArray* widthP = pd->GetArray(vtkIllustration::WidthArray);
-  vtkDataArray* satP = pd->GetArray(vtkIllustration::SaturationArray);
-  vtkDataArray* opP = pd->GetArray(vtkIllustration::OpacityArray);
-  double colorScale = 1.0;
-  vtkDataArray* colorP = vtkIllustration::GetColorArray(pd, colorScale);
-  // An effect may drive the randomness point by point (output units).
-  vtkDataArray* randomP = pd->GetArray(vtkIllustration::RandomnessArray);
-  auto* names = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray));
-
-  // ---- Per-object settings, resolved through the hierarchy.
-  std::map<int, ResolvedObject> resolved;
-  auto resolve = [&](int object) -> const ResolvedObject& {
-    auto it = resolved.find(object);
-    if (it != resolved.end())
-    {
-      return it->second;
-    }
-    ResolvedObject r{ nullptr, -1, -1, -1, nullptr, -1 };
-    std::string key = names && object >= 0 && object < names->GetNumberOfValues()
-      ? std::string(names->GetValue(object))
-      : std::to_string(object);
-    if (!this->Objects.count(key) && this->Objects.count(std::to_string(object)))
-    {
-      key = std::to_string(object);
-    }
-    for (int depth = 0; depth < 1024 && !key.empty(); ++depth)
-    {
-      auto o = this->Objects.find(key);
-      const char* parent = this->ObjectHierarchy ? this->ObjectHierarchy->GetParent(key.c_str()) : nullptr;
-      if (o == this->Objects.end())
+      if (n > 0)
       {
-        key = parent ? parent : "";
-        continue;
+        objects.insert(this->ObjectOf(cell, ids));
+        if (this->ObjectP)
+        {
+          objects.insert(static_cast<int>(this->ObjectP->GetComponent(ids[0], 0)));
+        }
       }
-      const ObjectSettings& s = o->second;
-      if (!r.Style && s.Style)
-      {
-        r.Style = s.Style;
-      }
-      if (r.Width < 0 && s.Width >= 0)
-      {
-        r.Width = s.Width;
-      }
-      if (r.Saturation < 0 && s.Saturation >= 0)
-      {
-        r.Saturation = s.Saturation;
-      }
-      if (r.Randomness < 0 && s.Randomness >= 0)
-      {
-        r.Randomness = s.Randomness;
-      }
-      if (!r.MorphTarget && s.MorphTarget)
-      {
-        r.MorphTarget = s.MorphTarget;
-        r.MorphWeight = s.MorphWeight;
-      }
-      key = parent ? parent : "";
     }
-    if (!r.Style)
-    {
-      r.Style = this->DefaultStyle;
-    }
-    if (r.Width < 0)
-    {
-      r.Width = 1.0;
-    }
-    if (r.Saturation < 0)
-    {
-      r.Saturation = 1.0;
-    }
-    if (r.Randomness < 0)
-    {
-      r.Randomness = r.Style->GetRandomness();
-    }
-    return resolved.emplace(object, r).first->second;
-  };
+    return objects;
+  }
 
-  // ---- Group the pieces by path.
-  struct Piece
+  bool IsVisible(vtkIdType cell, vtkIdType n, const vtkIdType* ids) const
   {
-    vtkIdType Cell;
-    std::vector<vtkIdType> Ids;
-    bool Visible;
-  };
-  std::map<int, std::vector<Piece>> paths;
-  std::map<int, double> pathLength;
-  std::map<int, bool> pathClosed;
-  std::map<int, int> pathObject;
+    if (this->VisibleC)
+    {
+      return this->VisibleC->GetComponent(cell, 0) != 0;
+    }
+    return !this->VisibleP || this->VisibleP->GetComponent(ids[n / 2], 0) != 0;
+  }
+};
+
+// The pieces of the input, grouped by path.
+struct Paths
+{
+  std::map<int, std::vector<Piece>> Pieces;
+  std::map<int, double> Length;
+  std::map<int, bool> Closed;
+  std::map<int, int> Object;
+
+  void Collect(vtkPolyData* input, const Arrays& in)
   {
     vtkIdType n;
     const vtkIdType* ids;
@@ -348,91 +199,51 @@ int vtkLineStyleFilter::RequestData(
       {
         continue;
       }
-      const int path = static_cast<int>(pathIdP->GetComponent(ids[0], 0));
-      bool visible = true;
-      if (visibleC)
-      {
-        visible = visibleC->GetComponent(cell, 0) != 0;
-      }
-      else if (visibleP)
-      {
-        visible = visibleP->GetComponent(ids[n / 2], 0) != 0;
-      }
-      paths[path].push_back({ cell, std::vector<vtkIdType>(ids, ids + n), visible });
+      const int path = static_cast<int>(in.PathId->GetComponent(ids[0], 0));
+      this->Pieces[path].push_back(
+        { cell, std::vector<vtkIdType>(ids, ids + n), in.IsVisible(cell, n, ids) });
       double len = 0;
       for (vtkIdType k = 0; k < n; ++k)
       {
-        len = std::max(len, paramP->GetComponent(ids[k], 0));
+        len = std::max(len, in.Parameter->GetComponent(ids[k], 0));
       }
-      double& L = pathLength[path];
-      L = std::max(L, lengthC ? lengthC->GetComponent(cell, 0) : len);
+      double& L = this->Length[path];
+      L = std::max(L, in.Length ? in.Length->GetComponent(cell, 0) : len);
       L = std::max(L, len);
-      pathClosed[path] = closedC ? closedC->GetComponent(cell, 0) != 0 : false;
-      pathObject[path] = objectP ? static_cast<int>(objectP->GetComponent(ids[0], 0)) : 0;
+      this->Closed[path] = in.Closed ? in.Closed->GetComponent(cell, 0) != 0 : false;
+      this->Object[path] = in.ObjectP ? static_cast<int>(in.ObjectP->GetComponent(ids[0], 0)) : 0;
     }
   }
-  for (const auto& kv : pathObject)
+};
+
+// ---- Styled paths: each path reconstructed, styled, sampled, and its visible (and
+// hidden) intervals cut out, one path per task.
+struct StylePaths
+{
+  vtkPolyData* input;
+  const std::vector<int>& pathIds;
+  const Paths& P;
+  const std::map<int, ResolvedObject>& resolved;
+  const std::map<int, vtkLineStyle*>& pathStyle;
+  const Arrays& A;
+  const vtkIllustration::Projection& proj;
+  double ppw, step;
+  int hiddenMode, frame;
+  std::vector<std::vector<Stroke>>& Results;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
   {
-    resolve(kv.second);
-  }
-
-  // ---- Style morphing: one morphed style per object and weight (1/64 steps).
-  vtkDataArray* morphP = pd->GetArray(vtkIllustration::StyleMorphArray);
-  std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>> morphs;
-  std::map<int, vtkLineStyle*> pathStyle;
-  for (const auto& kv : paths)
-  {
-    const int path = kv.first;
-    const ResolvedObject& ro = resolved.at(pathObject.at(path));
-    if (!ro.MorphTarget)
-    {
-      pathStyle[path] = ro.Style;
-      continue;
-    }
-    double w = ro.MorphWeight;
-    if (morphP)
-    {
-      double sum = 0;
-      long count = 0;
-      for (const auto& piece : kv.second)
-      {
-        for (vtkIdType id : piece.Ids)
-        {
-          sum += morphP->GetComponent(id, 0);
-          ++count;
-        }
-      }
-      w = count ? sum / count : w;
-    }
-    const int level = static_cast<int>(std::lround(std::min(1.0, std::max(0.0, w)) * 64));
-    auto& m = morphs[{ pathObject.at(path), level }];
-    if (!m)
-    {
-      m = vtk::TakeSmartPointer(vtkLineStyle::Morph(ro.Style, ro.MorphTarget, level / 64.0));
-      if (!m)
-      {
-        vtkErrorMacro(<< "Cannot morph the style of object " << pathObject.at(path) << ": "
-                      << vtkLineStyle::GetLastMorphError() << ".");
-        return 0;
-      }
-    }
-    pathStyle[path] = m;
-  }
-
-  const vtkIllustration::Projection proj(this->Camera, W, H);
-  const double ppw = PixelsPerWorldUnit(this->Camera, H);
-  const double step = this->SampleSpacing / ppw;
-  const bool includeHidden = this->IncludeHidden;
-  const int frame = this->Frame;
-
-  std::vector<int> pathIds;
-  for (const auto& kv : paths)
-  {
-    pathIds.push_back(kv.first);
-  }
-  std::vector<std::vector<Stroke>> results(pathIds.size());
-
-  vtkSMPTools::For(0, static_cast<vtkIdType>(pathIds.size()), [&](vtkIdType begin, vtkIdType end) {
+    const auto& paths = this->P.Pieces;
+    const auto& pathLength = this->P.Length;
+    const auto& pathClosed = this->P.Closed;
+    const auto& pathObject = this->P.Object;
+    vtkDataArray* paramP = this->A.Parameter;
+    vtkDataArray* widthP = this->A.Width;
+    vtkDataArray* satP = this->A.Saturation;
+    vtkDataArray* opP = this->A.Opacity;
+    vtkDataArray* colorP = this->A.Color;
+    vtkDataArray* randomP = this->A.Randomness;
+    const double colorScale = this->A.ColorScale;
     for (vtkIdType pi = begin; pi < end; ++pi)
     {
       const int path = pathIds[pi];
@@ -442,7 +253,7 @@ int vtkLineStyleFilter::RequestData(
       const int object = pathObject.at(path);
       const ResolvedObject& ro = resolved.at(object);
       vtkLineStyle* style = pathStyle.at(path);
-      if (!(L > 0) || ro.Width <= 0)
+      if (!style || !(L > 0) || ro.Width <= 0)
       {
         continue; // a point-like path, or an object drawn with width 0
       }
@@ -660,12 +471,12 @@ int vtkLineStyleFilter::RequestData(
           auto push = [&](double x, double y, double w, const Node& n) {
             st.X.push_back(x);
             st.Y.push_back(y);
-            st.W.push_back(w);
-            st.Sat.push_back(n.Saturation * ro.Saturation);
-            st.Op.push_back(n.Opacity);
-            st.R.push_back(n.Color[0]);
-            st.G.push_back(n.Color[1]);
-            st.B.push_back(n.Color[2]);
+            st.W.push_back(F32(w));
+            st.Sat.push_back(F32(n.Saturation * ro.Saturation));
+            st.Op.push_back(F32(n.Opacity));
+            st.R.push_back(F32(n.Color[0]));
+            st.G.push_back(F32(n.Color[1]));
+            st.B.push_back(F32(n.Color[2]));
           };
           auto at = [&](double t) {
             // The styled path at t: interpolated between the samples around it.
@@ -700,12 +511,12 @@ int vtkLineStyleFilter::RequestData(
           }
           if (st.X.size() >= 2)
           {
-            results[pi].push_back(std::move(st));
+            this->Results[pi].push_back(std::move(st));
           }
         };
         for (const Interval& iv : intervals)
         {
-          if (!iv.Visible && !includeHidden)
+          if (!iv.Visible && hiddenMode == vtkLineStyleFilter::HIDDEN_OMIT)
           {
             continue;
           }
@@ -725,16 +536,122 @@ int vtkLineStyleFilter::RequestData(
         }
       }
     }
-  });
+  }
+};
 
-  // ---- Assemble.
+// ---- Objects drawn without a style: each visibility piece projected as it is (split
+// where it passes behind the eye).
+void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::Projection& proj,
+  const std::map<int, ResolvedObject>& resolved, double lineWidth, const double lineColor[3],
+  bool omitHidden, std::vector<Stroke>& out)
+{
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkIdType cell = input->GetNumberOfVerts();
+  vtkCellArray* lines = input->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids); ++cell)
+  {
+    if (n < 2)
+    {
+      continue;
+    }
+    const int object = in.ObjectOf(cell, ids);
+    auto it = resolved.find(object);
+    if (it == resolved.end() || it->second.Style || it->second.Width <= 0)
+    {
+      continue;
+    }
+    const ResolvedObject& ro = it->second;
+    const bool visible = in.IsVisible(cell, n, ids);
+    if (!visible && omitHidden)
+    {
+      continue;
+    }
+    Stroke st;
+    st.Path = in.PathId ? static_cast<int>(in.PathId->GetComponent(ids[0], 0)) : -1;
+    st.Index = 0;
+    st.Object = object;
+    st.Visible = visible;
+    st.LineEnd = vtkLineStyle::ROUND;
+    auto flush = [&]() {
+      if (st.X.size() >= 2)
+      {
+        out.push_back(st);
+      }
+      for (auto* v : { &st.X, &st.Y, &st.W, &st.Sat, &st.Op, &st.R, &st.G, &st.B })
+      {
+        v->clear();
+      }
+    };
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      double x[3], px, py;
+      input->GetPoint(ids[j], x);
+      if (!proj.ToImage(x, px, py))
+      {
+        flush(); // behind the eye
+        continue;
+      }
+      st.X.push_back(px);
+      st.Y.push_back(py);
+      st.W.push_back((in.Width ? in.Width->GetComponent(ids[j], 0) : lineWidth) * ro.Width);
+      st.Sat.push_back((in.Saturation ? in.Saturation->GetComponent(ids[j], 0) : 1.0) * ro.Saturation);
+      st.Op.push_back(in.Opacity ? in.Opacity->GetComponent(ids[j], 0) : 1.0);
+      for (int c = 0; c < 3; ++c)
+      {
+        (c == 0 ? st.R : c == 1 ? st.G : st.B)
+          .push_back(in.Color ? in.Color->GetComponent(ids[j], c) * in.ColorScale : lineColor[c]);
+      }
+    }
+    flush();
+  }
+}
+
+// ---- The look of hidden strokes: a dash pattern from each stroke's mean width, or
+// faint (opacity x 0.35, width x 0.75).
+void HiddenLooks(int mode, std::vector<Stroke>& strokes)
+{
+  for (Stroke& st : strokes)
+  {
+    if (st.Visible)
+    {
+      continue;
+    }
+    if (mode == vtkLineStyleFilter::HIDDEN_DASHED)
+    {
+      double mean = 0;
+      for (double w : st.W)
+      {
+        mean += std::isfinite(w) && w > 0 ? w : 0.0;
+      }
+      mean /= static_cast<double>(st.W.size());
+      st.Dash[0] = std::max(3.0, 3.0 * mean);
+      st.Dash[1] = std::max(2.0, 2.0 * mean);
+    }
+    else if (mode == vtkLineStyleFilter::HIDDEN_FAINT)
+    {
+      for (double& a : st.Op)
+      {
+        a = std::min(1.0, std::max(0.0, a)) * 0.35;
+      }
+      for (double& w : st.W)
+      {
+        w *= 0.75;
+      }
+    }
+  }
+}
+
+// ---- The output strokes.
+void Assemble(const std::vector<const std::vector<Stroke>*>& lists, bool saturation,
+  bool opacity, vtkPolyData* output)
+{
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> cells;
   vtkNew<vtkIntArray> pathP, strokeP, objP, pathC, strokeC, objC;
   vtkNew<vtkUnsignedCharArray> visP, visC, endC;
-  endC->SetName(vtkIllustration::LineEndArray);
-  vtkNew<vtkFloatArray> widthO, satO, opO, colorO;
+  vtkNew<vtkDoubleArray> widthO, satO, opO, colorO, dashC;
   pathP->SetName(vtkIllustration::PathIdArray);
   pathC->SetName(vtkIllustration::PathIdArray);
   strokeP->SetName(vtkIllustration::StrokeIndexArray);
@@ -743,15 +660,18 @@ int vtkLineStyleFilter::RequestData(
   objC->SetName(vtkIllustration::ObjectIdArray);
   visP->SetName(vtkIllustration::VisibleArray);
   visC->SetName(vtkIllustration::VisibleArray);
+  endC->SetName(vtkIllustration::LineEndArray);
   widthO->SetName(vtkIllustration::WidthArray);
   satO->SetName(vtkIllustration::SaturationArray);
   opO->SetName(vtkIllustration::OpacityArray);
   colorO->SetName(vtkIllustration::ColorArray);
   colorO->SetNumberOfComponents(3);
+  dashC->SetName(vtkIllustration::DashArray);
+  dashC->SetNumberOfComponents(2);
   std::vector<vtkIdType> ids;
-  for (const auto& list : results)
+  for (const auto* list : lists)
   {
-    for (const Stroke& st : list)
+    for (const Stroke& st : *list)
     {
       ids.clear();
       for (size_t i = 0; i < st.X.size(); ++i)
@@ -761,9 +681,9 @@ int vtkLineStyleFilter::RequestData(
         strokeP->InsertNextValue(st.Index);
         objP->InsertNextValue(st.Object);
         visP->InsertNextValue(st.Visible ? 1 : 0);
-        widthO->InsertNextValue(static_cast<float>(st.W[i]));
-        satO->InsertNextValue(static_cast<float>(st.Sat[i]));
-        opO->InsertNextValue(static_cast<float>(st.Op[i]));
+        widthO->InsertNextValue(st.W[i]);
+        satO->InsertNextValue(st.Sat[i]);
+        opO->InsertNextValue(st.Op[i]);
         colorO->InsertNextTuple3(st.R[i], st.G[i], st.B[i]);
       }
       cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
@@ -772,6 +692,7 @@ int vtkLineStyleFilter::RequestData(
       objC->InsertNextValue(st.Object);
       visC->InsertNextValue(st.Visible ? 1 : 0);
       endC->InsertNextValue(static_cast<unsigned char>(st.LineEnd));
+      dashC->InsertNextTuple2(st.Dash[0], st.Dash[1]);
     }
   }
   output->SetPoints(points);
@@ -782,8 +703,11 @@ int vtkLineStyleFilter::RequestData(
   opd->AddArray(objP);
   opd->AddArray(visP);
   opd->AddArray(widthO);
-  opd->AddArray(satO);
-  if (opP)
+  if (saturation)
+  {
+    opd->AddArray(satO);
+  }
+  if (opacity)
   {
     opd->AddArray(opO);
   }
@@ -794,16 +718,321 @@ int vtkLineStyleFilter::RequestData(
   ocd->AddArray(objC);
   ocd->AddArray(visC);
   ocd->AddArray(endC);
+  ocd->AddArray(dashC);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkLineStyleFilter::vtkLineStyleFilter() = default;
+
+//------------------------------------------------------------------------------
+vtkLineStyleFilter::~vtkLineStyleFilter()
+{
+  this->SetView(nullptr);
+  this->SetObjectHierarchy(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkLineStyleFilter::SetDefaultStyle(vtkLineStyle* style)
+{
+  if (style != this->DefaultStyle)
+  {
+    this->DefaultStyle = style;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkLineStyleFilter::SetObjectStyle(const char* object, vtkLineStyle* style)
+{
+  if (object)
+  {
+    this->Objects[object].Style = style;
+    this->Modified();
+  }
+}
+
+void vtkLineStyleFilter::SetObjectWidth(const char* object, double factor)
+{
+  if (object)
+  {
+    this->Objects[object].Width = std::max(0.0, factor);
+    this->Modified();
+  }
+}
+
+void vtkLineStyleFilter::SetObjectSaturation(const char* object, double factor)
+{
+  if (object)
+  {
+    this->Objects[object].Saturation = std::min(1.0, std::max(0.0, factor));
+    this->Modified();
+  }
+}
+
+void vtkLineStyleFilter::SetObjectRandomness(const char* object, double e0)
+{
+  if (object)
+  {
+    this->Objects[object].Randomness = std::max(0.0, e0);
+    this->Modified();
+  }
+}
+
+void vtkLineStyleFilter::SetObjectMorph(const char* object, vtkLineStyle* target, double weight)
+{
+  if (object)
+  {
+    this->Objects[object].MorphTarget = target;
+    this->Objects[object].MorphWeight = std::min(1.0, std::max(0.0, weight));
+    this->Modified();
+  }
+}
+
+void vtkLineStyleFilter::RemoveAllObjectSettings()
+{
+  if (!this->Objects.empty())
+  {
+    this->Objects.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkLineStyleFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->View)
+  {
+    t = std::max(t, this->View->GetMTime());
+  }
+  if (this->DefaultStyle)
+  {
+    t = std::max(t, this->DefaultStyle->GetMTime());
+  }
+  if (this->ObjectHierarchy)
+  {
+    t = std::max(t, this->ObjectHierarchy->GetMTime());
+  }
+  for (auto& kv : this->Objects)
+  {
+    if (kv.second.Style)
+    {
+      t = std::max(t, kv.second.Style->GetMTime());
+    }
+    if (kv.second.MorphTarget)
+    {
+      t = std::max(t, kv.second.MorphTarget->GetMTime());
+    }
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+bool vtkLineStyleFilter::HasStyles() const
+{
+  if (this->DefaultStyle)
+  {
+    return true;
+  }
+  for (const auto& kv : this->Objects)
+  {
+    if (kv.second.Style || kv.second.MorphTarget)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkLineStyleFilter::ResolveObject(int object, vtkStringArray* names, vtkLineStyle*& style,
+  double& width, double& saturation, double& randomness, vtkLineStyle*& morphTarget,
+  double& morphWeight) const
+{
+  style = morphTarget = nullptr;
+  width = saturation = randomness = morphWeight = -1;
+  std::string key = names && object >= 0 && object < names->GetNumberOfValues()
+    ? std::string(names->GetValue(object))
+    : std::to_string(object);
+  if (!this->Objects.count(key) && this->Objects.count(std::to_string(object)))
+  {
+    key = std::to_string(object);
+  }
+  for (int depth = 0; depth < 1024 && !key.empty(); ++depth)
+  {
+    auto o = this->Objects.find(key);
+    const char* parent =
+      this->ObjectHierarchy ? this->ObjectHierarchy->GetParent(key.c_str()) : nullptr;
+    key = parent ? parent : "";
+    if (o == this->Objects.end())
+    {
+      continue;
+    }
+    const ObjectSettings& s = o->second;
+    style = style ? style : s.Style.Get();
+    width = width < 0 ? s.Width : width;
+    saturation = saturation < 0 ? s.Saturation : saturation;
+    randomness = randomness < 0 ? s.Randomness : randomness;
+    if (!morphTarget && s.MorphTarget)
+    {
+      morphTarget = s.MorphTarget;
+      morphWeight = s.MorphWeight;
+    }
+  }
+  style = style ? style : this->DefaultStyle.Get(); // may be none: the lines as they are
+  width = width < 0 ? 1.0 : width;
+  saturation = saturation < 0 ? 1.0 : saturation;
+  if (randomness < 0)
+  {
+    randomness = style ? style->GetRandomness() : 0.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+vtkLineStyle* MorphedStyle(const ResolvedObject& ro, const std::vector<Piece>& pieces,
+  vtkDataArray* morphP, int object,
+  std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>>& morphs, std::string& error)
+{
+  // One morphed style per object and weight (1/64 steps); a StyleMorph array gives the
+  // weight of a path as its mean.
+  double w = ro.MorphWeight;
+  if (morphP)
+  {
+    double sum = 0;
+    long count = 0;
+    for (const auto& piece : pieces)
+    {
+      for (vtkIdType id : piece.Ids)
+      {
+        sum += morphP->GetComponent(id, 0);
+        ++count;
+      }
+    }
+    w = count ? sum / count : w;
+  }
+  const int level = static_cast<int>(std::lround(std::min(1.0, std::max(0.0, w)) * 64));
+  auto& m = morphs[{ object, level }];
+  if (!m)
+  {
+    m = vtk::TakeSmartPointer(vtkLineStyle::Morph(ro.Style, ro.MorphTarget, level / 64.0));
+    if (!m)
+    {
+      error = "Cannot morph the style of object " + std::to_string(object) + ": " +
+        vtkLineStyle::GetLastMorphError() + ".";
+      return nullptr;
+    }
+  }
+  return m;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkLineStyleFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< "Cannot draw strokes: " << why << ".");
+    return 0;
+  }
+  const Arrays in(input);
+  const bool havePaths = in.PathId && in.Parameter;
+  if (!havePaths && input->GetNumberOfLines() > 0 && this->HasStyles())
+  {
+    vtkErrorMacro(<< "Styled lines need the point arrays PathId and PathParameter (run "
+                     "vtkFeatureLineChainer first).");
+    return 0;
+  }
+
+  // ---- Paths, their objects' settings (inherited), the morphed styles.
+  Paths paths;
+  if (havePaths)
+  {
+    paths.Collect(input, in);
+  }
+  std::map<int, ResolvedObject> resolved;
+  for (int object : in.Objects(input))
+  {
+    ResolvedObject& r = resolved[object];
+    this->ResolveObject(object, in.Names, r.Style, r.Width, r.Saturation, r.Randomness,
+      r.MorphTarget, r.MorphWeight);
+  }
+  std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>> morphs;
+  std::map<int, vtkLineStyle*> pathStyle;
+  std::vector<int> pathIds;
+  bool anyPlain = false;
+  for (const auto& kv : paths.Pieces)
+  {
+    const int path = kv.first;
+    const ResolvedObject& ro = resolved.at(paths.Object.at(path));
+    pathIds.push_back(path);
+    anyPlain |= !ro.Style;
+    pathStyle[path] = ro.Style;
+    if (!ro.Style || !ro.MorphTarget)
+    {
+      continue;
+    }
+    std::string error;
+    vtkLineStyle* morphed = MorphedStyle(ro, kv.second, in.Morph, paths.Object.at(path), morphs, error);
+    if (!morphed)
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    pathStyle[path] = morphed;
+  }
+  this->UpdateProgress(0.2);
+
+  // ---- Strokes: styled paths in parallel, then the objects drawn without a style.
+  const vtkIllustration::Projection proj(this->View);
+  const double ppw = this->View->GetPixelsPerWorldUnit();
+  std::vector<std::vector<Stroke>> styled(pathIds.size());
+  StylePaths style{ input, pathIds, paths, resolved, pathStyle, in, proj, ppw,
+    this->SampleSpacing / ppw, this->HiddenLineMode, this->Frame, styled };
+  vtkSMPTools::For(0, static_cast<vtkIdType>(pathIds.size()), style);
+  std::vector<Stroke> plain;
+  if (anyPlain)
+  {
+    PlainStrokes(input, in, proj, resolved, this->LineWidth, this->LineColor,
+      this->HiddenLineMode == HIDDEN_OMIT, plain);
+  }
+  this->UpdateProgress(0.8);
+  std::vector<const std::vector<Stroke>*> lists;
+  bool anyStyled = false, anyHidden = false, plainSaturation = in.Saturation != nullptr;
+  for (auto& list : styled)
+  {
+    HiddenLooks(this->HiddenLineMode, list);
+    anyStyled |= !list.empty();
+    for (const Stroke& st : list)
+    {
+      anyHidden |= !st.Visible;
+    }
+    lists.push_back(&list);
+  }
+  HiddenLooks(this->HiddenLineMode, plain);
+  for (const Stroke& st : plain)
+  {
+    anyHidden |= !st.Visible;
+    plainSaturation |= resolved.at(st.Object).Saturation != 1.0;
+  }
+  lists.push_back(&plain);
+
+  // Styled strokes always carry Saturation; plain ones when it varies.
+  const bool saturation = anyStyled || plainSaturation;
+  const bool opacity = in.Opacity || (anyHidden && this->HiddenLineMode == HIDDEN_FAINT);
+  Assemble(lists, saturation, opacity, output);
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkNew<vtkIntArray> imageSpace;
   imageSpace->SetName(vtkIllustration::ImageSpaceArray);
   imageSpace->InsertNextValue(1);
   output->GetFieldData()->AddArray(imageSpace);
-  vtkNew<vtkIntArray> size;
-  size->SetName("ImageSize");
-  size->SetNumberOfComponents(2);
-  size->InsertNextTuple2(W, H);
-  output->GetFieldData()->AddArray(size);
+  this->UpdateProgress(1.0);
   return 1;
 }
 
@@ -819,10 +1048,11 @@ int vtkLineStyleFilter::RequestInformation(
 void vtkLineStyleFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Camera: " << this->Camera << "\n";
-  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "View: " << this->View << "\n";
   os << indent << "Frame: " << this->Frame << "\n";
-  os << indent << "IncludeHidden: " << this->IncludeHidden << "\n";
+  os << indent << "DefaultStyle: " << this->DefaultStyle.Get() << "\n";
+  os << indent << "LineWidth: " << this->LineWidth << "\n";
+  os << indent << "HiddenLineMode: " << this->HiddenLineMode << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Objects with settings: " << this->Objects.size() << "\n";
 }

@@ -1,20 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkLineStyleFilter
- * @brief   superpose line styles on paths: frame-coherent strokes in image space
+ * @brief   the strokes of a drawing: line styles superposed on paths, hidden-line looks,
+ *          all in image space
  *
  * Input: lines split by visibility (vtkLineVisibilityFilter, possibly followed by
  * vtkIllustrativeEffectFilter), with the point arrays PathId, PathParameter, Visible and
  * ObjectId (Width, Saturation, Opacity and Color are used when present) and the cell
  * arrays PathLength and Closed of the chainer.
  *
- * Path reconstruction (paper 001, section 5.2): the pieces of each path are joined back
- * into the whole, unbroken path; the style is applied to that path, indexed by
- * PathParameter, and only then are the visible (and, with IncludeHidden, the hidden)
- * intervals cut out. A path broken by an occluder therefore keeps its style: the visible
- * parts do not jump. The styled path is sampled at fixed steps of PathParameter
- * (SampleSpacing output units at the frame's scale) and at the path's own vertices, so
- * the same scene, camera and frame give identical strokes.
+ * Objects that have a style (of their own, from an ancestor in the object hierarchy, or
+ * the DefaultStyle) are drawn in it. Path reconstruction (paper 001, section 5.2): the
+ * pieces of each path are joined back into the whole, unbroken path; the style is
+ * applied to that path, indexed by PathParameter, and only then are the visible (and
+ * hidden) intervals cut out. A path broken by an occluder therefore keeps its style:
+ * the visible parts do not jump. The styled path is sampled at fixed steps of
+ * PathParameter (SampleSpacing output units at the frame's scale) and at the path's own
+ * vertices, so the same scene, view and frame give identical strokes. Objects without
+ * any style are drawn as their lines are: each visibility piece projected as it is,
+ * LineWidth wide (or the Width array) in LineColor (or the Color array).
  *
  * Styles are set per object (by name or ObjectId) and inherited through an object
  * hierarchy (SetObjectHierarchy): an object without a style of its own takes its parent's,
@@ -27,11 +31,18 @@
  * the morph weight of objects that have a morph target (its mean over each path: the
  * style of a path is one morph, computed at 1/64 steps of the weight).
  *
- * Output: stroke polylines in image coordinates (x right, y down, z = 0, pixels of
- * ImageSize), with point arrays PathId, StrokeIndex, ObjectId, Visible, Width, Color,
- * Saturation and Opacity (when the input has them) and cell arrays PathId, StrokeIndex,
- * ObjectId, Visible and LineEnd (the style's vtkLineStyle::LineEnds value); field data ImageSpace (1), ImageSize and ObjectNames.
- * vtkLineDrawingWriter draws them as they are, without projecting again.
+ * Hidden lines (Visible = 0) are drawn or not, and how, here and only here
+ * (HiddenLineMode): omitted, dashed (each hidden stroke gets a Dash pattern of 3 and 2
+ * times its mean width, at least 3 and 2 output units) or faint (opacity x 0.35,
+ * width x 0.75).
+ *
+ * Output: stroke polylines in image coordinates of the view (x right, y down, z = 0,
+ * pixels of its ImageSize), with point arrays PathId, StrokeIndex, ObjectId, Visible,
+ * Width, Color, Saturation and Opacity (Saturation and Opacity when they vary) and cell
+ * arrays PathId, StrokeIndex, ObjectId, Visible, LineEnd (the style's
+ * vtkLineStyle::LineEnds value) and Dash (dash and gap in output units, 0 0 for solid);
+ * field data ImageSpace (1) and ObjectNames. vtkLineDrawingWriter draws them as they
+ * are. Attributes keep float precision.
  */
 #ifndef vtkLineStyleFilter_h
 #define vtkLineStyleFilter_h
@@ -44,10 +55,9 @@
 #include <map>    // for std::map
 #include <string> // for std::string
 
-class vtkCamera;
-
-
 class vtkIllustrationObjectHierarchy;
+class vtkIllustrationView;
+class vtkStringArray;
 
 class VTKILLUSTRATIONSTYLIZATION_EXPORT vtkLineStyleFilter : public vtkPolyDataAlgorithm
 {
@@ -56,12 +66,18 @@ public:
   vtkTypeMacro(vtkLineStyleFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How hidden lines are drawn.
+  enum HiddenLineModes
+  {
+    HIDDEN_OMIT = 0,
+    HIDDEN_DASHED = 1,
+    HIDDEN_FAINT = 2
+  };
+
   ///@{
-  /// The view camera (required) and the image size in pixels. Default size: 1024 x 1024.
-  virtual void SetCamera(vtkCamera* camera);
-  vtkGetObjectMacro(Camera, vtkCamera);
-  vtkSetVector2Macro(ImageSize, int);
-  vtkGetVector2Macro(ImageSize, int);
+  /// The view (required): camera and image size of the strokes.
+  virtual void SetView(vtkIllustrationView* view);
+  vtkGetObjectMacro(View, vtkIllustrationView);
   ///@}
 
   ///@{
@@ -71,10 +87,19 @@ public:
   ///@}
 
   ///@{
-  /// Style of objects without one of their own (and no styled ancestor). Default: a
-  /// "clean" style.
+  /// Style of objects without one of their own (and no styled ancestor). Default: none
+  /// (such objects are drawn as their lines are).
   virtual void SetDefaultStyle(vtkLineStyle* style);
   vtkLineStyle* GetDefaultStyle() { return this->DefaultStyle; }
+  ///@}
+
+  ///@{
+  /// Width (output units) and colour (RGB in [0, 1]) of the lines of objects drawn
+  /// without a style, where the lines carry no Width or Color. Default: 1.5, black.
+  vtkSetClampMacro(LineWidth, double, 0.0, 1000.0);
+  vtkGetMacro(LineWidth, double);
+  vtkSetVector3Macro(LineColor, double);
+  vtkGetVector3Macro(LineColor, double);
   ///@}
 
   ///@{
@@ -97,11 +122,10 @@ public:
   ///@}
 
   ///@{
-  /// Also style the hidden intervals (Visible = 0), for dashed or faint hidden lines.
-  /// Default: on.
-  vtkSetMacro(IncludeHidden, bool);
-  vtkGetMacro(IncludeHidden, bool);
-  vtkBooleanMacro(IncludeHidden, bool);
+  /// How hidden lines (Visible = 0) are drawn: HIDDEN_OMIT, HIDDEN_DASHED or
+  /// HIDDEN_FAINT. Default: HIDDEN_OMIT.
+  vtkSetClampMacro(HiddenLineMode, int, HIDDEN_OMIT, HIDDEN_FAINT);
+  vtkGetMacro(HiddenLineMode, int);
   ///@}
 
   ///@{
@@ -111,10 +135,7 @@ public:
   vtkGetMacro(SampleSpacing, double);
   ///@}
 
-  /// Output units per world unit at the camera's focal distance: the frame's scale.
-  static double PixelsPerWorldUnit(vtkCamera* camera, int imageHeight);
-
-  /// Includes the camera, the default style and every object style.
+  /// Includes the view, the object hierarchy, the default style and every object style.
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -134,16 +155,25 @@ protected:
     double MorphWeight = -1; // < 0: inherit
   };
 
-  vtkCamera* Camera = nullptr;
+  vtkIllustrationView* View = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
-  int ImageSize[2] = { 1024, 1024 };
   int Frame = 0;
   vtkSmartPointer<vtkLineStyle> DefaultStyle;
   std::map<std::string, ObjectSettings> Objects;
-  bool IncludeHidden = true;
+  int HiddenLineMode = HIDDEN_OMIT;
+  double LineWidth = 1.5;
+  double LineColor[3] = { 0.0, 0.0, 0.0 };
   double SampleSpacing = 1.5;
 
 private:
+  // Whether any object can have a style (a default one, or an object's own).
+  bool HasStyles() const;
+
+  // The settings of an object after inheritance through the hierarchy (style null: the
+  // lines as they are).
+  void ResolveObject(int object, vtkStringArray* names, vtkLineStyle*& style, double& width,
+    double& saturation, double& randomness, vtkLineStyle*& morphTarget, double& morphWeight) const;
+
   vtkLineStyleFilter(const vtkLineStyleFilter&) = delete;
   void operator=(const vtkLineStyleFilter&) = delete;
 };

@@ -1,8 +1,19 @@
 set(classes
   vtkLineDrawingWriter)
 
+# The writer builds layers of strokes (vtkLineDrawingLayers) and hands them to a back
+# end: SVG (vtkLineDrawingSVG) or Cairo for PDF, EPS and raster (vtkLineDrawingCairo).
+set(private_sources
+  vtkLineDrawingCairo.cxx
+  vtkLineDrawingLayers.cxx
+  vtkLineDrawingSVG.cxx)
+set(private_headers
+  vtkLineDrawingLayers.h)
+
 vtk_module_add_module(Illustration::Drawing
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
 vtk_module_link(Illustration::Drawing
   PRIVATE
     PkgConfig::CAIRO

@@ -11,7 +11,9 @@
 #include "vtkIllustrativeEffectGroup.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
+#include "vtkIllustrationView.h"
 #include "vtkLineDrawingWriter.h"
+#include "vtkLineStyleFilter.h"
 #include "vtkLitVolumeEffect.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -111,12 +113,15 @@ int main(int argc, char* argv[])
   }
   const double evalSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  vtkNew<vtkCamera> camera;
-  camera->SetPosition(2, 2, 4);
-  camera->SetFocalPoint(0, 0, 0);
+  vtkNew<vtkIllustrationView> view;
+  view->GetCamera()->SetPosition(2, 2, 4);
+  view->GetCamera()->SetFocalPoint(0, 0, 0);
+  vtkNew<vtkLineStyleFilter> strokes; // the lines as they are, in image space
+  strokes->SetInputConnection(filter->GetOutputPort());
+  strokes->SetView(view);
   vtkNew<vtkLineDrawingWriter> writer;
-  writer->SetInputConnection(filter->GetOutputPort());
-  writer->SetCamera(camera);
+  writer->SetInputConnection(strokes->GetOutputPort());
+  writer->SetView(view);
   std::printf("{\"points\": %lld, \"threads\": %d, \"evaluations\": %ld, \"seconds_per_evaluation\": %.5f, "
               "\"evaluations_per_second\": %.1f",
     static_cast<long long>(lines->GetNumberOfPoints()), vtkSMPTools::GetEstimatedNumberOfThreads(),

@@ -11,7 +11,10 @@
 #include "vtkCamera.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
+#include "vtkIllustrationView.h"
 #include "vtkLineDrawingWriter.h"
+#include "vtkLineStyleFilter.h"
+#include "vtkSceneSurfaceFilter.h"
 #include "vtkLineVisibilityFilter.h"
 #include "vtkLoopSubdivisionFilter.h"
 #include "vtkNew.h"
@@ -196,27 +199,37 @@ int main(int argc, char* argv[])
     const double tRead = Since(t);
     std::remove(ply.c_str());
 
+    vtkNew<vtkIllustrationView> view;
+    view->SetCamera(camera);
+    vtkNew<vtkSceneSurfaceFilter> scene;
+    scene->SetInputData(mesh);
     vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(mesh);
-    ex->SetCamera(camera);
+    ex->SetInputConnection(scene->GetOutputPort());
+    ex->SetView(view);
+    t = Clock::now();
+    scene->Update();
+    const double tScene = Since(t);
     t = Clock::now();
     ex->Update();
-    const double tExtract = Since(t);
+    const double tExtract = tScene + Since(t);
     vtkNew<vtkFeatureLineChainer> ch;
-    ch->SetInputConnection(ex->GetOutputPort(0));
+    ch->SetInputConnection(ex->GetOutputPort());
     t = Clock::now();
     ch->Update();
     const double tChain = Since(t);
     vtkNew<vtkLineVisibilityFilter> vis;
     vis->SetInputConnection(ch->GetOutputPort());
-    vis->SetOccluderConnection(ex->GetOutputPort(1));
-    vis->SetCamera(camera);
+    vis->SetOccluderConnection(scene->GetOutputPort());
+    vis->SetView(view);
     t = Clock::now();
     vis->Update();
     const double tVis = Since(t);
+    vtkNew<vtkLineStyleFilter> strokes;
+    strokes->SetInputConnection(vis->GetOutputPort());
+    strokes->SetView(view);
     vtkNew<vtkLineDrawingWriter> w;
-    w->SetInputConnection(vis->GetOutputPort());
-    w->SetCamera(camera);
+    w->SetInputConnection(strokes->GetOutputPort());
+    w->SetView(view);
     const std::string svg = "/tmp/illustration-bench-" + std::to_string(getpid()) + ".svg";
     w->SetFileName(svg.c_str());
     t = Clock::now();
@@ -224,7 +237,8 @@ int main(int argc, char* argv[])
     const double tWrite = Since(t);
     std::remove(svg.c_str());
     const double tBuild = vis->GetBuildTime();
-    // A second visibility pass after a camera move: the BVH is kept.
+    // After a camera move: extraction (the scene stage is not re-executed), chaining and
+    // visibility (the BVH is kept).
     camera->Azimuth(10);
     t = Clock::now();
     vis->Update();
@@ -236,12 +250,13 @@ int main(int argc, char* argv[])
       "%s\n  {\"mesh\": \"%s\", \"subdivisions\": %d, \"triangles\": %ld, \"edges\": %lld, "
       "\"paths\": %lld, \"rays\": %lld, \"read\": %.4f, \"extract\": %.4f, \"chain\": %.4f, "
       "\"visibility\": %.4f, \"bvh_build\": %.4f, \"write_svg\": %.4f, \"total\": %.4f, "
+      "\"scene_stage\": %.4f, "
       "\"retrace_after_camera_move\": %.4f, \"triangles_per_second\": %.0f}",
       first ? "" : ",", c.File, c.Levels, tris,
       static_cast<long long>(ex->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(ch->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(vis->GetNumberOfRays()), tRead, tExtract, tChain, tVis,
-      tBuild, tWrite, total, tRetrace, tris / total);
+      tBuild, tWrite, total, tScene, tRetrace, tris / total);
     std::cout << buf << std::flush;
     first = false;
   }

@@ -123,25 +123,52 @@ inline vtkSmartPointer<vtkCamera> MakeCamera(const double eye[3], const double f
 } // namespace test
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
+#include "vtkIllustrationView.h"
 #include "vtkLineVisibilityFilter.h"
+#include "vtkSceneSurfaceFilter.h"
 namespace test
 {
-/// The three stages run on one input: extract -> chain -> visibility.
+/// A feature-line extractor on its scene surface, with a view: scene stage and
+/// extractor as one.
+struct Extract
+{
+  vtkNew<vtkIllustrationView> View;
+  vtkNew<vtkSceneSurfaceFilter> Surface;
+  vtkNew<vtkFeatureLineExtractor> Extractor;
+  Extract()
+  {
+    this->Extractor->SetInputConnection(this->Surface->GetOutputPort());
+    this->Extractor->SetView(this->View);
+  }
+  vtkFeatureLineExtractor* operator->() { return this->Extractor; }
+  void SetInputData(vtkDataObject* data) { this->Surface->SetInputData(data); }
+  void SetInputConnection(vtkAlgorithmOutput* port) { this->Surface->SetInputConnection(port); }
+  void SetCamera(vtkCamera* camera) { this->View->SetCamera(camera); }
+  void SetLabelArrayName(const char* name) { this->Surface->SetLabelArrayName(name); }
+  vtkPolyData* GetSurfaceOutput() { return this->Surface->GetOutput(); }
+};
+
+/// The line stages run on one input: scene surface -> extract -> chain -> visibility,
+/// all with one view (camera, image size).
 struct Pipeline
 {
+  vtkNew<vtkIllustrationView> View;
+  vtkNew<vtkSceneSurfaceFilter> Surface;
   vtkNew<vtkFeatureLineExtractor> Extractor;
   vtkNew<vtkFeatureLineChainer> Chainer;
   vtkNew<vtkLineVisibilityFilter> Visibility;
 
   Pipeline(vtkDataObject* input, vtkCamera* camera, int w = 1024, int h = 1024)
   {
-    this->Extractor->SetInputData(input);
-    this->Extractor->SetCamera(camera);
-    this->Chainer->SetInputConnection(this->Extractor->GetOutputPort(0));
+    this->View->SetCamera(camera);
+    this->View->SetImageSize(w, h);
+    this->Surface->SetInputData(input);
+    this->Extractor->SetInputConnection(this->Surface->GetOutputPort());
+    this->Extractor->SetView(this->View);
+    this->Chainer->SetInputConnection(this->Extractor->GetOutputPort());
     this->Visibility->SetInputConnection(this->Chainer->GetOutputPort());
-    this->Visibility->SetOccluderConnection(this->Extractor->GetOutputPort(1));
-    this->Visibility->SetCamera(camera);
-    this->Visibility->SetImageSize(w, h);
+    this->Visibility->SetOccluderConnection(this->Surface->GetOutputPort());
+    this->Visibility->SetView(this->View);
   }
   vtkPolyData* Run()
   {
@@ -149,7 +176,6 @@ struct Pipeline
     return this->Visibility->GetOutput();
   }
 };
-
 #endif
 
 /// Total length of the cells with Visible == visible and, if type >= 0, that EdgeType.

@@ -5,11 +5,11 @@ import tempfile
 
 from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
 from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
-from vtkmodules.vtkRenderingCore import vtkCamera
 
 import vtkillustration
-from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor,
-                             vtkLineDrawingWriter, vtkLineVisibilityFilter)
+from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationView,
+                             vtkLineDrawingWriter, vtkLineStyleFilter, vtkLineVisibilityFilter,
+                             vtkSceneSurfaceFilter)
 
 failures = []
 
@@ -22,20 +22,23 @@ def check(cond, what):
 
 cube = vtkCubeSource()
 cube.Update()
-camera = vtkCamera()
+view = vtkIllustrationView()
+camera = view.GetCamera()
 camera.SetPosition(3.0, 2.5, 2.0)
 camera.SetFocalPoint(0, 0, 0)
 camera.SetViewUp(0, 1, 0)
 
+surface = vtkSceneSurfaceFilter()
+surface.SetInputConnection(cube.GetOutputPort())
 extractor = vtkFeatureLineExtractor()
-extractor.SetInputConnection(cube.GetOutputPort())
-extractor.SetCamera(camera)
+extractor.SetInputConnection(surface.GetOutputPort())
+extractor.SetView(view)
 chainer = vtkFeatureLineChainer()
-chainer.SetInputConnection(extractor.GetOutputPort(0))
+chainer.SetInputConnection(extractor.GetOutputPort())
 visibility = vtkLineVisibilityFilter()
 visibility.SetInputConnection(chainer.GetOutputPort())
-visibility.SetOccluderConnection(extractor.GetOutputPort(1))
-visibility.SetCamera(camera)
+visibility.SetOccluderConnection(surface.GetOutputPort())
+visibility.SetView(view)
 visibility.Update()
 
 edges = extractor.GetOutput()
@@ -56,12 +59,17 @@ check(visible.count(1) == 4 and visible.count(0) == 3, "4 visible, 3 hidden piec
 for name in ("PathId", "PathParameter", "EdgeType", "ObjectId", "Visible"):
     check(out.GetPointData().GetArray(name) is not None, "point array " + name)
 
-# A camera move re-executes extraction and visibility, not the source.
+# A camera move re-executes extraction and visibility, not the source or the scene stage,
+# and builds no BVH.
 source_time = cube.GetOutput().GetMTime()
+surface_time = surface.GetOutput().GetMTime()
+builds = visibility.GetLocator().GetNumberOfObjectBuilds()
 camera.SetPosition(-3.0, 2.5, 2.0)
 visibility.Update()
 check(cube.GetOutput().GetMTime() == source_time, "the source is not re-executed")
-check(extractor.GetOutput().GetMTime() > source_time, "extraction re-executed")
+check(surface.GetOutput().GetMTime() == surface_time, "the scene stage is not re-executed")
+check(extractor.GetOutput().GetMTime() > surface_time, "extraction re-executed")
+check(visibility.GetLocator().GetNumberOfObjectBuilds() == builds, "no BVH build for a camera move")
 
 # Effects from Python: a sphere on Width, re-evaluated alone when it changes.
 from vtkillustration import vtkIllustrativeEffectFilter, vtkSphereEffect
@@ -80,10 +88,13 @@ effects.Update()
 check(visibility.GetOutput().GetMTime() == before, "visibility not re-executed for an effect change")
 
 with tempfile.TemporaryDirectory() as tmp:
+    view.SetImageSize(400, 300)
+    strokes = vtkLineStyleFilter()
+    strokes.SetInputConnection(visibility.GetOutputPort())
+    strokes.SetView(view)
     writer = vtkLineDrawingWriter()
-    writer.SetInputConnection(visibility.GetOutputPort())
-    writer.SetCamera(camera)
-    writer.SetImageSize(400, 300)
+    writer.SetInputConnection(strokes.GetOutputPort())
+    writer.SetView(view)
     path = os.path.join(tmp, "cube.svg")
     writer.SetFileName(path)
     writer.Write()

@@ -17,7 +17,7 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkRenderingCore  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 
-from . import vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization, vtkIllustrationDrawing
+from . import vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization, vtkIllustrationDrawing  # noqa: F401
 from .vtkIllustrationCore import *  # noqa: F401,F403
 from .vtkIllustrationLines import *  # noqa: F401,F403
 from .vtkIllustrationStylization import *  # noqa: F401,F403

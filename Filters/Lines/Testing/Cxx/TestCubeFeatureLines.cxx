@@ -37,8 +37,8 @@ void CheckCorner(bool parallel, vtkPolyData* cube)
   }
   CHECK_EQ(both, 6);
   // Surface: 8 welded points, 12 triangles.
-  CHECK_EQ(p.Extractor->GetSurfaceOutput()->GetNumberOfPoints(), 8);
-  CHECK_EQ(p.Extractor->GetSurfaceOutput()->GetNumberOfPolys(), 12);
+  CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPoints(), 8);
+  CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPolys(), 12);
 
   // Chaining: one closed hexagon of contours, six single-edge crease paths.
   vtkPolyData* paths = p.Chainer->GetOutput();

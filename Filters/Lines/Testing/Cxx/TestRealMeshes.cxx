@@ -93,8 +93,8 @@ void Constructed()
     polys->InsertNextCell(3, t2);
     pd->SetPoints(pts);
     pd->SetPolys(polys);
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(pd);
+    test::Extract ex;
+    ex.SetInputData(pd);
     ex->ExtractContoursOff();
     ex->Update();
     auto types = test::CountCells(ex->GetOutput(), "EdgeType");
@@ -121,13 +121,13 @@ void Constructed()
     pd->SetPoints(pts);
     pd->SetPolys(polys);
     pd->GetCellData()->AddArray(part);
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(pd);
+    test::Extract ex;
+    ex.SetInputData(pd);
     ex->ExtractContoursOff();
     ex->ExtractBoundariesOff();
     ex->Update();
     CHECK_EQ(ex->GetOutput()->GetNumberOfLines(), 0); // no label array named yet
-    ex->SetLabelArrayName("PartId");
+    ex.SetLabelArrayName("PartId");
     ex->Update();
     CHECK_EQ(ex->GetOutput()->GetNumberOfLines(), 1);
     CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BORDER], 1);
@@ -141,9 +141,9 @@ void Constructed()
     s->Update();
     const double eye[3] = { 2.0, 3.0, 5.0 }, focal[3] = { 0, 0, 0 };
     auto cam = test::MakeCamera(eye, focal);
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(s->GetOutput());
-    ex->SetCamera(cam);
+    test::Extract ex;
+    ex.SetInputData(s->GetOutput());
+    ex.SetCamera(cam);
     ex->ExtractContoursOff();
     ex->ExtractSmoothContoursOn();
     ex->Update();
@@ -175,21 +175,21 @@ void Constructed()
     vtkNew<vtkPolyData> pd;
     pd->DeepCopy(s->GetOutput());
     pd->GetPoints()->SetPoint(3, std::nan(""), 0, 0);
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(pd);
+    test::Extract ex;
+    ex.SetInputData(pd);
     ex->ExtractContoursOff();
-    ex->GlobalWarningDisplayOff();
+    vtkObject::GlobalWarningDisplayOff();
     ex->Update();
     CHECK_EQ(ex->GetOutput()->GetNumberOfLines(), 0);
     // A camera whose position equals its focal point is refused.
     const double eye[3] = { 1, 1, 1 };
     auto cam = test::MakeCamera(eye, eye);
-    vtkNew<vtkFeatureLineExtractor> ex2;
-    ex2->SetInputData(s->GetOutput());
-    ex2->SetCamera(cam);
+    test::Extract ex2;
+    ex2.SetInputData(s->GetOutput());
+    ex2.SetCamera(cam);
     ex2->Update();
     CHECK_EQ(ex2->GetOutput()->GetNumberOfLines(), 0);
-    ex->GlobalWarningDisplayOn();
+    vtkObject::GlobalWarningDisplayOn();
   }
 }
 }
@@ -215,23 +215,24 @@ int TestRealMeshes(int, char*[])
     CHECK(types[vtkFeatureLineExtractor::CONTOUR] > 500);
     CHECK(test::Length(out, 1) > 0);
     CHECK(test::Length(out, 0) > 0);
-    CHECK_EQ(p.Extractor->GetSurfaceOutput()->GetNumberOfPolys(), 69451);
+    CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPolys(), 69451);
   }
-  // The scene cache: after a camera move, a cached extractor gives what a fresh one gives;
-  // a changed input is not served from the cache.
+  // A camera move re-executes the extractor, not the scene stage, and gives what a fresh
+  // pipeline gives for the new camera; a changed mesh re-executes the scene stage.
   {
     auto bunny = ReadPLY(data + "/meshes/stanford_bunny.ply");
     auto cam = FrontCamera(bunny);
-    vtkNew<vtkFeatureLineExtractor> cached;
-    cached->SetInputData(bunny);
-    cached->SetCamera(cam);
-    cached->Update();
+    test::Extract moved;
+    moved.SetInputData(bunny);
+    moved.SetCamera(cam);
+    moved->Update();
+    const vtkMTimeType sceneTime = moved.GetSurfaceOutput()->GetMTime();
     cam->Azimuth(25);
-    cached->Update();
-    vtkNew<vtkFeatureLineExtractor> fresh;
-    fresh->SetInputData(bunny);
-    fresh->SetCamera(cam);
-    fresh->CacheSceneOff();
+    moved->Update();
+    CHECK_EQ(moved.GetSurfaceOutput()->GetMTime(), sceneTime);
+    test::Extract fresh;
+    fresh.SetInputData(bunny);
+    fresh.SetCamera(cam);
     fresh->Update();
     auto same = [](vtkPolyData* a, vtkPolyData* b) {
       if (a->GetNumberOfPoints() != b->GetNumberOfPoints() || a->GetNumberOfCells() != b->GetNumberOfCells())
@@ -250,20 +251,19 @@ int TestRealMeshes(int, char*[])
       }
       return true;
     };
-    CHECK(same(cached->GetOutput(), fresh->GetOutput()));
-    CHECK(same(cached->GetSurfaceOutput(), fresh->GetSurfaceOutput()));
-    vtkNew<vtkPolyData> moved;
-    moved->DeepCopy(bunny);
-    cached->SetInputData(moved);
-    cached->Update();
+    CHECK(same(moved->GetOutput(), fresh->GetOutput()));
+    vtkNew<vtkPolyData> changed;
+    changed->DeepCopy(bunny);
+    moved.SetInputData(changed);
+    moved->Update();
     double x[3];
-    moved->GetPoint(0, x);
+    changed->GetPoint(0, x);
     x[1] += 0.01;
-    moved->GetPoints()->SetPoint(0, x);
-    moved->Modified();
-    cached->Update();
+    changed->GetPoints()->SetPoint(0, x);
+    changed->Modified();
+    moved->Update();
     double y[3];
-    cached->GetSurfaceOutput()->GetPoint(0, y);
+    moved.GetSurfaceOutput()->GetPoint(0, y);
     CHECK_NEAR(y[1], x[1], 1e-6);
   }
   // Teapot: 1036 open edges in the file, but its patches meet at bit-identical points:
@@ -271,8 +271,8 @@ int TestRealMeshes(int, char*[])
   // of edges used by one face after merging equal positions.
   {
     auto teapot = ReadPLY(data + "/meshes/utah_teapot.ply");
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(teapot);
+    test::Extract ex;
+    ex.SetInputData(teapot);
     ex->ExtractContoursOff();
     ex->Update();
     const int boundary = test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BOUNDARY];
@@ -309,8 +309,8 @@ int TestRealMeshes(int, char*[])
   // Fandisk: a closed CAD part: creases, no boundaries; fewer creases at a larger angle.
   {
     auto fandisk = ReadPLY(data + "/meshes/fandisk.ply");
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(fandisk);
+    test::Extract ex;
+    ex.SetInputData(fandisk);
     ex->ExtractContoursOff();
     ex->Update();
     auto types = test::CountCells(ex->GetOutput(), "EdgeType");
@@ -355,11 +355,11 @@ int TestRealMeshes(int, char*[])
     {
       expected += kv.second.size() == 2 && kv.second[0] != kv.second[1];
     }
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(fandisk);
+    test::Extract ex;
+    ex.SetInputData(fandisk);
     ex->ExtractContoursOff();
     ex->ExtractCreasesOff();
-    ex->SetLabelArrayName("Half");
+    ex.SetLabelArrayName("Half");
     ex->Update();
     CHECK(expected > 10);
     CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BORDER], expected);
@@ -368,9 +368,9 @@ int TestRealMeshes(int, char*[])
   {
     auto bunny = ReadPLY(data + "/meshes/stanford_bunny.ply");
     auto cam = FrontCamera(bunny);
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(bunny);
-    ex->SetCamera(cam);
+    test::Extract ex;
+    ex.SetInputData(bunny);
+    ex.SetCamera(cam);
     ex->ExtractSmoothContoursOn();
     ex->Update();
     auto types = test::CountCells(ex->GetOutput(), "EdgeType");
@@ -384,11 +384,11 @@ int TestRealMeshes(int, char*[])
   // one edge of four faces (a repeated triangle in the file): non-manifold.
   {
     auto suzanne = ReadPLY(data + "/meshes/suzanne_quads.ply");
-    vtkNew<vtkFeatureLineExtractor> ex;
-    ex->SetInputData(suzanne);
+    test::Extract ex;
+    ex.SetInputData(suzanne);
     ex->ExtractContoursOff();
     ex->Update();
-    CHECK_EQ(ex->GetSurfaceOutput()->GetNumberOfPolys(), 968);
+    CHECK_EQ(ex.GetSurfaceOutput()->GetNumberOfPolys(), 968);
     CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BOUNDARY], 42);
     CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::NON_MANIFOLD], 1);
   }
@@ -435,24 +435,24 @@ int TestRealMeshes(int, char*[])
     CHECK_EQ(stl->GetOutput()->GetNumberOfPoints(), 28860);
     const double eye[3] = { 60, 80, 150 }, focal[3] = { 0, 0, 0 };
     auto cam = test::MakeCamera(eye, focal);
-    vtkNew<vtkFeatureLineExtractor> soup;
-    soup->SetInputConnection(stl->GetOutputPort());
-    soup->SetCamera(cam);
+    test::Extract soup;
+    soup.SetInputConnection(stl->GetOutputPort());
+    soup.SetCamera(cam);
     soup->Update();
-    CHECK_EQ(soup->GetSurfaceOutput()->GetNumberOfPoints(), 4758);
+    CHECK_EQ(soup.GetSurfaceOutput()->GetNumberOfPoints(), 4758);
     CHECK_EQ(test::CountCells(soup->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BOUNDARY], 0);
 
     const std::string ply = "TestRealMeshes_gears_" + std::to_string(getpid()) + ".ply";
     vtkNew<vtkPLYWriter> w;
-    w->SetInputData(soup->GetSurfaceOutput());
+    w->SetInputData(soup.GetSurfaceOutput());
     w->SetFileName(ply.c_str());
     w->SetFileTypeToBinary();
     w->Write();
     auto welded = ReadPLY(ply);
     std::remove(ply.c_str());
-    vtkNew<vtkFeatureLineExtractor> fromPly;
-    fromPly->SetInputData(welded);
-    fromPly->SetCamera(cam);
+    test::Extract fromPly;
+    fromPly.SetInputData(welded);
+    fromPly.SetCamera(cam);
     fromPly->Update();
     CHECK_EQ(fromPly->GetOutput()->GetNumberOfLines(), soup->GetOutput()->GetNumberOfLines());
     auto a = test::CountCells(soup->GetOutput(), "EdgeType");

@@ -73,7 +73,7 @@ int Check(const std::string& file, const double eyeOffset[3], double minimumPiec
   // neighbours on purpose, which the oracle would count as disagreement.
   p.Visibility->SetMinimumPieceLength(minimumPiece);
   vtkPolyData* out = p.Run();
-  vtkPolyData* surface = p.Extractor->GetSurfaceOutput();
+  vtkPolyData* surface = p.Surface->GetOutput();
   const vtkIllustration::Projection proj(cam, size, size);
 
   // Triangles of the scene, in double.

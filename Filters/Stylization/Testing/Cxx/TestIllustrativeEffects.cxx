@@ -208,15 +208,23 @@ int TestIllustrativeEffects(int, char*[])
     vtkNew<vtkCamera> cam;
     cam->SetPosition(0, 0, 20);
     cam->SetFocalPoint(0, 0, 0);
+    vtkNew<vtkIllustrationView> view;
+    view->SetCamera(cam);
     vtkNew<vtkDepthCueEffect> e;
-    e->SetCamera(cam);
+    auto depth = [&](const double x[3]) {
+      const double zero[3] = { 0, 0, 0 };
+      CHECK(e->Prepare(lines, nullptr, nullptr, view) == 1);
+      return e->ComputeT(x, zero);
+    };
     const double a[3] = { 1, 1, 10 }, b[3] = { 0, 0, 0 };
-    CHECK_NEAR(T(e, lines, a), 0.0, 1e-12); // the lines span depth 10..20
-    CHECK_NEAR(T(e, lines, b), 1.0, 1e-12);
+    CHECK_NEAR(depth(a), 0.0, 1e-12); // the lines span depth 10..20
+    CHECK_NEAR(depth(b), 1.0, 1e-12);
     const double c[3] = { 0, 0, 5 };
-    CHECK_NEAR(T(e, lines, c), 0.5, 1e-12);
+    CHECK_NEAR(depth(c), 0.5, 1e-12);
     e->SetRange(5, 25);
-    CHECK_NEAR(T(e, lines, a), 0.25, 1e-12);
+    CHECK_NEAR(depth(a), 0.25, 1e-12);
+    // Without a view the depth cue cannot be evaluated.
+    CHECK_EQ(e->Prepare(lines, nullptr), 0);
   }
   // f_P: piecewise linear, exact at and between nodes, clamped outside [0, 1].
   {
@@ -407,13 +415,13 @@ int TestIllustrativeEffects(int, char*[])
     vtkNew<vtkCubeSource> cube;
     const double eye[3] = { 3, 2.5, 2 }, focal[3] = { 0, 0, 0 };
     auto cam = test::MakeCamera(eye, focal);
-    test::Pipeline p(cube->GetOutputPort() ? nullptr : nullptr, cam);
-    p.Extractor->SetInputConnection(cube->GetOutputPort());
+    test::Pipeline p(nullptr, cam);
+    p.Surface->SetInputConnection(cube->GetOutputPort());
     vtkNew<vtkSphereEffect> sphere;
     sphere->SetCenter(0.5, 0.5, 0.5);
     vtkNew<vtkIllustrativeEffectFilter> effects;
     effects->SetInputConnection(p.Visibility->GetOutputPort());
-    effects->SetSurfaceConnection(p.Extractor->GetOutputPort(1));
+    effects->SetSurfaceConnection(p.Surface->GetOutputPort());
     effects->SetEffect(sphere);
     std::map<vtkObject*, int> runs;
     vtkNew<vtkCallbackCommand> count;
@@ -421,7 +429,8 @@ int TestIllustrativeEffects(int, char*[])
     count->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
       ++(*static_cast<std::map<vtkObject*, int>*>(data))[caller];
     });
-    for (vtkAlgorithm* a : std::vector<vtkAlgorithm*>{ cube, p.Extractor, p.Chainer, p.Visibility, effects })
+    for (vtkAlgorithm* a :
+      std::vector<vtkAlgorithm*>{ cube, p.Surface, p.Extractor, p.Chainer, p.Visibility, effects })
     {
       a->AddObserver(vtkCommand::EndEvent, count);
     }
@@ -441,6 +450,7 @@ int TestIllustrativeEffects(int, char*[])
     CHECK_EQ(runs[p.Visibility], 1);
     CHECK_EQ(runs[p.Chainer], 1);
     CHECK_EQ(runs[p.Extractor], 1);
+    CHECK_EQ(runs[p.Surface], 1);
     CHECK_EQ(runs[cube], 1);
     vtkDataArray* width = effects->GetOutput()->GetPointData()->GetArray("Width");
     CHECK(width != nullptr);

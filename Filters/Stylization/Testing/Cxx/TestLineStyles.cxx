@@ -80,21 +80,24 @@ vtkSmartPointer<vtkCamera> FrontCamera()
 }
 
 // lines -> chainer -> visibility (against `occluder`, may be empty) -> strokes.
+// Hidden strokes are kept (dashed) so that tests can count them.
 struct StylePipeline
 {
+  vtkNew<vtkIllustrationView> View;
   vtkNew<vtkFeatureLineChainer> Chainer;
   vtkNew<vtkLineVisibilityFilter> Visibility;
   vtkNew<vtkLineStyleFilter> Strokes;
   StylePipeline(vtkPolyData* lines, vtkPolyData* occluder, vtkCamera* cam)
   {
+    this->View->SetCamera(cam);
+    this->View->SetImageSize(800, 800);
     this->Chainer->SetInputData(lines);
     this->Visibility->SetInputConnection(this->Chainer->GetOutputPort());
     this->Visibility->SetOccluderData(occluder);
-    this->Visibility->SetCamera(cam);
-    this->Visibility->SetImageSize(800, 800);
+    this->Visibility->SetView(this->View);
     this->Strokes->SetInputConnection(this->Visibility->GetOutputPort());
-    this->Strokes->SetCamera(cam);
-    this->Strokes->SetImageSize(800, 800);
+    this->Strokes->SetView(this->View);
+    this->Strokes->SetHiddenLineMode(vtkLineStyleFilter::HIDDEN_DASHED);
   }
   vtkPolyData* Run()
   {

@@ -35,11 +35,12 @@ int TestPieces(int, char*[])
   effect->SetCenter(0.5, 0.5, 0.5);
   vtkNew<vtkIllustrativeEffectFilter> effects;
   effects->SetInputConnection(p.Visibility->GetOutputPort());
-  effects->SetSurfaceConnection(p.Extractor->GetOutputPort(1));
+  effects->SetSurfaceConnection(p.Surface->GetOutputPort());
   effects->SetEffect(effect);
   vtkNew<vtkLineStyleFilter> strokes;
   strokes->SetInputConnection(effects->GetOutputPort());
-  strokes->SetCamera(cam);
+  strokes->SetView(p.View);
+  strokes->SetHiddenLineMode(vtkLineStyleFilter::HIDDEN_DASHED);
   strokes->SetDefaultStyle(vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("sketchy")));
 
   strokes->Update();

@@ -8,6 +8,7 @@
 #include "vtkIllustrationProjection.h"
 #include "vtkInformation.h"
 #include "vtkLineDrawingWriter.h"
+#include "vtkLineStyleFilter.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkSphereSource.h"
 
@@ -94,10 +95,13 @@ int TestLineDrawingWriter(int, char*[])
     }
   }
 
+  // The strokes of the lines as they are (no style), hidden lines as asked.
+  vtkNew<vtkLineStyleFilter> strokes;
+  strokes->SetInputConnection(p.Visibility->GetOutputPort());
+  strokes->SetView(p.View);
   vtkNew<vtkLineDrawingWriter> writer;
-  writer->SetInputConnection(p.Visibility->GetOutputPort());
-  writer->SetCamera(camera);
-  writer->SetImageSize(W, H);
+  writer->SetInputConnection(strokes->GetOutputPort());
+  writer->SetView(p.View);
 
   // SVG: one layer per object, holding its visible (and hidden) sub-layer.
   {
@@ -121,17 +125,17 @@ int TestLineDrawingWriter(int, char*[])
     CHECK_EQ(Count(text.substr(a, b - a), "<path"), visibleCube);
 
     // Hidden lines dashed: extra sub-layers and one dashed path per hidden piece.
-    writer->SetHiddenLineMode(vtkLineDrawingWriter::HIDDEN_DASHED);
+    strokes->SetHiddenLineMode(vtkLineStyleFilter::HIDDEN_DASHED);
     writer->Write();
     const std::string dashed = Slurp(svg);
     CHECK_EQ(Count(dashed, "stroke-dasharray"), hiddenAll);
     CHECK_EQ(Count(dashed, "<path"), visibleCube + visibleSphere + hiddenAll);
     CHECK(dashed.find("inkscape:label=\"cube hidden\"") != std::string::npos);
-    writer->SetHiddenLineMode(vtkLineDrawingWriter::HIDDEN_FAINT);
+    strokes->SetHiddenLineMode(vtkLineStyleFilter::HIDDEN_FAINT);
     writer->Write();
     const std::string faint = Slurp(svg);
     CHECK_EQ(Count(faint, "stroke-opacity=\"0.35\""), hiddenAll);
-    writer->SetHiddenLineMode(vtkLineDrawingWriter::HIDDEN_OMIT);
+    strokes->SetHiddenLineMode(vtkLineStyleFilter::HIDDEN_OMIT);
   }
 
   // A Width array that varies along strokes: filled outlines instead of strokes.
@@ -146,10 +150,12 @@ int TestLineDrawingWriter(int, char*[])
       width->InsertNextValue(static_cast<float>(1.0 + 3.0 * std::fmod(t->GetComponent(i, 0), 1.0)));
     }
     widened->GetPointData()->AddArray(width);
+    vtkNew<vtkLineStyleFilter> s2;
+    s2->SetInputData(widened);
+    s2->SetView(p.View);
     vtkNew<vtkLineDrawingWriter> w2;
-    w2->SetInputData(widened);
-    w2->SetCamera(camera);
-    w2->SetImageSize(W, H);
+    w2->SetInputConnection(s2->GetOutputPort());
+    w2->SetView(p.View);
     const std::string svg = dir + "/widths.svg";
     w2->SetFileName(svg.c_str());
     w2->Write();
@@ -181,9 +187,9 @@ int TestLineDrawingWriter(int, char*[])
   {
     const std::string path = dir + "/drawing." + ext;
     writer->SetFileName(path.c_str());
-    writer->SetDPI(300);
+    p.View->SetDPI(300);
     writer->Write();
-    writer->SetDPI(96);
+    p.View->SetDPI(96);
     CHECK_EQ(writer->GetErrorCode(), 0ul);
     auto in = OIIO::ImageInput::open(path);
     CHECK(in != nullptr);

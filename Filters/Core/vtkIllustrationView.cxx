@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkIllustrationView.h"
+
+#include "vtkCamera.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPointSet.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+vtkStandardNewMacro(vtkIllustrationView);
+vtkCxxSetObjectMacro(vtkIllustrationView, Camera, vtkCamera);
+
+namespace
+{
+struct NamedView
+{
+  const char* Name;
+  double Direction[3]; // from the focal point towards the eye
+  double Up[3];
+};
+const NamedView NamedViews[] = {
+  { "front", { 0, 0, 1 }, { 0, 1, 0 } },
+  { "back", { 0, 0, -1 }, { 0, 1, 0 } },
+  { "left", { -1, 0, 0 }, { 0, 1, 0 } },
+  { "right", { 1, 0, 0 }, { 0, 1, 0 } },
+  { "top", { 0, 1, 0 }, { 0, 0, -1 } },
+  { "bottom", { 0, -1, 0 }, { 0, 0, 1 } },
+  { "iso", { 1, 1, 1 }, { 0, 1, 0 } }, // normalised below
+};
+
+// Calls fn(point) for every point of a data set or of the leaves of a composite.
+template <typename Fn>
+void ForEachPoint(vtkDataObject* data, Fn&& fn)
+{
+  auto visit = [&](vtkDataSet* ds) {
+    if (!ds)
+    {
+      return;
+    }
+    double p[3];
+    for (vtkIdType i = 0; i < ds->GetNumberOfPoints(); ++i)
+    {
+      ds->GetPoint(i, p);
+      fn(p);
+    }
+  };
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    auto it = vtk::TakeSmartPointer(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      visit(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
+    }
+    return;
+  }
+  visit(vtkDataSet::SafeDownCast(data));
+}
+}
+
+//------------------------------------------------------------------------------
+vtkIllustrationView::vtkIllustrationView()
+{
+  this->Camera = vtkCamera::New();
+}
+
+//------------------------------------------------------------------------------
+vtkIllustrationView::~vtkIllustrationView()
+{
+  this->SetCamera(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkIllustrationView::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->Camera)
+  {
+    t = std::max(t, this->Camera->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+double vtkIllustrationView::GetAspect() const
+{
+  return this->ImageSize[1] > 0 ? static_cast<double>(this->ImageSize[0]) / this->ImageSize[1] : 1.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkIllustrationView::GetPixelsPerWorldUnit() const
+{
+  vtkCamera* camera = this->Camera;
+  const int height = this->ImageSize[1];
+  if (!camera || height < 1)
+  {
+    return 1.0;
+  }
+  if (camera->GetParallelProjection())
+  {
+    return height / (2.0 * std::max(1e-300, camera->GetParallelScale()));
+  }
+  const double d = std::max(1e-300, camera->GetDistance());
+  return height / (2.0 * d * std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0));
+}
+
+//------------------------------------------------------------------------------
+std::string vtkIllustrationView::ValidateCamera(vtkCamera* camera)
+{
+  if (!camera)
+  {
+    return "no camera";
+  }
+  double p[3], f[3], up[3];
+  camera->GetPosition(p);
+  camera->GetFocalPoint(f);
+  camera->GetViewUp(up);
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!std::isfinite(p[i]) || !std::isfinite(f[i]) || !std::isfinite(up[i]))
+    {
+      return "camera has non-finite position, focal point or view-up";
+    }
+  }
+  const double d[3] = { f[0] - p[0], f[1] - p[1], f[2] - p[2] };
+  const double dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!(dl > 0.0))
+  {
+    return "camera position equals its focal point";
+  }
+  const double c[3] = { d[1] * up[2] - d[2] * up[1], d[2] * up[0] - d[0] * up[2],
+    d[0] * up[1] - d[1] * up[0] };
+  const double ul = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+  const double cl = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  if (!(ul > 0.0) || cl < 1e-9 * dl * ul)
+  {
+    return "camera view-up is zero or parallel to the view direction";
+  }
+  if (camera->GetParallelProjection())
+  {
+    if (!(camera->GetParallelScale() > 0.0) || !std::isfinite(camera->GetParallelScale()))
+    {
+      return "camera parallel scale must be positive";
+    }
+  }
+  else if (!(camera->GetViewAngle() > 0.0 && camera->GetViewAngle() < 180.0))
+  {
+    return "camera view angle must lie in (0, 180) degrees";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkIllustrationView::Validate() const
+{
+  const std::string camera = ValidateCamera(this->Camera);
+  if (!camera.empty())
+  {
+    return camera;
+  }
+  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 || this->ImageSize[0] > 32768 ||
+    this->ImageSize[1] > 32768)
+  {
+    return "image size must be between 1 and 32768 pixels";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrationView::GetNamedViews()
+{
+  return "front, back, left, right, top, bottom, iso";
+}
+
+//------------------------------------------------------------------------------
+bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, bool parallel)
+{
+  const NamedView* view = nullptr;
+  for (const NamedView& v : NamedViews)
+  {
+    if (name && std::strcmp(name, v.Name) == 0)
+    {
+      view = &v;
+    }
+  }
+  if (!view)
+  {
+    return false;
+  }
+  double b[6] = { 0, 0, 0, 0, 0, 0 };
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(scene))
+  {
+    cds->GetBounds(b);
+  }
+  else if (auto* ds = vtkDataSet::SafeDownCast(scene))
+  {
+    ds->GetBounds(b);
+  }
+  double dir[3] = { view->Direction[0], view->Direction[1], view->Direction[2] };
+  if (dir[0] != 0 && dir[1] != 0)
+  {
+    const double s = 1.0 / std::sqrt(3.0);
+    dir[0] = dir[1] = dir[2] = s;
+  }
+  const double* up = view->Up;
+  // Camera axes: right = up x back, true up = back x right (back = dir, towards viewer).
+  const double* back = dir;
+  double right[3] = { up[1] * back[2] - up[2] * back[1], up[2] * back[0] - up[0] * back[2],
+    up[0] * back[1] - up[1] * back[0] };
+  const double rl = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+  for (double& v : right)
+  {
+    v /= rl;
+  }
+  const double trueUp[3] = { back[1] * right[2] - back[2] * right[1],
+    back[2] * right[0] - back[0] * right[2], back[0] * right[1] - back[1] * right[0] };
+  const double c0[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  auto forEachPoint = [&](auto&& fn) {
+    ForEachPoint(scene, [&](const double p[3]) {
+      const double d[3] = { p[0] - c0[0], p[1] - c0[1], p[2] - c0[2] };
+      fn(d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
+        d[0] * trueUp[0] + d[1] * trueUp[1] + d[2] * trueUp[2],
+        d[0] * back[0] + d[1] * back[1] + d[2] * back[2]);
+    });
+  };
+  // Centre the projected extents, then fit them.
+  double rMin = HUGE_VAL, rMax = -HUGE_VAL, uMin = HUGE_VAL, uMax = -HUGE_VAL;
+  forEachPoint([&](double r, double u, double) {
+    rMin = std::min(rMin, r);
+    rMax = std::max(rMax, r);
+    uMin = std::min(uMin, u);
+    uMax = std::max(uMax, u);
+  });
+  if (!(rMax >= rMin))
+  {
+    rMin = uMin = -1;
+    rMax = uMax = 1;
+  }
+  const double aspect = this->GetAspect();
+  const double rc = 0.5 * (rMin + rMax), uc = 0.5 * (uMin + uMax);
+  const double c[3] = { c0[0] + rc * right[0] + uc * trueUp[0],
+    c0[1] + rc * right[1] + uc * trueUp[1], c0[2] + rc * right[2] + uc * trueUp[2] };
+  const double viewAngle = 30.0;
+  const double margin = 1.05;
+  const double tanV = std::tan(0.5 * viewAngle * M_PI / 180.0);
+  const double tanH = tanV * aspect;
+  const double extent =
+    std::max(1e-9, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
+  // Perspective: the distance at which every point lies inside the frustum.
+  double dist = 0.0;
+  forEachPoint([&](double r, double u, double z) {
+    dist = std::max(dist, z + margin * std::fabs(r - rc) / tanH);
+    dist = std::max(dist, z + margin * std::fabs(u - uc) / tanV);
+  });
+  dist = std::max(dist, margin * extent / tanV);
+  vtkCamera* camera = this->Camera;
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0] + dist * dir[0], c[1] + dist * dir[1], c[2] + dist * dir[2]);
+  camera->SetViewUp(trueUp[0], trueUp[1], trueUp[2]);
+  camera->SetViewAngle(viewAngle);
+  camera->SetParallelProjection(parallel ? 1 : 0);
+  camera->SetParallelScale(margin * extent);
+  this->ResetClippingRange(b);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrationView::ResetClippingRange(const double b[6])
+{
+  double pos[3], dop[3];
+  this->Camera->GetPosition(pos);
+  this->Camera->GetDirectionOfProjection(dop);
+  double nearest = HUGE_VAL, farthest = -HUGE_VAL;
+  for (int i = 0; i < 8; ++i)
+  {
+    const double p[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
+    const double d = (p[0] - pos[0]) * dop[0] + (p[1] - pos[1]) * dop[1] + (p[2] - pos[2]) * dop[2];
+    nearest = std::min(nearest, d);
+    farthest = std::max(farthest, d);
+  }
+  const double span = std::max(farthest - nearest, 1e-6);
+  farthest += 0.01 * span;
+  nearest = std::max(nearest - 0.01 * span, farthest * 1e-4);
+  this->Camera->SetClippingRange(nearest, farthest);
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrationView::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "DPI: " << this->DPI << "\n";
+}

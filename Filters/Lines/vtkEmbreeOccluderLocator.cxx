@@ -1,0 +1,711 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkEmbreeOccluderLocator.h"
+
+#include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationTriangulate.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStringArray.h"
+#include "vtkTimerLog.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkEmbreeOccluderLocator);
+vtkCxxSetObjectMacro(vtkEmbreeOccluderLocator, ObjectHierarchy, vtkIllustrationObjectHierarchy);
+
+namespace
+{
+const double Identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+// One object: a run of faces, its own BVH, an instance placing it.
+struct Instance
+{
+  vtkIdType FirstTri = 0;
+  vtkIdType NumTris = 0;
+  int Object = -1; // ObjectId, -1 without one
+  RTCScene Scene = nullptr;
+  RTCGeometry Geometry = nullptr; // the instance in the top-level scene
+  double Transform[16];           // row-major, world
+  bool IsIdentity = true;
+  double LocalBounds[6];
+};
+
+// What the locator holds: Embree's scenes and the buffers they share.
+struct OccluderData
+{
+  RTCDevice Device = nullptr;
+  RTCScene Top = nullptr;
+  std::vector<float> Vertices;        // 3 per point and one spare (Embree reads 16 bytes)
+  std::vector<unsigned int> Indices;  // 3 per triangle
+  std::vector<vtkIdType> TriCell;     // the data set's cell of each triangle (empty: same)
+  std::vector<Instance> Instances;
+  std::vector<std::string> Names;
+  vtkMTimeType TransformsFor = 0;
+  double Diagonal = 1.0;
+  std::string Error;
+
+  void Release()
+  {
+    for (Instance& inst : this->Instances)
+    {
+      if (inst.Geometry)
+      {
+        rtcReleaseGeometry(inst.Geometry);
+      }
+      if (inst.Scene)
+      {
+        rtcReleaseScene(inst.Scene);
+      }
+    }
+    this->Instances.clear();
+    if (this->Top)
+    {
+      rtcReleaseScene(this->Top);
+      this->Top = nullptr;
+    }
+    if (this->Device)
+    {
+      rtcReleaseDevice(this->Device);
+      this->Device = nullptr;
+    }
+    this->Vertices.clear();
+    this->Indices.clear();
+    this->TriCell.clear();
+    this->Names.clear();
+    this->Diagonal = 1.0;
+  }
+};
+
+}
+
+struct vtkEmbreeOccluderLocator::Internals : OccluderData
+{
+};
+
+namespace
+{
+// Intersect context extended with the faces a ray must ignore and, when counting
+// surfaces, the distinct hit distances seen so far.
+struct RayContext
+{
+  RTCIntersectContext Context;
+  const OccluderData* Impl = nullptr;
+  vtkIdType Ignore[4];
+  int NumIgnore = 0;
+  bool Count = false;
+  int NumHits = 0;
+  float Hits[64];
+  float MergeDistance = 0.f;
+  // The ray in double precision, to confirm Embree's float hits.
+  double Org[3], Dir[3];
+  double TNear = 0, TFar = 0;
+};
+}
+
+namespace
+{
+// Does the double-precision ray cross the (world) triangle `prim` of `inst` in
+// (TNear, TFar)? Embree works in float: where a line runs along a silhouette the ray
+// grazes the neighbouring faces, and float rounding reports hits that are not there.
+bool ExactHit(const RayContext* rc, const Instance& inst, unsigned int prim, double& t)
+{
+  const auto& impl = *rc->Impl;
+  const unsigned int* tri = impl.Indices.data() + 3 * (static_cast<size_t>(inst.FirstTri) + prim);
+  double v[3][3];
+  for (int c = 0; c < 3; ++c)
+  {
+    const float* x = impl.Vertices.data() + 3 * static_cast<size_t>(tri[c]);
+    if (inst.IsIdentity)
+    {
+      v[c][0] = x[0];
+      v[c][1] = x[1];
+      v[c][2] = x[2];
+      continue;
+    }
+    const double* m = inst.Transform;
+    for (int r = 0; r < 3; ++r)
+    {
+      v[c][r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+    }
+  }
+  double a[3], e1[3], e2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    a[k] = v[0][k];
+    e1[k] = v[1][k] - a[k];
+    e2[k] = v[2][k] - a[k];
+  }
+  const double* d = rc->Dir;
+  const double h[3] = { d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2],
+    d[0] * e2[1] - d[1] * e2[0] };
+  const double det = e1[0] * h[0] + e1[1] * h[1] + e1[2] * h[2];
+  if (det == 0.0)
+  {
+    return false;
+  }
+  const double inv = 1.0 / det;
+  const double s[3] = { rc->Org[0] - a[0], rc->Org[1] - a[1], rc->Org[2] - a[2] };
+  const double u = inv * (s[0] * h[0] + s[1] * h[1] + s[2] * h[2]);
+  const double q[3] = { s[1] * e1[2] - s[2] * e1[1], s[2] * e1[0] - s[0] * e1[2],
+    s[0] * e1[1] - s[1] * e1[0] };
+  const double w = inv * (d[0] * q[0] + d[1] * q[1] + d[2] * q[2]);
+  const double eps = 1e-9; // keeps rays through shared edges and vertices
+  if (u < -eps || w < -eps || u + w > 1.0 + eps)
+  {
+    return false;
+  }
+  t = inv * (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]);
+  return t > rc->TNear && t < rc->TFar;
+}
+
+void RayFilter(const RTCFilterFunctionNArguments* args)
+{
+  RayContext* rc = reinterpret_cast<RayContext*>(args->context);
+  const auto& impl = *rc->Impl;
+  for (unsigned int i = 0; i < args->N; ++i)
+  {
+    if (args->valid[i] != -1)
+    {
+      continue;
+    }
+    const unsigned int instID = RTCHitN_instID(args->hit, args->N, i, 0);
+    const unsigned int prim = RTCHitN_primID(args->hit, args->N, i);
+    if (instID >= impl.Instances.size())
+    {
+      args->valid[i] = 0;
+      continue;
+    }
+    const Instance& inst = impl.Instances[instID];
+    const vtkIdType tri = inst.FirstTri + prim;
+    const vtkIdType face = impl.TriCell.empty() ? tri : impl.TriCell[tri];
+    bool ignored = false;
+    for (int k = 0; k < rc->NumIgnore; ++k)
+    {
+      ignored |= rc->Ignore[k] == face;
+    }
+    double exact = 0.0;
+    if (ignored || !ExactHit(rc, inst, prim, exact))
+    {
+      args->valid[i] = 0;
+      continue;
+    }
+    if (rc->Count)
+    {
+      // Keep traversing: record the hit and reject it. A ray through a shared edge
+      // reports both triangles at the same distance: count them once.
+      const float t = static_cast<float>(exact);
+      bool seen = false;
+      for (int k = 0; k < rc->NumHits && !seen; ++k)
+      {
+        seen = std::fabs(rc->Hits[k] - t) <= rc->MergeDistance;
+      }
+      if (!seen && rc->NumHits < 64)
+      {
+        rc->Hits[rc->NumHits++] = t;
+      }
+      args->valid[i] = 0;
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkEmbreeOccluderLocator::vtkEmbreeOccluderLocator()
+  : Impl(new Internals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkEmbreeOccluderLocator::~vtkEmbreeOccluderLocator()
+{
+  this->Impl->Release();
+  this->SetObjectHierarchy(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkEmbreeOccluderLocator::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->ObjectHierarchy)
+  {
+    t = std::max(t, this->ObjectHierarchy->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkEmbreeOccluderLocator::GetLastError() const
+{
+  return this->Impl->Error.c_str();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkEmbreeOccluderLocator::GetNumberOfTriangles() const
+{
+  return static_cast<vtkIdType>(this->Impl->Indices.size() / 3);
+}
+
+//------------------------------------------------------------------------------
+double vtkEmbreeOccluderLocator::GetDiagonal() const
+{
+  return this->Impl->Diagonal;
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::FreeSearchStructure()
+{
+  this->Impl->Release();
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::Update()
+{
+  this->LastBuildSeconds = 0.0;
+  if (!this->DataSet)
+  {
+    this->Impl->Error = "no occluders";
+    vtkErrorMacro(<< "No data set to locate occluders in.");
+    return;
+  }
+  if (this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime)
+  {
+    this->BuildLocator();
+  }
+  else if (this->Impl->Top && this->ObjectHierarchy &&
+    this->ObjectHierarchy->GetMTime() > this->Impl->TransformsFor)
+  {
+    this->UpdateTransforms();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::BuildLocator()
+{
+  Internals& impl = *this->Impl;
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  impl.Release();
+  impl.Error.clear();
+  this->BuildTime.Modified(); // even a failed build is not retried until something changes
+  auto* pd = vtkPolyData::SafeDownCast(this->DataSet);
+  if (!pd)
+  {
+    impl.Error = "the occluders must be a vtkPolyData";
+    vtkErrorMacro(<< impl.Error << ".");
+    return;
+  }
+  const vtkIdType numPoints = pd->GetNumberOfPoints();
+  if (auto* names = vtkStringArray::SafeDownCast(
+        pd->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))
+  {
+    for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+    {
+      impl.Names.push_back(names->GetValue(i));
+    }
+  }
+  if (!this->Triangulate(pd))
+  {
+    vtkErrorMacro(<< impl.Error << ".");
+    impl.Release();
+    return;
+  }
+  const vtkIdType numTris = static_cast<vtkIdType>(impl.Indices.size() / 3);
+
+  // Vertices, shared by every object's geometry.
+  impl.Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
+  vtkPoints* points = pd->GetPoints();
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    double x[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      points->GetPoint(i, x);
+      for (int k = 0; k < 3; ++k)
+      {
+        impl.Vertices[3 * i + k] = static_cast<float>(x[k]);
+      }
+    }
+  });
+
+  // Objects: runs of faces with the same ObjectId (one run without the array, or when
+  // an object's faces are not contiguous).
+  vtkDataArray* objects = pd->GetCellData()->GetArray(vtkIllustration::ObjectIdArray);
+  if (objects && objects->GetNumberOfTuples() != pd->GetNumberOfCells())
+  {
+    objects = nullptr;
+  }
+  std::vector<Instance> runs;
+  for (vtkIdType f = 0; f < numTris; ++f)
+  {
+    const vtkIdType cell = impl.TriCell.empty() ? f : impl.TriCell[f];
+    const int object = objects ? static_cast<int>(objects->GetComponent(cell, 0)) : -1;
+    if (runs.empty() || runs.back().Object != object)
+    {
+      Instance inst;
+      inst.FirstTri = f;
+      inst.Object = object;
+      runs.push_back(inst);
+    }
+    ++runs.back().NumTris;
+  }
+  std::vector<int> seen;
+  for (const Instance& r : runs)
+  {
+    seen.push_back(r.Object);
+  }
+  std::sort(seen.begin(), seen.end());
+  if (std::adjacent_find(seen.begin(), seen.end()) != seen.end())
+  {
+    runs.assign(1, Instance());
+    runs[0].NumTris = numTris; // objects interleaved: one BVH, never moved
+  }
+
+  const std::string config =
+    "threads=" + std::to_string(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+  impl.Device = rtcNewDevice(config.c_str());
+  if (!impl.Device)
+  {
+    impl.Error = "cannot create an Embree device (error " +
+      std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")";
+    vtkErrorMacro(<< impl.Error << ".");
+    return;
+  }
+  const RTCBuildQuality quality = this->BuildQuality == HIGH_QUALITY ? RTC_BUILD_QUALITY_HIGH
+    : this->BuildQuality == MEDIUM_QUALITY                           ? RTC_BUILD_QUALITY_MEDIUM
+                                                                     : RTC_BUILD_QUALITY_LOW;
+  const RTCSceneFlags flags =
+    static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+  impl.Top = rtcNewScene(impl.Device);
+  rtcSetSceneFlags(impl.Top, flags);
+  rtcSetSceneBuildQuality(impl.Top, quality);
+  for (size_t i = 0; i < runs.size(); ++i)
+  {
+    Instance& inst = runs[i];
+    if (inst.NumTris == 0)
+    {
+      continue;
+    }
+    inst.Scene = rtcNewScene(impl.Device);
+    rtcSetSceneFlags(inst.Scene, flags);
+    rtcSetSceneBuildQuality(inst.Scene, quality);
+    RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+      impl.Vertices.data(), 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+      impl.Indices.data(), 3 * sizeof(unsigned int) * static_cast<size_t>(inst.FirstTri),
+      3 * sizeof(unsigned int), static_cast<size_t>(inst.NumTris));
+    rtcSetGeometryBuildQuality(geom, quality);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(inst.Scene, geom);
+    rtcReleaseGeometry(geom);
+    rtcCommitScene(inst.Scene);
+    ++this->NumberOfObjectBuilds;
+    inst.Geometry = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst.Geometry, inst.Scene);
+    rtcSetGeometryTimeStepCount(inst.Geometry, 1);
+    std::copy(Identity, Identity + 16, inst.Transform);
+    // The object's own bounds, for the world bounds of a moved instance.
+    double* b = inst.LocalBounds;
+    b[0] = b[2] = b[4] = HUGE_VAL;
+    b[1] = b[3] = b[5] = -HUGE_VAL;
+    for (vtkIdType t = inst.FirstTri; t < inst.FirstTri + inst.NumTris; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const float* x = impl.Vertices.data() + 3 * static_cast<size_t>(impl.Indices[3 * t + c]);
+        for (int k = 0; k < 3; ++k)
+        {
+          b[2 * k] = std::min(b[2 * k], static_cast<double>(x[k]));
+          b[2 * k + 1] = std::max(b[2 * k + 1], static_cast<double>(x[k]));
+        }
+      }
+    }
+  }
+  runs.erase(std::remove_if(runs.begin(), runs.end(), [](const Instance& r) { return !r.Scene; }),
+    runs.end());
+  impl.Instances = runs;
+  for (size_t i = 0; i < impl.Instances.size(); ++i)
+  {
+    rtcAttachGeometryByID(impl.Top, impl.Instances[i].Geometry, static_cast<unsigned int>(i));
+  }
+  if (rtcGetDeviceError(impl.Device) != RTC_ERROR_NONE)
+  {
+    impl.Error = "Embree failed to build the occluder scene";
+    vtkErrorMacro(<< impl.Error << ".");
+    impl.Release();
+    return;
+  }
+  impl.TransformsFor = 0;
+  this->UpdateTransforms();
+  timer->StopTimer();
+  this->LastBuildSeconds = timer->GetElapsedTime();
+}
+
+//------------------------------------------------------------------------------
+bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
+{
+  // Triangles index the points directly; other polygons and strips are triangulated,
+  // and each triangle remembers its cell (faces to ignore are cells).
+  Internals& impl = *this->Impl;
+  const vtkIdType numPoints = pd->GetNumberOfPoints();
+  const vtkIdType limit = static_cast<vtkIdType>(std::numeric_limits<unsigned int>::max() / 4);
+  if (numPoints > limit || pd->GetNumberOfCells() > limit)
+  {
+    impl.Error = "too many occluders for 32-bit indices";
+    return false;
+  }
+  vtkCellArray* polys = pd->GetPolys();
+  const bool triangles = pd->GetNumberOfStrips() == 0 && pd->GetNumberOfVerts() == 0 &&
+    pd->GetNumberOfLines() == 0 && (pd->GetNumberOfPolys() == 0 || polys->IsHomogeneous() == 3);
+  impl.Indices.reserve(3 * static_cast<size_t>(pd->GetNumberOfPolys()));
+  auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell) {
+    for (vtkIdType v : { a, b, c })
+    {
+      if (v < 0 || v >= numPoints)
+      {
+        impl.Error = "an occluder face refers to a point that does not exist";
+        return false;
+      }
+    }
+    impl.Indices.push_back(static_cast<unsigned int>(a));
+    impl.Indices.push_back(static_cast<unsigned int>(b));
+    impl.Indices.push_back(static_cast<unsigned int>(c));
+    if (!triangles)
+    {
+      impl.TriCell.push_back(cell);
+    }
+    return true;
+  };
+  vtkNew<vtkPolygon> polygon;
+  vtkNew<vtkIdList> triIds;
+  std::vector<std::array<vtkIdType, 3>> local;
+  vtkIdType cell = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
+  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(n, ids);
+    if (n == 3)
+    {
+      if (!add(ids[0], ids[1], ids[2], cell))
+      {
+        return false;
+      }
+      continue;
+    }
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      if (ids[j] < 0 || ids[j] >= numPoints)
+      {
+        impl.Error = "an occluder face refers to a point that does not exist";
+        return false;
+      }
+    }
+    vtkIllustration::TriangulatePolygon(n, ids, pd->GetPoints(), polygon, triIds, local);
+    for (const auto& t : local)
+    {
+      if (!add(t[0], t[1], t[2], cell))
+      {
+        return false;
+      }
+    }
+  }
+  auto strips = vtk::TakeSmartPointer(pd->GetStrips()->NewIterator());
+  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    strips->GetCurrentCell(n, ids);
+    for (vtkIdType j = 0; j + 2 < n; ++j)
+    {
+      const bool ok = j % 2 == 0 ? add(ids[j], ids[j + 1], ids[j + 2], cell)
+                                 : add(ids[j + 1], ids[j], ids[j + 2], cell);
+      if (!ok)
+      {
+        return false;
+      }
+    }
+  }
+  if (impl.Indices.size() / 3 > static_cast<size_t>(limit))
+  {
+    impl.Error = "too many occluders for 32-bit indices";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::UpdateTransforms()
+{
+  Internals& impl = *this->Impl;
+  bool anyMoved = false;
+  double world[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  for (Instance& inst : impl.Instances)
+  {
+    double m[16];
+    std::copy(Identity, Identity + 16, m);
+    if (this->ObjectHierarchy && inst.Object >= 0 &&
+      inst.Object < static_cast<int>(impl.Names.size()))
+    {
+      this->ObjectHierarchy->GetWorldTransform(impl.Names[inst.Object].c_str(), m);
+    }
+    std::copy(m, m + 16, inst.Transform);
+    inst.IsIdentity = std::equal(m, m + 16, Identity);
+    anyMoved |= !inst.IsIdentity;
+    float columnMajor[16];
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        columnMajor[4 * c + r] = static_cast<float>(m[4 * r + c]);
+      }
+    }
+    rtcSetGeometryTransform(inst.Geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, columnMajor);
+    rtcCommitGeometry(inst.Geometry);
+    const double* b = inst.LocalBounds;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double p[3] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)] };
+      for (int k = 0; k < 3; ++k)
+      {
+        const double v = m[4 * k] * p[0] + m[4 * k + 1] * p[1] + m[4 * k + 2] * p[2] + m[4 * k + 3];
+        world[2 * k] = std::min(world[2 * k], v);
+        world[2 * k + 1] = std::max(world[2 * k + 1], v);
+      }
+    }
+  }
+  rtcCommitScene(impl.Top);
+  ++this->NumberOfSceneCommits;
+  if (!anyMoved && this->DataSet)
+  {
+    this->DataSet->GetBounds(world); // exactly the occluders' own bounds
+  }
+  impl.Diagonal = impl.Indices.empty()
+    ? 1.0
+    : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
+        (world[3] - world[2]) * (world[3] - world[2]) + (world[5] - world[4]) * (world[5] - world[4]));
+  impl.TransformsFor = this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], double tnear,
+  double tfar, const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance) const
+{
+  const Internals& impl = *this->Impl;
+  if (!impl.Top || impl.Instances.empty())
+  {
+    return 0;
+  }
+  RayContext rc;
+  rtcInitIntersectContext(&rc.Context);
+  rc.Context.filter = RayFilter;
+  rc.Impl = &impl;
+  for (int k = 0; k < numIgnore && k < 4; ++k)
+  {
+    if (ignore[k] >= 0)
+    {
+      rc.Ignore[rc.NumIgnore++] = ignore[k];
+    }
+  }
+  rc.Count = count;
+  rc.MergeDistance = static_cast<float>(mergeDistance);
+  for (int k = 0; k < 3; ++k)
+  {
+    rc.Org[k] = p[k];
+    rc.Dir[k] = dir[k];
+  }
+  rc.TNear = static_cast<float>(tnear);
+  rc.TFar = std::isfinite(tfar) ? tfar : HUGE_VAL;
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(p[0]);
+  rh.ray.org_y = static_cast<float>(p[1]);
+  rh.ray.org_z = static_cast<float>(p[2]);
+  rh.ray.dir_x = static_cast<float>(dir[0]);
+  rh.ray.dir_y = static_cast<float>(dir[1]);
+  rh.ray.dir_z = static_cast<float>(dir[2]);
+  rh.ray.tnear = static_cast<float>(tnear);
+  rh.ray.tfar = std::isfinite(tfar) ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+  rh.ray.time = 0.f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  if (count)
+  {
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl.Top, &rc.Context, &rh);
+    return rc.NumHits;
+  }
+  rtcOccluded1(impl.Top, &rc.Context, &rh.ray);
+  return rh.ray.tfar < 0.f ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::GenerateRepresentation(int, vtkPolyData* pd)
+{
+  if (!pd)
+  {
+    return;
+  }
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  for (const Instance& inst : this->Impl->Instances)
+  {
+    const double* b = inst.LocalBounds;
+    const double* m = inst.Transform;
+    vtkIdType ids[8];
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double p[3] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)] };
+      double w[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        w[k] = m[4 * k] * p[0] + m[4 * k + 1] * p[1] + m[4 * k + 2] * p[2] + m[4 * k + 3];
+      }
+      ids[corner] = points->InsertNextPoint(w);
+    }
+    // The 12 edges of the box: corners differing in one bit.
+    for (int a = 0; a < 8; ++a)
+    {
+      for (int bit = 1; bit < 8; bit <<= 1)
+      {
+        if (!(a & bit))
+        {
+          const vtkIdType edge[2] = { ids[a], ids[a | bit] };
+          lines->InsertNextCell(2, edge);
+        }
+      }
+    }
+  }
+  pd->Initialize();
+  pd->SetPoints(points);
+  pd->SetLines(lines);
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BuildQuality: " << this->BuildQuality << "\n";
+  os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
+  os << indent << "Objects: " << this->Impl->Instances.size() << "\n";
+  os << indent << "NumberOfObjectBuilds: " << this->NumberOfObjectBuilds << "\n";
+  os << indent << "NumberOfSceneCommits: " << this->NumberOfSceneCommits << "\n";
+}

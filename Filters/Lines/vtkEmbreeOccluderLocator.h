@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkEmbreeOccluderLocator
+ * @brief   the occluders of a scene as Embree BVHs, one per object, placed by instances
+ *
+ * vtkEmbreeOccluderLocator answers "does a surface lie between this point and the
+ * viewer, and how many?" for vtkLineVisibilityFilter. Like VTK's cell locators it is
+ * built from a data set (SetDataSet: a vtkPolyData, typically the triangles of
+ * vtkSceneSurfaceFilter; other polygons and strips are triangulated) and Update()
+ * rebuilds it only when the data set or the locator changed since the last build (its
+ * BuildTime).
+ *
+ * Each object (a run of faces with the same ObjectId) gets its own Embree BVH in its
+ * own coordinates, placed in a top-level scene by an instance whose transform is the
+ * object's world transform in the object hierarchy (SetObjectHierarchy). When only
+ * transforms change, Update() moves the instances and re-commits the top-level scene:
+ * no object's BVH is rebuilt (GetNumberOfObjectBuilds() counts BVH builds).
+ *
+ * Every hit Embree finds in single precision is confirmed in double precision against
+ * the triangle (rays that graze a silhouette otherwise report hits that are not there).
+ * Queries are thread-safe.
+ *
+ * @sa vtkLineVisibilityFilter vtkSceneSurfaceFilter vtkIllustrationObjectHierarchy
+ */
+#ifndef vtkEmbreeOccluderLocator_h
+#define vtkEmbreeOccluderLocator_h
+
+#include "vtkIllustrationLinesModule.h" // for export macro
+#include "vtkLocator.h"
+#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
+
+#include <memory> // for std::unique_ptr
+
+class vtkIllustrationObjectHierarchy;
+class vtkPolyData;
+
+class VTKILLUSTRATIONLINES_EXPORT vtkEmbreeOccluderLocator : public vtkLocator
+{
+public:
+  static vtkEmbreeOccluderLocator* New();
+  vtkTypeMacro(vtkEmbreeOccluderLocator, vtkLocator);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Embree BVH build quality.
+  enum BuildQualities
+  {
+    LOW_QUALITY = 0,
+    MEDIUM_QUALITY = 1,
+    HIGH_QUALITY = 2
+  };
+
+  ///@{
+  /// Embree build quality (LOW_QUALITY, MEDIUM_QUALITY, HIGH_QUALITY). Default:
+  /// LOW_QUALITY (fastest build; tracing a line drawing needs few rays).
+  vtkSetClampMacro(BuildQuality, int, LOW_QUALITY, HIGH_QUALITY);
+  vtkGetMacro(BuildQuality, int);
+  ///@}
+
+  ///@{
+  /// The object hierarchy whose world transforms place the objects (matched by the
+  /// data set's ObjectNames). Default: none (the objects stay where they are).
+  virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* hierarchy);
+  vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
+  ///@}
+
+  /// Rebuild when the data set or the locator changed; otherwise move the instances
+  /// when the object hierarchy changed. Errors are reported with vtkErrorMacro and
+  /// leave the locator empty (GetLastError()).
+  void Update() override;
+
+  /// Build the BVHs from the data set (always).
+  void BuildLocator() override;
+
+  void FreeSearchStructure() override;
+
+  /// Level 0: the world bounding box of every object, as lines.
+  void GenerateRepresentation(int level, vtkPolyData* pd) override;
+
+  /// Why the last build failed; empty otherwise.
+  const char* GetLastError() const;
+
+  ///@{
+  /// Statistics: BVH builds (one per object per build) and top-level commits since the
+  /// locator was made, and the seconds the last Update() spent building.
+  vtkGetMacro(NumberOfObjectBuilds, vtkIdType);
+  vtkGetMacro(NumberOfSceneCommits, vtkIdType);
+  vtkGetMacro(LastBuildSeconds, double);
+  ///@}
+
+  /// Number of triangles in the locator; 0 before a build.
+  vtkIdType GetNumberOfTriangles() const;
+
+  /// Length of the diagonal of the occluders' world bounding box (1 when empty).
+  double GetDiagonal() const;
+
+  /// Surfaces between `p` and the viewer along the unit direction `dir`, hits in
+  /// (tnear, tfar) only, ignoring the faces (cells of the data set) `ignore` (numIgnore
+  /// of them, at most 4; negative ids are skipped). count false: 1 at the first hit, else 0. count true:
+  /// the number of distinct surfaces (hits closer than mergeDistance to one another
+  /// count once; at most 64). Thread-safe after Update().
+  VTK_WRAPEXCLUDE int Occluders(const double p[3], const double dir[3], double tnear,
+    double tfar, const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance) const;
+
+  /// Includes the object hierarchy's modification time.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkEmbreeOccluderLocator();
+  ~vtkEmbreeOccluderLocator() override;
+
+  int BuildQuality = LOW_QUALITY;
+  vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
+  vtkIdType NumberOfObjectBuilds = 0;
+  vtkIdType NumberOfSceneCommits = 0;
+  double LastBuildSeconds = 0.0;
+
+private:
+  vtkEmbreeOccluderLocator(const vtkEmbreeOccluderLocator&) = delete;
+  void operator=(const vtkEmbreeOccluderLocator&) = delete;
+
+  void UpdateTransforms();
+  bool Triangulate(vtkPolyData* pd);
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif

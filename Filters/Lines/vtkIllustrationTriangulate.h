@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkIllustrationTriangulate.h
+ * @brief  Private to the Lines module: the one triangulation of a polygon, shared by
+ *         vtkSceneSurfaceFilter and vtkEmbreeOccluderLocator. Not installed.
+ */
+#ifndef vtkIllustrationTriangulate_h
+#define vtkIllustrationTriangulate_h
+
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkPoints.h"
+#include "vtkPolygon.h"
+
+#include <array>
+#include <vector>
+
+namespace vtkIllustration
+{
+// Triangles of one polygon (local indices into ids): a quad along its shorter diagonal,
+// larger polygons by vtkPolygon's ear cutting, a fan where that fails.
+inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts, vtkPolygon* poly,
+  vtkIdList* out, std::vector<std::array<vtkIdType, 3>>& tris)
+{
+  tris.clear();
+  if (n < 3)
+  {
+    return;
+  }
+  if (n == 3)
+  {
+    tris.push_back({ ids[0], ids[1], ids[2] });
+    return;
+  }
+  if (n == 4)
+  {
+    double p[4][3];
+    for (int i = 0; i < 4; ++i)
+    {
+      pts->GetPoint(ids[i], p[i]);
+    }
+    if (vtkMath::Distance2BetweenPoints(p[0], p[2]) <= vtkMath::Distance2BetweenPoints(p[1], p[3]))
+    {
+      tris.push_back({ ids[0], ids[1], ids[2] });
+      tris.push_back({ ids[0], ids[2], ids[3] });
+    }
+    else
+    {
+      tris.push_back({ ids[0], ids[1], ids[3] });
+      tris.push_back({ ids[1], ids[2], ids[3] });
+    }
+    return;
+  }
+  poly->Initialize(static_cast<int>(n), const_cast<vtkIdType*>(ids), pts);
+  out->Reset();
+  if (poly->Triangulate(out) && out->GetNumberOfIds() >= 3)
+  {
+    for (vtkIdType i = 0; i + 2 < out->GetNumberOfIds(); i += 3)
+    {
+      tris.push_back({ ids[out->GetId(i)], ids[out->GetId(i + 1)], ids[out->GetId(i + 2)] });
+    }
+    return;
+  }
+  for (vtkIdType i = 1; i + 1 < n; ++i)
+  {
+    tris.push_back({ ids[0], ids[i], ids[i + 1] });
+  }
+}
+
+}
+
+#endif

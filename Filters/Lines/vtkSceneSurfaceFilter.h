@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSceneSurfaceFilter
+ * @brief   the camera-free scene stage: objects welded, triangulated, with normals and
+ *          per-object topology
+ *
+ * vtkSceneSurfaceFilter does, once, everything about a scene that does not depend on
+ * the view: it reads one or more polygonal objects (several input connections on port
+ * 0, each a vtkPolyData or a composite data set whose vtkPolyData leaves are the
+ * objects), welds exactly coincident points within each object (so STL triangle soups
+ * work), triangulates every polygon and strip (quads along the shorter diagonal,
+ * larger polygons by ear cutting), drops faces of zero area, and finds each face's
+ * neighbours. Its output is what vtkFeatureLineExtractor reads for every view and what
+ * vtkLineVisibilityFilter traces rays against; the pipeline re-executes it only when the
+ * meshes (or LabelArrayName) change, never for a camera, an effect or a transform.
+ *
+ * Output: one vtkPolyData of triangles (32-bit cells), in object order, with
+ * - points: the welded points of every object (an object's points are its own, so each
+ *   object can be moved by a transform of the object hierarchy); float when every input
+ *   is float, double otherwise;
+ * - cell data ObjectId, Normals (unit face normals, double), Label (the part label from
+ *   the input cell array LabelArrayName, when set), EdgeNeighbors (3 ints: the face
+ *   across each edge, from corner k to corner k+1; -1 for none) and EdgeClasses
+ *   (3 bytes of EdgeClassBits);
+ * - point data Normals (area-weighted vertex normals, double);
+ * - field data ObjectNames.
+ *
+ * Topology is per object: an edge is a manifold pair, a boundary (one face), or
+ * non-manifold (more than two faces of the object). Where two objects meet along their
+ * open edges (exactly one face of each at the same positions) the two faces are each
+ * other's neighbours across a SEAM. Each edge has one REPRESENTATIVE face (its lowest
+ * face id), which vtkFeatureLineExtractor emits it from. FLIP marks a neighbour wound
+ * against the face (inconsistent winding is handled, not refused).
+ *
+ * Errors (one line, no output): a non-finite coordinate, a polygon or strip referring to
+ * a point that does not exist, more than 2^29 points or triangles. The filter is
+ * threaded with vtkSMPTools, reports progress and honours AbortExecute.
+ *
+ * @sa vtkFeatureLineExtractor vtkLineVisibilityFilter vtkEmbreeOccluderLocator
+ */
+#ifndef vtkSceneSurfaceFilter_h
+#define vtkSceneSurfaceFilter_h
+
+#include "vtkIllustrationLinesModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKILLUSTRATIONLINES_EXPORT vtkSceneSurfaceFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSceneSurfaceFilter* New();
+  vtkTypeMacro(vtkSceneSurfaceFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Bits of the EdgeClasses cell array, one byte per edge of a face. Bits 1-3 are the
+  /// same as the extractor's EdgeFlags for BOUNDARY, NON_MANIFOLD and BORDER.
+  enum EdgeClassBits
+  {
+    REPRESENTATIVE = 0x01, ///< this face emits the edge
+    BOUNDARY = 0x02,       ///< no other face of the object, no seam
+    NON_MANIFOLD = 0x04,   ///< three or more faces of the object; neighbour: the next one
+    SEAM = 0x08,           ///< the open edge of another object at the same positions
+    FLIP = 0x80            ///< the neighbour is wound against this face
+  };
+
+  ///@{
+  /// Name of a cell array of part labels (e.g. a part id or a material), copied to the
+  /// output as Label: vtkFeatureLineExtractor draws borders between different labels.
+  /// An object without the array gets label 0 (with a warning). Default: none.
+  vtkSetStringMacro(LabelArrayName);
+  vtkGetStringMacro(LabelArrayName);
+  ///@}
+
+protected:
+  vtkSceneSurfaceFilter();
+  ~vtkSceneSurfaceFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* LabelArrayName = nullptr;
+
+private:
+  vtkSceneSurfaceFilter(const vtkSceneSurfaceFilter&) = delete;
+  void operator=(const vtkSceneSurfaceFilter&) = delete;
+};
+
+#endif

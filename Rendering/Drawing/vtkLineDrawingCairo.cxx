@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Cairo back end of vtkLineDrawingWriter: PDF and EPS pages (points, scaled from
+// pixels by 72 / DPI) and anti-aliased raster images, which the OpenImageIO plug-in
+// (vtkIllustrationRasterIO.cxx, loaded on first use) writes as PNG or TIFF.
+#include "vtkLineDrawingLayers.h"
+#include "vtkLineDrawingWriter.h"
+
+#include <cairo-pdf.h>
+#include <cairo-ps.h>
+#include <cairo.h>
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+
+namespace vtkLineDrawing
+{
+namespace
+{
+class CairoCanvas : public Canvas
+{
+public:
+  explicit CairoCanvas(cairo_t* cr)
+    : CR(cr)
+  {
+  }
+  void BeginGroup(const std::string&, const std::string&) override {}
+  void EndGroup() override {}
+  void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2],
+    bool butt) override
+  {
+    cairo_new_path(this->CR);
+    cairo_move_to(this->CR, pts[0].X, pts[0].Y);
+    for (size_t i = 1; i < pts.size(); ++i)
+    {
+      cairo_line_to(this->CR, pts[i].X, pts[i].Y);
+    }
+    cairo_set_source_rgba(this->CR, c.R, c.G, c.B, c.A);
+    cairo_set_line_width(this->CR, width);
+    cairo_set_line_cap(this->CR, butt ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(this->CR, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_dash(this->CR, dash[0] > 0 ? dash : nullptr, dash[0] > 0 ? 2 : 0, 0.0);
+    cairo_stroke(this->CR);
+  }
+  void FillOutline(const Outline& o, const RGBA& c) override
+  {
+    cairo_new_path(this->CR);
+    for (const auto& q : o.Quads)
+    {
+      cairo_move_to(this->CR, q[0].X, q[0].Y);
+      for (int k = 1; k < 4; ++k)
+      {
+        cairo_line_to(this->CR, q[k].X, q[k].Y);
+      }
+      cairo_close_path(this->CR);
+    }
+    for (const auto& d : o.Discs)
+    {
+      cairo_new_sub_path(this->CR);
+      cairo_arc(this->CR, d.first.X, d.first.Y, d.second, 0.0, 2.0 * M_PI);
+      cairo_close_path(this->CR);
+    }
+    cairo_set_fill_rule(this->CR, CAIRO_FILL_RULE_WINDING);
+    cairo_set_source_rgba(this->CR, c.R, c.G, c.B, c.A);
+    cairo_fill(this->CR);
+  }
+
+private:
+  cairo_t* CR;
+};
+
+// The raster plug-in, loaded once, from the folder of this library first, then from
+// the loader's search path.
+using WriteRasterFunction = int (*)(const char*, int, int, int, const unsigned char*, float, char*, int);
+WriteRasterFunction LoadRasterWriter(std::string& error)
+{
+  static std::once_flag once;
+  static WriteRasterFunction function = nullptr;
+  static std::string loadError;
+  std::call_once(once, [] {
+    const char* name = "libvtkIllustrationRasterIO.so";
+    void* handle = nullptr;
+    Dl_info info;
+    if (dladdr(reinterpret_cast<void*>(&LoadRasterWriter), &info) && info.dli_fname)
+    {
+      std::string self = info.dli_fname;
+      const size_t slash = self.find_last_of('/');
+      if (slash != std::string::npos)
+      {
+        handle = dlopen((self.substr(0, slash + 1) + name).c_str(), RTLD_NOW | RTLD_LOCAL);
+      }
+    }
+    if (!handle)
+    {
+      handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    }
+    if (!handle)
+    {
+      const char* why = dlerror();
+      loadError = std::string("cannot load the raster writer (") + (why ? why : name) + ")";
+      return;
+    }
+    function = reinterpret_cast<WriteRasterFunction>(dlsym(handle, "vtkIllustrationWriteRaster"));
+    if (!function)
+    {
+      loadError = "the raster writer plug-in has no vtkIllustrationWriteRaster";
+    }
+  });
+  error = loadError;
+  return function;
+}
+
+// Cairo's premultiplied ARGB32 to straight RGB(A) bytes, rows top to bottom.
+std::vector<unsigned char> Pixels(cairo_surface_t* surface, int width, int height, int channels)
+{
+  cairo_surface_flush(surface);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  std::vector<unsigned char> pixels(static_cast<size_t>(width) * height * channels);
+  for (int y = 0; y < height; ++y)
+  {
+    const uint32_t* row = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride);
+    for (int x = 0; x < width; ++x)
+    {
+      const uint32_t v = row[x];
+      const unsigned a = (v >> 24) & 0xff;
+      unsigned r = (v >> 16) & 0xff, g = (v >> 8) & 0xff, b = v & 0xff;
+      if (channels == 4 && a > 0 && a < 255)
+      {
+        r = std::min(255u, (r * 255 + a / 2) / a);
+        g = std::min(255u, (g * 255 + a / 2) / a);
+        b = std::min(255u, (b * 255 + a / 2) / a);
+      }
+      unsigned char* out = &pixels[(static_cast<size_t>(y) * width + x) * channels];
+      out[0] = static_cast<unsigned char>(r);
+      out[1] = static_cast<unsigned char>(g);
+      out[2] = static_cast<unsigned char>(b);
+      if (channels == 4)
+      {
+        out[3] = static_cast<unsigned char>(a);
+      }
+    }
+  }
+  return pixels;
+}
+}
+
+//------------------------------------------------------------------------------
+bool WriteCairo(const std::string& path, int format, Layers& layers,
+  const std::vector<std::string>& names, int width, int height, double dpi,
+  const double background[3], bool transparent, vtkIdType& visibleStrokes,
+  vtkIdType& hiddenStrokes, std::string& error)
+{
+  const bool page = format == vtkLineDrawingWriter::PDF || format == vtkLineDrawingWriter::EPS;
+  const double ptW = width * 72.0 / dpi, ptH = height * 72.0 / dpi;
+  cairo_surface_t* surface = nullptr;
+  if (format == vtkLineDrawingWriter::PDF)
+  {
+    surface = cairo_pdf_surface_create(path.c_str(), ptW, ptH);
+  }
+  else if (format == vtkLineDrawingWriter::EPS)
+  {
+    surface = cairo_ps_surface_create(path.c_str(), ptW, ptH);
+    if (cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS)
+    {
+      cairo_ps_surface_set_eps(surface, 1);
+    }
+  }
+  else
+  {
+    surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
+  }
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
+  {
+    error = cairo_status_to_string(cairo_surface_status(surface));
+    cairo_surface_destroy(surface);
+    return false;
+  }
+  cairo_t* cr = cairo_create(surface);
+  if (page)
+  {
+    cairo_scale(cr, 72.0 / dpi, 72.0 / dpi);
+  }
+  if (!transparent)
+  {
+    cairo_set_source_rgb(cr, background[0], background[1], background[2]);
+    cairo_paint(cr);
+  }
+  CairoCanvas canvas(cr);
+  DrawLayers(canvas, layers, names, page ? dpi / 72.0 : 1.0, visibleStrokes, hiddenStrokes);
+  cairo_destroy(cr);
+  bool ok = true;
+  if (page)
+  {
+    cairo_surface_finish(surface);
+    if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
+    {
+      ok = false;
+      error = cairo_status_to_string(cairo_surface_status(surface));
+    }
+  }
+  else
+  {
+    const int channels = transparent ? 4 : 3;
+    const std::vector<unsigned char> pixels = Pixels(surface, width, height, channels);
+    WriteRasterFunction writeRaster = LoadRasterWriter(error);
+    if (!writeRaster)
+    {
+      ok = false;
+    }
+    else
+    {
+      char reason[512] = "";
+      ok = writeRaster(path.c_str(), width, height, channels, pixels.data(),
+             static_cast<float>(dpi), reason, sizeof(reason)) != 0;
+      if (!ok)
+      {
+        error = reason;
+      }
+    }
+  }
+  cairo_surface_destroy(surface);
+  return ok;
+}
+}

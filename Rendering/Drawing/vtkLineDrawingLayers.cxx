@@ -1,0 +1,309 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLineDrawingLayers.h"
+
+#include "vtkIllustrationArrayNames.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace vtkLineDrawing
+{
+namespace
+{
+// Width and colour of strokes that carry none.
+const double DefaultWidth = 1.5;
+
+double Quantize(double v)
+{
+  return std::round(std::min(1.0, std::max(0.0, v)) * 255.0) / 255.0;
+}
+
+std::string IdSafe(const std::string& in)
+{
+  std::string out;
+  for (char ch : in)
+  {
+    out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_') ? ch : '_';
+  }
+  return out;
+}
+
+// The arrays a stroke reads.
+struct StrokeArrays
+{
+  vtkDataArray *VisibleP, *VisibleC, *ObjectP, *ObjectC, *Width, *Color, *Saturation, *Opacity;
+  vtkDataArray *LineEnd, *Dash;
+  double ColorScale = 1.0;
+
+  explicit StrokeArrays(vtkPolyData* input)
+  {
+    vtkPointData* pd = input->GetPointData();
+    vtkCellData* cd = input->GetCellData();
+    this->VisibleP = pd->GetArray(vtkIllustration::VisibleArray);
+    this->VisibleC = cd->GetArray(vtkIllustration::VisibleArray);
+    this->ObjectP = pd->GetArray(vtkIllustration::ObjectIdArray);
+    this->ObjectC = cd->GetArray(vtkIllustration::ObjectIdArray);
+    this->Width = pd->GetArray(vtkIllustration::WidthArray);
+    this->Color = vtkIllustration::GetColorArray(pd, this->ColorScale);
+    this->Saturation = pd->GetArray(vtkIllustration::SaturationArray);
+    this->Opacity = pd->GetArray(vtkIllustration::OpacityArray);
+    this->LineEnd = cd->GetArray(vtkIllustration::LineEndArray);
+    this->Dash = cd->GetArray(vtkIllustration::DashArray);
+    if (this->Dash && this->Dash->GetNumberOfComponents() != 2)
+    {
+      this->Dash = nullptr;
+    }
+  }
+
+  // The colour of a point: Color (black without), Saturation blending it towards white
+  // (1 keeps it, 0 gives white, as in paper 000), Opacity.
+  RGBA ColorAt(vtkIdType id) const
+  {
+    RGBA c{ 0.0, 0.0, 0.0, 1.0 };
+    if (this->Color)
+    {
+      c.R = this->Color->GetComponent(id, 0) * this->ColorScale;
+      c.G = this->Color->GetComponent(id, 1) * this->ColorScale;
+      c.B = this->Color->GetComponent(id, 2) * this->ColorScale;
+    }
+    if (this->Saturation)
+    {
+      const double s = std::min(1.0, std::max(0.0, this->Saturation->GetComponent(id, 0)));
+      c.R = 1.0 - s * (1.0 - c.R);
+      c.G = 1.0 - s * (1.0 - c.G);
+      c.B = 1.0 - s * (1.0 - c.B);
+    }
+    if (this->Opacity)
+    {
+      c.A = std::min(1.0, std::max(0.0, this->Opacity->GetComponent(id, 0)));
+    }
+    return c;
+  }
+};
+
+// Split one stroke into pieces of constant colour (per segment: the mean of its ends).
+void AddPieces(const std::vector<P2>& pts, const std::vector<double>& widths,
+  const std::vector<RGBA>& colors, bool butt, const double dash[2], Layer& layer)
+{
+  auto segColor = [&](size_t i) {
+    const RGBA& a = colors[i];
+    const RGBA& b = colors[i + 1];
+    return RGBA{ Quantize(0.5 * (a.R + b.R)), Quantize(0.5 * (a.G + b.G)),
+      Quantize(0.5 * (a.B + b.B)), Quantize(0.5 * (a.A + b.A)) };
+  };
+  size_t startIdx = 0;
+  RGBA current = segColor(0);
+  for (size_t i = 1; i <= pts.size() - 1; ++i)
+  {
+    const bool last = i == pts.size() - 1;
+    const RGBA c = last ? current : segColor(i);
+    if (last || c != current)
+    {
+      Piece piece;
+      piece.Points.assign(pts.begin() + startIdx, pts.begin() + i + 1);
+      piece.Widths.assign(widths.begin() + startIdx, widths.begin() + i + 1);
+      piece.Color = current;
+      const auto mm = std::minmax_element(piece.Widths.begin(), piece.Widths.end());
+      piece.Varying = *mm.second - *mm.first > 1e-3 * std::max(*mm.second, 1e-6);
+      piece.Butt = butt;
+      piece.Dash[0] = dash[0];
+      piece.Dash[1] = dash[1];
+      if (current.A > 0.0 && *mm.second > 0.0)
+      {
+        layer.Pieces.push_back(std::move(piece));
+      }
+      startIdx = i;
+      current = c;
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+Layers BuildLayers(vtkPolyData* input)
+{
+  Layers layers;
+  if (!input->GetLines() || !input->GetPoints())
+  {
+    return layers;
+  }
+  const StrokeArrays in(input);
+  auto iter = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+  vtkIdType cellId = input->GetNumberOfVerts();
+  std::vector<P2> pts;
+  std::vector<double> widths;
+  std::vector<RGBA> colors;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cellId)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(n, ids);
+    if (n < 2)
+    {
+      continue;
+    }
+    int visible = 1;
+    if (in.VisibleC)
+    {
+      visible = in.VisibleC->GetComponent(cellId, 0) != 0.0;
+    }
+    else if (in.VisibleP)
+    {
+      visible = in.VisibleP->GetComponent(ids[n / 2], 0) != 0.0;
+    }
+    int object = 0;
+    if (in.ObjectC)
+    {
+      object = static_cast<int>(in.ObjectC->GetComponent(cellId, 0));
+    }
+    else if (in.ObjectP)
+    {
+      object = static_cast<int>(in.ObjectP->GetComponent(ids[0], 0));
+    }
+    const bool butt = in.LineEnd && static_cast<int>(in.LineEnd->GetComponent(cellId, 0)) == 0;
+    double dash[2] = { 0.0, 0.0 };
+    if (in.Dash)
+    {
+      dash[0] = in.Dash->GetComponent(cellId, 0);
+      dash[1] = in.Dash->GetComponent(cellId, 1);
+      if (!(dash[0] > 0 && dash[1] > 0 && std::isfinite(dash[0]) && std::isfinite(dash[1])))
+      {
+        dash[0] = dash[1] = 0.0;
+      }
+    }
+    Layer& layer = layers[{ object, visible }];
+    layer.Object = object;
+    layer.Visible = visible != 0;
+    ++layer.Strokes;
+    pts.clear();
+    widths.clear();
+    colors.clear();
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      double x[3];
+      input->GetPoint(ids[j], x);
+      double w = in.Width ? in.Width->GetComponent(ids[j], 0) : DefaultWidth;
+      if (!std::isfinite(w) || w < 0)
+      {
+        w = 0;
+      }
+      pts.push_back({ x[0], x[1] });
+      widths.push_back(w);
+      colors.push_back(in.ColorAt(ids[j]));
+    }
+    AddPieces(pts, widths, colors, butt, dash, layer);
+  }
+  return layers;
+}
+
+//------------------------------------------------------------------------------
+Outline MakeOutline(const Piece& piece, double scale)
+{
+  Outline o;
+  const size_t n = piece.Points.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    const double r = 0.5 * piece.Widths[i] * scale;
+    if (r > 0 && !(piece.Butt && (i == 0 || i + 1 == n)))
+    {
+      o.Discs.push_back({ piece.Points[i], r });
+    }
+  }
+  for (size_t i = 0; i + 1 < n; ++i)
+  {
+    const P2 a = piece.Points[i], b = piece.Points[i + 1];
+    const double ra = 0.5 * piece.Widths[i] * scale, rb = 0.5 * piece.Widths[i + 1] * scale;
+    const double dx = b.X - a.X, dy = b.Y - a.Y, d = std::hypot(dx, dy);
+    if (d <= std::fabs(ra - rb) || d == 0.0)
+    {
+      continue; // one disc contains the other
+    }
+    // Tangent points of the two circles (external tangents).
+    const double ux = dx / d, uy = dy / d;
+    const double c = (ra - rb) / d, s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    const double nx1 = c * ux - s * uy, ny1 = c * uy + s * ux;
+    const double nx2 = c * ux + s * uy, ny2 = c * uy - s * ux;
+    std::array<P2, 4> q = { P2{ a.X + ra * nx1, a.Y + ra * ny1 }, P2{ b.X + rb * nx1, b.Y + rb * ny1 },
+      P2{ b.X + rb * nx2, b.Y + rb * ny2 }, P2{ a.X + ra * nx2, a.Y + ra * ny2 } };
+    double area = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const P2& p = q[k];
+      const P2& r = q[(k + 1) % 4];
+      area += p.X * r.Y - r.X * p.Y;
+    }
+    if (area < 0)
+    {
+      std::reverse(q.begin(), q.end());
+    }
+    o.Quads.push_back(q);
+  }
+  return o;
+}
+
+//------------------------------------------------------------------------------
+void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& names,
+  double widthScale, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes)
+{
+  auto objectName = [&](int object) -> std::string {
+    if (object >= 0 && object < static_cast<int>(names.size()))
+    {
+      return names[object];
+    }
+    return "object " + std::to_string(object);
+  };
+  visibleStrokes = hiddenStrokes = 0;
+  int currentObject = -1;
+  bool open = false;
+  for (auto& kv : layers)
+  {
+    Layer& layer = kv.second;
+    if (layer.Object != currentObject || !open)
+    {
+      if (open)
+      {
+        canvas.EndGroup();
+      }
+      canvas.BeginGroup("object-" + std::to_string(layer.Object) + "-" + IdSafe(objectName(layer.Object)),
+        objectName(layer.Object));
+      open = true;
+      currentObject = layer.Object;
+    }
+    const std::string cls = layer.Visible ? "visible" : "hidden";
+    canvas.BeginGroup(
+      "object-" + std::to_string(layer.Object) + "-" + cls, objectName(layer.Object) + " " + cls);
+    for (const Piece& piece : layer.Pieces)
+    {
+      const bool dashed = piece.Dash[0] > 0;
+      if (piece.Varying && !dashed)
+      {
+        canvas.FillOutline(MakeOutline(piece, widthScale), piece.Color);
+        continue;
+      }
+      double mean = 0;
+      for (double w : piece.Widths)
+      {
+        mean += w;
+      }
+      mean /= piece.Widths.size();
+      const double dash[2] = { piece.Dash[0] * widthScale, piece.Dash[1] * widthScale };
+      canvas.StrokePolyline(piece.Points, mean * widthScale, piece.Color, dash, piece.Butt);
+    }
+    canvas.EndGroup();
+    (layer.Visible ? visibleStrokes : hiddenStrokes) += layer.Strokes;
+  }
+  if (open)
+  {
+    canvas.EndGroup();
+  }
+}
+}

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkLineDrawingLayers.h
+ * @brief  Private to vtkLineDrawingWriter: strokes grouped into the layers of a drawing,
+ *         and the back ends that draw them.
+ *
+ * BuildLayers() reads the image-space strokes of vtkLineStyleFilter into one layer per
+ * (object, visibility) pair, each holding pieces of constant colour; DrawLayers() walks
+ * them in order through a Canvas. The SVG back end (vtkLineDrawingSVG.cxx) and the Cairo
+ * back end for PDF, EPS and raster images (vtkLineDrawingCairo.cxx) implement Canvas.
+ * Not installed.
+ */
+#ifndef vtkLineDrawingLayers_h
+#define vtkLineDrawingLayers_h
+
+#include "vtkType.h"
+
+#include <array>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+class vtkPolyData;
+
+namespace vtkLineDrawing
+{
+struct P2
+{
+  double X, Y;
+};
+
+struct RGBA
+{
+  double R, G, B, A;
+  bool operator==(const RGBA& o) const { return R == o.R && G == o.G && B == o.B && A == o.A; }
+  bool operator!=(const RGBA& o) const { return !(*this == o); }
+};
+
+/// A constant-colour piece of a stroke; when its Widths vary it is drawn as an outline.
+struct Piece
+{
+  std::vector<P2> Points;
+  std::vector<double> Widths;
+  RGBA Color;
+  bool Varying;
+  bool Butt = false;            // flat ends instead of round ones
+  double Dash[2] = { 0.0, 0.0 }; // dash and gap, output units; 0: solid
+};
+
+struct Layer
+{
+  int Object;
+  bool Visible;
+  std::vector<Piece> Pieces;
+  vtkIdType Strokes = 0;
+};
+
+/// Layers keyed by (object, visible): hidden before visible within an object.
+using Layers = std::map<std::pair<int, int>, Layer>;
+
+/// The strokes of `input` (image coordinates; point arrays Width, Color, Saturation,
+/// Opacity, cell arrays Visible, ObjectId, LineEnd, Dash, each used when present).
+Layers BuildLayers(vtkPolyData* input);
+
+/// The outline of a variable-width polyline: one quad per segment joining the two end
+/// discs tangentially, plus a disc at every point, all wound the same way so that a
+/// non-zero fill gives their union.
+struct Outline
+{
+  std::vector<std::array<P2, 4>> Quads;
+  std::vector<std::pair<P2, double>> Discs;
+};
+Outline MakeOutline(const Piece& piece, double scale);
+
+/// A drawing back end.
+class Canvas
+{
+public:
+  virtual ~Canvas() = default;
+  virtual void BeginGroup(const std::string& id, const std::string& label) = 0;
+  virtual void EndGroup() = 0;
+  /// A polyline of constant width; dash[0] > 0 makes it dashed.
+  virtual void StrokePolyline(
+    const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2], bool butt) = 0;
+  virtual void FillOutline(const Outline& o, const RGBA& c) = 0;
+};
+
+/// Draw every layer in order, one group per object holding one group per visibility
+/// class; lengths are multiplied by widthScale. Returns the strokes drawn, visible and
+/// hidden.
+void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& objectNames,
+  double widthScale, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes);
+
+/// Back ends: write `layers` to `path` (a temporary name; the caller renames it).
+/// Return false with a reason.
+bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::string>& names,
+  int width, int height, double dpi, const double background[3], bool transparent,
+  vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error);
+bool WriteCairo(const std::string& path, int format, Layers& layers,
+  const std::vector<std::string>& names, int width, int height, double dpi,
+  const double background[3], bool transparent, vtkIdType& visibleStrokes,
+  vtkIdType& hiddenStrokes, std::string& error);
+}
+
+#endif

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The SVG back end of vtkLineDrawingWriter: Inkscape layers, one per object with a
+// "hidden" and a "visible" sub-layer; variable widths as filled outlines.
+#include "vtkLineDrawingLayers.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+namespace vtkLineDrawing
+{
+namespace
+{
+std::string Hex(const RGBA& c)
+{
+  char buf[8];
+  std::snprintf(buf, sizeof(buf), "#%02x%02x%02x", static_cast<int>(std::lround(c.R * 255)),
+    static_cast<int>(std::lround(c.G * 255)), static_cast<int>(std::lround(c.B * 255)));
+  return buf;
+}
+
+// A number with at most two decimals and no trailing zeros.
+std::string Num(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f", v);
+  std::string s(buf);
+  while (!s.empty() && s.back() == '0')
+  {
+    s.pop_back();
+  }
+  if (!s.empty() && s.back() == '.')
+  {
+    s.pop_back();
+  }
+  return s == "-0" ? "0" : s;
+}
+
+std::string XmlEscape(const std::string& in)
+{
+  std::string out;
+  for (char ch : in)
+  {
+    switch (ch)
+    {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out;
+}
+
+class SvgCanvas : public Canvas
+{
+public:
+  explicit SvgCanvas(std::ostream& os)
+    : OS(os)
+  {
+  }
+  void BeginGroup(const std::string& id, const std::string& label) override
+  {
+    this->OS << "<g inkscape:groupmode=\"layer\" id=\"" << XmlEscape(id) << "\" inkscape:label=\""
+             << XmlEscape(label) << "\">\n";
+  }
+  void EndGroup() override { this->OS << "</g>\n"; }
+  void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2],
+    bool butt) override
+  {
+    this->OS << "<path d=\"";
+    for (size_t i = 0; i < pts.size(); ++i)
+    {
+      this->OS << (i == 0 ? "M" : " L") << Num(pts[i].X) << ' ' << Num(pts[i].Y);
+    }
+    this->OS << "\" fill=\"none\" stroke=\"" << Hex(c) << "\" stroke-width=\"" << Num(width)
+             << "\" stroke-linecap=\"" << (butt ? "butt" : "round") << "\" stroke-linejoin=\"round\"";
+    if (c.A < 1.0)
+    {
+      this->OS << " stroke-opacity=\"" << Num(c.A) << "\"";
+    }
+    if (dash[0] > 0)
+    {
+      this->OS << " stroke-dasharray=\"" << Num(dash[0]) << ' ' << Num(dash[1]) << "\"";
+    }
+    this->OS << "/>\n";
+  }
+  void FillOutline(const Outline& o, const RGBA& c) override
+  {
+    this->OS << "<path d=\"";
+    for (const auto& q : o.Quads)
+    {
+      this->OS << 'M' << Num(q[0].X) << ' ' << Num(q[0].Y);
+      for (int k = 1; k < 4; ++k)
+      {
+        this->OS << " L" << Num(q[k].X) << ' ' << Num(q[k].Y);
+      }
+      this->OS << "Z ";
+    }
+    for (const auto& d : o.Discs)
+    {
+      const double x = d.first.X, y = d.first.Y, r = d.second;
+      this->OS << 'M' << Num(x + r) << ' ' << Num(y) << " A" << Num(r) << ' ' << Num(r) << " 0 1 1 "
+               << Num(x - r) << ' ' << Num(y) << " A" << Num(r) << ' ' << Num(r) << " 0 1 1 "
+               << Num(x + r) << ' ' << Num(y) << "Z ";
+    }
+    this->OS << "\" fill=\"" << Hex(c) << "\" fill-rule=\"nonzero\" stroke=\"none\"";
+    if (c.A < 1.0)
+    {
+      this->OS << " fill-opacity=\"" << Num(c.A) << "\"";
+    }
+    this->OS << "/>\n";
+  }
+
+private:
+  std::ostream& OS;
+};
+}
+
+//------------------------------------------------------------------------------
+bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::string>& names,
+  int width, int height, double dpi, const double background[3], bool transparent,
+  vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error)
+{
+  std::ofstream os(path, std::ios::out | std::ios::trunc);
+  if (!os)
+  {
+    error = std::strerror(errno);
+    return false;
+  }
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+     << "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+        "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\""
+     << Num(width / dpi) << "in\" height=\"" << Num(height / dpi) << "in\" viewBox=\"0 0 " << width
+     << ' ' << height << "\">\n";
+  if (!transparent)
+  {
+    const RGBA bg{ background[0], background[1], background[2], 1.0 };
+    os << "<rect id=\"background\" x=\"0\" y=\"0\" width=\"" << width << "\" height=\"" << height
+       << "\" fill=\"" << Hex(bg) << "\"/>\n";
+  }
+  SvgCanvas canvas(os);
+  DrawLayers(canvas, layers, names, 1.0, visibleStrokes, hiddenStrokes);
+  os << "</svg>\n";
+  os.close();
+  if (os.fail())
+  {
+    error = "write failed";
+    return false;
+  }
+  return true;
+}
+}
