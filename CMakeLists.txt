@@ -67,6 +67,7 @@ find_package(TinyGLTF REQUIRED)
 #   Filters/Core         Illustration::Core          view, object hierarchy, array names
 #   Filters/Lines        Illustration::Lines         scene surface, feature lines, paths, visibility (Embree)
 #   Filters/Stylization  Illustration::Stylization   spatial effects, line styles
+#   IO/Scene             Illustration::SceneIO       scene documents and mesh files (nlohmann-json, tinygltf)
 #   Rendering/Drawing    Illustration::Drawing       SVG/PDF/EPS (Cairo), PNG/TIFF (OpenImageIO plug-in)
 # Each has its own Testing/Cxx (vtk_add_test_cxx).
 set(ILLUSTRATION_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
@@ -75,6 +76,7 @@ set(illustration_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Lines/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Stylization/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/IO/Scene/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/Drawing/vtk.module")
 if (BUILD_TESTING)
   enable_testing()
@@ -87,6 +89,7 @@ vtk_module_scan(
     Illustration::Core
     Illustration::Lines
     Illustration::Stylization
+    Illustration::SceneIO
     Illustration::Drawing
   PROVIDES_MODULES illustration_modules
   ENABLE_TESTS "${BUILD_TESTING}")

@@ -37,6 +37,39 @@ if (ILLUSTRATION_WRAP_PYTHON)
     DEPENDS "ExampleDrawMeshCxx;ExampleDrawMeshPython")
 endif ()
 
+# One scene document, one drawing: the CLI, the C++ example and the Python example give the
+# very same SVG, for effects (foot_joints) and for styles per part (foot_emphasis).
+if (ILLUSTRATION_WRAP_PYTHON)
+  set(_foot "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply")
+  foreach (_case IN ITEMS "Effects/foot_joints" "Styles/foot_emphasis")
+    get_filename_component(_name "${_case}" NAME)
+    set(_scene "${PROJECT_SOURCE_DIR}/Examples/${_case}.json")
+    set(_split)
+    if (_case MATCHES "^Styles/")
+      set(_split --split-parts)
+    endif ()
+    add_test(NAME "SceneDocument_${_name}_cli"
+      COMMAND illustrate render "${_foot}" ${_split} --effects "${_scene}" -o "${_name}_cli.svg" --quiet
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    add_test(NAME "SceneDocument_${_name}_cxx"
+      COMMAND DrawScene ${_split} "${_foot}" "${_scene}" "${_name}_cxx.svg"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    add_test(NAME "SceneDocument_${_name}_py"
+      COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/draw_scene.py" ${_split}
+        "${_foot}" "${_scene}" "${_name}_py.svg"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties("SceneDocument_${_name}_py" PROPERTIES ENVIRONMENT "${_pyenv}")
+    add_test(NAME "SceneDocument_${_name}_same"
+      COMMAND "${CMAKE_COMMAND}" -E compare_files "${_name}_cli.svg" "${_name}_cxx.svg"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    add_test(NAME "SceneDocument_${_name}_same_py"
+      COMMAND "${CMAKE_COMMAND}" -E compare_files "${_name}_cli.svg" "${_name}_py.svg"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties("SceneDocument_${_name}_same" "SceneDocument_${_name}_same_py" PROPERTIES
+      DEPENDS "SceneDocument_${_name}_cli;SceneDocument_${_name}_cxx;SceneDocument_${_name}_py")
+  endforeach ()
+endif ()
+
 # Style morphing from Python (the wrapped vtkLineStyle::Morph), on a shared CAD part.
 if (ILLUSTRATION_WRAP_PYTHON AND EXISTS "${ILLUSTRATION_DATA_DIR}/meshes/cad_joint.ply")
   add_test(NAME ExampleStyleMorphPython

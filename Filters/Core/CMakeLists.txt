@@ -7,6 +7,7 @@ set(headers
   vtkIllustrationArrayNames.h
   vtkIllustrationFiles.h
   vtkIllustrationObjects.h
+  vtkIllustrationParameters.h
   vtkIllustrationPieces.h
   vtkIllustrationProjection.h)
 

@@ -5,6 +5,8 @@
 #include "vtkObjectFactory.h"
 
 #include <cmath>
+#include <iterator>
+#include <set>
 
 vtkStandardNewMacro(vtkIllustrationObjectHierarchy);
 
@@ -129,26 +131,34 @@ void Multiply(const double a[16], const double b[16], double c[16])
 }
 }
 
-int vtkIllustrationObjectHierarchy::SetTransform(const char* node, const double m[16])
+std::string vtkIllustrationObjectHierarchy::CheckTransform(const double m[16])
 {
-  if (!node || !*node || !m)
-  {
-    return 0;
-  }
   for (int i = 0; i < 16; ++i)
   {
     if (!std::isfinite(m[i]))
     {
-      vtkErrorMacro(<< "The transform of '" << node << "' has a non-finite element.");
-      return 0;
+      return "must have finite elements";
     }
   }
   const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
     m[2] * (m[4] * m[9] - m[5] * m[8]);
   if (!(std::fabs(det) > 0.0) || m[12] != 0.0 || m[13] != 0.0 || m[14] != 0.0 || m[15] != 1.0)
   {
-    vtkErrorMacro(<< "The transform of '" << node
-                  << "' must be affine (last row 0 0 0 1) and invertible.");
+    return "must be affine (last row 0 0 0 1) and invertible";
+  }
+  return std::string();
+}
+
+int vtkIllustrationObjectHierarchy::SetTransform(const char* node, const double m[16])
+{
+  if (!node || !*node || !m)
+  {
+    return 0;
+  }
+  const std::string why = CheckTransform(m);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< "The transform of '" << node << "' " << why << ".");
     return 0;
   }
   auto it = this->Transforms.find(node);
@@ -186,6 +196,76 @@ bool vtkIllustrationObjectHierarchy::GetTransform(const char* node, double m[16]
   }
   std::copy(it->second.begin(), it->second.end(), m);
   return true;
+}
+
+int vtkIllustrationObjectHierarchy::GetNumberOfNodes() const
+{
+  std::set<std::string> nodes;
+  for (const auto& kv : this->Parents)
+  {
+    nodes.insert(kv.first);
+    nodes.insert(kv.second);
+  }
+  for (const auto& kv : this->Transforms)
+  {
+    nodes.insert(kv.first);
+  }
+  return static_cast<int>(nodes.size());
+}
+
+const char* vtkIllustrationObjectHierarchy::GetNodeName(int i) const
+{
+  std::set<std::string> nodes;
+  for (const auto& kv : this->Parents)
+  {
+    nodes.insert(kv.first);
+    nodes.insert(kv.second);
+  }
+  for (const auto& kv : this->Transforms)
+  {
+    nodes.insert(kv.first);
+  }
+  if (i < 0 || i >= static_cast<int>(nodes.size()))
+  {
+    return nullptr;
+  }
+  auto it = nodes.begin();
+  std::advance(it, i);
+  this->NodeName = *it;
+  return this->NodeName.c_str();
+}
+
+void vtkIllustrationObjectHierarchy::DeepCopy(vtkIllustrationObjectHierarchy* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  if (this->Parents != other->Parents || this->Transforms != other->Transforms)
+  {
+    this->Parents = other->Parents;
+    this->Transforms = other->Transforms;
+    this->Modified();
+  }
+}
+
+void vtkIllustrationObjectHierarchy::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  auto self = [](vtkObject* o) { return static_cast<vtkIllustrationObjectHierarchy*>(o); };
+  table.push_back(
+    vtkIllustration::Parameter::Vector(
+      "transform", 16,
+      [self](vtkObject* o, const std::string& node, double* v) {
+        self(o)->GetTransform(node.c_str(), v);
+      },
+      [self](vtkObject* o, const std::string& node, const double* v) {
+        self(o)->SetTransform(node.c_str(), v);
+      })
+      .Also([](const double* v) { return CheckTransform(v); })
+      .StoredWhen([self](vtkObject* o, const std::string& node) {
+        double m[16];
+        return self(o)->GetTransform(node.c_str(), m);
+      }));
 }
 
 void vtkIllustrationObjectHierarchy::RemoveAllTransforms()

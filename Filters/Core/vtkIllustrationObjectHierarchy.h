@@ -23,6 +23,7 @@
 #define vtkIllustrationObjectHierarchy_h
 
 #include "vtkIllustrationCoreModule.h" // for export macro
+#include "vtkIllustrationParameters.h" // for vtkIllustration::ParameterTable
 #include "vtkObject.h"
 
 #include <array>  // for std::array
@@ -72,12 +73,30 @@ public:
   void RemoveAllNodes();
   int GetNumberOfParentLinks() const { return static_cast<int>(this->Parents.size()); }
 
+  ///@{
+  /// Every node named as a child, a parent or with a transform, in name order.
+  int GetNumberOfNodes() const;
+  const char* GetNodeName(int i) const;
+  ///@}
+
+  /// Copy the parents and transforms of another hierarchy.
+  void DeepCopy(vtkIllustrationObjectHierarchy* other);
+
+  /// An empty string when `elements` (row-major 4x4) can be a node's transform: finite,
+  /// affine (last row 0 0 0 1) and invertible; otherwise the reason.
+  static std::string CheckTransform(const double elements[16]);
+
+  /// The parameters of a node in scene documents ("objects" section; the node is its
+  /// name): transform (16 numbers, row-major; stored when the node has one).
+  VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
+
 protected:
   vtkIllustrationObjectHierarchy() = default;
   ~vtkIllustrationObjectHierarchy() override = default;
 
   std::map<std::string, std::string> Parents;
   std::map<std::string, std::array<double, 16>> Transforms;
+  mutable std::string NodeName;
 
 private:
   vtkIllustrationObjectHierarchy(const vtkIllustrationObjectHierarchy&) = delete;

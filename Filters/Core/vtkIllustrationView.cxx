@@ -173,6 +173,40 @@ std::string vtkIllustrationView::Validate() const
 }
 
 //------------------------------------------------------------------------------
+void vtkIllustrationView::GetCameraParameters(vtkIllustration::ParameterTable& table)
+{
+  using vtkIllustration::Parameter;
+  table.push_back(vtkIllustrationVectorParameter(vtkCamera, "position", 3, Position).MustGive());
+  table.push_back(vtkIllustrationVectorParameter(vtkCamera, "focal_point", 3, FocalPoint).MustGive());
+  table.push_back(vtkIllustrationVectorParameter(vtkCamera, "view_up", 3, ViewUp)
+                    .Also([](const double* v) { return vtkIllustration::NonZeroVector(v, 3); }));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkCamera, "view_angle", ViewAngle).Greater(0).AtMost(179));
+  table.push_back(vtkIllustrationBooleanParameter(vtkCamera, "parallel", ParallelProjection));
+  table.push_back(vtkIllustrationNumberParameter(vtkCamera, "parallel_scale", ParallelScale).Greater(0));
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrationView::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  table.push_back(vtkIllustration::Parameter::Vector(
+    "image_size", 2,
+    [](vtkObject* o, const std::string&, double* v) {
+      const int* s = static_cast<vtkIllustrationView*>(o)->GetImageSize();
+      v[0] = s[0];
+      v[1] = s[1];
+    },
+    [](vtkObject* o, const std::string&, const double* v) {
+      static_cast<vtkIllustrationView*>(o)->SetImageSize(static_cast<int>(v[0]), static_cast<int>(v[1]));
+    })
+                    .Whole()
+                    .AtLeast(1)
+                    .AtMost(32768)
+                    .Static());
+  table.push_back(vtkIllustrationNumberParameter(vtkIllustrationView, "dpi", DPI).AtLeast(1).AtMost(10000).Static());
+}
+
+//------------------------------------------------------------------------------
 const char* vtkIllustrationView::GetNamedViews()
 {
   return "front, back, left, right, top, bottom, iso";

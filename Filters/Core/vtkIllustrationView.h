@@ -19,6 +19,7 @@
 #define vtkIllustrationView_h
 
 #include "vtkIllustrationCoreModule.h" // for export macro
+#include "vtkIllustrationParameters.h" // for vtkIllustration::ParameterTable
 #include "vtkObject.h"
 
 #include <string> // for std::string
@@ -67,6 +68,15 @@ public:
 
   /// The same checks for a camera alone.
   static std::string ValidateCamera(vtkCamera* camera);
+
+  /// The parameters of a camera in scene documents and camera files (on a vtkCamera
+  /// target): position and focal_point (required), view_up (non-zero), view_angle in
+  /// (0, 179] (what vtkCamera accepts), parallel, parallel_scale (> 0).
+  VTK_WRAPEXCLUDE static void GetCameraParameters(vtkIllustration::ParameterTable& table);
+
+  /// The parameters of the view itself (on a vtkIllustrationView target): image_size
+  /// (1 to 32768), dpi ([1, 10000]).
+  VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
 
   /// Names accepted by SetNamedView(), comma separated.
   static const char* GetNamedViews();

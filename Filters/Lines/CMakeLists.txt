@@ -1,4 +1,5 @@
 set(classes
+  vtkConnectedPartsFilter
   vtkEmbreeOccluderLocator
   vtkFeatureLineChainer
   vtkFeatureLineExtractor

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -58,60 +59,53 @@ struct KeyHash
 };
 }
 
-//------------------------------------------------------------------------------
-int vtkFeatureLineChainer::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->GetFieldData()->PassData(input->GetFieldData());
-  if (!input->GetLines() || input->GetNumberOfLines() == 0 || !input->GetPoints())
-  {
-    return 1;
-  }
+// ---- Stage 1: weld points by exact position, split every line cell into segments.
+struct Segments
+{
+  std::vector<std::array<double, 3>> Points;
+  std::vector<Segment> Segs;
+  std::string Error;
 
-  vtkCellData* cd = input->GetCellData();
-  vtkDataArray* typeIn = cd->GetArray(vtkIllustration::EdgeTypeArray);
-  vtkDataArray* objectIn = cd->GetArray(vtkIllustration::ObjectIdArray);
-  vtkDataArray* facesIn = cd->GetArray(vtkIllustration::FaceIdsArray);
-  if (facesIn && facesIn->GetNumberOfComponents() != 2)
+  bool Read(vtkPolyData* input)
   {
-    facesIn = nullptr;
-  }
-  vtkDataArray* normalsIn = cd->GetArray(vtkIllustration::NormalsArray);
-  if (normalsIn && normalsIn->GetNumberOfComponents() != 3)
-  {
-    normalsIn = nullptr;
-  }
-  const vtkIdType cellOffset = input->GetNumberOfVerts();
-
-  // ---- Weld points by exact position, then split every line cell into segments.
-  vtkPoints* inPoints = input->GetPoints();
-  const vtkIdType numInPoints = input->GetNumberOfPoints();
-  std::vector<vtkIdType> weldId(static_cast<size_t>(numInPoints));
-  std::vector<std::array<double, 3>> points;
-  {
-    std::unordered_map<std::array<double, 3>, vtkIdType, KeyHash> weld;
-    weld.reserve(static_cast<size_t>(numInPoints));
-    for (vtkIdType i = 0; i < numInPoints; ++i)
+    vtkCellData* cd = input->GetCellData();
+    vtkDataArray* typeIn = cd->GetArray(vtkIllustration::EdgeTypeArray);
+    vtkDataArray* objectIn = cd->GetArray(vtkIllustration::ObjectIdArray);
+    vtkDataArray* facesIn = cd->GetArray(vtkIllustration::FaceIdsArray);
+    if (facesIn && facesIn->GetNumberOfComponents() != 2)
     {
-      std::array<double, 3> x;
-      inPoints->GetPoint(i, x.data());
-      for (double& v : x)
-      {
-        v = v == 0.0 ? 0.0 : v;
-      }
-      auto ins = weld.emplace(x, static_cast<vtkIdType>(points.size()));
-      if (ins.second)
-      {
-        points.push_back(x);
-      }
-      weldId[i] = ins.first->second;
+      facesIn = nullptr;
     }
-  }
-
-  std::vector<Segment> segs;
-  {
+    vtkDataArray* normalsIn = cd->GetArray(vtkIllustration::NormalsArray);
+    if (normalsIn && normalsIn->GetNumberOfComponents() != 3)
+    {
+      normalsIn = nullptr;
+    }
+    const vtkIdType cellOffset = input->GetNumberOfVerts();
+    vtkPoints* inPoints = input->GetPoints();
+    const vtkIdType numInPoints = input->GetNumberOfPoints();
+    std::vector<vtkIdType> weldId(static_cast<size_t>(numInPoints));
+    {
+      std::unordered_map<std::array<double, 3>, vtkIdType, KeyHash> weld;
+      weld.reserve(static_cast<size_t>(numInPoints));
+      for (vtkIdType i = 0; i < numInPoints; ++i)
+      {
+        std::array<double, 3> x;
+        inPoints->GetPoint(i, x.data());
+        for (double& v : x)
+        {
+          v = v == 0.0 ? 0.0 : v;
+        }
+        auto ins = weld.emplace(x, static_cast<vtkIdType>(this->Points.size()));
+        if (ins.second)
+        {
+          this->Points.push_back(x);
+        }
+        weldId[i] = ins.first->second;
+      }
+    }
     auto iter = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
     vtkIdType cell = 0;
     for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cell)
@@ -133,53 +127,70 @@ int vtkFeatureLineChainer::RequestData(
       {
         if (ids[j] < 0 || ids[j] >= numInPoints || ids[j + 1] < 0 || ids[j + 1] >= numInPoints)
         {
-          vtkErrorMacro(<< "Line cell " << cell << " refers to a point that does not exist.");
-          return 0;
+          this->Error = "Line cell " + std::to_string(cell) + " refers to a point that does not exist.";
+          return false;
         }
         s.A = weldId[ids[j]];
         s.B = weldId[ids[j + 1]];
         if (s.A != s.B)
         {
-          segs.push_back(s);
+          this->Segs.push_back(s);
         }
       }
     }
+    return true;
   }
-  const vtkIdType numSegs = static_cast<vtkIdType>(segs.size());
-  const vtkIdType numPoints = static_cast<vtkIdType>(points.size());
+};
 
-  // ---- Point-to-segment incidence.
-  std::vector<vtkIdType> start(static_cast<size_t>(numPoints) + 1, 0);
-  for (const Segment& s : segs)
+// ---- Stage 2: point-to-segment incidence, and where a path continues.
+struct Incidence
+{
+  const std::vector<Segment>& Segs;
+  bool Merge;
+  std::vector<vtkIdType> Start, Incident;
+
+  Incidence(const Segments& s, bool merge)
+    : Segs(s.Segs)
+    , Merge(merge)
   {
-    ++start[s.A + 1];
-    ++start[s.B + 1];
-  }
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    start[i + 1] += start[i];
-  }
-  std::vector<vtkIdType> incident(static_cast<size_t>(start[numPoints]));
-  {
-    std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
-    for (vtkIdType s = 0; s < numSegs; ++s)
+    const vtkIdType numPoints = static_cast<vtkIdType>(s.Points.size());
+    const vtkIdType numSegs = static_cast<vtkIdType>(s.Segs.size());
+    this->Start.assign(static_cast<size_t>(numPoints) + 1, 0);
+    for (const Segment& g : s.Segs)
     {
-      incident[fill[segs[s].A]++] = s;
-      incident[fill[segs[s].B]++] = s;
+      ++this->Start[g.A + 1];
+      ++this->Start[g.B + 1];
+    }
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      this->Start[i + 1] += this->Start[i];
+    }
+    this->Incident.resize(static_cast<size_t>(this->Start[numPoints]));
+    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
+    for (vtkIdType g = 0; g < numSegs; ++g)
+    {
+      this->Incident[fill[s.Segs[g].A]++] = g;
+      this->Incident[fill[s.Segs[g].B]++] = g;
     }
   }
-  const bool merge = this->MergeEdgeTypes;
-  auto sameClass = [&](vtkIdType s, vtkIdType t) {
-    return segs[s].Object == segs[t].Object && (merge || segs[s].Type == segs[t].Type);
-  };
-  auto other = [&](vtkIdType s, vtkIdType p) { return segs[s].A == p ? segs[s].B : segs[s].A; };
+
+  bool SameClass(vtkIdType s, vtkIdType t) const
+  {
+    return this->Segs[s].Object == this->Segs[t].Object &&
+      (this->Merge || this->Segs[s].Type == this->Segs[t].Type);
+  }
+  vtkIdType Other(vtkIdType s, vtkIdType p) const
+  {
+    return this->Segs[s].A == p ? this->Segs[s].B : this->Segs[s].A;
+  }
   // The segment that continues s through point p, or -1 where the path ends.
-  auto next = [&](vtkIdType s, vtkIdType p) -> vtkIdType {
+  vtkIdType Next(vtkIdType s, vtkIdType p) const
+  {
     vtkIdType found = -1, count = 0;
-    for (vtkIdType j = start[p]; j < start[p + 1]; ++j)
+    for (vtkIdType j = this->Start[p]; j < this->Start[p + 1]; ++j)
     {
-      const vtkIdType t = incident[j];
-      if (sameClass(s, t))
+      const vtkIdType t = this->Incident[j];
+      if (this->SameClass(s, t))
       {
         ++count;
         if (t != s)
@@ -189,125 +200,66 @@ int vtkFeatureLineChainer::RequestData(
       }
     }
     return count == 2 ? found : -1;
-  };
+  }
+};
 
-  // ---- Walk the paths.
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> outLines;
-  vtkNew<vtkIntArray> pathIdP;
-  pathIdP->SetName(vtkIllustration::PathIdArray);
-  vtkNew<vtkDoubleArray> paramP;
-  paramP->SetName(vtkIllustration::PathParameterArray);
-  vtkNew<vtkUnsignedCharArray> typeP;
-  typeP->SetName(vtkIllustration::EdgeTypeArray);
-  vtkNew<vtkIntArray> objectP;
-  objectP->SetName(vtkIllustration::ObjectIdArray);
-  vtkNew<vtkFloatArray> normalP;
-  normalP->SetName(vtkIllustration::NormalsArray);
-  normalP->SetNumberOfComponents(3);
-  vtkNew<vtkIdTypeArray> facesP;
-  facesP->SetName(vtkIllustration::SegmentFaceIdsArray);
-  facesP->SetNumberOfComponents(2);
+// ---- Stage 3: the output polylines and their arrays.
+struct PathOutput
+{
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkCellArray> Lines;
+  vtkNew<vtkIntArray> PathIdP, ObjectP, PathIdC, ObjectC;
+  vtkNew<vtkDoubleArray> ParamP, LengthC;
+  vtkNew<vtkUnsignedCharArray> TypeP, TypeC, ClosedC;
+  vtkNew<vtkFloatArray> NormalP;
+  vtkNew<vtkIdTypeArray> FacesP;
 
-  vtkNew<vtkIntArray> pathIdC;
-  pathIdC->SetName(vtkIllustration::PathIdArray);
-  vtkNew<vtkUnsignedCharArray> typeC;
-  typeC->SetName(vtkIllustration::EdgeTypeArray);
-  vtkNew<vtkIntArray> objectC;
-  objectC->SetName(vtkIllustration::ObjectIdArray);
-  vtkNew<vtkDoubleArray> lengthC;
-  lengthC->SetName(vtkIllustration::PathLengthArray);
-  vtkNew<vtkUnsignedCharArray> closedC;
-  closedC->SetName(vtkIllustration::ClosedArray);
-
-  int piece = 0, pieces = 1;
-  vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces);
-  std::vector<char> visited(static_cast<size_t>(numSegs), 0);
-  std::vector<vtkIdType> pathPts, pathSegs;
-  int pathId = 0;
-  for (vtkIdType s0 = 0; s0 < numSegs; ++s0)
+  PathOutput()
   {
-    if (visited[s0])
-    {
-      continue;
-    }
-    if (s0 % 4096 == 0)
-    {
-      this->UpdateProgress(static_cast<double>(s0) / numSegs);
-      if (this->GetAbortExecute())
-      {
-        break;
-      }
-    }
-    // Walk backwards to the start of the path (or once around a loop).
-    vtkIdType cur = s0, p = segs[s0].A;
-    bool closed = false;
-    for (;;)
-    {
-      const vtkIdType t = next(cur, p);
-      if (t < 0)
-      {
-        break;
-      }
-      if (t == s0)
-      {
-        closed = true;
-        break;
-      }
-      p = other(t, p);
-      cur = t;
-    }
-    if (closed)
-    {
-      cur = s0;
-      p = segs[s0].A;
-    }
-    // Walk forwards, collecting points and segments.
-    pathPts.assign(1, p);
-    pathSegs.clear();
-    for (;;)
-    {
-      visited[cur] = 1;
-      pathSegs.push_back(cur);
-      p = other(cur, p);
-      pathPts.push_back(p);
-      const vtkIdType t = next(cur, p);
-      if (t < 0 || visited[t])
-      {
-        break;
-      }
-      cur = t;
-    }
-    closed = pathPts.size() > 2 && pathPts.front() == pathPts.back();
-    if (pathId % pieces != piece)
-    {
-      ++pathId; // another piece's path: PathId stays that of the whole drawing
-      continue;
-    }
+    this->Points->SetDataTypeToDouble();
+    this->PathIdP->SetName(vtkIllustration::PathIdArray);
+    this->ParamP->SetName(vtkIllustration::PathParameterArray);
+    this->TypeP->SetName(vtkIllustration::EdgeTypeArray);
+    this->ObjectP->SetName(vtkIllustration::ObjectIdArray);
+    this->NormalP->SetName(vtkIllustration::NormalsArray);
+    this->NormalP->SetNumberOfComponents(3);
+    this->FacesP->SetName(vtkIllustration::SegmentFaceIdsArray);
+    this->FacesP->SetNumberOfComponents(2);
+    this->PathIdC->SetName(vtkIllustration::PathIdArray);
+    this->TypeC->SetName(vtkIllustration::EdgeTypeArray);
+    this->ObjectC->SetName(vtkIllustration::ObjectIdArray);
+    this->LengthC->SetName(vtkIllustration::PathLengthArray);
+    this->ClosedC->SetName(vtkIllustration::ClosedArray);
+  }
 
-    // Emit the polyline.
+  // One path: its points, PathParameter by arc length, the normal of each point (mean of
+  // the segments on either side) and the faces of the segment starting there.
+  void Add(int pathId, const std::vector<vtkIdType>& pathPts, const std::vector<vtkIdType>& pathSegs,
+    bool closed, const Segments& in)
+  {
+    const std::vector<Segment>& segs = in.Segs;
     const size_t n = pathPts.size();
     std::vector<vtkIdType> ids(n);
     double length = 0.0;
     for (size_t i = 0; i < n; ++i)
     {
-      const auto& x = points[pathPts[i]];
+      const auto& x = in.Points[pathPts[i]];
       if (i > 0)
       {
-        const auto& y = points[pathPts[i - 1]];
+        const auto& y = in.Points[pathPts[i - 1]];
         length += std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
           (x[2] - y[2]) * (x[2] - y[2]));
       }
-      ids[i] = outPoints->InsertNextPoint(x.data());
-      pathIdP->InsertNextValue(pathId);
-      paramP->InsertNextValue(length);
+      ids[i] = this->Points->InsertNextPoint(x.data());
+      this->PathIdP->InsertNextValue(pathId);
+      this->ParamP->InsertNextValue(length);
       const Segment& own = segs[pathSegs[i < n - 1 ? i : n - 2]];
-      typeP->InsertNextValue(own.Type);
-      objectP->InsertNextValue(own.Object);
-      // Normal: mean of the segments on either side of the point.
-      const Segment* before = i > 0 ? &segs[pathSegs[i - 1]] : (closed ? &segs[pathSegs.back()] : nullptr);
-      const Segment* after = i < n - 1 ? &segs[pathSegs[i]] : (closed ? &segs[pathSegs.front()] : nullptr);
+      this->TypeP->InsertNextValue(own.Type);
+      this->ObjectP->InsertNextValue(own.Object);
+      const Segment* before =
+        i > 0 ? &segs[pathSegs[i - 1]] : (closed ? &segs[pathSegs.back()] : nullptr);
+      const Segment* after =
+        i < n - 1 ? &segs[pathSegs[i]] : (closed ? &segs[pathSegs.front()] : nullptr);
       float nrm[3] = { 0, 0, 0 };
       for (const Segment* s : { before, after })
       {
@@ -327,40 +279,133 @@ int vtkFeatureLineChainer::RequestData(
           v /= l;
         }
       }
-      normalP->InsertNextTuple3(nrm[0], nrm[1], nrm[2]);
+      this->NormalP->InsertNextTuple3(nrm[0], nrm[1], nrm[2]);
       vtkIdType faces[2] = { -1, -1 };
       if (i < n - 1)
       {
         faces[0] = segs[pathSegs[i]].Faces[0];
         faces[1] = segs[pathSegs[i]].Faces[1];
       }
-      facesP->InsertNextTypedTuple(faces);
+      this->FacesP->InsertNextTypedTuple(faces);
     }
-    outLines->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+    this->Lines->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
     const Segment& first = segs[pathSegs.front()];
-    pathIdC->InsertNextValue(pathId);
-    typeC->InsertNextValue(first.Type);
-    objectC->InsertNextValue(first.Object);
-    lengthC->InsertNextValue(length);
-    closedC->InsertNextValue(closed ? 1 : 0);
-    ++pathId;
+    this->PathIdC->InsertNextValue(pathId);
+    this->TypeC->InsertNextValue(first.Type);
+    this->ObjectC->InsertNextValue(first.Object);
+    this->LengthC->InsertNextValue(length);
+    this->ClosedC->InsertNextValue(closed ? 1 : 0);
   }
 
-  output->SetPoints(outPoints);
-  output->SetLines(outLines);
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(pathIdP);
-  pd->AddArray(paramP);
-  pd->AddArray(typeP);
-  pd->AddArray(objectP);
-  pd->SetNormals(normalP);
-  pd->AddArray(facesP);
-  vtkCellData* ocd = output->GetCellData();
-  ocd->AddArray(pathIdC);
-  ocd->AddArray(typeC);
-  ocd->AddArray(objectC);
-  ocd->AddArray(lengthC);
-  ocd->AddArray(closedC);
+  void Fill(vtkPolyData* output)
+  {
+    output->SetPoints(this->Points);
+    output->SetLines(this->Lines);
+    vtkPointData* pd = output->GetPointData();
+    pd->AddArray(this->PathIdP);
+    pd->AddArray(this->ParamP);
+    pd->AddArray(this->TypeP);
+    pd->AddArray(this->ObjectP);
+    pd->SetNormals(this->NormalP);
+    pd->AddArray(this->FacesP);
+    vtkCellData* ocd = output->GetCellData();
+    ocd->AddArray(this->PathIdC);
+    ocd->AddArray(this->TypeC);
+    ocd->AddArray(this->ObjectC);
+    ocd->AddArray(this->LengthC);
+    ocd->AddArray(this->ClosedC);
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+int vtkFeatureLineChainer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->GetFieldData()->PassData(input->GetFieldData());
+  if (!input->GetLines() || input->GetNumberOfLines() == 0 || !input->GetPoints())
+  {
+    return 1;
+  }
+  Segments in;
+  if (!in.Read(input))
+  {
+    vtkErrorMacro(<< in.Error);
+    return 0;
+  }
+  const Incidence graph(in, this->MergeEdgeTypes);
+  const vtkIdType numSegs = static_cast<vtkIdType>(in.Segs.size());
+
+  // ---- Walk the paths, in the order of their first segment.
+  int piece = 0, pieces = 1;
+  vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces);
+  PathOutput out;
+  std::vector<char> visited(static_cast<size_t>(numSegs), 0);
+  std::vector<vtkIdType> pathPts, pathSegs;
+  int pathId = 0;
+  for (vtkIdType s0 = 0; s0 < numSegs; ++s0)
+  {
+    if (visited[s0])
+    {
+      continue;
+    }
+    if (s0 % 4096 == 0)
+    {
+      this->UpdateProgress(static_cast<double>(s0) / numSegs);
+      if (this->GetAbortExecute())
+      {
+        break;
+      }
+    }
+    // Walk backwards to the start of the path (or once around a loop).
+    vtkIdType cur = s0, p = in.Segs[s0].A;
+    bool closed = false;
+    for (;;)
+    {
+      const vtkIdType t = graph.Next(cur, p);
+      if (t < 0)
+      {
+        break;
+      }
+      if (t == s0)
+      {
+        closed = true;
+        break;
+      }
+      p = graph.Other(t, p);
+      cur = t;
+    }
+    if (closed)
+    {
+      cur = s0;
+      p = in.Segs[s0].A;
+    }
+    // Walk forwards, collecting points and segments.
+    pathPts.assign(1, p);
+    pathSegs.clear();
+    for (;;)
+    {
+      visited[cur] = 1;
+      pathSegs.push_back(cur);
+      p = graph.Other(cur, p);
+      pathPts.push_back(p);
+      const vtkIdType t = graph.Next(cur, p);
+      if (t < 0 || visited[t])
+      {
+        break;
+      }
+      cur = t;
+    }
+    closed = pathPts.size() > 2 && pathPts.front() == pathPts.back();
+    if (pathId % pieces == piece) // another piece's path keeps its PathId all the same
+    {
+      out.Add(pathId, pathPts, pathSegs, closed, in);
+    }
+    ++pathId;
+  }
+  out.Fill(output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -8,23 +8,24 @@
 
 vtkStandardNewMacro(vtkBoxEffect);
 
-int vtkBoxEffect::PrepareEffect(const PrepareContext&)
+void vtkBoxEffect::GetParameters(vtkIllustration::ParameterTable& table)
 {
-  const std::string who = this->Name ? this->Name : "box";
-  for (int k = 0; k < 3; ++k)
-  {
-    if (!(this->Bounds[2 * k + 1] > this->Bounds[2 * k]))
-    {
-      this->LastError = who + ": bounds must have min < max on every axis";
-      return 0;
-    }
-  }
-  if (this->Mode == SURFACE_DISTANCE && !(this->DistanceScale > 0))
-  {
-    this->LastError = who + ": distance scale must be positive";
-    return 0;
-  }
-  return 1;
+  this->Superclass::GetParameters(table);
+  table.push_back(vtkIllustrationVectorParameter(vtkBoxEffect, "bounds", 6, Bounds)
+                    .MustGive()
+                    .Also([](const double* b) {
+                      for (int k = 0; k < 3; ++k)
+                      {
+                        if (!(b[2 * k + 1] > b[2 * k]))
+                        {
+                          return std::string(
+                            "must be [xmin, xmax, ymin, ymax, zmin, zmax] with min < max");
+                        }
+                      }
+                      return std::string();
+                    }));
+  table.push_back(vtkIllustrationChoiceParameter(vtkBoxEffect, "mode", Mode, "ray", "surface_distance"));
+  table.push_back(vtkIllustrationNumberParameter(vtkBoxEffect, "distance_scale", DistanceScale).Greater(0));
 }
 
 double vtkBoxEffect::ComputeT(const double x[3], const double*) const

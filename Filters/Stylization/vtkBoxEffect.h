@@ -22,6 +22,10 @@ public:
   vtkTypeMacro(vtkBoxEffect, vtkIllustrativeEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  const char* GetEffectTypeName() const override { return "box"; }
+  /// Adds bounds (min < max on every axis), mode, distance_scale (> 0).
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   enum Modes
   {
     RAY = 0,
@@ -52,7 +56,6 @@ public:
 protected:
   vtkBoxEffect() = default;
   ~vtkBoxEffect() override = default;
-  int PrepareEffect(const PrepareContext& context) override;
 
   double Bounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
   int Mode = RAY;

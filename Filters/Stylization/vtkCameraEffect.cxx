@@ -4,6 +4,7 @@
 #include "vtkIllustrationView.h"
 
 #include "vtkCamera.h"
+#include "vtkIllustrationView.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 
@@ -13,9 +14,37 @@
 vtkStandardNewMacro(vtkCameraEffect);
 vtkCxxSetObjectMacro(vtkCameraEffect, EffectCamera, vtkCamera);
 
+vtkCameraEffect::vtkCameraEffect()
+{
+  this->EffectCamera = vtkCamera::New();
+}
+
 vtkCameraEffect::~vtkCameraEffect()
 {
   this->SetEffectCamera(nullptr);
+}
+
+void vtkCameraEffect::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  this->Superclass::GetParameters(table);
+  vtkIllustration::ParameterTable camera;
+  vtkIllustrationView::GetCameraParameters(camera);
+  for (vtkIllustration::Parameter p : camera)
+  {
+    // The same parameters, on this effect's camera.
+    auto get = p.Get;
+    auto set = p.Set;
+    p.Get = [get](vtkObject* o, const std::string& node, double* v) {
+      get(static_cast<vtkCameraEffect*>(o)->GetEffectCamera(), node, v);
+    };
+    p.Set = [set](vtkObject* o, const std::string& node, const double* v) {
+      set(static_cast<vtkCameraEffect*>(o)->GetEffectCamera(), node, v);
+    };
+    table.push_back(p);
+  }
+  table.push_back(vtkIllustrationNumberParameter(vtkCameraEffect, "aspect", Aspect).AtLeast(1e-6).AtMost(1e6));
+  table.push_back(vtkIllustrationNumberParameter(vtkCameraEffect, "outside", OutsideValue).AtLeast(0).AtMost(1));
+  table.push_back(vtkIllustrationBooleanParameter(vtkCameraEffect, "use_clipping_range", UseClippingRange));
 }
 
 vtkMTimeType vtkCameraEffect::GetMTime()

@@ -26,8 +26,14 @@ public:
   vtkTypeMacro(vtkCameraEffect, vtkIllustrativeEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  const char* GetEffectTypeName() const override { return "camera"; }
+  /// Adds the effect camera's position, focal_point, view_up, view_angle, parallel,
+  /// parallel_scale (vtkIllustrationView::GetCameraParameters) and aspect, outside,
+  /// use_clipping_range.
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   ///@{
-  /// The effect camera (required).
+  /// The effect camera. Default: a camera of its own.
   virtual void SetEffectCamera(vtkCamera* camera);
   vtkGetObjectMacro(EffectCamera, vtkCamera);
   ///@}
@@ -56,7 +62,7 @@ public:
   vtkMTimeType GetMTime() override;
 
 protected:
-  vtkCameraEffect() = default;
+  vtkCameraEffect();
   ~vtkCameraEffect() override;
   int PrepareEffect(const PrepareContext& context) override;
 

@@ -10,6 +10,25 @@
 
 vtkStandardNewMacro(vtkDepthCueEffect);
 
+void vtkDepthCueEffect::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  this->Superclass::GetParameters(table);
+  table.push_back(
+    vtkIllustration::Parameter::Vector(
+      "range", 2,
+      [](vtkObject* o, const std::string&, double* v) {
+        const double* r = static_cast<vtkDepthCueEffect*>(o)->GetRange();
+        v[0] = r[0];
+        v[1] = r[1];
+      },
+      [](vtkObject* o, const std::string&, const double* v) {
+        static_cast<vtkDepthCueEffect*>(o)->SetRange(v[0], v[1]);
+      })
+      .StoredWhen([](vtkObject* o, const std::string&) {
+        return static_cast<vtkDepthCueEffect*>(o)->GetUseManualRange();
+      }));
+}
+
 void vtkDepthCueEffect::SetRange(double nearDistance, double farDistance)
 {
   if (this->Range[0] != nearDistance || this->Range[1] != farDistance || !this->UseManualRange)

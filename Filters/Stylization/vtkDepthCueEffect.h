@@ -22,6 +22,10 @@ public:
   vtkTypeMacro(vtkDepthCueEffect, vtkIllustrativeEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  const char* GetEffectTypeName() const override { return "depth_cue"; }
+  /// Adds range (stored when set by hand).
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   ///@{
   /// Hand-set depth range (distances along the view direction), used when
   /// UseManualRange is on. Default: off, [0, 1].

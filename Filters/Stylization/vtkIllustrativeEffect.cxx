@@ -1,8 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrativeEffect.h"
 
+#include "vtkBoxEffect.h"
+#include "vtkCameraEffect.h"
+#include "vtkDepthCueEffect.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrativeEffectGroup.h"
+#include "vtkImplicitFunctionEffect.h"
+#include "vtkLitVolumeEffect.h"
+#include "vtkPlaneSweepEffect.h"
+#include "vtkSphereEffect.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -35,6 +43,79 @@ vtkIllustrativeEffect::~vtkIllustrativeEffect()
 {
   this->SetName(nullptr);
   this->SetTransferFunction(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkIllustrativeEffect* vtkIllustrativeEffect::NewEffect(const char* typeName)
+{
+  const std::string t = typeName ? typeName : "";
+  if (t == "group")
+  {
+    return vtkIllustrativeEffectGroup::New();
+  }
+  if (t == "plane_sweep")
+  {
+    return vtkPlaneSweepEffect::New();
+  }
+  if (t == "sphere")
+  {
+    return vtkSphereEffect::New();
+  }
+  if (t == "box")
+  {
+    return vtkBoxEffect::New();
+  }
+  if (t == "implicit")
+  {
+    return vtkImplicitFunctionEffect::New();
+  }
+  if (t == "camera")
+  {
+    return vtkCameraEffect::New();
+  }
+  if (t == "lit_volume")
+  {
+    return vtkLitVolumeEffect::New();
+  }
+  if (t == "depth_cue")
+  {
+    return vtkDepthCueEffect::New();
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrativeEffect::GetEffectTypeNames()
+{
+  return "group, plane_sweep, sphere, box, implicit, camera, lit_volume, depth_cue";
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrativeEffect::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  table.push_back(vtkIllustrationNumberParameter(vtkIllustrativeEffect, "weight", Weight).AtLeast(0));
+}
+
+//------------------------------------------------------------------------------
+std::string vtkIllustrativeEffect::CheckTransferNode(double t, double previous)
+{
+  if (!std::isfinite(t) || t < 0 || t > 1)
+  {
+    return "t must lie in [0, 1]";
+  }
+  if (!(t > previous))
+  {
+    return "t must increase from pair to pair";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkIllustrativeEffect::CheckParameters()
+{
+  vtkIllustration::ParameterTable table;
+  this->GetParameters(table);
+  return vtkIllustration::CheckParameters(table, this);
 }
 
 //------------------------------------------------------------------------------
@@ -100,6 +181,18 @@ void vtkIllustrativeEffect::RemoveAllScopeObjects()
     this->ScopeIds.clear();
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrativeEffect::GetScopeName(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->ScopeNames.size()) ? this->ScopeNames[i].c_str() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrativeEffect::GetScopeId(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->ScopeIds.size()) ? this->ScopeIds[i] : -1;
 }
 
 //------------------------------------------------------------------------------
@@ -174,6 +267,12 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
 {
   this->LastError.clear();
   const std::string who = this->Name ? std::string(this->Name) : std::string(this->GetClassName());
+  const std::string invalid = this->CheckParameters();
+  if (!invalid.empty())
+  {
+    this->LastError = who + ": " + invalid;
+    return 0;
+  }
 
   // f_P: keep the nodes of a piecewise-linear function exactly, sample anything else.
   this->Nodes.clear();

@@ -23,6 +23,7 @@
 #ifndef vtkIllustrativeEffect_h
 #define vtkIllustrativeEffect_h
 
+#include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkObject.h"
 #include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
@@ -81,7 +82,34 @@ public:
   void AddScopeObjectId(int objectId);
   void RemoveAllScopeObjects();
   int GetNumberOfScopeObjects() const;
+  int GetNumberOfScopeNames() const { return static_cast<int>(this->ScopeNames.size()); }
+  const char* GetScopeName(int i) const;
+  int GetNumberOfScopeIds() const { return static_cast<int>(this->ScopeIds.size()); }
+  int GetScopeId(int i) const;
   ///@}
+
+  /// The effect's type in scene documents: "group", "plane_sweep", "sphere", "box",
+  /// "implicit", "camera", "lit_volume" or "depth_cue".
+  virtual const char* GetEffectTypeName() const = 0;
+
+  /// A new effect of a type named as GetEffectTypeName() gives it; nullptr for an unknown
+  /// name. The caller owns the result.
+  static vtkIllustrativeEffect* NewEffect(const char* typeName);
+
+  /// The effect types, comma separated.
+  static const char* GetEffectTypeNames();
+
+  /// The effect's numeric parameters: their keys in scene documents and animation paths,
+  /// valid ranges, getters and setters (vtkIllustrationParameters.h). Subclasses append
+  /// theirs to the base class's (weight).
+  VTK_WRAPEXCLUDE virtual void GetParameters(vtkIllustration::ParameterTable& table);
+
+  /// The first parameter out of its range, as "key: reason"; empty when all are valid.
+  std::string CheckParameters();
+
+  /// An empty string when a node of f_P at `t` may follow one at `previous` (-inf for the
+  /// first): t in [0, 1], increasing; otherwise the reason.
+  static std::string CheckTransferNode(double t, double previous);
 
   /// t = f'_E at point x with surface normal n (unit or zero), in [0, 1]. Valid after
   /// Prepare(). Thread-safe.

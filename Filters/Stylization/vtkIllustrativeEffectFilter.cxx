@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <vector>
 
@@ -45,6 +46,78 @@ std::pair<double, double> DefaultRange(const std::string& name)
   }
   return { 0.0, 1.0 };
 }
+}
+
+namespace
+{
+// The influence of the hierarchy on each attribute at each point, in [0, 1] (0 where no
+// effect drives it).
+struct EvaluateInfluence
+{
+  vtkPoints* Points;
+  vtkDataArray* Objects;
+  vtkDataArray* Normals;
+  vtkIllustrativeEffect* Effect;
+  const std::vector<std::string>& Names;
+  std::vector<double> Influence; // point-major: Names.size() values per point
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    const size_t numAttributes = this->Names.size();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double x[3], nrm[3] = { 0, 0, 0 };
+      this->Points->GetPoint(i, x);
+      if (this->Normals)
+      {
+        this->Normals->GetTuple(i, nrm);
+      }
+      const int object = this->Objects ? static_cast<int>(this->Objects->GetComponent(i, 0)) : 0;
+      for (size_t a = 0; a < numAttributes; ++a)
+      {
+        double v = 0.0;
+        if (this->Effect && this->Effect->Evaluate(this->Names[a], object, x, nrm, v))
+        {
+          this->Influence[i * numAttributes + a] =
+            std::min(1.0, std::max(0.0, std::isfinite(v) ? v : 0.0));
+        }
+      }
+    }
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkFloatArray> vtkIllustrativeEffectFilter::MapInfluence(const std::string& name,
+  const std::vector<double>& influence, size_t a, size_t numAttributes, vtkIdType n)
+{
+  // value = base + (maximum - base) * influence; Color through the transfer function.
+  const double base = this->GetAttributeBase(name.c_str());
+  const double maximum = this->GetAttributeMaximum(name.c_str());
+  const bool isColor = name == vtkIllustration::ColorArray;
+  auto values = vtkSmartPointer<vtkFloatArray>::New();
+  values->SetName(name.c_str());
+  values->SetNumberOfComponents(isColor ? 3 : 1);
+  values->SetNumberOfTuples(n);
+  float* out = values->GetPointer(0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double f = influence[i * numAttributes + a];
+    if (isColor)
+    {
+      double rgb[3];
+      this->ColorTransferFunction->GetColor(f, rgb);
+      for (int k = 0; k < 3; ++k)
+      {
+        out[3 * i + k] = static_cast<float>(rgb[k]);
+      }
+    }
+    else
+    {
+      out[i] = static_cast<float>(base + (maximum - base) * f);
+    }
+  }
+  return values;
 }
 
 //------------------------------------------------------------------------------
@@ -89,6 +162,38 @@ double vtkIllustrativeEffectFilter::GetAttributeMaximum(const char* name) const
 {
   auto it = this->Ranges.find(name ? name : "");
   return it != this->Ranges.end() ? it->second.second : DefaultRange(name ? name : "").second;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrativeEffectFilter::GetAttributeRangeName(int i) const
+{
+  if (i < 0 || i >= static_cast<int>(this->Ranges.size()))
+  {
+    return nullptr;
+  }
+  auto it = this->Ranges.begin();
+  std::advance(it, i);
+  return it->first.c_str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkIllustrativeEffectFilter::CheckAttributeRange(
+  const char* name, double base, double maximum)
+{
+  for (double v : { base, maximum })
+  {
+    if (!std::isfinite(v) || v < 0)
+    {
+      return "the range must be finite and not negative";
+    }
+  }
+  const std::string n = name ? name : "";
+  if ((n == vtkIllustration::SaturationArray || n == vtkIllustration::OpacityArray) &&
+    (base > 1 || maximum > 1))
+  {
+    return "Saturation and Opacity lie in [0, 1]";
+  }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------
@@ -159,6 +264,12 @@ int vtkIllustrativeEffectFilter::RequestData(
   }
   for (const auto& kv : this->Ranges)
   {
+    const std::string why = CheckAttributeRange(kv.first.c_str(), kv.second.first, kv.second.second);
+    if (!why.empty())
+    {
+      vtkErrorMacro(<< "Attribute " << kv.first << ": " << why << ".");
+      return 0;
+    }
     attributes.insert(kv.first);
   }
   if (attributes.count(vtkIllustration::ColorArray) && !this->ColorTransferFunction)
@@ -177,35 +288,13 @@ int vtkIllustrativeEffectFilter::RequestData(
   {
     normals = nullptr;
   }
-  vtkPoints* points = input->GetPoints();
-  const bool parallel = !this->Effect || this->Effect->IsThreadSafe();
 
   // One pass over the points evaluates every attribute: position, normal and object
   // are read once per point.
   const std::vector<std::string> names(attributes.begin(), attributes.end());
-  const size_t numAttributes = names.size();
-  std::vector<double> influence(static_cast<size_t>(n) * numAttributes, 0.0);
-  auto evaluate = [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      double x[3], nrm[3] = { 0, 0, 0 };
-      points->GetPoint(i, x);
-      if (normals)
-      {
-        normals->GetTuple(i, nrm);
-      }
-      const int object = objects ? static_cast<int>(objects->GetComponent(i, 0)) : 0;
-      for (size_t a = 0; a < numAttributes; ++a)
-      {
-        double v = 0.0;
-        if (this->Effect && this->Effect->Evaluate(names[a], object, x, nrm, v))
-        {
-          influence[i * numAttributes + a] = std::min(1.0, std::max(0.0, std::isfinite(v) ? v : 0.0));
-        }
-      }
-    }
-  };
-  if (parallel)
+  EvaluateInfluence evaluate{ input->GetPoints(), objects, normals, this->Effect, names,
+    std::vector<double>(static_cast<size_t>(n) * names.size(), 0.0) };
+  if (!this->Effect || this->Effect->IsThreadSafe())
   {
     vtkSMPTools::For(0, n, evaluate);
   }
@@ -214,35 +303,9 @@ int vtkIllustrativeEffectFilter::RequestData(
     evaluate(0, n);
   }
   this->UpdateProgress(0.8);
-  for (size_t a = 0; a < numAttributes; ++a)
+  for (size_t a = 0; a < names.size(); ++a)
   {
-    const std::string& name = names[a];
-    const double base = this->GetAttributeBase(name.c_str());
-    const double maximum = this->GetAttributeMaximum(name.c_str());
-    const bool isColor = name == vtkIllustration::ColorArray;
-    vtkNew<vtkFloatArray> values;
-    values->SetName(name.c_str());
-    values->SetNumberOfComponents(isColor ? 3 : 1);
-    values->SetNumberOfTuples(n);
-    float* out = values->GetPointer(0);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const double f = influence[i * numAttributes + a];
-      if (isColor)
-      {
-        double rgb[3];
-        this->ColorTransferFunction->GetColor(f, rgb);
-        for (int k = 0; k < 3; ++k)
-        {
-          out[3 * i + k] = static_cast<float>(rgb[k]);
-        }
-      }
-      else
-      {
-        out[i] = static_cast<float>(base + (maximum - base) * f);
-      }
-    }
-    output->GetPointData()->AddArray(values);
+    output->GetPointData()->AddArray(this->MapInfluence(names[a], evaluate.Influence, a, names.size(), n));
   }
   this->UpdateProgress(1.0);
   return 1;

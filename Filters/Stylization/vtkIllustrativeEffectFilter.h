@@ -29,11 +29,15 @@
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
 #include <map>    // for std::map
+#include <vector> // for std::vector
 #include <string> // for std::string
 #include <utility> // for std::pair
 
 class vtkColorTransferFunction;
+class vtkFloatArray;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 class vtkIllustrativeEffect;
@@ -63,7 +67,14 @@ public:
   double GetAttributeBase(const char* name) const;
   double GetAttributeMaximum(const char* name) const;
   void RemoveAllAttributeRanges();
+  /// The attributes given a range, in name order.
+  int GetNumberOfAttributeRanges() const { return static_cast<int>(this->Ranges.size()); }
+  const char* GetAttributeRangeName(int i) const;
   ///@}
+
+  /// An empty string when `base` and `maximum` can be the range of attribute `name`:
+  /// finite and not negative; at most 1 for Saturation and Opacity.
+  static std::string CheckAttributeRange(const char* name, double base, double maximum);
 
   ///@{
   /// Colours for the "Color" attribute: influence in [0, 1] to RGB. Default: none.
@@ -104,6 +115,10 @@ protected:
   std::map<std::string, std::pair<double, double>> Ranges;
 
 private:
+  // One output array from the influences on attribute `a` of `numAttributes`.
+  vtkSmartPointer<vtkFloatArray> MapInfluence(const std::string& name,
+    const std::vector<double>& influence, size_t a, size_t numAttributes, vtkIdType n);
+
   vtkIllustrativeEffectFilter(const vtkIllustrativeEffectFilter&) = delete;
   void operator=(const vtkIllustrativeEffectFilter&) = delete;
 };

@@ -34,6 +34,14 @@ const char* vtkIllustrativeEffectGroup::GetBlendFunctionName(int blend)
 }
 
 //------------------------------------------------------------------------------
+void vtkIllustrativeEffectGroup::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  this->Superclass::GetParameters(table);
+  table.push_back(vtkIllustrationChoiceParameter(vtkIllustrativeEffectGroup, "blend", BlendFunction,
+    "max", "min", "sum", "multiply", "average", "weighted_average", "replace"));
+}
+
+//------------------------------------------------------------------------------
 int vtkIllustrativeEffectGroup::AddEffect(vtkIllustrativeEffect* effect)
 {
   if (!effect)

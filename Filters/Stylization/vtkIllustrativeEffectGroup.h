@@ -72,6 +72,10 @@ public:
   /// The deepest hierarchy Prepare() accepts: 256 levels.
   static int GetMaximumDepth() { return 256; }
 
+  const char* GetEffectTypeName() const override { return "group"; }
+  /// Adds blend.
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   /// Groups compute no t of their own: 0.
   double ComputeT(const double x[3], const double n[3]) const override;
 

@@ -25,17 +25,19 @@ vtkMTimeType vtkImplicitFunctionEffect::GetMTime()
   return t;
 }
 
+void vtkImplicitFunctionEffect::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  this->Superclass::GetParameters(table);
+  table.push_back(vtkIllustrationNumberParameter(vtkImplicitFunctionEffect, "offset", Offset));
+  table.push_back(vtkIllustrationNumberParameter(vtkImplicitFunctionEffect, "distance_scale", DistanceScale)
+                    .Also([](const double* v) { return vtkIllustration::NonZeroVector(v, 1); }));
+}
+
 int vtkImplicitFunctionEffect::PrepareEffect(const PrepareContext&)
 {
-  const std::string who = this->Name ? this->Name : "implicit";
   if (!this->Function)
   {
-    this->LastError = who + ": no implicit function";
-    return 0;
-  }
-  if (this->DistanceScale == 0 || !std::isfinite(this->DistanceScale))
-  {
-    this->LastError = who + ": distance scale must be non-zero";
+    this->LastError = std::string(this->Name ? this->Name : "implicit") + ": no implicit function";
     return 0;
   }
   return 1;

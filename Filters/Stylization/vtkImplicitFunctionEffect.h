@@ -23,6 +23,10 @@ public:
   vtkTypeMacro(vtkImplicitFunctionEffect, vtkIllustrativeEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  const char* GetEffectTypeName() const override { return "implicit"; }
+  /// Adds offset, distance_scale (non-zero).
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   ///@{
   /// The implicit function (required).
   virtual void SetFunction(vtkImplicitFunction* f);

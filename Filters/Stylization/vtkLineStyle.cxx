@@ -22,6 +22,32 @@ double Wrap01(double s)
 }
 
 //------------------------------------------------------------------------------
+void vtkLineStyle::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  using C = vtkLineStyle;
+  table.push_back(vtkIllustrationChoiceParameter(C, "interpolation", Interpolation, "polyline",
+    "bspline", "chordal_spline"));
+  table.push_back(vtkIllustrationChoiceParameter(C, "mapping", Mapping, "stretch", "repeat"));
+  table.push_back(vtkIllustrationNumberParameter(C, "period", Period).AtLeast(1e-3).AtMost(1e6));
+  table.push_back(vtkIllustrationNumberParameter(C, "amplitude", Amplitude));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "strokes", NumberOfStrokes).AtLeast(1).AtMost(16).Whole().Static());
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "stroke_spacing", StrokeSpacing).AtLeast(0).AtMost(1000));
+  table.push_back(vtkIllustrationNumberParameter(C, "stroke_phase", StrokePhase));
+  table.push_back(vtkIllustrationNumberParameter(C, "tool_angle", ToolAngle));
+  table.push_back(vtkIllustrationNumberParameter(C, "calligraphy", Calligraphy).AtLeast(0).AtMost(1));
+  table.push_back(vtkIllustrationChoiceParameter(C, "line_end", LineEnd, "butt", "round", "tapered",
+    "overshoot"));
+  table.push_back(vtkIllustrationNumberParameter(C, "taper_length", TaperLength).AtLeast(0).AtMost(1e6));
+  table.push_back(vtkIllustrationNumberParameter(C, "overshoot", Overshoot).AtLeast(0).AtMost(1e6));
+  table.push_back(vtkIllustrationVectorParameter(C, "dash", 2, Dash).AtLeast(0));
+  table.push_back(vtkIllustrationNumberParameter(C, "width", Width).AtLeast(0).AtMost(1000));
+  table.push_back(vtkIllustrationVectorParameter(C, "color", 3, Color).AtLeast(0).AtMost(1));
+  table.push_back(vtkIllustrationNumberParameter(C, "randomness", Randomness).AtLeast(0).AtMost(1e6));
+}
+
+//------------------------------------------------------------------------------
 void vtkLineStyle::AddControlVertex(double s, double v)
 {
   s = std::min(1.0, std::max(0.0, s));

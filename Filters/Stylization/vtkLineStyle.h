@@ -33,6 +33,7 @@
 #ifndef vtkLineStyle_h
 #define vtkLineStyle_h
 
+#include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkObject.h"
 #include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
@@ -80,6 +81,12 @@ public:
 
   /// Copy every parameter of another style.
   void DeepCopy(vtkLineStyle* other);
+
+  /// The style's parameters in scene documents (all but the control vertices):
+  /// interpolation, mapping, period, amplitude, strokes, stroke_spacing, stroke_phase,
+  /// tool_angle, calligraphy, line_end, taper_length, overshoot, dash, width, color,
+  /// randomness, with the ranges their setters accept.
+  VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
 
   ///@{
   /// Control vertices (s in [0, 1], v in output units). Kept sorted by s.

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <set>
 #include <vector>
@@ -787,6 +788,114 @@ void vtkLineStyleFilter::SetObjectMorph(const char* object, vtkLineStyle* target
     this->Objects[object].MorphWeight = std::min(1.0, std::max(0.0, weight));
     this->Modified();
   }
+}
+
+void vtkLineStyleFilter::SetObjectMorphWeight(const char* object, double weight)
+{
+  if (object)
+  {
+    this->Objects[object].MorphWeight = std::min(1.0, std::max(0.0, weight));
+    this->Modified();
+  }
+}
+
+const char* vtkLineStyleFilter::GetObjectSettingsName(int i) const
+{
+  if (i < 0 || i >= static_cast<int>(this->Objects.size()))
+  {
+    return nullptr;
+  }
+  auto it = this->Objects.begin();
+  std::advance(it, i);
+  return it->first.c_str();
+}
+
+vtkLineStyle* vtkLineStyleFilter::GetObjectStyle(const char* object) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  return it == this->Objects.end() ? nullptr : it->second.Style.Get();
+}
+
+double vtkLineStyleFilter::GetObjectWidth(const char* object) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  return it == this->Objects.end() ? -1.0 : it->second.Width;
+}
+
+double vtkLineStyleFilter::GetObjectSaturation(const char* object) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  return it == this->Objects.end() ? -1.0 : it->second.Saturation;
+}
+
+double vtkLineStyleFilter::GetObjectRandomness(const char* object) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  return it == this->Objects.end() ? -1.0 : it->second.Randomness;
+}
+
+vtkLineStyle* vtkLineStyleFilter::GetObjectMorphTarget(const char* object) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  return it == this->Objects.end() ? nullptr : it->second.MorphTarget.Get();
+}
+
+double vtkLineStyleFilter::GetObjectMorphWeight(const char* object) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  return it == this->Objects.end() ? -1.0 : it->second.MorphWeight;
+}
+
+void vtkLineStyleFilter::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  table.push_back(vtkIllustrationChoiceParameter(
+    vtkLineStyleFilter, "hidden", HiddenLineMode, "omit", "dashed", "faint"));
+  table.push_back(vtkIllustrationNumberParameter(vtkLineStyleFilter, "line_width", LineWidth)
+                    .AtLeast(0)
+                    .AtMost(1000));
+  table.push_back(vtkIllustrationVectorParameter(vtkLineStyleFilter, "line_color", 3, LineColor)
+                    .AtLeast(0)
+                    .AtMost(1));
+  table.push_back(vtkIllustrationNumberParameter(vtkLineStyleFilter, "sample_spacing", SampleSpacing)
+                    .AtLeast(0.1)
+                    .AtMost(100)
+                    .Static());
+}
+
+void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& table)
+{
+  using vtkIllustration::Parameter;
+  auto filter = [](vtkObject* o) { return static_cast<vtkLineStyleFilter*>(o); };
+  auto setting = [filter](const char* key, double (vtkLineStyleFilter::*get)(const char*) const,
+                   void (vtkLineStyleFilter::*set)(const char*, double)) {
+    return Parameter::Number(
+      key,
+      [filter, get](vtkObject* o, const std::string& node, double* v) {
+        *v = (filter(o)->*get)(node.c_str());
+      },
+      [filter, set](vtkObject* o, const std::string& node, const double* v) {
+        (filter(o)->*set)(node.c_str(), *v);
+      })
+      .StoredWhen([filter, get](vtkObject* o, const std::string& node) {
+        return (filter(o)->*get)(node.c_str()) >= 0;
+      });
+  };
+  table.push_back(setting("width", &vtkLineStyleFilter::GetObjectWidth, &vtkLineStyleFilter::SetObjectWidth).AtLeast(0));
+  table.push_back(setting("saturation", &vtkLineStyleFilter::GetObjectSaturation,
+    &vtkLineStyleFilter::SetObjectSaturation)
+                    .AtLeast(0)
+                    .AtMost(1));
+  table.push_back(setting("randomness", &vtkLineStyleFilter::GetObjectRandomness,
+    &vtkLineStyleFilter::SetObjectRandomness)
+                    .AtLeast(0));
+  Parameter weight = setting("morph_weight", &vtkLineStyleFilter::GetObjectMorphWeight,
+    &vtkLineStyleFilter::SetObjectMorphWeight)
+                       .AtLeast(0)
+                       .AtMost(1);
+  weight.IsSet = [filter](vtkObject* o, const std::string& node) {
+    return filter(o)->GetObjectMorphTarget(node.c_str()) != nullptr;
+  };
+  table.push_back(weight);
 }
 
 void vtkLineStyleFilter::RemoveAllObjectSettings()

@@ -47,6 +47,7 @@
 #ifndef vtkLineStyleFilter_h
 #define vtkLineStyleFilter_h
 
+#include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkLineStyle.h"         // for vtkSmartPointer<vtkLineStyle>
 #include "vtkPolyDataAlgorithm.h"
@@ -111,8 +112,32 @@ public:
   /// Style morphing: draw the object in its style morphed towards `target` by `weight`
   /// in [0, 1] (vtkLineStyle::Morph; both styles must share their interpolation).
   void SetObjectMorph(const char* object, vtkLineStyle* target, double weight);
+  /// The morph weight alone (the object keeps its morph target).
+  void SetObjectMorphWeight(const char* object, double weight);
   void RemoveAllObjectSettings();
   ///@}
+
+  ///@{
+  /// The objects that have settings, and their own settings (not inherited): null or -1
+  /// where an object has none.
+  int GetNumberOfObjectSettings() const { return static_cast<int>(this->Objects.size()); }
+  const char* GetObjectSettingsName(int i) const;
+  vtkLineStyle* GetObjectStyle(const char* object) const;
+  double GetObjectWidth(const char* object) const;
+  double GetObjectSaturation(const char* object) const;
+  double GetObjectRandomness(const char* object) const;
+  vtkLineStyle* GetObjectMorphTarget(const char* object) const;
+  double GetObjectMorphWeight(const char* object) const;
+  ///@}
+
+  /// The filter's own parameters in scene documents ("strokes" section): hidden
+  /// (omit, dashed, faint), line_width, line_color, sample_spacing.
+  VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
+
+  /// The per-object settings in scene documents ("objects" section; the node is the
+  /// object's name): width (>= 0), saturation ([0, 1]), randomness (>= 0), morph_weight
+  /// ([0, 1]); each stored when the object has it.
+  VTK_WRAPEXCLUDE static void GetObjectParameters(vtkIllustration::ParameterTable& table);
 
   ///@{
   /// The object hierarchy through which settings are inherited. Default: none (every

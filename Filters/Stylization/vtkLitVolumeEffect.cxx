@@ -11,9 +11,42 @@
 vtkStandardNewMacro(vtkLitVolumeEffect);
 vtkCxxSetObjectMacro(vtkLitVolumeEffect, Light, vtkLight);
 
+vtkLitVolumeEffect::vtkLitVolumeEffect()
+{
+  this->Light = vtkLight::New();
+}
+
 vtkLitVolumeEffect::~vtkLitVolumeEffect()
 {
   this->SetLight(nullptr);
+}
+
+void vtkLitVolumeEffect::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  this->Superclass::GetParameters(table);
+  auto light = [](vtkObject* o) { return static_cast<vtkLitVolumeEffect*>(o)->GetLight(); };
+  auto vec = [light](const char* key, double* (vtkLight::*get)(), void (vtkLight::*set)(const double*)) {
+    return vtkIllustration::Parameter::Vector(
+      key, 3,
+      [light, get](vtkObject* o, const std::string&, double* v) {
+        const double* x = (light(o)->*get)();
+        std::copy(x, x + 3, v);
+      },
+      [light, set](vtkObject* o, const std::string&, const double* v) { (light(o)->*set)(v); });
+  };
+  table.push_back(vec("light.position", &vtkLight::GetPosition, &vtkLight::SetPosition).MustGive());
+  table.push_back(vec("light.focal_point", &vtkLight::GetFocalPoint, &vtkLight::SetFocalPoint));
+  table.push_back(vtkIllustration::Parameter::Boolean(
+    "light.positional",
+    [light](vtkObject* o, const std::string&, double* v) { *v = light(o)->GetPositional(); },
+    [light](vtkObject* o, const std::string&, const double* v) { light(o)->SetPositional(*v != 0); }));
+  table.push_back(vtkIllustration::Parameter::Number(
+    "light.cone_angle",
+    [light](vtkObject* o, const std::string&, double* v) { *v = light(o)->GetConeAngle(); },
+    [light](vtkObject* o, const std::string&, const double* v) { light(o)->SetConeAngle(*v); })
+                    .Greater(0)
+                    .AtMost(180));
+  table.push_back(vtkIllustrationChoiceParameter(vtkLitVolumeEffect, "mode", Mode, "lambert", "angle"));
 }
 
 vtkMTimeType vtkLitVolumeEffect::GetMTime()

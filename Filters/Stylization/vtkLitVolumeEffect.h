@@ -26,6 +26,11 @@ public:
   vtkTypeMacro(vtkLitVolumeEffect, vtkIllustrativeEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  const char* GetEffectTypeName() const override { return "lit_volume"; }
+  /// Adds light.position, light.focal_point, light.positional, light.cone_angle (the
+  /// light's) and mode.
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   enum Modes
   {
     LAMBERT = 0,
@@ -48,7 +53,7 @@ public:
   vtkMTimeType GetMTime() override;
 
 protected:
-  vtkLitVolumeEffect() = default;
+  vtkLitVolumeEffect();
   ~vtkLitVolumeEffect() override;
   int PrepareEffect(const PrepareContext& context) override;
 

@@ -18,15 +18,32 @@ void vtkPlaneSweepEffect::SetSegment(double start, double end)
   }
 }
 
+void vtkPlaneSweepEffect::GetParameters(vtkIllustration::ParameterTable& table)
+{
+  this->Superclass::GetParameters(table);
+  table.push_back(vtkIllustrationVectorParameter(vtkPlaneSweepEffect, "origin", 3, Origin));
+  table.push_back(vtkIllustrationVectorParameter(vtkPlaneSweepEffect, "direction", 3, Direction)
+                    .Also([](const double* v) { return vtkIllustration::NonZeroVector(v, 3); }));
+  table.push_back(
+    vtkIllustration::Parameter::Vector(
+      "segment", 2,
+      [](vtkObject* o, const std::string&, double* v) {
+        const double* s = static_cast<vtkPlaneSweepEffect*>(o)->GetSegment();
+        v[0] = s[0];
+        v[1] = s[1];
+      },
+      [](vtkObject* o, const std::string&, const double* v) {
+        static_cast<vtkPlaneSweepEffect*>(o)->SetSegment(v[0], v[1]);
+      })
+      .StoredWhen([](vtkObject* o, const std::string&) {
+        return static_cast<vtkPlaneSweepEffect*>(o)->GetUseManualSegment();
+      }));
+}
+
 int vtkPlaneSweepEffect::PrepareEffect(const PrepareContext& context)
 {
   const double* d = this->Direction;
   const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  if (!(l > 0) || !std::isfinite(l))
-  {
-    this->LastError = std::string(this->Name ? this->Name : "plane_sweep") + ": direction must be a non-zero vector";
-    return 0;
-  }
   for (int k = 0; k < 3; ++k)
   {
     this->Unit[k] = d[k] / l;

@@ -22,6 +22,10 @@ public:
   vtkTypeMacro(vtkPlaneSweepEffect, vtkIllustrativeEffect);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  const char* GetEffectTypeName() const override { return "plane_sweep"; }
+  /// Adds origin, direction (non-zero), segment (stored when set by hand).
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   ///@{
   /// The effect ray. Default: origin (0,0,0), direction (0,0,1). The direction must
   /// not be zero; it is normalised.

@@ -7,14 +7,11 @@
 
 vtkStandardNewMacro(vtkSphereEffect);
 
-int vtkSphereEffect::PrepareEffect(const PrepareContext&)
+void vtkSphereEffect::GetParameters(vtkIllustration::ParameterTable& table)
 {
-  if (!(this->Radius > 0) || !std::isfinite(this->Radius))
-  {
-    this->LastError = std::string(this->Name ? this->Name : "sphere") + ": radius must be positive";
-    return 0;
-  }
-  return 1;
+  this->Superclass::GetParameters(table);
+  table.push_back(vtkIllustrationVectorParameter(vtkSphereEffect, "center", 3, Center));
+  table.push_back(vtkIllustrationNumberParameter(vtkSphereEffect, "radius", Radius).Greater(0).MustGive());
 }
 
 double vtkSphereEffect::ComputeT(const double x[3], const double*) const

@@ -26,6 +26,10 @@ public:
   vtkGetVector3Macro(Center, double);
   ///@}
 
+  const char* GetEffectTypeName() const override { return "sphere"; }
+  /// Adds center, radius.
+  VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
+
   ///@{
   /// Radius. Default: 1. Range: > 0 (checked at Prepare()).
   vtkSetMacro(Radius, double);
@@ -37,7 +41,6 @@ public:
 protected:
   vtkSphereEffect() = default;
   ~vtkSphereEffect() override = default;
-  int PrepareEffect(const PrepareContext& context) override;
 
   double Center[3] = { 0, 0, 0 };
   double Radius = 1.0;

@@ -4,6 +4,8 @@
 - vtkIllustrationLines: vtkFeatureLineExtractor, vtkFeatureLineChainer, vtkLineVisibilityFilter
 - vtkIllustrationStylization: the effects (vtkSphereEffect, ...), vtkIllustrativeEffectGroup,
   vtkIllustrativeEffectFilter, vtkLineStyle, vtkLineStyleFilter
+- vtkIllustrationSceneIO: vtkIllustrationSceneReader, vtkIllustrationSceneWriter,
+  vtkIllustrationMeshReader
 - vtkIllustrationDrawing: vtkLineDrawingWriter
 
 Every class is also importable from the package itself:
@@ -17,15 +19,17 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 import vtkmodules.vtkRenderingCore  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 
-from . import vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization, vtkIllustrationDrawing  # noqa: F401
+from . import (vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization,  # noqa: F401
+               vtkIllustrationSceneIO, vtkIllustrationDrawing)
 from .vtkIllustrationCore import *  # noqa: F401,F403
 from .vtkIllustrationLines import *  # noqa: F401,F403
 from .vtkIllustrationStylization import *  # noqa: F401,F403
+from .vtkIllustrationSceneIO import *  # noqa: F401,F403
 from .vtkIllustrationDrawing import *  # noqa: F401,F403
 
 __all__ = sorted(
     name
     for module in (vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization,
-                   vtkIllustrationDrawing)
+                   vtkIllustrationSceneIO, vtkIllustrationDrawing)
     for name in dir(module)
     if name.startswith("vtk"))

@@ -1,19 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "IllustrateScene.h"
-#include "IllustrateEffects.h"
+#include "vtkIllustrationMeshReader.h"
 
 #include "vtkIllustrationObjects.h"
 
-#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
-#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkGLTFReader.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
+#include "vtkObjectFactory.h"
 #include "vtkPLYReader.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -21,28 +22,47 @@
 #include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataReader.h"
 
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
-#include <array>
-#include <functional>
-#include <map>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
-#include <iterator>
+#include <map>
 #include <sstream>
-#include <vector>
-#include <set>
 #include <sys/stat.h>
+#include <vector>
 
-namespace illustrate
-{
+vtkStandardNewMacro(vtkIllustrationMeshReader);
+
 namespace
 {
+// Keeps the first error or warning message an algorithm reports (its last line).
+class MessageCatcher : public vtkCommand
+{
+public:
+  static MessageCatcher* New() { return new MessageCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (this->Message.empty() && data)
+    {
+      std::string text = static_cast<const char*>(data);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      const size_t nl = text.find_last_of('\n');
+      if (nl != std::string::npos)
+      {
+        text = text.substr(nl + 1);
+      }
+      this->Message = text.size() > 200 ? text.substr(0, 200) + "..." : text;
+    }
+  }
+  std::string Message;
+};
+
 std::string Lower(std::string s)
 {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -382,9 +402,7 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
   }
   return std::string();
 }
-}
 
-//------------------------------------------------------------------------------
 bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triangles, std::string& error)
 {
   struct stat st;
@@ -559,333 +577,105 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   }
   return true;
 }
-
-//------------------------------------------------------------------------------
-void SplitParts(vtkMultiBlockDataSet* scene)
-{
-  vtkNew<vtkMultiBlockDataSet> result;
-  for (unsigned int b = 0; b < scene->GetNumberOfBlocks(); ++b)
-  {
-    auto* pd = vtkPolyData::SafeDownCast(scene->GetBlock(b));
-    const std::string name = scene->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
-    auto keep = [&](vtkPolyData* part, const std::string& partName) {
-      const unsigned int k = result->GetNumberOfBlocks();
-      result->SetBlock(k, part);
-      result->GetMetaData(k)->Set(vtkCompositeDataSet::NAME(), partName.c_str());
-    };
-    if (!pd || pd->GetNumberOfPolys() == 0)
-    {
-      keep(pd, name);
-      continue;
-    }
-    // Union-find over point positions (bit-identical positions are one point).
-    const vtkIdType np = pd->GetNumberOfPoints();
-    std::vector<vtkIdType> parent(static_cast<size_t>(np));
-    std::map<std::array<double, 3>, vtkIdType> firstAt;
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      std::array<double, 3> x;
-      pd->GetPoint(i, x.data());
-      parent[i] = firstAt.emplace(x, i).first->second;
-    }
-    std::function<vtkIdType(vtkIdType)> find = [&](vtkIdType i) {
-      while (parent[i] != i)
-      {
-        parent[i] = parent[parent[i]];
-        i = parent[i];
-      }
-      return i;
-    };
-    vtkCellArray* polys = pd->GetPolys();
-    vtkIdType n;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-    {
-      for (vtkIdType k = 1; k < n; ++k)
-      {
-        const vtkIdType a = find(ids[0]), c = find(ids[k]);
-        if (a != c)
-        {
-          parent[std::max(a, c)] = std::min(a, c);
-        }
-      }
-    }
-    std::map<vtkIdType, int> partOf; // root -> part number, in order of first polygon
-    std::vector<int> cellPart;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-    {
-      const vtkIdType root = find(ids[0]);
-      auto it = partOf.emplace(root, static_cast<int>(partOf.size())).first;
-      cellPart.push_back(it->second);
-    }
-    if (partOf.size() < 2)
-    {
-      keep(pd, name);
-      continue;
-    }
-    std::vector<vtkSmartPointer<vtkPolyData>> parts(partOf.size());
-    std::vector<std::map<vtkIdType, vtkIdType>> remap(partOf.size());
-    for (auto& part : parts)
-    {
-      part = vtkSmartPointer<vtkPolyData>::New();
-      vtkNew<vtkPoints> pts;
-      pts->SetDataType(pd->GetPoints()->GetDataType());
-      part->SetPoints(pts);
-      vtkNew<vtkCellArray> cells;
-      part->SetPolys(cells);
-    }
-    size_t c = 0;
-    std::vector<vtkIdType> local;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++c)
-    {
-      const int k = cellPart[c];
-      local.clear();
-      for (vtkIdType j = 0; j < n; ++j)
-      {
-        auto ins = remap[k].emplace(ids[j], parts[k]->GetNumberOfPoints());
-        if (ins.second)
-        {
-          double x[3];
-          pd->GetPoint(ids[j], x);
-          parts[k]->GetPoints()->InsertNextPoint(x);
-        }
-        local.push_back(ins.first->second);
-      }
-      parts[k]->GetPolys()->InsertNextCell(n, local.data());
-    }
-    for (size_t k = 0; k < parts.size(); ++k)
-    {
-      keep(parts[k], name + "/part " + std::to_string(k + 1));
-    }
-  }
-  scene->ShallowCopy(result);
 }
 
 //------------------------------------------------------------------------------
-const char* NamedViews()
+vtkIllustrationMeshReader::vtkIllustrationMeshReader()
 {
-  return "front, back, left, right, top, bottom, iso";
+  this->SetNumberOfInputPorts(0);
 }
 
 //------------------------------------------------------------------------------
-bool MakeNamedView(const std::string& view, vtkMultiBlockDataSet* scene, double aspect,
-  bool parallel, vtkCamera* camera, std::string& error)
+vtkIllustrationMeshReader::~vtkIllustrationMeshReader() = default;
+
+//------------------------------------------------------------------------------
+void vtkIllustrationMeshReader::SetFileName(const char* name)
 {
-  double b[6];
-  scene->GetBounds(b);
-  double dir[3], up[3] = { 0, 1, 0 };
-  if (view == "front")
+  std::vector<std::string> names;
+  if (name && *name)
   {
-    dir[0] = 0, dir[1] = 0, dir[2] = 1;
+    names.emplace_back(name);
   }
-  else if (view == "back")
+  if (names != this->FileNames)
   {
-    dir[0] = 0, dir[1] = 0, dir[2] = -1;
+    this->FileNames = names;
+    this->Modified();
   }
-  else if (view == "left")
-  {
-    dir[0] = -1, dir[1] = 0, dir[2] = 0;
-  }
-  else if (view == "right")
-  {
-    dir[0] = 1, dir[1] = 0, dir[2] = 0;
-  }
-  else if (view == "top")
-  {
-    dir[0] = 0, dir[1] = 1, dir[2] = 0;
-    up[0] = 0, up[1] = 0, up[2] = -1;
-  }
-  else if (view == "bottom")
-  {
-    dir[0] = 0, dir[1] = -1, dir[2] = 0;
-    up[0] = 0, up[1] = 0, up[2] = 1;
-  }
-  else if (view == "iso")
-  {
-    const double s = 1.0 / std::sqrt(3.0);
-    dir[0] = s, dir[1] = s, dir[2] = s;
-  }
-  else
-  {
-    error = "unknown view '" + view + "' (use " + NamedViews() + ")";
-    return false;
-  }
-  // Camera axes: right = up x back, true up = back x right (back = dir, towards viewer).
-  const double* back = dir;
-  double right[3] = { up[1] * back[2] - up[2] * back[1], up[2] * back[0] - up[0] * back[2],
-    up[0] * back[1] - up[1] * back[0] };
-  const double rl = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
-  for (double& v : right)
-  {
-    v /= rl;
-  }
-  const double trueUp[3] = { back[1] * right[2] - back[2] * right[1],
-    back[2] * right[0] - back[0] * right[2], back[0] * right[1] - back[1] * right[0] };
-  const double c0[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  auto forEachPoint = [&](auto&& fn) {
-    auto it = vtk::TakeSmartPointer(scene->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-      if (!pd || !pd->GetPoints())
-      {
-        continue;
-      }
-      vtkPoints* pts = pd->GetPoints();
-      for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-      {
-        double p[3];
-        pts->GetPoint(i, p);
-        const double d[3] = { p[0] - c0[0], p[1] - c0[1], p[2] - c0[2] };
-        fn(d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
-          d[0] * trueUp[0] + d[1] * trueUp[1] + d[2] * trueUp[2],
-          d[0] * back[0] + d[1] * back[1] + d[2] * back[2]);
-      }
-    }
-  };
-  // Centre the projected extents, then fit them.
-  double rMin = HUGE_VAL, rMax = -HUGE_VAL, uMin = HUGE_VAL, uMax = -HUGE_VAL;
-  forEachPoint([&](double r, double u, double) {
-    rMin = std::min(rMin, r);
-    rMax = std::max(rMax, r);
-    uMin = std::min(uMin, u);
-    uMax = std::max(uMax, u);
-  });
-  if (!(rMax >= rMin))
-  {
-    rMin = uMin = -1;
-    rMax = uMax = 1;
-  }
-  const double rc = 0.5 * (rMin + rMax), uc = 0.5 * (uMin + uMax);
-  const double c[3] = { c0[0] + rc * right[0] + uc * trueUp[0], c0[1] + rc * right[1] + uc * trueUp[1],
-    c0[2] + rc * right[2] + uc * trueUp[2] };
-  const double viewAngle = 30.0;
-  const double margin = 1.05;
-  const double tanV = std::tan(0.5 * viewAngle * M_PI / 180.0);
-  const double tanH = tanV * aspect;
-  double extent = std::max(1e-9, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
-  // Perspective: the distance at which every point lies inside the frustum.
-  double dist = 0.0;
-  forEachPoint([&](double r, double u, double z) {
-    dist = std::max(dist, z + margin * std::fabs(r - rc) / tanH);
-    dist = std::max(dist, z + margin * std::fabs(u - uc) / tanV);
-  });
-  dist = std::max(dist, margin * extent / tanV);
-  camera->SetFocalPoint(c);
-  camera->SetPosition(c[0] + dist * dir[0], c[1] + dist * dir[1], c[2] + dist * dir[2]);
-  camera->SetViewUp(trueUp[0], trueUp[1], trueUp[2]);
-  camera->SetViewAngle(viewAngle);
-  camera->SetParallelProjection(parallel ? 1 : 0);
-  camera->SetParallelScale(margin * extent);
-  ResetClippingRange(camera, b);
-  return true;
 }
 
 //------------------------------------------------------------------------------
-bool ReadCameraJson(const std::string& path, vtkCamera* camera, std::string& error)
+void vtkIllustrationMeshReader::AddFileName(const char* name)
 {
-  nlohmann::json j;
-  if (!ReadJsonFile(path, j, error))
+  if (name && *name)
   {
-    return false;
+    this->FileNames.emplace_back(name);
+    this->Modified();
   }
-  if (!j.is_object())
-  {
-    error = "the camera must be a JSON object";
-    return false;
-  }
-  static const std::set<std::string> known = { "position", "focal_point", "view_up", "view_angle",
-    "parallel", "parallel_scale" };
-  for (auto it = j.begin(); it != j.end(); ++it)
-  {
-    if (!known.count(it.key()))
-    {
-      error = "unknown key '" + it.key() + "'";
-      return false;
-    }
-  }
-  auto vec3 = [&](const char* key, double out[3], bool required) {
-    if (!j.contains(key))
-    {
-      if (required)
-      {
-        error = std::string("missing key '") + key + "'";
-      }
-      return !required;
-    }
-    const auto& v = j[key];
-    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-    {
-      error = std::string("'") + key + "' must be an array of three numbers";
-      return false;
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      out[i] = v[i].get<double>();
-    }
-    return true;
-  };
-  double position[3], focal[3], up[3] = { 0, 1, 0 };
-  if (!vec3("position", position, true) || !vec3("focal_point", focal, true) ||
-    !vec3("view_up", up, false))
-  {
-    return false;
-  }
-  double angle = 30.0, scale = 1.0;
-  bool parallel = false;
-  if (j.contains("view_angle"))
-  {
-    if (!j["view_angle"].is_number())
-    {
-      error = "'view_angle' must be a number";
-      return false;
-    }
-    angle = j["view_angle"].get<double>();
-  }
-  if (j.contains("parallel"))
-  {
-    if (!j["parallel"].is_boolean())
-    {
-      error = "'parallel' must be true or false";
-      return false;
-    }
-    parallel = j["parallel"].get<bool>();
-  }
-  if (j.contains("parallel_scale"))
-  {
-    if (!j["parallel_scale"].is_number())
-    {
-      error = "'parallel_scale' must be a number";
-      return false;
-    }
-    scale = j["parallel_scale"].get<double>();
-  }
-  camera->SetPosition(position);
-  camera->SetFocalPoint(focal);
-  camera->SetViewUp(up);
-  camera->SetViewAngle(angle);
-  camera->SetParallelProjection(parallel ? 1 : 0);
-  camera->SetParallelScale(scale);
-  return true;
 }
 
 //------------------------------------------------------------------------------
-void ResetClippingRange(vtkCamera* camera, const double b[6])
+void vtkIllustrationMeshReader::RemoveAllFileNames()
 {
-  double pos[3], dop[3];
-  camera->GetPosition(pos);
-  camera->GetDirectionOfProjection(dop);
-  double nearest = HUGE_VAL, farthest = -HUGE_VAL;
-  for (int i = 0; i < 8; ++i)
+  if (!this->FileNames.empty())
   {
-    const double p[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
-    const double d = (p[0] - pos[0]) * dop[0] + (p[1] - pos[1]) * dop[1] + (p[2] - pos[2]) * dop[2];
-    nearest = std::min(nearest, d);
-    farthest = std::max(farthest, d);
+    this->FileNames.clear();
+    this->Modified();
   }
-  const double span = std::max(farthest - nearest, 1e-6);
-  farthest += 0.01 * span;
-  nearest = std::max(nearest - 0.01 * span, farthest * 1e-4);
-  camera->SetClippingRange(nearest, farthest);
 }
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrationMeshReader::GetFileName(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->FileNames.size()) ? this->FileNames[i].c_str() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrationMeshReader::GetSupportedExtensions()
+{
+  return "ply, stl, obj, vtp, gltf, glb";
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrationMeshReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
+  this->LastError.clear();
+  this->ErrorFileName.clear();
+  this->NumberOfTriangles = 0;
+  this->SetErrorCode(0);
+  if (this->FileNames.empty())
+  {
+    this->LastError = "no file name was given";
+    vtkErrorMacro(<< this->LastError);
+    return 0;
+  }
+  vtkNew<vtkMultiBlockDataSet> scene;
+  long triangles = 0;
+  for (size_t i = 0; i < this->FileNames.size(); ++i)
+  {
+    std::string error;
+    if (!ReadMesh(this->FileNames[i], scene, triangles, error))
+    {
+      this->LastError = error;
+      this->ErrorFileName = this->FileNames[i];
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
+      vtkErrorMacro(<< this->FileNames[i] << ": " << error);
+      return 0;
+    }
+    this->UpdateProgress(static_cast<double>(i + 1) / this->FileNames.size());
+  }
+  this->NumberOfTriangles = triangles;
+  output->ShallowCopy(scene);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrationMeshReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  for (const std::string& f : this->FileNames)
+  {
+    os << indent << "FileName: " << f << "\n";
+  }
 }

@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "IllustrateOptions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+namespace illustrate
+{
+namespace
+{
+enum Kind
+{
+  TEXT,   // a string
+  FLAG,   // no value
+  NUMBER, // a number in [Min, Max]
+  WHOLE,  // a whole number in [Min, Max]
+  SIZE,   // WxH, each in [Min, Max]
+  CHOICE  // one of Choices
+};
+
+struct Spec
+{
+  const char* Name;
+  const char* Alias;
+  Kind Type;
+  const char* Value; // what the value is, for help and errors
+  const char* Help;
+  std::string Options::*Text = nullptr;
+  double Options::*Number = nullptr;
+  bool Options::*Flag = nullptr;
+  double Min = 0, Max = 0;
+  std::vector<std::string> Choices = {};
+};
+
+const std::vector<Spec>& Specs()
+{
+  static const std::vector<Spec> specs = {
+    { "--output", "-o", TEXT, "FILE", "the drawing to write (required)", &Options::Output },
+    { "--view", nullptr, TEXT, "NAME",
+      "front|back|left|right|top|bottom|iso (default iso; +Y up)", &Options::View },
+    { "--camera", nullptr, TEXT, "CAM.json",
+      "camera: {\"position\":[x,y,z],\"focal_point\":[x,y,z],\"view_up\":[x,y,z],\n"
+      "                           \"view_angle\":30,\"parallel\":false,\"parallel_scale\":1}",
+      &Options::CameraFile },
+    { "--parallel", nullptr, FLAG, "", "parallel projection for a named view", nullptr, nullptr,
+      &Options::Parallel },
+    { "--split-parts", nullptr, FLAG, "", "one object per connected part (e.g. each bone)",
+      nullptr, nullptr, &Options::SplitParts },
+    { "--size", nullptr, SIZE, "WxH", "image size in pixels (default 1024x1024)", nullptr, nullptr,
+      nullptr, 1, 32768 },
+    { "--dpi", nullptr, NUMBER, "N", "resolution (default 96): physical size is size/dpi", nullptr,
+      &Options::DPI, nullptr, 1, 10000 },
+    { "--crease", nullptr, NUMBER, "DEG", "crease angle between face normals (default 60)",
+      nullptr, &Options::Crease, nullptr, 0, 180 },
+    { "--smooth-contours", nullptr, FLAG, "", "also draw smooth contours (interpolated n.v = 0)",
+      nullptr, nullptr, &Options::SmoothContours },
+    { "--no-contours", nullptr, FLAG, "", "leave contours out", nullptr, nullptr,
+      &Options::NoContours },
+    { "--no-creases", nullptr, FLAG, "", "leave creases out", nullptr, nullptr, &Options::NoCreases },
+    { "--no-boundaries", nullptr, FLAG, "", "leave boundaries out", nullptr, nullptr,
+      &Options::NoBoundaries },
+    { "--no-borders", nullptr, FLAG, "", "leave borders out", nullptr, nullptr, &Options::NoBorders },
+    { "--label-array", nullptr, TEXT, "NAME", "cell array of part labels; borders between parts",
+      &Options::LabelArray },
+    { "--hidden", nullptr, CHOICE, "MODE", "omit|dashed|faint (default omit)", &Options::Hidden,
+      nullptr, nullptr, 0, 0, { "omit", "dashed", "faint" } },
+    { "--effects", nullptr, TEXT, "FILE.json",
+      "a scene document: effects, styles, objects, camera (see the user guide)",
+      &Options::EffectsFile },
+    { "--style", nullptr, TEXT, "NAME|FILE.json",
+      "line style: clean, sketchy, calligraphic, dashed, or a file", &Options::StyleName },
+    { "--frame", nullptr, WHOLE, "N", "frame number (seeds a style's randomness; default 0)",
+      nullptr, &Options::Frame, nullptr, 0, 100000000 },
+    { "--strokes", nullptr, TEXT, "FILE.vtp", "also write the styled strokes (image coordinates)",
+      &Options::StrokesFile },
+    { "--line-width", nullptr, NUMBER, "W", "stroke width in px (pt for PDF/EPS; default 1.5)",
+      nullptr, &Options::LineWidth, nullptr, 0, 1000 },
+    { "--lines", nullptr, TEXT, "FILE.vtp", "also write the 3D lines with their arrays",
+      &Options::LinesFile },
+    { "--stats", nullptr, TEXT, "FILE.json", "also write counts, lengths and time per stage",
+      &Options::StatsFile },
+    { "--threads", nullptr, WHOLE, "N", "number of threads (default: all cores)", nullptr,
+      &Options::Threads, nullptr, 1, 1024 },
+    { "--quiet", "-q", FLAG, "", "no progress on stderr", nullptr, nullptr, &Options::Quiet },
+  };
+  return specs;
+}
+
+bool ParseNumber(const std::string& s, double& v)
+{
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end && *end == '\0' && !s.empty() && std::isfinite(v);
+}
+
+std::string Number(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+// "--dpi must be a number from 1 to 10000"
+std::string Expected(const Spec& s, const std::string& got)
+{
+  const std::string name = s.Name;
+  switch (s.Type)
+  {
+    case NUMBER:
+      return name + " must be a number from " + Number(s.Min) + " to " + Number(s.Max);
+    case WHOLE:
+      return name + " must be a whole number from " + Number(s.Min) + " to " + Number(s.Max);
+    case SIZE:
+      return name + " must be WxH with " + Number(s.Min) + " <= W, H <= " + Number(s.Max) +
+        ", got '" + got.substr(0, 200) + "'";
+    case CHOICE:
+    {
+      std::string all;
+      for (size_t i = 0; i < s.Choices.size(); ++i)
+      {
+        all += (i == 0 ? "" : (i + 1 == s.Choices.size() ? " or " : ", ")) + s.Choices[i];
+      }
+      return name + " must be " + all;
+    }
+    default:
+      return name + " needs " + std::string(s.Value);
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+void PrintOptions(std::ostream& os)
+{
+  os << "options:\n";
+  for (const Spec& s : Specs())
+  {
+    std::string head = s.Alias ? std::string(s.Alias) + ", " + s.Name : std::string("  ") + s.Name;
+    if (*s.Value)
+    {
+      head += std::string(" ") + s.Value;
+    }
+    os << "  " << head << std::string(head.size() < 25 ? 25 - head.size() : 1, ' ') << s.Help << "\n";
+  }
+  os << "  -h, --help               this text;  --version  the version\n";
+}
+
+//------------------------------------------------------------------------------
+int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& error)
+{
+  for (size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    if (a == "-h" || a == "--help")
+    {
+      return 1;
+    }
+    const Spec* spec = nullptr;
+    for (const Spec& s : Specs())
+    {
+      if (a == s.Name || (s.Alias && a == s.Alias))
+      {
+        spec = &s;
+      }
+    }
+    if (!spec)
+    {
+      if (!a.empty() && a[0] == '-')
+      {
+        error = "unknown option '" + a.substr(0, 200) + "'";
+        return 2;
+      }
+      o.Meshes.push_back(a);
+      continue;
+    }
+    o.Given.insert(spec->Name);
+    if (spec->Type == FLAG)
+    {
+      o.*(spec->Flag) = true;
+      continue;
+    }
+    if (i + 1 >= args.size())
+    {
+      error = spec->Type == TEXT || spec->Type == CHOICE ? std::string(spec->Name) + " needs " +
+          (spec->Type == TEXT ? "a value (" + std::string(spec->Value) + ")" : spec->Value)
+                                                         : Expected(*spec, "");
+      return 2;
+    }
+    const std::string v = args[++i];
+    double x = 0;
+    switch (spec->Type)
+    {
+      case TEXT:
+        o.*(spec->Text) = v;
+        break;
+      case CHOICE:
+        if (std::find(spec->Choices.begin(), spec->Choices.end(), v) == spec->Choices.end())
+        {
+          error = Expected(*spec, v);
+          return 2;
+        }
+        o.*(spec->Text) = v;
+        break;
+      case NUMBER:
+      case WHOLE:
+        if (!ParseNumber(v, x) || x < spec->Min || x > spec->Max ||
+          (spec->Type == WHOLE && x != std::floor(x)))
+        {
+          error = Expected(*spec, v);
+          return 2;
+        }
+        o.*(spec->Number) = x;
+        break;
+      case SIZE:
+      {
+        const size_t cross = v.find('x');
+        double w = 0, h = 0;
+        if (cross == std::string::npos || !ParseNumber(v.substr(0, cross), w) ||
+          !ParseNumber(v.substr(cross + 1), h) || w != std::floor(w) || h != std::floor(h) ||
+          w < spec->Min || h < spec->Min || w > spec->Max || h > spec->Max)
+        {
+          error = Expected(*spec, v);
+          return 2;
+        }
+        o.Width = w;
+        o.Height = h;
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  if (o.Meshes.empty())
+  {
+    error = "no mesh file given";
+    return 2;
+  }
+  if (o.Output.empty())
+  {
+    error = "no output file given (-o FILE)";
+    return 2;
+  }
+  return 0;
+}
+}

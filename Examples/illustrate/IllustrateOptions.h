@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The command-line options of `illustrate`, parsed from one table.
+#ifndef IllustrateOptions_h
+#define IllustrateOptions_h
+
+#include <iosfwd>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace illustrate
+{
+struct Options
+{
+  std::vector<std::string> Meshes;
+  std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile,
+                      LabelArray, EffectsFile, StyleName, StrokesFile;
+  double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
+         Threads = 0;
+  bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
+       NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false;
+  std::set<std::string> Given; // the options on the command line, by their long name
+
+  bool Has(const std::string& option) const { return this->Given.count(option) > 0; }
+};
+
+/// The options' help text.
+void PrintOptions(std::ostream& os);
+
+/// Parse `args` (after the command word). Returns 0 on success, 1 when help was asked
+/// for (and printed), 2 with `error` set for a usage error.
+int ParseOptions(const std::vector<std::string>& args, Options& options, std::string& error);
+}
+
+#endif

@@ -1,0 +1,567 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "IllustrateRender.h"
+
+#include "vtkConnectedPartsFilter.h"
+#include "vtkFeatureLineChainer.h"
+#include "vtkFeatureLineExtractor.h"
+#include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationFiles.h"
+#include "vtkIllustrationMeshReader.h"
+#include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationSceneReader.h"
+#include "vtkIllustrationView.h"
+#include "vtkIllustrativeEffectFilter.h"
+#include "vtkLineDrawingWriter.h"
+#include "vtkLineStyle.h"
+#include "vtkLineStyleFilter.h"
+#include "vtkLineVisibilityFilter.h"
+#include "vtkSceneSurfaceFilter.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace illustrate
+{
+namespace
+{
+const char* const Version = "0.1.0";
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Keeps the first error an algorithm reports (its last line).
+class MessageCatcher : public vtkCommand
+{
+public:
+  static MessageCatcher* New() { return new MessageCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (this->Message.empty() && data)
+    {
+      std::string text = static_cast<const char*>(data);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      const size_t nl = text.find_last_of('\n');
+      this->Message = nl == std::string::npos ? text : text.substr(nl + 1);
+    }
+  }
+  std::string Message;
+};
+
+// Prints "illustrate: STAGE  NN%" on stderr while a filter runs.
+class ProgressPrinter : public vtkCommand
+{
+public:
+  static ProgressPrinter* New() { return new ProgressPrinter; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    const int pct = static_cast<int>(100.0 * *static_cast<double*>(data));
+    if (pct != this->Last)
+    {
+      this->Last = pct;
+      std::fprintf(stderr, "\rillustrate: %-10s %3d%%", this->Stage.c_str(), pct);
+      std::fflush(stderr);
+    }
+  }
+  std::string Stage;
+  int Last = -1;
+};
+
+double LineLength(vtkPolyData* lines, bool visible)
+{
+  vtkDataArray* vis = lines->GetCellData()->GetArray(vtkIllustration::VisibleArray);
+  double total = 0.0;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkIdType cell = lines->GetNumberOfVerts();
+  vtkCellArray* ca = lines->GetLines();
+  for (ca->InitTraversal(); ca->GetNextCell(n, ids); ++cell)
+  {
+    if (vis && (vis->GetComponent(cell, 0) != 0.0) != visible)
+    {
+      continue;
+    }
+    for (vtkIdType i = 0; i + 1 < n; ++i)
+    {
+      double a[3], b[3];
+      lines->GetPoint(ids[i], a);
+      lines->GetPoint(ids[i + 1], b);
+      total += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    }
+  }
+  return total;
+}
+
+// The pipeline of one drawing, its stages run one by one (for errors, progress and
+// times per stage).
+struct Drawing
+{
+  const Options& O;
+  bool ShowProgress;
+  vtkNew<ProgressPrinter> Progress;
+  vtkNew<vtkIllustrationMeshReader> Meshes;
+  vtkNew<vtkConnectedPartsFilter> Parts;
+  vtkNew<vtkIllustrationView> View;
+  vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
+  vtkNew<vtkSceneSurfaceFilter> Surface;
+  vtkNew<vtkFeatureLineExtractor> Extractor;
+  vtkNew<vtkFeatureLineChainer> Chainer;
+  vtkNew<vtkLineVisibilityFilter> Visibility;
+  vtkNew<vtkIllustrativeEffectFilter> Effects;
+  vtkNew<vtkLineStyleFilter> Strokes;
+  vtkNew<vtkLineDrawingWriter> Writer;
+  vtkSmartPointer<vtkLineStyle> Style; // --style
+  vtkAlgorithm* Lines = nullptr;       // the last 3D stage: visibility or effects
+  bool HasEffects = false;
+  std::map<std::string, double> Times;
+
+  explicit Drawing(const Options& o)
+    : O(o)
+    , ShowProgress(!o.Quiet && isatty(STDERR_FILENO))
+  {
+  }
+
+  // Update one algorithm; false with its error message.
+  bool Run(vtkAlgorithm* algorithm, const char* stage, std::string& error)
+  {
+    vtkNew<MessageCatcher> catcher;
+    const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, catcher);
+    unsigned long progress = 0;
+    if (this->ShowProgress)
+    {
+      this->Progress->Stage = stage;
+      this->Progress->Last = -1;
+      progress = algorithm->AddObserver(vtkCommand::ProgressEvent, this->Progress);
+    }
+    algorithm->Update();
+    algorithm->RemoveObserver(tag);
+    if (progress)
+    {
+      algorithm->RemoveObserver(progress);
+    }
+    error = catcher->Message;
+    return error.empty();
+  }
+
+  // ---- Stage: the meshes as named objects (one per part with --split-parts).
+  int ReadMeshes()
+  {
+    for (const std::string& m : this->O.Meshes)
+    {
+      this->Meshes->AddFileName(m.c_str());
+    }
+    if (this->ShowProgress)
+    {
+      std::fprintf(stderr, "\rillustrate: %-10s", "read");
+    }
+    this->Meshes->Update();
+    if (*this->Meshes->GetLastError())
+    {
+      if (this->ShowProgress)
+      {
+        std::fprintf(stderr, "\n");
+      }
+      return Fail(this->Meshes->GetErrorFileName(), this->Meshes->GetLastError());
+    }
+    this->Parts->SetInputConnection(this->Meshes->GetOutputPort());
+    this->Surface->SetInputConnection(
+      this->O.SplitParts ? this->Parts->GetOutputPort() : this->Meshes->GetOutputPort());
+    if (this->O.SplitParts)
+    {
+      this->Parts->Update();
+    }
+    return 0;
+  }
+
+  vtkDataObject* Scene()
+  {
+    return this->O.SplitParts ? this->Parts->GetOutputDataObject(0)
+                              : this->Meshes->GetOutputDataObject(0);
+  }
+
+  // ---- Stage: the scene document, then the view: options given on the command line
+  // win over the document, the document over the defaults.
+  int ReadSceneAndView()
+  {
+    this->View->SetImageSize(static_cast<int>(this->O.Width), static_cast<int>(this->O.Height));
+    this->View->SetDPI(this->O.DPI);
+    bool documentCamera = false;
+    if (!this->O.EffectsFile.empty())
+    {
+      vtkNew<vtkIllustrationSceneReader> reader;
+      reader->SetFileName(this->O.EffectsFile.c_str());
+      reader->SetEffectFilter(this->Effects);
+      reader->SetStyleFilter(this->Strokes);
+      reader->SetObjectHierarchy(this->Hierarchy);
+      reader->SetView(this->View);
+      if (!reader->Read())
+      {
+        return Fail(this->O.EffectsFile, reader->GetLastError());
+      }
+      this->HasEffects = reader->GetHasEffects();
+      documentCamera = reader->GetHasCamera();
+      if (this->O.Has("--size"))
+      {
+        this->View->SetImageSize(static_cast<int>(this->O.Width), static_cast<int>(this->O.Height));
+      }
+      if (this->O.Has("--dpi"))
+      {
+        this->View->SetDPI(this->O.DPI);
+      }
+    }
+    double bounds[6];
+    vtkMultiBlockDataSet::SafeDownCast(this->Scene())->GetBounds(bounds);
+    if (!this->O.CameraFile.empty())
+    {
+      vtkNew<vtkIllustrationSceneReader> reader;
+      reader->SetFileName(this->O.CameraFile.c_str());
+      if (!reader->ReadCamera(this->View->GetCamera()))
+      {
+        return Fail(this->O.CameraFile, reader->GetLastError());
+      }
+      this->View->ResetClippingRange(bounds);
+    }
+    else if (documentCamera && !this->O.Has("--view"))
+    {
+      this->View->ResetClippingRange(bounds);
+    }
+    else if (!this->View->SetNamedView(this->O.View.c_str(), this->Scene(), this->O.Parallel))
+    {
+      return UsageError("unknown view '" + this->O.View.substr(0, 200) + "' (use " +
+        vtkIllustrationView::GetNamedViews() + ")");
+    }
+    return 0;
+  }
+
+  // ---- Stage: connect the pipeline and set every option.
+  void Connect()
+  {
+    const Options& o = this->O;
+    this->Surface->SetLabelArrayName(o.LabelArray.empty() ? nullptr : o.LabelArray.c_str());
+    this->Extractor->SetInputConnection(this->Surface->GetOutputPort());
+    this->Extractor->SetView(this->View);
+    this->Extractor->SetObjectHierarchy(this->Hierarchy);
+    this->Extractor->SetCreaseAngle(o.Crease);
+    this->Extractor->SetExtractContours(!o.NoContours);
+    this->Extractor->SetExtractSmoothContours(o.SmoothContours);
+    this->Extractor->SetExtractCreases(!o.NoCreases);
+    this->Extractor->SetExtractBoundaries(!o.NoBoundaries);
+    this->Extractor->SetExtractBorders(!o.NoBorders);
+    this->Chainer->SetInputConnection(this->Extractor->GetOutputPort());
+    this->Visibility->SetInputConnection(this->Chainer->GetOutputPort());
+    this->Visibility->SetOccluderConnection(this->Surface->GetOutputPort());
+    this->Visibility->SetView(this->View);
+    this->Visibility->SetObjectHierarchy(this->Hierarchy);
+    this->Effects->SetInputConnection(this->Visibility->GetOutputPort());
+    this->Effects->SetSurfaceConnection(this->Surface->GetOutputPort());
+    this->Effects->SetObjectHierarchy(this->Hierarchy);
+    this->Effects->SetView(this->View);
+    this->Lines = this->HasEffects ? static_cast<vtkAlgorithm*>(this->Effects)
+                                   : static_cast<vtkAlgorithm*>(this->Visibility);
+    if (this->Style)
+    {
+      this->Strokes->SetDefaultStyle(this->Style); // --style, over the document's
+    }
+    this->Strokes->SetInputConnection(this->Lines->GetOutputPort());
+    this->Strokes->SetView(this->View);
+    this->Strokes->SetObjectHierarchy(this->Hierarchy);
+    this->Strokes->SetFrame(static_cast<int>(o.Frame));
+    if (o.Has("--line-width") || o.EffectsFile.empty())
+    {
+      this->Strokes->SetLineWidth(o.LineWidth);
+    }
+    if (o.Has("--hidden") || o.EffectsFile.empty())
+    {
+      this->Strokes->SetHiddenLineMode(o.Hidden == "dashed"
+          ? vtkLineStyleFilter::HIDDEN_DASHED
+          : (o.Hidden == "faint" ? vtkLineStyleFilter::HIDDEN_FAINT : vtkLineStyleFilter::HIDDEN_OMIT));
+    }
+    this->Writer->SetInputConnection(this->Strokes->GetOutputPort());
+    this->Writer->SetFileName(o.Output.c_str());
+    this->Writer->SetView(this->View);
+  }
+
+  // ---- Stage: run the stages in order, timing each.
+  int Execute()
+  {
+    struct Step
+    {
+      vtkAlgorithm* Algorithm;
+      const char* Stage;
+      const char* Timer;
+      std::string Where;
+    };
+    const std::string mesh = this->O.Meshes.size() == 1 ? this->O.Meshes[0] : "";
+    std::vector<Step> steps = { { this->Surface, "scene", "extract", mesh },
+      { this->Extractor, "extract", "extract", mesh }, { this->Chainer, "chain", "chain", "" },
+      { this->Visibility, "visibility", "visibility", "" } };
+    if (this->HasEffects)
+    {
+      steps.push_back({ this->Effects, "effects", "effects", this->O.EffectsFile });
+    }
+    steps.push_back({ this->Strokes, "style", "style", "" });
+    for (const Step& s : steps)
+    {
+      std::string error;
+      const auto t = Clock::now();
+      if (!this->Run(s.Algorithm, s.Stage, error))
+      {
+        const std::string prefix = "Effect hierarchy: ";
+        const size_t at = error.find(prefix);
+        return Fail(s.Where, at != std::string::npos ? error.substr(at + prefix.size()) : error);
+      }
+      this->Times[s.Timer] += Seconds(t, Clock::now());
+    }
+    this->Times["bvh_build"] = this->Visibility->GetBuildTime();
+    return 0;
+  }
+
+  // ---- Stage: the drawing, then the extra outputs.
+  int Write()
+  {
+    const auto t = Clock::now();
+    if (this->ShowProgress)
+    {
+      std::fprintf(stderr, "\rillustrate: %-10s %s", "write", this->O.Output.c_str());
+    }
+    vtkNew<MessageCatcher> catcher;
+    this->Writer->AddObserver(vtkCommand::ErrorEvent, catcher);
+    this->Writer->Write();
+    if (this->Writer->GetErrorCode() != 0 || *this->Writer->GetLastError())
+    {
+      if (this->ShowProgress)
+      {
+        std::fprintf(stderr, "\n");
+      }
+      std::string msg = this->Writer->GetLastError();
+      const std::string prefix = this->O.Output + ": ";
+      if (msg.compare(0, prefix.size(), prefix) == 0)
+      {
+        msg = msg.substr(prefix.size());
+      }
+      return Fail(this->O.Output, msg.empty() ? catcher->Message : msg);
+    }
+    vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
+    if (!this->O.LinesFile.empty() && !this->WriteVtp(lines, this->O.LinesFile))
+    {
+      return Fail(this->O.LinesFile, "cannot write the file");
+    }
+    if (!this->O.StrokesFile.empty() && !this->WriteVtp(this->Strokes->GetOutput(), this->O.StrokesFile))
+    {
+      return Fail(this->O.StrokesFile, "cannot write the file");
+    }
+    this->Times["write"] = Seconds(t, Clock::now());
+    if (this->ShowProgress)
+    {
+      std::fprintf(stderr, "\rillustrate: done %-40s\n", "");
+    }
+    return 0;
+  }
+
+  // Lines or strokes with the camera and image size as field data.
+  bool WriteVtp(vtkPolyData* data, const std::string& file)
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->ShallowCopy(data);
+    vtkNew<vtkFieldData> fd;
+    fd->ShallowCopy(data->GetFieldData());
+    auto addVec = [&](const char* name, const double* v, int n) {
+      vtkNew<vtkDoubleArray> a;
+      a->SetName(name);
+      a->SetNumberOfComponents(n);
+      a->InsertNextTuple(v);
+      fd->AddArray(a);
+    };
+    vtkCamera* camera = this->View->GetCamera();
+    addVec("CameraPosition", camera->GetPosition(), 3);
+    addVec("CameraFocalPoint", camera->GetFocalPoint(), 3);
+    addVec("CameraViewUp", camera->GetViewUp(), 3);
+    const double angle = camera->GetViewAngle(), scale = camera->GetParallelScale(),
+                 par = camera->GetParallelProjection();
+    addVec("CameraViewAngle", &angle, 1);
+    addVec("CameraParallelProjection", &par, 1);
+    addVec("CameraParallelScale", &scale, 1);
+    const double size[2] = { static_cast<double>(this->View->GetImageSize()[0]),
+      static_cast<double>(this->View->GetImageSize()[1]) };
+    addVec("ImageSize", size, 2);
+    copy->SetFieldData(fd);
+    const std::string temp = vtkIllustration::TemporaryFileName(file);
+    vtkNew<vtkXMLPolyDataWriter> lw;
+    lw->SetInputData(copy);
+    lw->SetFileName(temp.c_str());
+    lw->SetDataModeToAppended();
+    lw->EncodeAppendedDataOff();
+    if (!lw->Write() || std::rename(temp.c_str(), file.c_str()) != 0)
+    {
+      std::remove(temp.c_str());
+      return false;
+    }
+    return true;
+  }
+
+  // ---- Stage: counts, lengths and times.
+  int WriteStats(Clock::time_point start)
+  {
+    vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
+    vtkDataArray* vis = lines->GetCellData()->GetArray(vtkIllustration::VisibleArray);
+    long visiblePieces = 0, hiddenPieces = 0;
+    for (vtkIdType c = 0; vis && c < vis->GetNumberOfTuples(); ++c)
+    {
+      (vis->GetComponent(c, 0) != 0.0 ? visiblePieces : hiddenPieces)++;
+    }
+    nlohmann::ordered_json s;
+    s["version"] = Version;
+    s["meshes"] = this->O.Meshes;
+    s["objects"] = vtkMultiBlockDataSet::SafeDownCast(this->Scene())->GetNumberOfBlocks();
+    s["triangles"] = this->Meshes->GetNumberOfTriangles();
+    s["surface_triangles"] = this->Surface->GetOutput()->GetNumberOfPolys();
+    s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };
+    s["feature_edges"] = this->Extractor->GetOutput()->GetNumberOfLines();
+    s["paths"] = this->Chainer->GetOutput()->GetNumberOfLines();
+    s["pieces"] = lines->GetNumberOfLines();
+    s["visible_pieces"] = visiblePieces;
+    s["hidden_pieces"] = hiddenPieces;
+    s["visible_length"] = LineLength(lines, true);
+    s["hidden_length"] = LineLength(lines, false);
+    s["rays"] = this->Visibility->GetNumberOfRays();
+    s["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
+    nlohmann::ordered_json times;
+    for (const char* key :
+      { "read", "extract", "chain", "visibility", "bvh_build", "effects", "style", "write" })
+    {
+      times[key] = this->Times[key];
+    }
+    times["total"] = Seconds(start, Clock::now());
+    s["time"] = times;
+    const std::string file = this->O.StatsFile;
+    const std::string temp = vtkIllustration::TemporaryFileName(file);
+    {
+      std::ofstream os(temp);
+      os << s.dump(2) << "\n";
+      if (!os.good())
+      {
+        std::remove(temp.c_str());
+        return Fail(file, "cannot write the file");
+      }
+    }
+    if (std::rename(temp.c_str(), file.c_str()) != 0)
+    {
+      std::remove(temp.c_str());
+      return Fail(file, "cannot write the file");
+    }
+    return 0;
+  }
+};
+
+// Checks that need no mesh: output names, the --style argument.
+int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
+{
+  if (vtkLineDrawingWriter::GetFormatFromFileName(o.Output.c_str()) ==
+    vtkLineDrawingWriter::UNKNOWN_FORMAT)
+  {
+    return Fail(o.Output, "unknown output extension (use .svg, .pdf, .eps, .png, .tif or .tiff)");
+  }
+  for (const std::string* f : { &o.LinesFile, &o.StrokesFile })
+  {
+    if (!f->empty() && (f->size() < 4 || f->substr(f->size() - 4) != ".vtp"))
+    {
+      return Fail(*f, "the --lines and --strokes files must end in .vtp");
+    }
+  }
+  if (o.StyleName.empty())
+  {
+    return 0;
+  }
+  style = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle(o.StyleName.c_str()));
+  if (style)
+  {
+    return 0;
+  }
+  vtkNew<vtkIllustrationSceneReader> reader;
+  reader->SetFileName(o.StyleName.c_str());
+  style = vtk::TakeSmartPointer(reader->ReadStyle());
+  if (style)
+  {
+    return 0;
+  }
+  const std::string why = reader->GetLastError();
+  return UsageError(why == "cannot open the file"
+      ? "'" + o.StyleName.substr(0, 200) + "' is neither a style (" +
+        vtkLineStyle::GetNamedStyles() + ") nor a readable style file"
+      : o.StyleName + ": " + why);
+}
+}
+
+//------------------------------------------------------------------------------
+int Fail(const std::string& where, const std::string& what)
+{
+  std::cerr << "illustrate: error: " << (where.empty() ? "" : where + ": ") << what << std::endl;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int UsageError(const std::string& what)
+{
+  std::cerr << "illustrate: error: " << what << "\n(see 'illustrate --help')" << std::endl;
+  return 2;
+}
+
+//------------------------------------------------------------------------------
+int Render(const Options& options)
+{
+  vtkSmartPointer<vtkLineStyle> style;
+  if (const int status = CheckOptions(options, style))
+  {
+    return status;
+  }
+  if (options.Threads > 0)
+  {
+    vtkSMPTools::Initialize(static_cast<int>(options.Threads));
+  }
+  const auto start = Clock::now();
+  Drawing d(options);
+  d.Style = style;
+  int status = d.ReadMeshes();
+  d.Times["read"] = Seconds(start, Clock::now());
+  status = status ? status : d.ReadSceneAndView();
+  if (status)
+  {
+    return status;
+  }
+  d.Connect();
+  status = d.Execute();
+  status = status ? status : d.Write();
+  status = status || options.StatsFile.empty() ? status : d.WriteStats(start);
+  if (!status)
+  {
+    std::cout << options.Output << std::endl;
+  }
+  return status;
+}
+}

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkConnectedPartsFilter
+ * @brief   one object per connected part: split each object of a scene into its parts
+ *
+ * Input: a vtkPolyData or a composite data set whose vtkPolyData leaves are the objects
+ * of a scene, named by their block names (vtkIllustrationMeshReader's output). Output: a
+ * vtkMultiBlockDataSet with one block per connected part of every object (faces that
+ * share a point, or a point position, are connected), named "NAME/part N" in the order
+ * of each part's first polygon; an object of one part keeps its block and name. Use it
+ * to draw, style or scope the bones of a skeleton stored as one mesh separately.
+ */
+#ifndef vtkConnectedPartsFilter_h
+#define vtkConnectedPartsFilter_h
+
+#include "vtkIllustrationLinesModule.h" // for export macro
+#include "vtkMultiBlockDataSetAlgorithm.h"
+
+class VTKILLUSTRATIONLINES_EXPORT vtkConnectedPartsFilter : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static vtkConnectedPartsFilter* New();
+  vtkTypeMacro(vtkConnectedPartsFilter, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+protected:
+  vtkConnectedPartsFilter() = default;
+  ~vtkConnectedPartsFilter() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkConnectedPartsFilter(const vtkConnectedPartsFilter&) = delete;
+  void operator=(const vtkConnectedPartsFilter&) = delete;
+};
+
+#endif

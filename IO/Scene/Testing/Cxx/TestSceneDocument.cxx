@@ -1,0 +1,343 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Scene documents: every example file reads, writes and reads again to equal settings;
+// what was read is what the file says; every error names the key path of the offending
+// value and leaves the targets unchanged; nesting is bounded; camera and style
+// documents; a drawing made from a document equals the one made from the document
+// written back.
+#include "IllustrationTestUtilities.h"
+
+#include "vtkIllustrationMeshReader.h"
+#include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationSceneReader.h"
+#include "vtkIllustrationSceneWriter.h"
+#include "vtkIllustrationView.h"
+#include "vtkIllustrativeEffectFilter.h"
+#include "vtkIllustrativeEffectGroup.h"
+#include "vtkLineDrawingWriter.h"
+#include "vtkLineStyle.h"
+#include "vtkLineStyleFilter.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkSphereEffect.h"
+
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace
+{
+// The stages a document configures.
+struct Targets
+{
+  vtkNew<vtkIllustrativeEffectFilter> Effects;
+  vtkNew<vtkLineStyleFilter> Styles;
+  vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
+  vtkNew<vtkIllustrationView> View;
+
+  template <typename T>
+  void Attach(T* io)
+  {
+    io->SetEffectFilter(this->Effects);
+    io->SetStyleFilter(this->Styles);
+    io->SetObjectHierarchy(this->Hierarchy);
+    io->SetView(this->View);
+  }
+  int Read(const std::string& text, std::string* error = nullptr)
+  {
+    vtkNew<vtkIllustrationSceneReader> r;
+    this->Attach(r.Get());
+    r->ReadFromInputStringOn();
+    r->SetInputString(text.c_str());
+    const int ok = r->Read();
+    if (error)
+    {
+      *error = r->GetLastError();
+    }
+    return ok;
+  }
+  std::string Write()
+  {
+    vtkNew<vtkIllustrationSceneWriter> w;
+    this->Attach(w.Get());
+    const char* text = w->GetDocument();
+    CHECK(text != nullptr);
+    return text ? text : "";
+  }
+};
+
+std::string Slurp(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> JsonFiles(const std::string& dir)
+{
+  std::vector<std::string> files;
+  if (DIR* d = opendir(dir.c_str()))
+  {
+    while (dirent* e = readdir(d))
+    {
+      const std::string name = e->d_name;
+      if (name.size() > 5 && name.substr(name.size() - 5) == ".json")
+      {
+        files.push_back(dir + "/" + name);
+      }
+    }
+    closedir(d);
+  }
+  return files;
+}
+
+// The error of reading `text` into fresh targets (which must stay unchanged).
+std::string ErrorOf(const std::string& text)
+{
+  Targets t;
+  vtkNew<vtkSphereEffect> before;
+  t.Effects->SetEffect(before);
+  t.Styles->SetObjectWidth("kept", 0.5);
+  std::string error;
+  CHECK_EQ(t.Read(text, &error), 0);
+  CHECK(t.Effects->GetEffect() == before.Get());
+  CHECK_EQ(t.Styles->GetObjectWidth("kept"), 0.5);
+  return error;
+}
+
+void ExpectError(const std::string& text, const std::string& path)
+{
+  const std::string error = ErrorOf(text);
+  if (error.compare(0, path.size() + 1, path + ":") != 0)
+  {
+    std::cerr << "expected an error at '" << path << "', got '" << error << "'" << std::endl;
+    ++test::Failures();
+  }
+}
+
+std::string Nested(int levels)
+{
+  std::string doc = "{\"effects\": ";
+  for (int i = 0; i < levels; ++i)
+  {
+    doc += "{\"type\": \"group\", \"children\": [";
+  }
+  doc += "{\"type\": \"sphere\", \"radius\": 1}";
+  for (int i = 0; i < levels; ++i)
+  {
+    doc += "]}";
+  }
+  return doc + "}";
+}
+}
+
+int TestSceneDocument(int, char*[])
+{
+  // ---- Every example document: read -> write -> read -> write gives the same text.
+  const std::string src = ILLUSTRATION_SOURCE_DIR;
+  std::vector<std::string> files = JsonFiles(src + "/Examples/Effects");
+  for (const std::string& f : JsonFiles(src + "/Examples/Styles"))
+  {
+    files.push_back(f);
+  }
+  CHECK(files.size() >= 14);
+  for (const std::string& file : files)
+  {
+    Targets a;
+    std::string error;
+    if (!a.Read(Slurp(file), &error))
+    {
+      std::cerr << file << ": " << error << std::endl;
+      ++test::Failures();
+      continue;
+    }
+    const std::string once = a.Write();
+    Targets b;
+    CHECK(b.Read(once, &error) == 1);
+    const std::string twice = b.Write();
+    if (once != twice)
+    {
+      std::cerr << file << ": written back, the document reads differently" << std::endl;
+      ++test::Failures();
+    }
+  }
+
+  // ---- What is read is what the file says.
+  {
+    Targets t;
+    CHECK(t.Read(Slurp(src + "/Examples/Effects/foot_joints.json")) == 1);
+    auto* root = vtkIllustrativeEffectGroup::SafeDownCast(t.Effects->GetEffect());
+    CHECK(root != nullptr);
+    CHECK(root && root->GetNumberOfEffects() > 5);
+    CHECK(t.Effects->GetNumberOfAttributeRanges() >= 1);
+  }
+  {
+    Targets t;
+    const std::string doc = R"({"version": 1,
+      "view": {"image_size": [640, 480], "dpi": 150},
+      "camera": {"position": [0, 0, 10], "focal_point": [0, 0, 0], "view_angle": 20},
+      "strokes": {"hidden": "faint", "line_width": 2.5},
+      "attributes": {"Width": {"base": 0.5, "max": 4}},
+      "effects": {"type": "sphere", "name": "ball", "center": [1, 2, 3], "radius": 2,
+                  "attribute": ["Width", "Saturation"], "fP": [[0, 1], [1, 0]], "scope": ["arm", 3]},
+      "styles": {"default": "sketchy", "arm": {"base": "clean", "width": 3}},
+      "objects": {"arm": {"parent": "body", "width": 0.5, "saturation": 0.25,
+                          "transform": [1, 0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]},
+                  "leg": {"morph_to": "sketchy", "morph_weight": 0.75}}})";
+    std::string error;
+    CHECK(t.Read(doc, &error) == 1);
+    CHECK_EQ(error, std::string());
+    CHECK_EQ(t.View->GetImageSize()[0], 640);
+    CHECK_EQ(t.View->GetDPI(), 150.0);
+    CHECK_EQ(t.View->GetCamera()->GetViewAngle(), 20.0);
+    CHECK_EQ(t.Styles->GetHiddenLineMode(), static_cast<int>(vtkLineStyleFilter::HIDDEN_FAINT));
+    CHECK_EQ(t.Styles->GetLineWidth(), 2.5);
+    CHECK_EQ(t.Effects->GetAttributeMaximum("Width"), 4.0);
+    auto* ball = vtkSphereEffect::SafeDownCast(t.Effects->GetEffect());
+    CHECK(ball != nullptr);
+    if (ball)
+    {
+      CHECK_EQ(std::string(ball->GetName()), std::string("ball"));
+      CHECK_EQ(ball->GetRadius(), 2.0);
+      CHECK_EQ(ball->GetCenter()[2], 3.0);
+      CHECK_EQ(ball->GetNumberOfAttributes(), 2);
+      CHECK_EQ(ball->GetNumberOfScopeNames(), 1);
+      CHECK_EQ(ball->GetScopeId(0), 3);
+    }
+    CHECK(t.Styles->GetDefaultStyle() != nullptr);
+    CHECK(t.Styles->GetObjectStyle("arm") && t.Styles->GetObjectStyle("arm")->GetWidth() == 3.0);
+    CHECK_EQ(t.Styles->GetObjectWidth("arm"), 0.5);
+    CHECK_EQ(t.Styles->GetObjectSaturation("arm"), 0.25);
+    CHECK_EQ(t.Styles->GetObjectMorphWeight("leg"), 0.75);
+    CHECK(t.Styles->GetObjectMorphTarget("leg") != nullptr);
+    CHECK_EQ(std::string(t.Hierarchy->GetParent("arm")), std::string("body"));
+    double m[16];
+    CHECK(t.Hierarchy->GetTransform("arm", m));
+    CHECK_EQ(m[3], 2.0);
+    // Round trip of everything above.
+    const std::string once = t.Write();
+    Targets u;
+    CHECK(u.Read(once, &error) == 1);
+    CHECK_EQ(u.Write(), once);
+  }
+
+  // ---- Errors name the key path, and change nothing.
+  const std::string sphere = R"({"type": "sphere", "center": [0, 0, 0], "radius": 1})";
+  auto group = [&](const std::string& child) {
+    return R"({"version": 1, "effects": {"type": "group", "children": [)" + child + "]}}";
+  };
+  ExpectError(group(R"({"type": "sphere", "radius": -1})"), "effects.children[0].radius");
+  ExpectError(group(R"({"type": "sphere"})"), "effects.children[0].radius");
+  ExpectError(group(R"({"type": "sphere", "radius": 1, "colour": 1})"), "effects.children[0].colour");
+  ExpectError(group(R"({"type": "sphere", "radius": 1, "center": "middle"})"),
+    "effects.children[0].center");
+  ExpectError(group(R"({"type": "fog"})"), "effects.children[0].type");
+  ExpectError(R"({"effects": {"type": "group", "blend": "mean", "children": []}})", "effects.blend");
+  ExpectError(group(R"({"type": "sphere", "radius": 1, "fP": [[0.5, 1], [0.2, 0]]})"),
+    "effects.children[0].fP[1][0]");
+  ExpectError(group(R"({"type": "plane_sweep", "direction": [0, 0, 0]})"),
+    "effects.children[0].direction");
+  ExpectError(group(R"({"type": "box", "bounds": [0, 1, 2, 1, 0, 1]})"), "effects.children[0].bounds");
+  ExpectError(group(R"({"type": "camera", "position": [0, 0, 1]})"),
+    "effects.children[0].focal_point");
+  ExpectError(group(R"({"type": "camera", "position": [0, 0, 1], "focal_point": [0, 0, 0], "view_angle": 200})"),
+    "effects.children[0].view_angle");
+  ExpectError(group(R"({"type": "lit_volume", "light": {"position": [0, 0, 1], "cone_angle": 0}})"),
+    "effects.children[0].light.cone_angle");
+  ExpectError(group(R"({"type": "lit_volume", "light": {"position": [0, 0, 1], "colour": 1}})"),
+    "effects.children[0].light.colour");
+  ExpectError(group(R"({"type": "implicit", "function": {"type": "sphere", "radius": 0}})"),
+    "effects.children[0].function.radius");
+  ExpectError(group(R"({"type": "implicit", "function": {"type": "union", "functions": [{"type": "torus"}]}})"),
+    "effects.children[0].function.functions[0].type");
+  ExpectError(R"({"version": 2, "effects": )" + sphere + "}", "version");
+  ExpectError(R"({"attributes": {"Saturation": {"base": 0, "max": 3}}, "effects": )" + sphere + "}",
+    "attributes.Saturation");
+  ExpectError(R"({"attributes": {"Color": {"colors": [[0, [0, 0, 2]]]}}})",
+    "attributes.Color.colors[0][1][2]");
+  ExpectError(R"({"styles": {"arm": {"base": "sketchy", "interpolation": "wobbly"}}})",
+    "styles.arm.interpolation");
+  ExpectError(R"({"styles": {"arm": {"strokes": 2.5}}})", "styles.arm.strokes");
+  ExpectError(R"({"styles": {"arm": "fuzzy"}})", "styles.arm");
+  ExpectError(R"({"styles": {"arm": {"morph": {"from": "clean", "to": "sketchy", "weight": 0.5}}}})",
+    "styles.arm.morph");
+  ExpectError(R"({"objects": {"a": {"parent": "b"}, "b": {"parent": "a"}}})", "objects.b.parent");
+  ExpectError(R"({"objects": {"a": {"morph_weight": 0.5}}})", "objects.a.morph_weight");
+  ExpectError(R"({"objects": {"a": {"width": -1}}})", "objects.a.width");
+  ExpectError(R"({"objects": {"a": {"transform": [0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}})",
+    "objects.a.transform");
+  ExpectError(R"({"camera": {"position": [1, 1, 1], "focal_point": [1, 1, 1]}})", "camera");
+  ExpectError(R"({"view": {"image_size": [0, 10]}})", "view.image_size");
+  ExpectError(R"({"strokes": {"hidden": "dotted"}})", "strokes.hidden");
+  ExpectError(R"({"effect": {}})", "(top level).effect");
+  CHECK(ErrorOf(R"({"effects": [)").find("malformed JSON") == 0);
+  CHECK(ErrorOf(R"({"effects": )" + sphere + R"(} {"second": 1})").find("malformed JSON") == 0);
+  // Nesting is bounded: 256 levels read, 300 are refused with a reason, not a crash.
+  {
+    Targets t;
+    CHECK(t.Read(Nested(255)) == 1);
+    CHECK(ErrorOf(Nested(300)).find("nested deeper than 256") != std::string::npos);
+  }
+
+  // ---- Camera and style documents.
+  {
+    const std::string file = "TestSceneDocument_cam_" + std::to_string(getpid()) + ".json";
+    std::ofstream(file) << R"({"position": [3, 2, 1], "focal_point": [0, 0, 0], "parallel": true,
+                             "parallel_scale": 4})";
+    vtkNew<vtkIllustrationSceneReader> r;
+    r->SetFileName(file.c_str());
+    vtkNew<vtkCamera> cam;
+    CHECK(r->ReadCamera(cam) == 1);
+    CHECK_EQ(cam->GetParallelScale(), 4.0);
+    CHECK_EQ(cam->GetParallelProjection(), 1);
+    std::ofstream(file) << R"({"position": [3, 2, 1], "focal_point": [0, 0, 0], "zoom": 2})";
+    CHECK(r->ReadCamera(cam) == 0);
+    CHECK(std::string(r->GetLastError()).find("zoom") != std::string::npos);
+    std::ofstream(file) << R"({"version": 1, "base": "sketchy", "strokes": 2, "color": [0.2, 0.2, 0.6]})";
+    vtkLineStyle* style = r->ReadStyle();
+    CHECK(style != nullptr);
+    if (style)
+    {
+      CHECK_EQ(style->GetNumberOfStrokes(), 2);
+      style->Delete();
+    }
+    r->SetFileName("no/such/file.json");
+    CHECK(r->ReadStyle() == nullptr);
+    std::remove(file.c_str());
+  }
+
+  // ---- A drawing from a document equals the drawing from the document written back.
+  {
+    vtkNew<vtkIllustrationMeshReader> mesh;
+    mesh->SetFileName((src + "/Examples/Data/foot_bones_26.ply").c_str());
+    mesh->Update();
+    CHECK(mesh->GetNumberOfTriangles() == 4204);
+    std::string svgs[2];
+    std::string document = Slurp(src + "/Examples/Effects/foot_joints.json");
+    for (int k = 0; k < 2; ++k)
+    {
+      Targets t;
+      CHECK(t.Read(document) == 1);
+      t.View->SetImageSize(500, 400);
+      CHECK(t.View->SetNamedView("iso", mesh->GetOutput(), false));
+      test::Pipeline p(mesh->GetOutput(), t.View->GetCamera(), 500, 400);
+      t.Effects->SetInputConnection(p.Visibility->GetOutputPort());
+      t.Effects->SetSurfaceConnection(p.Surface->GetOutputPort());
+      t.Effects->SetView(p.View);
+      t.Styles->SetInputConnection(t.Effects->GetOutputPort());
+      t.Styles->SetView(p.View);
+      vtkNew<vtkLineDrawingWriter> writer;
+      writer->SetInputConnection(t.Styles->GetOutputPort());
+      writer->SetView(p.View);
+      const std::string file = "TestSceneDocument_" + std::to_string(getpid()) + ".svg";
+      writer->SetFileName(file.c_str());
+      writer->Write();
+      CHECK_EQ(writer->GetErrorCode(), 0ul);
+      svgs[k] = Slurp(file);
+      std::remove(file.c_str());
+      document = t.Write();
+    }
+    CHECK(!svgs[0].empty() && svgs[0] == svgs[1]);
+  }
+  return test::Result("TestSceneDocument");
+}

@@ -1,0 +1,454 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkIllustrationSceneReader.h"
+
+#include "vtkIllustrationSceneFormat.h"
+
+#include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationView.h"
+#include "vtkIllustrativeEffect.h"
+#include "vtkIllustrativeEffectFilter.h"
+#include "vtkLineStyle.h"
+#include "vtkLineStyleFilter.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkIllustrationSceneReader);
+vtkCxxSetObjectMacro(vtkIllustrationSceneReader, EffectFilter, vtkIllustrativeEffectFilter);
+vtkCxxSetObjectMacro(vtkIllustrationSceneReader, StyleFilter, vtkLineStyleFilter);
+vtkCxxSetObjectMacro(vtkIllustrationSceneReader, ObjectHierarchy, vtkIllustrationObjectHierarchy);
+vtkCxxSetObjectMacro(vtkIllustrationSceneReader, View, vtkIllustrationView);
+
+namespace
+{
+using namespace vtkIllustrationSceneFormat;
+
+// A document read and checked, not yet applied: settings on objects of its own.
+struct Document
+{
+  vtkSmartPointer<vtkIllustrativeEffect> Effect;
+  std::vector<std::pair<std::string, std::pair<double, double>>> Ranges;
+  vtkSmartPointer<vtkColorTransferFunction> Colors;
+  vtkNew<vtkLineStyleFilter> Styles; // default and per-object styles, stroke settings
+  vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
+  vtkNew<vtkCamera> Camera;
+  vtkNew<vtkIllustrationView> View;
+  bool EffectsSection = false, StylesSection = false, StrokesSection = false;
+  bool CameraSection = false, ViewSection = false, ObjectSettings = false;
+};
+
+std::set<std::string> TableKeys(const vtkIllustration::ParameterTable& table)
+{
+  std::set<std::string> keys;
+  for (const auto& p : table)
+  {
+    keys.insert(p.Key.substr(0, p.Key.find('.')));
+  }
+  return keys;
+}
+
+void ReadAttributes(const json& a, Document& doc)
+{
+  if (!a.is_object())
+  {
+    throw Failure("attributes", "must be an object");
+  }
+  for (auto it = a.begin(); it != a.end(); ++it)
+  {
+    const std::string p = "attributes." + it.key();
+    if (it.key() == "Color")
+    {
+      Keys(it.value(), p, { "colors" });
+      const json& c = it.value().contains("colors") ? it.value()["colors"] : json();
+      if (!c.is_array() || c.empty())
+      {
+        throw Failure(p + ".colors", "must be a non-empty array of [t, [r, g, b]]");
+      }
+      auto ctf = vtkSmartPointer<vtkColorTransferFunction>::New();
+      for (size_t i = 0; i < c.size(); ++i)
+      {
+        const std::string q = p + ".colors[" + std::to_string(i) + "]";
+        if (!c[i].is_array() || c[i].size() != 2 || !c[i][0].is_number() || !c[i][1].is_array() ||
+          c[i][1].size() != 3)
+        {
+          throw Failure(q, "must be [t, [r, g, b]]");
+        }
+        const double t = c[i][0].get<double>();
+        if (!(t >= 0 && t <= 1))
+        {
+          throw Failure(q + "[0]", "out of range (must be at least 0 and at most 1)");
+        }
+        double rgb[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          const std::string r = q + "[1][" + std::to_string(k) + "]";
+          if (!c[i][1][k].is_number() || !(c[i][1][k].get<double>() >= 0 && c[i][1][k].get<double>() <= 1))
+          {
+            throw Failure(r, "colour components are numbers in [0, 1]");
+          }
+          rgb[k] = c[i][1][k].get<double>();
+        }
+        ctf->AddRGBPoint(t, rgb[0], rgb[1], rgb[2]);
+      }
+      doc.Colors = ctf;
+      continue;
+    }
+    Keys(it.value(), p, { "base", "max" });
+    auto number = [&](const char* key, double fallback) {
+      if (!it.value().contains(key))
+      {
+        return fallback;
+      }
+      const json& v = it.value()[key];
+      if (!v.is_number())
+      {
+        throw Failure(p + "." + key, "must be a number");
+      }
+      return v.get<double>();
+    };
+    vtkNew<vtkIllustrativeEffectFilter> defaults;
+    const double base = number("base", defaults->GetAttributeBase(it.key().c_str()));
+    const double max = number("max", defaults->GetAttributeMaximum(it.key().c_str()));
+    const std::string why = vtkIllustrativeEffectFilter::CheckAttributeRange(it.key().c_str(), base, max);
+    if (!why.empty())
+    {
+      throw Failure(p, why);
+    }
+    doc.Ranges.push_back({ it.key(), { base, max } });
+  }
+}
+
+void ReadStyles(const json& st, Document& doc)
+{
+  if (!st.is_object())
+  {
+    throw Failure("styles", "must be an object of object names to styles");
+  }
+  for (auto it = st.begin(); it != st.end(); ++it)
+  {
+    auto style = ReadStyle(it.value(), "styles." + it.key(), 0);
+    if (it.key() == "default")
+    {
+      doc.Styles->SetDefaultStyle(style);
+    }
+    else
+    {
+      doc.Styles->SetObjectStyle(it.key().c_str(), style);
+    }
+  }
+}
+
+void ReadObjects(const json& ob, Document& doc)
+{
+  if (!ob.is_object())
+  {
+    throw Failure("objects", "must be an object of object names to settings");
+  }
+  vtkIllustration::ParameterTable settings, placement;
+  vtkLineStyleFilter::GetObjectParameters(settings);
+  vtkIllustrationObjectHierarchy::GetParameters(placement);
+  std::set<std::string> forSettings = TableKeys(placement), forPlacement = TableKeys(settings);
+  for (const char* key : { "parent", "morph_to" })
+  {
+    forSettings.insert(key);
+    forPlacement.insert(key);
+  }
+  for (auto it = ob.begin(); it != ob.end(); ++it)
+  {
+    const std::string& name = it.key();
+    const std::string p = "objects." + name;
+    const json& o = it.value();
+    if (o.is_object() && o.contains("morph_to"))
+    {
+      doc.Styles->SetObjectMorph(name.c_str(), ReadStyle(o["morph_to"], p + ".morph_to", 0), 0.0);
+    }
+    else if (o.is_object() && o.contains("morph_weight"))
+    {
+      throw Failure(p + ".morph_weight", "needs a \"morph_to\" style");
+    }
+    ReadTable(o, p, settings, doc.Styles, name, forSettings);
+    ReadTable(o, p, placement, doc.Hierarchy, name, forPlacement);
+    if (o.contains("parent"))
+    {
+      const std::string parent = String(o["parent"], p + ".parent");
+      if (doc.Hierarchy->IsWithin(parent.c_str(), name.c_str()))
+      {
+        throw Failure(p + ".parent", "would make the hierarchy a cycle");
+      }
+      doc.Hierarchy->SetParent(name.c_str(), parent.c_str());
+    }
+    doc.ObjectSettings |= o.contains("width") || o.contains("saturation") ||
+      o.contains("randomness") || o.contains("morph_to");
+  }
+}
+
+void ReadDocument(const json& j, Document& doc)
+{
+  Keys(j, "(top level)",
+    { "version", "attributes", "effects", "styles", "objects", "strokes", "camera", "view" });
+  if (j.contains("version"))
+  {
+    if (!j["version"].is_number() || j["version"].get<double>() != Version)
+    {
+      throw Failure("version", "unsupported version (this program reads version 1)");
+    }
+  }
+  if (j.contains("attributes"))
+  {
+    ReadAttributes(j["attributes"], doc);
+    doc.EffectsSection = true;
+  }
+  if (j.contains("effects"))
+  {
+    doc.Effect = ReadEffect(j["effects"], "effects", 0);
+    doc.EffectsSection = true;
+  }
+  if (j.contains("styles"))
+  {
+    ReadStyles(j["styles"], doc);
+    doc.StylesSection = true;
+  }
+  if (j.contains("objects"))
+  {
+    ReadObjects(j["objects"], doc);
+  }
+  if (j.contains("strokes"))
+  {
+    vtkIllustration::ParameterTable table;
+    vtkLineStyleFilter::GetParameters(table);
+    ReadTable(j["strokes"], "strokes", table, doc.Styles, "", {});
+    doc.StrokesSection = true;
+  }
+  if (j.contains("camera"))
+  {
+    ReadCamera(j["camera"], "camera", doc.Camera);
+    doc.CameraSection = true;
+  }
+  if (j.contains("view"))
+  {
+    vtkIllustration::ParameterTable table;
+    vtkIllustrationView::GetParameters(table);
+    ReadTable(j["view"], "view", table, doc.View, "", {});
+    doc.ViewSection = true;
+  }
+}
+
+// Copy the values of `table` from one object to another.
+void CopyTable(const vtkIllustration::ParameterTable& table, vtkObject* from, vtkObject* to,
+  const std::string& node)
+{
+  std::vector<double> v;
+  for (const auto& p : table)
+  {
+    if (p.IsSet && !p.IsSet(from, node))
+    {
+      continue;
+    }
+    v.assign(static_cast<size_t>(p.Size), 0.0);
+    p.Get(from, node, v.data());
+    p.Set(to, node, v.data());
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkIllustrationSceneReader::vtkIllustrationSceneReader() = default;
+
+//------------------------------------------------------------------------------
+vtkIllustrationSceneReader::~vtkIllustrationSceneReader()
+{
+  this->SetFileName(nullptr);
+  this->SetInputString(nullptr);
+  this->SetEffectFilter(nullptr);
+  this->SetStyleFilter(nullptr);
+  this->SetObjectHierarchy(nullptr);
+  this->SetView(nullptr);
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+json Parse(bool fromString, const char* text, const char* file)
+{
+  if (fromString)
+  {
+    try
+    {
+      return json::parse(text ? text : "");
+    }
+    catch (const std::exception& e)
+    {
+      std::string what = e.what();
+      throw Failure("", "malformed JSON: " + (what.size() > 200 ? what.substr(0, 200) + "..." : what));
+    }
+  }
+  if (!file || !*file)
+  {
+    throw Failure("", "no file name was given");
+  }
+  return ReadFile(file);
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrationSceneReader::Read()
+{
+  this->LastError.clear();
+  this->HasEffects = this->HasStyles = this->HasCamera = this->HasView = false;
+  Document doc;
+  try
+  {
+    const json j = Parse(this->ReadFromInputString, this->InputString, this->FileName);
+    ReadDocument(j, doc);
+    if (doc.EffectsSection && !this->EffectFilter)
+    {
+      throw Failure("effects", "the document has effects but the reader has no effect filter");
+    }
+    if ((doc.StylesSection || doc.ObjectSettings || doc.StrokesSection) && !this->StyleFilter)
+    {
+      throw Failure("styles", "the document has styles but the reader has no style filter");
+    }
+    if ((doc.StylesSection || doc.ObjectSettings) && !doc.Styles->GetDefaultStyle())
+    {
+      // A styled drawing: the objects without a style of their own are drawn clean.
+      doc.Styles->SetDefaultStyle(vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("clean")));
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->LastError = e.what();
+    return 0;
+  }
+
+  // ---- Apply: every check has passed.
+  if (this->EffectFilter)
+  {
+    this->EffectFilter->SetEffect(doc.Effect);
+    this->EffectFilter->RemoveAllAttributeRanges();
+    for (const auto& r : doc.Ranges)
+    {
+      this->EffectFilter->SetAttributeRange(r.first.c_str(), r.second.first, r.second.second);
+    }
+    this->EffectFilter->SetColorTransferFunction(doc.Colors);
+  }
+  if (this->StyleFilter)
+  {
+    vtkLineStyleFilter* s = this->StyleFilter;
+    s->SetDefaultStyle(doc.Styles->GetDefaultStyle());
+    s->RemoveAllObjectSettings();
+    vtkIllustration::ParameterTable settings;
+    vtkLineStyleFilter::GetObjectParameters(settings);
+    for (int i = 0; i < doc.Styles->GetNumberOfObjectSettings(); ++i)
+    {
+      const std::string name = doc.Styles->GetObjectSettingsName(i);
+      if (vtkLineStyle* style = doc.Styles->GetObjectStyle(name.c_str()))
+      {
+        s->SetObjectStyle(name.c_str(), style);
+      }
+      if (vtkLineStyle* target = doc.Styles->GetObjectMorphTarget(name.c_str()))
+      {
+        s->SetObjectMorph(name.c_str(), target, 0.0);
+      }
+      CopyTable(settings, doc.Styles, s, name);
+    }
+    if (doc.StrokesSection)
+    {
+      vtkIllustration::ParameterTable table;
+      vtkLineStyleFilter::GetParameters(table);
+      CopyTable(table, doc.Styles, s, "");
+    }
+  }
+  if (this->ObjectHierarchy)
+  {
+    this->ObjectHierarchy->DeepCopy(doc.Hierarchy);
+  }
+  if (this->View && doc.CameraSection)
+  {
+    vtkIllustration::ParameterTable table;
+    vtkIllustrationView::GetCameraParameters(table);
+    CopyTable(table, doc.Camera, this->View->GetCamera(), "");
+  }
+  if (this->View && doc.ViewSection)
+  {
+    vtkIllustration::ParameterTable table;
+    vtkIllustrationView::GetParameters(table);
+    CopyTable(table, doc.View, this->View, "");
+  }
+  this->HasEffects = doc.EffectsSection;
+  this->HasStyles = doc.StylesSection || doc.ObjectSettings;
+  this->HasCamera = doc.CameraSection;
+  this->HasView = doc.ViewSection;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrationSceneReader::ReadCamera(vtkCamera* camera)
+{
+  this->LastError.clear();
+  if (!camera)
+  {
+    this->LastError = "no camera to read into";
+    return 0;
+  }
+  vtkNew<vtkCamera> read;
+  try
+  {
+    const json j = Parse(this->ReadFromInputString, this->InputString, this->FileName);
+    if (j.is_object() && j.contains("version") &&
+      (!j["version"].is_number() || j["version"].get<double>() != Version))
+    {
+      throw Failure("version", "unsupported version (this program reads version 1)");
+    }
+    vtkIllustration::ParameterTable table;
+    vtkIllustrationView::GetCameraParameters(table);
+    ReadTable(j, "(camera)", table, read, "", { "version" });
+    const std::string why = vtkIllustrationView::ValidateCamera(read);
+    if (!why.empty())
+    {
+      throw Failure("", "degenerate camera: " + why);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->LastError = e.what();
+    return 0;
+  }
+  vtkIllustration::ParameterTable table;
+  vtkIllustrationView::GetCameraParameters(table);
+  CopyTable(table, read, camera, "");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkLineStyle* vtkIllustrationSceneReader::ReadStyle()
+{
+  this->LastError.clear();
+  try
+  {
+    const json j = Parse(this->ReadFromInputString, this->InputString, this->FileName);
+    auto style = vtkIllustrationSceneFormat::ReadStyle(j, "(style)", 0);
+    style->Register(nullptr);
+    return style;
+  }
+  catch (const std::exception& e)
+  {
+    this->LastError = e.what();
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrationSceneReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "ReadFromInputString: " << this->ReadFromInputString << "\n";
+  os << indent << "EffectFilter: " << this->EffectFilter << "\n";
+  os << indent << "StyleFilter: " << this->StyleFilter << "\n";
+  os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
+  os << indent << "View: " << this->View << "\n";
+}

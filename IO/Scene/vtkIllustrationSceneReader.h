@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkIllustrationSceneReader
+ * @brief   read a scene document (JSON, version 1) into the stages of a drawing
+ *
+ * A scene document describes everything about a drawing that is not a mesh: the effect
+ * hierarchy and attribute ranges ("attributes", "effects"), line styles ("styles"),
+ * per-object settings, parents and transforms ("objects"), the strokes' hidden-line
+ * look ("strokes"), the camera ("camera") and the image ("view"). Like vtkImporter,
+ * the reader puts what it reads where it belongs: into the effect filter, the style
+ * filter, the object hierarchy and the view that it is given (each optional; a document
+ * that has a section for a missing target is refused). The format is documented in the
+ * user guide ("Scene documents") and written back by vtkIllustrationSceneWriter.
+ *
+ * Read() checks the whole document before it changes anything: on failure the targets
+ * keep their settings and GetLastError() says what is wrong, starting with the key path
+ * of the offending value ("effects.children[1].radius: out of range (must be greater
+ * than 0)"). On success the targets' settings that a document holds are replaced: the
+ * effect hierarchy, attribute ranges and colours, the default and per-object styles and
+ * settings, parents and transforms, and the camera, view and stroke settings the
+ * document gives. A document with styles or per-object style settings but no "default"
+ * style draws the other objects in the library's "clean" style. Unknown keys, wrong types and values out of range are errors; every
+ * range is the one the class itself accepts (its parameter table).
+ *
+ * ReadCamera() reads a camera document (the keys of a scene's "camera" section at the
+ * top level), ReadStyle() a style document (a style object at the top level).
+ *
+ * @sa vtkIllustrationSceneWriter
+ */
+#ifndef vtkIllustrationSceneReader_h
+#define vtkIllustrationSceneReader_h
+
+#include "vtkIllustrationSceneIOModule.h" // for export macro
+#include "vtkObject.h"
+
+#include <string> // for std::string
+
+class vtkCamera;
+class vtkIllustrationObjectHierarchy;
+class vtkIllustrationView;
+class vtkIllustrativeEffectFilter;
+class vtkLineStyle;
+class vtkLineStyleFilter;
+
+class VTKILLUSTRATIONSCENEIO_EXPORT vtkIllustrationSceneReader : public vtkObject
+{
+public:
+  static vtkIllustrationSceneReader* New();
+  vtkTypeMacro(vtkIllustrationSceneReader, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The document: a file, or (when ReadFromInputString is on) the text InputString.
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  vtkSetStringMacro(InputString);
+  vtkGetStringMacro(InputString);
+  vtkSetMacro(ReadFromInputString, bool);
+  vtkGetMacro(ReadFromInputString, bool);
+  vtkBooleanMacro(ReadFromInputString, bool);
+  ///@}
+
+  ///@{
+  /// Where the document's settings go. Default: none.
+  virtual void SetEffectFilter(vtkIllustrativeEffectFilter* filter);
+  vtkGetObjectMacro(EffectFilter, vtkIllustrativeEffectFilter);
+  virtual void SetStyleFilter(vtkLineStyleFilter* filter);
+  vtkGetObjectMacro(StyleFilter, vtkLineStyleFilter);
+  virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* hierarchy);
+  vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
+  virtual void SetView(vtkIllustrationView* view);
+  vtkGetObjectMacro(View, vtkIllustrationView);
+  ///@}
+
+  /// Read a scene document into the targets. Returns 1 on success, 0 with
+  /// GetLastError() set (and the targets unchanged) on failure.
+  int Read();
+
+  /// Read a camera document into `camera`. Returns 1 on success, 0 otherwise.
+  int ReadCamera(vtkCamera* camera);
+
+  /// Read a style document; the caller owns the result; nullptr on failure.
+  vtkLineStyle* ReadStyle();
+
+  /// Why the last read failed; empty after a success.
+  const char* GetLastError() const { return this->LastError.c_str(); }
+
+  ///@{
+  /// What the last document read had: effects or attribute ranges; styles or
+  /// per-object style settings; a camera; view settings.
+  vtkGetMacro(HasEffects, bool);
+  vtkGetMacro(HasStyles, bool);
+  vtkGetMacro(HasCamera, bool);
+  vtkGetMacro(HasView, bool);
+  ///@}
+
+protected:
+  vtkIllustrationSceneReader();
+  ~vtkIllustrationSceneReader() override;
+
+  char* FileName = nullptr;
+  char* InputString = nullptr;
+  bool ReadFromInputString = false;
+  vtkIllustrativeEffectFilter* EffectFilter = nullptr;
+  vtkLineStyleFilter* StyleFilter = nullptr;
+  vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
+  vtkIllustrationView* View = nullptr;
+  std::string LastError;
+  bool HasEffects = false;
+  bool HasStyles = false;
+  bool HasCamera = false;
+  bool HasView = false;
+
+private:
+  vtkIllustrationSceneReader(const vtkIllustrationSceneReader&) = delete;
+  void operator=(const vtkIllustrationSceneReader&) = delete;
+};
+
+#endif

@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkIllustrationSceneWriter.h"
+
+#include "vtkIllustrationSceneFormat.h"
+
+#include "vtkIllustrationFiles.h"
+#include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationView.h"
+#include "vtkIllustrativeEffect.h"
+#include "vtkIllustrativeEffectFilter.h"
+#include "vtkLineStyle.h"
+#include "vtkLineStyleFilter.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkObjectFactory.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <set>
+
+vtkStandardNewMacro(vtkIllustrationSceneWriter);
+vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, EffectFilter, vtkIllustrativeEffectFilter);
+vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, StyleFilter, vtkLineStyleFilter);
+vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
+vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, View, vtkIllustrationView);
+
+namespace
+{
+using namespace vtkIllustrationSceneFormat;
+
+ordered_json Attributes(vtkIllustrativeEffectFilter* f)
+{
+  ordered_json a = ordered_json::object();
+  for (int i = 0; i < f->GetNumberOfAttributeRanges(); ++i)
+  {
+    const char* name = f->GetAttributeRangeName(i);
+    a[name] = { { "base", f->GetAttributeBase(name) }, { "max", f->GetAttributeMaximum(name) } };
+  }
+  if (vtkColorTransferFunction* ctf = f->GetColorTransferFunction())
+  {
+    ordered_json colors = ordered_json::array();
+    for (int i = 0; i < ctf->GetSize(); ++i)
+    {
+      double node[6];
+      ctf->GetNodeValue(i, node);
+      colors.push_back({ node[0], { node[1], node[2], node[3] } });
+    }
+    a["Color"] = { { "colors", colors } };
+  }
+  return a;
+}
+
+// The "objects" section: parents, transforms and per-object settings.
+ordered_json Objects(vtkLineStyleFilter* styles, vtkIllustrationObjectHierarchy* hierarchy)
+{
+  std::set<std::string> names;
+  for (int i = 0; styles && i < styles->GetNumberOfObjectSettings(); ++i)
+  {
+    names.insert(styles->GetObjectSettingsName(i));
+  }
+  for (int i = 0; hierarchy && i < hierarchy->GetNumberOfNodes(); ++i)
+  {
+    names.insert(hierarchy->GetNodeName(i));
+  }
+  vtkIllustration::ParameterTable settings, placement;
+  vtkLineStyleFilter::GetObjectParameters(settings);
+  vtkIllustrationObjectHierarchy::GetParameters(placement);
+  ordered_json objects = ordered_json::object();
+  for (const std::string& name : names)
+  {
+    ordered_json o = ordered_json::object();
+    if (hierarchy)
+    {
+      if (const char* parent = hierarchy->GetParent(name.c_str()))
+      {
+        o["parent"] = parent;
+      }
+      WriteTable(o, placement, hierarchy, name);
+    }
+    if (styles)
+    {
+      if (vtkLineStyle* target = styles->GetObjectMorphTarget(name.c_str()))
+      {
+        o["morph_to"] = WriteStyle(target);
+      }
+      WriteTable(o, settings, styles, name);
+    }
+    if (!o.empty())
+    {
+      objects[name] = o;
+    }
+  }
+  return objects;
+}
+
+ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilter* styles,
+  vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view)
+{
+  ordered_json j = ordered_json::object();
+  j["version"] = Version;
+  if (view)
+  {
+    vtkIllustration::ParameterTable table;
+    vtkIllustrationView::GetParameters(table);
+    ordered_json v = ordered_json::object();
+    WriteTable(v, table, view, "");
+    j["view"] = v;
+    j["camera"] = WriteCamera(view->GetCamera());
+  }
+  if (styles)
+  {
+    vtkIllustration::ParameterTable table;
+    vtkLineStyleFilter::GetParameters(table);
+    ordered_json s = ordered_json::object();
+    WriteTable(s, table, styles, "");
+    j["strokes"] = s;
+  }
+  if (effects)
+  {
+    ordered_json a = Attributes(effects);
+    if (!a.empty())
+    {
+      j["attributes"] = a;
+    }
+    if (effects->GetEffect())
+    {
+      j["effects"] = WriteEffect(effects->GetEffect(), 0);
+    }
+  }
+  if (styles)
+  {
+    ordered_json st = ordered_json::object();
+    if (styles->GetDefaultStyle())
+    {
+      st["default"] = WriteStyle(styles->GetDefaultStyle());
+    }
+    for (int i = 0; i < styles->GetNumberOfObjectSettings(); ++i)
+    {
+      const char* name = styles->GetObjectSettingsName(i);
+      if (vtkLineStyle* style = styles->GetObjectStyle(name))
+      {
+        st[name] = WriteStyle(style);
+      }
+    }
+    if (!st.empty())
+    {
+      j["styles"] = st;
+    }
+  }
+  ordered_json objects = Objects(styles, hierarchy);
+  if (!objects.empty())
+  {
+    j["objects"] = objects;
+  }
+  return j;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkIllustrationSceneWriter::vtkIllustrationSceneWriter() = default;
+
+//------------------------------------------------------------------------------
+vtkIllustrationSceneWriter::~vtkIllustrationSceneWriter()
+{
+  this->SetFileName(nullptr);
+  this->SetEffectFilter(nullptr);
+  this->SetStyleFilter(nullptr);
+  this->SetObjectHierarchy(nullptr);
+  this->SetView(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkIllustrationSceneWriter::GetDocument()
+{
+  this->LastError.clear();
+  try
+  {
+    this->Document =
+      MakeDocument(this->EffectFilter, this->StyleFilter, this->ObjectHierarchy, this->View)
+        .dump(2) +
+      "\n";
+  }
+  catch (const std::exception& e)
+  {
+    this->LastError = e.what();
+    return nullptr;
+  }
+  return this->Document.c_str();
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrationSceneWriter::Write()
+{
+  const std::string file = this->FileName ? this->FileName : "";
+  if (file.empty())
+  {
+    this->LastError = "no file name was given";
+    return 0;
+  }
+  const char* text = this->GetDocument();
+  if (!text)
+  {
+    return 0;
+  }
+  const std::string temp = vtkIllustration::TemporaryFileName(file);
+  {
+    std::ofstream os(temp, std::ios::out | std::ios::trunc);
+    os << text;
+    os.close();
+    if (!os)
+    {
+      std::remove(temp.c_str());
+      this->LastError = file + ": cannot write (" + std::strerror(errno) + ")";
+      return 0;
+    }
+  }
+  if (std::rename(temp.c_str(), file.c_str()) != 0)
+  {
+    this->LastError = file + ": cannot write (" + std::strerror(errno) + ")";
+    std::remove(temp.c_str());
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrationSceneWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "EffectFilter: " << this->EffectFilter << "\n";
+  os << indent << "StyleFilter: " << this->StyleFilter << "\n";
+  os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
+  os << indent << "View: " << this->View << "\n";
+}
