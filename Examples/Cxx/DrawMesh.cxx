@@ -33,7 +33,8 @@ int main(int argc, char* argv[])
   reader->GetOutput()->GetBounds(b);
   const double c[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
   const double r = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                     (b[5] - b[4]) * (b[5] - b[4])) / 2;
+                     (b[5] - b[4]) * (b[5] - b[4])) /
+    2;
   vtkNew<vtkIllustrationView> view;
   view->SetImageSize(1024, 768);
   vtkCamera* camera = view->GetCamera();

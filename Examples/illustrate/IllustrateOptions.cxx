@@ -39,30 +39,32 @@ const std::vector<Spec>& Specs()
 {
   static const std::vector<Spec> specs = {
     { "--output", "-o", TEXT, "FILE", "the drawing to write (required)", &Options::Output },
-    { "--view", nullptr, TEXT, "NAME",
-      "front|back|left|right|top|bottom|iso (default iso; +Y up)", &Options::View },
+    { "--view", nullptr, TEXT, "NAME", "front|back|left|right|top|bottom|iso (default iso; +Y up)",
+      &Options::View },
     { "--camera", nullptr, TEXT, "CAM.json",
       "camera: {\"position\":[x,y,z],\"focal_point\":[x,y,z],\"view_up\":[x,y,z],\n"
       "                           \"view_angle\":30,\"parallel\":false,\"parallel_scale\":1}",
       &Options::CameraFile },
     { "--parallel", nullptr, FLAG, "", "parallel projection for a named view", nullptr, nullptr,
       &Options::Parallel },
-    { "--split-parts", nullptr, FLAG, "", "one object per connected part (e.g. each bone)",
-      nullptr, nullptr, &Options::SplitParts },
+    { "--split-parts", nullptr, FLAG, "", "one object per connected part (e.g. each bone)", nullptr,
+      nullptr, &Options::SplitParts },
     { "--size", nullptr, SIZE, "WxH", "image size in pixels (default 1024x1024)", nullptr, nullptr,
       nullptr, 1, 32768 },
     { "--dpi", nullptr, NUMBER, "N", "resolution (default 96): physical size is size/dpi", nullptr,
       &Options::DPI, nullptr, 1, 10000 },
-    { "--crease", nullptr, NUMBER, "DEG", "crease angle between face normals (default 60)",
-      nullptr, &Options::Crease, nullptr, 0, 180 },
+    { "--crease", nullptr, NUMBER, "DEG", "crease angle between face normals (default 60)", nullptr,
+      &Options::Crease, nullptr, 0, 180 },
     { "--smooth-contours", nullptr, FLAG, "", "also draw smooth contours (interpolated n.v = 0)",
       nullptr, nullptr, &Options::SmoothContours },
     { "--no-contours", nullptr, FLAG, "", "leave contours out", nullptr, nullptr,
       &Options::NoContours },
-    { "--no-creases", nullptr, FLAG, "", "leave creases out", nullptr, nullptr, &Options::NoCreases },
+    { "--no-creases", nullptr, FLAG, "", "leave creases out", nullptr, nullptr,
+      &Options::NoCreases },
     { "--no-boundaries", nullptr, FLAG, "", "leave boundaries out", nullptr, nullptr,
       &Options::NoBoundaries },
-    { "--no-borders", nullptr, FLAG, "", "leave borders out", nullptr, nullptr, &Options::NoBorders },
+    { "--no-borders", nullptr, FLAG, "", "leave borders out", nullptr, nullptr,
+      &Options::NoBorders },
     { "--label-array", nullptr, TEXT, "NAME", "cell array of part labels; borders between parts",
       &Options::LabelArray },
     { "--hidden", nullptr, CHOICE, "MODE", "omit|dashed|faint (default omit)", &Options::Hidden,
@@ -142,7 +144,8 @@ void PrintOptions(std::ostream& os)
     {
       head += std::string(" ") + s.Value;
     }
-    os << "  " << head << std::string(head.size() < 25 ? 25 - head.size() : 1, ' ') << s.Help << "\n";
+    os << "  " << head << std::string(head.size() < 25 ? 25 - head.size() : 1, ' ') << s.Help
+       << "\n";
   }
   os << "  -h, --help               this text;  --version  the version\n";
 }

@@ -13,8 +13,8 @@ namespace illustrate
 struct Options
 {
   std::vector<std::string> Meshes;
-  std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile,
-                      LabelArray, EffectsFile, StyleName, StrokesFile;
+  std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile, LabelArray,
+                      EffectsFile, StyleName, StrokesFile;
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
          Threads = 0;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,

@@ -300,7 +300,8 @@ struct Drawing
     {
       this->Strokes->SetHiddenLineMode(o.Hidden == "dashed"
           ? vtkLineStyleFilter::HIDDEN_DASHED
-          : (o.Hidden == "faint" ? vtkLineStyleFilter::HIDDEN_FAINT : vtkLineStyleFilter::HIDDEN_OMIT));
+          : (o.Hidden == "faint" ? vtkLineStyleFilter::HIDDEN_FAINT
+                                 : vtkLineStyleFilter::HIDDEN_OMIT));
     }
     this->Writer->SetInputConnection(this->Strokes->GetOutputPort());
     this->Writer->SetFileName(o.Output.c_str());
@@ -372,7 +373,8 @@ struct Drawing
     {
       return Fail(this->O.LinesFile, "cannot write the file");
     }
-    if (!this->O.StrokesFile.empty() && !this->WriteVtp(this->Strokes->GetOutput(), this->O.StrokesFile))
+    if (!this->O.StrokesFile.empty() &&
+      !this->WriteVtp(this->Strokes->GetOutput(), this->O.StrokesFile))
     {
       return Fail(this->O.StrokesFile, "cannot write the file");
     }
@@ -391,7 +393,8 @@ struct Drawing
     copy->ShallowCopy(data);
     vtkNew<vtkFieldData> fd;
     fd->ShallowCopy(data->GetFieldData());
-    auto addVec = [&](const char* name, const double* v, int n) {
+    auto addVec = [&](const char* name, const double* v, int n)
+    {
       vtkNew<vtkDoubleArray> a;
       a->SetName(name);
       a->SetNumberOfComponents(n);
@@ -511,10 +514,9 @@ int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
     return 0;
   }
   const std::string why = reader->GetLastError();
-  return UsageError(why == "cannot open the file"
-      ? "'" + o.StyleName.substr(0, 200) + "' is neither a style (" +
-        vtkLineStyle::GetNamedStyles() + ") nor a readable style file"
-      : o.StyleName + ": " + why);
+  return UsageError(why == "cannot open the file" ? "'" + o.StyleName.substr(0, 200) +
+        "' is neither a style (" + vtkLineStyle::GetNamedStyles() + ") nor a readable style file"
+                                                  : o.StyleName + ": " + why);
 }
 }
 

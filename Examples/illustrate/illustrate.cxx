@@ -64,8 +64,8 @@ int main(int argc, char* argv[])
   }
   illustrate::Options options;
   std::string error;
-  const int parsed =
-    illustrate::ParseOptions(std::vector<std::string>(args.begin() + 1, args.end()), options, error);
+  const int parsed = illustrate::ParseOptions(
+    std::vector<std::string>(args.begin() + 1, args.end()), options, error);
   if (parsed == 1)
   {
     Usage(std::cout);

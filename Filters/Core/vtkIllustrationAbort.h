@@ -53,7 +53,10 @@ public:
   }
 
   /// Whether a check has seen the abort flag (without checking again).
-  bool Aborted() const { return this->Stopped.load(std::memory_order_relaxed); }
+  bool Aborted() const
+  {
+    return this->Stopped.load(std::memory_order_relaxed);
+  }
 
 private:
   vtkAlgorithm* Algorithm;

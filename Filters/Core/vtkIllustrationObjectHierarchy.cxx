@@ -252,20 +252,19 @@ void vtkIllustrationObjectHierarchy::DeepCopy(vtkIllustrationObjectHierarchy* ot
 void vtkIllustrationObjectHierarchy::GetParameters(vtkIllustration::ParameterTable& table)
 {
   auto self = [](vtkObject* o) { return static_cast<vtkIllustrationObjectHierarchy*>(o); };
-  table.push_back(
-    vtkIllustration::Parameter::Vector(
-      "transform", 16,
-      [self](vtkObject* o, const std::string& node, double* v) {
-        self(o)->GetTransform(node.c_str(), v);
-      },
-      [self](vtkObject* o, const std::string& node, const double* v) {
-        self(o)->SetTransform(node.c_str(), v);
-      })
-      .Also([](const double* v) { return CheckTransform(v); })
-      .StoredWhen([self](vtkObject* o, const std::string& node) {
-        double m[16];
-        return self(o)->GetTransform(node.c_str(), m);
-      }));
+  table.push_back(vtkIllustration::Parameter::Vector(
+    "transform", 16,
+    [self](vtkObject* o, const std::string& node, double* v)
+    { self(o)->GetTransform(node.c_str(), v); },
+    [self](vtkObject* o, const std::string& node, const double* v)
+    { self(o)->SetTransform(node.c_str(), v); })
+                    .Also([](const double* v) { return CheckTransform(v); })
+                    .StoredWhen(
+                      [self](vtkObject* o, const std::string& node)
+                      {
+                        double m[16];
+                        return self(o)->GetTransform(node.c_str(), m);
+                      }));
 }
 
 void vtkIllustrationObjectHierarchy::RemoveAllTransforms()

@@ -111,8 +111,8 @@ inline void AcceptScene(vtkInformation* info)
 }
 
 /// Append the objects of `obj` to `out`; unnamed ones get `fallback` (or "object N").
-inline void CollectObjects(vtkDataObject* obj, std::vector<SceneObject>& out,
-  const std::string& fallback = std::string())
+inline void CollectObjects(
+  vtkDataObject* obj, std::vector<SceneObject>& out, const std::string& fallback = std::string())
 {
   const size_t first = out.size();
   detail::Walk(obj, fallback, out);

@@ -8,11 +8,11 @@
  * interface edits describes them once in a ParameterTable: each Parameter has the key
  * used in scene documents and animation paths (segments separated by '.' name nested
  * objects, e.g. "light.position"), its kind (a number, a flag, one of named choices,
- * or a vector of numbers; numbers may be whole numbers only), its valid range and any further rule, and
- * functions that read and write it on an object. The class's own checks
- * (CheckParameters()), vtkIllustrationSceneReader and vtkIllustrationSceneWriter all use
- * the same table, so each validation rule lives in one place. Values are doubles
- * (choices by index, flags as 0/1). Not wrapped: C++ only.
+ * or a vector of numbers; numbers may be whole numbers only), its valid range and any further rule,
+ * and functions that read and write it on an object. The class's own checks (CheckParameters()),
+ * vtkIllustrationSceneReader and vtkIllustrationSceneWriter all use the same table, so each
+ * validation rule lives in one place. Values are doubles (choices by index, flags as 0/1). Not
+ * wrapped: C++ only.
  */
 #ifndef vtkIllustrationParameters_h
 #define vtkIllustrationParameters_h
@@ -71,7 +71,8 @@ struct Parameter
       {
         return "must be a whole number";
       }
-      if (this->Kind == CHOICE && (v < 0 || v >= static_cast<double>(this->Choices.size()) || v != std::floor(v)))
+      if (this->Kind == CHOICE &&
+        (v < 0 || v >= static_cast<double>(this->Choices.size()) || v != std::floor(v)))
       {
         return "must be one of " + this->ChoiceList();
       }
@@ -91,7 +92,8 @@ struct Parameter
     std::string text;
     if (this->Min > -HUGE_VAL)
     {
-      text = (this->ExclusiveMin ? "must be greater than " : "must be at least ") + Format(this->Min);
+      text =
+        (this->ExclusiveMin ? "must be greater than " : "must be at least ") + Format(this->Min);
     }
     if (this->Max < HUGE_VAL)
     {
@@ -133,8 +135,8 @@ struct Parameter
   }
 
   // ---- Builders.
-  static Parameter Number(const std::string& key, Getter get, Setter set, double min = -HUGE_VAL,
-    double max = HUGE_VAL)
+  static Parameter Number(
+    const std::string& key, Getter get, Setter set, double min = -HUGE_VAL, double max = HUGE_VAL)
   {
     Parameter p;
     p.Key = key;
@@ -268,40 +270,41 @@ inline std::string NonZeroVector(const double* v, int n)
 /// A number parameter read and written by the Get/Set methods of `Class` named `Name`.
 #define vtkIllustrationNumberParameter(Class, key, Name)                                           \
   vtkIllustration::Parameter::Number(                                                              \
-    key, [](vtkObject* o, const std::string&, double* v) { *v = static_cast<Class*>(o)->Get##Name(); }, \
-    [](vtkObject* o, const std::string&, const double* v) { static_cast<Class*>(o)->Set##Name(*v); })
+    key,                                                                                           \
+    [](vtkObject* o, const std::string&, double* v) { *v = static_cast<Class*>(o)->Get##Name(); }, \
+    [](vtkObject* o, const std::string&, const double* v)                                          \
+    { static_cast<Class*>(o)->Set##Name(*v); })
 
 /// A vector parameter of `n` components read and written by Get/Set`Name`.
 #define vtkIllustrationVectorParameter(Class, key, n, Name)                                        \
   vtkIllustration::Parameter::Vector(                                                              \
     key, n,                                                                                        \
-    [](vtkObject* o, const std::string&, double* v) {                                              \
+    [](vtkObject* o, const std::string&, double* v)                                                \
+    {                                                                                              \
       const double* x = static_cast<Class*>(o)->Get##Name();                                       \
       for (int i = 0; i < n; ++i)                                                                  \
       {                                                                                            \
         v[i] = x[i];                                                                               \
       }                                                                                            \
     },                                                                                             \
-    [](vtkObject* o, const std::string&, const double* v) { static_cast<Class*>(o)->Set##Name(v); })
+    [](vtkObject* o, const std::string&, const double* v)                                          \
+    { static_cast<Class*>(o)->Set##Name(v); })
 
 /// A flag read and written by Get/Set`Name` (bool or int).
 #define vtkIllustrationBooleanParameter(Class, key, Name)                                          \
   vtkIllustration::Parameter::Boolean(                                                             \
     key,                                                                                           \
-    [](vtkObject* o, const std::string&, double* v) {                                              \
-      *v = static_cast<Class*>(o)->Get##Name() ? 1.0 : 0.0;                                        \
-    },                                                                                             \
-    [](vtkObject* o, const std::string&, const double* v) {                                        \
-      static_cast<Class*>(o)->Set##Name(*v != 0.0);                                                \
-    })
+    [](vtkObject* o, const std::string&, double* v)                                                \
+    { *v = static_cast<Class*>(o)->Get##Name() ? 1.0 : 0.0; },                                     \
+    [](vtkObject* o, const std::string&, const double* v)                                          \
+    { static_cast<Class*>(o)->Set##Name(*v != 0.0); })
 
 /// One of named choices, stored by Get/Set`Name` as an int.
 #define vtkIllustrationChoiceParameter(Class, key, Name, ...)                                      \
   vtkIllustration::Parameter::Choice(                                                              \
     key, { __VA_ARGS__ },                                                                          \
     [](vtkObject* o, const std::string&, double* v) { *v = static_cast<Class*>(o)->Get##Name(); }, \
-    [](vtkObject* o, const std::string&, const double* v) {                                        \
-      static_cast<Class*>(o)->Set##Name(static_cast<int>(*v));                                     \
-    })
+    [](vtkObject* o, const std::string&, const double* v)                                          \
+    { static_cast<Class*>(o)->Set##Name(static_cast<int>(*v)); })
 
 #endif

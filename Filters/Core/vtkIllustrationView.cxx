@@ -6,8 +6,8 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
 #include "vtkObjectFactory.h"
-#include "vtkPoints.h"
 #include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -26,12 +26,9 @@ struct NamedView
   double Up[3];
 };
 const NamedView NamedViews[] = {
-  { "front", { 0, 0, 1 }, { 0, 1, 0 } },
-  { "back", { 0, 0, -1 }, { 0, 1, 0 } },
-  { "left", { -1, 0, 0 }, { 0, 1, 0 } },
-  { "right", { 1, 0, 0 }, { 0, 1, 0 } },
-  { "top", { 0, 1, 0 }, { 0, 0, -1 } },
-  { "bottom", { 0, -1, 0 }, { 0, 0, 1 } },
+  { "front", { 0, 0, 1 }, { 0, 1, 0 } }, { "back", { 0, 0, -1 }, { 0, 1, 0 } },
+  { "left", { -1, 0, 0 }, { 0, 1, 0 } }, { "right", { 1, 0, 0 }, { 0, 1, 0 } },
+  { "top", { 0, 1, 0 }, { 0, 0, -1 } }, { "bottom", { 0, -1, 0 }, { 0, 0, 1 } },
   { "iso", { 1, 1, 1 }, { 0, 1, 0 } }, // normalised below
 };
 
@@ -39,7 +36,8 @@ const NamedView NamedViews[] = {
 template <typename Fn>
 void ForEachPoint(vtkDataObject* data, Fn&& fn)
 {
-  auto visit = [&](vtkDataSet* ds) {
+  auto visit = [&](vtkDataSet* ds)
+  {
     if (!ds)
     {
       return;
@@ -90,7 +88,8 @@ vtkMTimeType vtkIllustrationView::GetMTime()
 //------------------------------------------------------------------------------
 double vtkIllustrationView::GetAspect() const
 {
-  return this->ImageSize[1] > 0 ? static_cast<double>(this->ImageSize[0]) / this->ImageSize[1] : 1.0;
+  return this->ImageSize[1] > 0 ? static_cast<double>(this->ImageSize[0]) / this->ImageSize[1]
+                                : 1.0;
 }
 
 //------------------------------------------------------------------------------
@@ -177,13 +176,15 @@ void vtkIllustrationView::GetCameraParameters(vtkIllustration::ParameterTable& t
 {
   using vtkIllustration::Parameter;
   table.push_back(vtkIllustrationVectorParameter(vtkCamera, "position", 3, Position).MustGive());
-  table.push_back(vtkIllustrationVectorParameter(vtkCamera, "focal_point", 3, FocalPoint).MustGive());
+  table.push_back(
+    vtkIllustrationVectorParameter(vtkCamera, "focal_point", 3, FocalPoint).MustGive());
   table.push_back(vtkIllustrationVectorParameter(vtkCamera, "view_up", 3, ViewUp)
                     .Also([](const double* v) { return vtkIllustration::NonZeroVector(v, 3); }));
   table.push_back(
     vtkIllustrationNumberParameter(vtkCamera, "view_angle", ViewAngle).Greater(0).AtMost(179));
   table.push_back(vtkIllustrationBooleanParameter(vtkCamera, "parallel", ParallelProjection));
-  table.push_back(vtkIllustrationNumberParameter(vtkCamera, "parallel_scale", ParallelScale).Greater(0));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkCamera, "parallel_scale", ParallelScale).Greater(0));
 }
 
 //------------------------------------------------------------------------------
@@ -191,19 +192,25 @@ void vtkIllustrationView::GetParameters(vtkIllustration::ParameterTable& table)
 {
   table.push_back(vtkIllustration::Parameter::Vector(
     "image_size", 2,
-    [](vtkObject* o, const std::string&, double* v) {
+    [](vtkObject* o, const std::string&, double* v)
+    {
       const int* s = static_cast<vtkIllustrationView*>(o)->GetImageSize();
       v[0] = s[0];
       v[1] = s[1];
     },
-    [](vtkObject* o, const std::string&, const double* v) {
-      static_cast<vtkIllustrationView*>(o)->SetImageSize(static_cast<int>(v[0]), static_cast<int>(v[1]));
+    [](vtkObject* o, const std::string&, const double* v)
+    {
+      static_cast<vtkIllustrationView*>(o)->SetImageSize(
+        static_cast<int>(v[0]), static_cast<int>(v[1]));
     })
                     .Whole()
                     .AtLeast(1)
                     .AtMost(32768)
                     .Static());
-  table.push_back(vtkIllustrationNumberParameter(vtkIllustrationView, "dpi", DPI).AtLeast(1).AtMost(10000).Static());
+  table.push_back(vtkIllustrationNumberParameter(vtkIllustrationView, "dpi", DPI)
+                    .AtLeast(1)
+                    .AtMost(10000)
+                    .Static());
 }
 
 //------------------------------------------------------------------------------
@@ -255,22 +262,27 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
   const double trueUp[3] = { back[1] * right[2] - back[2] * right[1],
     back[2] * right[0] - back[0] * right[2], back[0] * right[1] - back[1] * right[0] };
   const double c0[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  auto forEachPoint = [&](auto&& fn) {
-    ForEachPoint(scene, [&](const double p[3]) {
-      const double d[3] = { p[0] - c0[0], p[1] - c0[1], p[2] - c0[2] };
-      fn(d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
-        d[0] * trueUp[0] + d[1] * trueUp[1] + d[2] * trueUp[2],
-        d[0] * back[0] + d[1] * back[1] + d[2] * back[2]);
-    });
+  auto forEachPoint = [&](auto&& fn)
+  {
+    ForEachPoint(scene,
+      [&](const double p[3])
+      {
+        const double d[3] = { p[0] - c0[0], p[1] - c0[1], p[2] - c0[2] };
+        fn(d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
+          d[0] * trueUp[0] + d[1] * trueUp[1] + d[2] * trueUp[2],
+          d[0] * back[0] + d[1] * back[1] + d[2] * back[2]);
+      });
   };
   // Centre the projected extents, then fit them.
   double rMin = HUGE_VAL, rMax = -HUGE_VAL, uMin = HUGE_VAL, uMax = -HUGE_VAL;
-  forEachPoint([&](double r, double u, double) {
-    rMin = std::min(rMin, r);
-    rMax = std::max(rMax, r);
-    uMin = std::min(uMin, u);
-    uMax = std::max(uMax, u);
-  });
+  forEachPoint(
+    [&](double r, double u, double)
+    {
+      rMin = std::min(rMin, r);
+      rMax = std::max(rMax, r);
+      uMin = std::min(uMin, u);
+      uMax = std::max(uMax, u);
+    });
   if (!(rMax >= rMin))
   {
     rMin = uMin = -1;
@@ -284,14 +296,15 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
   const double margin = 1.05;
   const double tanV = std::tan(0.5 * viewAngle * M_PI / 180.0);
   const double tanH = tanV * aspect;
-  const double extent =
-    std::max(1e-9, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
+  const double extent = std::max(1e-9, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
   // Perspective: the distance at which every point lies inside the frustum.
   double dist = 0.0;
-  forEachPoint([&](double r, double u, double z) {
-    dist = std::max(dist, z + margin * std::fabs(r - rc) / tanH);
-    dist = std::max(dist, z + margin * std::fabs(u - uc) / tanV);
-  });
+  forEachPoint(
+    [&](double r, double u, double z)
+    {
+      dist = std::max(dist, z + margin * std::fabs(r - rc) / tanH);
+      dist = std::max(dist, z + margin * std::fabs(u - uc) / tanV);
+    });
   dist = std::max(dist, margin * extent / tanV);
   vtkCamera* camera = this->Camera;
   camera->SetFocalPoint(c);

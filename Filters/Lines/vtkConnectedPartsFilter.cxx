@@ -39,80 +39,81 @@ std::vector<vtkSmartPointer<vtkPolyData>> Parts(vtkPolyData* pd)
   {
     return { pd };
   }
-    // Union-find over point positions (bit-identical positions are one point).
-    const vtkIdType np = pd->GetNumberOfPoints();
-    std::vector<vtkIdType> parent(static_cast<size_t>(np));
-    std::map<std::array<double, 3>, vtkIdType> firstAt;
-    for (vtkIdType i = 0; i < np; ++i)
+  // Union-find over point positions (bit-identical positions are one point).
+  const vtkIdType np = pd->GetNumberOfPoints();
+  std::vector<vtkIdType> parent(static_cast<size_t>(np));
+  std::map<std::array<double, 3>, vtkIdType> firstAt;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    std::array<double, 3> x;
+    pd->GetPoint(i, x.data());
+    parent[i] = firstAt.emplace(x, i).first->second;
+  }
+  std::function<vtkIdType(vtkIdType)> find = [&](vtkIdType i)
+  {
+    while (parent[i] != i)
     {
-      std::array<double, 3> x;
-      pd->GetPoint(i, x.data());
-      parent[i] = firstAt.emplace(x, i).first->second;
+      parent[i] = parent[parent[i]];
+      i = parent[i];
     }
-    std::function<vtkIdType(vtkIdType)> find = [&](vtkIdType i) {
-      while (parent[i] != i)
+    return i;
+  };
+  vtkCellArray* polys = pd->GetPolys();
+  vtkIdType n;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    for (vtkIdType k = 1; k < n; ++k)
+    {
+      const vtkIdType a = find(ids[0]), c = find(ids[k]);
+      if (a != c)
       {
-        parent[i] = parent[parent[i]];
-        i = parent[i];
+        parent[std::max(a, c)] = std::min(a, c);
       }
-      return i;
-    };
-    vtkCellArray* polys = pd->GetPolys();
-    vtkIdType n;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    }
+  }
+  std::map<vtkIdType, int> partOf; // root -> part number, in order of first polygon
+  std::vector<int> cellPart;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    const vtkIdType root = find(ids[0]);
+    auto it = partOf.emplace(root, static_cast<int>(partOf.size())).first;
+    cellPart.push_back(it->second);
+  }
+  if (partOf.size() < 2)
+  {
+    return { pd };
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>> parts(partOf.size());
+  std::vector<std::map<vtkIdType, vtkIdType>> remap(partOf.size());
+  for (auto& part : parts)
+  {
+    part = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> pts;
+    pts->SetDataType(pd->GetPoints()->GetDataType());
+    part->SetPoints(pts);
+    vtkNew<vtkCellArray> cells;
+    part->SetPolys(cells);
+  }
+  size_t c = 0;
+  std::vector<vtkIdType> local;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++c)
+  {
+    const int k = cellPart[c];
+    local.clear();
+    for (vtkIdType j = 0; j < n; ++j)
     {
-      for (vtkIdType k = 1; k < n; ++k)
+      auto ins = remap[k].emplace(ids[j], parts[k]->GetNumberOfPoints());
+      if (ins.second)
       {
-        const vtkIdType a = find(ids[0]), c = find(ids[k]);
-        if (a != c)
-        {
-          parent[std::max(a, c)] = std::min(a, c);
-        }
+        double x[3];
+        pd->GetPoint(ids[j], x);
+        parts[k]->GetPoints()->InsertNextPoint(x);
       }
+      local.push_back(ins.first->second);
     }
-    std::map<vtkIdType, int> partOf; // root -> part number, in order of first polygon
-    std::vector<int> cellPart;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-    {
-      const vtkIdType root = find(ids[0]);
-      auto it = partOf.emplace(root, static_cast<int>(partOf.size())).first;
-      cellPart.push_back(it->second);
-    }
-    if (partOf.size() < 2)
-    {
-      return { pd };
-    }
-    std::vector<vtkSmartPointer<vtkPolyData>> parts(partOf.size());
-    std::vector<std::map<vtkIdType, vtkIdType>> remap(partOf.size());
-    for (auto& part : parts)
-    {
-      part = vtkSmartPointer<vtkPolyData>::New();
-      vtkNew<vtkPoints> pts;
-      pts->SetDataType(pd->GetPoints()->GetDataType());
-      part->SetPoints(pts);
-      vtkNew<vtkCellArray> cells;
-      part->SetPolys(cells);
-    }
-    size_t c = 0;
-    std::vector<vtkIdType> local;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++c)
-    {
-      const int k = cellPart[c];
-      local.clear();
-      for (vtkIdType j = 0; j < n; ++j)
-      {
-        auto ins = remap[k].emplace(ids[j], parts[k]->GetNumberOfPoints());
-        if (ins.second)
-        {
-          double x[3];
-          pd->GetPoint(ids[j], x);
-          parts[k]->GetPoints()->InsertNextPoint(x);
-        }
-        local.push_back(ins.first->second);
-      }
-      parts[k]->GetPolys()->InsertNextCell(n, local.data());
-    }
+    parts[k]->GetPolys()->InsertNextCell(n, local.data());
+  }
   return parts;
 }
 }

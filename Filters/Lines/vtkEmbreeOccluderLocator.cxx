@@ -51,9 +51,9 @@ struct OccluderData
 {
   RTCDevice Device = nullptr;
   RTCScene Top = nullptr;
-  std::vector<float> Vertices;        // 3 per point and one spare (Embree reads 16 bytes)
-  std::vector<unsigned int> Indices;  // 3 per triangle
-  std::vector<vtkIdType> TriCell;     // the data set's cell of each triangle (empty: same)
+  std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
+  std::vector<unsigned int> Indices; // 3 per triangle
+  std::vector<vtkIdType> TriCell;    // the data set's cell of each triangle (empty: same)
   std::vector<Instance> Instances;
   std::vector<std::string> Names;
   vtkMTimeType TransformsFor = 0;
@@ -330,17 +330,19 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   // Vertices, shared by every object's geometry.
   impl.Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
   vtkPoints* points = pd->GetPoints();
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    double x[3];
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, numPoints,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      points->GetPoint(i, x);
-      for (int k = 0; k < 3; ++k)
+      double x[3];
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        impl.Vertices[3 * i + k] = static_cast<float>(x[k]);
+        points->GetPoint(i, x);
+        for (int k = 0; k < 3; ++k)
+        {
+          impl.Vertices[3 * i + k] = static_cast<float>(x[k]);
+        }
       }
-    }
-  });
+    });
 
   // Objects: runs of faces with the same ObjectId (one run without the array, or when
   // an object's faces are not contiguous).
@@ -473,7 +475,8 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
   const bool triangles = pd->GetNumberOfStrips() == 0 && pd->GetNumberOfVerts() == 0 &&
     pd->GetNumberOfLines() == 0 && (pd->GetNumberOfPolys() == 0 || polys->IsHomogeneous() == 3);
   impl.Indices.reserve(3 * static_cast<size_t>(pd->GetNumberOfPolys()));
-  auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell) {
+  auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell)
+  {
     for (vtkIdType v : { a, b, c })
     {
       if (v < 0 || v >= numPoints)
@@ -596,10 +599,10 @@ void vtkEmbreeOccluderLocator::UpdateTransforms()
   {
     this->DataSet->GetBounds(world); // exactly the occluders' own bounds
   }
-  impl.Diagonal = impl.Indices.empty()
-    ? 1.0
-    : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
-        (world[3] - world[2]) * (world[3] - world[2]) + (world[5] - world[4]) * (world[5] - world[4]));
+  impl.Diagonal = impl.Indices.empty() ? 1.0
+                                       : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
+                                           (world[3] - world[2]) * (world[3] - world[2]) +
+                                           (world[5] - world[4]) * (world[5] - world[4]));
   impl.TransformsFor = this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
 }
 
@@ -640,7 +643,8 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
   rh.ray.dir_y = static_cast<float>(dir[1]);
   rh.ray.dir_z = static_cast<float>(dir[2]);
   rh.ray.tnear = static_cast<float>(tnear);
-  rh.ray.tfar = std::isfinite(tfar) ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+  rh.ray.tfar =
+    std::isfinite(tfar) ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
   rh.ray.time = 0.f;
   rh.ray.mask = 0xFFFFFFFFu;
   rh.ray.id = 0;

@@ -95,11 +95,11 @@ public:
 
   /// Surfaces between `p` and the viewer along the unit direction `dir`, hits in
   /// (tnear, tfar) only, ignoring the faces (cells of the data set) `ignore` (numIgnore
-  /// of them, at most 4; negative ids are skipped). count false: 1 at the first hit, else 0. count true:
-  /// the number of distinct surfaces (hits closer than mergeDistance to one another
-  /// count once; at most 64). Thread-safe after Update().
-  VTK_WRAPEXCLUDE int Occluders(const double p[3], const double dir[3], double tnear,
-    double tfar, const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance) const;
+  /// of them, at most 4; negative ids are skipped). count false: 1 at the first hit, else 0. count
+  /// true: the number of distinct surfaces (hits closer than mergeDistance to one another count
+  /// once; at most 64). Thread-safe after Update().
+  VTK_WRAPEXCLUDE int Occluders(const double p[3], const double dir[3], double tnear, double tfar,
+    const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance) const;
 
   /// Includes the object hierarchy's modification time.
   vtkMTimeType GetMTime() override;

@@ -127,7 +127,8 @@ struct Segments
       {
         if (ids[j] < 0 || ids[j] >= numInPoints || ids[j + 1] < 0 || ids[j + 1] >= numInPoints)
         {
-          this->Error = "Line cell " + std::to_string(cell) + " refers to a point that does not exist.";
+          this->Error =
+            "Line cell " + std::to_string(cell) + " refers to a point that does not exist.";
           return false;
         }
         s.A = weldId[ids[j]];
@@ -234,8 +235,8 @@ struct PathOutput
 
   // One path: its points, PathParameter by arc length, the normal of each point (mean of
   // the segments on either side) and the faces of the segment starting there.
-  void Add(int pathId, const std::vector<vtkIdType>& pathPts, const std::vector<vtkIdType>& pathSegs,
-    bool closed, const Segments& in)
+  void Add(int pathId, const std::vector<vtkIdType>& pathPts,
+    const std::vector<vtkIdType>& pathSegs, bool closed, const Segments& in)
   {
     const std::vector<Segment>& segs = in.Segs;
     const size_t n = pathPts.size();

@@ -77,8 +77,8 @@ struct World
   const double* FaceNormals = nullptr;   // 3 per face, unit
   const double* VertexNormals = nullptr; // 3 per point, unit (smooth contours only)
   std::vector<double> PointStore, FaceNormalStore, VertexNormalStore;
-  const int* Tris = nullptr;       // 3 per face
-  const int* Neighbors = nullptr;  // 3 per face
+  const int* Tris = nullptr;      // 3 per face
+  const int* Neighbors = nullptr; // 3 per face
   const unsigned char* Classes = nullptr;
   const int* Objects = nullptr;
   vtkDataArray* Labels = nullptr;
@@ -106,12 +106,11 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
   vertexNormals =
     vtkDoubleArray::SafeDownCast(in->GetPointData()->GetArray(vtkIllustration::NormalsArray));
   const vtkIdType n = in->GetNumberOfPolys();
-  if (in->GetNumberOfCells() != n || (n > 0 && in->GetPolys()->IsHomogeneous() != 3) ||
-    !objects || !neighbors || !classes || !faceNormals || !vertexNormals ||
-    objects->GetNumberOfTuples() != n || neighbors->GetNumberOfTuples() != n ||
-    neighbors->GetNumberOfComponents() != 3 || classes->GetNumberOfTuples() != n ||
-    classes->GetNumberOfComponents() != 3 || faceNormals->GetNumberOfTuples() != n ||
-    faceNormals->GetNumberOfComponents() != 3 ||
+  if (in->GetNumberOfCells() != n || (n > 0 && in->GetPolys()->IsHomogeneous() != 3) || !objects ||
+    !neighbors || !classes || !faceNormals || !vertexNormals || objects->GetNumberOfTuples() != n ||
+    neighbors->GetNumberOfTuples() != n || neighbors->GetNumberOfComponents() != 3 ||
+    classes->GetNumberOfTuples() != n || classes->GetNumberOfComponents() != 3 ||
+    faceNormals->GetNumberOfTuples() != n || faceNormals->GetNumberOfComponents() != 3 ||
     vertexNormals->GetNumberOfTuples() != in->GetNumberOfPoints() ||
     vertexNormals->GetNumberOfComponents() != 3 || in->GetPolys()->IsStorage64Bit())
   {
@@ -171,10 +170,10 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
       }
     }
   }
-  auto movedBy = [&](vtkIdType object) {
-    return anyMoves && object >= 0 && object < numObjects && moves[object];
-  };
-  auto transformNormal = [&](vtkIdType o, const double* v, double* out) {
+  auto movedBy = [&](vtkIdType object)
+  { return anyMoves && object >= 0 && object < numObjects && moves[object]; };
+  auto transformNormal = [&](vtkIdType o, const double* v, double* out)
+  {
     const double* n = normalXform[o].data();
     const Vec3 t = Unit(Vec3{ n[0] * v[0] + n[3] * v[1] + n[6] * v[2],
       n[1] * v[0] + n[4] * v[1] + n[7] * v[2], n[2] * v[0] + n[5] * v[1] + n[8] * v[2] });
@@ -188,54 +187,58 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
   {
     w.VertexNormalStore.resize(3 * static_cast<size_t>(w.NumPoints));
   }
-  vtkSMPTools::For(0, w.NumPoints, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
+  vtkSMPTools::For(0, w.NumPoints,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      double p[3];
-      points->GetTuple(v, p);
-      double* out = w.PointStore.data() + 3 * v;
-      const int o = anyMoves ? pointObject[v] : -1;
-      if (!movedBy(o))
+      for (vtkIdType v = begin; v < end; ++v)
       {
-        std::copy(p, p + 3, out);
+        double p[3];
+        points->GetTuple(v, p);
+        double* out = w.PointStore.data() + 3 * v;
+        const int o = anyMoves ? pointObject[v] : -1;
+        if (!movedBy(o))
+        {
+          std::copy(p, p + 3, out);
+          if (!w.VertexNormalStore.empty())
+          {
+            std::copy(w.VertexNormals + 3 * v, w.VertexNormals + 3 * v + 3,
+              w.VertexNormalStore.data() + 3 * v);
+          }
+          continue;
+        }
+        const double* m = xform[o].data();
+        for (int r = 0; r < 3; ++r)
+        {
+          out[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+        }
         if (!w.VertexNormalStore.empty())
         {
-          std::copy(w.VertexNormals + 3 * v, w.VertexNormals + 3 * v + 3,
-            w.VertexNormalStore.data() + 3 * v);
+          transformNormal(o, w.VertexNormals + 3 * v, w.VertexNormalStore.data() + 3 * v);
         }
-        continue;
       }
-      const double* m = xform[o].data();
-      for (int r = 0; r < 3; ++r)
-      {
-        out[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-      }
-      if (!w.VertexNormalStore.empty())
-      {
-        transformNormal(o, w.VertexNormals + 3 * v, w.VertexNormalStore.data() + 3 * v);
-      }
-    }
-  });
+    });
   w.Points = w.PointStore.data();
   if (!anyMoves)
   {
     return;
   }
   w.FaceNormalStore.resize(3 * static_cast<size_t>(w.NumTris));
-  vtkSMPTools::For(0, w.NumTris, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType f = begin; f < end; ++f)
+  vtkSMPTools::For(0, w.NumTris,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      double* out = w.FaceNormalStore.data() + 3 * f;
-      if (movedBy(w.Objects[f]))
+      for (vtkIdType f = begin; f < end; ++f)
       {
-        transformNormal(w.Objects[f], w.FaceNormals + 3 * f, out);
+        double* out = w.FaceNormalStore.data() + 3 * f;
+        if (movedBy(w.Objects[f]))
+        {
+          transformNormal(w.Objects[f], w.FaceNormals + 3 * f, out);
+        }
+        else
+        {
+          std::copy(w.FaceNormals + 3 * f, w.FaceNormals + 3 * f + 3, out);
+        }
       }
-      else
-      {
-        std::copy(w.FaceNormals + 3 * f, w.FaceNormals + 3 * f + 3, out);
-      }
-    }
-  });
+    });
   w.FaceNormals = w.FaceNormalStore.data();
   if (!w.VertexNormalStore.empty())
   {
@@ -255,7 +258,8 @@ struct Facing
     {
       double dir[3], dist;
       this->View.TowardsViewer(this->W.Points + 3 * this->W.Tris[3 * f], dir, dist);
-      this->Front[f] = Dot(Get(this->W.FaceNormals + 3 * f), { dir[0], dir[1], dir[2] }) > 0.0 ? 1 : 0;
+      this->Front[f] =
+        Dot(Get(this->W.FaceNormals + 3 * f), { dir[0], dir[1], dir[2] }) > 0.0 ? 1 : 0;
     }
   }
 };
@@ -308,7 +312,8 @@ struct ClassifyEdges
     using S = vtkSceneSurfaceFilter;
     using E = vtkFeatureLineExtractor;
     std::vector<FeatureEdge>& out = this->Local.Local();
-    auto emit = [&](int f, int k, int f2, bool flip, unsigned char flags) {
+    auto emit = [&](int f, int k, int f2, bool flip, unsigned char flags)
+    {
       if (!flags)
       {
         return;
@@ -477,16 +482,19 @@ private:
 void SmoothContours(const World& w, const Projection& view, LineOutput& out)
 {
   std::vector<double> g(static_cast<size_t>(w.NumPoints));
-  vtkSMPTools::For(0, w.NumPoints, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
+  vtkSMPTools::For(0, w.NumPoints,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      double dir[3], dist;
-      view.TowardsViewer(w.Points + 3 * v, dir, dist);
-      g[v] = Dot(Get(w.VertexNormals + 3 * v), { dir[0], dir[1], dir[2] });
-    }
-  });
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        double dir[3], dist;
+        view.TowardsViewer(w.Points + 3 * v, dir, dist);
+        g[v] = Dot(Get(w.VertexNormals + 3 * v), { dir[0], dir[1], dir[2] });
+      }
+    });
   std::unordered_map<uint64_t, std::pair<vtkIdType, Vec3>> zeros;
-  auto zeroOn = [&](int a, int b) -> std::pair<vtkIdType, Vec3> {
+  auto zeroOn = [&](int a, int b) -> std::pair<vtkIdType, Vec3>
+  {
     if (a > b)
     {
       std::swap(a, b);
@@ -525,8 +533,8 @@ void SmoothContours(const World& w, const Projection& view, LineOutput& out)
     const double l = Norm(n);
     n = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : Get(w.FaceNormals + 3 * f);
     const unsigned char flags = 1u << vtkFeatureLineExtractor::SMOOTH_CONTOUR;
-    out.Add(z1.first, z2.first, vtkFeatureLineExtractor::SMOOTH_CONTOUR, flags, w.Objects[f], f,
-      -1, n);
+    out.Add(
+      z1.first, z2.first, vtkFeatureLineExtractor::SMOOTH_CONTOUR, flags, w.Objects[f], f, -1, n);
   }
 }
 }
@@ -612,8 +620,9 @@ int vtkFeatureLineExtractor::RequestData(
   Projection view;
   if (wantContours)
   {
-    const std::string why = this->View ? vtkIllustrationView::ValidateCamera(this->View->GetCamera())
-                                       : std::string("no view (SetView)");
+    const std::string why = this->View
+      ? vtkIllustrationView::ValidateCamera(this->View->GetCamera())
+      : std::string("no view (SetView)");
     if (!why.empty())
     {
       vtkErrorMacro(<< "Cannot extract contours: " << why << ".");
@@ -621,14 +630,16 @@ int vtkFeatureLineExtractor::RequestData(
     }
     view.Set(this->View->GetCamera(), 1, 1);
   }
-  w.Tris = vtkTypeInt32Array::FastDownCast(input->GetPolys()->GetConnectivityArray())->GetPointer(0);
+  w.Tris =
+    vtkTypeInt32Array::FastDownCast(input->GetPolys()->GetConnectivityArray())->GetPointer(0);
   w.Neighbors = neighbors->GetPointer(0);
   w.Classes = classes->GetPointer(0);
   w.Objects = objects->GetPointer(0);
   w.Labels = input->GetCellData()->GetArray(vtkIllustration::LabelArray);
   w.Names = vtkStringArray::SafeDownCast(
     input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray));
-  MakeWorld(input, this->ObjectHierarchy, this->ExtractSmoothContours, faceNormals, vertexNormals, w);
+  MakeWorld(
+    input, this->ObjectHierarchy, this->ExtractSmoothContours, faceNormals, vertexNormals, w);
   this->UpdateProgress(0.2);
 
   std::vector<unsigned char> front(static_cast<size_t>(w.NumTris), 1);
@@ -637,8 +648,8 @@ int vtkFeatureLineExtractor::RequestData(
     Facing facing{ w, view, front };
     vtkSMPTools::For(0, w.NumTris, facing);
   }
-  ClassifyEdges classify{ w, front, this,
-    std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)), abort, {} };
+  ClassifyEdges classify{ w, front, this, std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)),
+    abort, {} };
   vtkSMPTools::For(0, w.NumTris, classify);
   if (abort())
   {
@@ -649,9 +660,9 @@ int vtkFeatureLineExtractor::RequestData(
   {
     edges.insert(edges.end(), local.begin(), local.end());
   }
-  std::sort(edges.begin(), edges.end(), [](const FeatureEdge& x, const FeatureEdge& y) {
-    return x.A < y.A || (x.A == y.A && (x.B < y.B || (x.B == y.B && x.F1 < y.F1)));
-  });
+  std::sort(edges.begin(), edges.end(),
+    [](const FeatureEdge& x, const FeatureEdge& y)
+    { return x.A < y.A || (x.A == y.A && (x.B < y.B || (x.B == y.B && x.F1 < y.F1))); });
   this->UpdateProgress(0.7);
 
   LineOutput lines(w, view);

@@ -71,7 +71,8 @@ void AbsorbShortPieces(std::vector<OutPoint>& out, double minLength, ScreenFn&& 
   {
     return;
   }
-  auto length = [&](const std::vector<OutPoint>& run) {
+  auto length = [&](const std::vector<OutPoint>& run)
+  {
     double total = 0.0, px = 0, py = 0;
     bool have = false;
     for (const OutPoint& op : run)
@@ -181,8 +182,8 @@ struct Visibility
         return -1;
       }
     }
-    return this->Locator->Occluders(p, dir, this->TNear, dist, ignore, numIgnore, this->Count,
-      this->Merge);
+    return this->Locator->Occluders(
+      p, dir, this->TNear, dist, ignore, numIgnore, this->Count, this->Merge);
   }
 };
 
@@ -224,7 +225,8 @@ struct TraceLines
     std::vector<double> px(n), py(n);
     std::vector<char> onScreen(n);
     std::vector<int> vertexValue(n);
-    auto faces = [&](size_t i, vtkIdType* f) {
+    auto faces = [&](size_t i, vtkIdType* f)
+    {
       if (this->FaceIds && i < n - 1)
       {
         this->FaceIds->GetTypedTuple(ids[i], f);
@@ -260,7 +262,8 @@ struct TraceLines
       inPoints->GetPoint(ids[i + 1], b);
       vtkIdType ignore[2];
       faces(i, ignore);
-      auto value = [&](double u) {
+      auto value = [&](double u)
+      {
         double p[3];
         for (int k = 0; k < 3; ++k)
         {
@@ -314,7 +317,8 @@ struct TraceLines
     }
     if (this->MinimumPiece > 0.0)
     {
-      auto screen = [&](const OutPoint& op, double& x, double& y) {
+      auto screen = [&](const OutPoint& op, double& x, double& y)
+      {
         double a[3], b[3], p[3];
         inPoints->GetPoint(ids[op.Segment], a);
         if (op.U == 0.0)
@@ -371,7 +375,8 @@ void AssemblePieces(vtkPolyData* input, const std::vector<std::vector<vtkIdType>
     const std::vector<vtkIdType>& ids = cellPoints[c];
     piece.clear();
     int pieceValue = 0;
-    auto flush = [&]() {
+    auto flush = [&]()
+    {
       if (piece.size() >= 2)
       {
         const vtkIdType cellId =
@@ -515,7 +520,8 @@ int vtkLineVisibilityFilter::RequestData(
   const Visibility visibility{ view, this->Locator, this->ComputeQuantitativeInvisibility, tnear,
     merge };
   vtkIdTypeArray* faceIds = this->UseFaceIds
-    ? vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
+    ? vtkIdTypeArray::SafeDownCast(
+        input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
     : nullptr;
   if (faceIds && faceIds->GetNumberOfComponents() != 2)
   {
@@ -581,7 +587,8 @@ void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MinimumPieceLength: " << this->MinimumPieceLength << "\n";
   os << indent << "RelativeOffset: " << this->RelativeOffset << "\n";
-  os << indent << "ComputeQuantitativeInvisibility: " << this->ComputeQuantitativeInvisibility << "\n";
+  os << indent << "ComputeQuantitativeInvisibility: " << this->ComputeQuantitativeInvisibility
+     << "\n";
   os << indent << "UseFaceIds: " << this->UseFaceIds << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
 }

@@ -153,10 +153,10 @@ struct Mesh
   bool AllFloat = true;
   std::vector<int> RowStart, VertexFaces; // vertex -> faces (compressed rows)
   // Written in place into the output's arrays (AllocateOutput).
-  double* FaceNormals = nullptr;        // 3 per face
-  double* VertexNormals = nullptr;      // 3 per point
-  int* Neighbors = nullptr;             // 3 per face
-  unsigned char* Classes = nullptr;     // 3 per face
+  double* FaceNormals = nullptr;    // 3 per face
+  double* VertexNormals = nullptr;  // 3 per point
+  int* Neighbors = nullptr;         // 3 per face
+  unsigned char* Classes = nullptr; // 3 per face
 };
 
 // ---- Stage 1: weld each object's points and triangulate its polygons and strips.
@@ -225,14 +225,15 @@ struct WeldAndTriangulate
             this->LabelArrayName + "'; its faces get label 0.");
         }
       }
-      auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cellId) {
+      auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cellId)
+      {
         const int ga = welded[a], gb = welded[b], gc = welded[c];
         if (ga == gb || gb == gc || ga == gc)
         {
           return;
         }
-        const Vec3 n = Cross(Sub(this->M.Points[gb], this->M.Points[ga]),
-          Sub(this->M.Points[gc], this->M.Points[ga]));
+        const Vec3 n = Cross(
+          Sub(this->M.Points[gb], this->M.Points[ga]), Sub(this->M.Points[gc], this->M.Points[ga]));
         if (!(Norm(n) > 0.0))
         {
           return; // zero area
@@ -378,17 +379,19 @@ void VertexFacesAndNormals(Mesh& m)
       v[2] += n[2];
     }
   }
-  vtkSMPTools::For(0, numPoints, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v)
+  vtkSMPTools::For(0, numPoints,
+    [&](int begin, int end)
     {
-      double* s = m.VertexNormals + 3 * static_cast<size_t>(v);
-      const double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-      for (int k = 0; k < 3; ++k)
+      for (int v = begin; v < end; ++v)
       {
-        s[k] = l > 0 ? s[k] / l : 0.0;
+        double* s = m.VertexNormals + 3 * static_cast<size_t>(v);
+        const double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+        for (int k = 0; k < 3; ++k)
+        {
+          s[k] = l > 0 ? s[k] / l : 0.0;
+        }
       }
-    }
-  });
+    });
 }
 
 // ---- Stage 4: the faces around every edge. Each edge (a, b), a < b, is looked at from
@@ -431,9 +434,9 @@ struct EdgeTopology
           inc.push_back({ prev, f, (k + 2) % 3, false });
         }
       }
-      std::sort(inc.begin(), inc.end(), [](const Incident& x, const Incident& y) {
-        return x.Other < y.Other || (x.Other == y.Other && x.Face < y.Face);
-      });
+      std::sort(inc.begin(), inc.end(),
+        [](const Incident& x, const Incident& y)
+        { return x.Other < y.Other || (x.Other == y.Other && x.Face < y.Face); });
       for (size_t i = 0; i < inc.size();)
       {
         size_t j = i + 1;
@@ -503,9 +506,10 @@ void MatchSeams(Mesh& m)
   {
     return;
   }
-  std::sort(open.begin(), open.end(), [](const Open& x, const Open& y) {
-    return x.Lo < y.Lo || (x.Lo == y.Lo && (x.Hi < y.Hi || (x.Hi == y.Hi && x.Face < y.Face)));
-  });
+  std::sort(open.begin(), open.end(),
+    [](const Open& x, const Open& y) {
+      return x.Lo < y.Lo || (x.Lo == y.Lo && (x.Hi < y.Hi || (x.Hi == y.Hi && x.Face < y.Face)));
+    });
   for (size_t i = 0; i < open.size();)
   {
     size_t j = i + 1;
@@ -540,15 +544,17 @@ void AllocateOutput(Mesh& m, vtkPolyData* out)
   if (m.AllFloat)
   {
     float* xyz = static_cast<float*>(points->GetVoidPointer(0));
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType v = begin; v < end; ++v)
+    vtkSMPTools::For(0, numPoints,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        for (int k = 0; k < 3; ++k)
+        for (vtkIdType v = begin; v < end; ++v)
         {
-          xyz[3 * v + k] = static_cast<float>(m.Points[v][k]);
+          for (int k = 0; k < 3; ++k)
+          {
+            xyz[3 * v + k] = static_cast<float>(m.Points[v][k]);
+          }
         }
-      }
-    });
+      });
   }
   else
   {
@@ -572,16 +578,18 @@ void AllocateOutput(Mesh& m, vtkPolyData* out)
     int* off = offsets->GetPointer(0);
     int* cn = conn->GetPointer(0);
     int* obj = objects->GetPointer(0);
-    vtkSMPTools::For(0, numTris, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType f = begin; f < end; ++f)
+    vtkSMPTools::For(0, numTris,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        off[f] = static_cast<int>(3 * f);
-        cn[3 * f] = m.Tris[f][0];
-        cn[3 * f + 1] = m.Tris[f][1];
-        cn[3 * f + 2] = m.Tris[f][2];
-        obj[f] = m.TriObject[f];
-      }
-    });
+        for (vtkIdType f = begin; f < end; ++f)
+        {
+          off[f] = static_cast<int>(3 * f);
+          cn[3 * f] = m.Tris[f][0];
+          cn[3 * f + 1] = m.Tris[f][1];
+          cn[3 * f + 2] = m.Tris[f][2];
+          obj[f] = m.TriObject[f];
+        }
+      });
     off[numTris] = static_cast<int>(3 * numTris);
   }
   vtkNew<vtkDoubleArray> faceNormals;

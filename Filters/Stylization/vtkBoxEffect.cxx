@@ -13,19 +13,23 @@ void vtkBoxEffect::GetParameters(vtkIllustration::ParameterTable& table)
   this->Superclass::GetParameters(table);
   table.push_back(vtkIllustrationVectorParameter(vtkBoxEffect, "bounds", 6, Bounds)
                     .MustGive()
-                    .Also([](const double* b) {
-                      for (int k = 0; k < 3; ++k)
+                    .Also(
+                      [](const double* b)
                       {
-                        if (!(b[2 * k + 1] > b[2 * k]))
+                        for (int k = 0; k < 3; ++k)
                         {
-                          return std::string(
-                            "must be [xmin, xmax, ymin, ymax, zmin, zmax] with min < max");
+                          if (!(b[2 * k + 1] > b[2 * k]))
+                          {
+                            return std::string(
+                              "must be [xmin, xmax, ymin, ymax, zmin, zmax] with min < max");
+                          }
                         }
-                      }
-                      return std::string();
-                    }));
-  table.push_back(vtkIllustrationChoiceParameter(vtkBoxEffect, "mode", Mode, "ray", "surface_distance"));
-  table.push_back(vtkIllustrationNumberParameter(vtkBoxEffect, "distance_scale", DistanceScale).Greater(0));
+                        return std::string();
+                      }));
+  table.push_back(
+    vtkIllustrationChoiceParameter(vtkBoxEffect, "mode", Mode, "ray", "surface_distance"));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkBoxEffect, "distance_scale", DistanceScale).Greater(0));
 }
 
 double vtkBoxEffect::ComputeT(const double x[3], const double*) const
@@ -35,7 +39,8 @@ double vtkBoxEffect::ComputeT(const double x[3], const double*) const
     double d2 = 0;
     for (int k = 0; k < 3; ++k)
     {
-      const double d = std::max({ this->Bounds[2 * k] - x[k], 0.0, x[k] - this->Bounds[2 * k + 1] });
+      const double d =
+        std::max({ this->Bounds[2 * k] - x[k], 0.0, x[k] - this->Bounds[2 * k + 1] });
       d2 += d * d;
     }
     return std::min(1.0, std::sqrt(d2) / this->DistanceScale);

@@ -34,17 +34,18 @@ void vtkCameraEffect::GetParameters(vtkIllustration::ParameterTable& table)
     // The same parameters, on this effect's camera.
     auto get = p.Get;
     auto set = p.Set;
-    p.Get = [get](vtkObject* o, const std::string& node, double* v) {
-      get(static_cast<vtkCameraEffect*>(o)->GetEffectCamera(), node, v);
-    };
-    p.Set = [set](vtkObject* o, const std::string& node, const double* v) {
-      set(static_cast<vtkCameraEffect*>(o)->GetEffectCamera(), node, v);
-    };
+    p.Get = [get](vtkObject* o, const std::string& node, double* v)
+    { get(static_cast<vtkCameraEffect*>(o)->GetEffectCamera(), node, v); };
+    p.Set = [set](vtkObject* o, const std::string& node, const double* v)
+    { set(static_cast<vtkCameraEffect*>(o)->GetEffectCamera(), node, v); };
     table.push_back(p);
   }
-  table.push_back(vtkIllustrationNumberParameter(vtkCameraEffect, "aspect", Aspect).AtLeast(1e-6).AtMost(1e6));
-  table.push_back(vtkIllustrationNumberParameter(vtkCameraEffect, "outside", OutsideValue).AtLeast(0).AtMost(1));
-  table.push_back(vtkIllustrationBooleanParameter(vtkCameraEffect, "use_clipping_range", UseClippingRange));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkCameraEffect, "aspect", Aspect).AtLeast(1e-6).AtMost(1e6));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkCameraEffect, "outside", OutsideValue).AtLeast(0).AtMost(1));
+  table.push_back(
+    vtkIllustrationBooleanParameter(vtkCameraEffect, "use_clipping_range", UseClippingRange));
 }
 
 vtkMTimeType vtkCameraEffect::GetMTime()

@@ -13,8 +13,8 @@
 #ifndef vtkCameraEffect_h
 #define vtkCameraEffect_h
 
+#include "vtkIllustrationProjection.h"        // for vtkIllustration::Projection
 #include "vtkIllustrationStylizationModule.h" // for export macro
-#include "vtkIllustrationProjection.h" // for vtkIllustration::Projection
 #include "vtkIllustrativeEffect.h"
 
 class vtkCamera;

@@ -13,20 +13,18 @@ vtkStandardNewMacro(vtkDepthCueEffect);
 void vtkDepthCueEffect::GetParameters(vtkIllustration::ParameterTable& table)
 {
   this->Superclass::GetParameters(table);
-  table.push_back(
-    vtkIllustration::Parameter::Vector(
-      "range", 2,
-      [](vtkObject* o, const std::string&, double* v) {
-        const double* r = static_cast<vtkDepthCueEffect*>(o)->GetRange();
-        v[0] = r[0];
-        v[1] = r[1];
-      },
-      [](vtkObject* o, const std::string&, const double* v) {
-        static_cast<vtkDepthCueEffect*>(o)->SetRange(v[0], v[1]);
-      })
-      .StoredWhen([](vtkObject* o, const std::string&) {
-        return static_cast<vtkDepthCueEffect*>(o)->GetUseManualRange();
-      }));
+  table.push_back(vtkIllustration::Parameter::Vector(
+    "range", 2,
+    [](vtkObject* o, const std::string&, double* v)
+    {
+      const double* r = static_cast<vtkDepthCueEffect*>(o)->GetRange();
+      v[0] = r[0];
+      v[1] = r[1];
+    },
+    [](vtkObject* o, const std::string&, const double* v)
+    { static_cast<vtkDepthCueEffect*>(o)->SetRange(v[0], v[1]); })
+                    .StoredWhen([](vtkObject* o, const std::string&)
+                      { return static_cast<vtkDepthCueEffect*>(o)->GetUseManualRange(); }));
 }
 
 void vtkDepthCueEffect::SetRange(double nearDistance, double farDistance)
@@ -57,7 +55,8 @@ int vtkDepthCueEffect::PrepareEffect(const PrepareContext& context)
     this->ActiveRange[0] = this->Range[0];
     this->ActiveRange[1] = this->Range[1];
   }
-  else if (!this->ProjectedRange(context, this->Eye, this->Direction, this->ActiveRange[0], this->ActiveRange[1]))
+  else if (!this->ProjectedRange(
+             context, this->Eye, this->Direction, this->ActiveRange[0], this->ActiveRange[1]))
   {
     this->ActiveRange[0] = 0;
     this->ActiveRange[1] = 1;
@@ -67,8 +66,8 @@ int vtkDepthCueEffect::PrepareEffect(const PrepareContext& context)
 
 double vtkDepthCueEffect::ComputeT(const double x[3], const double*) const
 {
-  const double d = (x[0] - this->Eye[0]) * this->Direction[0] + (x[1] - this->Eye[1]) * this->Direction[1] +
-    (x[2] - this->Eye[2]) * this->Direction[2];
+  const double d = (x[0] - this->Eye[0]) * this->Direction[0] +
+    (x[1] - this->Eye[1]) * this->Direction[1] + (x[2] - this->Eye[2]) * this->Direction[2];
   const double len = this->ActiveRange[1] - this->ActiveRange[0];
   if (len == 0.0)
   {

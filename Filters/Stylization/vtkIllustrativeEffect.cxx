@@ -93,7 +93,8 @@ const char* vtkIllustrativeEffect::GetEffectTypeNames()
 //------------------------------------------------------------------------------
 void vtkIllustrativeEffect::GetParameters(vtkIllustration::ParameterTable& table)
 {
-  table.push_back(vtkIllustrationNumberParameter(vtkIllustrativeEffect, "weight", Weight).AtLeast(0));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkIllustrativeEffect, "weight", Weight).AtLeast(0));
 }
 
 //------------------------------------------------------------------------------
@@ -136,7 +137,8 @@ void vtkIllustrativeEffect::SetAttribute(const char* name)
 //------------------------------------------------------------------------------
 void vtkIllustrativeEffect::AddAttribute(const char* name)
 {
-  if (name && *name && std::find(this->Attributes.begin(), this->Attributes.end(), name) == this->Attributes.end())
+  if (name && *name &&
+    std::find(this->Attributes.begin(), this->Attributes.end(), name) == this->Attributes.end())
   {
     this->Attributes.emplace_back(name);
     this->Modified();
@@ -152,7 +154,8 @@ const char* vtkIllustrativeEffect::GetAttribute() const
 //------------------------------------------------------------------------------
 const char* vtkIllustrativeEffect::GetAttributeName(int i) const
 {
-  return i >= 0 && i < static_cast<int>(this->Attributes.size()) ? this->Attributes[i].c_str() : nullptr;
+  return i >= 0 && i < static_cast<int>(this->Attributes.size()) ? this->Attributes[i].c_str()
+                                                                 : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -186,7 +189,8 @@ void vtkIllustrativeEffect::RemoveAllScopeObjects()
 //------------------------------------------------------------------------------
 const char* vtkIllustrativeEffect::GetScopeName(int i) const
 {
-  return i >= 0 && i < static_cast<int>(this->ScopeNames.size()) ? this->ScopeNames[i].c_str() : nullptr;
+  return i >= 0 && i < static_cast<int>(this->ScopeNames.size()) ? this->ScopeNames[i].c_str()
+                                                                 : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -334,7 +338,8 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
       found |= parent.Hierarchy && parent.Hierarchy->HasNode(name.c_str());
       if (!found)
       {
-        this->LastError = who + ": scope names object '" + name + "', which the scene does not have";
+        this->LastError =
+          who + ": scope names object '" + name + "', which the scene does not have";
         return 0;
       }
     }
@@ -385,15 +390,18 @@ bool vtkIllustrativeEffect::ProjectedRange(const PrepareContext& context, const 
 {
   lo = HUGE_VAL;
   hi = -HUGE_VAL;
-  auto project = [&](const double x[3]) {
-    const double d = (x[0] - origin[0]) * dir[0] + (x[1] - origin[1]) * dir[1] + (x[2] - origin[2]) * dir[2];
+  auto project = [&](const double x[3])
+  {
+    const double d =
+      (x[0] - origin[0]) * dir[0] + (x[1] - origin[1]) * dir[1] + (x[2] - origin[2]) * dir[2];
     lo = std::min(lo, d);
     hi = std::max(hi, d);
   };
   // Surface points are in their object's own coordinates: the hierarchy places them.
   vtkStringArray* objectNames = nullptr;
   std::map<int, std::array<double, 16>> transforms;
-  auto transformed = [&](int object, double x[3]) {
+  auto transformed = [&](int object, double x[3])
+  {
     if (!context.Hierarchy || !context.Hierarchy->HasTransforms() || !objectNames)
     {
       return;
@@ -421,13 +429,14 @@ bool vtkIllustrativeEffect::ProjectedRange(const PrepareContext& context, const 
       x[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
     }
   };
-  auto scan = [&](vtkPolyData* pd, bool cellObjects) {
+  auto scan = [&](vtkPolyData* pd, bool cellObjects)
+  {
     if (!pd || !pd->GetPoints())
     {
       return;
     }
-    objectNames = cellObjects ? vtkStringArray::SafeDownCast(
-                                  pd->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray))
+    objectNames = cellObjects ? vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray(
+                                  vtkIllustration::ObjectNamesArray))
                               : nullptr;
     vtkDataArray* objects = cellObjects
       ? pd->GetCellData()->GetArray(vtkIllustration::ObjectIdArray)
@@ -507,7 +516,8 @@ bool vtkIllustrativeEffect::Evaluate(const std::string& attribute, int objectId,
   const double n[3], double& value) const
 {
   if (!this->InScope(objectId) ||
-    std::find(this->Attributes.begin(), this->Attributes.end(), attribute) == this->Attributes.end())
+    std::find(this->Attributes.begin(), this->Attributes.end(), attribute) ==
+      this->Attributes.end())
   {
     return false;
   }

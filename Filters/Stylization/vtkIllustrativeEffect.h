@@ -169,8 +169,8 @@ protected:
   /// For subclasses: min and max of dot(x - origin, dir) over the points of the objects
   /// in scope (surfaces if given, in world coordinates, else the lines). Returns false
   /// when there are none.
-  bool ProjectedRange(const PrepareContext& context, const double origin[3],
-    const double dir[3], double& lo, double& hi) const;
+  bool ProjectedRange(const PrepareContext& context, const double origin[3], const double dir[3],
+    double& lo, double& hi) const;
 
   char* Name = nullptr;
   vtkPiecewiseFunction* TransferFunction = nullptr;

@@ -2,11 +2,11 @@
 #include "vtkIllustrativeEffectFilter.h"
 
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationObjects.h"
 #include "vtkIllustrationPieces.h"
-#include "vtkIllustrativeEffect.h"
-#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationView.h"
+#include "vtkIllustrativeEffect.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -247,8 +247,9 @@ int vtkIllustrativeEffectFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkDataObject* surfaces =
-    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0) : nullptr;
+  vtkDataObject* surfaces = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkDataObject::GetData(inputVector[1], 0)
+    : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->ShallowCopy(input);
 
@@ -264,7 +265,8 @@ int vtkIllustrativeEffectFilter::RequestData(
   }
   for (const auto& kv : this->Ranges)
   {
-    const std::string why = CheckAttributeRange(kv.first.c_str(), kv.second.first, kv.second.second);
+    const std::string why =
+      CheckAttributeRange(kv.first.c_str(), kv.second.first, kv.second.second);
     if (!why.empty())
     {
       vtkErrorMacro(<< "Attribute " << kv.first << ": " << why << ".");
@@ -305,7 +307,8 @@ int vtkIllustrativeEffectFilter::RequestData(
   this->UpdateProgress(0.8);
   for (size_t a = 0; a < names.size(); ++a)
   {
-    output->GetPointData()->AddArray(this->MapInfluence(names[a], evaluate.Influence, a, names.size(), n));
+    output->GetPointData()->AddArray(
+      this->MapInfluence(names[a], evaluate.Influence, a, names.size(), n));
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -336,6 +339,7 @@ void vtkIllustrativeEffectFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
   for (const auto& kv : this->Ranges)
   {
-    os << indent << "Range " << kv.first << ": " << kv.second.first << " to " << kv.second.second << "\n";
+    os << indent << "Range " << kv.first << ": " << kv.second.first << " to " << kv.second.second
+       << "\n";
   }
 }

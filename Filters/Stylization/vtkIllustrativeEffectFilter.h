@@ -31,10 +31,10 @@
 
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
-#include <map>    // for std::map
-#include <vector> // for std::vector
-#include <string> // for std::string
+#include <map>     // for std::map
+#include <string>  // for std::string
 #include <utility> // for std::pair
+#include <vector>  // for std::vector
 
 class vtkColorTransferFunction;
 class vtkFloatArray;

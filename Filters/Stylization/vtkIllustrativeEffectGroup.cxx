@@ -141,8 +141,8 @@ int vtkIllustrativeEffectGroup::PrepareEffect(const PrepareContext& parent)
 {
   if (parent.Depth >= GetMaximumDepth())
   {
-    this->LastError = "the effect hierarchy is nested deeper than " +
-      std::to_string(GetMaximumDepth()) + " levels";
+    this->LastError =
+      "the effect hierarchy is nested deeper than " + std::to_string(GetMaximumDepth()) + " levels";
     return 0;
   }
   PrepareContext context = parent;

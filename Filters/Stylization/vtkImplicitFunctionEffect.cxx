@@ -29,8 +29,9 @@ void vtkImplicitFunctionEffect::GetParameters(vtkIllustration::ParameterTable& t
 {
   this->Superclass::GetParameters(table);
   table.push_back(vtkIllustrationNumberParameter(vtkImplicitFunctionEffect, "offset", Offset));
-  table.push_back(vtkIllustrationNumberParameter(vtkImplicitFunctionEffect, "distance_scale", DistanceScale)
-                    .Also([](const double* v) { return vtkIllustration::NonZeroVector(v, 1); }));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkImplicitFunctionEffect, "distance_scale", DistanceScale)
+      .Also([](const double* v) { return vtkIllustration::NonZeroVector(v, 1); }));
 }
 
 int vtkImplicitFunctionEffect::PrepareEffect(const PrepareContext&)

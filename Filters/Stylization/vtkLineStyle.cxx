@@ -25,26 +25,32 @@ double Wrap01(double s)
 void vtkLineStyle::GetParameters(vtkIllustration::ParameterTable& table)
 {
   using C = vtkLineStyle;
-  table.push_back(vtkIllustrationChoiceParameter(C, "interpolation", Interpolation, "polyline",
-    "bspline", "chordal_spline"));
+  table.push_back(vtkIllustrationChoiceParameter(
+    C, "interpolation", Interpolation, "polyline", "bspline", "chordal_spline"));
   table.push_back(vtkIllustrationChoiceParameter(C, "mapping", Mapping, "stretch", "repeat"));
   table.push_back(vtkIllustrationNumberParameter(C, "period", Period).AtLeast(1e-3).AtMost(1e6));
   table.push_back(vtkIllustrationNumberParameter(C, "amplitude", Amplitude));
-  table.push_back(
-    vtkIllustrationNumberParameter(C, "strokes", NumberOfStrokes).AtLeast(1).AtMost(16).Whole().Static());
+  table.push_back(vtkIllustrationNumberParameter(C, "strokes", NumberOfStrokes)
+                    .AtLeast(1)
+                    .AtMost(16)
+                    .Whole()
+                    .Static());
   table.push_back(
     vtkIllustrationNumberParameter(C, "stroke_spacing", StrokeSpacing).AtLeast(0).AtMost(1000));
   table.push_back(vtkIllustrationNumberParameter(C, "stroke_phase", StrokePhase));
   table.push_back(vtkIllustrationNumberParameter(C, "tool_angle", ToolAngle));
-  table.push_back(vtkIllustrationNumberParameter(C, "calligraphy", Calligraphy).AtLeast(0).AtMost(1));
-  table.push_back(vtkIllustrationChoiceParameter(C, "line_end", LineEnd, "butt", "round", "tapered",
-    "overshoot"));
-  table.push_back(vtkIllustrationNumberParameter(C, "taper_length", TaperLength).AtLeast(0).AtMost(1e6));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "calligraphy", Calligraphy).AtLeast(0).AtMost(1));
+  table.push_back(vtkIllustrationChoiceParameter(
+    C, "line_end", LineEnd, "butt", "round", "tapered", "overshoot"));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "taper_length", TaperLength).AtLeast(0).AtMost(1e6));
   table.push_back(vtkIllustrationNumberParameter(C, "overshoot", Overshoot).AtLeast(0).AtMost(1e6));
   table.push_back(vtkIllustrationVectorParameter(C, "dash", 2, Dash).AtLeast(0));
   table.push_back(vtkIllustrationNumberParameter(C, "width", Width).AtLeast(0).AtMost(1000));
   table.push_back(vtkIllustrationVectorParameter(C, "color", 3, Color).AtLeast(0).AtMost(1));
-  table.push_back(vtkIllustrationNumberParameter(C, "randomness", Randomness).AtLeast(0).AtMost(1e6));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "randomness", Randomness).AtLeast(0).AtMost(1e6));
 }
 
 //------------------------------------------------------------------------------
@@ -112,7 +118,8 @@ double vtkLineStyle::EvaluateValues(const std::vector<double>& S, const std::vec
   if (interpolation == BSPLINE)
   {
     // Uniform cubic B-spline function over the control values.
-    auto B = [](double t, double w[4]) {
+    auto B = [](double t, double w[4])
+    {
       const double it = 1.0 - t;
       w[0] = it * it * it / 6.0;
       w[1] = (3 * t * t * t - 6 * t * t + 4) / 6.0;
@@ -133,7 +140,8 @@ double vtkLineStyle::EvaluateValues(const std::vector<double>& S, const std::vec
       return v;
     }
     // Open: end values tripled, so the curve starts at V[0] and ends at V[n-1].
-    auto P = [&](long i) { return V[static_cast<size_t>(std::min<long>(std::max<long>(i - 2, 0), n - 1))]; };
+    auto P = [&](long i)
+    { return V[static_cast<size_t>(std::min<long>(std::max<long>(i - 2, 0), n - 1))]; };
     const size_t spans = n + 1;
     const double u = s * spans;
     const size_t j = std::min(spans - 1, static_cast<size_t>(u));
@@ -192,7 +200,8 @@ double vtkLineStyle::EvaluateValues(const std::vector<double>& S, const std::vec
     return v0 + t * (v1 - v0);
   }
   // Chordal spline: cubic Hermite with Bessel tangents from neighbouring chords.
-  auto vertex = [&](long k, double& sk, double& vk) {
+  auto vertex = [&](long k, double& sk, double& vk)
+  {
     if (cyclic)
     {
       const long m = static_cast<long>(n);
@@ -209,7 +218,8 @@ double vtkLineStyle::EvaluateValues(const std::vector<double>& S, const std::vec
     vk = V[static_cast<size_t>(k)];
     return true;
   };
-  auto tangent = [&](long k) {
+  auto tangent = [&](long k)
+  {
     double sp = 0, vp = 0, sc = 0, vc = 0, sn = 0, vn = 0;
     vertex(k, sc, vc);
     const bool hasPrev = vertex(k - 1, sp, vp);
@@ -232,7 +242,8 @@ double vtkLineStyle::EvaluateValues(const std::vector<double>& S, const std::vec
   const long k0 = static_cast<long>(i);
   const double m0 = tangent(k0) * h, m1 = tangent(k0 + 1) * h;
   const double t2 = t * t, t3 = t2 * t;
-  return (2 * t3 - 3 * t2 + 1) * v0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * v1 + (t3 - t2) * m1;
+  return (2 * t3 - 3 * t2 + 1) * v0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * v1 +
+    (t3 - t2) * m1;
 }
 
 //------------------------------------------------------------------------------
@@ -288,7 +299,8 @@ vtkLineStyle* vtkLineStyle::NewNamedStyle(const char* name)
     s->SetInterpolation(CHORDAL_SPLINE);
     s->SetMapping(REPEAT);
     s->SetPeriod(70.0);
-    const double cv[][2] = { { 0.0, 0.0 }, { 0.18, 0.9 }, { 0.41, -0.5 }, { 0.63, 0.7 }, { 0.86, -0.8 } };
+    const double cv[][2] = { { 0.0, 0.0 }, { 0.18, 0.9 }, { 0.41, -0.5 }, { 0.63, 0.7 },
+      { 0.86, -0.8 } };
     for (const auto& c : cv)
     {
       s->AddControlVertex(c[0], c[1]);
@@ -354,7 +366,9 @@ vtkLineStyle* vtkLineStyle::Morph(vtkLineStyle* a, vtkLineStyle* b, double w)
   // Spare vertices: insert, on the poorer style's own curve, at the s of the richer
   // style's extra vertices (by rank), until both have as many.
   std::vector<double> sa = a->S, va = a->V, sb = b->S, vb = b->V;
-  auto pad = [](std::vector<double>& s, std::vector<double>& v, const std::vector<double>& other, int interp) {
+  auto pad =
+    [](std::vector<double>& s, std::vector<double>& v, const std::vector<double>& other, int interp)
+  {
     while (s.size() < other.size())
     {
       // Split the longest gap (in s) at its middle; the value comes from the curve.
@@ -437,10 +451,11 @@ void vtkLineStyle::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << " (" << this->S[i] << ", " << this->V[i] << ")";
   }
-  os << "\n" << indent << "Mapping: " << (this->Mapping == STRETCH ? "stretch" : "repeat") << " Period: " << this->Period
-     << " Amplitude: " << this->Amplitude << "\n";
-  os << indent << "NumberOfStrokes: " << this->NumberOfStrokes << " StrokeSpacing: " << this->StrokeSpacing
-     << " StrokePhase: " << this->StrokePhase << "\n";
+  os << "\n"
+     << indent << "Mapping: " << (this->Mapping == STRETCH ? "stretch" : "repeat")
+     << " Period: " << this->Period << " Amplitude: " << this->Amplitude << "\n";
+  os << indent << "NumberOfStrokes: " << this->NumberOfStrokes
+     << " StrokeSpacing: " << this->StrokeSpacing << " StrokePhase: " << this->StrokePhase << "\n";
   os << indent << "ToolAngle: " << this->ToolAngle << " Calligraphy: " << this->Calligraphy << "\n";
   os << indent << "LineEnd: " << ends[this->LineEnd] << " TaperLength: " << this->TaperLength
      << " Overshoot: " << this->Overshoot << "\n";

@@ -67,10 +67,10 @@ inline double F32(double v)
 // A point of a reconstructed path with the attributes the strokes need.
 struct Node
 {
-  double T;        // PathParameter
-  double X[3];     // world position
-  bool Boundary;   // a cut made by visibility (not a vertex of the path)
-  double Width;    // < 0: none
+  double T;      // PathParameter
+  double X[3];   // world position
+  bool Boundary; // a cut made by visibility (not a vertex of the path)
+  double Width;  // < 0: none
   double Saturation;
   double Opacity;
   double Randomness; // < 0: none (use the object's)
@@ -258,10 +258,13 @@ struct StylePaths
       {
         continue; // a point-like path, or an object drawn with width 0
       }
-      std::sort(pieces.begin(), pieces.end(), [&](const Piece& a, const Piece& b) {
-        const double ta = paramP->GetComponent(a.Ids.front(), 0), tb = paramP->GetComponent(b.Ids.front(), 0);
-        return ta < tb || (ta == tb && a.Cell < b.Cell);
-      });
+      std::sort(pieces.begin(), pieces.end(),
+        [&](const Piece& a, const Piece& b)
+        {
+          const double ta = paramP->GetComponent(a.Ids.front(), 0),
+                       tb = paramP->GetComponent(b.Ids.front(), 0);
+          return ta < tb || (ta == tb && a.Cell < b.Cell);
+        });
 
       // ---- Reconstruct the whole path.
       std::vector<Node> nodes;
@@ -284,7 +287,8 @@ struct StylePaths
           node.Randomness = randomP ? std::max(0.0, randomP->GetComponent(id, 0)) : -1.0;
           for (int c = 0; c < 3; ++c)
           {
-            node.Color[c] = colorP ? colorP->GetComponent(id, c) * colorScale : style->GetColor()[c];
+            node.Color[c] =
+              colorP ? colorP->GetComponent(id, c) * colorScale : style->GetColor()[c];
           }
           if (!nodes.empty() && node.T <= nodes.back().T + eps)
           {
@@ -293,19 +297,20 @@ struct StylePaths
           }
           nodes.push_back(node);
         }
-        intervals.push_back({ paramP->GetComponent(piece.Ids.front(), 0), paramP->GetComponent(piece.Ids.back(), 0),
-          piece.Visible });
+        intervals.push_back({ paramP->GetComponent(piece.Ids.front(), 0),
+          paramP->GetComponent(piece.Ids.back(), 0), piece.Visible });
       }
       if (nodes.size() < 2)
       {
         continue;
       }
-      auto nodeAt = [&](double t) {
+      auto nodeAt = [&](double t)
+      {
         // Interpolated node at parameter t (clamped to the path).
         t = std::min(nodes.back().T, std::max(nodes.front().T, t));
-        size_t i = static_cast<size_t>(
-                     std::upper_bound(nodes.begin(), nodes.end(), t, [](double v, const Node& n) { return v < n.T; }) -
-                     nodes.begin());
+        size_t i = static_cast<size_t>(std::upper_bound(nodes.begin(), nodes.end(), t,
+                                         [](double v, const Node& n) { return v < n.T; }) -
+          nodes.begin());
         i = std::min(std::max<size_t>(i, 1), nodes.size() - 1);
         const Node& a = nodes[i - 1];
         const Node& b = nodes[i];
@@ -396,7 +401,8 @@ struct StylePaths
       const double dash = style->GetDash()[0], gap = style->GetDash()[1];
       const int lineEnd = style->GetLineEnd();
       const double taper = style->GetTaperLength();
-      const double overshoot = lineEnd == vtkLineStyle::OVERSHOOT && !closed ? style->GetOvershoot() : 0.0;
+      const double overshoot =
+        lineEnd == vtkLineStyle::OVERSHOOT && !closed ? style->GetOvershoot() : 0.0;
 
       for (int k = 0; k < strokes; ++k)
       {
@@ -458,7 +464,8 @@ struct StylePaths
           qw[i] = w;
         }
         // Cut the intervals out of the styled path.
-        auto emit = [&](double a, double b, bool visible) {
+        auto emit = [&](double a, double b, bool visible)
+        {
           if (!(b > a))
           {
             return;
@@ -469,7 +476,8 @@ struct StylePaths
           st.Object = object;
           st.Visible = visible;
           st.LineEnd = lineEnd;
-          auto push = [&](double x, double y, double w, const Node& n) {
+          auto push = [&](double x, double y, double w, const Node& n)
+          {
             st.X.push_back(x);
             st.Y.push_back(y);
             st.W.push_back(F32(w));
@@ -479,11 +487,14 @@ struct StylePaths
             st.G.push_back(F32(n.Color[1]));
             st.B.push_back(F32(n.Color[2]));
           };
-          auto at = [&](double t) {
+          auto at = [&](double t)
+          {
             // The styled path at t: interpolated between the samples around it.
             size_t i = static_cast<size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin());
             i = std::min(std::max<size_t>(i, 1), m - 1);
-            const double u = ts[i] > ts[i - 1] ? std::min(1.0, std::max(0.0, (t - ts[i - 1]) / (ts[i] - ts[i - 1]))) : 0.0;
+            const double u = ts[i] > ts[i - 1]
+              ? std::min(1.0, std::max(0.0, (t - ts[i - 1]) / (ts[i] - ts[i - 1])))
+              : 0.0;
             Node n = nodeAt(t);
             push(qx[i - 1] + u * (qx[i] - qx[i - 1]), qy[i - 1] + u * (qy[i] - qy[i - 1]),
               qw[i - 1] + u * (qw[i] - qw[i - 1]), n);
@@ -508,7 +519,8 @@ struct StylePaths
           at(b);
           if (overshoot > 0 && endsAtEnd && ok[m - 1])
           {
-            push(qx[m - 1] + tx[m - 1] * overshoot, qy[m - 1] + ty[m - 1] * overshoot, qw[m - 1], samples[m - 1]);
+            push(qx[m - 1] + tx[m - 1] * overshoot, qy[m - 1] + ty[m - 1] * overshoot, qw[m - 1],
+              samples[m - 1]);
           }
           if (st.X.size() >= 2)
           {
@@ -525,7 +537,8 @@ struct StylePaths
           {
             // Dashes measured along the path, so they stay on the model.
             const double period = (dash + gap) / ppw, on = dash / ppw;
-            for (double d0 = std::floor((iv.A - t0) / period) * period + t0; d0 < iv.B; d0 += period)
+            for (double d0 = std::floor((iv.A - t0) / period) * period + t0; d0 < iv.B;
+                 d0 += period)
             {
               emit(std::max(iv.A, d0), std::min(iv.B, d0 + on), iv.Visible);
             }
@@ -574,7 +587,8 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
     st.Object = object;
     st.Visible = visible;
     st.LineEnd = vtkLineStyle::ROUND;
-    auto flush = [&]() {
+    auto flush = [&]()
+    {
       if (st.X.size() >= 2)
       {
         out.push_back(st);
@@ -596,11 +610,14 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
       st.X.push_back(px);
       st.Y.push_back(py);
       st.W.push_back((in.Width ? in.Width->GetComponent(ids[j], 0) : lineWidth) * ro.Width);
-      st.Sat.push_back((in.Saturation ? in.Saturation->GetComponent(ids[j], 0) : 1.0) * ro.Saturation);
+      st.Sat.push_back(
+        (in.Saturation ? in.Saturation->GetComponent(ids[j], 0) : 1.0) * ro.Saturation);
       st.Op.push_back(in.Opacity ? in.Opacity->GetComponent(ids[j], 0) : 1.0);
       for (int c = 0; c < 3; ++c)
       {
-        (c == 0 ? st.R : c == 1 ? st.G : st.B)
+        (c == 0      ? st.R
+            : c == 1 ? st.G
+                     : st.B)
           .push_back(in.Color ? in.Color->GetComponent(ids[j], c) * in.ColorScale : lineColor[c]);
       }
     }
@@ -644,8 +661,8 @@ void HiddenLooks(int mode, std::vector<Stroke>& strokes)
 }
 
 // ---- The output strokes.
-void Assemble(const std::vector<const std::vector<Stroke>*>& lists, bool saturation,
-  bool opacity, vtkPolyData* output)
+void Assemble(const std::vector<const std::vector<Stroke>*>& lists, bool saturation, bool opacity,
+  vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -856,10 +873,11 @@ void vtkLineStyleFilter::GetParameters(vtkIllustration::ParameterTable& table)
   table.push_back(vtkIllustrationVectorParameter(vtkLineStyleFilter, "line_color", 3, LineColor)
                     .AtLeast(0)
                     .AtMost(1));
-  table.push_back(vtkIllustrationNumberParameter(vtkLineStyleFilter, "sample_spacing", SampleSpacing)
-                    .AtLeast(0.1)
-                    .AtMost(100)
-                    .Static());
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkLineStyleFilter, "sample_spacing", SampleSpacing)
+      .AtLeast(0.1)
+      .AtMost(100)
+      .Static());
 }
 
 void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& table)
@@ -867,20 +885,20 @@ void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& ta
   using vtkIllustration::Parameter;
   auto filter = [](vtkObject* o) { return static_cast<vtkLineStyleFilter*>(o); };
   auto setting = [filter](const char* key, double (vtkLineStyleFilter::*get)(const char*) const,
-                   void (vtkLineStyleFilter::*set)(const char*, double)) {
+                   void (vtkLineStyleFilter::*set)(const char*, double))
+  {
     return Parameter::Number(
       key,
-      [filter, get](vtkObject* o, const std::string& node, double* v) {
-        *v = (filter(o)->*get)(node.c_str());
-      },
-      [filter, set](vtkObject* o, const std::string& node, const double* v) {
-        (filter(o)->*set)(node.c_str(), *v);
-      })
-      .StoredWhen([filter, get](vtkObject* o, const std::string& node) {
-        return (filter(o)->*get)(node.c_str()) >= 0;
-      });
+      [filter, get](vtkObject* o, const std::string& node, double* v)
+      { *v = (filter(o)->*get)(node.c_str()); },
+      [filter, set](vtkObject* o, const std::string& node, const double* v)
+      { (filter(o)->*set)(node.c_str(), *v); })
+      .StoredWhen([filter, get](vtkObject* o, const std::string& node)
+        { return (filter(o)->*get)(node.c_str()) >= 0; });
   };
-  table.push_back(setting("width", &vtkLineStyleFilter::GetObjectWidth, &vtkLineStyleFilter::SetObjectWidth).AtLeast(0));
+  table.push_back(
+    setting("width", &vtkLineStyleFilter::GetObjectWidth, &vtkLineStyleFilter::SetObjectWidth)
+      .AtLeast(0));
   table.push_back(setting("saturation", &vtkLineStyleFilter::GetObjectSaturation,
     &vtkLineStyleFilter::SetObjectSaturation)
                     .AtLeast(0)
@@ -892,9 +910,8 @@ void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& ta
     &vtkLineStyleFilter::SetObjectMorphWeight)
                        .AtLeast(0)
                        .AtMost(1);
-  weight.IsSet = [filter](vtkObject* o, const std::string& node) {
-    return filter(o)->GetObjectMorphTarget(node.c_str()) != nullptr;
-  };
+  weight.IsSet = [filter](vtkObject* o, const std::string& node)
+  { return filter(o)->GetObjectMorphTarget(node.c_str()) != nullptr; };
   table.push_back(weight);
 }
 
@@ -1069,8 +1086,8 @@ int vtkLineStyleFilter::RequestData(
   for (int object : in.Objects(input))
   {
     ResolvedObject& r = resolved[object];
-    this->ResolveObject(object, in.Names, r.Style, r.Width, r.Saturation, r.Randomness,
-      r.MorphTarget, r.MorphWeight);
+    this->ResolveObject(
+      object, in.Names, r.Style, r.Width, r.Saturation, r.Randomness, r.MorphTarget, r.MorphWeight);
   }
   std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>> morphs;
   std::map<int, vtkLineStyle*> pathStyle;
@@ -1088,7 +1105,8 @@ int vtkLineStyleFilter::RequestData(
       continue;
     }
     std::string error;
-    vtkLineStyle* morphed = MorphedStyle(ro, kv.second, in.Morph, paths.Object.at(path), morphs, error);
+    vtkLineStyle* morphed =
+      MorphedStyle(ro, kv.second, in.Morph, paths.Object.at(path), morphs, error);
     if (!morphed)
     {
       vtkErrorMacro(<< error);

@@ -49,7 +49,7 @@
 
 #include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
 #include "vtkIllustrationStylizationModule.h" // for export macro
-#include "vtkLineStyle.h"         // for vtkSmartPointer<vtkLineStyle>
+#include "vtkLineStyle.h"                     // for vtkSmartPointer<vtkLineStyle>
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 

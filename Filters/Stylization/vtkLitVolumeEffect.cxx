@@ -25,10 +25,13 @@ void vtkLitVolumeEffect::GetParameters(vtkIllustration::ParameterTable& table)
 {
   this->Superclass::GetParameters(table);
   auto light = [](vtkObject* o) { return static_cast<vtkLitVolumeEffect*>(o)->GetLight(); };
-  auto vec = [light](const char* key, double* (vtkLight::*get)(), void (vtkLight::*set)(const double*)) {
+  auto vec = [light](
+               const char* key, double* (vtkLight::*get)(), void (vtkLight::*set)(const double*))
+  {
     return vtkIllustration::Parameter::Vector(
       key, 3,
-      [light, get](vtkObject* o, const std::string&, double* v) {
+      [light, get](vtkObject* o, const std::string&, double* v)
+      {
         const double* x = (light(o)->*get)();
         std::copy(x, x + 3, v);
       },
@@ -39,14 +42,16 @@ void vtkLitVolumeEffect::GetParameters(vtkIllustration::ParameterTable& table)
   table.push_back(vtkIllustration::Parameter::Boolean(
     "light.positional",
     [light](vtkObject* o, const std::string&, double* v) { *v = light(o)->GetPositional(); },
-    [light](vtkObject* o, const std::string&, const double* v) { light(o)->SetPositional(*v != 0); }));
+    [light](vtkObject* o, const std::string&, const double* v)
+    { light(o)->SetPositional(*v != 0); }));
   table.push_back(vtkIllustration::Parameter::Number(
     "light.cone_angle",
     [light](vtkObject* o, const std::string&, double* v) { *v = light(o)->GetConeAngle(); },
     [light](vtkObject* o, const std::string&, const double* v) { light(o)->SetConeAngle(*v); })
                     .Greater(0)
                     .AtMost(180));
-  table.push_back(vtkIllustrationChoiceParameter(vtkLitVolumeEffect, "mode", Mode, "lambert", "angle"));
+  table.push_back(
+    vtkIllustrationChoiceParameter(vtkLitVolumeEffect, "mode", Mode, "lambert", "angle"));
 }
 
 vtkMTimeType vtkLitVolumeEffect::GetMTime()
@@ -81,7 +86,8 @@ int vtkLitVolumeEffect::PrepareEffect(const PrepareContext&)
   {
     if (!this->Positional)
     {
-      this->LastError = who + ": a directional light needs a position different from its focal point";
+      this->LastError =
+        who + ": a directional light needs a position different from its focal point";
       return 0;
     }
     this->Axis[0] = this->Axis[1] = 0;
@@ -95,7 +101,8 @@ int vtkLitVolumeEffect::PrepareEffect(const PrepareContext&)
     }
   }
   const double cone = this->Light->GetConeAngle();
-  this->CosCone = this->Positional && cone < 90.0 ? std::cos(vtkMath::RadiansFromDegrees(cone)) : -1.0;
+  this->CosCone =
+    this->Positional && cone < 90.0 ? std::cos(vtkMath::RadiansFromDegrees(cone)) : -1.0;
   return 1;
 }
 

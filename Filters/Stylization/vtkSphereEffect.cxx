@@ -11,7 +11,8 @@ void vtkSphereEffect::GetParameters(vtkIllustration::ParameterTable& table)
 {
   this->Superclass::GetParameters(table);
   table.push_back(vtkIllustrationVectorParameter(vtkSphereEffect, "center", 3, Center));
-  table.push_back(vtkIllustrationNumberParameter(vtkSphereEffect, "radius", Radius).Greater(0).MustGive());
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkSphereEffect, "radius", Radius).Greater(0).MustGive());
 }
 
 double vtkSphereEffect::ComputeT(const double x[3], const double*) const
@@ -24,6 +25,7 @@ double vtkSphereEffect::ComputeT(const double x[3], const double*) const
 void vtkSphereEffect::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << " " << this->Center[2] << "\n";
+  os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << " " << this->Center[2]
+     << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
 }

@@ -130,7 +130,8 @@ std::string CheckPly(const std::string& path)
     long long Count = 0;
     std::vector<Property> Properties;
   };
-  auto typeSize = [](const std::string& t) {
+  auto typeSize = [](const std::string& t)
+  {
     if (t == "char" || t == "int8" || t == "uchar" || t == "uint8")
     {
       return 1;
@@ -139,7 +140,8 @@ std::string CheckPly(const std::string& path)
     {
       return 2;
     }
-    if (t == "int" || t == "int32" || t == "uint" || t == "uint32" || t == "float" || t == "float32")
+    if (t == "int" || t == "int32" || t == "uint" || t == "uint32" || t == "float" ||
+      t == "float32")
     {
       return 4;
     }
@@ -208,7 +210,8 @@ std::string CheckPly(const std::string& path)
   if (format == "ascii")
   {
     size_t pos = body;
-    auto token = [&](double& v) {
+    auto token = [&](double& v)
+    {
       while (pos < size && std::isspace(static_cast<unsigned char>(data[pos])))
       {
         ++pos;
@@ -236,7 +239,8 @@ std::string CheckPly(const std::string& path)
           double v;
           if (!token(v))
           {
-            return "the file is truncated or malformed (element '" + e.Name + "' " + std::to_string(i) + ")";
+            return "the file is truncated or malformed (element '" + e.Name + "' " +
+              std::to_string(i) + ")";
           }
           if (prop.CountSize)
           {
@@ -263,7 +267,8 @@ std::string CheckPly(const std::string& path)
     return "unknown PLY format '" + format + "'";
   }
   const bool little = format == "binary_little_endian";
-  auto readCount = [&](size_t at, int bytes) {
+  auto readCount = [&](size_t at, int bytes)
+  {
     uint64_t v = 0;
     for (int k = 0; k < bytes; ++k)
     {
@@ -373,7 +378,8 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
   }
   const vtkIdType np = pd->GetNumberOfPoints();
   vtkCellArray* polys = pd->GetPolys();
-  auto checkIds = [&](auto* conn) -> std::string {
+  auto checkIds = [&](auto* conn) -> std::string
+  {
     const auto* ids = conn->GetPointer(0);
     const vtkIdType n = conn->GetNumberOfValues();
     for (vtkIdType i = 0; i < n; ++i)
@@ -392,7 +398,8 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
     return bad;
   }
   // Fan triangulation of an n-gon gives n - 2 triangles.
-  triangles += std::max<vtkIdType>(0, polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells());
+  triangles +=
+    std::max<vtkIdType>(0, polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells());
   vtkIdType npts;
   const vtkIdType* ids;
   vtkCellArray* strips = pd->GetStrips();
@@ -403,7 +410,8 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
   return std::string();
 }
 
-bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triangles, std::string& error)
+bool ReadMesh(
+  const std::string& path, vtkMultiBlockDataSet* scene, long& triangles, std::string& error)
 {
   struct stat st;
   if (stat(path.c_str(), &st) != 0)
@@ -477,7 +485,8 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   reader->Update();
   if (!catcher->Message.empty() || reader->GetErrorCode() != 0)
   {
-    error = "cannot read the file" + (catcher->Message.empty() ? std::string() : ": " + catcher->Message);
+    error =
+      "cannot read the file" + (catcher->Message.empty() ? std::string() : ": " + catcher->Message);
     return false;
   }
   vtkDataObject* out = reader->GetOutputDataObject(0);
@@ -511,9 +520,8 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   if (ext == "gltf" || ext == "glb")
   {
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(
-      [](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-        void*) { return true; },
+    loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                            const unsigned char*, int, void*) { return true; },
       nullptr);
     tinygltf::Model model;
     std::string err, warn;
@@ -626,7 +634,8 @@ void vtkIllustrationMeshReader::RemoveAllFileNames()
 //------------------------------------------------------------------------------
 const char* vtkIllustrationMeshReader::GetFileName(int i) const
 {
-  return i >= 0 && i < static_cast<int>(this->FileNames.size()) ? this->FileNames[i].c_str() : nullptr;
+  return i >= 0 && i < static_cast<int>(this->FileNames.size()) ? this->FileNames[i].c_str()
+                                                                : nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -60,7 +60,8 @@ void Vector(const json& j, const std::string& path, double* out, size_t n)
 }
 
 // The value of one parameter in JSON.
-void ReadValue(const json& j, const std::string& path, const vtkIllustration::Parameter& p, double* v)
+void ReadValue(
+  const json& j, const std::string& path, const vtkIllustration::Parameter& p, double* v)
 {
   using P = vtkIllustration::Parameter;
   switch (p.Kind)
@@ -174,7 +175,8 @@ json ReadFile(const std::string& path)
   catch (const std::exception& e)
   {
     std::string what = e.what();
-    throw Failure("", "malformed JSON: " + (what.size() > 200 ? what.substr(0, 200) + "..." : what));
+    throw Failure(
+      "", "malformed JSON: " + (what.size() > 200 ? what.substr(0, 200) + "..." : what));
   }
 }
 
@@ -189,7 +191,8 @@ void Keys(const json& j, const std::string& path, const std::set<std::string>& a
   {
     if (!allowed.count(it.key()))
     {
-      throw Failure(path + "." + (it.key().size() > 200 ? it.key().substr(0, 200) + "..." : it.key()),
+      throw Failure(
+        path + "." + (it.key().size() > 200 ? it.key().substr(0, 200) + "..." : it.key()),
         "unknown key");
     }
   }
@@ -361,7 +364,8 @@ vtkSmartPointer<vtkIllustrativeEffect> ReadEffect(const json& j, const std::stri
   auto effect = vtk::TakeSmartPointer(vtkIllustrativeEffect::NewEffect(type.c_str()));
   if (!effect)
   {
-    throw Failure(path + ".type", "unknown effect type " + Quote(type) + " (use " +
+    throw Failure(path + ".type",
+      "unknown effect type " + Quote(type) + " (use " +
         vtkIllustrativeEffect::GetEffectTypeNames() + ")");
   }
   auto* group = vtkIllustrativeEffectGroup::SafeDownCast(effect);
@@ -549,7 +553,8 @@ vtkIllustration::ParameterTable ImplicitTable(vtkImplicitFunction* f)
   {
     t.push_back(vtkIllustrationVectorParameter(vtkPlane, "origin", 3, Origin));
     Parameter normal = vtkIllustrationVectorParameter(vtkPlane, "normal", 3, Normal).Also(nonZero);
-    normal.Set = [](vtkObject* o, const std::string&, const double* v) {
+    normal.Set = [](vtkObject* o, const std::string&, const double* v)
+    {
       const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       static_cast<vtkPlane*>(o)->SetNormal(v[0] / l, v[1] / l, v[2] / l);
     };
@@ -565,12 +570,10 @@ vtkIllustration::ParameterTable ImplicitTable(vtkImplicitFunction* f)
     t.push_back(vtkIllustrationVectorParameter(vtkCylinder, "center", 3, Center));
     Parameter axis = vtkIllustrationVectorParameter(vtkCylinder, "center", 3, Center).Also(nonZero);
     axis.Key = "axis";
-    axis.Get = [](vtkObject* o, const std::string&, double* v) {
-      static_cast<vtkCylinder*>(o)->GetAxis(v);
-    };
-    axis.Set = [](vtkObject* o, const std::string&, const double* v) {
-      static_cast<vtkCylinder*>(o)->SetAxis(v[0], v[1], v[2]);
-    };
+    axis.Get = [](vtkObject* o, const std::string&, double* v)
+    { static_cast<vtkCylinder*>(o)->GetAxis(v); };
+    axis.Set = [](vtkObject* o, const std::string&, const double* v)
+    { static_cast<vtkCylinder*>(o)->SetAxis(v[0], v[1], v[2]); };
     t.push_back(axis);
     t.push_back(vtkIllustrationNumberParameter(vtkCylinder, "radius", Radius).Greater(0));
   }
@@ -581,8 +584,7 @@ vtkIllustration::ParameterTable ImplicitTable(vtkImplicitFunction* f)
       [](vtkObject* o, const std::string&, double* v) { static_cast<vtkBox*>(o)->GetBounds(v); },
       [](vtkObject* o, const std::string&, const double* v) {
         static_cast<vtkBox*>(o)->SetBounds(v);
-      })
-                  .MustGive());
+      }).MustGive());
   }
   return t;
 }
@@ -637,13 +639,15 @@ vtkSmartPointer<vtkImplicitFunction> ReadImplicit(const json& j, const std::stri
     boolean->SetOperationType(BooleanOperations[b]);
     for (size_t i = 0; i < j["functions"].size(); ++i)
     {
-      boolean->AddFunction(ReadImplicit(j["functions"][i], Index(path + ".functions", i), depth + 1));
+      boolean->AddFunction(
+        ReadImplicit(j["functions"][i], Index(path + ".functions", i), depth + 1));
     }
     return boolean;
   }
   if (!f)
   {
-    throw Failure(path + ".type", "unknown function type " + Quote(type) +
+    throw Failure(path + ".type",
+      "unknown function type " + Quote(type) +
         " (use plane, sphere, cylinder, box, union, intersection, difference)");
   }
   ReadTable(j, path, ImplicitTable(f), f, "", { "type" });
@@ -688,7 +692,8 @@ ordered_json WriteImplicit(vtkImplicitFunction* f, const std::string& path, int 
                                         : "";
   if (j["type"] == "")
   {
-    throw Failure(path, std::string("cannot store an implicit function of class ") + f->GetClassName());
+    throw Failure(
+      path, std::string("cannot store an implicit function of class ") + f->GetClassName());
   }
   WriteTable(j, ImplicitTable(f), f, "");
   return j;
@@ -703,8 +708,9 @@ vtkSmartPointer<vtkLineStyle> ReadStyle(const json& j, const std::string& path, 
     auto s = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle(j.get<std::string>().c_str()));
     if (!s)
     {
-      throw Failure(path, "unknown style " + Quote(j.get<std::string>()) + " (use " +
-          vtkLineStyle::GetNamedStyles() + ")");
+      throw Failure(path,
+        "unknown style " + Quote(j.get<std::string>()) + " (use " + vtkLineStyle::GetNamedStyles() +
+          ")");
     }
     return s;
   }

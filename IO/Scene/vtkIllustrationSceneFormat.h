@@ -75,11 +75,13 @@ void ReadCamera(const json& j, const std::string& path, vtkCamera* camera);
 ordered_json WriteCamera(vtkCamera* camera);
 
 /// An effect (and its children) of the "effects" section.
-vtkSmartPointer<vtkIllustrativeEffect> ReadEffect(const json& j, const std::string& path, int depth);
+vtkSmartPointer<vtkIllustrativeEffect> ReadEffect(
+  const json& j, const std::string& path, int depth);
 ordered_json WriteEffect(vtkIllustrativeEffect* effect, int depth);
 
 /// An implicit function: plane, sphere, cylinder, box, union, intersection, difference.
-vtkSmartPointer<vtkImplicitFunction> ReadImplicit(const json& j, const std::string& path, int depth);
+vtkSmartPointer<vtkImplicitFunction> ReadImplicit(
+  const json& j, const std::string& path, int depth);
 ordered_json WriteImplicit(vtkImplicitFunction* f, const std::string& path, int depth);
 
 /// A style: a library name, or an object on a "base" style or a "morph" of two.

@@ -86,7 +86,8 @@ void ReadAttributes(const json& a, Document& doc)
         for (int k = 0; k < 3; ++k)
         {
           const std::string r = q + "[1][" + std::to_string(k) + "]";
-          if (!c[i][1][k].is_number() || !(c[i][1][k].get<double>() >= 0 && c[i][1][k].get<double>() <= 1))
+          if (!c[i][1][k].is_number() ||
+            !(c[i][1][k].get<double>() >= 0 && c[i][1][k].get<double>() <= 1))
           {
             throw Failure(r, "colour components are numbers in [0, 1]");
           }
@@ -98,7 +99,8 @@ void ReadAttributes(const json& a, Document& doc)
       continue;
     }
     Keys(it.value(), p, { "base", "max" });
-    auto number = [&](const char* key, double fallback) {
+    auto number = [&](const char* key, double fallback)
+    {
       if (!it.value().contains(key))
       {
         return fallback;
@@ -113,7 +115,8 @@ void ReadAttributes(const json& a, Document& doc)
     vtkNew<vtkIllustrativeEffectFilter> defaults;
     const double base = number("base", defaults->GetAttributeBase(it.key().c_str()));
     const double max = number("max", defaults->GetAttributeMaximum(it.key().c_str()));
-    const std::string why = vtkIllustrativeEffectFilter::CheckAttributeRange(it.key().c_str(), base, max);
+    const std::string why =
+      vtkIllustrativeEffectFilter::CheckAttributeRange(it.key().c_str(), base, max);
     if (!why.empty())
     {
       throw Failure(p, why);
@@ -283,7 +286,8 @@ json Parse(bool fromString, const char* text, const char* file)
     catch (const std::exception& e)
     {
       std::string what = e.what();
-      throw Failure("", "malformed JSON: " + (what.size() > 200 ? what.substr(0, 200) + "..." : what));
+      throw Failure(
+        "", "malformed JSON: " + (what.size() > 200 ? what.substr(0, 200) + "..." : what));
     }
   }
   if (!file || !*file)

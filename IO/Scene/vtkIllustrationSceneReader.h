@@ -19,8 +19,9 @@
  * effect hierarchy, attribute ranges and colours, the default and per-object styles and
  * settings, parents and transforms, and the camera, view and stroke settings the
  * document gives. A document with styles or per-object style settings but no "default"
- * style draws the other objects in the library's "clean" style. Unknown keys, wrong types and values out of range are errors; every
- * range is the one the class itself accepts (its parameter table).
+ * style draws the other objects in the library's "clean" style. Unknown keys, wrong types and
+ * values out of range are errors; every range is the one the class itself accepts (its parameter
+ * table).
  *
  * ReadCamera() reads a camera document (the keys of a scene's "camera" section at the
  * top level), ReadStyle() a style document (a style object at the top level).

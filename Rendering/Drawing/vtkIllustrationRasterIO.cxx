@@ -12,9 +12,8 @@ extern "C"
 {
   /// Write 8-bit pixels (rows top to bottom, channels interleaved) to `path`; the
   /// format follows the extension. Returns 1 on success, else 0 with a reason in `error`.
-  __attribute__((visibility("default"))) int vtkIllustrationWriteRaster(const char* path,
-    int width, int height, int channels, const unsigned char* pixels, float dpi, char* error,
-    int errorSize)
+  __attribute__((visibility("default"))) int vtkIllustrationWriteRaster(const char* path, int width,
+    int height, int channels, const unsigned char* pixels, float dpi, char* error, int errorSize)
   {
     std::string failure;
     auto image = OIIO::ImageOutput::create(path);

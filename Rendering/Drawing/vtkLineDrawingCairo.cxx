@@ -74,41 +74,44 @@ private:
 
 // The raster plug-in, loaded once, from the folder of this library first, then from
 // the loader's search path.
-using WriteRasterFunction = int (*)(const char*, int, int, int, const unsigned char*, float, char*, int);
+using WriteRasterFunction = int (*)(
+  const char*, int, int, int, const unsigned char*, float, char*, int);
 WriteRasterFunction LoadRasterWriter(std::string& error)
 {
   static std::once_flag once;
   static WriteRasterFunction function = nullptr;
   static std::string loadError;
-  std::call_once(once, [] {
-    const char* name = "libvtkIllustrationRasterIO.so";
-    void* handle = nullptr;
-    Dl_info info;
-    if (dladdr(reinterpret_cast<void*>(&LoadRasterWriter), &info) && info.dli_fname)
+  std::call_once(once,
+    []
     {
-      std::string self = info.dli_fname;
-      const size_t slash = self.find_last_of('/');
-      if (slash != std::string::npos)
+      const char* name = "libvtkIllustrationRasterIO.so";
+      void* handle = nullptr;
+      Dl_info info;
+      if (dladdr(reinterpret_cast<void*>(&LoadRasterWriter), &info) && info.dli_fname)
       {
-        handle = dlopen((self.substr(0, slash + 1) + name).c_str(), RTLD_NOW | RTLD_LOCAL);
+        std::string self = info.dli_fname;
+        const size_t slash = self.find_last_of('/');
+        if (slash != std::string::npos)
+        {
+          handle = dlopen((self.substr(0, slash + 1) + name).c_str(), RTLD_NOW | RTLD_LOCAL);
+        }
       }
-    }
-    if (!handle)
-    {
-      handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
-    }
-    if (!handle)
-    {
-      const char* why = dlerror();
-      loadError = std::string("cannot load the raster writer (") + (why ? why : name) + ")";
-      return;
-    }
-    function = reinterpret_cast<WriteRasterFunction>(dlsym(handle, "vtkIllustrationWriteRaster"));
-    if (!function)
-    {
-      loadError = "the raster writer plug-in has no vtkIllustrationWriteRaster";
-    }
-  });
+      if (!handle)
+      {
+        handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      }
+      if (!handle)
+      {
+        const char* why = dlerror();
+        loadError = std::string("cannot load the raster writer (") + (why ? why : name) + ")";
+        return;
+      }
+      function = reinterpret_cast<WriteRasterFunction>(dlsym(handle, "vtkIllustrationWriteRaster"));
+      if (!function)
+      {
+        loadError = "the raster writer plug-in has no vtkIllustrationWriteRaster";
+      }
+    });
   error = loadError;
   return function;
 }
@@ -151,8 +154,8 @@ std::vector<unsigned char> Pixels(cairo_surface_t* surface, int width, int heigh
 //------------------------------------------------------------------------------
 bool WriteCairo(const std::string& path, int format, Layers& layers,
   const std::vector<std::string>& names, int width, int height, double dpi,
-  const double background[3], bool transparent, vtkIdType& visibleStrokes,
-  vtkIdType& hiddenStrokes, std::string& error)
+  const double background[3], bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes,
+  std::string& error)
 {
   const bool page = format == vtkLineDrawingWriter::PDF || format == vtkLineDrawingWriter::EPS;
   const double ptW = width * 72.0 / dpi, ptH = height * 72.0 / dpi;

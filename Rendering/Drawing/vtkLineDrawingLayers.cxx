@@ -94,7 +94,8 @@ struct StrokeArrays
 void AddPieces(const std::vector<P2>& pts, const std::vector<double>& widths,
   const std::vector<RGBA>& colors, bool butt, const double dash[2], Layer& layer)
 {
-  auto segColor = [&](size_t i) {
+  auto segColor = [&](size_t i)
+  {
     const RGBA& a = colors[i];
     const RGBA& b = colors[i + 1];
     return RGBA{ Quantize(0.5 * (a.R + b.R)), Quantize(0.5 * (a.G + b.G)),
@@ -232,8 +233,9 @@ Outline MakeOutline(const Piece& piece, double scale)
     const double c = (ra - rb) / d, s = std::sqrt(std::max(0.0, 1.0 - c * c));
     const double nx1 = c * ux - s * uy, ny1 = c * uy + s * ux;
     const double nx2 = c * ux + s * uy, ny2 = c * uy - s * ux;
-    std::array<P2, 4> q = { P2{ a.X + ra * nx1, a.Y + ra * ny1 }, P2{ b.X + rb * nx1, b.Y + rb * ny1 },
-      P2{ b.X + rb * nx2, b.Y + rb * ny2 }, P2{ a.X + ra * nx2, a.Y + ra * ny2 } };
+    std::array<P2, 4> q = { P2{ a.X + ra * nx1, a.Y + ra * ny1 },
+      P2{ b.X + rb * nx1, b.Y + rb * ny1 }, P2{ b.X + rb * nx2, b.Y + rb * ny2 },
+      P2{ a.X + ra * nx2, a.Y + ra * ny2 } };
     double area = 0.0;
     for (int k = 0; k < 4; ++k)
     {
@@ -254,7 +256,8 @@ Outline MakeOutline(const Piece& piece, double scale)
 void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& names,
   double widthScale, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes)
 {
-  auto objectName = [&](int object) -> std::string {
+  auto objectName = [&](int object) -> std::string
+  {
     if (object >= 0 && object < static_cast<int>(names.size()))
     {
       return names[object];
@@ -273,7 +276,8 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
       {
         canvas.EndGroup();
       }
-      canvas.BeginGroup("object-" + std::to_string(layer.Object) + "-" + IdSafe(objectName(layer.Object)),
+      canvas.BeginGroup(
+        "object-" + std::to_string(layer.Object) + "-" + IdSafe(objectName(layer.Object)),
         objectName(layer.Object));
       open = true;
       currentObject = layer.Object;

@@ -44,7 +44,7 @@ struct Piece
   std::vector<double> Widths;
   RGBA Color;
   bool Varying;
-  bool Butt = false;            // flat ends instead of round ones
+  bool Butt = false;             // flat ends instead of round ones
   double Dash[2] = { 0.0, 0.0 }; // dash and gap, output units; 0: solid
 };
 
@@ -99,8 +99,8 @@ bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::st
   vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error);
 bool WriteCairo(const std::string& path, int format, Layers& layers,
   const std::vector<std::string>& names, int width, int height, double dpi,
-  const double background[3], bool transparent, vtkIdType& visibleStrokes,
-  vtkIdType& hiddenStrokes, std::string& error);
+  const double background[3], bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes,
+  std::string& error);
 }
 
 #endif

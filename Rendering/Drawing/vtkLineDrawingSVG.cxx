@@ -86,7 +86,8 @@ public:
       this->OS << (i == 0 ? "M" : " L") << Num(pts[i].X) << ' ' << Num(pts[i].Y);
     }
     this->OS << "\" fill=\"none\" stroke=\"" << Hex(c) << "\" stroke-width=\"" << Num(width)
-             << "\" stroke-linecap=\"" << (butt ? "butt" : "round") << "\" stroke-linejoin=\"round\"";
+             << "\" stroke-linecap=\"" << (butt ? "butt" : "round")
+             << "\" stroke-linejoin=\"round\"";
     if (c.A < 1.0)
     {
       this->OS << " stroke-opacity=\"" << Num(c.A) << "\"";

@@ -7,11 +7,11 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIllustrativeEffectGroup.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
-#include "vtkIllustrationView.h"
 #include "vtkLineDrawingWriter.h"
 #include "vtkLineStyleFilter.h"
 #include "vtkLitVolumeEffect.h"
@@ -69,7 +69,8 @@ int main(int argc, char* argv[])
     for (long k = 0; k < perRing; ++k)
     {
       const double theta = 2 * M_PI * k / (perRing - 1);
-      const double p[3] = { std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta) };
+      const double p[3] = { std::sin(phi) * std::cos(theta), std::cos(phi),
+        std::sin(phi) * std::sin(theta) };
       ids.push_back(pts->InsertNextPoint(p));
       normals->InsertNextTuple(p);
       objects->InsertNextValue(r % 2);
@@ -122,13 +123,15 @@ int main(int argc, char* argv[])
   vtkNew<vtkLineDrawingWriter> writer;
   writer->SetInputConnection(strokes->GetOutputPort());
   writer->SetView(view);
-  std::printf("{\"points\": %lld, \"threads\": %d, \"evaluations\": %ld, \"seconds_per_evaluation\": %.5f, "
-              "\"evaluations_per_second\": %.1f",
+  std::printf(
+    "{\"points\": %lld, \"threads\": %d, \"evaluations\": %ld, \"seconds_per_evaluation\": %.5f, "
+    "\"evaluations_per_second\": %.1f",
     static_cast<long long>(lines->GetNumberOfPoints()), vtkSMPTools::GetEstimatedNumberOfThreads(),
     evaluations, evalSeconds / evaluations, evaluations / evalSeconds);
   for (const char* ext : { "svg", "pdf", "png" })
   {
-    const std::string path = "/tmp/illustration-bench-effects-" + std::to_string(getpid()) + "." + ext;
+    const std::string path =
+      "/tmp/illustration-bench-effects-" + std::to_string(getpid()) + "." + ext;
     writer->SetFileName(path.c_str());
     auto t = Clock::now();
     writer->Write();

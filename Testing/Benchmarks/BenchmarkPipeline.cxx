@@ -14,7 +14,6 @@
 #include "vtkIllustrationView.h"
 #include "vtkLineDrawingWriter.h"
 #include "vtkLineStyleFilter.h"
-#include "vtkSceneSurfaceFilter.h"
 #include "vtkLineVisibilityFilter.h"
 #include "vtkLoopSubdivisionFilter.h"
 #include "vtkNew.h"
@@ -22,6 +21,7 @@
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSceneSurfaceFilter.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
@@ -30,12 +30,12 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <map>
-#include <set>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
+#include <set>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -73,7 +73,8 @@ vtkSmartPointer<vtkPolyData> Subdivide(vtkPolyData* in, int levels)
   std::vector<std::array<vtkIdType, 3>> kept;
   vtkIdType n;
   const vtkIdType* ids;
-  for (tri->GetOutput()->GetPolys()->InitTraversal(); tri->GetOutput()->GetPolys()->GetNextCell(n, ids);)
+  for (tri->GetOutput()->GetPolys()->InitTraversal();
+       tri->GetOutput()->GetPolys()->GetNextCell(n, ids);)
   {
     std::array<vtkIdType, 3> key = { ids[0], ids[1], ids[2] };
     std::sort(key.begin(), key.end());
@@ -114,8 +115,9 @@ vtkSmartPointer<vtkCamera> Frame(vtkPolyData* pd)
   double b[6];
   pd->GetBounds(b);
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                     (b[5] - b[4]) * (b[5] - b[4]));
+  const double r = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
   auto cam = vtkSmartPointer<vtkCamera>::New();
   cam->SetFocalPoint(c);
   cam->SetPosition(c[0] + 1.6 * r, c[1] + 1.6 * r, c[2] + 2.6 * r);
@@ -172,7 +174,7 @@ int main(int argc, char* argv[])
   };
   const std::vector<Case> cases = { { "meshes/fandisk.ply", 0 }, { "meshes/spot.ply", 1 },
     { "meshes/fandisk.ply", 2 }, { "meshes/stanford_bunny.ply", 0 }, { "meshes/spot.ply", 3 },
-{ "meshes/stanford_bunny.ply", 2 } };
+    { "meshes/stanford_bunny.ply", 2 } };
   std::cout << "{\"threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << ", \"cases\": [";
   bool first = true;
   for (const Case& c : cases)
@@ -255,8 +257,8 @@ int main(int argc, char* argv[])
       first ? "" : ",", c.File, c.Levels, tris,
       static_cast<long long>(ex->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(ch->GetOutput()->GetNumberOfLines()),
-      static_cast<long long>(vis->GetNumberOfRays()), tRead, tExtract, tChain, tVis,
-      tBuild, tWrite, total, tScene, tRetrace, tris / total);
+      static_cast<long long>(vis->GetNumberOfRays()), tRead, tExtract, tChain, tVis, tBuild, tWrite,
+      total, tScene, tRetrace, tris / total);
     std::cout << buf << std::flush;
     first = false;
   }

@@ -32,7 +32,7 @@ inline int& Failures()
   {                                                                                                \
     if (!(cond))                                                                                   \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl;          \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl;           \
       ++test::Failures();                                                                          \
     }                                                                                              \
   } while (0)
@@ -44,7 +44,7 @@ inline int& Failures()
     const auto vb = (b);                                                                           \
     if (!(va == vb))                                                                               \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK_EQ failed: " #a " == " #b " (" << va   \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK_EQ failed: " #a " == " #b " (" << va    \
                 << " vs " << vb << ")" << std::endl;                                               \
       ++test::Failures();                                                                          \
     }                                                                                              \
@@ -57,8 +57,8 @@ inline int& Failures()
     const double vb = (b);                                                                         \
     if (!(std::fabs(va - vb) <= (tol)))                                                            \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK_NEAR failed: " #a " ~ " #b " (" << va  \
-                << " vs " << vb << ", tol " << (tol) << ")" << std::endl;                         \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK_NEAR failed: " #a " ~ " #b " (" << va   \
+                << " vs " << vb << ", tol " << (tol) << ")" << std::endl;                          \
       ++test::Failures();                                                                          \
     }                                                                                              \
   } while (0)
@@ -100,8 +100,8 @@ inline std::map<int, int> CountCells(vtkPolyData* pd, const char* array)
 }
 
 /// A camera at `eye` looking at `focal` with +Y up (perspective, 30 degrees).
-inline vtkSmartPointer<vtkCamera> MakeCamera(const double eye[3], const double focal[3],
-  const double up[3] = nullptr)
+inline vtkSmartPointer<vtkCamera> MakeCamera(
+  const double eye[3], const double focal[3], const double up[3] = nullptr)
 {
   auto cam = vtkSmartPointer<vtkCamera>::New();
   cam->SetPosition(eye[0], eye[1], eye[2]);

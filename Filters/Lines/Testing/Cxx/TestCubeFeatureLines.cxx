@@ -33,7 +33,8 @@ void CheckCorner(bool parallel, vtkPolyData* cube)
   for (vtkIdType i = 0; i < flags->GetNumberOfTuples(); ++i)
   {
     const int f = static_cast<int>(flags->GetComponent(i, 0));
-    both += (f & (1 << vtkFeatureLineExtractor::CONTOUR)) && (f & (1 << vtkFeatureLineExtractor::CREASE));
+    both +=
+      (f & (1 << vtkFeatureLineExtractor::CONTOUR)) && (f & (1 << vtkFeatureLineExtractor::CREASE));
   }
   CHECK_EQ(both, 6);
   // Surface: 8 welded points, 12 triangles.

@@ -51,8 +51,9 @@ vtkSmartPointer<vtkCamera> FrontCamera(vtkDataObject* data)
     vtkCompositeDataSet::SafeDownCast(data)->GetBounds(b);
   }
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                     (b[5] - b[4]) * (b[5] - b[4]));
+  const double r = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
   const double eye[3] = { c[0] + 0.9 * r, c[1] + 1.2 * r, c[2] + 3.5 * r };
   return test::MakeCamera(eye, c);
 }
@@ -70,7 +71,8 @@ std::map<int, double> LengthPerType(vtkPolyData* edges)
     double a[3], b[3];
     edges->GetPoint(ids[0], a);
     edges->GetPoint(ids[1], b);
-    len[static_cast<int>(type->GetComponent(c, 0))] += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    len[static_cast<int>(type->GetComponent(c, 0))] +=
+      std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
   }
   return len;
 }
@@ -166,7 +168,8 @@ void Constructed()
     ch->SetInputConnection(ex->GetOutputPort());
     ch->Update();
     CHECK_EQ(ch->GetOutput()->GetNumberOfLines(), 1);
-    CHECK_EQ(static_cast<int>(ch->GetOutput()->GetCellData()->GetArray("Closed")->GetComponent(0, 0)), 1);
+    CHECK_EQ(
+      static_cast<int>(ch->GetOutput()->GetCellData()->GetArray("Closed")->GetComponent(0, 0)), 1);
   }
   // Bad input: a NaN coordinate is an error, not a crash.
   {
@@ -234,8 +237,10 @@ int TestRealMeshes(int, char*[])
     fresh.SetInputData(bunny);
     fresh.SetCamera(cam);
     fresh->Update();
-    auto same = [](vtkPolyData* a, vtkPolyData* b) {
-      if (a->GetNumberOfPoints() != b->GetNumberOfPoints() || a->GetNumberOfCells() != b->GetNumberOfCells())
+    auto same = [](vtkPolyData* a, vtkPolyData* b)
+    {
+      if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+        a->GetNumberOfCells() != b->GetNumberOfCells())
       {
         return false;
       }
@@ -275,7 +280,8 @@ int TestRealMeshes(int, char*[])
     ex.SetInputData(teapot);
     ex->ExtractContoursOff();
     ex->Update();
-    const int boundary = test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BOUNDARY];
+    const int boundary =
+      test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BOUNDARY];
     std::map<std::array<double, 3>, int> weld;
     std::vector<int> id(teapot->GetNumberOfPoints());
     for (vtkIdType i = 0; i < teapot->GetNumberOfPoints(); ++i)
@@ -320,7 +326,8 @@ int TestRealMeshes(int, char*[])
     CHECK(creases60 > 200);
     ex->SetCreaseAngle(85);
     ex->Update();
-    CHECK(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::CREASE] < creases60);
+    CHECK(
+      test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::CREASE] < creases60);
   }
   // Fandisk cut in two by a label (which half of the box each face's centroid lies in):
   // the border edges
@@ -362,7 +369,8 @@ int TestRealMeshes(int, char*[])
     ex.SetLabelArrayName("Half");
     ex->Update();
     CHECK(expected > 10);
-    CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BORDER], expected);
+    CHECK_EQ(
+      test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BORDER], expected);
   }
   // Bunny: smooth contours are closed loops or end at the open base, on the silhouette.
   {
@@ -390,7 +398,8 @@ int TestRealMeshes(int, char*[])
     ex->Update();
     CHECK_EQ(ex.GetSurfaceOutput()->GetNumberOfPolys(), 968);
     CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::BOUNDARY], 42);
-    CHECK_EQ(test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::NON_MANIFOLD], 1);
+    CHECK_EQ(
+      test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::NON_MANIFOLD], 1);
   }
   // Foot bones: 26 closed bones, contours and hidden lines where bones overlap.
   {
@@ -413,7 +422,8 @@ int TestRealMeshes(int, char*[])
     auto cam = FrontCamera(scene);
     test::Pipeline p(scene, cam);
     vtkPolyData* out = p.Run();
-    auto* names = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("ObjectNames"));
+    auto* names =
+      vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("ObjectNames"));
     CHECK(names != nullptr);
     const int numObjects = names ? static_cast<int>(names->GetNumberOfValues()) : 0;
     CHECK(numObjects > 10);

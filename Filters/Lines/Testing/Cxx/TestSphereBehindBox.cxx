@@ -53,7 +53,8 @@ int TestSphereBehindBox(int, char*[])
 
   // Signed distance (world x/y) of a point's image to the box's footprint outline:
   // negative inside.
-  auto boxDistance = [](const double x[3]) {
+  auto boxDistance = [](const double x[3])
+  {
     const double dx = std::max(0.2 - x[0], x[0] - 1.2);
     const double dy = std::max(-0.5 - x[1], x[1] - 0.5);
     if (dx > 0 || dy > 0)

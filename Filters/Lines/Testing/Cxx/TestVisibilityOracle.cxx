@@ -63,9 +63,11 @@ int Check(const std::string& file, const double eyeOffset[3], double minimumPiec
   double b[6];
   mesh->GetBounds(b);
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                     (b[5] - b[4]) * (b[5] - b[4]));
-  const double eye[3] = { c[0] + eyeOffset[0] * r, c[1] + eyeOffset[1] * r, c[2] + eyeOffset[2] * r };
+  const double r = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+  const double eye[3] = { c[0] + eyeOffset[0] * r, c[1] + eyeOffset[1] * r,
+    c[2] + eyeOffset[2] * r };
   auto cam = test::MakeCamera(eye, c);
   const int size = 800;
   test::Pipeline p(mesh, cam, size, size);
@@ -123,7 +125,8 @@ int Check(const std::string& file, const double eyeOffset[3], double minimumPiec
       out->GetPoint(ids[i + 1], e);
       for (double u : { 0.0, 0.25, 0.5, 0.75 })
       {
-        probes.push_back({ a[0] + u * (e[0] - a[0]), a[1] + u * (e[1] - a[1]), a[2] + u * (e[2] - a[2]) });
+        probes.push_back(
+          { a[0] + u * (e[0] - a[0]), a[1] + u * (e[1] - a[1]), a[2] + u * (e[2] - a[2]) });
       }
     }
     for (auto& probe : probes)
@@ -163,14 +166,16 @@ int Check(const std::string& file, const double eyeOffset[3], double minimumPiec
         ++disagree;
         if (std::getenv("ORACLE_VERBOSE"))
         {
-          std::cerr << "  disagree at (" << x[0] << ", " << x[1] << ", " << x[2] << ") px (" << px << ", "
-                    << py << ") ours " << (visible ? "visible" : "hidden") << ", triangle " << hit
-                    << " t/diag " << LastT / diag << " type " << out->GetCellData()->GetArray("EdgeType")->GetComponent(cell, 0) << std::endl;
+          std::cerr << "  disagree at (" << x[0] << ", " << x[1] << ", " << x[2] << ") px (" << px
+                    << ", " << py << ") ours " << (visible ? "visible" : "hidden") << ", triangle "
+                    << hit << " t/diag " << LastT / diag << " type "
+                    << out->GetCellData()->GetArray("EdgeType")->GetComponent(cell, 0) << std::endl;
         }
       }
     }
   }
-  std::cout << file << ": " << checked << " points checked, " << disagree << " disagree" << std::endl;
+  std::cout << file << ": " << checked << " points checked, " << disagree << " disagree"
+            << std::endl;
   CHECK(checked > 200);
   // With every piece kept the two agree everywhere on this machine; allow one point in a
   // thousand for processors whose vector units round Embree's float traversal otherwise.

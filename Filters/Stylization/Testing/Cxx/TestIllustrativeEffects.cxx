@@ -13,10 +13,10 @@
 #include "vtkDepthCueEffect.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIllustrativeEffectGroup.h"
 #include "vtkImplicitFunctionEffect.h"
-#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
 #include "vtkLitVolumeEffect.h"
@@ -73,7 +73,8 @@ vtkSmartPointer<vtkPolyData> Line(const std::vector<std::array<double, 3>>& pts,
 }
 
 // t of one effect at a point, through Prepare() on the given lines.
-double T(vtkIllustrativeEffect* e, vtkPolyData* lines, const double x[3], const double n[3] = nullptr)
+double T(
+  vtkIllustrativeEffect* e, vtkPolyData* lines, const double x[3], const double n[3] = nullptr)
 {
   const double zero[3] = { 0, 0, 0 };
   CHECK(e->Prepare(lines, nullptr) == 1);
@@ -169,7 +170,7 @@ int TestIllustrativeEffects(int, char*[])
                  f[3] = { 0, 0, 20 };
     CHECK_NEAR(T(e, lines, a), 0.0, 1e-9);
     CHECK_NEAR(T(e, lines, b), 0.4, 1e-9);
-    CHECK_NEAR(T(e, lines, c), 0.5, 1e-9); // |v| = 3 / 6 beats |u| = 1 / 6
+    CHECK_NEAR(T(e, lines, c), 0.5, 1e-9);   // |v| = 3 / 6 beats |u| = 1 / 6
     CHECK_NEAR(T(e, lines, d), 0.75, 1e-12); // beside the frustum
     CHECK_NEAR(T(e, lines, f), 0.75, 1e-12); // behind the camera
     // A 2D influence: constant along a line of sight.
@@ -185,7 +186,8 @@ int TestIllustrativeEffects(int, char*[])
     vtkNew<vtkLitVolumeEffect> e;
     e->SetLight(light);
     const double x[3] = { 3, 4, 5 };
-    const double up[3] = { 0, 0, 1 }, tilted[3] = { 1, 0, 1 }, down[3] = { 0, 0, -1 }, side[3] = { 1, 0, 0 };
+    const double up[3] = { 0, 0, 1 }, tilted[3] = { 1, 0, 1 }, down[3] = { 0, 0, -1 },
+                 side[3] = { 1, 0, 0 };
     CHECK_NEAR(T(e, lines, x, up), 1.0, 1e-12);
     CHECK_NEAR(T(e, lines, x, tilted), std::sqrt(0.5), 1e-12);
     CHECK_NEAR(T(e, lines, x, down), 0.0, 1e-12);
@@ -211,7 +213,8 @@ int TestIllustrativeEffects(int, char*[])
     vtkNew<vtkIllustrationView> view;
     view->SetCamera(cam);
     vtkNew<vtkDepthCueEffect> e;
-    auto depth = [&](const double x[3]) {
+    auto depth = [&](const double x[3])
+    {
       const double zero[3] = { 0, 0, 0 };
       CHECK(e->Prepare(lines, nullptr, nullptr, view) == 1);
       return e->ComputeT(x, zero);
@@ -252,9 +255,10 @@ int TestIllustrativeEffects(int, char*[])
       int Blend;
       double Expected;
     };
-    const Case cases[] = { { vtkIllustrativeEffectGroup::MAX, 0.6 }, { vtkIllustrativeEffectGroup::MIN, 0.2 },
-      { vtkIllustrativeEffectGroup::SUM, 0.8 }, { vtkIllustrativeEffectGroup::MULTIPLY, 0.12 },
-      { vtkIllustrativeEffectGroup::AVERAGE, 0.4 }, { vtkIllustrativeEffectGroup::REPLACE, 0.6 } };
+    const Case cases[] = { { vtkIllustrativeEffectGroup::MAX, 0.6 },
+      { vtkIllustrativeEffectGroup::MIN, 0.2 }, { vtkIllustrativeEffectGroup::SUM, 0.8 },
+      { vtkIllustrativeEffectGroup::MULTIPLY, 0.12 }, { vtkIllustrativeEffectGroup::AVERAGE, 0.4 },
+      { vtkIllustrativeEffectGroup::REPLACE, 0.6 } };
     auto a = vtkSmartPointer<vtkSphereEffect>::New();
     a->SetTransferFunction(Constant(0.2));
     auto b = vtkSmartPointer<vtkSphereEffect>::New();
@@ -426,9 +430,8 @@ int TestIllustrativeEffects(int, char*[])
     std::map<vtkObject*, int> runs;
     vtkNew<vtkCallbackCommand> count;
     count->SetClientData(&runs);
-    count->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      ++(*static_cast<std::map<vtkObject*, int>*>(data))[caller];
-    });
+    count->SetCallback([](vtkObject* caller, unsigned long, void* data, void*)
+      { ++(*static_cast<std::map<vtkObject*, int>*>(data))[caller]; });
     for (vtkAlgorithm* a :
       std::vector<vtkAlgorithm*>{ cube, p.Surface, p.Extractor, p.Chainer, p.Visibility, effects })
     {

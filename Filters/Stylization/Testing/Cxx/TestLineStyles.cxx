@@ -7,15 +7,15 @@
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
 #include "vtkFieldData.h"
-#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkFloatArray.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrativeEffectFilter.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkSphereEffect.h"
 #include "vtkIntArray.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPoints.h"
+#include "vtkSphereEffect.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -110,9 +110,13 @@ double Deriv2(vtkLineStyle* s, double at, double h, bool left, bool cyclic)
 {
   if (left)
   {
-    return (s->Evaluate(at, cyclic) - 2 * s->Evaluate(at - h, cyclic) + s->Evaluate(at - 2 * h, cyclic)) / (h * h);
+    return (s->Evaluate(at, cyclic) - 2 * s->Evaluate(at - h, cyclic) +
+             s->Evaluate(at - 2 * h, cyclic)) /
+      (h * h);
   }
-  return (s->Evaluate(at + 2 * h, cyclic) - 2 * s->Evaluate(at + h, cyclic) + s->Evaluate(at, cyclic)) / (h * h);
+  return (s->Evaluate(at + 2 * h, cyclic) - 2 * s->Evaluate(at + h, cyclic) +
+           s->Evaluate(at, cyclic)) /
+    (h * h);
 }
 }
 
@@ -174,7 +178,8 @@ int TestLineStyles(int, char*[])
     for (int knot = 0; knot < 5; ++knot) // cyclic: 5 spans, seam included
     {
       const double at = knot / 5.0 + (knot == 0 ? 1.0 : 0.0), h = 1e-4;
-      const double l = Deriv2(b, at, h, true, true), r = Deriv2(b, at == 1.0 ? 0.0 : at, h, false, true);
+      const double l = Deriv2(b, at, h, true, true),
+                   r = Deriv2(b, at == 1.0 ? 0.0 : at, h, false, true);
       CHECK_NEAR(l, r, 1e-2 * std::max(1.0, std::fabs(l)));
     }
     CHECK_NEAR(b->Evaluate(0.0, true), b->Evaluate(1.0 - 1e-12, true), 1e-9);
@@ -205,7 +210,8 @@ int TestLineStyles(int, char*[])
     CHECK_NEAR(half->GetWidth(), 0.5 * (a->GetWidth() + b->GetWidth()), 1e-12);
     vtkNew<vtkLineStyle> poly; // POLYLINE: cannot morph into a chordal spline
     CHECK(vtkLineStyle::Morph(a, poly, 0.5) == nullptr);
-    CHECK(std::string(vtkLineStyle::GetLastMorphError()).find("interpolation") != std::string::npos);
+    CHECK(
+      std::string(vtkLineStyle::GetLastMorphError()).find("interpolation") != std::string::npos);
   }
 
   auto cam = FrontCamera();
@@ -271,7 +277,8 @@ int TestLineStyles(int, char*[])
     s->SetNumberOfStrokes(1);
     s->SetLineEnd(vtkLineStyle::ROUND);
     p.Strokes->SetDefaultStyle(s);
-    auto points = [&]() {
+    auto points = [&]()
+    {
       std::vector<double> v;
       vtkPolyData* out = p.Run();
       for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
@@ -331,8 +338,9 @@ int TestLineStyles(int, char*[])
 
   // ---- Objects: inheritance of width and style; width 0 hides an object.
   {
-    auto lines = Lines({ Segment(-8, -4, 8, -4, 8), Segment(-8, 4, 8, 4, 8), Segment(-8, 0, 8, 0, 8) },
-      { 0, 1, 2 }, { "wheel", "car", "road" });
+    auto lines =
+      Lines({ Segment(-8, -4, 8, -4, 8), Segment(-8, 4, 8, 4, 8), Segment(-8, 0, 8, 0, 8) },
+        { 0, 1, 2 }, { "wheel", "car", "road" });
     StylePipeline p(lines, nothing, cam);
     vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
     CHECK(hierarchy->SetParent("wheel", "car"));
@@ -373,7 +381,8 @@ int TestLineStyles(int, char*[])
     calm->SetInterpolation(vtkLineStyle::CHORDAL_SPLINE);
     calm->AddControlVertex(0.0, 0.0);
     calm->SetNumberOfStrokes(3);
-    auto coords = [&](vtkPolyData* out) {
+    auto coords = [&](vtkPolyData* out)
+    {
       std::vector<double> v;
       for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
       {
@@ -427,9 +436,11 @@ int TestLineStyles(int, char*[])
     }
     auto lines = Lines({ circle }, { 0 });
     StylePipeline p(lines, nothing, cam);
-    for (int interp : { vtkLineStyle::POLYLINE, vtkLineStyle::BSPLINE, vtkLineStyle::CHORDAL_SPLINE })
+    for (int interp :
+      { vtkLineStyle::POLYLINE, vtkLineStyle::BSPLINE, vtkLineStyle::CHORDAL_SPLINE })
     {
-      vtkSmartPointer<vtkLineStyle> s = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("sketchy"));
+      vtkSmartPointer<vtkLineStyle> s =
+        vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("sketchy"));
       s->SetInterpolation(interp);
       s->SetNumberOfStrokes(1);
       s->SetAmplitude(3.0);
@@ -502,8 +513,12 @@ int TestLineStyles(int, char*[])
             {
               const double ax = ref[j][0], ay = ref[j][1], bx = ref[j + 1][0], by = ref[j + 1][1];
               const double l2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay);
-              const double u = l2 > 0 ? std::min(1.0, std::max(0.0, ((x[0] - ax) * (bx - ax) + (x[1] - ay) * (by - ay)) / l2)) : 0.0;
-              line = std::min(line, std::hypot(x[0] - (ax + u * (bx - ax)), x[1] - (ay + u * (by - ay))));
+              const double u = l2 > 0
+                ? std::min(
+                    1.0, std::max(0.0, ((x[0] - ax) * (bx - ax) + (x[1] - ay) * (by - ay)) / l2))
+                : 0.0;
+              line = std::min(
+                line, std::hypot(x[0] - (ax + u * (bx - ax)), x[1] - (ay + u * (by - ay))));
             }
           }
           CHECK(line < 1e-9);

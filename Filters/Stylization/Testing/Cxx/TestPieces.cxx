@@ -5,13 +5,13 @@
 #include "IllustrationTestUtilities.h"
 
 #include "vtkCellArray.h"
+#include "vtkCubeSource.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkSphereEffect.h"
 #include "vtkSphereSource.h"
-#include "vtkCubeSource.h"
 
 #include <set>
 

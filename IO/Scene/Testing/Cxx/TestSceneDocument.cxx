@@ -223,24 +223,28 @@ int TestSceneDocument(int, char*[])
 
   // ---- Errors name the key path, and change nothing.
   const std::string sphere = R"({"type": "sphere", "center": [0, 0, 0], "radius": 1})";
-  auto group = [&](const std::string& child) {
-    return R"({"version": 1, "effects": {"type": "group", "children": [)" + child + "]}}";
-  };
+  auto group = [&](const std::string& child)
+  { return R"({"version": 1, "effects": {"type": "group", "children": [)" + child + "]}}"; };
   ExpectError(group(R"({"type": "sphere", "radius": -1})"), "effects.children[0].radius");
   ExpectError(group(R"({"type": "sphere"})"), "effects.children[0].radius");
-  ExpectError(group(R"({"type": "sphere", "radius": 1, "colour": 1})"), "effects.children[0].colour");
-  ExpectError(group(R"({"type": "sphere", "radius": 1, "center": "middle"})"),
-    "effects.children[0].center");
+  ExpectError(
+    group(R"({"type": "sphere", "radius": 1, "colour": 1})"), "effects.children[0].colour");
+  ExpectError(
+    group(R"({"type": "sphere", "radius": 1, "center": "middle"})"), "effects.children[0].center");
   ExpectError(group(R"({"type": "fog"})"), "effects.children[0].type");
-  ExpectError(R"({"effects": {"type": "group", "blend": "mean", "children": []}})", "effects.blend");
+  ExpectError(
+    R"({"effects": {"type": "group", "blend": "mean", "children": []}})", "effects.blend");
   ExpectError(group(R"({"type": "sphere", "radius": 1, "fP": [[0.5, 1], [0.2, 0]]})"),
     "effects.children[0].fP[1][0]");
-  ExpectError(group(R"({"type": "plane_sweep", "direction": [0, 0, 0]})"),
-    "effects.children[0].direction");
-  ExpectError(group(R"({"type": "box", "bounds": [0, 1, 2, 1, 0, 1]})"), "effects.children[0].bounds");
-  ExpectError(group(R"({"type": "camera", "position": [0, 0, 1]})"),
-    "effects.children[0].focal_point");
-  ExpectError(group(R"({"type": "camera", "position": [0, 0, 1], "focal_point": [0, 0, 0], "view_angle": 200})"),
+  ExpectError(
+    group(R"({"type": "plane_sweep", "direction": [0, 0, 0]})"), "effects.children[0].direction");
+  ExpectError(
+    group(R"({"type": "box", "bounds": [0, 1, 2, 1, 0, 1]})"), "effects.children[0].bounds");
+  ExpectError(
+    group(R"({"type": "camera", "position": [0, 0, 1]})"), "effects.children[0].focal_point");
+  ExpectError(
+    group(
+      R"({"type": "camera", "position": [0, 0, 1], "focal_point": [0, 0, 0], "view_angle": 200})"),
     "effects.children[0].view_angle");
   ExpectError(group(R"({"type": "lit_volume", "light": {"position": [0, 0, 1], "cone_angle": 0}})"),
     "effects.children[0].light.cone_angle");
@@ -248,7 +252,9 @@ int TestSceneDocument(int, char*[])
     "effects.children[0].light.colour");
   ExpectError(group(R"({"type": "implicit", "function": {"type": "sphere", "radius": 0}})"),
     "effects.children[0].function.radius");
-  ExpectError(group(R"({"type": "implicit", "function": {"type": "union", "functions": [{"type": "torus"}]}})"),
+  ExpectError(
+    group(
+      R"({"type": "implicit", "function": {"type": "union", "functions": [{"type": "torus"}]}})"),
     "effects.children[0].function.functions[0].type");
   ExpectError(R"({"version": 2, "effects": )" + sphere + "}", "version");
   ExpectError(R"({"attributes": {"Saturation": {"base": 0, "max": 3}}, "effects": )" + sphere + "}",
@@ -259,12 +265,14 @@ int TestSceneDocument(int, char*[])
     "styles.arm.interpolation");
   ExpectError(R"({"styles": {"arm": {"strokes": 2.5}}})", "styles.arm.strokes");
   ExpectError(R"({"styles": {"arm": "fuzzy"}})", "styles.arm");
-  ExpectError(R"({"styles": {"arm": {"morph": {"from": "clean", "to": "sketchy", "weight": 0.5}}}})",
+  ExpectError(
+    R"({"styles": {"arm": {"morph": {"from": "clean", "to": "sketchy", "weight": 0.5}}}})",
     "styles.arm.morph");
   ExpectError(R"({"objects": {"a": {"parent": "b"}, "b": {"parent": "a"}}})", "objects.b.parent");
   ExpectError(R"({"objects": {"a": {"morph_weight": 0.5}}})", "objects.a.morph_weight");
   ExpectError(R"({"objects": {"a": {"width": -1}}})", "objects.a.width");
-  ExpectError(R"({"objects": {"a": {"transform": [0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}})",
+  ExpectError(
+    R"({"objects": {"a": {"transform": [0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}})",
     "objects.a.transform");
   ExpectError(R"({"camera": {"position": [1, 1, 1], "focal_point": [1, 1, 1]}})", "camera");
   ExpectError(R"({"view": {"image_size": [0, 10]}})", "view.image_size");
@@ -293,7 +301,8 @@ int TestSceneDocument(int, char*[])
     std::ofstream(file) << R"({"position": [3, 2, 1], "focal_point": [0, 0, 0], "zoom": 2})";
     CHECK(r->ReadCamera(cam) == 0);
     CHECK(std::string(r->GetLastError()).find("zoom") != std::string::npos);
-    std::ofstream(file) << R"({"version": 1, "base": "sketchy", "strokes": 2, "color": [0.2, 0.2, 0.6]})";
+    std::ofstream(file)
+      << R"({"version": 1, "base": "sketchy", "strokes": 2, "color": [0.2, 0.2, 0.6]})";
     vtkLineStyle* style = r->ReadStyle();
     CHECK(style != nullptr);
     if (style)

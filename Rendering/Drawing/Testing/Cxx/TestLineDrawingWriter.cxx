@@ -205,7 +205,8 @@ int TestLineDrawingWriter(int, char*[])
     in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, px.data());
     in->close();
     vtkIllustration::Projection proj(camera, W, H);
-    auto gray = [&](double x, double y) {
+    auto gray = [&](double x, double y)
+    {
       int minimum = 255;
       for (int dy = -1; dy <= 1; ++dy)
       {
@@ -257,8 +258,8 @@ int TestLineDrawingWriter(int, char*[])
   }
 
   // Clean up.
-  for (const char* f : { "drawing.svg", "widths.svg", "drawing.pdf", "drawing.eps", "drawing.png",
-         "drawing.tif" })
+  for (const char* f :
+    { "drawing.svg", "widths.svg", "drawing.pdf", "drawing.eps", "drawing.png", "drawing.tif" })
   {
     std::remove((dir + "/" + f).c_str());
   }

@@ -57,9 +57,8 @@ struct Frame
     this->Writer->SetView(this->Lines.View);
     this->Writer->SetFileName(file.c_str());
     this->Count->SetClientData(&this->Runs);
-    this->Count->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      ++(*static_cast<std::map<vtkObject*, int>*>(data))[caller];
-    });
+    this->Count->SetCallback([](vtkObject* caller, unsigned long, void* data, void*)
+      { ++(*static_cast<std::map<vtkObject*, int>*>(data))[caller]; });
     for (vtkAlgorithm* a : this->Stages())
     {
       a->AddObserver(vtkCommand::EndEvent, this->Count);
@@ -153,7 +152,7 @@ int TestPipelineReexecution(int, char*[])
   CHECK_RUNS(f.Draw(), Only({ SURFACE, EXTRACT, CHAIN, VISIBILITY, EFFECTS, STYLE, WRITE }));
   vtkEmbreeOccluderLocator* locator = f.Lines.Visibility->GetLocator();
   CHECK_EQ(locator->GetNumberOfObjectBuilds(), 2); // one BVH per object
-  CHECK_RUNS(f.Draw(), Only({ WRITE })); // nothing changed: Write() always writes
+  CHECK_RUNS(f.Draw(), Only({ WRITE }));           // nothing changed: Write() always writes
 
   // A camera move: everything after the scene stage, no BVH built.
   camera->Azimuth(20);
@@ -185,7 +184,8 @@ int TestPipelineReexecution(int, char*[])
   auto reference = TwoObjects(1.2);
   test::Pipeline r(reference, camera, 400, 300);
   vtkPolyData* expected = r.Run();
-  CHECK_EQ(f.Lines.Extractor->GetOutput()->GetNumberOfLines(), r.Extractor->GetOutput()->GetNumberOfLines());
+  CHECK_EQ(f.Lines.Extractor->GetOutput()->GetNumberOfLines(),
+    r.Extractor->GetOutput()->GetNumberOfLines());
   CHECK_NEAR(test::Length(moved, 1), test::Length(expected, 1), 1e-6 * test::Length(expected, 1));
   CHECK_NEAR(test::Length(moved, 0), test::Length(expected, 0), 1e-6 * test::Length(expected, 0));
   CHECK(test::Length(moved, 0) > 0);
