@@ -14,7 +14,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 
 PACKAGES=(
-  build-essential cmake ccache pkg-config git
+  build-essential cmake ccache pkg-config git clang-format
   libvtk9-dev python3-vtk9 python3
   libembree-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools libcairo2-dev

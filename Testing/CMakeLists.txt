@@ -79,3 +79,17 @@ if (ILLUSTRATION_WRAP_PYTHON AND EXISTS "${ILLUSTRATION_DATA_DIR}/meshes/cad_joi
   set_tests_properties(ExampleStyleMorphPython PROPERTIES ENVIRONMENT "${_pyenv}"
     PASS_REGULAR_EXPRESSION "morph_1.png")
 endif ()
+
+# Every C++ source follows VTK's .clang-format (clang-format 14 from Debian).
+find_program(CLANG_FORMAT_EXECUTABLE clang-format)
+if (CLANG_FORMAT_EXECUTABLE)
+  file(GLOB_RECURSE _illustration_sources
+    "${PROJECT_SOURCE_DIR}/Filters/*.h" "${PROJECT_SOURCE_DIR}/Filters/*.cxx"
+    "${PROJECT_SOURCE_DIR}/IO/*.h" "${PROJECT_SOURCE_DIR}/IO/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Rendering/*.h" "${PROJECT_SOURCE_DIR}/Rendering/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Examples/*.h" "${PROJECT_SOURCE_DIR}/Examples/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx")
+  add_test(NAME TestFormatting
+    COMMAND "${CLANG_FORMAT_EXECUTABLE}" --dry-run --Werror ${_illustration_sources}
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+endif ()

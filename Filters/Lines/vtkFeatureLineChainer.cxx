@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFeatureLineChainer.h"
 
+#include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationPieces.h"
 
@@ -340,6 +341,7 @@ int vtkFeatureLineChainer::RequestData(
   const vtkIdType numSegs = static_cast<vtkIdType>(in.Segs.size());
 
   // ---- Walk the paths, in the order of their first segment.
+  vtkIllustration::AbortCheck abort(this);
   int piece = 0, pieces = 1;
   vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces);
   PathOutput out;
@@ -355,7 +357,7 @@ int vtkFeatureLineChainer::RequestData(
     if (s0 % 4096 == 0)
     {
       this->UpdateProgress(static_cast<double>(s0) / numSegs);
-      if (this->GetAbortExecute())
+      if (abort())
       {
         break;
       }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrativeEffectFilter.h"
 
+#include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationObjects.h"
@@ -60,12 +61,17 @@ struct EvaluateInfluence
   vtkIllustrativeEffect* Effect;
   const std::vector<std::string>& Names;
   std::vector<double> Influence; // point-major: Names.size() values per point
+  vtkIllustration::AbortCheck& Abort;
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
     const size_t numAttributes = this->Names.size();
     for (vtkIdType i = begin; i < end; ++i)
     {
+      if ((i - begin) % 16384 == 0 && this->Abort())
+      {
+        return;
+      }
       double x[3], nrm[3] = { 0, 0, 0 };
       this->Points->GetPoint(i, x);
       if (this->Normals)
@@ -294,8 +300,9 @@ int vtkIllustrativeEffectFilter::RequestData(
   // One pass over the points evaluates every attribute: position, normal and object
   // are read once per point.
   const std::vector<std::string> names(attributes.begin(), attributes.end());
+  vtkIllustration::AbortCheck abort(this);
   EvaluateInfluence evaluate{ input->GetPoints(), objects, normals, this->Effect, names,
-    std::vector<double>(static_cast<size_t>(n) * names.size(), 0.0) };
+    std::vector<double>(static_cast<size_t>(n) * names.size(), 0.0), abort };
   if (!this->Effect || this->Effect->IsThreadSafe())
   {
     vtkSMPTools::For(0, n, evaluate);
@@ -303,6 +310,10 @@ int vtkIllustrativeEffectFilter::RequestData(
   else
   {
     evaluate(0, n);
+  }
+  if (abort())
+  {
+    return 1;
   }
   this->UpdateProgress(0.8);
   for (size_t a = 0; a < names.size(); ++a)

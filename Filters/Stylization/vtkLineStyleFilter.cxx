@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLineStyleFilter.h"
 
+#include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationPieces.h"
@@ -231,6 +232,7 @@ struct StylePaths
   double ppw, step;
   int hiddenMode, frame;
   std::vector<std::vector<Stroke>>& Results;
+  vtkIllustration::AbortCheck& Abort;
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
@@ -245,7 +247,7 @@ struct StylePaths
     vtkDataArray* colorP = this->A.Color;
     vtkDataArray* randomP = this->A.Randomness;
     const double colorScale = this->A.ColorScale;
-    for (vtkIdType pi = begin; pi < end; ++pi)
+    for (vtkIdType pi = begin; pi < end && !this->Abort(); ++pi)
     {
       const int path = pathIds[pi];
       std::vector<Piece> pieces = paths.at(path);
@@ -1067,6 +1069,7 @@ int vtkLineStyleFilter::RequestData(
     vtkErrorMacro(<< "Cannot draw strokes: " << why << ".");
     return 0;
   }
+  vtkIllustration::AbortCheck abort(this);
   const Arrays in(input);
   const bool havePaths = in.PathId && in.Parameter;
   if (!havePaths && input->GetNumberOfLines() > 0 && this->HasStyles())
@@ -1121,8 +1124,12 @@ int vtkLineStyleFilter::RequestData(
   const double ppw = this->View->GetPixelsPerWorldUnit();
   std::vector<std::vector<Stroke>> styled(pathIds.size());
   StylePaths style{ input, pathIds, paths, resolved, pathStyle, in, proj, ppw,
-    this->SampleSpacing / ppw, this->HiddenLineMode, this->Frame, styled };
+    this->SampleSpacing / ppw, this->HiddenLineMode, this->Frame, styled, abort };
   vtkSMPTools::For(0, static_cast<vtkIdType>(pathIds.size()), style);
+  if (abort())
+  {
+    return 1;
+  }
   std::vector<Stroke> plain;
   if (anyPlain)
   {
