@@ -270,8 +270,9 @@ struct ClassifyEdges
 {
   const World& W;
   const std::vector<unsigned char>& Front;
-  vtkFeatureLineExtractor* Self;
+  bool Borders, Contours, Creases, Boundaries, NonManifold; // what to extract
   double CosCrease;
+  const double* Labels; // per face, or null
   vtkIllustration::AbortCheck& Abort;
   vtkSMPThreadLocal<std::vector<FeatureEdge>> Local;
 
@@ -279,26 +280,21 @@ struct ClassifyEdges
   {
     using E = vtkFeatureLineExtractor;
     unsigned char flags = 0;
-    if (this->Self->GetExtractBorders() &&
+    if (this->Borders &&
       (this->W.Objects[f1] != this->W.Objects[f2] ||
-        (this->W.Labels &&
-          this->W.Labels->GetComponent(f1, 0) != this->W.Labels->GetComponent(f2, 0))))
+        (this->Labels && this->Labels[f1] != this->Labels[f2])))
     {
       flags |= 1u << E::BORDER;
     }
-    if (this->Self->GetExtractContours())
+    if (this->Contours && (this->Front[f1] != 0) != ((this->Front[f2] != 0) != flip))
     {
-      const bool front1 = this->Front[f1] != 0;
-      const bool front2 = (this->Front[f2] != 0) != flip;
-      if (front1 != front2)
-      {
-        flags |= 1u << E::CONTOUR;
-      }
+      flags |= 1u << E::CONTOUR;
     }
-    if (this->Self->GetExtractCreases())
+    if (this->Creases)
     {
-      const double c = (flip ? -1.0 : 1.0) *
-        Dot(Get(this->W.FaceNormals + 3 * f1), Get(this->W.FaceNormals + 3 * f2));
+      const double* a = this->W.FaceNormals + 3 * f1;
+      const double* b = this->W.FaceNormals + 3 * f2;
+      const double c = (flip ? -1.0 : 1.0) * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
       if (c < this->CosCrease)
       {
         flags |= 1u << E::CREASE;
@@ -345,7 +341,7 @@ struct ClassifyEdges
         const int face = static_cast<int>(f);
         if (c & S::NON_MANIFOLD)
         {
-          if (representative && this->Self->GetExtractNonManifold())
+          if (representative && this->NonManifold)
           {
             emit(face, k, nb, flip, 1u << E::NON_MANIFOLD);
           }
@@ -354,21 +350,21 @@ struct ClassifyEdges
         {
           // Two objects meet along their open edges: a border between them, or else
           // a boundary of each.
-          if (this->Self->GetExtractBorders())
+          if (this->Borders)
           {
             if (representative)
             {
               emit(face, k, nb, flip, this->PairFlags(face, nb, flip));
             }
           }
-          else if (this->Self->GetExtractBoundaries())
+          else if (this->Boundaries)
           {
             emit(face, k, -1, false, 1u << E::BOUNDARY);
           }
         }
         else if (nb < 0)
         {
-          if (this->Self->GetExtractBoundaries())
+          if (this->Boundaries)
           {
             emit(face, k, -1, false, 1u << E::BOUNDARY);
           }
@@ -648,8 +644,35 @@ int vtkFeatureLineExtractor::RequestData(
     Facing facing{ w, view, front };
     vtkSMPTools::For(0, w.NumTris, facing);
   }
-  ClassifyEdges classify{ w, front, this, std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)),
-    abort, {} };
+  // Labels as one contiguous double array, so the per-edge test is a plain load.
+  std::vector<double> labelCopy;
+  const double* labels = nullptr;
+  if (w.Labels && w.Labels->GetNumberOfTuples() < w.NumTris)
+  {
+    vtkErrorMacro(<< "Cannot extract feature lines: the " << vtkIllustration::LabelArray
+                  << " cell array has " << w.Labels->GetNumberOfTuples() << " values for "
+                  << w.NumTris << " faces.");
+    return 0;
+  }
+  if (w.Labels && this->ExtractBorders)
+  {
+    if (auto* d = vtkDoubleArray::FastDownCast(w.Labels))
+    {
+      labels = d->GetPointer(0);
+    }
+    else
+    {
+      labelCopy.resize(static_cast<size_t>(w.Labels->GetNumberOfTuples()));
+      for (vtkIdType i = 0; i < w.Labels->GetNumberOfTuples(); ++i)
+      {
+        labelCopy[static_cast<size_t>(i)] = w.Labels->GetComponent(i, 0);
+      }
+      labels = labelCopy.data();
+    }
+  }
+  ClassifyEdges classify{ w, front, this->ExtractBorders != 0, this->ExtractContours != 0,
+    this->ExtractCreases != 0, this->ExtractBoundaries != 0, this->ExtractNonManifold != 0,
+    std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)), labels, abort, {} };
   vtkSMPTools::For(0, w.NumTris, classify);
   if (abort())
   {
