@@ -9,18 +9,26 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTimerLog.h"
 
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -43,7 +51,6 @@ struct Instance
   RTCGeometry Geometry = nullptr; // the instance in the top-level scene
   double Transform[16];           // row-major, world
   bool IsIdentity = true;
-  double LocalBounds[6];
 };
 
 // What the locator holds: Embree's scenes and the buffers they share.
@@ -51,7 +58,12 @@ struct OccluderData
 {
   RTCDevice Device = nullptr;
   RTCScene Top = nullptr;
-  std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
+  int DeviceThreads = 0;
+  std::vector<float> Vertices; // 3 per point and one spare (Embree reads 16 bytes)
+  // The points in double precision when the data set stores them so (held here), for
+  // confirming hits exactly; otherwise hits are confirmed on the float vertices.
+  vtkSmartPointer<vtkDataArray> PointArray;
+  const double* ExactPoints = nullptr;
   std::vector<unsigned int> Indices; // 3 per triangle
   std::vector<vtkIdType> TriCell;    // the data set's cell of each triangle (empty: same)
   std::vector<Instance> Instances;
@@ -60,7 +72,8 @@ struct OccluderData
   double Diagonal = 1.0;
   std::string Error;
 
-  void Release()
+  // Everything but the device, which is kept for the next build.
+  void ReleaseScenes()
   {
     for (Instance& inst : this->Instances)
     {
@@ -79,16 +92,92 @@ struct OccluderData
       rtcReleaseScene(this->Top);
       this->Top = nullptr;
     }
-    if (this->Device)
-    {
-      rtcReleaseDevice(this->Device);
-      this->Device = nullptr;
-    }
     this->Vertices.clear();
     this->Indices.clear();
     this->TriCell.clear();
     this->Names.clear();
+    this->PointArray = nullptr;
+    this->ExactPoints = nullptr;
     this->Diagonal = 1.0;
+  }
+
+  void Release()
+  {
+    this->ReleaseScenes();
+    if (this->Device)
+    {
+      rtcReleaseDevice(this->Device);
+      this->Device = nullptr;
+      this->DeviceThreads = 0;
+    }
+  }
+
+  // The world bounds of the points the instance's triangles use, under `m` (row-major).
+  void WorldBounds(const Instance& inst, const double m[16], double b[6]) const
+  {
+    struct BoundsReduce
+    {
+      const OccluderData& D;
+      const double* M;
+      vtkSMPThreadLocal<std::array<double, 6>> Local;
+      void Initialize()
+      {
+        this->Local.Local() = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+      }
+      void operator()(vtkIdType begin, vtkIdType end)
+      {
+        std::array<double, 6>& box = this->Local.Local();
+        const double* m = this->M;
+        for (vtkIdType i = 3 * begin; i < 3 * end; ++i)
+        {
+          const size_t v = this->D.Indices[static_cast<size_t>(i)];
+          double x[3];
+          this->D.Point(v, x);
+          for (int k = 0; k < 3; ++k)
+          {
+            const double w =
+              m[4 * k] * x[0] + m[4 * k + 1] * x[1] + m[4 * k + 2] * x[2] + m[4 * k + 3];
+            box[2 * k] = std::min(box[2 * k], w);
+            box[2 * k + 1] = std::max(box[2 * k + 1], w);
+          }
+        }
+      }
+      void Reduce() {}
+    };
+    BoundsReduce r{ *this, m, {} };
+    vtkSMPTools::For(inst.FirstTri, inst.FirstTri + inst.NumTris, r);
+    for (int k = 0; k < 3; ++k)
+    {
+      b[2 * k] = HUGE_VAL;
+      b[2 * k + 1] = -HUGE_VAL;
+    }
+    for (const auto& box : r.Local)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        b[2 * k] = std::min(b[2 * k], box[2 * k]);
+        b[2 * k + 1] = std::max(b[2 * k + 1], box[2 * k + 1]);
+      }
+    }
+  }
+
+  // Point `v` in the data set's own precision.
+  void Point(size_t v, double x[3]) const
+  {
+    if (this->ExactPoints)
+    {
+      const double* p = this->ExactPoints + 3 * v;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
+    else
+    {
+      const float* p = this->Vertices.data() + 3 * v;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
   }
 };
 
@@ -130,7 +219,8 @@ bool ExactHit(const RayContext* rc, const Instance& inst, unsigned int prim, dou
   double v[3][3];
   for (int c = 0; c < 3; ++c)
   {
-    const float* x = impl.Vertices.data() + 3 * static_cast<size_t>(tri[c]);
+    double x[3];
+    impl.Point(tri[c], x);
     if (inst.IsIdentity)
     {
       v[c][0] = x[0];
@@ -300,7 +390,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   Internals& impl = *this->Impl;
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-  impl.Release();
+  impl.ReleaseScenes();
   impl.Error.clear();
   this->BuildTime.Modified(); // even a failed build is not retried until something changes
   auto* pd = vtkPolyData::SafeDownCast(this->DataSet);
@@ -322,27 +412,51 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   if (!this->Triangulate(pd))
   {
     vtkErrorMacro(<< impl.Error << ".");
-    impl.Release();
+    impl.ReleaseScenes();
     return;
   }
   const vtkIdType numTris = static_cast<vtkIdType>(impl.Indices.size() / 3);
 
   // Vertices, shared by every object's geometry.
   impl.Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
-  vtkPoints* points = pd->GetPoints();
-  vtkSMPTools::For(0, numPoints,
-    [&](vtkIdType begin, vtkIdType end)
+  if (numPoints > 0)
+  {
+    vtkDataArray* data = pd->GetPoints()->GetData();
+    float* out = impl.Vertices.data();
+    if (auto* d = vtkDoubleArray::FastDownCast(data))
     {
-      double x[3];
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        points->GetPoint(i, x);
-        for (int k = 0; k < 3; ++k)
+      impl.PointArray = d;
+      impl.ExactPoints = d->GetPointer(0);
+      const double* in = impl.ExactPoints;
+      vtkSMPTools::For(0, 3 * numPoints,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          impl.Vertices[3 * i + k] = static_cast<float>(x[k]);
-        }
-      }
-    });
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            out[i] = static_cast<float>(in[i]);
+          }
+        });
+    }
+    else if (auto* f = vtkFloatArray::FastDownCast(data))
+    {
+      std::copy(f->GetPointer(0), f->GetPointer(0) + 3 * numPoints, out);
+    }
+    else
+    {
+      const auto tuples = vtk::DataArrayTupleRange<3>(data);
+      vtkSMPTools::For(0, numPoints,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              out[3 * i + k] = static_cast<float>(tuples[i][k]);
+            }
+          }
+        });
+    }
+  }
 
   // Objects: runs of faces with the same ObjectId (one run without the array, or when
   // an object's faces are not contiguous).
@@ -351,11 +465,14 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   {
     objects = nullptr;
   }
+  auto* intObjects = vtkIntArray::FastDownCast(objects);
   std::vector<Instance> runs;
   for (vtkIdType f = 0; f < numTris; ++f)
   {
     const vtkIdType cell = impl.TriCell.empty() ? f : impl.TriCell[f];
-    const int object = objects ? static_cast<int>(objects->GetComponent(cell, 0)) : -1;
+    const int object = intObjects ? intObjects->GetValue(cell)
+      : objects                   ? static_cast<int>(objects->GetComponent(cell, 0))
+                                  : -1;
     if (runs.empty() || runs.back().Object != object)
     {
       Instance inst;
@@ -377,9 +494,20 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     runs[0].NumTris = numTris; // objects interleaved: one BVH, never moved
   }
 
-  const std::string config =
-    "threads=" + std::to_string(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
-  impl.Device = rtcNewDevice(config.c_str());
+  // One device for the locator's life (it owns Embree's thread pool), remade only when
+  // the number of threads changes.
+  const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  if (impl.Device && impl.DeviceThreads != threads)
+  {
+    rtcReleaseDevice(impl.Device);
+    impl.Device = nullptr;
+  }
+  if (!impl.Device)
+  {
+    const std::string config = "threads=" + std::to_string(threads);
+    impl.Device = rtcNewDevice(config.c_str());
+    impl.DeviceThreads = threads;
+  }
   if (!impl.Device)
   {
     impl.Error = "cannot create an Embree device (error " +
@@ -421,22 +549,6 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     rtcSetGeometryInstancedScene(inst.Geometry, inst.Scene);
     rtcSetGeometryTimeStepCount(inst.Geometry, 1);
     std::copy(Identity, Identity + 16, inst.Transform);
-    // The object's own bounds, for the world bounds of a moved instance.
-    double* b = inst.LocalBounds;
-    b[0] = b[2] = b[4] = HUGE_VAL;
-    b[1] = b[3] = b[5] = -HUGE_VAL;
-    for (vtkIdType t = inst.FirstTri; t < inst.FirstTri + inst.NumTris; ++t)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const float* x = impl.Vertices.data() + 3 * static_cast<size_t>(impl.Indices[3 * t + c]);
-        for (int k = 0; k < 3; ++k)
-        {
-          b[2 * k] = std::min(b[2 * k], static_cast<double>(x[k]));
-          b[2 * k + 1] = std::max(b[2 * k + 1], static_cast<double>(x[k]));
-        }
-      }
-    }
   }
   runs.erase(std::remove_if(runs.begin(), runs.end(), [](const Instance& r) { return !r.Scene; }),
     runs.end());
@@ -445,15 +557,21 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   {
     rtcAttachGeometryByID(impl.Top, impl.Instances[i].Geometry, static_cast<unsigned int>(i));
   }
-  if (rtcGetDeviceError(impl.Device) != RTC_ERROR_NONE)
+  if (const RTCError error = rtcGetDeviceError(impl.Device))
   {
-    impl.Error = "Embree failed to build the occluder scene";
+    impl.Error = "Embree failed to build the occluder scene (error " +
+      std::to_string(static_cast<int>(error)) + ")";
     vtkErrorMacro(<< impl.Error << ".");
-    impl.Release();
+    impl.ReleaseScenes();
     return;
   }
   impl.TransformsFor = 0;
-  this->UpdateTransforms();
+  if (!this->UpdateTransforms())
+  {
+    vtkErrorMacro(<< impl.Error << ".");
+    impl.ReleaseScenes();
+    return;
+  }
   timer->StopTimer();
   this->LastBuildSeconds = timer->GetElapsedTime();
 }
@@ -474,6 +592,48 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
   vtkCellArray* polys = pd->GetPolys();
   const bool triangles = pd->GetNumberOfStrips() == 0 && pd->GetNumberOfVerts() == 0 &&
     pd->GetNumberOfLines() == 0 && (pd->GetNumberOfPolys() == 0 || polys->IsHomogeneous() == 3);
+  if (triangles)
+  {
+    // Only triangles: the connectivity is the index buffer, once its ids are checked.
+    const vtkIdType numIds = polys->GetNumberOfConnectivityIds();
+    impl.Indices.resize(static_cast<size_t>(numIds));
+    std::atomic<bool> bad(false);
+    auto copy = [&](const auto* ids)
+    {
+      vtkSMPTools::For(0, numIds,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          bool outside = false;
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            const auto v = ids[i];
+            outside |= v < 0 || v >= numPoints;
+            impl.Indices[static_cast<size_t>(i)] = static_cast<unsigned int>(v);
+          }
+          if (outside)
+          {
+            bad = true;
+          }
+        });
+    };
+    if (numIds > 0)
+    {
+      if (polys->IsStorage64Bit())
+      {
+        copy(polys->GetConnectivityArray64()->GetPointer(0));
+      }
+      else
+      {
+        copy(polys->GetConnectivityArray32()->GetPointer(0));
+      }
+    }
+    if (bad)
+    {
+      impl.Error = "an occluder face refers to a point that does not exist";
+      return false;
+    }
+    return true;
+  }
   impl.Indices.reserve(3 * static_cast<size_t>(pd->GetNumberOfPolys()));
   auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell)
   {
@@ -488,10 +648,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
     impl.Indices.push_back(static_cast<unsigned int>(a));
     impl.Indices.push_back(static_cast<unsigned int>(b));
     impl.Indices.push_back(static_cast<unsigned int>(c));
-    if (!triangles)
-    {
-      impl.TriCell.push_back(cell);
-    }
+    impl.TriCell.push_back(cell);
     return true;
   };
   vtkNew<vtkPolygon> polygon;
@@ -554,7 +711,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
 }
 
 //------------------------------------------------------------------------------
-void vtkEmbreeOccluderLocator::UpdateTransforms()
+bool vtkEmbreeOccluderLocator::UpdateTransforms()
 {
   Internals& impl = *this->Impl;
   bool anyMoved = false;
@@ -581,21 +738,31 @@ void vtkEmbreeOccluderLocator::UpdateTransforms()
     }
     rtcSetGeometryTransform(inst.Geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, columnMajor);
     rtcCommitGeometry(inst.Geometry);
-    const double* b = inst.LocalBounds;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double p[3] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)] };
-      for (int k = 0; k < 3; ++k)
-      {
-        const double v = m[4 * k] * p[0] + m[4 * k + 1] * p[1] + m[4 * k + 2] * p[2] + m[4 * k + 3];
-        world[2 * k] = std::min(world[2 * k], v);
-        world[2 * k + 1] = std::max(world[2 * k + 1], v);
-      }
-    }
   }
   rtcCommitScene(impl.Top);
   ++this->NumberOfSceneCommits;
-  if (!anyMoved && this->DataSet)
+  if (const RTCError error = rtcGetDeviceError(impl.Device))
+  {
+    impl.Error =
+      "Embree failed to place the objects (error " + std::to_string(static_cast<int>(error)) + ")";
+    return false;
+  }
+  if (anyMoved)
+  {
+    // Exactly the bounds of the placed triangles, so that a moved object is measured
+    // like the same object modelled in place.
+    for (const Instance& inst : impl.Instances)
+    {
+      double b[6];
+      impl.WorldBounds(inst, inst.Transform, b);
+      for (int k = 0; k < 3; ++k)
+      {
+        world[2 * k] = std::min(world[2 * k], b[2 * k]);
+        world[2 * k + 1] = std::max(world[2 * k + 1], b[2 * k + 1]);
+      }
+    }
+  }
+  else if (this->DataSet)
   {
     this->DataSet->GetBounds(world); // exactly the occluders' own bounds
   }
@@ -604,6 +771,7 @@ void vtkEmbreeOccluderLocator::UpdateTransforms()
                                            (world[3] - world[2]) * (world[3] - world[2]) +
                                            (world[5] - world[4]) * (world[5] - world[4]));
   impl.TransformsFor = this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -672,17 +840,12 @@ void vtkEmbreeOccluderLocator::GenerateRepresentation(int, vtkPolyData* pd)
   vtkNew<vtkCellArray> lines;
   for (const Instance& inst : this->Impl->Instances)
   {
-    const double* b = inst.LocalBounds;
-    const double* m = inst.Transform;
+    double b[6];
+    this->Impl->WorldBounds(inst, inst.Transform, b);
     vtkIdType ids[8];
     for (int corner = 0; corner < 8; ++corner)
     {
-      const double p[3] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)] };
-      double w[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        w[k] = m[4 * k] * p[0] + m[4 * k + 1] * p[1] + m[4 * k + 2] * p[2] + m[4 * k + 3];
-      }
+      const double w[3] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)] };
       ids[corner] = points->InsertNextPoint(w);
     }
     // The 12 edges of the box: corners differing in one bit.
@@ -712,4 +875,8 @@ void vtkEmbreeOccluderLocator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Objects: " << this->Impl->Instances.size() << "\n";
   os << indent << "NumberOfObjectBuilds: " << this->NumberOfObjectBuilds << "\n";
   os << indent << "NumberOfSceneCommits: " << this->NumberOfSceneCommits << "\n";
+  os << indent << "LastBuildSeconds: " << this->LastBuildSeconds << "\n";
+  os << indent << "Triangles: " << this->GetNumberOfTriangles() << "\n";
+  os << indent << "LastError: " << (this->Impl->Error.empty() ? "(none)" : this->Impl->Error)
+     << "\n";
 }

@@ -73,7 +73,7 @@ public:
 
   void FreeSearchStructure() override;
 
-  /// Level 0: the world bounding box of every object, as lines.
+  /// Level 0: the world bounding box of every object (of its placed triangles), as lines.
   void GenerateRepresentation(int level, vtkPolyData* pd) override;
 
   /// Why the last build failed; empty otherwise.
@@ -118,7 +118,7 @@ private:
   vtkEmbreeOccluderLocator(const vtkEmbreeOccluderLocator&) = delete;
   void operator=(const vtkEmbreeOccluderLocator&) = delete;
 
-  void UpdateTransforms();
+  bool UpdateTransforms();
   bool Triangulate(vtkPolyData* pd);
 
   struct Internals;
