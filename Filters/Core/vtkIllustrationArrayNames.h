@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+// clang-format off
 /**
  * @file   vtkIllustrationArrayNames.h
  * @brief  Names of the data arrays that the illustration filters read and write.
@@ -6,38 +7,43 @@
  * Every filter of the module refers to its arrays through these names, so that a
  * pipeline (or a user script) can rely on one spelling:
  *
- * | name              | where        | type            | meaning |
+ * | name              | where        | type            | meaning                                      |
  * |-------------------|--------------|-----------------|----------------------------------------------|
- * | EdgeType          | point, cell  | unsigned char   | vtkFeatureLineExtractor::EdgeTypes value |
- * | EdgeFlags         | cell         | unsigned char   | bit (1 << type) for every type the edge
- * has  | | ObjectId          | point, cell  | int             | index of the scene object the line
- * lies on   | | FaceIds           | cell         | vtkIdType x 2   | surface triangles beside the
- * edge (-1: none) | | SegmentFaceIds    | point        | vtkIdType x 2   | FaceIds of the segment
- * that starts here      | | PathId            | point, cell  | int             | index of the
- * chained path                    | | PathParameter     | point        | double          | arc
- * length from the path's start (world)     | | PathLength        | cell         | double          |
- * length of the whole, unbroken path (world)   | | Closed            | cell         | unsigned char
- * | 1 for a closed loop                          | | Visible           | point, cell  | unsigned
- * char   | 1 visible, 0 hidden                          | | QuantitativeInvisibility | point, cell
- * | int      | number of surfaces in front of the point     | | Normals           | point, cell  |
- * float x 3       | surface normal beside the line               | | Label             | cell |
- * double          | part label of a scene face (LabelArrayName)  | | EdgeNeighbors     | cell | int
- * x 3         | face across each edge of a scene face (-1)   | | EdgeClasses       | cell         |
- * unsigned char x 3 | vtkSceneSurfaceFilter::EdgeClassBits       | | ObjectNames       | field |
- * string          | name of each object, indexed by ObjectId     | | Width, Saturation, Opacity,
- * Color | point | float | drawing attributes read by the exporters     | | Randomness        |
- * point        | float           | style randomness e0 (output units), by effect | | StyleMorph |
- * point        | float           | style morph weight in [0,1], by effect       | | StrokeIndex |
- * point, cell  | int             | stroke of a multi-stroke style               | | LineEnd | cell
- * | unsigned char   | vtkLineStyle::LineEnds of a stroke           | | Dash              | cell |
- * double x 2      | dash and gap of a stroke, output units (0: solid) | | ImageSpace        | field
- * | int             | 1: points are image coordinates (strokes)    |
+ * | EdgeType          | point, cell  | unsigned char   | vtkFeatureLineExtractor::EdgeTypes value     |
+ * | EdgeFlags         | cell         | unsigned char   | bit (1 << type) for every type the edge has  |
+ * | ObjectId          | point, cell  | int             | index of the scene object the line lies on   |
+ * | FaceIds           | cell         | vtkIdType x 2   | surface triangles beside the edge (-1: none) |
+ * | SegmentFaceIds    | point        | vtkIdType x 2   | FaceIds of the segment that starts here      |
+ * | PathId            | point, cell  | int             | index of the chained path                    |
+ * | PathParameter     | point        | double          | arc length from the path's start (world)     |
+ * | PathLength        | cell         | double          | length of the whole, unbroken path (world)   |
+ * | Closed            | cell         | unsigned char   | 1 for a closed loop                          |
+ * | Visible           | point, cell  | unsigned char   | 1 visible, 0 hidden                          |
+ * | QuantitativeInvisibility | point, cell | int      | number of surfaces in front of the point     |
+ * | Normals           | point, cell  | float x 3       | surface normal beside the line               |
+ * | Label             | cell         | double          | part label of a scene face (LabelArrayName)  |
+ * | EdgeNeighbors     | cell         | int x 3         | face across each edge of a scene face (-1)   |
+ * | EdgeClasses       | cell         | unsigned char x 3 | vtkSceneSurfaceFilter::EdgeClassBits       |
+ * | ObjectNames       | field        | string          | name of each object, indexed by ObjectId     |
+ * | Width, Saturation, Opacity, Color | point | float | drawing attributes read by the exporters     |
+ * | Randomness        | point        | float           | style randomness e0 (output units), by effect |
+ * | StyleMorph        | point        | float           | style morph weight in [0,1], by effect       |
+ * | StrokeIndex       | point, cell  | int             | stroke of a multi-stroke style               |
+ * | LineEnd           | cell         | unsigned char   | vtkLineStyle::LineEnds of a stroke           |
+ * | Dash              | cell         | double x 2      | dash and gap of a stroke, output units (0: solid) |
+ * | ImageSpace        | field        | int             | 1: points are image coordinates (strokes)    |
  */
+// clang-format on
 #ifndef vtkIllustrationArrayNames_h
 #define vtkIllustrationArrayNames_h
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkFieldData.h"
+#include "vtkPointData.h"
+
+#include <string>
 
 namespace vtkIllustration
 {
@@ -79,6 +85,41 @@ inline vtkDataArray* GetColorArray(vtkFieldData* data, double& scale)
   }
   scale = color && color->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
   return color;
+}
+
+/// An empty string when every point array of `data` has a tuple per point and every cell
+/// array a tuple per cell (longer arrays are fine), else a one-line reason naming the
+/// first short array. The filters check their input with it before reading any array,
+/// so that a hand-made data set with a short array is refused, not read past its end.
+inline std::string CheckArraySizes(vtkDataSet* data)
+{
+  if (!data)
+  {
+    return std::string();
+  }
+  struct Attributes
+  {
+    vtkFieldData* Data;
+    vtkIdType Needed;
+    const char* What;
+  };
+  const Attributes all[2] = { { data->GetPointData(), data->GetNumberOfPoints(), "point" },
+    { data->GetCellData(), data->GetNumberOfCells(), "cell" } };
+  for (const Attributes& a : all)
+  {
+    for (int i = 0; a.Data && i < a.Data->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* array = a.Data->GetAbstractArray(i);
+      if (array && array->GetNumberOfTuples() < a.Needed)
+      {
+        const char* name = array->GetName();
+        return std::string("the ") + a.What + " array '" + (name ? name : "(unnamed)") + "' has " +
+          std::to_string(array->GetNumberOfTuples()) + " tuples for " + std::to_string(a.Needed) +
+          " " + a.What + "s";
+      }
+    }
+  }
+  return std::string();
 }
 }
 

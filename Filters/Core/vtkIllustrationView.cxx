@@ -5,6 +5,7 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -15,7 +16,6 @@
 #include <cstring>
 
 vtkStandardNewMacro(vtkIllustrationView);
-vtkCxxSetObjectMacro(vtkIllustrationView, Camera, vtkCamera);
 
 namespace
 {
@@ -66,23 +66,47 @@ void ForEachPoint(vtkDataObject* data, Fn&& fn)
 vtkIllustrationView::vtkIllustrationView()
 {
   this->Camera = vtkCamera::New();
+  this->CameraTime.Modified();
 }
 
 //------------------------------------------------------------------------------
 vtkIllustrationView::~vtkIllustrationView()
 {
-  this->SetCamera(nullptr);
+  this->Camera->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkIllustrationView::SetCamera(vtkCamera* camera)
+{
+  if (camera && camera == this->Camera)
+  {
+    return;
+  }
+  vtkCamera* old = this->Camera;
+  if (camera)
+  {
+    camera->Register(this);
+    this->Camera = camera;
+  }
+  else
+  {
+    this->Camera = vtkCamera::New(); // never null: a default camera of its own
+  }
+  old->UnRegister(this);
+  this->CameraTime.Modified();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkIllustrationView::GetCameraMTime()
+{
+  return std::max(this->CameraTime.GetMTime(), this->Camera->GetMTime());
 }
 
 //------------------------------------------------------------------------------
 vtkMTimeType vtkIllustrationView::GetMTime()
 {
-  vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->Camera)
-  {
-    t = std::max(t, this->Camera->GetMTime());
-  }
-  return t;
+  return std::max(this->Superclass::GetMTime(), this->Camera->GetMTime());
 }
 
 //------------------------------------------------------------------------------
@@ -106,7 +130,7 @@ double vtkIllustrationView::GetPixelsPerWorldUnit() const
     return height / (2.0 * std::max(1e-300, camera->GetParallelScale()));
   }
   const double d = std::max(1e-300, camera->GetDistance());
-  return height / (2.0 * d * std::tan(0.5 * camera->GetViewAngle() * M_PI / 180.0));
+  return height / (2.0 * d * std::tan(0.5 * camera->GetViewAngle() * vtkMath::Pi() / 180.0));
 }
 
 //------------------------------------------------------------------------------
@@ -243,6 +267,15 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
   {
     ds->GetBounds(b);
   }
+  if (!vtkMath::AreBoundsInitialized(b) || !std::isfinite(b[0] + b[1] + b[2] + b[3] + b[4] + b[5]))
+  {
+    // An empty scene (or one without finite points): frame the unit cube.
+    for (int k = 0; k < 3; ++k)
+    {
+      b[2 * k] = -1.0;
+      b[2 * k + 1] = 1.0;
+    }
+  }
   double dir[3] = { view->Direction[0], view->Direction[1], view->Direction[2] };
   if (dir[0] != 0 && dir[1] != 0)
   {
@@ -294,7 +327,7 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
     c0[1] + rc * right[1] + uc * trueUp[1], c0[2] + rc * right[2] + uc * trueUp[2] };
   const double viewAngle = 30.0;
   const double margin = 1.05;
-  const double tanV = std::tan(0.5 * viewAngle * M_PI / 180.0);
+  const double tanV = std::tan(0.5 * viewAngle * vtkMath::Pi() / 180.0);
   const double tanH = tanV * aspect;
   const double extent = std::max(1e-9, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
   // Perspective: the distance at which every point lies inside the frustum.
@@ -320,6 +353,11 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
 //------------------------------------------------------------------------------
 void vtkIllustrationView::ResetClippingRange(const double b[6])
 {
+  if (!b || !vtkMath::AreBoundsInitialized(b) ||
+    !std::isfinite(b[0] + b[1] + b[2] + b[3] + b[4] + b[5]))
+  {
+    return; // nothing to frame: keep the clipping range
+  }
   double pos[3], dop[3];
   this->Camera->GetPosition(pos);
   this->Camera->GetDirectionOfProjection(dop);

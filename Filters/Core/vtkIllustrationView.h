@@ -35,7 +35,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The camera. Default: a camera of its own (VTK's default camera), never null.
+  /// The camera. Default: a camera of its own (VTK's default camera), never null:
+  /// SetCamera(nullptr) gives the view a new default camera.
   virtual void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
   ///@}
@@ -94,11 +95,16 @@ public:
   /// Includes the camera's modification time.
   vtkMTimeType GetMTime() override;
 
+  /// When the camera last changed (replaced or modified), leaving out the image size
+  /// and DPI: what stages that depend on the camera alone (contours) compare.
+  vtkMTimeType GetCameraMTime();
+
 protected:
   vtkIllustrationView();
   ~vtkIllustrationView() override;
 
   vtkCamera* Camera = nullptr;
+  vtkTimeStamp CameraTime; // when SetCamera last replaced the camera
   int ImageSize[2] = { 1024, 1024 };
   double DPI = 96.0;
 

@@ -7,8 +7,11 @@
  * of a scene, named by their block names (vtkIllustrationMeshReader's output). Output: a
  * vtkMultiBlockDataSet with one block per connected part of every object (faces that
  * share a point, or a point position, are connected), named "NAME/part N" in the order
- * of each part's first polygon; an object of one part keeps its block and name. Use it
- * to draw, style or scope the bones of a skeleton stored as one mesh separately.
+ * of each part's first polygon (polygons first, then strips); an object of one part keeps
+ * its block and name. Point data, cell data (a Label array, say) and field data go with
+ * the parts; vertices and lines go with the part of their first point. A cell that
+ * refers to a point that does not exist, or an array shorter than its data, is an error.
+ * Use it to draw, style or scope the bones of a skeleton stored as one mesh separately.
  */
 #ifndef vtkConnectedPartsFilter_h
 #define vtkConnectedPartsFilter_h

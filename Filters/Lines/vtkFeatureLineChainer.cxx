@@ -326,6 +326,11 @@ int vtkFeatureLineChainer::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (const std::string bad = vtkIllustration::CheckArraySizes(input); !bad.empty())
+  {
+    vtkErrorMacro(<< "Cannot chain the lines: " << bad << ".");
+    return 0;
+  }
   output->GetFieldData()->PassData(input->GetFieldData());
   if (!input->GetLines() || input->GetNumberOfLines() == 0 || !input->GetPoints())
   {

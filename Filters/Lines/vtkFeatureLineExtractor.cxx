@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -115,6 +116,38 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
     vertexNormals->GetNumberOfComponents() != 3 || in->GetPolys()->IsStorage64Bit())
   {
     return "the input is not a scene surface (run vtkSceneSurfaceFilter on the meshes first)";
+  }
+  // The ids the stages index with: points of the triangles, faces across the edges,
+  // objects (all checked once, so that a hand-edited surface is refused, not read past).
+  const int numPoints = static_cast<int>(in->GetNumberOfPoints());
+  const int numFaces = static_cast<int>(n);
+  const int* tris = n > 0
+    ? vtkTypeInt32Array::FastDownCast(in->GetPolys()->GetConnectivityArray())->GetPointer(0)
+    : nullptr;
+  const int* nb = neighbors->GetPointer(0);
+  const int* obj = objects->GetPointer(0);
+  std::atomic<bool> bad(false);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      bool outside = false;
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = tris[3 * f + k], g = nb[3 * f + k];
+          outside |= v < 0 || v >= numPoints || g < -1 || g >= numFaces;
+        }
+        outside |= obj[f] < 0;
+      }
+      if (outside)
+      {
+        bad = true;
+      }
+    });
+  if (bad)
+  {
+    return "the scene surface refers to points, faces or objects that do not exist";
   }
   return std::string();
 }
@@ -575,9 +608,10 @@ const char* vtkFeatureLineExtractor::GetEdgeTypeName(int type)
 vtkMTimeType vtkFeatureLineExtractor::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->View)
+  // Only contours depend on the view, and only on its camera (not its image size).
+  if (this->View && (this->ExtractContours || this->ExtractSmoothContours))
   {
-    t = std::max(t, this->View->GetMTime());
+    t = std::max(t, this->View->GetCameraMTime());
   }
   if (this->ObjectHierarchy)
   {

@@ -131,7 +131,9 @@ public:
   vtkGetMacro(CreaseAngle, double);
   ///@}
 
-  /// Includes the view's and the object hierarchy's modification times.
+  /// Includes the object hierarchy's modification time and, when contours are
+  /// extracted, the view's camera's (GetCameraMTime(): an image size change does not
+  /// re-extract).
   vtkMTimeType GetMTime() override;
 
 protected:

@@ -487,6 +487,11 @@ int vtkLineVisibilityFilter::RequestData(
     vtkErrorMacro(<< "Cannot compute visibility: " << why << ".");
     return 0;
   }
+  if (const std::string bad = vtkIllustration::CheckArraySizes(input); !bad.empty())
+  {
+    vtkErrorMacro(<< "Cannot compute visibility: " << bad << ".");
+    return 0;
+  }
   if (!this->Locator)
   {
     this->Locator = vtkEmbreeOccluderLocator::New();

@@ -12,7 +12,6 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkCameraEffect);
-vtkCxxSetObjectMacro(vtkCameraEffect, EffectCamera, vtkCamera);
 
 vtkCameraEffect::vtkCameraEffect()
 {
@@ -21,7 +20,28 @@ vtkCameraEffect::vtkCameraEffect()
 
 vtkCameraEffect::~vtkCameraEffect()
 {
-  this->SetEffectCamera(nullptr);
+  this->EffectCamera->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkCameraEffect::SetEffectCamera(vtkCamera* value)
+{
+  if (value && value == this->EffectCamera)
+  {
+    return;
+  }
+  vtkCamera* old = this->EffectCamera;
+  if (value)
+  {
+    value->Register(this);
+    this->EffectCamera = value;
+  }
+  else
+  {
+    this->EffectCamera = vtkCamera::New(); // never null: a default one of its own
+  }
+  old->UnRegister(this);
+  this->Modified();
 }
 
 void vtkCameraEffect::GetParameters(vtkIllustration::ParameterTable& table)

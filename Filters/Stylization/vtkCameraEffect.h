@@ -33,7 +33,8 @@ public:
   VTK_WRAPEXCLUDE void GetParameters(vtkIllustration::ParameterTable& table) override;
 
   ///@{
-  /// The effect camera. Default: a camera of its own.
+  /// The effect camera. Default: a camera of its own, never null (SetEffectCamera(nullptr)
+  /// gives the effect a new default camera).
   virtual void SetEffectCamera(vtkCamera* camera);
   vtkGetObjectMacro(EffectCamera, vtkCamera);
   ///@}

@@ -262,7 +262,8 @@ bool vtkIllustrativeEffect::InScope(int objectId) const
 int vtkIllustrativeEffect::Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
   vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view)
 {
-  PrepareContext context{ lines, surfaces, nullptr, hierarchy, view, 0 };
+  std::set<const vtkIllustrativeEffect*> prepared;
+  PrepareContext context{ lines, surfaces, nullptr, hierarchy, view, 0, &prepared };
   return this->PrepareInScope(context);
 }
 
@@ -271,6 +272,15 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
 {
   this->LastError.clear();
   const std::string who = this->Name ? std::string(this->Name) : std::string(this->GetClassName());
+  // An effect keeps what Prepare resolves (its scope, its ranges): it can have one
+  // place in a hierarchy only.
+  if (parent.Prepared && !parent.Prepared->insert(this).second)
+  {
+    this->LastError = who +
+      ": the effect appears twice in the effect hierarchy (use a second effect with the "
+      "same settings in the second place)";
+    return 0;
+  }
   const std::string invalid = this->CheckParameters();
   if (!invalid.empty())
   {
@@ -366,7 +376,8 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
     this->HasScope = true;
   }
   PrepareContext context{ parent.Lines, parent.Surfaces,
-    this->HasScope ? &this->ResolvedScope : nullptr, parent.Hierarchy, parent.View, parent.Depth };
+    this->HasScope ? &this->ResolvedScope : nullptr, parent.Hierarchy, parent.View, parent.Depth,
+    parent.Prepared };
   if (!this->PrepareEffect(context))
   {
     if (this->LastError.empty())

@@ -125,7 +125,8 @@ public:
   /// given, the scene surfaces (placed by the hierarchy's world transforms) and the
   /// view: resolves the scope and computes what depends on the scene (such as a plane
   /// sweep's active segment) or on the view (a depth cue's camera). Returns 0 with
-  /// GetLastError() set when the effect cannot be evaluated.
+  /// GetLastError() set when the effect cannot be evaluated, or when one effect appears
+  /// twice in the hierarchy (it keeps what Prepare resolves, so it has one place only).
   int Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
     vtkIllustrationObjectHierarchy* hierarchy = nullptr, vtkIllustrationView* view = nullptr);
 
@@ -155,6 +156,7 @@ protected:
     vtkIllustrationObjectHierarchy* Hierarchy;
     vtkIllustrationView* View;
     int Depth; // of this effect in the hierarchy, 0 at the root
+    std::set<const vtkIllustrativeEffect*>* Prepared; // effects prepared so far (or null)
   };
 
   vtkIllustrativeEffect();

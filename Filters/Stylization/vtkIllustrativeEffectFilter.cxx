@@ -257,6 +257,11 @@ int vtkIllustrativeEffectFilter::RequestData(
     ? vtkDataObject::GetData(inputVector[1], 0)
     : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (const std::string bad = vtkIllustration::CheckArraySizes(input); !bad.empty())
+  {
+    vtkErrorMacro(<< "Cannot apply effects: " << bad << ".");
+    return 0;
+  }
   output->ShallowCopy(input);
 
   std::set<std::string> attributes;

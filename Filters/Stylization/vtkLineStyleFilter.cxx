@@ -102,6 +102,9 @@ struct ResolvedObject
   double MorphWeight;
 };
 
+// Grid samples of one path at most (about 400,000 pixels of path at the default spacing).
+constexpr size_t MaxSamplesPerPath = size_t(1) << 18;
+
 // A visibility piece of a path.
 struct Piece
 {
@@ -213,7 +216,7 @@ struct Paths
       L = std::max(L, in.Length ? in.Length->GetComponent(cell, 0) : len);
       L = std::max(L, len);
       this->Closed[path] = in.Closed ? in.Closed->GetComponent(cell, 0) != 0 : false;
-      this->Object[path] = in.ObjectP ? static_cast<int>(in.ObjectP->GetComponent(ids[0], 0)) : 0;
+      this->Object[path] = in.ObjectOf(cell, ids);
     }
   }
 };
@@ -334,9 +337,19 @@ struct StylePaths
       // ---- Samples: a fixed grid of PathParameter plus the path's own vertices.
       std::vector<double> ts;
       const double t0 = nodes.front().T, t1 = nodes.back().T;
-      for (double t = std::ceil(t0 / step) * step; t < t1; t += step)
+      // At most MaxSamplesPerPath grid samples (a camera very close to a long path
+      // would otherwise ask for billions); the count also bounds the loop where t is
+      // too large for the step to advance it.
+      const double spacing =
+        (t1 - t0) / step <= MaxSamplesPerPath ? step : (t1 - t0) / MaxSamplesPerPath;
+      if (spacing > 0 && std::isfinite(t0 / spacing))
       {
-        ts.push_back(t);
+        size_t k = 0;
+        for (double t = std::ceil(t0 / spacing) * spacing; t < t1 && k <= MaxSamplesPerPath;
+             t += spacing, ++k)
+        {
+          ts.push_back(t);
+        }
       }
       for (const Node& n : nodes)
       {
@@ -767,8 +780,7 @@ void vtkLineStyleFilter::SetObjectStyle(const char* object, vtkLineStyle* style)
 {
   if (object)
   {
-    this->Objects[object].Style = style;
-    this->Modified();
+    this->AssignObjectSetting(this->Objects[object].Style, vtkSmartPointer<vtkLineStyle>(style));
   }
 }
 
@@ -776,8 +788,7 @@ void vtkLineStyleFilter::SetObjectWidth(const char* object, double factor)
 {
   if (object)
   {
-    this->Objects[object].Width = std::max(0.0, factor);
-    this->Modified();
+    this->AssignObjectSetting(this->Objects[object].Width, std::max(0.0, factor));
   }
 }
 
@@ -785,8 +796,8 @@ void vtkLineStyleFilter::SetObjectSaturation(const char* object, double factor)
 {
   if (object)
   {
-    this->Objects[object].Saturation = std::min(1.0, std::max(0.0, factor));
-    this->Modified();
+    this->AssignObjectSetting(
+      this->Objects[object].Saturation, std::min(1.0, std::max(0.0, factor)));
   }
 }
 
@@ -794,8 +805,7 @@ void vtkLineStyleFilter::SetObjectRandomness(const char* object, double e0)
 {
   if (object)
   {
-    this->Objects[object].Randomness = std::max(0.0, e0);
-    this->Modified();
+    this->AssignObjectSetting(this->Objects[object].Randomness, std::max(0.0, e0));
   }
 }
 
@@ -803,9 +813,9 @@ void vtkLineStyleFilter::SetObjectMorph(const char* object, vtkLineStyle* target
 {
   if (object)
   {
-    this->Objects[object].MorphTarget = target;
-    this->Objects[object].MorphWeight = std::min(1.0, std::max(0.0, weight));
-    this->Modified();
+    ObjectSettings& o = this->Objects[object];
+    this->AssignObjectSetting(o.MorphTarget, vtkSmartPointer<vtkLineStyle>(target));
+    this->AssignObjectSetting(o.MorphWeight, std::min(1.0, std::max(0.0, weight)));
   }
 }
 
@@ -813,8 +823,8 @@ void vtkLineStyleFilter::SetObjectMorphWeight(const char* object, double weight)
 {
   if (object)
   {
-    this->Objects[object].MorphWeight = std::min(1.0, std::max(0.0, weight));
-    this->Modified();
+    this->AssignObjectSetting(
+      this->Objects[object].MorphWeight, std::min(1.0, std::max(0.0, weight)));
   }
 }
 
@@ -1067,6 +1077,11 @@ int vtkLineStyleFilter::RequestData(
   if (!why.empty())
   {
     vtkErrorMacro(<< "Cannot draw strokes: " << why << ".");
+    return 0;
+  }
+  if (const std::string bad = vtkIllustration::CheckArraySizes(input); !bad.empty())
+  {
+    vtkErrorMacro(<< "Cannot draw strokes: " << bad << ".");
     return 0;
   }
   vtkIllustration::AbortCheck abort(this);

@@ -191,6 +191,17 @@ protected:
   double SampleSpacing = 1.5;
 
 private:
+  // Set an object's setting, Modified() only when it changes.
+  template <typename T>
+  void AssignObjectSetting(T& setting, const T& value)
+  {
+    if (!(setting == value))
+    {
+      setting = value;
+      this->Modified();
+    }
+  }
+
   // Whether any object can have a style (a default one, or an object's own).
   bool HasStyles() const;
 

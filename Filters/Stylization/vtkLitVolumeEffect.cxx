@@ -9,7 +9,6 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkLitVolumeEffect);
-vtkCxxSetObjectMacro(vtkLitVolumeEffect, Light, vtkLight);
 
 vtkLitVolumeEffect::vtkLitVolumeEffect()
 {
@@ -18,7 +17,28 @@ vtkLitVolumeEffect::vtkLitVolumeEffect()
 
 vtkLitVolumeEffect::~vtkLitVolumeEffect()
 {
-  this->SetLight(nullptr);
+  this->Light->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkLitVolumeEffect::SetLight(vtkLight* value)
+{
+  if (value && value == this->Light)
+  {
+    return;
+  }
+  vtkLight* old = this->Light;
+  if (value)
+  {
+    value->Register(this);
+    this->Light = value;
+  }
+  else
+  {
+    this->Light = vtkLight::New(); // never null: a default one of its own
+  }
+  old->UnRegister(this);
+  this->Modified();
 }
 
 void vtkLitVolumeEffect::GetParameters(vtkIllustration::ParameterTable& table)

@@ -38,7 +38,8 @@ public:
   };
 
   ///@{
-  /// The light (required).
+  /// The light. Default: a light of its own (VTK's default light), never null
+  /// (SetLight(nullptr) gives the effect a new default light).
   virtual void SetLight(vtkLight* light);
   vtkGetObjectMacro(Light, vtkLight);
   ///@}

@@ -6,7 +6,9 @@
 
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -18,6 +20,7 @@
 #include <map>
 #include <string>
 #include <sys/stat.h>
+#include <vector>
 
 namespace test
 {
@@ -73,6 +76,37 @@ inline int Result(const char* name)
   std::cout << name << ": all checks passed" << std::endl;
   return EXIT_SUCCESS;
 }
+
+/// Records the errors and warnings of the objects it watches (and keeps them off the
+/// console): a test of bad input checks the message a user would read.
+class ErrorCatcher : public vtkCommand
+{
+public:
+  static ErrorCatcher* New() { return new ErrorCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Messages.emplace_back(data ? static_cast<const char*>(data) : "");
+  }
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  /// Whether a message containing `text` was seen.
+  bool Saw(const std::string& text) const
+  {
+    for (const std::string& m : this->Messages)
+    {
+      if (m.find(text) != std::string::npos)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  void Clear() { this->Messages.clear(); }
+  std::vector<std::string> Messages;
+};
 
 /// The shared test data folder (../shared/data beside the source tree).
 inline std::string DataDir()

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestChainer.cxx
+  TestLinesMisuse.cxx
   TestCubeFeatureLines.cxx
   TestRealMeshes.cxx
   TestSphereBehindBox.cxx

@@ -159,6 +159,19 @@ int TestPipelineReexecution(int, char*[])
   CHECK_RUNS(f.Draw(), Only({ EXTRACT, CHAIN, VISIBILITY, EFFECTS, STYLE, WRITE }));
   CHECK_EQ(locator->GetNumberOfObjectBuilds(), 2);
 
+  // A new image size: contours and chains stay (they depend on the camera only).
+  f.Lines.View->SetImageSize(500, 300);
+  {
+    const std::vector<int> runs = f.Draw();
+    CHECK_EQ(runs[SURFACE], 0);
+    CHECK_EQ(runs[EXTRACT], 0);
+    CHECK_EQ(runs[CHAIN], 0);
+    CHECK_EQ(runs[STYLE], 1);
+    CHECK_EQ(runs[WRITE], 1);
+  }
+  f.Lines.View->SetImageSize(400, 300);
+  f.Draw();
+
   // An effect parameter: effects, styles, writing.
   f.Sphere->SetRadius(0.7);
   CHECK_RUNS(f.Draw(), Only({ EFFECTS, STYLE, WRITE }));
@@ -190,6 +203,9 @@ int TestPipelineReexecution(int, char*[])
   CHECK_NEAR(test::Length(moved, 0), test::Length(expected, 0), 1e-6 * test::Length(expected, 0));
   CHECK(test::Length(moved, 0) > 0);
   CHECK_EQ(moved->GetNumberOfLines(), expected->GetNumberOfLines());
+  // The occluders' extent is measured on the placed triangles, as on the moved points.
+  CHECK_NEAR(locator->GetDiagonal(), r.Visibility->GetLocator()->GetDiagonal(),
+    1e-6 * r.Visibility->GetLocator()->GetDiagonal());
 
   // A parent's transform moves its children; taking it away brings them back.
   CHECK(f.Objects->SetParent("ball", "group") == 1);

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Misuse of the line stages gives errors, never a crash: scene surfaces whose arrays or
+// ids were edited by hand, objects whose cells refer to missing points; the connected
+// parts keep their data; the extractor follows the camera only when it draws contours.
+#include "IllustrationTestUtilities.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkConnectedPartsFilter.h"
+#include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkPoints.h"
+
+namespace
+{
+// Two unit cubes side by side in one mesh, with a Label cell array (the cube's index
+// times 10 plus the face) and a point array (the point's x).
+vtkSmartPointer<vtkPolyData> TwoCubes()
+{
+  vtkNew<vtkAppendPolyData> append;
+  for (int i = 0; i < 2; ++i)
+  {
+    vtkNew<vtkCubeSource> cube;
+    cube->SetCenter(3.0 * i, 0, 0);
+    cube->Update();
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->DeepCopy(cube->GetOutput());
+    pd->GetPointData()->Initialize();
+    vtkNew<vtkDoubleArray> label;
+    label->SetName("Label");
+    for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    {
+      label->InsertNextValue(10.0 * i + static_cast<double>(c));
+    }
+    pd->GetCellData()->AddArray(label);
+    vtkNew<vtkFloatArray> x;
+    x->SetName("X");
+    for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+    {
+      x->InsertNextValue(static_cast<float>(pd->GetPoint(p)[0]));
+    }
+    pd->GetPointData()->AddArray(x);
+    append->AddInputData(pd);
+  }
+  append->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(append->GetOutput());
+  return out;
+}
+}
+
+int TestLinesMisuse(int, char*[])
+{
+  vtkNew<test::ErrorCatcher> errors;
+
+  // ---- Connected parts: two parts, their labels and point data kept.
+  {
+    vtkNew<vtkConnectedPartsFilter> parts;
+    parts->SetInputData(TwoCubes());
+    parts->Update();
+    vtkMultiBlockDataSet* out = parts->GetOutput();
+    CHECK_EQ(out->GetNumberOfBlocks(), 2u);
+    for (unsigned int b = 0; b < out->GetNumberOfBlocks() && b < 2; ++b)
+    {
+      auto* part = vtkPolyData::SafeDownCast(out->GetBlock(b));
+      CHECK(part != nullptr);
+      if (!part)
+      {
+        continue;
+      }
+      CHECK_EQ(part->GetNumberOfPolys(), 6);
+      CHECK_EQ(part->GetNumberOfPoints(), 24);
+      vtkDataArray* label = part->GetCellData()->GetArray("Label");
+      CHECK(label && label->GetNumberOfTuples() == 6);
+      for (vtkIdType c = 0; label && c < 6; ++c)
+      {
+        CHECK_EQ(label->GetComponent(c, 0), 10.0 * b + c);
+      }
+      vtkDataArray* x = part->GetPointData()->GetArray("X");
+      CHECK(x && x->GetNumberOfTuples() == 24);
+      for (vtkIdType p = 0; x && p < 24; ++p)
+      {
+        CHECK_EQ(
+          x->GetComponent(p, 0), static_cast<double>(static_cast<float>(part->GetPoint(p)[0])));
+      }
+      CHECK(std::string(out->GetMetaData(b)->Get(vtkCompositeDataSet::NAME())).find("part") !=
+        std::string::npos);
+    }
+  }
+
+  // ---- ... and a cell that refers to a missing point, or a short array, is an error.
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    auto mesh = TwoCubes();
+    if (kind == 0)
+    {
+      const vtkIdType bad[3] = { 0, 1, 1000 };
+      mesh->GetPolys()->InsertNextCell(3, bad);
+      mesh->GetCellData()->GetArray("Label")->InsertNextTuple1(99);
+    }
+    else
+    {
+      mesh->GetCellData()->GetArray("Label")->SetNumberOfTuples(5);
+    }
+    vtkNew<vtkConnectedPartsFilter> parts;
+    parts->SetInputData(mesh);
+    errors->Watch(parts);
+    errors->Watch(parts->GetExecutive());
+    parts->Update();
+    CHECK(errors->Saw(kind == 0 ? "does not exist" : "Label"));
+    CHECK_EQ(parts->GetOutput()->GetNumberOfBlocks(), 0u);
+    errors->Clear();
+  }
+
+  // ---- A scene surface edited by hand: a short Label array, ids out of range.
+  for (int kind = 0; kind < 4; ++kind)
+  {
+    test::Extract ex;
+    ex.SetInputData(TwoCubes());
+    ex.SetLabelArrayName("Label");
+    ex.Surface->Update();
+    vtkNew<vtkPolyData> edited;
+    edited->DeepCopy(ex.GetSurfaceOutput());
+    const char* expect = "";
+    switch (kind)
+    {
+      case 0:
+        edited->GetCellData()->GetArray("Label")->SetNumberOfTuples(3);
+        expect = "Label";
+        break;
+      case 1:
+        edited->GetCellData()->GetArray("EdgeNeighbors")->SetComponent(0, 1, 1e6);
+        expect = "do not exist";
+        break;
+      case 2:
+        edited->GetCellData()->GetArray("ObjectId")->SetComponent(2, 0, -5);
+        expect = "do not exist";
+        break;
+      default:
+      {
+        vtkDataArray* conn = edited->GetPolys()->GetConnectivityArray();
+        conn->SetComponent(4, 0, edited->GetNumberOfPoints() + 7);
+        expect = "do not exist";
+      }
+    }
+    vtkNew<vtkFeatureLineExtractor> extractor;
+    extractor->SetInputData(edited);
+    extractor->SetView(ex.View);
+    errors->Watch(extractor);
+    errors->Watch(extractor->GetExecutive());
+    extractor->Update();
+    CHECK(errors->Saw(expect));
+    CHECK_EQ(extractor->GetOutput()->GetNumberOfLines(), 0);
+    if (!errors->Saw(expect))
+    {
+      std::cerr << "case " << kind << ": no error naming '" << expect << "'" << std::endl;
+    }
+    errors->Clear();
+  }
+
+  // ---- The extractor follows the camera only when it extracts contours.
+  {
+    test::Extract ex;
+    ex.SetInputData(TwoCubes());
+    ex->ExtractContoursOff();
+    ex->ExtractSmoothContoursOff();
+    ex->Update();
+    const vtkMTimeType t = ex->GetMTime();
+    ex.View->GetCamera()->Azimuth(30);
+    ex.View->SetImageSize(300, 200);
+    CHECK_EQ(ex->GetMTime(), t);
+    ex->ExtractContoursOn();
+    const vtkMTimeType withContours = ex->GetMTime();
+    ex.View->SetImageSize(600, 200); // contours do not depend on the image size
+    CHECK_EQ(ex->GetMTime(), withContours);
+    ex.View->GetCamera()->Azimuth(30);
+    CHECK(ex->GetMTime() > withContours);
+  }
+  return test::Result("TestLinesMisuse");
+}
