@@ -26,7 +26,7 @@
 #include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkObject.h"
-#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
+#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE, VTK_NEWINSTANCE
 
 #include <set>    // for std::set
 #include <string> // for std::string
@@ -94,7 +94,7 @@ public:
 
   /// A new effect of a type named as GetEffectTypeName() gives it; nullptr for an unknown
   /// name. The caller owns the result.
-  static vtkIllustrativeEffect* NewEffect(const char* typeName);
+  VTK_NEWINSTANCE static vtkIllustrativeEffect* NewEffect(const char* typeName);
 
   /// The effect types, comma separated.
   static const char* GetEffectTypeNames();

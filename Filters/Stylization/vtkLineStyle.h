@@ -36,7 +36,7 @@
 #include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkObject.h"
-#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
+#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE, VTK_NEWINSTANCE
 
 #include <vector> // for std::vector
 
@@ -68,7 +68,7 @@ public:
 
   /// A library style: "clean", "sketchy", "calligraphic" or "dashed"; nullptr for an
   /// unknown name. The caller owns the result.
-  static vtkLineStyle* NewNamedStyle(const char* name);
+  VTK_NEWINSTANCE static vtkLineStyle* NewNamedStyle(const char* name);
   /// The library's names, comma separated.
   static const char* GetNamedStyles();
 
@@ -76,7 +76,8 @@ public:
   /// interpolation (nullptr otherwise, with the reason in GetLastMorphError()); the one
   /// with fewer control vertices gets spare vertices inserted on its own curve. Weight
   /// 0 and 1 give exact copies. The caller owns the result.
-  static vtkLineStyle* Morph(vtkLineStyle* source, vtkLineStyle* target, double weight);
+  VTK_NEWINSTANCE static vtkLineStyle* Morph(
+    vtkLineStyle* source, vtkLineStyle* target, double weight);
   static const char* GetLastMorphError();
 
   /// Copy every parameter of another style.

@@ -271,8 +271,8 @@ void ReadTable(const json& j, const std::string& path, const vtkIllustration::Pa
 }
 
 //------------------------------------------------------------------------------
-void WriteTable(ordered_json& j, const vtkIllustration::ParameterTable& table, vtkObject* target,
-  const std::string& node)
+void WriteTable(ordered_json& j, const std::string& path,
+  const vtkIllustration::ParameterTable& table, vtkObject* target, const std::string& node)
 {
   std::vector<double> v;
   for (const auto& p : table)
@@ -283,6 +283,18 @@ void WriteTable(ordered_json& j, const vtkIllustration::ParameterTable& table, v
     }
     v.assign(static_cast<size_t>(p.Size), 0.0);
     p.Get(target, node, v.data());
+    for (double x : v)
+    {
+      if (!std::isfinite(x))
+      {
+        throw Failure(path + "." + p.Key, "cannot be stored: not a finite number");
+      }
+    }
+    const std::string why = p.Check(v.data());
+    if (!why.empty())
+    {
+      throw Failure(path + "." + p.Key, "cannot be stored: " + why);
+    }
     ordered_json* level = &j;
     const std::vector<std::string> seg = Segments(p.Key);
     for (size_t i = 0; i + 1 < seg.size(); ++i)
@@ -307,19 +319,25 @@ void ReadCamera(const json& j, const std::string& path, vtkCamera* camera)
 }
 
 //------------------------------------------------------------------------------
-ordered_json WriteCamera(vtkCamera* camera)
+ordered_json WriteCamera(vtkCamera* camera, const std::string& path)
 {
+  const std::string why = vtkIllustrationView::ValidateCamera(camera);
+  if (!why.empty())
+  {
+    throw Failure(path, "cannot be stored: " + why);
+  }
   vtkIllustration::ParameterTable table;
   vtkIllustrationView::GetCameraParameters(table);
   ordered_json j = ordered_json::object();
-  WriteTable(j, table, camera, "");
+  WriteTable(j, path, table, camera, "");
   return j;
 }
 
 //------------------------------------------------------------------------------
 namespace
 {
-// f_P: pairs [t, value], t in [0, 1] and increasing.
+// f_P: nodes [t, value] (or [t, value, midpoint, sharpness], vtkPiecewiseFunction's
+// shape of the segment after the node, both in [0, 1]), t in [0, 1] and increasing.
 vtkSmartPointer<vtkPiecewiseFunction> ReadTransferFunction(const json& j, const std::string& path)
 {
   if (!j.is_array() || j.empty())
@@ -331,17 +349,39 @@ vtkSmartPointer<vtkPiecewiseFunction> ReadTransferFunction(const json& j, const 
   double last = -HUGE_VAL;
   for (size_t i = 0; i < j.size(); ++i)
   {
-    double tv[2];
-    Vector(j[i], Index(path, i), tv, 2);
-    const std::string why = vtkIllustrativeEffect::CheckTransferNode(tv[0], last);
+    const std::string at = Index(path, i);
+    double node[4] = { 0, 0, 0.5, 0 };
+    Vector(j[i], at, node, j[i].is_array() && j[i].size() == 4 ? 4 : 2);
+    const std::string why = vtkIllustrativeEffect::CheckTransferNode(node[0], last);
     if (!why.empty())
     {
-      throw Failure(Index(path, i) + "[0]", why);
+      throw Failure(at + "[0]", why);
     }
-    last = tv[0];
-    f->AddPoint(tv[0], tv[1]);
+    for (int k = 2; k < 4; ++k)
+    {
+      if (!(node[k] >= 0 && node[k] <= 1))
+      {
+        throw Failure(at + "[" + std::to_string(k) + "]",
+          std::string(k == 2 ? "midpoint" : "sharpness") + " must lie in [0, 1]");
+      }
+    }
+    last = node[0];
+    f->AddPoint(node[0], node[1], node[2], node[3]);
   }
   return f;
+}
+
+// A node of a transfer function: [t, value], with midpoint and sharpness when they are
+// not the defaults (0.5, 0).
+ordered_json TransferNode(double t, const ordered_json& value, double midpoint, double sharpness)
+{
+  ordered_json node = { t, value };
+  if (midpoint != 0.5 || sharpness != 0.0)
+  {
+    node.push_back(midpoint);
+    node.push_back(sharpness);
+  }
+  return node;
 }
 
 // The keys every effect has besides its parameters.
@@ -466,11 +506,16 @@ vtkSmartPointer<vtkIllustrativeEffect> ReadEffect(const json& j, const std::stri
 }
 
 //------------------------------------------------------------------------------
-ordered_json WriteEffect(vtkIllustrativeEffect* effect, int depth)
+ordered_json WriteEffect(vtkIllustrativeEffect* effect, const std::string& path, int depth)
 {
   if (depth > MaximumDepth)
   {
-    throw Failure("effects", "nested deeper than " + std::to_string(MaximumDepth) + " levels");
+    throw Failure(path, "nested deeper than " + std::to_string(MaximumDepth) + " levels");
+  }
+  auto* group = vtkIllustrativeEffectGroup::SafeDownCast(effect);
+  if (!group && effect->GetNumberOfAttributes() == 0)
+  {
+    throw Failure(path + ".attribute", "cannot be stored: the effect drives no attribute");
   }
   ordered_json j = ordered_json::object();
   j["type"] = effect->GetEffectTypeName();
@@ -493,15 +538,27 @@ ordered_json WriteEffect(vtkIllustrativeEffect* effect, int depth)
   }
   vtkIllustration::ParameterTable table;
   effect->GetParameters(table);
-  WriteTable(j, table, effect, "");
+  WriteTable(j, path, table, effect, "");
   if (vtkPiecewiseFunction* f = effect->GetTransferFunction())
   {
     ordered_json fp = ordered_json::array();
+    double last = -HUGE_VAL;
     for (int i = 0; i < f->GetSize(); ++i)
     {
       double node[4];
       f->GetNodeValue(i, node);
-      fp.push_back({ node[0], node[1] });
+      const std::string at = Index(path + ".fP", static_cast<size_t>(i));
+      std::string why = vtkIllustrativeEffect::CheckTransferNode(node[0], last);
+      if (why.empty() && !std::isfinite(node[1]))
+      {
+        why = "the value is not a finite number";
+      }
+      if (!why.empty())
+      {
+        throw Failure(at, "cannot be stored: " + why);
+      }
+      last = node[0];
+      fp.push_back(TransferNode(node[0], node[1], node[2], node[3]));
     }
     if (!fp.empty())
     {
@@ -521,21 +578,23 @@ ordered_json WriteEffect(vtkIllustrativeEffect* effect, int depth)
     }
     j["scope"] = scope;
   }
-  if (auto* group = vtkIllustrativeEffectGroup::SafeDownCast(effect))
+  if (group)
   {
     ordered_json children = ordered_json::array();
     for (int i = 0; i < group->GetNumberOfEffects(); ++i)
     {
-      children.push_back(WriteEffect(group->GetEffect(i), depth + 1));
+      children.push_back(WriteEffect(
+        group->GetEffect(i), Index(path + ".children", static_cast<size_t>(i)), depth + 1));
     }
     j["children"] = children;
   }
   if (auto* implicit = vtkImplicitFunctionEffect::SafeDownCast(effect))
   {
-    if (implicit->GetFunction())
+    if (!implicit->GetFunction())
     {
-      j["function"] = WriteImplicit(implicit->GetFunction(), "effects", depth + 1);
+      throw Failure(path + ".function", "cannot be stored: the effect has no function");
     }
+    j["function"] = WriteImplicit(implicit->GetFunction(), path + ".function", depth + 1);
   }
   return j;
 }
@@ -662,6 +721,12 @@ ordered_json WriteImplicit(vtkImplicitFunction* f, const std::string& path, int 
     throw Failure(path, "nested deeper than " + std::to_string(MaximumDepth) + " levels");
   }
   ordered_json j = ordered_json::object();
+  if (f->GetTransform())
+  {
+    throw Failure(path,
+      "cannot be stored: the function has a transform (apply it to the "
+      "function's own parameters instead)");
+  }
   if (auto* boolean = vtkImplicitBoolean::SafeDownCast(f))
   {
     for (int b = 0; b < 3; ++b)
@@ -680,7 +745,12 @@ ordered_json WriteImplicit(vtkImplicitFunction* f, const std::string& path, int 
     c->InitTraversal();
     while (vtkImplicitFunction* child = c->GetNextItem())
     {
-      functions.push_back(WriteImplicit(child, path, depth + 1));
+      functions.push_back(
+        WriteImplicit(child, Index(path + ".functions", functions.size()), depth + 1));
+    }
+    if (functions.empty())
+    {
+      throw Failure(path + ".functions", "cannot be stored: the boolean has no functions");
     }
     j["functions"] = functions;
     return j;
@@ -695,7 +765,7 @@ ordered_json WriteImplicit(vtkImplicitFunction* f, const std::string& path, int 
     throw Failure(
       path, std::string("cannot store an implicit function of class ") + f->GetClassName());
   }
-  WriteTable(j, ImplicitTable(f), f, "");
+  WriteTable(j, path, ImplicitTable(f), f, "");
   return j;
 }
 
@@ -786,17 +856,22 @@ vtkSmartPointer<vtkLineStyle> ReadStyle(const json& j, const std::string& path, 
 }
 
 //------------------------------------------------------------------------------
-ordered_json WriteStyle(vtkLineStyle* style)
+ordered_json WriteStyle(vtkLineStyle* style, const std::string& path)
 {
   ordered_json j = ordered_json::object();
   vtkIllustration::ParameterTable table;
   vtkLineStyle::GetParameters(table);
-  WriteTable(j, table, style, "");
+  WriteTable(j, path, table, style, "");
   ordered_json cv = ordered_json::array();
   for (int i = 0; i < style->GetNumberOfControlVertices(); ++i)
   {
     double v[2];
     style->GetControlVertex(i, v);
+    if (!(v[0] >= 0 && v[0] <= 1) || !std::isfinite(v[1]))
+    {
+      throw Failure(Index(path + ".control_vertices", static_cast<size_t>(i)),
+        "cannot be stored: s must lie in [0, 1] and the value be finite");
+    }
     cv.push_back({ v[0], v[1] });
   }
   j["control_vertices"] = cv;

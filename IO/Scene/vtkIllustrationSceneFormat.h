@@ -66,18 +66,20 @@ std::string String(const json& j, const std::string& path);
 void ReadTable(const json& j, const std::string& path, const vtkIllustration::ParameterTable& table,
   vtkObject* target, const std::string& node, const std::set<std::string>& structural);
 
-/// The parameters of `table` on `target` (those stored), nested by key segments.
-void WriteTable(ordered_json& j, const vtkIllustration::ParameterTable& table, vtkObject* target,
-  const std::string& node);
+/// The parameters of `table` on `target` (those stored), nested by key segments. A value
+/// that the reader would refuse (out of its range) is an error at `path`.key: what is
+/// written can always be read back.
+void WriteTable(ordered_json& j, const std::string& path,
+  const vtkIllustration::ParameterTable& table, vtkObject* target, const std::string& node);
 
 /// A camera object (vtkIllustrationView::GetCameraParameters), checked as a whole.
 void ReadCamera(const json& j, const std::string& path, vtkCamera* camera);
-ordered_json WriteCamera(vtkCamera* camera);
+ordered_json WriteCamera(vtkCamera* camera, const std::string& path);
 
 /// An effect (and its children) of the "effects" section.
 vtkSmartPointer<vtkIllustrativeEffect> ReadEffect(
   const json& j, const std::string& path, int depth);
-ordered_json WriteEffect(vtkIllustrativeEffect* effect, int depth);
+ordered_json WriteEffect(vtkIllustrativeEffect* effect, const std::string& path, int depth);
 
 /// An implicit function: plane, sphere, cylinder, box, union, intersection, difference.
 vtkSmartPointer<vtkImplicitFunction> ReadImplicit(
@@ -86,7 +88,7 @@ ordered_json WriteImplicit(vtkImplicitFunction* f, const std::string& path, int 
 
 /// A style: a library name, or an object on a "base" style or a "morph" of two.
 vtkSmartPointer<vtkLineStyle> ReadStyle(const json& j, const std::string& path, int depth);
-ordered_json WriteStyle(vtkLineStyle* style);
+ordered_json WriteStyle(vtkLineStyle* style, const std::string& path);
 }
 
 #endif

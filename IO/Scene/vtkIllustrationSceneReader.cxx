@@ -37,8 +37,12 @@ struct Document
   vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
   vtkNew<vtkCamera> Camera;
   vtkNew<vtkIllustrationView> View;
-  bool EffectsSection = false, StylesSection = false, StrokesSection = false;
-  bool CameraSection = false, ViewSection = false, ObjectSettings = false;
+  bool AttributesSection = false, EffectsSection = false, StylesSection = false;
+  bool StrokesSection = false, CameraSection = false, ViewSection = false;
+  bool ObjectsSection = false;
+  bool ObjectSettings = false;  // per-object style settings (width, ..., morph_to)
+  bool ObjectPlacement = false; // parents or transforms
+  bool DefaultGiven = false;    // styles.default, a style or null
 };
 
 std::set<std::string> TableKeys(const vtkIllustration::ParameterTable& table)
@@ -72,10 +76,20 @@ void ReadAttributes(const json& a, Document& doc)
       for (size_t i = 0; i < c.size(); ++i)
       {
         const std::string q = p + ".colors[" + std::to_string(i) + "]";
-        if (!c[i].is_array() || c[i].size() != 2 || !c[i][0].is_number() || !c[i][1].is_array() ||
-          c[i][1].size() != 3)
+        if (!c[i].is_array() || (c[i].size() != 2 && c[i].size() != 4) || !c[i][0].is_number() ||
+          !c[i][1].is_array() || c[i][1].size() != 3)
         {
-          throw Failure(q, "must be [t, [r, g, b]]");
+          throw Failure(q, "must be [t, [r, g, b]] or [t, [r, g, b], midpoint, sharpness]");
+        }
+        double shape[2] = { 0.5, 0.0 };
+        for (size_t k = 2; k < c[i].size(); ++k)
+        {
+          if (!c[i][k].is_number() || !(c[i][k].get<double>() >= 0 && c[i][k].get<double>() <= 1))
+          {
+            throw Failure(q + "[" + std::to_string(k) + "]",
+              std::string(k == 2 ? "midpoint" : "sharpness") + " must be a number in [0, 1]");
+          }
+          shape[k - 2] = c[i][k].get<double>();
         }
         const double t = c[i][0].get<double>();
         if (!(t >= 0 && t <= 1))
@@ -93,7 +107,7 @@ void ReadAttributes(const json& a, Document& doc)
           }
           rgb[k] = c[i][1][k].get<double>();
         }
-        ctf->AddRGBPoint(t, rgb[0], rgb[1], rgb[2]);
+        ctf->AddRGBPoint(t, rgb[0], rgb[1], rgb[2], shape[0], shape[1]);
       }
       doc.Colors = ctf;
       continue;
@@ -133,10 +147,19 @@ void ReadStyles(const json& st, Document& doc)
   }
   for (auto it = st.begin(); it != st.end(); ++it)
   {
+    if (it.key() == "default" && it.value().is_null())
+    {
+      // No default style: the objects without a style of their own are drawn as plain
+      // lines (what the writer stores for such a filter).
+      doc.Styles->SetDefaultStyle(nullptr);
+      doc.DefaultGiven = true;
+      continue;
+    }
     auto style = ReadStyle(it.value(), "styles." + it.key(), 0);
     if (it.key() == "default")
     {
       doc.Styles->SetDefaultStyle(style);
+      doc.DefaultGiven = true;
     }
     else
     {
@@ -186,6 +209,11 @@ void ReadObjects(const json& ob, Document& doc)
     }
     doc.ObjectSettings |= o.contains("width") || o.contains("saturation") ||
       o.contains("randomness") || o.contains("morph_to");
+    doc.ObjectPlacement |= o.contains("parent");
+    for (const std::string& key : TableKeys(placement))
+    {
+      doc.ObjectPlacement |= o.contains(key);
+    }
   }
 }
 
@@ -203,7 +231,7 @@ void ReadDocument(const json& j, Document& doc)
   if (j.contains("attributes"))
   {
     ReadAttributes(j["attributes"], doc);
-    doc.EffectsSection = true;
+    doc.AttributesSection = true;
   }
   if (j.contains("effects"))
   {
@@ -218,6 +246,7 @@ void ReadDocument(const json& j, Document& doc)
   if (j.contains("objects"))
   {
     ReadObjects(j["objects"], doc);
+    doc.ObjectsSection = true;
   }
   if (j.contains("strokes"))
   {
@@ -254,6 +283,29 @@ void CopyTable(const vtkIllustration::ParameterTable& table, vtkObject* from, vt
     v.assign(static_cast<size_t>(p.Size), 0.0);
     p.Get(from, node, v.data());
     p.Set(to, node, v.data());
+  }
+}
+
+// The per-object state of a style filter, copied: styles, morph targets, settings.
+void CopyObjects(vtkLineStyleFilter* from, vtkLineStyleFilter* to, bool styles, bool settings)
+{
+  vtkIllustration::ParameterTable table;
+  vtkLineStyleFilter::GetObjectParameters(table);
+  for (int i = 0; i < from->GetNumberOfObjectSettings(); ++i)
+  {
+    const std::string name = from->GetObjectSettingsName(i);
+    if (styles && from->GetObjectStyle(name.c_str()))
+    {
+      to->SetObjectStyle(name.c_str(), from->GetObjectStyle(name.c_str()));
+    }
+    if (settings)
+    {
+      if (vtkLineStyle* target = from->GetObjectMorphTarget(name.c_str()))
+      {
+        to->SetObjectMorph(name.c_str(), target, 0.0);
+      }
+      CopyTable(table, from, to, name);
+    }
   }
 }
 }
@@ -304,22 +356,52 @@ int vtkIllustrationSceneReader::Read()
   this->LastError.clear();
   this->HasEffects = this->HasStyles = this->HasCamera = this->HasView = false;
   Document doc;
+  // Sections that set some keys of a target keep its other settings: the document's
+  // copies start from the targets' values.
+  vtkIllustration::ParameterTable strokes, camera, view;
+  vtkLineStyleFilter::GetParameters(strokes);
+  vtkIllustrationView::GetCameraParameters(camera);
+  vtkIllustrationView::GetParameters(view);
+  if (this->StyleFilter)
+  {
+    CopyTable(strokes, this->StyleFilter, doc.Styles, "");
+  }
+  if (this->View)
+  {
+    CopyTable(camera, this->View->GetCamera(), doc.Camera, "");
+    CopyTable(view, this->View, doc.View, "");
+  }
   try
   {
     const json j = Parse(this->ReadFromInputString, this->InputString, this->FileName);
     ReadDocument(j, doc);
-    if (doc.EffectsSection && !this->EffectFilter)
+    auto refuse = [](bool has, const void* target, const char* section, const std::string& what,
+                    const char* setter)
     {
-      throw Failure("effects", "the document has effects but the reader has no effect filter");
-    }
-    if ((doc.StylesSection || doc.ObjectSettings || doc.StrokesSection) && !this->StyleFilter)
-    {
-      throw Failure("styles", "the document has styles but the reader has no style filter");
-    }
-    if ((doc.StylesSection || doc.ObjectSettings) && !doc.Styles->GetDefaultStyle())
+      if (has && !target)
+      {
+        throw Failure(section,
+          "the document has " + what + " but the reader has no target for " + "them (" + setter +
+            ")");
+      }
+    };
+    refuse(doc.AttributesSection || doc.EffectsSection, this->EffectFilter,
+      doc.EffectsSection ? "effects" : "attributes", "effects or attribute ranges",
+      "SetEffectFilter");
+    refuse(doc.StylesSection || doc.ObjectSettings || doc.StrokesSection, this->StyleFilter,
+      doc.StylesSection      ? "styles"
+        : doc.StrokesSection ? "strokes"
+                             : "objects",
+      "styles or stroke settings", "SetStyleFilter");
+    refuse(doc.ObjectPlacement, this->ObjectHierarchy, "objects", "parents or transforms",
+      "SetObjectHierarchy");
+    refuse(doc.CameraSection || doc.ViewSection, this->View, doc.CameraSection ? "camera" : "view",
+      "a camera or view settings", "SetView");
+    if ((doc.StylesSection || doc.ObjectSettings) && !doc.DefaultGiven)
     {
       // A styled drawing: the objects without a style of their own are drawn clean.
       doc.Styles->SetDefaultStyle(vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle("clean")));
+      doc.DefaultGiven = true;
     }
   }
   catch (const std::exception& e)
@@ -328,10 +410,14 @@ int vtkIllustrationSceneReader::Read()
     return 0;
   }
 
-  // ---- Apply: every check has passed.
-  if (this->EffectFilter)
+  // ---- Apply: every check has passed. Each section replaces what it describes and
+  // nothing else.
+  if (this->EffectFilter && doc.EffectsSection)
   {
     this->EffectFilter->SetEffect(doc.Effect);
+  }
+  if (this->EffectFilter && doc.AttributesSection)
+  {
     this->EffectFilter->RemoveAllAttributeRanges();
     for (const auto& r : doc.Ranges)
     {
@@ -342,47 +428,38 @@ int vtkIllustrationSceneReader::Read()
   if (this->StyleFilter)
   {
     vtkLineStyleFilter* s = this->StyleFilter;
-    s->SetDefaultStyle(doc.Styles->GetDefaultStyle());
-    s->RemoveAllObjectSettings();
-    vtkIllustration::ParameterTable settings;
-    vtkLineStyleFilter::GetObjectParameters(settings);
-    for (int i = 0; i < doc.Styles->GetNumberOfObjectSettings(); ++i)
+    if (doc.DefaultGiven)
     {
-      const std::string name = doc.Styles->GetObjectSettingsName(i);
-      if (vtkLineStyle* style = doc.Styles->GetObjectStyle(name.c_str()))
-      {
-        s->SetObjectStyle(name.c_str(), style);
-      }
-      if (vtkLineStyle* target = doc.Styles->GetObjectMorphTarget(name.c_str()))
-      {
-        s->SetObjectMorph(name.c_str(), target, 0.0);
-      }
-      CopyTable(settings, doc.Styles, s, name);
+      s->SetDefaultStyle(doc.Styles->GetDefaultStyle());
+    }
+    if (doc.StylesSection || doc.ObjectsSection)
+    {
+      // Per-object styles come from "styles", per-object settings from "objects"; what
+      // the document does not describe stays as it was.
+      vtkNew<vtkLineStyleFilter> kept;
+      CopyObjects(s, kept, !doc.StylesSection, !doc.ObjectsSection);
+      s->RemoveAllObjectSettings();
+      CopyObjects(kept, s, true, true);
+      CopyObjects(doc.Styles, s, doc.StylesSection, doc.ObjectsSection);
     }
     if (doc.StrokesSection)
     {
-      vtkIllustration::ParameterTable table;
-      vtkLineStyleFilter::GetParameters(table);
-      CopyTable(table, doc.Styles, s, "");
+      CopyTable(strokes, doc.Styles, s, "");
     }
   }
-  if (this->ObjectHierarchy)
+  if (this->ObjectHierarchy && doc.ObjectsSection)
   {
     this->ObjectHierarchy->DeepCopy(doc.Hierarchy);
   }
   if (this->View && doc.CameraSection)
   {
-    vtkIllustration::ParameterTable table;
-    vtkIllustrationView::GetCameraParameters(table);
-    CopyTable(table, doc.Camera, this->View->GetCamera(), "");
+    CopyTable(camera, doc.Camera, this->View->GetCamera(), "");
   }
   if (this->View && doc.ViewSection)
   {
-    vtkIllustration::ParameterTable table;
-    vtkIllustrationView::GetParameters(table);
-    CopyTable(table, doc.View, this->View, "");
+    CopyTable(view, doc.View, this->View, "");
   }
-  this->HasEffects = doc.EffectsSection;
+  this->HasEffects = doc.AttributesSection || doc.EffectsSection;
   this->HasStyles = doc.StylesSection || doc.ObjectSettings;
   this->HasCamera = doc.CameraSection;
   this->HasView = doc.ViewSection;

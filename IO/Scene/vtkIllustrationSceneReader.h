@@ -15,13 +15,15 @@
  * Read() checks the whole document before it changes anything: on failure the targets
  * keep their settings and GetLastError() says what is wrong, starting with the key path
  * of the offending value ("effects.children[1].radius: out of range (must be greater
- * than 0)"). On success the targets' settings that a document holds are replaced: the
- * effect hierarchy, attribute ranges and colours, the default and per-object styles and
- * settings, parents and transforms, and the camera, view and stroke settings the
- * document gives. A document with styles or per-object style settings but no "default"
- * style draws the other objects in the library's "clean" style. Unknown keys, wrong types and
- * values out of range are errors; every range is the one the class itself accepts (its parameter
- * table).
+ * than 0)"). On success each section replaces what it describes and nothing else:
+ * "effects" the effect hierarchy; "attributes" the attribute ranges and colours;
+ * "styles" the default style (when it names one, or null for none) and the per-object
+ * styles; "objects" the per-object settings (width, saturation, randomness, morphs) and
+ * the parents and transforms; "strokes", "camera" and "view" the keys they give (the
+ * other keys keep the target's values). A document with styles or per-object style
+ * settings but no "default" style draws the other objects in the library's "clean" style.
+ * Unknown keys, wrong types and values out of range are errors; every range is the one the
+ * class itself accepts (its parameter table).
  *
  * ReadCamera() reads a camera document (the keys of a scene's "camera" section at the
  * top level), ReadStyle() a style document (a style object at the top level).
@@ -33,6 +35,7 @@
 
 #include "vtkIllustrationSceneIOModule.h" // for export macro
 #include "vtkObject.h"
+#include "vtkWrappingHints.h" // for VTK_NEWINSTANCE
 
 #include <string> // for std::string
 
@@ -81,7 +84,7 @@ public:
   int ReadCamera(vtkCamera* camera);
 
   /// Read a style document; the caller owns the result; nullptr on failure.
-  vtkLineStyle* ReadStyle();
+  VTK_NEWINSTANCE vtkLineStyle* ReadStyle();
 
   /// Why the last read failed; empty after a success.
   const char* GetLastError() const { return this->LastError.c_str(); }

@@ -36,7 +36,13 @@ ordered_json Attributes(vtkIllustrativeEffectFilter* f)
   for (int i = 0; i < f->GetNumberOfAttributeRanges(); ++i)
   {
     const char* name = f->GetAttributeRangeName(i);
-    a[name] = { { "base", f->GetAttributeBase(name) }, { "max", f->GetAttributeMaximum(name) } };
+    const double base = f->GetAttributeBase(name), max = f->GetAttributeMaximum(name);
+    const std::string why = vtkIllustrativeEffectFilter::CheckAttributeRange(name, base, max);
+    if (!why.empty())
+    {
+      throw Failure(std::string("attributes.") + name, "cannot be stored: " + why);
+    }
+    a[name] = { { "base", base }, { "max", max } };
   }
   if (vtkColorTransferFunction* ctf = f->GetColorTransferFunction())
   {
@@ -45,7 +51,27 @@ ordered_json Attributes(vtkIllustrativeEffectFilter* f)
     {
       double node[6];
       ctf->GetNodeValue(i, node);
-      colors.push_back({ node[0], { node[1], node[2], node[3] } });
+      const std::string at = "attributes.Color.colors[" + std::to_string(i) + "]";
+      for (int k = 0; k < 6; ++k)
+      {
+        if (!(node[k] >= 0 && node[k] <= 1))
+        {
+          throw Failure(at,
+            "cannot be stored: t, the colour components, midpoint and "
+            "sharpness must lie in [0, 1]");
+        }
+      }
+      ordered_json entry = { node[0], { node[1], node[2], node[3] } };
+      if (node[4] != 0.5 || node[5] != 0.0)
+      {
+        entry.push_back(node[4]);
+        entry.push_back(node[5]);
+      }
+      colors.push_back(entry);
+    }
+    if (colors.empty())
+    {
+      throw Failure("attributes.Color.colors", "cannot be stored: the colour map has no colours");
     }
     a["Color"] = { { "colors", colors } };
   }
@@ -77,15 +103,15 @@ ordered_json Objects(vtkLineStyleFilter* styles, vtkIllustrationObjectHierarchy*
       {
         o["parent"] = parent;
       }
-      WriteTable(o, placement, hierarchy, name);
+      WriteTable(o, "objects." + name, placement, hierarchy, name);
     }
     if (styles)
     {
       if (vtkLineStyle* target = styles->GetObjectMorphTarget(name.c_str()))
       {
-        o["morph_to"] = WriteStyle(target);
+        o["morph_to"] = WriteStyle(target, "objects." + name + ".morph_to");
       }
-      WriteTable(o, settings, styles, name);
+      WriteTable(o, "objects." + name, settings, styles, name);
     }
     if (!o.empty())
     {
@@ -105,16 +131,16 @@ ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilt
     vtkIllustration::ParameterTable table;
     vtkIllustrationView::GetParameters(table);
     ordered_json v = ordered_json::object();
-    WriteTable(v, table, view, "");
+    WriteTable(v, "view", table, view, "");
     j["view"] = v;
-    j["camera"] = WriteCamera(view->GetCamera());
+    j["camera"] = WriteCamera(view->GetCamera(), "camera");
   }
   if (styles)
   {
     vtkIllustration::ParameterTable table;
     vtkLineStyleFilter::GetParameters(table);
     ordered_json s = ordered_json::object();
-    WriteTable(s, table, styles, "");
+    WriteTable(s, "strokes", table, styles, "");
     j["strokes"] = s;
   }
   if (effects)
@@ -126,7 +152,7 @@ ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilt
     }
     if (effects->GetEffect())
     {
-      j["effects"] = WriteEffect(effects->GetEffect(), 0);
+      j["effects"] = WriteEffect(effects->GetEffect(), "effects", 0);
     }
   }
   if (styles)
@@ -134,15 +160,30 @@ ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilt
     ordered_json st = ordered_json::object();
     if (styles->GetDefaultStyle())
     {
-      st["default"] = WriteStyle(styles->GetDefaultStyle());
+      st["default"] = WriteStyle(styles->GetDefaultStyle(), "styles.default");
     }
+    bool objectStyles = false, objectSettings = false;
     for (int i = 0; i < styles->GetNumberOfObjectSettings(); ++i)
     {
       const char* name = styles->GetObjectSettingsName(i);
+      objectSettings = true;
       if (vtkLineStyle* style = styles->GetObjectStyle(name))
       {
-        st[name] = WriteStyle(style);
+        if (std::strcmp(name, "default") == 0)
+        {
+          throw Failure("styles.default",
+            "cannot be stored: an object named \"default\" "
+            "cannot have a style of its own in a scene document "
+            "(the name stands for the default style)");
+        }
+        st[name] = WriteStyle(style, std::string("styles.") + name);
+        objectStyles = true;
       }
+    }
+    if (!styles->GetDefaultStyle() && (objectStyles || objectSettings))
+    {
+      // Said explicitly: without it the reader would draw the other objects "clean".
+      st["default"] = nullptr;
     }
     if (!st.empty())
     {

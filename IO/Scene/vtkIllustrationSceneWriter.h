@@ -12,9 +12,16 @@
  * style's name is not kept); transfer functions by their nodes.
  *
  * Write() writes FileName under a temporary name and renames it when complete;
- * GetDocument() returns the text instead. Both fail (0, nullptr) with GetLastError()
- * for what cannot be stored (an implicit function other than plane, sphere, cylinder,
- * box or their booleans).
+ * GetDocument() returns the text instead. Both fail (0, nullptr) with GetLastError(),
+ * starting with the key path, for what the reader could not read back: an implicit
+ * function other than plane, sphere, cylinder, box or their booleans, or one with a
+ * transform; an implicit effect without a function, a boolean without functions; a
+ * leaf effect that drives no attribute; values out of their parameter's range or not
+ * finite; a degenerate camera; an object named "default" with a style of its own (in
+ * "styles" the name stands for the default style). Transfer-function nodes keep their
+ * midpoint and sharpness ([t, value, midpoint, sharpness] when not 0.5 and 0). A style
+ * filter with per-object styles or settings but no default style is written with
+ * "default": null, so that reading it back does not add one.
  *
  * @sa vtkIllustrationSceneReader
  */

@@ -6,6 +6,7 @@
 // written back.
 #include "IllustrationTestUtilities.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkIllustrationMeshReader.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationSceneReader.h"
@@ -13,11 +14,16 @@
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIllustrativeEffectGroup.h"
+#include "vtkImplicitBoolean.h"
+#include "vtkImplicitFunctionEffect.h"
 #include "vtkLineDrawingWriter.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkSphere.h"
 #include "vtkSphereEffect.h"
+#include "vtkTransform.h"
 
 #include <dirent.h>
 #include <fstream>
@@ -285,6 +291,176 @@ int TestSceneDocument(int, char*[])
     Targets t;
     CHECK(t.Read(Nested(255)) == 1);
     CHECK(ErrorOf(Nested(300)).find("nested deeper than 256") != std::string::npos);
+  }
+
+  // ---- A section replaces what it describes and nothing else.
+  {
+    Targets t;
+    vtkNew<vtkSphereEffect> lens;
+    t.Effects->SetEffect(lens);
+    t.Effects->SetAttributeRange("Width", 0.5, 4);
+    vtkNew<vtkLineStyle> mine;
+    t.Styles->SetDefaultStyle(mine);
+    t.Styles->SetObjectStyle("arm", mine);
+    t.Styles->SetObjectWidth("arm", 0.25);
+    t.Styles->SetLineWidth(3.5);
+    t.Hierarchy->SetParent("arm", "body");
+    t.View->SetImageSize(640, 480);
+    t.View->GetCamera()->SetViewAngle(20);
+    // A camera alone: position and focal point change, the view angle stays.
+    CHECK(t.Read(R"({"camera": {"position": [0, 0, 9], "focal_point": [0, 0, 0]}})") == 1);
+    CHECK(t.Effects->GetEffect() == lens.Get());
+    CHECK_EQ(t.Effects->GetAttributeMaximum("Width"), 4.0);
+    CHECK(t.Styles->GetDefaultStyle() == mine.Get());
+    CHECK(t.Styles->GetObjectStyle("arm") == mine.Get());
+    CHECK_EQ(t.Styles->GetObjectWidth("arm"), 0.25);
+    CHECK_EQ(t.Styles->GetLineWidth(), 3.5);
+    CHECK(t.Hierarchy->GetParent("arm") != nullptr);
+    CHECK_EQ(t.View->GetImageSize()[0], 640);
+    CHECK_EQ(t.View->GetCamera()->GetViewAngle(), 20.0);
+    CHECK_EQ(t.View->GetCamera()->GetPosition()[2], 9.0);
+    // Strokes: the keys given; view: the keys given.
+    CHECK(t.Read(R"({"strokes": {"hidden": "faint"}, "view": {"dpi": 300}})") == 1);
+    CHECK_EQ(t.Styles->GetHiddenLineMode(), static_cast<int>(vtkLineStyleFilter::HIDDEN_FAINT));
+    CHECK_EQ(t.Styles->GetLineWidth(), 3.5);
+    CHECK_EQ(t.View->GetDPI(), 300.0);
+    CHECK_EQ(t.View->GetImageSize()[0], 640);
+    // Styles replace the styles, not the per-object settings or the hierarchy.
+    CHECK(t.Read(R"({"styles": {"default": "sketchy"}})") == 1);
+    CHECK(t.Styles->GetDefaultStyle() != mine.Get());
+    CHECK(t.Styles->GetObjectStyle("arm") == nullptr);
+    CHECK_EQ(t.Styles->GetObjectWidth("arm"), 0.25);
+    CHECK(t.Hierarchy->GetParent("arm") != nullptr);
+    CHECK(t.Effects->GetEffect() == lens.Get());
+    // Objects replace the per-object settings and the hierarchy, not the styles.
+    t.Styles->SetObjectStyle("leg", mine);
+    CHECK(t.Read(R"({"objects": {"leg": {"saturation": 0.5}}})") == 1);
+    CHECK(t.Styles->GetObjectStyle("leg") == mine.Get());
+    CHECK_EQ(t.Styles->GetObjectSaturation("leg"), 0.5);
+    CHECK_EQ(t.Styles->GetObjectWidth("arm"), -1.0);
+    CHECK(t.Hierarchy->GetParent("arm") == nullptr);
+    // Attributes alone keep the effect hierarchy.
+    CHECK(t.Read(R"({"attributes": {"Saturation": {"base": 0.2, "max": 1}}})") == 1);
+    CHECK(t.Effects->GetEffect() == lens.Get());
+    CHECK_EQ(t.Effects->GetNumberOfAttributeRanges(), 1);
+    // "default": null: no default style, and none is made up.
+    CHECK(t.Read(R"({"styles": {"default": null, "arm": "sketchy"}})") == 1);
+    CHECK(t.Styles->GetDefaultStyle() == nullptr);
+    CHECK(t.Styles->GetObjectStyle("arm") != nullptr);
+    const std::string written = t.Write();
+    CHECK(written.find("\"default\": null") != std::string::npos);
+    Targets back;
+    CHECK(back.Read(written) == 1);
+    CHECK(back.Styles->GetDefaultStyle() == nullptr);
+    CHECK(back.Styles->GetObjectStyle("arm") != nullptr);
+  }
+
+  // ---- A section for a target the reader does not have is refused.
+  {
+    auto refused = [](const std::string& text, bool effects, bool styles, bool hierarchy, bool view,
+                     const std::string& path)
+    {
+      Targets t;
+      vtkNew<vtkIllustrationSceneReader> r;
+      r->SetEffectFilter(effects ? t.Effects.Get() : nullptr);
+      r->SetStyleFilter(styles ? t.Styles.Get() : nullptr);
+      r->SetObjectHierarchy(hierarchy ? t.Hierarchy.Get() : nullptr);
+      r->SetView(view ? t.View.Get() : nullptr);
+      r->ReadFromInputStringOn();
+      r->SetInputString(text.c_str());
+      CHECK_EQ(r->Read(), 0);
+      const std::string error = r->GetLastError();
+      if (error.compare(0, path.size() + 1, path + ":") != 0)
+      {
+        std::cerr << "expected an error at '" << path << "', got '" << error << "'" << std::endl;
+        ++test::Failures();
+      }
+    };
+    refused(R"({"camera": {"position": [0, 0, 9], "focal_point": [0, 0, 0]}})", true, true, true,
+      false, "camera");
+    refused(R"({"view": {"dpi": 72}})", true, true, true, false, "view");
+    refused(R"({"objects": {"a": {"parent": "b"}}})", true, true, false, true, "objects");
+    refused(R"({"objects": {"a": {"width": 2}}})", true, false, true, true, "objects");
+    refused(R"({"attributes": {"Width": {"max": 2}}})", false, true, true, true, "attributes");
+  }
+
+  // ---- The writer refuses what the reader could not read back, naming the key path.
+  {
+    auto writeError = [](Targets& t)
+    {
+      vtkNew<vtkIllustrationSceneWriter> w;
+      t.Attach(w.Get());
+      CHECK(w->GetDocument() == nullptr);
+      return std::string(w->GetLastError());
+    };
+    auto startsWith = [](const std::string& text, const std::string& path)
+    {
+      const bool ok = text.compare(0, path.size() + 1, path + ":") == 0;
+      if (!ok)
+      {
+        std::cerr << "expected an error at '" << path << "', got '" << text << "'" << std::endl;
+      }
+      return ok;
+    };
+    {
+      Targets t;
+      vtkNew<vtkIllustrativeEffectGroup> root;
+      vtkNew<vtkImplicitFunctionEffect> empty;
+      root->AddEffect(empty);
+      t.Effects->SetEffect(root);
+      CHECK(startsWith(writeError(t), "effects.children[0].function"));
+      vtkNew<vtkImplicitBoolean> none;
+      empty->SetFunction(none);
+      CHECK(startsWith(writeError(t), "effects.children[0].function.functions"));
+      vtkNew<vtkSphere> ball;
+      vtkNew<vtkTransform> move;
+      move->Translate(1, 0, 0);
+      ball->SetTransform(move);
+      empty->SetFunction(ball);
+      CHECK(startsWith(writeError(t), "effects.children[0].function"));
+      ball->SetTransform(static_cast<vtkAbstractTransform*>(nullptr));
+      empty->SetAttribute(nullptr);
+      CHECK(startsWith(writeError(t), "effects.children[0].attribute"));
+    }
+    {
+      Targets t;
+      t.View->GetCamera()->SetPosition(0, 0, 0);
+      t.View->GetCamera()->SetFocalPoint(0, 0, 0);
+      CHECK(startsWith(writeError(t), "camera"));
+    }
+    {
+      Targets t;
+      vtkNew<vtkLineStyle> wild;
+      wild->AddControlVertex(0.5, std::nan(""));
+      t.Styles->SetObjectStyle("arm", wild);
+      CHECK(startsWith(writeError(t), "styles.arm.control_vertices[0]"));
+      t.Styles->SetObjectStyle("arm", nullptr);
+      t.Styles->SetObjectStyle("default", wild);
+      CHECK(startsWith(writeError(t), "styles.default"));
+    }
+    // Transfer functions keep their segment shapes.
+    {
+      Targets t;
+      vtkNew<vtkSphereEffect> lens;
+      vtkNew<vtkPiecewiseFunction> fp;
+      fp->AddPoint(0, 0, 0.25, 0.5);
+      fp->AddPoint(1, 1);
+      lens->SetTransferFunction(fp);
+      t.Effects->SetEffect(lens);
+      vtkNew<vtkColorTransferFunction> colors;
+      colors->AddRGBPoint(0, 1, 0, 0, 0.75, 0.25);
+      colors->AddRGBPoint(1, 0, 0, 1);
+      t.Effects->SetColorTransferFunction(colors);
+      Targets back;
+      CHECK(back.Read(t.Write()) == 1);
+      double node[6];
+      back.Effects->GetEffect()->GetTransferFunction()->GetNodeValue(0, node);
+      CHECK_EQ(node[2], 0.25);
+      CHECK_EQ(node[3], 0.5);
+      back.Effects->GetColorTransferFunction()->GetNodeValue(0, node);
+      CHECK_EQ(node[4], 0.75);
+      CHECK_EQ(node[5], 0.25);
+    }
   }
 
   // ---- Camera and style documents.
