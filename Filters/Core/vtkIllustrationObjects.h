@@ -21,7 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
-#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -111,32 +111,38 @@ inline void AcceptScene(vtkInformation* info)
 }
 
 /// Append the objects of `obj` to `out`; unnamed ones get `fallback` (or "object N").
+/// Every name in `out` is unique: a name already taken (by an object before it, in this
+/// call or an earlier one) gets the first free "#2", "#3", ...; generated and renamed
+/// names never take a name that an object has of its own.
 inline void CollectObjects(
   vtkDataObject* obj, std::vector<SceneObject>& out, const std::string& fallback = std::string())
 {
   const size_t first = out.size();
   detail::Walk(obj, fallback, out);
-  std::map<std::string, int> seen;
-  for (size_t i = 0; i < out.size(); ++i)
-  {
-    ++seen[out[i].Name];
-  }
-  std::map<std::string, int> counter;
+  std::set<std::string> own; // names the objects have of their own
   for (size_t i = first; i < out.size(); ++i)
   {
-    if (out[i].Name.empty())
+    if (!out[i].Name.empty())
     {
-      out[i].Name = "object " + std::to_string(i);
-      continue;
+      own.insert(out[i].Name);
     }
-    if (seen[out[i].Name] > 1)
+  }
+  std::set<std::string> taken;
+  for (size_t i = 0; i < first; ++i)
+  {
+    taken.insert(out[i].Name);
+  }
+  for (size_t i = first; i < out.size(); ++i)
+  {
+    const bool generated = out[i].Name.empty();
+    const std::string base = generated ? "object " + std::to_string(i) : out[i].Name;
+    std::string name = base;
+    for (int k = 2; taken.count(name) || ((generated || name != base) && own.count(name)); ++k)
     {
-      const int k = ++counter[out[i].Name];
-      if (k > 1)
-      {
-        out[i].Name += "#" + std::to_string(k);
-      }
+      name = base + "#" + std::to_string(k);
     }
+    taken.insert(name);
+    out[i].Name = name;
   }
 }
 }

@@ -413,6 +413,11 @@ int vtkFeatureLineChainer::RequestData(
     }
     ++pathId;
   }
+  if (abort.Aborted())
+  {
+    output->Initialize(); // nothing half-made goes downstream
+    return 1;
+  }
   out.Fill(output);
   this->UpdateProgress(1.0);
   return 1;

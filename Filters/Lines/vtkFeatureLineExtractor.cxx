@@ -710,6 +710,7 @@ int vtkFeatureLineExtractor::RequestData(
   vtkSMPTools::For(0, w.NumTris, classify);
   if (abort())
   {
+    output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
   std::vector<FeatureEdge> edges;

@@ -552,6 +552,7 @@ int vtkLineVisibilityFilter::RequestData(
   vtkSMPTools::For(0, numCells, trace);
   if (abort.Aborted())
   {
+    output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
   this->NumberOfRays = trace.Rays;

@@ -559,7 +559,10 @@ void AllocateOutput(Mesh& m, vtkPolyData* out)
   else
   {
     double* xyz = static_cast<double*>(points->GetVoidPointer(0));
-    std::copy(m.Points.begin()->data(), m.Points.begin()->data() + 3 * numPoints, xyz);
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      std::copy(m.Points[i].begin(), m.Points[i].end(), xyz + 3 * i);
+    }
   }
   vtkNew<vtkDoubleArray> pointNormals;
   pointNormals->SetName(vtkIllustration::NormalsArray);
@@ -686,6 +689,7 @@ int vtkSceneSurfaceFilter::RequestData(
   }
   if (abort())
   {
+    output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
   const vtkIdType numTris = static_cast<vtkIdType>(mesh.Tris.size());
@@ -699,6 +703,7 @@ int vtkSceneSurfaceFilter::RequestData(
   vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Points.size()), topology);
   if (abort())
   {
+    output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
   std::vector<int>().swap(mesh.VertexFaces);

@@ -318,6 +318,7 @@ int vtkIllustrativeEffectFilter::RequestData(
   }
   if (abort())
   {
+    output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
   this->UpdateProgress(0.8);

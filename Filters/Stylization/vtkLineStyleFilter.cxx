@@ -1143,6 +1143,7 @@ int vtkLineStyleFilter::RequestData(
   vtkSMPTools::For(0, static_cast<vtkIdType>(pathIds.size()), style);
   if (abort())
   {
+    output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
   std::vector<Stroke> plain;

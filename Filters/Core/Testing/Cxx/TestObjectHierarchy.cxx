@@ -3,6 +3,30 @@
 #include "IllustrationTestUtilities.h"
 
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationObjects.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkSphereSource.h"
+
+namespace
+{
+// A multiblock of small spheres named as given ("" for no name).
+vtkSmartPointer<vtkMultiBlockDataSet> Named(const std::vector<std::string>& names)
+{
+  auto mb = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  for (size_t i = 0; i < names.size(); ++i)
+  {
+    vtkNew<vtkSphereSource> s;
+    s->Update();
+    const unsigned int b = static_cast<unsigned int>(i);
+    mb->SetBlock(b, s->GetOutput());
+    if (!names[i].empty())
+    {
+      mb->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), names[i].c_str());
+    }
+  }
+  return mb;
+}
+}
 
 int TestObjectHierarchy(int, char*[])
 {
@@ -30,5 +54,18 @@ int TestObjectHierarchy(int, char*[])
   // An empty parent makes a root.
   CHECK(h->SetParent("wheel", "") == 1);
   CHECK(!h->IsWithin("wheel", "car"));
+  // ---- Object names are unique, across connections too, and never steal a name.
+  {
+    std::vector<vtkIllustration::SceneObject> objects;
+    vtkIllustration::CollectObjects(Named({ "a", "a", "a#2", "", "object 5" }), objects);
+    vtkIllustration::CollectObjects(Named({ "a", "b" }), objects);
+    const std::vector<std::string> expected = { "a", "a#3", "a#2", "object 3", "object 5", "a#4",
+      "b" };
+    CHECK_EQ(objects.size(), expected.size());
+    for (size_t i = 0; i < objects.size() && i < expected.size(); ++i)
+    {
+      CHECK_EQ(objects[i].Name, expected[i]);
+    }
+  }
   return test::Result("TestObjectHierarchy");
 }

@@ -5,6 +5,7 @@
 #include "IllustrationTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkConnectedPartsFilter.h"
 #include "vtkCubeSource.h"
@@ -14,6 +15,7 @@
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPoints.h"
+#include "vtkSphereSource.h"
 
 namespace
 {
@@ -179,6 +181,31 @@ int TestLinesMisuse(int, char*[])
     CHECK_EQ(ex->GetMTime(), withContours);
     ex.View->GetCamera()->Azimuth(30);
     CHECK(ex->GetMTime() > withContours);
+  }
+  // ---- An execution stopped half-way (AbortExecute from a progress observer) leaves
+  // empty outputs, not half-made ones.
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(200);
+    sphere->SetPhiResolution(200);
+    const double eye[3] = { 0, 0, 5 }, focal[3] = { 0, 0, 0 };
+    sphere->Update();
+    test::Pipeline p(sphere->GetOutput(), test::MakeCamera(eye, focal), 400, 400);
+    vtkNew<vtkCallbackCommand> stop;
+    stop->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
+      { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
+    for (vtkAlgorithm* a : std::vector<vtkAlgorithm*>{ p.Surface, p.Extractor, p.Visibility })
+    {
+      const unsigned long tag = a->AddObserver(vtkCommand::ProgressEvent, stop);
+      a->Modified();
+      a->Update();
+      CHECK_EQ(vtkPolyData::SafeDownCast(a->GetOutputDataObject(0))->GetNumberOfCells(), 0);
+      a->RemoveObserver(tag);
+      a->SetAbortExecute(0);
+      a->Modified();
+    }
+    p.Visibility->Update();
+    CHECK(p.Visibility->GetOutput()->GetNumberOfLines() > 0); // and runs again when asked
   }
   return test::Result("TestLinesMisuse");
 }
