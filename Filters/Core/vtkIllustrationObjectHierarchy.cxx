@@ -142,7 +142,16 @@ std::string vtkIllustrationObjectHierarchy::CheckTransform(const double m[16])
   }
   const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
     m[2] * (m[4] * m[9] - m[5] * m[8]);
-  if (!(std::fabs(det) > 0.0) || m[12] != 0.0 || m[13] != 0.0 || m[14] != 0.0 || m[15] != 1.0)
+  // Invertible relative to its own scale: |det| against the product of the column
+  // lengths (1 for a rotation; near 0 when the axes are nearly dependent or one is
+  // crushed), so that a scene in millimetres and one in metres are judged alike.
+  double scale = 1.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    scale *= std::sqrt(m[c] * m[c] + m[4 + c] * m[4 + c] + m[8 + c] * m[8 + c]);
+  }
+  if (!(std::fabs(det) > 1e-12 * scale) || !(scale > 0.0) || m[12] != 0.0 || m[13] != 0.0 ||
+    m[14] != 0.0 || m[15] != 1.0)
   {
     return "must be affine (last row 0 0 0 1) and invertible";
   }
@@ -198,41 +207,36 @@ bool vtkIllustrationObjectHierarchy::GetTransform(const char* node, double m[16]
   return true;
 }
 
+const std::vector<std::string>& vtkIllustrationObjectHierarchy::Nodes() const
+{
+  // Built once per modification: writers walk every node by index.
+  if (this->NodesTime < this->MTime.GetMTime() || this->NodesTime == 0)
+  {
+    std::set<std::string> nodes;
+    for (const auto& kv : this->Parents)
+    {
+      nodes.insert(kv.first);
+      nodes.insert(kv.second);
+    }
+    for (const auto& kv : this->Transforms)
+    {
+      nodes.insert(kv.first);
+    }
+    this->NodeList.assign(nodes.begin(), nodes.end());
+    this->NodesTime = this->MTime.GetMTime();
+  }
+  return this->NodeList;
+}
+
 int vtkIllustrationObjectHierarchy::GetNumberOfNodes() const
 {
-  std::set<std::string> nodes;
-  for (const auto& kv : this->Parents)
-  {
-    nodes.insert(kv.first);
-    nodes.insert(kv.second);
-  }
-  for (const auto& kv : this->Transforms)
-  {
-    nodes.insert(kv.first);
-  }
-  return static_cast<int>(nodes.size());
+  return static_cast<int>(this->Nodes().size());
 }
 
 const char* vtkIllustrationObjectHierarchy::GetNodeName(int i) const
 {
-  std::set<std::string> nodes;
-  for (const auto& kv : this->Parents)
-  {
-    nodes.insert(kv.first);
-    nodes.insert(kv.second);
-  }
-  for (const auto& kv : this->Transforms)
-  {
-    nodes.insert(kv.first);
-  }
-  if (i < 0 || i >= static_cast<int>(nodes.size()))
-  {
-    return nullptr;
-  }
-  auto it = nodes.begin();
-  std::advance(it, i);
-  this->NodeName = *it;
-  return this->NodeName.c_str();
+  const std::vector<std::string>& nodes = this->Nodes();
+  return i >= 0 && i < static_cast<int>(nodes.size()) ? nodes[i].c_str() : nullptr;
 }
 
 void vtkIllustrationObjectHierarchy::DeepCopy(vtkIllustrationObjectHierarchy* other)

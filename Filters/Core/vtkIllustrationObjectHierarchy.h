@@ -29,6 +29,7 @@
 #include <array>  // for std::array
 #include <map>    // for std::map
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkMatrix4x4;
 
@@ -96,9 +97,12 @@ protected:
 
   std::map<std::string, std::string> Parents;
   std::map<std::string, std::array<double, 16>> Transforms;
-  mutable std::string NodeName;
+  mutable std::vector<std::string> NodeList; // sorted node names, see Nodes()
+  mutable vtkMTimeType NodesTime = 0;
 
 private:
+  const std::vector<std::string>& Nodes() const;
+
   vtkIllustrationObjectHierarchy(const vtkIllustrationObjectHierarchy&) = delete;
   void operator=(const vtkIllustrationObjectHierarchy&) = delete;
 };

@@ -59,6 +59,7 @@ struct OccluderData
   RTCDevice Device = nullptr;
   RTCScene Top = nullptr;
   int DeviceThreads = 0;
+  bool Interleaved = false;    // objects not in runs: one BVH, which cannot move
   std::vector<float> Vertices; // 3 per point and one spare (Embree reads 16 bytes)
   // The points in double precision when the data set stores them so (held here), for
   // confirming hits exactly; otherwise hits are confirmed on the float vertices.
@@ -98,6 +99,7 @@ struct OccluderData
     this->Names.clear();
     this->PointArray = nullptr;
     this->ExactPoints = nullptr;
+    this->Interleaved = false;
     this->Diagonal = 1.0;
   }
 
@@ -373,14 +375,20 @@ void vtkEmbreeOccluderLocator::Update()
     vtkErrorMacro(<< "No data set to locate occluders in.");
     return;
   }
-  if (this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime)
+  // A failed build is retried when anything it depends on changes, the hierarchy too.
+  if (this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime ||
+    (!this->Impl->Top && this->GetMTime() > this->BuildTime))
   {
     this->BuildLocator();
   }
   else if (this->Impl->Top && this->ObjectHierarchy &&
     this->ObjectHierarchy->GetMTime() > this->Impl->TransformsFor)
   {
-    this->UpdateTransforms();
+    if (!this->UpdateTransforms())
+    {
+      vtkErrorMacro(<< this->Impl->Error << ".");
+      this->Impl->ReleaseScenes();
+    }
   }
 }
 
@@ -490,8 +498,13 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   std::sort(seen.begin(), seen.end());
   if (std::adjacent_find(seen.begin(), seen.end()) != seen.end())
   {
+    // Objects interleaved (not what vtkSceneSurfaceFilter makes): one BVH, which cannot
+    // follow the objects' own transforms.
+    impl.Interleaved = true;
+    vtkWarningMacro(<< "The occluders' objects are not contiguous runs of faces: they are "
+                       "traced as one, unmoved BVH.");
     runs.assign(1, Instance());
-    runs[0].NumTris = numTris; // objects interleaved: one BVH, never moved
+    runs[0].NumTris = numTris;
   }
 
   // One device for the locator's life (it owns Embree's thread pool), remade only when
@@ -714,6 +727,12 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
 bool vtkEmbreeOccluderLocator::UpdateTransforms()
 {
   Internals& impl = *this->Impl;
+  if (impl.Interleaved && this->ObjectHierarchy && this->ObjectHierarchy->HasTransforms())
+  {
+    impl.Error = "the occluders' objects are not contiguous runs of faces, so they cannot "
+                 "move by their own transforms (make the occluders with vtkSceneSurfaceFilter)";
+    return false;
+  }
   bool anyMoved = false;
   double world[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
   for (Instance& inst : impl.Instances)

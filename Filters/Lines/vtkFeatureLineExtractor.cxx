@@ -37,6 +37,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -84,6 +85,9 @@ struct World
   const int* Objects = nullptr;
   vtkDataArray* Labels = nullptr;
   vtkStringArray* Names = nullptr;
+  // Per object, which world transform places it (0: none); empty when nothing moves.
+  // Objects placed differently no longer meet along a seam they share in the scene.
+  std::vector<int> Placement;
 };
 
 struct FeatureEdge
@@ -163,12 +167,19 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
   std::vector<std::array<double, 16>> xform(static_cast<size_t>(numObjects));
   std::vector<std::array<double, 9>> normalXform(static_cast<size_t>(numObjects));
   std::vector<char> moves(static_cast<size_t>(numObjects), 0);
+  std::map<std::array<double, 16>, int> placements;
   bool anyMoves = false;
   for (vtkIdType o = 0; hierarchy && hierarchy->HasTransforms() && o < numObjects; ++o)
   {
     double* m = xform[o].data();
     moves[o] = hierarchy->GetWorldTransform(w.Names->GetValue(o).c_str(), m) ? 1 : 0;
     anyMoves |= moves[o] != 0;
+    if (moves[o])
+    {
+      const auto it = placements.emplace(xform[o], static_cast<int>(placements.size()) + 1).first;
+      w.Placement.resize(static_cast<size_t>(numObjects), 0);
+      w.Placement[o] = it->second;
+    }
     // Inverse transpose of the linear part: the cofactor matrix (its scale does not
     // matter, normals are normalised).
     double* n = normalXform[o].data();
@@ -309,6 +320,20 @@ struct ClassifyEdges
   vtkIllustration::AbortCheck& Abort;
   vtkSMPThreadLocal<std::vector<FeatureEdge>> Local;
 
+  // Whether the faces' objects are placed by the same world transform.
+  bool Together(int f1, int f2) const
+  {
+    const std::vector<int>& p = this->W.Placement;
+    if (p.empty() || f2 < 0)
+    {
+      return true;
+    }
+    const int o1 = this->W.Objects[f1], o2 = this->W.Objects[f2];
+    const int p1 = o1 < static_cast<int>(p.size()) ? p[o1] : 0;
+    const int p2 = o2 < static_cast<int>(p.size()) ? p[o2] : 0;
+    return p1 == p2;
+  }
+
   unsigned char PairFlags(int f1, int f2, bool flip) const
   {
     using E = vtkFeatureLineExtractor;
@@ -382,8 +407,16 @@ struct ClassifyEdges
         else if (c & S::SEAM)
         {
           // Two objects meet along their open edges: a border between them, or else
-          // a boundary of each.
-          if (this->Borders)
+          // a boundary of each; objects placed by different transforms have moved
+          // apart, and each keeps its edge as a boundary.
+          if (!this->Together(face, nb))
+          {
+            if (this->Boundaries)
+            {
+              emit(face, k, -1, false, 1u << E::BOUNDARY);
+            }
+          }
+          else if (this->Borders)
           {
             if (representative)
             {

@@ -7,6 +7,8 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkSphereSource.h"
 
+#include <array>
+
 namespace
 {
 // A multiblock of small spheres named as given ("" for no name).
@@ -54,6 +56,29 @@ int TestObjectHierarchy(int, char*[])
   // An empty parent makes a root.
   CHECK(h->SetParent("wheel", "") == 1);
   CHECK(!h->IsWithin("wheel", "car"));
+  // ---- Transforms: invertible relative to their own scale, whatever the units.
+  {
+    auto diag = [](double a, double b, double c)
+    {
+      std::array<double, 16> m = { a, 0, 0, 0, 0, b, 0, 0, 0, 0, c, 0, 0, 0, 0, 1 };
+      return m;
+    };
+    CHECK(vtkIllustrationObjectHierarchy::CheckTransform(diag(1e-6, 1e-6, 1e-6).data()).empty());
+    CHECK(vtkIllustrationObjectHierarchy::CheckTransform(diag(1e6, 1e6, 1e6).data()).empty());
+    CHECK(!vtkIllustrationObjectHierarchy::CheckTransform(diag(1, 1, 0).data()).empty());
+    // Two axes almost the same: singular for any practical purpose.
+    std::array<double, 16> m = diag(1, 1, 1);
+    m[1] = 1.0;
+    m[5] = 1e-14;
+    CHECK(!vtkIllustrationObjectHierarchy::CheckTransform(m.data()).empty());
+    m = diag(1, 1, 1);
+    m[12] = 0.5; // projective
+    CHECK(!vtkIllustrationObjectHierarchy::CheckTransform(m.data()).empty());
+    m = diag(1, 1, 1);
+    m[3] = std::nan("");
+    CHECK(!vtkIllustrationObjectHierarchy::CheckTransform(m.data()).empty());
+  }
+
   // ---- Object names are unique, across connections too, and never steal a name.
   {
     std::vector<vtkIllustration::SceneObject> objects;

@@ -10,12 +10,18 @@
 #include "vtkConnectedPartsFilter.h"
 #include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
+#include "vtkEmbreeOccluderLocator.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPlaneSource.h"
 #include "vtkPoints.h"
 #include "vtkSphereSource.h"
+#include "vtkStringArray.h"
+#include "vtkTransform.h"
 
 namespace
 {
@@ -182,6 +188,90 @@ int TestLinesMisuse(int, char*[])
     ex.View->GetCamera()->Azimuth(30);
     CHECK(ex->GetMTime() > withContours);
   }
+  // ---- Two objects that share a seam meet in a border; placed apart by different
+  // transforms, each keeps its edge as a boundary.
+  {
+    vtkNew<vtkPlaneSource> left, right;
+    left->SetOrigin(-1, 0, 0);
+    left->SetPoint1(0, 0, 0);
+    left->SetPoint2(-1, 1, 0);
+    left->SetResolution(4, 4);
+    right->SetOrigin(0, 0, 0);
+    right->SetPoint1(1, 0, 0);
+    right->SetPoint2(0, 1, 0);
+    right->SetResolution(4, 4);
+    left->Update();
+    right->Update();
+    vtkNew<vtkMultiBlockDataSet> scene;
+    scene->SetBlock(0, left->GetOutput());
+    scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "left");
+    scene->SetBlock(1, right->GetOutput());
+    scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "right");
+    test::Extract ex;
+    ex.SetInputData(scene);
+    ex->ExtractContoursOff();
+    vtkNew<vtkIllustrationObjectHierarchy> objects;
+    ex->SetObjectHierarchy(objects);
+    ex->Update();
+    auto counts = test::CountCells(ex->GetOutput(), "EdgeType");
+    CHECK_EQ(counts[vtkFeatureLineExtractor::BORDER], 4);
+    CHECK_EQ(counts[vtkFeatureLineExtractor::BOUNDARY], 24);
+    vtkNew<vtkTransform> lift;
+    lift->Translate(0, 0, 1);
+    objects->SetTransform("right", lift->GetMatrix());
+    ex->Update();
+    counts = test::CountCells(ex->GetOutput(), "EdgeType");
+    CHECK_EQ(counts[vtkFeatureLineExtractor::BORDER], 0);
+    CHECK_EQ(counts[vtkFeatureLineExtractor::BOUNDARY], 32);
+    // Both moved by the same transform: together again.
+    objects->SetTransform("left", lift->GetMatrix());
+    ex->Update();
+    counts = test::CountCells(ex->GetOutput(), "EdgeType");
+    CHECK_EQ(counts[vtkFeatureLineExtractor::BORDER], 4);
+    CHECK_EQ(counts[vtkFeatureLineExtractor::BOUNDARY], 24);
+  }
+
+  // ---- Occluders whose objects are interleaved: traced as one BVH (with a warning),
+  // refused as soon as an object is to move, accepted again when it stops.
+  {
+    auto mesh = TwoCubes();
+    vtkNew<vtkIntArray> ids;
+    ids->SetName("ObjectId");
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      ids->InsertNextValue(static_cast<int>(c % 2));
+    }
+    mesh->GetCellData()->AddArray(ids);
+    vtkNew<vtkStringArray> names;
+    names->SetName("ObjectNames");
+    names->InsertNextValue("a");
+    names->InsertNextValue("b");
+    mesh->GetFieldData()->AddArray(names);
+    vtkNew<vtkEmbreeOccluderLocator> locator;
+    vtkNew<vtkIllustrationObjectHierarchy> objects;
+    locator->SetDataSet(mesh);
+    locator->SetObjectHierarchy(objects);
+    errors->Watch(locator);
+    locator->Update();
+    CHECK(errors->Saw("not contiguous"));
+    CHECK(std::string(locator->GetLastError()).empty());
+    CHECK_EQ(locator->GetNumberOfTriangles(), 24);
+    const double p[3] = { 0.1, 0.2, 5 }, down[3] = { 0, 0, -1 };
+    CHECK_EQ(locator->Occluders(p, down, 0, 100, nullptr, 0, true, 1e-6), 2);
+    errors->Clear();
+    vtkNew<vtkTransform> lift;
+    lift->Translate(0, 0, 1);
+    objects->SetTransform("a", lift->GetMatrix());
+    locator->Update();
+    CHECK(std::string(locator->GetLastError()).find("contiguous") != std::string::npos);
+    CHECK_EQ(locator->Occluders(p, down, 0, 100, nullptr, 0, true, 1e-6), 0);
+    objects->RemoveAllTransforms();
+    locator->Update();
+    CHECK(std::string(locator->GetLastError()).empty());
+    CHECK_EQ(locator->Occluders(p, down, 0, 100, nullptr, 0, true, 1e-6), 2);
+    errors->Clear();
+  }
+
   // ---- An execution stopped half-way (AbortExecute from a progress observer) leaves
   // empty outputs, not half-made ones.
   {
