@@ -30,7 +30,7 @@ public:
   void BeginGroup(const std::string&, const std::string&) override {}
   void EndGroup() override {}
   void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2],
-    bool butt) override
+    double dashOffset, bool butt) override
   {
     cairo_new_path(this->CR);
     cairo_move_to(this->CR, pts[0].X, pts[0].Y);
@@ -42,7 +42,7 @@ public:
     cairo_set_line_width(this->CR, width);
     cairo_set_line_cap(this->CR, butt ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(this->CR, CAIRO_LINE_JOIN_ROUND);
-    cairo_set_dash(this->CR, dash[0] > 0 ? dash : nullptr, dash[0] > 0 ? 2 : 0, 0.0);
+    cairo_set_dash(this->CR, dash[0] > 0 ? dash : nullptr, dash[0] > 0 ? 2 : 0, dashOffset);
     cairo_stroke(this->CR);
   }
   void FillOutline(const Outline& o, const RGBA& c) override
@@ -174,6 +174,11 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
   }
   else
   {
+    if (width > 32767 || height > 32767)
+    {
+      error = "raster images are at most 32767 pixels wide and high (use SVG, PDF or EPS)";
+      return false;
+    }
     surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
   }
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
@@ -194,7 +199,16 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
   }
   CairoCanvas canvas(cr);
   DrawLayers(canvas, layers, names, page ? dpi / 72.0 : 1.0, visibleStrokes, hiddenStrokes);
+  // Cairo stops drawing at its first error (out of memory, an invalid value): report it
+  // instead of writing a partial drawing.
+  const cairo_status_t drawn = cairo_status(cr);
   cairo_destroy(cr);
+  if (drawn != CAIRO_STATUS_SUCCESS)
+  {
+    error = std::string("drawing failed: ") + cairo_status_to_string(drawn);
+    cairo_surface_destroy(surface);
+    return false;
+  }
   bool ok = true;
   if (page)
   {

@@ -92,7 +92,7 @@ struct StrokeArrays
 
 // Split one stroke into pieces of constant colour (per segment: the mean of its ends).
 void AddPieces(const std::vector<P2>& pts, const std::vector<double>& widths,
-  const std::vector<RGBA>& colors, bool butt, const double dash[2], Layer& layer)
+  const std::vector<RGBA>& colors, bool butt, const double dash[2], double dashOffset, Layer& layer)
 {
   auto segColor = [&](size_t i)
   {
@@ -118,6 +118,9 @@ void AddPieces(const std::vector<P2>& pts, const std::vector<double>& widths,
       piece.Butt = butt;
       piece.Dash[0] = dash[0];
       piece.Dash[1] = dash[1];
+      // The phase within one period (the arc length before a clipped part can be huge).
+      piece.DashOffset =
+        startIdx == 0 && dash[0] > 0 ? std::fmod(dashOffset, dash[0] + dash[1]) : 0.0;
       if (current.A > 0.0 && *mm.second > 0.0)
       {
         layer.Pieces.push_back(std::move(piece));
@@ -127,10 +130,134 @@ void AddPieces(const std::vector<P2>& pts, const std::vector<double>& widths,
     }
   }
 }
+
+// A stroke cut to what can show: runs of finite points, each clipped to `frame`
+// (xmin, xmax, ymin, ymax); every part keeps the arc length before it (its dash phase).
+struct StrokeClipper
+{
+  double Frame[4];
+  std::vector<P2> Pts;
+  std::vector<double> Widths;
+  std::vector<RGBA> Colors;
+  double Travelled = 0.0; // arc length from the stroke's start to the current part's
+
+  bool Inside(const P2& p) const
+  {
+    return p.X >= this->Frame[0] && p.X <= this->Frame[1] && p.Y >= this->Frame[2] &&
+      p.Y <= this->Frame[3];
+  }
+
+  // Liang-Barsky: the parameters [t0, t1] of segment a-b inside the frame; false if none.
+  bool Clip(const P2& a, const P2& b, double& t0, double& t1) const
+  {
+    t0 = 0.0;
+    t1 = 1.0;
+    const double d[2] = { b.X - a.X, b.Y - a.Y };
+    const double o[2] = { a.X, a.Y };
+    for (int k = 0; k < 2; ++k)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        // Inside where t * p <= q: x - min >= 0 (p = -dx) and max - x >= 0 (p = dx).
+        const double q = side ? this->Frame[2 * k + 1] - o[k] : o[k] - this->Frame[2 * k];
+        const double p = side ? d[k] : -d[k];
+        if (p == 0.0)
+        {
+          if (q < 0)
+          {
+            return false;
+          }
+          continue;
+        }
+        const double r = q / p;
+        if (p > 0)
+        {
+          t1 = std::min(t1, r);
+        }
+        else
+        {
+          t0 = std::max(t0, r);
+        }
+      }
+    }
+    return t0 <= t1;
+  }
+
+  // Feed the stroke's points; parts go to `emit(points, widths, colors, dashOffset)`.
+  template <typename Emit>
+  void Run(const std::vector<P2>& pts, const std::vector<double>& widths,
+    const std::vector<RGBA>& colors, Emit&& emit)
+  {
+    const size_t n = pts.size();
+    bool all = true;
+    for (size_t i = 0; i < n && all; ++i)
+    {
+      all = std::isfinite(pts[i].X) && std::isfinite(pts[i].Y) && this->Inside(pts[i]);
+    }
+    if (all)
+    {
+      emit(pts, widths, colors, 0.0); // the usual case: untouched
+      return;
+    }
+    this->Travelled = 0.0;
+    double partStart = 0.0;
+    auto flush = [&]()
+    {
+      if (this->Pts.size() >= 2)
+      {
+        emit(this->Pts, this->Widths, this->Colors, partStart);
+      }
+      this->Pts.clear();
+      this->Widths.clear();
+      this->Colors.clear();
+    };
+    auto lerp = [](const RGBA& a, const RGBA& b, double t)
+    {
+      return RGBA{ a.R + t * (b.R - a.R), a.G + t * (b.G - a.G), a.B + t * (b.B - a.B),
+        a.A + t * (b.A - a.A) };
+    };
+    for (size_t i = 0; i + 1 < n; ++i)
+    {
+      const P2 a = pts[i], b = pts[i + 1];
+      if (!std::isfinite(a.X) || !std::isfinite(a.Y) || !std::isfinite(b.X) || !std::isfinite(b.Y))
+      {
+        flush(); // a cut: the stroke goes on after the bad point, its phase restarts
+        this->Travelled = 0.0;
+        continue;
+      }
+      const double len = std::hypot(b.X - a.X, b.Y - a.Y);
+      double t0, t1;
+      if (!this->Clip(a, b, t0, t1))
+      {
+        flush();
+        this->Travelled += len;
+        continue;
+      }
+      auto at = [&](double t) { return P2{ a.X + t * (b.X - a.X), a.Y + t * (b.Y - a.Y) }; };
+      if (this->Pts.empty() || t0 > 0.0)
+      {
+        flush();
+        partStart = this->Travelled + t0 * len;
+        this->Pts.push_back(t0 > 0.0 ? at(t0) : a);
+        this->Widths.push_back(widths[i] + t0 * (widths[i + 1] - widths[i]));
+        this->Colors.push_back(t0 > 0.0 ? lerp(colors[i], colors[i + 1], t0) : colors[i]);
+      }
+      this->Pts.push_back(t1 < 1.0 ? at(t1) : b);
+      this->Widths.push_back(widths[i] + t1 * (widths[i + 1] - widths[i]));
+      this->Colors.push_back(t1 < 1.0 ? lerp(colors[i], colors[i + 1], t1) : colors[i + 1]);
+      if (t1 < 1.0)
+      {
+        flush();
+      }
+      this->Travelled += len;
+    }
+    flush();
+  }
+};
 }
 
 //------------------------------------------------------------------------------
-Layers BuildLayers(vtkPolyData* input)
+Layers BuildLayers(vtkPolyData* input, int width, int height)
 {
   Layers layers;
   if (!input->GetLines() || !input->GetPoints())
@@ -138,6 +265,9 @@ Layers BuildLayers(vtkPolyData* input)
     return layers;
   }
   const StrokeArrays in(input);
+  const double w = std::max(1, width), h = std::max(1, height);
+  StrokeClipper clipper{ { -w, 2 * w, -h, 2 * h }, {}, {}, {}, 0.0 };
+  const double maxWidth = 4.0 * std::max(w, h);
   auto iter = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
   vtkIdType cellId = input->GetNumberOfVerts();
   std::vector<P2> pts;
@@ -180,6 +310,13 @@ Layers BuildLayers(vtkPolyData* input)
       {
         dash[0] = dash[1] = 0.0;
       }
+      else
+      {
+        for (double& d : dash)
+        {
+          d = std::min(std::max(d, 0.5), maxWidth); // no dashing in sub-pixel steps
+        }
+      }
     }
     Layer& layer = layers[{ object, visible }];
     layer.Object = object;
@@ -192,16 +329,18 @@ Layers BuildLayers(vtkPolyData* input)
     {
       double x[3];
       input->GetPoint(ids[j], x);
-      double w = in.Width ? in.Width->GetComponent(ids[j], 0) : DefaultWidth;
-      if (!std::isfinite(w) || w < 0)
+      double wj = in.Width ? in.Width->GetComponent(ids[j], 0) : DefaultWidth;
+      if (!std::isfinite(wj) || wj < 0)
       {
-        w = 0;
+        wj = 0;
       }
       pts.push_back({ x[0], x[1] });
-      widths.push_back(w);
+      widths.push_back(std::min(wj, maxWidth));
       colors.push_back(in.ColorAt(ids[j]));
     }
-    AddPieces(pts, widths, colors, butt, dash, layer);
+    clipper.Run(pts, widths, colors,
+      [&](const std::vector<P2>& p, const std::vector<double>& wd, const std::vector<RGBA>& c,
+        double offset) { AddPieces(p, wd, c, butt, dash, offset, layer); });
   }
   return layers;
 }
@@ -300,7 +439,8 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
       }
       mean /= piece.Widths.size();
       const double dash[2] = { piece.Dash[0] * widthScale, piece.Dash[1] * widthScale };
-      canvas.StrokePolyline(piece.Points, mean * widthScale, piece.Color, dash, piece.Butt);
+      canvas.StrokePolyline(piece.Points, mean * widthScale, piece.Color, dash,
+        piece.DashOffset * widthScale, piece.Butt);
     }
     canvas.EndGroup();
     (layer.Visible ? visibleStrokes : hiddenStrokes) += layer.Strokes;

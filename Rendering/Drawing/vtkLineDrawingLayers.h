@@ -46,6 +46,7 @@ struct Piece
   bool Varying;
   bool Butt = false;             // flat ends instead of round ones
   double Dash[2] = { 0.0, 0.0 }; // dash and gap, output units; 0: solid
+  double DashOffset = 0.0;       // where in the pattern the piece starts (clipped strokes)
 };
 
 struct Layer
@@ -61,7 +62,11 @@ using Layers = std::map<std::pair<int, int>, Layer>;
 
 /// The strokes of `input` (image coordinates; point arrays Width, Color, Saturation,
 /// Opacity, cell arrays Visible, ObjectId, LineEnd, Dash, each used when present).
-Layers BuildLayers(vtkPolyData* input);
+/// Coordinates are image pixels of a `width` x `height` image: strokes are cut at
+/// non-finite points and clipped to a frame of one image size around the image (what
+/// lies further out cannot show, and would only cost time), keeping their dash phase;
+/// widths are at most four image sizes, dashes and gaps at least half a pixel.
+Layers BuildLayers(vtkPolyData* input, int width, int height);
 
 /// The outline of a variable-width polyline: one quad per segment joining the two end
 /// discs tangentially, plus a disc at every point, all wound the same way so that a
@@ -81,8 +86,9 @@ public:
   virtual void BeginGroup(const std::string& id, const std::string& label) = 0;
   virtual void EndGroup() = 0;
   /// A polyline of constant width; dash[0] > 0 makes it dashed.
-  virtual void StrokePolyline(
-    const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2], bool butt) = 0;
+  /// dashOffset: where in the dash pattern the polyline starts.
+  virtual void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c,
+    const double dash[2], double dashOffset, bool butt) = 0;
   virtual void FillOutline(const Outline& o, const RGBA& c) = 0;
 };
 

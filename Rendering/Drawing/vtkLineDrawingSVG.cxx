@@ -13,17 +13,29 @@ namespace vtkLineDrawing
 {
 namespace
 {
+// A colour component as 0-255 (clamped; not a number gives 0).
+int Byte(double v)
+{
+  return v >= 0.0 ? static_cast<int>(std::lround(std::min(v, 1.0) * 255.0)) : 0;
+}
+
 std::string Hex(const RGBA& c)
 {
   char buf[8];
-  std::snprintf(buf, sizeof(buf), "#%02x%02x%02x", static_cast<int>(std::lround(c.R * 255)),
-    static_cast<int>(std::lround(c.G * 255)), static_cast<int>(std::lround(c.B * 255)));
+  std::snprintf(buf, sizeof(buf), "#%02x%02x%02x", Byte(c.R), Byte(c.G), Byte(c.B));
   return buf;
 }
 
-// A number with at most two decimals and no trailing zeros.
+// A number with at most two decimals and no trailing zeros. The layers hold finite
+// values within a few image sizes; anything else is pinned, never written as nan, inf
+// or a truncated string.
 std::string Num(double v)
 {
+  if (!std::isfinite(v))
+  {
+    v = 0.0;
+  }
+  v = std::min(std::max(v, -1e9), 1e9);
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.2f", v);
   std::string s(buf);
@@ -78,7 +90,7 @@ public:
   }
   void EndGroup() override { this->OS << "</g>\n"; }
   void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2],
-    bool butt) override
+    double dashOffset, bool butt) override
   {
     this->OS << "<path d=\"";
     for (size_t i = 0; i < pts.size(); ++i)
@@ -95,6 +107,10 @@ public:
     if (dash[0] > 0)
     {
       this->OS << " stroke-dasharray=\"" << Num(dash[0]) << ' ' << Num(dash[1]) << "\"";
+      if (dashOffset > 0)
+      {
+        this->OS << " stroke-dashoffset=\"" << Num(dashOffset) << "\"";
+      }
     }
     this->OS << "/>\n";
   }

@@ -140,7 +140,8 @@ void vtkLineDrawingWriter::WriteData()
     return;
   }
 
-  vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(input);
+  const int* imageSize = this->View->GetImageSize();
+  vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(input, imageSize[0], imageSize[1]);
   std::vector<std::string> names;
   if (auto* n = vtkStringArray::SafeDownCast(
         input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))

@@ -3,13 +3,18 @@
 // variable width as filled outlines, hidden-line modes, and bad output paths.
 #include "IllustrationTestUtilities.h"
 
+#include "vtkCellArray.h"
 #include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIllustrationProjection.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkLineDrawingWriter.h"
 #include "vtkLineStyleFilter.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPoints.h"
 #include "vtkSphereSource.h"
 
 #include <OpenImageIO/imageio.h>
@@ -255,6 +260,96 @@ int TestLineDrawingWriter(int, char*[])
     CHECK(writer->GetErrorCode() != 0ul);
     writer->GlobalWarningDisplayOn();
     CHECK_EQ(Entries(dir), before);
+  }
+
+  // Strokes that reach far outside the image, carry non-finite points, absurd widths or
+  // sub-pixel dashes: clipped to a frame of one image size, cut at the bad points, every
+  // number finite and small, drawn quickly in every format.
+  {
+    vtkNew<vtkPolyData> wild;
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> cells;
+    vtkNew<vtkDoubleArray> width;
+    width->SetName("Width");
+    vtkNew<vtkDoubleArray> dash;
+    dash->SetName("Dash");
+    dash->SetNumberOfComponents(2);
+    const double nan = std::nan("");
+    auto stroke = [&](std::vector<std::array<double, 3>> p, double w, double d)
+    {
+      std::vector<vtkIdType> ids;
+      for (const auto& x : p)
+      {
+        ids.push_back(pts->InsertNextPoint(x.data()));
+        width->InsertNextValue(w);
+      }
+      cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      dash->InsertNextTuple2(d, d);
+    };
+    stroke({ { 10, 10, 0 }, { 1e12, 10, 0 } }, 2, 0);                       // far to the right
+    stroke({ { -1e15 - 3, 50, 0 }, { 100, 50, 0 }, { 200, 60, 0 } }, 2, 4); // dashed, far left
+    stroke({ { 10, 100, 0 }, { 50, 100, 0 }, { nan, 0, 0 }, { 60, 110, 0 }, { 90, 110, 0 } }, 2, 0);
+    stroke({ { 10, 200, 0 }, { 600, 200, 0 } }, 1e300, 0);  // absurdly wide
+    stroke({ { 10, 300, 0 }, { 1e9, 300, 0 } }, 1.5, 1e-9); // sub-pixel dashes, very long
+    wild->SetPoints(pts);
+    wild->SetLines(cells);
+    wild->GetPointData()->AddArray(width);
+    wild->GetCellData()->AddArray(dash);
+    vtkNew<vtkIntArray> imageSpace;
+    imageSpace->SetName("ImageSpace");
+    imageSpace->InsertNextValue(1);
+    wild->GetFieldData()->AddArray(imageSpace);
+    vtkNew<vtkLineDrawingWriter> w;
+    w->SetInputData(wild);
+    w->SetView(p.View);
+    const std::string svg = dir + "/wild.svg";
+    w->SetFileName(svg.c_str());
+    w->Write();
+    CHECK_EQ(w->GetErrorCode(), 0ul);
+    const std::string text = Slurp(svg);
+    CHECK(text.find("nan") == std::string::npos && text.find("inf") == std::string::npos);
+    CHECK_EQ(Count(text, "<path"), 6); // the cut stroke is two
+
+    // Every number is within the frame (a few image sizes), none truncated.
+    double largest = 0;
+    for (size_t i = 0; i < text.size();)
+    {
+      if (std::isdigit(static_cast<unsigned char>(text[i])))
+      {
+        size_t used = 0;
+        largest = std::max(largest, std::fabs(std::stod(text.substr(i, 40), &used)));
+        i += std::max<size_t>(used, 1);
+      }
+      else
+      {
+        ++i;
+      }
+    }
+    CHECK(largest <= 4.0 * std::max(W, H) + 1);
+    if (!(largest <= 4.0 * std::max(W, H) + 1))
+    {
+      std::cerr << "largest number " << largest << std::endl;
+    }
+    // The dashed stroke from the far left keeps its phase: it starts where it enters.
+    CHECK_EQ(Count(text, "stroke-dashoffset"), 1);
+    {
+      // 1e15 + 3 - 640 units before the frame: 3 modulo the period of 8.
+      const double phase = 3.0;
+      char expect[64];
+      std::snprintf(expect, sizeof(expect), "stroke-dashoffset=\"%g\"", phase);
+      CHECK(text.find(expect) != std::string::npos);
+    }
+    CHECK(text.find("stroke-dasharray=\"0.5 0.5\"") != std::string::npos);
+    for (const char* ext : { ".png", ".pdf" })
+    {
+      const std::string file = dir + "/wild" + ext;
+      w->SetFileName(file.c_str());
+      w->Write();
+      CHECK_EQ(w->GetErrorCode(), 0ul);
+      std::remove(file.c_str());
+    }
+    std::remove(svg.c_str());
   }
 
   // Clean up.
