@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
+# Release builds use -O2 (as Debian builds VTK) unless the user chose other flags: a
+# cache default set before project(), so that CMake does not put its -O3 there.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of Release builds")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of Release builds")
 project(VTKIllustration VERSION 0.1.0 LANGUAGES C CXX)
 
 # Illustrative line drawings for VTK: feature lines, exact visibility, vector and
@@ -7,7 +11,6 @@ project(VTKIllustration VERSION 0.1.0 LANGUAGES C CXX)
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

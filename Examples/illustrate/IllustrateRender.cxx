@@ -7,6 +7,7 @@
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFiles.h"
 #include "vtkIllustrationMeshReader.h"
+#include "vtkIllustrationMessages.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationSceneReader.h"
 #include "vtkIllustrationView.h"
@@ -40,6 +41,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 
 namespace illustrate
 {
@@ -58,20 +60,28 @@ class MessageCatcher : public vtkCommand
 {
 public:
   static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long, void* data) override
+  void Execute(vtkObject*, unsigned long event, void* data) override
   {
-    if (this->Message.empty() && data)
+    if (!data)
     {
-      std::string text = static_cast<const char*>(data);
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      return;
+    }
+    const std::string text = vtkIllustration::MessageText(static_cast<const char*>(data), 300);
+    if (event == vtkCommand::WarningEvent)
+    {
+      // Warnings do not stop the drawing; the user hears of them once each.
+      if (this->Warned.insert(text).second)
       {
-        text.pop_back();
+        std::cerr << "illustrate: warning: " << text << std::endl;
       }
-      const size_t nl = text.find_last_of('\n');
-      this->Message = nl == std::string::npos ? text : text.substr(nl + 1);
+    }
+    else if (this->Message.empty())
+    {
+      this->Message = text;
     }
   }
   std::string Message;
+  std::set<std::string> Warned;
 };
 
 // Prints "illustrate: STAGE  NN%" on stderr while a filter runs.
@@ -152,6 +162,7 @@ struct Drawing
   {
     vtkNew<MessageCatcher> catcher;
     const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, catcher);
+    const unsigned long warnings = algorithm->AddObserver(vtkCommand::WarningEvent, catcher);
     unsigned long progress = 0;
     if (this->ShowProgress)
     {
@@ -161,6 +172,7 @@ struct Drawing
     }
     algorithm->Update();
     algorithm->RemoveObserver(tag);
+    algorithm->RemoveObserver(warnings);
     if (progress)
     {
       algorithm->RemoveObserver(progress);
@@ -180,7 +192,10 @@ struct Drawing
     {
       std::fprintf(stderr, "\rillustrate: %-10s", "read");
     }
+    vtkNew<MessageCatcher> warnings; // the readers' warnings, passed on
+    const unsigned long tag = this->Meshes->AddObserver(vtkCommand::WarningEvent, warnings);
     this->Meshes->Update();
+    this->Meshes->RemoveObserver(tag);
     if (*this->Meshes->GetLastError())
     {
       if (this->ShowProgress)
@@ -339,7 +354,7 @@ struct Drawing
       }
       this->Times[s.Timer] += Seconds(t, Clock::now());
     }
-    this->Times["bvh_build"] = this->Visibility->GetBuildTime();
+    this->Times["bvh_build"] = this->Visibility->GetBuildSeconds();
     return 0;
   }
 

@@ -6,11 +6,14 @@ set(headers
   vtkIllustrationAbort.h
   vtkIllustrationArrayNames.h
   vtkIllustrationFiles.h
+  vtkIllustrationMessages.h
   vtkIllustrationObjects.h
   vtkIllustrationParameters.h
   vtkIllustrationPieces.h
   vtkIllustrationProjection.h)
 
+# Helpers of the modules' own code (namespace vtkIllustration): installed for modules
+# built on these, never wrapped.
 vtk_module_add_module(Illustration::Core
   CLASSES ${classes}
-  HEADERS ${headers})
+  NOWRAP_HEADERS ${headers})

@@ -7,5 +7,6 @@ set(classes
   vtkSceneSurfaceFilter)
 
 vtk_module_add_module(Illustration::Lines
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkIllustrationTriangulate.h)
 vtk_module_link(Illustration::Lines PRIVATE embree)

@@ -478,8 +478,8 @@ int vtkLineVisibilityFilter::RequestData(
   vtkPolyData* occluders = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->NumberOfRays = 0;
-  this->BuildTime = 0.0;
-  this->TraceTime = 0.0;
+  this->BuildSeconds = 0.0;
+  this->TraceSeconds = 0.0;
   vtkIllustration::AbortCheck abort(this);
   const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
   if (!why.empty())
@@ -511,7 +511,7 @@ int vtkLineVisibilityFilter::RequestData(
     vtkErrorMacro(<< "Cannot compute visibility: " << this->Locator->GetLastError() << ".");
     return 0;
   }
-  this->BuildTime = this->Locator->GetLastBuildSeconds();
+  this->BuildSeconds = this->Locator->GetLastBuildSeconds();
   this->UpdateProgress(0.2);
 
   // ---- Trace.
@@ -560,7 +560,7 @@ int vtkLineVisibilityFilter::RequestData(
 
   AssemblePieces(input, cellPoints, results, this->ComputeQuantitativeInvisibility, output);
   traceTimer->StopTimer();
-  this->TraceTime = traceTimer->GetElapsedTime();
+  this->TraceSeconds = traceTimer->GetElapsedTime();
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -597,4 +597,6 @@ void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "UseFaceIds: " << this->UseFaceIds << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
+  os << indent << "BuildSeconds: " << this->BuildSeconds << "\n";
+  os << indent << "TraceSeconds: " << this->TraceSeconds << "\n";
 }

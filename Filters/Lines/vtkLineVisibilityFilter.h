@@ -57,7 +57,10 @@ public:
 
   ///@{
   /// The locator that holds the occluders' BVHs. Default: a vtkEmbreeOccluderLocator
-  /// of the filter's own (never null).
+  /// of the filter's own (never null; SetLocator(nullptr) gives the filter a new one on
+  /// its next execution). The filter sets the locator's data set (its occluder input)
+  /// and object hierarchy, so give each filter a locator of its own: two filters that
+  /// share one rebuild it in turn.
   virtual void SetLocator(vtkEmbreeOccluderLocator* locator);
   vtkGetObjectMacro(Locator, vtkEmbreeOccluderLocator);
   ///@}
@@ -122,8 +125,8 @@ public:
   /// Statistics of the last execution: rays traced, seconds spent building BVHs (0 when
   /// the locator was up to date) and tracing.
   vtkGetMacro(NumberOfRays, vtkIdType);
-  vtkGetMacro(BuildTime, double);
-  vtkGetMacro(TraceTime, double);
+  vtkGetMacro(BuildSeconds, double);
+  vtkGetMacro(TraceSeconds, double);
   ///@}
 
   /// Includes the view's, the locator's and the object hierarchy's modification times.
@@ -148,8 +151,8 @@ protected:
   bool ComputeQuantitativeInvisibility = false;
   bool UseFaceIds = true;
   vtkIdType NumberOfRays = 0;
-  double BuildTime = 0.0;
-  double TraceTime = 0.0;
+  double BuildSeconds = 0.0;
+  double TraceSeconds = 0.0;
 
 private:
   vtkLineVisibilityFilter(const vtkLineVisibilityFilter&) = delete;

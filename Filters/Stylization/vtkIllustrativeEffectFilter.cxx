@@ -353,6 +353,8 @@ void vtkIllustrativeEffectFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Effect: " << this->Effect << "\n";
+  os << indent << "View: " << this->View << "\n";
+  os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
   for (const auto& kv : this->Ranges)
   {

@@ -461,4 +461,6 @@ void vtkLineStyle::PrintSelf(ostream& os, vtkIndent indent)
      << " Overshoot: " << this->Overshoot << "\n";
   os << indent << "Dash: " << this->Dash[0] << " " << this->Dash[1] << " Width: " << this->Width
      << " Randomness: " << this->Randomness << "\n";
+  os << indent << "Color: " << this->Color[0] << " " << this->Color[1] << " " << this->Color[2]
+     << "\n";
 }

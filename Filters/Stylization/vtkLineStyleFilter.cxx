@@ -1201,7 +1201,10 @@ void vtkLineStyleFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "View: " << this->View << "\n";
   os << indent << "Frame: " << this->Frame << "\n";
   os << indent << "DefaultStyle: " << this->DefaultStyle.Get() << "\n";
+  os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "LineWidth: " << this->LineWidth << "\n";
+  os << indent << "LineColor: " << this->LineColor[0] << " " << this->LineColor[1] << " "
+     << this->LineColor[2] << "\n";
   os << indent << "HiddenLineMode: " << this->HiddenLineMode << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "Objects with settings: " << this->Objects.size() << "\n";

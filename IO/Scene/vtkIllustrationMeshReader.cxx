@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationMeshReader.h"
 
+#include "vtkIllustrationMessages.h"
+
 #include "vtkIllustrationObjects.h"
 
 #include "vtkCellArray.h"
@@ -43,24 +45,16 @@ class MessageCatcher : public vtkCommand
 {
 public:
   static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long, void* data) override
+  void Execute(vtkObject*, unsigned long event, void* data) override
   {
-    if (this->Message.empty() && data)
+    std::string& message = event == vtkCommand::WarningEvent ? this->Warning : this->Message;
+    if (message.empty() && data)
     {
-      std::string text = static_cast<const char*>(data);
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      {
-        text.pop_back();
-      }
-      const size_t nl = text.find_last_of('\n');
-      if (nl != std::string::npos)
-      {
-        text = text.substr(nl + 1);
-      }
-      this->Message = text.size() > 200 ? text.substr(0, 200) + "..." : text;
+      message = vtkIllustration::MessageText(static_cast<const char*>(data));
     }
   }
-  std::string Message;
+  std::string Message; // the first error: the file cannot be used
+  std::string Warning; // the first warning: passed on, the file is still read
 };
 
 std::string Lower(std::string s)
@@ -410,8 +404,8 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
   return std::string();
 }
 
-bool ReadMesh(
-  const std::string& path, vtkMultiBlockDataSet* scene, long& triangles, std::string& error)
+bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triangles,
+  std::string& error, std::string& warning)
 {
   struct stat st;
   if (stat(path.c_str(), &st) != 0)
@@ -483,6 +477,7 @@ bool ReadMesh(
   reader->AddObserver(vtkCommand::ErrorEvent, catcher);
   reader->AddObserver(vtkCommand::WarningEvent, catcher);
   reader->Update();
+  warning = catcher->Warning;
   if (!catcher->Message.empty() || reader->GetErrorCode() != 0)
   {
     error =
@@ -663,8 +658,13 @@ int vtkIllustrationMeshReader::RequestData(
   long triangles = 0;
   for (size_t i = 0; i < this->FileNames.size(); ++i)
   {
-    std::string error;
-    if (!ReadMesh(this->FileNames[i], scene, triangles, error))
+    std::string error, warning;
+    const bool read = ReadMesh(this->FileNames[i], scene, triangles, error, warning);
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< this->FileNames[i] << ": " << warning);
+    }
+    if (!read)
     {
       this->LastError = error;
       this->ErrorFileName = this->FileNames[i];
@@ -687,4 +687,6 @@ void vtkIllustrationMeshReader::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << indent << "FileName: " << f << "\n";
   }
+  os << indent << "NumberOfTriangles: " << this->NumberOfTriangles << "\n";
+  os << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
 }

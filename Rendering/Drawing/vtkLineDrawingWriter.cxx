@@ -183,4 +183,7 @@ void vtkLineDrawingWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BackgroundColor: " << this->BackgroundColor[0] << " " << this->BackgroundColor[1]
      << " " << this->BackgroundColor[2] << "\n";
   os << indent << "TransparentBackground: " << this->TransparentBackground << "\n";
+  os << indent << "NumberOfVisibleStrokes: " << this->NumberOfVisibleStrokes << "\n";
+  os << indent << "NumberOfHiddenStrokes: " << this->NumberOfHiddenStrokes << "\n";
+  os << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";
 }

@@ -238,7 +238,7 @@ int main(int argc, char* argv[])
     w->Write();
     const double tWrite = Since(t);
     std::remove(svg.c_str());
-    const double tBuild = vis->GetBuildTime();
+    const double tBuild = vis->GetBuildSeconds();
     // After a camera move: extraction (the scene stage is not re-executed), chaining and
     // visibility (the BVH is kept).
     camera->Azimuth(10);

@@ -69,6 +69,26 @@ with tempfile.TemporaryDirectory() as tmp:
         check(pd.GetPointData().GetArray(name) is not None, "lines.vtp point array " + name)
     check(pd.GetFieldData().GetArray("CameraPosition") is not None, "camera in field data")
 
+    # A reader's warning is passed on, once, in one line, and the drawing is still made.
+    newer = os.path.join(tmp, "newer.vtp")
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    ball = vtkSphereSource()
+    ball.Update()
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(ball.GetOutput())
+    writer.SetDataModeToAscii()
+    writer.SetFileName(newer)
+    writer.Write()
+    text = open(newer).read()
+    open(newer, "w").write(text.replace('type="PolyData" version="', 'type="PolyData" version="9.9" old="', 1))
+    newer_svg = os.path.join(tmp, "newer.svg")
+    rc, _, stderr = run("render", newer, "-o", newer_svg, "--quiet")
+    warnings = [l for l in stderr.splitlines() if l.startswith("illustrate: warning: ")]
+    check(rc == 0 and os.path.exists(newer_svg), "a warning does not stop the drawing (%s)" % stderr)
+    check(len(warnings) == 1 and newer in warnings[0] and "(0x" not in warnings[0],
+          "one readable warning naming the file (got %r)" % stderr)
+
     # Other formats and inputs.
     for ext in ("pdf", "eps", "png", "tiff"):
         out = os.path.join(tmp, "foot." + ext)

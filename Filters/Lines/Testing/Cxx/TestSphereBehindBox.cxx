@@ -144,7 +144,7 @@ int TestSphereBehindBox(int, char*[])
   // Moving the camera re-traces without rebuilding the BVH.
   camera->SetPosition(0.1, 0, 10);
   p.Run();
-  CHECK_EQ(p.Visibility->GetBuildTime(), 0.0);
+  CHECK_EQ(p.Visibility->GetBuildSeconds(), 0.0);
   CHECK(p.Visibility->GetNumberOfRays() > 0);
   return test::Result("TestSphereBehindBox");
 }
