@@ -1,7 +1,9 @@
 """Illustrative line drawings for VTK, wrapped from the C++ modules.
 
-- vtkIllustrationCore: vtkIllustrationObjectHierarchy (and the shared array names)
-- vtkIllustrationLines: vtkFeatureLineExtractor, vtkFeatureLineChainer, vtkLineVisibilityFilter
+- vtkIllustrationCore: vtkIllustrationView (camera, image size, DPI),
+  vtkIllustrationObjectHierarchy (parents and per-object transforms)
+- vtkIllustrationLines: vtkSceneSurfaceFilter, vtkFeatureLineExtractor, vtkFeatureLineChainer,
+  vtkLineVisibilityFilter, vtkEmbreeOccluderLocator, vtkConnectedPartsFilter
 - vtkIllustrationStylization: the effects (vtkSphereEffect, ...), vtkIllustrativeEffectGroup,
   vtkIllustrativeEffectFilter, vtkLineStyle, vtkLineStyleFilter
 - vtkIllustrationSceneIO: vtkIllustrationSceneReader, vtkIllustrationSceneWriter,
