@@ -33,7 +33,8 @@ option(BUILD_TESTING "Build the tests" ON)
 option(ILLUSTRATION_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 set(_illustration_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms CommonSystem
+  CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath
+  CommonTransforms CommonSystem
   FiltersCore FiltersGeneral FiltersModeling FiltersSources
   IOCore IOGeometry IOPLY IOXML IOLegacy
   RenderingCore)

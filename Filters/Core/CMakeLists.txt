@@ -1,6 +1,7 @@
 set(classes
   vtkIllustrationObjectHierarchy
-  vtkIllustrationView)
+  vtkIllustrationView
+  vtkKeyframeTrack)
 
 set(headers
   vtkIllustrationAbort.h
