@@ -1,4 +1,5 @@
 set(classes
+  vtkIllustrationAnimation
   vtkIllustrationMeshReader
   vtkIllustrationSceneReader
   vtkIllustrationSceneWriter)
