@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationSceneFormat.h"
 
+#include "vtkIllustrationAnimation.h"
+#include "vtkKeyframeTrack.h"
+
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffect.h"
 #include "vtkIllustrativeEffectGroup.h"
@@ -875,6 +878,234 @@ ordered_json WriteStyle(vtkLineStyle* style, const std::string& path)
     cv.push_back({ v[0], v[1] });
   }
   j["control_vertices"] = cv;
+  return j;
+}
+//------------------------------------------------------------------------------
+void ReadAnimation(const json& j, const std::string& path, vtkIllustrationAnimation* animation)
+{
+  Keys(j, path, { "fps", "start", "end", "tracks" });
+  double fps = 24, start = 0, end = -1;
+  if (j.contains("fps"))
+  {
+    fps = Number(j["fps"], path + ".fps");
+    if (!(fps > 0 && fps <= 1000))
+    {
+      throw Failure(path + ".fps", "out of range (must be greater than 0 and at most 1000)");
+    }
+  }
+  if (j.contains("start"))
+  {
+    start = Number(j["start"], path + ".start");
+  }
+  if (j.contains("end"))
+  {
+    end = Number(j["end"], path + ".end");
+    if (end < start)
+    {
+      throw Failure(path + ".end", "must not be before the start");
+    }
+  }
+  const json empty = json::array();
+  const json& tracks = j.contains("tracks") ? j["tracks"] : empty;
+  if (!tracks.is_array())
+  {
+    throw Failure(path + ".tracks", "must be an array of tracks");
+  }
+  std::vector<vtkSmartPointer<vtkKeyframeTrack>> read;
+  for (size_t i = 0; i < tracks.size(); ++i)
+  {
+    const std::string tp = Index(path + ".tracks", i);
+    const json& t = tracks[i];
+    Keys(t, tp, { "target", "interpolation", "keys" });
+    if (!t.contains("target"))
+    {
+      throw Failure(tp + ".target", "missing");
+    }
+    const std::string target = String(t["target"], tp + ".target");
+    auto track = vtkSmartPointer<vtkKeyframeTrack>::New();
+    track->SetTarget(target.c_str());
+    const bool rotation =
+      target.size() > 9 && target.compare(target.size() - 9, 9, ".rotation") == 0;
+    track->SetRotation(rotation);
+    int interpolation = vtkKeyframeTrack::TCB;
+    if (t.contains("interpolation"))
+    {
+      interpolation = vtkKeyframeTrack::GetInterpolationFromName(
+        String(t["interpolation"], tp + ".interpolation").c_str());
+      if (interpolation < 0)
+      {
+        throw Failure(tp + ".interpolation", "must be step, linear, tcb or hermite");
+      }
+    }
+    if (!t.contains("keys") || !t["keys"].is_array() || t["keys"].empty())
+    {
+      throw Failure(tp + ".keys", "must be a non-empty array of keys");
+    }
+    const json& keys = t["keys"];
+    int components = -1;
+    double last = -HUGE_VAL;
+    for (size_t k = 0; k < keys.size(); ++k)
+    {
+      const std::string kp = Index(tp + ".keys", k);
+      const json& key = keys[k];
+      Keys(key, kp,
+        { "time", "value", "interpolation", "tension", "continuity", "bias", "in", "out" });
+      if (!key.contains("time") || !key.contains("value"))
+      {
+        throw Failure(kp, "a key needs \"time\" and \"value\"");
+      }
+      const double time = Number(key["time"], kp + ".time");
+      if (!(time > last))
+      {
+        throw Failure(kp + ".time", "keys must be in increasing order of time");
+      }
+      last = time;
+      const json& value = key["value"];
+      const int n = value.is_array() ? static_cast<int>(value.size()) : 1;
+      if (components < 0)
+      {
+        components = n;
+        if (n < 1 || n > 16 || (rotation && n != 4))
+        {
+          throw Failure(kp + ".value",
+            rotation ? "a rotation is a quaternion [x, y, z, w]"
+                     : "must be a number or 1 to 16 numbers");
+        }
+        if (!rotation)
+        {
+          track->SetNumberOfComponents(n);
+        }
+      }
+      if (n != components)
+      {
+        throw Failure(kp + ".value",
+          "must have " + std::to_string(components) + " component(s), as the track's first key");
+      }
+      std::vector<double> v(static_cast<size_t>(n));
+      if (value.is_array())
+      {
+        Vector(value, kp + ".value", v.data(), static_cast<size_t>(n));
+      }
+      else
+      {
+        v[0] = Number(value, kp + ".value");
+      }
+      int mode = interpolation;
+      if (key.contains("interpolation"))
+      {
+        mode = vtkKeyframeTrack::GetInterpolationFromName(
+          String(key["interpolation"], kp + ".interpolation").c_str());
+        if (mode < 0)
+        {
+          throw Failure(kp + ".interpolation", "must be step, linear, tcb or hermite");
+        }
+      }
+      const int index = track->AddKey(time, v.data(), mode);
+      if (index < 0)
+      {
+        throw Failure(kp + ".value", rotation ? "a rotation must not be zero" : "must be finite");
+      }
+      double tcb[3] = { 0, 0, 0 };
+      const char* names[3] = { "tension", "continuity", "bias" };
+      for (int c = 0; c < 3; ++c)
+      {
+        if (key.contains(names[c]))
+        {
+          tcb[c] = Number(key[names[c]], kp + "." + names[c]);
+          if (!(tcb[c] >= -1 && tcb[c] <= 1))
+          {
+            throw Failure(kp + "." + names[c], "out of range (must be at least -1 and at most 1)");
+          }
+        }
+      }
+      track->SetKeyTCB(index, tcb[0], tcb[1], tcb[2]);
+      if (key.contains("in") || key.contains("out"))
+      {
+        std::vector<double> in(static_cast<size_t>(n), 0.0), out(static_cast<size_t>(n), 0.0);
+        if (key.contains("in"))
+        {
+          Vector(key["in"], kp + ".in", in.data(), static_cast<size_t>(n));
+        }
+        if (key.contains("out"))
+        {
+          Vector(key["out"], kp + ".out", out.data(), static_cast<size_t>(n));
+        }
+        track->SetKeyTangents(index, in.data(), out.data());
+      }
+    }
+    read.push_back(track);
+  }
+  animation->RemoveAllTracks();
+  for (const auto& t : read)
+  {
+    animation->AddTrack(t);
+  }
+  animation->SetFrameRate(fps);
+  animation->SetStartTime(start);
+  animation->SetEndTime(end);
+}
+
+//------------------------------------------------------------------------------
+ordered_json WriteAnimation(vtkIllustrationAnimation* animation, const std::string& path)
+{
+  ordered_json j = ordered_json::object();
+  j["fps"] = animation->GetFrameRate();
+  j["start"] = animation->GetStartTime();
+  if (animation->GetEndTime() >= animation->GetStartTime())
+  {
+    j["end"] = animation->GetEndTime();
+  }
+  ordered_json tracks = ordered_json::array();
+  for (int i = 0; i < animation->GetNumberOfTracks(); ++i)
+  {
+    vtkKeyframeTrack* track = animation->GetTrack(i);
+    const std::string tp = Index(path + ".tracks", static_cast<size_t>(i));
+    if (!track->GetTarget() || track->GetNumberOfKeys() == 0)
+    {
+      throw Failure(tp, "cannot be stored: a track needs a target and keys");
+    }
+    ordered_json t = ordered_json::object();
+    t["target"] = track->GetTarget();
+    ordered_json keys = ordered_json::array();
+    const int n = track->GetNumberOfComponents();
+    std::vector<double> v(static_cast<size_t>(n)), in(v), out(v);
+    for (int k = 0; k < track->GetNumberOfKeys(); ++k)
+    {
+      ordered_json key = ordered_json::object();
+      key["time"] = track->GetKeyTime(k);
+      track->GetKeyValue(k, v.data());
+      if (n == 1)
+      {
+        key["value"] = v[0];
+      }
+      else
+      {
+        key["value"] = v;
+      }
+      const int mode = track->GetKeyInterpolation(k);
+      key["interpolation"] = vtkKeyframeTrack::GetInterpolationName(mode);
+      double tcb[3];
+      track->GetKeyTCB(k, tcb);
+      const char* names[3] = { "tension", "continuity", "bias" };
+      for (int c = 0; c < 3; ++c)
+      {
+        if (tcb[c] != 0.0)
+        {
+          key[names[c]] = tcb[c];
+        }
+      }
+      if (mode == vtkKeyframeTrack::HERMITE)
+      {
+        track->GetKeyTangents(k, in.data(), out.data());
+        key["in"] = in;
+        key["out"] = out;
+      }
+      keys.push_back(key);
+    }
+    t["keys"] = keys;
+    tracks.push_back(t);
+  }
+  j["tracks"] = tracks;
   return j;
 }
 }

@@ -25,6 +25,7 @@
 #include <string>
 
 class vtkCamera;
+class vtkIllustrationAnimation;
 class vtkImplicitFunction;
 class vtkIllustrativeEffect;
 class vtkLineStyle;
@@ -85,6 +86,11 @@ ordered_json WriteEffect(vtkIllustrativeEffect* effect, const std::string& path,
 vtkSmartPointer<vtkImplicitFunction> ReadImplicit(
   const json& j, const std::string& path, int depth);
 ordered_json WriteImplicit(vtkImplicitFunction* f, const std::string& path, int depth);
+
+/// The "animation" section: frame rate, interval and keyframe tracks, read into
+/// `animation` (its tracks replaced; targets are bound by the caller).
+void ReadAnimation(const json& j, const std::string& path, vtkIllustrationAnimation* animation);
+ordered_json WriteAnimation(vtkIllustrationAnimation* animation, const std::string& path);
 
 /// A style: a library name, or an object on a "base" style or a "morph" of two.
 vtkSmartPointer<vtkLineStyle> ReadStyle(const json& j, const std::string& path, int depth);

@@ -3,6 +3,7 @@
 
 #include "vtkIllustrationSceneFormat.h"
 
+#include "vtkIllustrationAnimation.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffect.h"
@@ -15,6 +16,10 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
+#include "vtkKeyframeTrack.h"
+
+#include <cstring>
+#include <stdexcept>
 #include <vector>
 
 vtkStandardNewMacro(vtkIllustrationSceneReader);
@@ -22,6 +27,7 @@ vtkCxxSetObjectMacro(vtkIllustrationSceneReader, EffectFilter, vtkIllustrativeEf
 vtkCxxSetObjectMacro(vtkIllustrationSceneReader, StyleFilter, vtkLineStyleFilter);
 vtkCxxSetObjectMacro(vtkIllustrationSceneReader, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 vtkCxxSetObjectMacro(vtkIllustrationSceneReader, View, vtkIllustrationView);
+vtkCxxSetObjectMacro(vtkIllustrationSceneReader, Animation, vtkIllustrationAnimation);
 
 namespace
 {
@@ -37,6 +43,8 @@ struct Document
   vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
   vtkNew<vtkCamera> Camera;
   vtkNew<vtkIllustrationView> View;
+  vtkNew<vtkIllustrationAnimation> Animation;
+  bool AnimationSection = false;
   bool AttributesSection = false, EffectsSection = false, StylesSection = false;
   bool StrokesSection = false, CameraSection = false, ViewSection = false;
   bool ObjectsSection = false;
@@ -220,7 +228,8 @@ void ReadObjects(const json& ob, Document& doc)
 void ReadDocument(const json& j, Document& doc)
 {
   Keys(j, "(top level)",
-    { "version", "attributes", "effects", "styles", "objects", "strokes", "camera", "view" });
+    { "version", "attributes", "effects", "styles", "objects", "strokes", "camera", "view",
+      "animation" });
   if (j.contains("version"))
   {
     if (!j["version"].is_number() || j["version"].get<double>() != Version)
@@ -266,6 +275,11 @@ void ReadDocument(const json& j, Document& doc)
     vtkIllustrationView::GetParameters(table);
     ReadTable(j["view"], "view", table, doc.View, "", {});
     doc.ViewSection = true;
+  }
+  if (j.contains("animation"))
+  {
+    ReadAnimation(j["animation"], "animation", doc.Animation);
+    doc.AnimationSection = true;
   }
 }
 
@@ -322,6 +336,7 @@ vtkIllustrationSceneReader::~vtkIllustrationSceneReader()
   this->SetStyleFilter(nullptr);
   this->SetObjectHierarchy(nullptr);
   this->SetView(nullptr);
+  this->SetAnimation(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -397,6 +412,55 @@ int vtkIllustrationSceneReader::Read()
       "SetObjectHierarchy");
     refuse(doc.CameraSection || doc.ViewSection, this->View, doc.CameraSection ? "camera" : "view",
       "a camera or view settings", "SetView");
+    refuse(doc.AnimationSection, this->Animation, "animation", "an animation", "SetAnimation");
+    if (doc.AnimationSection)
+    {
+      // The targets as they will be: the document's own stages where it has them.
+      vtkNew<vtkIllustrativeEffectFilter> effects;
+      effects->SetEffect(doc.EffectsSection ? doc.Effect.Get()
+          : this->EffectFilter              ? this->EffectFilter->GetEffect()
+                                            : nullptr);
+      for (const auto& r : doc.Ranges)
+      {
+        effects->SetAttributeRange(r.first.c_str(), r.second.first, r.second.second);
+      }
+      vtkNew<vtkLineStyleFilter> styles;
+      if (this->StyleFilter)
+      {
+        styles->SetDefaultStyle(this->StyleFilter->GetDefaultStyle());
+        CopyObjects(this->StyleFilter, styles, true, true);
+      }
+      if (doc.DefaultGiven)
+      {
+        styles->SetDefaultStyle(doc.Styles->GetDefaultStyle());
+      }
+      CopyObjects(doc.Styles, styles, true, true);
+      vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
+      vtkNew<vtkIllustrationView> view;
+      doc.Animation->SetEffectFilter(this->EffectFilter ? effects.Get() : nullptr);
+      doc.Animation->SetStyleFilter(this->StyleFilter ? styles.Get() : nullptr);
+      doc.Animation->SetObjectHierarchy(this->ObjectHierarchy ? hierarchy.Get() : nullptr);
+      doc.Animation->SetView(this->View ? view.Get() : nullptr);
+      const int bound = doc.Animation->Bind();
+      doc.Animation->SetEffectFilter(nullptr);
+      doc.Animation->SetStyleFilter(nullptr);
+      doc.Animation->SetObjectHierarchy(nullptr);
+      doc.Animation->SetView(nullptr);
+      if (!bound)
+      {
+        std::string error = doc.Animation->GetLastError();
+        for (int i = 0; i < doc.Animation->GetNumberOfTracks(); ++i)
+        {
+          const char* target = doc.Animation->GetTrack(i)->GetTarget();
+          if (target && error.compare(0, std::strlen(target) + 1, std::string(target) + ":") == 0)
+          {
+            error = "animation.tracks[" + std::to_string(i) + "].target: " + error;
+            break;
+          }
+        }
+        throw std::runtime_error(error);
+      }
+    }
     if ((doc.StylesSection || doc.ObjectSettings) && !doc.DefaultGiven)
     {
       // A styled drawing: the objects without a style of their own are drawn clean.
@@ -462,7 +526,20 @@ int vtkIllustrationSceneReader::Read()
   this->HasEffects = doc.AttributesSection || doc.EffectsSection;
   this->HasStyles = doc.StylesSection || doc.ObjectSettings;
   this->HasCamera = doc.CameraSection;
+  if (this->Animation && doc.AnimationSection)
+  {
+    vtkIllustrationAnimation* a = this->Animation;
+    a->RemoveAllTracks();
+    for (int i = 0; i < doc.Animation->GetNumberOfTracks(); ++i)
+    {
+      a->AddTrack(doc.Animation->GetTrack(i));
+    }
+    a->SetFrameRate(doc.Animation->GetFrameRate());
+    a->SetStartTime(doc.Animation->GetStartTime());
+    a->SetEndTime(doc.Animation->GetEndTime());
+  }
   this->HasView = doc.ViewSection;
+  this->HasAnimation = doc.AnimationSection;
   return 1;
 }
 
@@ -532,4 +609,5 @@ void vtkIllustrationSceneReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StyleFilter: " << this->StyleFilter << "\n";
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "View: " << this->View << "\n";
+  os << indent << "Animation: " << this->Animation << "\n";
 }

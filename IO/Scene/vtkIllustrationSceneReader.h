@@ -40,6 +40,7 @@
 #include <string> // for std::string
 
 class vtkCamera;
+class vtkIllustrationAnimation;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 class vtkIllustrativeEffectFilter;
@@ -74,6 +75,11 @@ public:
   vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   virtual void SetView(vtkIllustrationView* view);
   vtkGetObjectMacro(View, vtkIllustrationView);
+  /// The "animation" section's tracks, frame rate and interval go to this animation (its
+  /// tracks replaced); the tracks' targets are checked against the document and the
+  /// other targets before anything changes.
+  virtual void SetAnimation(vtkIllustrationAnimation* animation);
+  vtkGetObjectMacro(Animation, vtkIllustrationAnimation);
   ///@}
 
   /// Read a scene document into the targets. Returns 1 on success, 0 with
@@ -96,6 +102,7 @@ public:
   vtkGetMacro(HasStyles, bool);
   vtkGetMacro(HasCamera, bool);
   vtkGetMacro(HasView, bool);
+  vtkGetMacro(HasAnimation, bool);
   ///@}
 
 protected:
@@ -109,11 +116,13 @@ protected:
   vtkLineStyleFilter* StyleFilter = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   vtkIllustrationView* View = nullptr;
+  vtkIllustrationAnimation* Animation = nullptr;
   std::string LastError;
   bool HasEffects = false;
   bool HasStyles = false;
   bool HasCamera = false;
   bool HasView = false;
+  bool HasAnimation = false;
 
 private:
   vtkIllustrationSceneReader(const vtkIllustrationSceneReader&) = delete;

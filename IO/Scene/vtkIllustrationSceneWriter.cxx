@@ -3,6 +3,7 @@
 
 #include "vtkIllustrationSceneFormat.h"
 
+#include "vtkIllustrationAnimation.h"
 #include "vtkIllustrationFiles.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationView.h"
@@ -25,6 +26,7 @@ vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, EffectFilter, vtkIllustrativeEf
 vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, StyleFilter, vtkLineStyleFilter);
 vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, View, vtkIllustrationView);
+vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, Animation, vtkIllustrationAnimation);
 
 namespace
 {
@@ -122,7 +124,8 @@ ordered_json Objects(vtkLineStyleFilter* styles, vtkIllustrationObjectHierarchy*
 }
 
 ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilter* styles,
-  vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view)
+  vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view,
+  vtkIllustrationAnimation* animation)
 {
   ordered_json j = ordered_json::object();
   j["version"] = Version;
@@ -195,6 +198,10 @@ ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilt
   {
     j["objects"] = objects;
   }
+  if (animation)
+  {
+    j["animation"] = WriteAnimation(animation, "animation");
+  }
   return j;
 }
 }
@@ -210,6 +217,7 @@ vtkIllustrationSceneWriter::~vtkIllustrationSceneWriter()
   this->SetStyleFilter(nullptr);
   this->SetObjectHierarchy(nullptr);
   this->SetView(nullptr);
+  this->SetAnimation(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -218,9 +226,9 @@ const char* vtkIllustrationSceneWriter::GetDocument()
   this->LastError.clear();
   try
   {
-    this->Document =
-      MakeDocument(this->EffectFilter, this->StyleFilter, this->ObjectHierarchy, this->View)
-        .dump(2) +
+    this->Document = MakeDocument(this->EffectFilter, this->StyleFilter, this->ObjectHierarchy,
+                       this->View, this->Animation)
+                       .dump(2) +
       "\n";
   }
   catch (const std::exception& e)
@@ -275,4 +283,5 @@ void vtkIllustrationSceneWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StyleFilter: " << this->StyleFilter << "\n";
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "View: " << this->View << "\n";
+  os << indent << "Animation: " << this->Animation << "\n";
 }

@@ -33,6 +33,7 @@
 
 #include <string> // for std::string
 
+class vtkIllustrationAnimation;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 class vtkIllustrativeEffectFilter;
@@ -60,6 +61,9 @@ public:
   virtual void SetObjectHierarchy(vtkIllustrationObjectHierarchy* hierarchy);
   vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   virtual void SetView(vtkIllustrationView* view);
+  /// Written as the "animation" section when given.
+  virtual void SetAnimation(vtkIllustrationAnimation* animation);
+  vtkGetObjectMacro(Animation, vtkIllustrationAnimation);
   vtkGetObjectMacro(View, vtkIllustrationView);
   ///@}
 
@@ -81,6 +85,7 @@ protected:
   vtkLineStyleFilter* StyleFilter = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   vtkIllustrationView* View = nullptr;
+  vtkIllustrationAnimation* Animation = nullptr;
   std::string LastError;
   std::string Document;
 

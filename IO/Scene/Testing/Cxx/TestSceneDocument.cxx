@@ -7,6 +7,7 @@
 #include "IllustrationTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkIllustrationAnimation.h"
 #include "vtkIllustrationMeshReader.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationSceneReader.h"
@@ -16,6 +17,7 @@
 #include "vtkIllustrativeEffectGroup.h"
 #include "vtkImplicitBoolean.h"
 #include "vtkImplicitFunctionEffect.h"
+#include "vtkKeyframeTrack.h"
 #include "vtkLineDrawingWriter.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
@@ -460,6 +462,117 @@ int TestSceneDocument(int, char*[])
       back.Effects->GetColorTransferFunction()->GetNodeValue(0, node);
       CHECK_EQ(node[4], 0.75);
       CHECK_EQ(node[5], 0.25);
+    }
+  }
+
+  // ---- The animation section: tracks read, bound against the document, written back.
+  {
+    const std::string doc = R"({"effects": {"type": "sphere", "name": "lens", "radius": 1,
+        "fP": [[0, 0], [1, 1]]},
+      "styles": {"default": "sketchy"},
+      "animation": {"fps": 12, "start": 0, "end": 2, "tracks": [
+        {"target": "effects.lens.radius", "keys": [{"time": 0, "value": 0.5},
+          {"time": 2, "value": 1.5, "tension": 0.5}]},
+        {"target": "effects.lens.fP[1]", "interpolation": "linear",
+         "keys": [{"time": 0, "value": [1, 1]}, {"time": 1, "value": [0.8, 0.6]}]},
+        {"target": "objects.bone.rotation", "interpolation": "linear",
+         "keys": [{"time": 0, "value": [0, 0, 0, 1]}, {"time": 1, "value": [0, 1, 0, 0]}]},
+        {"target": "camera.position", "keys": [{"time": 0, "value": [0, 0, 5]},
+          {"time": 1, "value": [5, 0, 0], "interpolation": "hermite", "in": [1, 0, 0],
+           "out": [0, 0, 0]}]},
+        {"target": "styles.default.amplitude", "keys": [{"time": 0, "value": 0.5}]}]}})";
+    Targets t;
+    vtkNew<vtkIllustrationAnimation> animation;
+    auto read =
+      [&](Targets& into, vtkIllustrationAnimation* a, const std::string& text, std::string* error)
+    {
+      vtkNew<vtkIllustrationSceneReader> r;
+      into.Attach(r.Get());
+      r->SetAnimation(a);
+      r->ReadFromInputStringOn();
+      r->SetInputString(text.c_str());
+      const int ok = r->Read();
+      if (error)
+      {
+        *error = r->GetLastError();
+      }
+      return ok;
+    };
+    std::string error;
+    CHECK(read(t, animation, doc, &error) == 1);
+    CHECK_EQ(error, std::string());
+    CHECK_EQ(animation->GetNumberOfTracks(), 5);
+    CHECK_EQ(animation->GetFrameRate(), 12.0);
+    CHECK_EQ(animation->GetNumberOfFrames(), 25);
+    CHECK(animation->FindTrack("objects.bone.rotation")->GetRotation());
+    vtkKeyframeTrack* radius = animation->FindTrack("effects.lens.radius");
+    double tcb[3];
+    radius->GetKeyTCB(1, tcb);
+    CHECK_EQ(tcb[0], 0.5);
+    // Bound to the stages read: setting a time sets the effect read.
+    animation->SetEffectFilter(t.Effects);
+    animation->SetStyleFilter(t.Styles);
+    animation->SetObjectHierarchy(t.Hierarchy);
+    animation->SetView(t.View);
+    CHECK(animation->SetTime(2.0) == 1);
+    CHECK_EQ(vtkSphereEffect::SafeDownCast(t.Effects->GetEffect())->GetRadius(), 1.5);
+    double node[4];
+    t.Effects->GetEffect()->GetTransferFunction()->GetNodeValue(1, node);
+    CHECK_EQ(node[0], 0.8);
+    CHECK_EQ(node[1], 0.6);
+    // Written back and read again: the same document.
+    vtkNew<vtkIllustrationSceneWriter> w;
+    t.Attach(w.Get());
+    w->SetAnimation(animation);
+    const std::string written = w->GetDocument();
+    Targets again;
+    vtkNew<vtkIllustrationAnimation> back;
+    CHECK(read(again, back, written, &error) == 1);
+    vtkNew<vtkIllustrationSceneWriter> w2;
+    again.Attach(w2.Get());
+    w2->SetAnimation(back);
+    CHECK_EQ(std::string(w2->GetDocument()), written);
+    // Errors name the key path and change nothing.
+    auto animationError = [&](const std::string& text, const std::string& path)
+    {
+      Targets fresh;
+      vtkNew<vtkIllustrationAnimation> a;
+      std::string why;
+      CHECK_EQ(read(fresh, a, text, &why), 0);
+      CHECK_EQ(a->GetNumberOfTracks(), 0);
+      if (why.compare(0, path.size() + 1, path + ":") != 0)
+      {
+        std::cerr << "expected an error at '" << path << "', got '" << why << "'" << std::endl;
+        ++test::Failures();
+      }
+    };
+    const std::string lens = R"({"effects": {"type": "sphere", "name": "lens", "radius": 1},
+      "animation": {"tracks": [)";
+    animationError(
+      lens + R"({"target": "effects.lense.radius", "keys": [{"time": 0, "value": 1}]}]}})",
+      "animation.tracks[0].target");
+    animationError(lens + R"({"target": "effects.lens.radius", "keys": [{"time": 1, "value": 1},
+      {"time": 0, "value": 2}]}]}})",
+      "animation.tracks[0].keys[1].time");
+    animationError(lens + R"({"target": "effects.lens.radius", "keys": [{"time": 0, "value": 1,
+      "tension": 3}]}]}})",
+      "animation.tracks[0].keys[0].tension");
+    animationError(
+      lens + R"({"target": "effects.lens.center", "keys": [{"time": 0, "value": [1, 2]}]}]}})",
+      "animation.tracks[0].target");
+    animationError(
+      lens + R"({"target": "objects.a.rotation", "keys": [{"time": 0, "value": [0, 0, 0, 0]}]}]}})",
+      "animation.tracks[0].keys[0].value");
+    animationError(R"({"animation": {"fps": 0}})", "animation.fps");
+    // A document with an animation for a reader without one is refused.
+    {
+      Targets fresh;
+      std::string why;
+      CHECK_EQ(fresh.Read(lens +
+                   R"({"target": "effects.lens.radius", "keys": [{"time": 0, "value": 1}]}]}})",
+                 &why),
+        0);
+      CHECK(why.compare(0, 10, "animation:") == 0);
     }
   }
 
