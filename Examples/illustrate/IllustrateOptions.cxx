@@ -87,6 +87,12 @@ const std::vector<Spec>& Specs()
     { "--threads", nullptr, WHOLE, "N", "number of threads (default: all cores)", nullptr,
       &Options::Threads, nullptr, 1, 1024 },
     { "--quiet", "-q", FLAG, "", "no progress on stderr", nullptr, nullptr, &Options::Quiet },
+    { "--frames", nullptr, TEXT, "A:B", "animate: frames A to B only (default: all)",
+      &Options::Frames },
+    { "--fps", nullptr, NUMBER, "N", "animate: frames per second (default: the scene's, or 24)",
+      nullptr, &Options::Fps, nullptr, 0.001, 1000 },
+    { "--resume", nullptr, FLAG, "", "animate: keep frames already written", nullptr, nullptr,
+      &Options::Resume },
   };
   return specs;
 }

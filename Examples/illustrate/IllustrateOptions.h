@@ -14,11 +14,13 @@ struct Options
 {
   std::vector<std::string> Meshes;
   std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile, LabelArray,
-                      EffectsFile, StyleName, StrokesFile;
+                      EffectsFile, StyleName, StrokesFile, Frames;
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
-         Threads = 0;
+         Threads = 0, Fps = 24;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
-       NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false;
+       NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,
+       Resume = false;
+  bool Animate = false;        // the animate command
   std::set<std::string> Given; // the options on the command line, by their long name
 
   bool Has(const std::string& option) const { return this->Given.count(option) > 0; }

@@ -4,6 +4,7 @@
 #include "vtkConnectedPartsFilter.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
+#include "vtkIllustrationAnimation.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFiles.h"
 #include "vtkIllustrationMeshReader.h"
@@ -34,6 +35,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -146,6 +149,7 @@ struct Drawing
   vtkNew<vtkIllustrativeEffectFilter> Effects;
   vtkNew<vtkLineStyleFilter> Strokes;
   vtkNew<vtkLineDrawingWriter> Writer;
+  vtkNew<vtkIllustrationAnimation> Animation;
   vtkSmartPointer<vtkLineStyle> Style; // --style
   vtkAlgorithm* Lines = nullptr;       // the last 3D stage: visibility or effects
   bool HasEffects = false;
@@ -235,6 +239,7 @@ struct Drawing
       reader->SetStyleFilter(this->Strokes);
       reader->SetObjectHierarchy(this->Hierarchy);
       reader->SetView(this->View);
+      reader->SetAnimation(this->Animation);
       if (!reader->Read())
       {
         return Fail(this->O.EffectsFile, reader->GetLastError());
@@ -362,9 +367,10 @@ struct Drawing
   int Write()
   {
     const auto t = Clock::now();
+    const std::string output = this->Writer->GetFileName() ? this->Writer->GetFileName() : "";
     if (this->ShowProgress)
     {
-      std::fprintf(stderr, "\rillustrate: %-10s %s", "write", this->O.Output.c_str());
+      std::fprintf(stderr, "\rillustrate: %-10s %s", "write", output.c_str());
     }
     vtkNew<MessageCatcher> catcher;
     this->Writer->AddObserver(vtkCommand::ErrorEvent, catcher);
@@ -376,12 +382,12 @@ struct Drawing
         std::fprintf(stderr, "\n");
       }
       std::string msg = this->Writer->GetLastError();
-      const std::string prefix = this->O.Output + ": ";
+      const std::string prefix = output + ": ";
       if (msg.compare(0, prefix.size(), prefix) == 0)
       {
         msg = msg.substr(prefix.size());
       }
-      return Fail(this->O.Output, msg.empty() ? catcher->Message : msg);
+      return Fail(output, msg.empty() ? catcher->Message : msg);
     }
     vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
     if (!this->O.LinesFile.empty() && !this->WriteVtp(lines, this->O.LinesFile))
@@ -547,6 +553,162 @@ int UsageError(const std::string& what)
 {
   std::cerr << "illustrate: error: " << what << "\n(see 'illustrate --help')" << std::endl;
   return 2;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// The frame file of `pattern` (one printf directive for an integer: %d, %04d, ...).
+bool FrameName(const std::string& pattern, int frame, std::string& name)
+{
+  const size_t at = pattern.find('%');
+  if (at == std::string::npos || pattern.find('%', at + 1) != std::string::npos)
+  {
+    return false;
+  }
+  size_t k = at + 1;
+  while (k < pattern.size() && (std::isdigit(static_cast<unsigned char>(pattern[k]))))
+  {
+    ++k;
+  }
+  if (k >= pattern.size() || pattern[k] != 'd' || k - at > 4)
+  {
+    return false;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), pattern.substr(at, k - at + 1).c_str(), frame);
+  name = pattern.substr(0, at) + buf + pattern.substr(k + 1);
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+int Animate(const Options& given)
+{
+  Options options = given;
+  // A scene document given as an input is the --effects document.
+  for (auto it = options.Meshes.begin(); it != options.Meshes.end();)
+  {
+    if (it->size() > 5 && it->substr(it->size() - 5) == ".json" && options.EffectsFile.empty())
+    {
+      options.EffectsFile = *it;
+      it = options.Meshes.erase(it);
+    }
+    else
+    {
+      ++it;
+    }
+  }
+  std::string first;
+  if (!FrameName(options.Output, 0, first))
+  {
+    return UsageError("the output of 'animate' is a frame pattern with one %d (or %04d), e.g. "
+                      "frames/frame_%04d.svg, got '" +
+      options.Output.substr(0, 200) + "'");
+  }
+  if (options.EffectsFile.empty())
+  {
+    return UsageError("'animate' needs a scene document with an \"animation\" section "
+                      "(--effects scene.json, or scene.json as an input)");
+  }
+  vtkSmartPointer<vtkLineStyle> style;
+  Options check = options;
+  check.Output = first;
+  if (const int status = CheckOptions(check, style))
+  {
+    return status;
+  }
+  if (options.Threads > 0)
+  {
+    vtkSMPTools::Initialize(static_cast<int>(options.Threads));
+  }
+  Drawing d(options);
+  d.Style = style;
+  int status = d.ReadMeshes();
+  status = status ? status : d.ReadSceneAndView();
+  if (status)
+  {
+    return status;
+  }
+  vtkIllustrationAnimation* a = d.Animation;
+  if (a->GetNumberOfTracks() == 0)
+  {
+    return Fail(options.EffectsFile,
+      "the scene document has no animation (an \"animation\" "
+      "section with tracks)");
+  }
+  if (options.Has("--fps"))
+  {
+    a->SetFrameRate(options.Fps);
+  }
+  d.Connect();
+  a->SetEffectFilter(d.Effects);
+  a->SetStyleFilter(d.Strokes);
+  a->SetObjectHierarchy(d.Hierarchy);
+  a->SetView(d.View);
+  if (!a->Bind())
+  {
+    return Fail(options.EffectsFile, a->GetLastError());
+  }
+  int from = 0, to = a->GetNumberOfFrames() - 1;
+  if (!options.Frames.empty())
+  {
+    int x = 0, y = 0;
+    char tail = 0;
+    if (std::sscanf(options.Frames.c_str(), "%d:%d%c", &x, &y, &tail) != 2 || x < 0 || y < x)
+    {
+      return UsageError(
+        "--frames must be A:B with 0 <= A <= B, got '" + options.Frames.substr(0, 200) + "'");
+    }
+    from = x;
+    to = std::min(y, to);
+    if (from > to)
+    {
+      return UsageError("--frames " + options.Frames + ": the animation has frames 0 to " +
+        std::to_string(a->GetNumberOfFrames() - 1));
+    }
+  }
+  const bool progress = !options.Quiet && isatty(STDERR_FILENO);
+  d.ShowProgress = false; // one line per frame instead of one per stage
+  const auto start = Clock::now();
+  int written = 0, kept = 0;
+  for (int frame = from; frame <= to; ++frame)
+  {
+    std::string name;
+    FrameName(options.Output, frame, name);
+    struct stat st;
+    if (options.Resume && stat(name.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+    {
+      ++kept; // written whole before (frames are renamed into place when complete)
+      continue;
+    }
+    if (!a->SetFrame(frame))
+    {
+      return Fail(options.EffectsFile, a->GetLastError());
+    }
+    d.Writer->SetFileName(name.c_str());
+    status = d.Execute();
+    status = status ? status : d.Write();
+    if (status)
+    {
+      return status;
+    }
+    ++written;
+    if (progress)
+    {
+      const double seconds = Seconds(start, Clock::now());
+      const double fps = written / std::max(seconds, 1e-9);
+      std::fprintf(stderr, "\rillustrate: frame %d of %d-%d  %.1f frames/s  %.0f s left   ", frame,
+        from, to, fps, (to - frame) / std::max(fps, 1e-9));
+    }
+  }
+  if (progress)
+  {
+    std::fprintf(stderr, "\n");
+  }
+  std::cout << written << " frame(s) written" << (kept ? ", " + std::to_string(kept) + " kept" : "")
+            << ": " << options.Output << std::endl;
+  return 0;
 }
 
 //------------------------------------------------------------------------------

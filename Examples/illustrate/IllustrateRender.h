@@ -11,6 +11,10 @@ namespace illustrate
 /// on one line as "illustrate: error: FILE: reason") or 2 (a usage error).
 int Render(const Options& options);
 
+/// Run the animate command: the frames of the scene document's animation, each written
+/// (atomically) to the output pattern's file.
+int Animate(const Options& options);
+
 /// Print an error and return 1, or a usage error and return 2.
 int Fail(const std::string& where, const std::string& what);
 int UsageError(const std::string& what);

@@ -30,6 +30,7 @@ public:
 void Usage(std::ostream& os)
 {
   os << "usage: illustrate render MESH... -o OUTPUT [options]\n"
+        "       illustrate animate MESH... --effects SCENE.json -o FRAMES_%04d.svg [options]\n"
         "\n"
         "Draws the visible feature lines (contours, creases, boundaries, borders) of the\n"
         "meshes as seen by a camera. Meshes: .ply .stl .obj .vtp .gltf .glb.\n"
@@ -57,10 +58,10 @@ int main(int argc, char* argv[])
     std::cout << "illustrate 0.1.0" << std::endl;
     return 0;
   }
-  if (args[0] != "render")
+  if (args[0] != "render" && args[0] != "animate")
   {
     return illustrate::UsageError(
-      "unknown command '" + args[0].substr(0, 200) + "' (the command is 'render')");
+      "unknown command '" + args[0].substr(0, 200) + "' (the commands are 'render' and 'animate')");
   }
   illustrate::Options options;
   std::string error;
@@ -78,5 +79,6 @@ int main(int argc, char* argv[])
   vtkNew<QuietOutputWindow> quiet;
   vtkOutputWindow::SetInstance(quiet);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  return illustrate::Render(options);
+  options.Animate = args[0] == "animate";
+  return options.Animate ? illustrate::Animate(options) : illustrate::Render(options);
 }

@@ -89,6 +89,38 @@ with tempfile.TemporaryDirectory() as tmp:
     check(len(warnings) == 1 and newer in warnings[0] and "(0x" not in warnings[0],
           "one readable warning naming the file (got %r)" % stderr)
 
+    # Animation: every frame of the scene's animation, each written whole; --frames, and
+    # --resume writes only what is missing, the same bytes as an uninterrupted run.
+    reveal = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Animation", "foot_reveal.json")
+    frames = os.path.join(tmp, "frames")
+    os.mkdir(frames)
+    pattern = os.path.join(frames, "f_%03d.svg")
+    rc, stdout, stderr = run("animate", EXAMPLE, reveal, "-o", pattern, "--size", "320x240", "--quiet")
+    check(rc == 0, "animate succeeds (%s)" % stderr)
+    names = sorted(os.listdir(frames))
+    check(names == ["f_%03d.svg" % k for k in range(25)], "25 frames (got %s)" % names[:5])
+    first = {n: open(os.path.join(frames, n), "rb").read() for n in names}
+    check(first["f_000.svg"] != first["f_012.svg"], "frames differ as the sweep moves")
+    check(all(b.rstrip().endswith(b"</svg>") for b in first.values()), "every frame complete")
+    for n in ("f_005.svg", "f_017.svg"):
+        os.remove(os.path.join(frames, n))
+    rc, stdout, stderr = run("animate", EXAMPLE, reveal, "-o", pattern, "--size", "320x240", "--quiet",
+                             "--resume")
+    check(rc == 0 and "2 frame(s) written, 23 kept" in stdout, "resume writes the missing (%s)" % stdout)
+    check(all(open(os.path.join(frames, n), "rb").read() == first[n] for n in names),
+          "a resumed render equals an uninterrupted one byte for byte")
+    rc, stdout, _ = run("animate", EXAMPLE, reveal, "-o", os.path.join(tmp, "part_%d.svg"),
+                        "--frames", "3:5", "--quiet")
+    check(rc == 0 and sorted(f for f in os.listdir(tmp) if f.startswith("part_")) ==
+          ["part_3.svg", "part_4.svg", "part_5.svg"], "--frames 3:5")
+    expect_error("animate without a frame pattern", ["animate", EXAMPLE, reveal, "-o",
+                 os.path.join(tmp, "one.svg")], "pattern", code=2)
+    still = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Effects", "foot_joints.json")
+    expect_error("animate without an animation", ["animate", EXAMPLE, still, "-o",
+                 os.path.join(tmp, "j_%d.svg")], still, out=os.path.join(tmp, "j_0.svg"))
+    expect_error("bad --frames", ["animate", EXAMPLE, reveal, "-o", pattern, "--frames", "9:2"],
+                 "--frames", code=2)
+
     # Other formats and inputs.
     for ext in ("pdf", "eps", "png", "tiff"):
         out = os.path.join(tmp, "foot." + ext)
