@@ -39,8 +39,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -599,6 +601,58 @@ int Animate(const Options& given)
       ++it;
     }
   }
+  // An animated GIF: PNG frames in a temporary folder beside it, assembled at the end.
+  const std::string gif = options.Output;
+  const bool animatedImage =
+    gif.size() > 4 && gif.substr(gif.size() - 4) == ".gif" && gif.find('%') == std::string::npos;
+  for (const char* video : { ".mp4", ".webm" })
+  {
+    const std::string ext = video;
+    if (gif.size() > ext.size() && gif.substr(gif.size() - ext.size()) == ext)
+    {
+      return UsageError("video output (" + ext +
+        ") is not available yet: write an animated GIF "
+        "(-o anim.gif) or frames (-o frames/frame_%04d.png)");
+    }
+  }
+  std::string frameFolder;
+  if (animatedImage)
+  {
+    if (options.Resume)
+    {
+      return UsageError("--resume keeps frame files; an animated GIF has none (write frames "
+                        "with a %04d pattern to resume)");
+    }
+    const size_t slash = gif.find_last_of('/');
+    std::string folder = (slash == std::string::npos ? std::string(".") : gif.substr(0, slash)) +
+      "/.illustrate-frames-XXXXXX";
+    std::vector<char> buf(folder.begin(), folder.end());
+    buf.push_back('\0');
+    if (!mkdtemp(buf.data()))
+    {
+      return Fail(
+        gif, std::string("cannot make a folder for the frames (") + std::strerror(errno) + ")");
+    }
+    frameFolder = buf.data();
+    options.Output = frameFolder + "/frame_%06d.png";
+  }
+  // The frames of the temporary folder go when this returns, whatever happens.
+  struct Cleanup
+  {
+    std::string Folder;
+    std::vector<std::string> Files;
+    ~Cleanup()
+    {
+      for (const std::string& f : this->Files)
+      {
+        std::remove(f.c_str());
+      }
+      if (!this->Folder.empty())
+      {
+        rmdir(this->Folder.c_str());
+      }
+    }
+  } cleanup{ frameFolder, {} };
   std::string first;
   if (!FrameName(options.Output, 0, first))
   {
@@ -694,6 +748,10 @@ int Animate(const Options& given)
       return status;
     }
     ++written;
+    if (animatedImage)
+    {
+      cleanup.Files.push_back(name);
+    }
     if (progress)
     {
       const double seconds = Seconds(start, Clock::now());
@@ -705,6 +763,17 @@ int Animate(const Options& given)
   if (progress)
   {
     std::fprintf(stderr, "\n");
+  }
+  if (animatedImage)
+  {
+    const std::string why =
+      vtkLineDrawingWriter::WriteAnimatedImage(gif, cleanup.Files, a->GetFrameRate());
+    if (!why.empty())
+    {
+      return Fail(gif, why);
+    }
+    std::cout << written << " frame(s) written: " << gif << std::endl;
+    return 0;
   }
   std::cout << written << " frame(s) written" << (kept ? ", " + std::to_string(kept) + " kept" : "")
             << ": " << options.Output << std::endl;

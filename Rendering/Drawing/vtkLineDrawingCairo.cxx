@@ -73,21 +73,18 @@ private:
 };
 
 // The raster plug-in, loaded once, from the folder of this library first, then from
-// the loader's search path.
-using WriteRasterFunction = int (*)(
-  const char*, int, int, int, const unsigned char*, float, char*, int);
-WriteRasterFunction LoadRasterWriter(std::string& error)
+// the loader's search path; its functions by name.
+void* RasterPlugin(std::string& error)
 {
   static std::once_flag once;
-  static WriteRasterFunction function = nullptr;
+  static void* handle = nullptr;
   static std::string loadError;
   std::call_once(once,
     []
     {
       const char* name = "libvtkIllustrationRasterIO.so";
-      void* handle = nullptr;
       Dl_info info;
-      if (dladdr(reinterpret_cast<void*>(&LoadRasterWriter), &info) && info.dli_fname)
+      if (dladdr(reinterpret_cast<void*>(&RasterPlugin), &info) && info.dli_fname)
       {
         std::string self = info.dli_fname;
         const size_t slash = self.find_last_of('/');
@@ -104,16 +101,35 @@ WriteRasterFunction LoadRasterWriter(std::string& error)
       {
         const char* why = dlerror();
         loadError = std::string("cannot load the raster writer (") + (why ? why : name) + ")";
-        return;
-      }
-      function = reinterpret_cast<WriteRasterFunction>(dlsym(handle, "vtkIllustrationWriteRaster"));
-      if (!function)
-      {
-        loadError = "the raster writer plug-in has no vtkIllustrationWriteRaster";
       }
     });
   error = loadError;
-  return function;
+  return handle;
+}
+
+template <typename Function>
+Function RasterFunction(const char* symbol, std::string& error)
+{
+  void* handle = RasterPlugin(error);
+  if (!handle)
+  {
+    return nullptr;
+  }
+  auto f = reinterpret_cast<Function>(dlsym(handle, symbol));
+  if (!f)
+  {
+    error = std::string("the raster writer plug-in has no ") + symbol;
+  }
+  return f;
+}
+
+using WriteRasterFunction = int (*)(
+  const char*, int, int, int, const unsigned char*, float, char*, int);
+using WriteAnimationFunction = int (*)(const char*, int, const char* const*, double, char*, int);
+
+WriteRasterFunction LoadRasterWriter(std::string& error)
+{
+  return RasterFunction<WriteRasterFunction>("vtkIllustrationWriteRaster", error);
 }
 
 // Cairo's premultiplied ARGB32 to straight RGB(A) bytes, rows top to bottom.
@@ -241,5 +257,29 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
   }
   cairo_surface_destroy(surface);
   return ok;
+}
+
+//------------------------------------------------------------------------------
+bool WriteAnimation(
+  const std::string& path, const std::vector<std::string>& frames, double fps, std::string& error)
+{
+  auto write = RasterFunction<WriteAnimationFunction>("vtkIllustrationWriteAnimation", error);
+  if (!write)
+  {
+    return false;
+  }
+  std::vector<const char*> names;
+  for (const std::string& f : frames)
+  {
+    names.push_back(f.c_str());
+  }
+  char reason[512] = "";
+  if (!write(
+        path.c_str(), static_cast<int>(names.size()), names.data(), fps, reason, sizeof(reason)))
+  {
+    error = reason;
+    return false;
+  }
+  return true;
 }
 }

@@ -103,6 +103,10 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
 bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::string>& names,
   int width, int height, double dpi, const double background[3], bool transparent,
   vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error);
+/// Frames (image files of one size) assembled into an animated image (GIF) at `fps`.
+bool WriteAnimation(
+  const std::string& path, const std::vector<std::string>& frames, double fps, std::string& error);
+
 bool WriteCairo(const std::string& path, int format, Layers& layers,
   const std::vector<std::string>& names, int width, int height, double dpi,
   const double background[3], bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes,

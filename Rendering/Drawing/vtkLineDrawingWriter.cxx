@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -103,6 +104,29 @@ void vtkLineDrawingWriter::Fail(const std::string& reason, unsigned long code)
   this->LastError = reason;
   this->SetErrorCode(code);
   vtkErrorMacro(<< reason);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkLineDrawingWriter::WriteAnimatedImage(
+  const std::string& path, const std::vector<std::string>& frames, double fps)
+{
+  if (path.size() < 4 || path.substr(path.size() - 4) != ".gif")
+  {
+    return "animated images are GIF files (.gif)";
+  }
+  if (frames.empty() || !(fps > 0) || !std::isfinite(fps))
+  {
+    return "no frames, or a frame rate that is not positive";
+  }
+  const std::string temp = vtkIllustration::TemporaryFileName(path);
+  std::string error;
+  if (!vtkLineDrawing::WriteAnimation(temp, frames, fps, error) ||
+    std::rename(temp.c_str(), path.c_str()) != 0)
+  {
+    std::remove(temp.c_str());
+    return error.empty() ? std::string("cannot write the file") : error;
+  }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------

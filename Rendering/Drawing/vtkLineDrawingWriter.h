@@ -36,6 +36,7 @@
 #include "vtkWriter.h"
 
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkIllustrationView;
 class vtkPolyData;
@@ -59,6 +60,12 @@ public:
 
   /// Format implied by a file name's extension (case-insensitive).
   static int GetFormatFromFileName(const char* fileName);
+
+  /// Assemble raster frames (image files of one size, in order) into the animated GIF
+  /// `path`, playing at `fps` frames per second and looping; written under a temporary
+  /// name and renamed when complete. Returns an empty string, or the reason it failed.
+  VTK_WRAPEXCLUDE static std::string WriteAnimatedImage(
+    const std::string& path, const std::vector<std::string>& frames, double fps);
 
   ///@{
   /// The output file. Default: none.

@@ -113,6 +113,16 @@ with tempfile.TemporaryDirectory() as tmp:
                         "--frames", "3:5", "--quiet")
     check(rc == 0 and sorted(f for f in os.listdir(tmp) if f.startswith("part_")) ==
           ["part_3.svg", "part_4.svg", "part_5.svg"], "--frames 3:5")
+    # An animated GIF: one graphic-control block per frame, looping, no frames left over.
+    gif = os.path.join(tmp, "reveal.gif")
+    rc, stdout, stderr = run("animate", EXAMPLE, reveal, "-o", gif, "--size", "160x120", "--quiet")
+    data = open(gif, "rb").read() if os.path.exists(gif) else b""
+    check(rc == 0 and data[:6] in (b"GIF89a", b"GIF87a"), "animated GIF written (%s)" % stderr)
+    check(data.count(b"\x21\xf9\x04") == 25, "25 frames in the GIF (got %d)" % data.count(b"\x21\xf9\x04"))
+    check(b"NETSCAPE2.0" in data, "the GIF loops")
+    check(not [f for f in os.listdir(tmp) if f.startswith(".illustrate-frames")], "no frames left over")
+    expect_error("video output", ["animate", EXAMPLE, reveal, "-o", os.path.join(tmp, "a.mp4")],
+                 ".mp4", code=2)
     expect_error("animate without a frame pattern", ["animate", EXAMPLE, reveal, "-o",
                  os.path.join(tmp, "one.svg")], "pattern", code=2)
     still = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Effects", "foot_joints.json")
