@@ -70,6 +70,29 @@ if (ILLUSTRATION_WRAP_PYTHON)
   endforeach ()
 endif ()
 
+# An animation from Python equals the CLI's, frame for frame (three frames compared).
+if (ILLUSTRATION_WRAP_PYTHON)
+  set(_reveal "${PROJECT_SOURCE_DIR}/Examples/Animation/foot_reveal.json")
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/animation")
+  add_test(NAME Animation_foot_reveal_cli
+    COMMAND illustrate animate "${_foot}" "${_reveal}" -o "animation/cli_%03d.svg" --quiet
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  add_test(NAME Animation_foot_reveal_py
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/animate_scene.py"
+      "${_foot}" "${_reveal}" "animation/py_%03d.svg"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(Animation_foot_reveal_py PROPERTIES ENVIRONMENT "${_pyenv}"
+    PASS_REGULAR_EXPRESSION "25 frames")
+  foreach (_frame IN ITEMS 000 012 024)
+    add_test(NAME "Animation_foot_reveal_same_${_frame}"
+      COMMAND "${CMAKE_COMMAND}" -E compare_files "animation/cli_${_frame}.svg"
+        "animation/py_${_frame}.svg"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties("Animation_foot_reveal_same_${_frame}" PROPERTIES
+      DEPENDS "Animation_foot_reveal_cli;Animation_foot_reveal_py")
+  endforeach ()
+endif ()
+
 # Style morphing from Python (the wrapped vtkLineStyle::Morph), on a shared CAD part.
 if (ILLUSTRATION_WRAP_PYTHON AND EXISTS "${ILLUSTRATION_DATA_DIR}/meshes/cad_joint.ply")
   add_test(NAME ExampleStyleMorphPython
