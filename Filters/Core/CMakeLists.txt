@@ -9,6 +9,7 @@ set(headers
   vtkIllustrationFiles.h
   vtkIllustrationMessages.h
   vtkIllustrationObjects.h
+  vtkIllustrationOwned.h
   vtkIllustrationParameters.h
   vtkIllustrationPieces.h
   vtkIllustrationProjection.h)

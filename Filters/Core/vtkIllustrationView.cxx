@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationView.h"
 
+#include "vtkIllustrationOwned.h"
+
 #include "vtkCamera.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -76,25 +78,12 @@ vtkIllustrationView::~vtkIllustrationView()
 }
 
 //------------------------------------------------------------------------------
-void vtkIllustrationView::SetCamera(vtkCamera* camera)
+void vtkIllustrationView::SetCamera(vtkCamera* value)
 {
-  if (camera && camera == this->Camera)
+  if (vtkIllustration::SetOwnedOrDefault(this, this->Camera, value))
   {
-    return;
+    this->CameraTime.Modified();
   }
-  vtkCamera* old = this->Camera;
-  if (camera)
-  {
-    camera->Register(this);
-    this->Camera = camera;
-  }
-  else
-  {
-    this->Camera = vtkCamera::New(); // never null: a default camera of its own
-  }
-  old->UnRegister(this);
-  this->CameraTime.Modified();
-  this->Modified();
 }
 
 //------------------------------------------------------------------------------

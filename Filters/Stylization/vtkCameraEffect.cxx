@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCameraEffect.h"
 
+#include "vtkIllustrationOwned.h"
+
 #include "vtkIllustrationView.h"
 
 #include "vtkCamera.h"
@@ -26,22 +28,7 @@ vtkCameraEffect::~vtkCameraEffect()
 //------------------------------------------------------------------------------
 void vtkCameraEffect::SetEffectCamera(vtkCamera* value)
 {
-  if (value && value == this->EffectCamera)
-  {
-    return;
-  }
-  vtkCamera* old = this->EffectCamera;
-  if (value)
-  {
-    value->Register(this);
-    this->EffectCamera = value;
-  }
-  else
-  {
-    this->EffectCamera = vtkCamera::New(); // never null: a default one of its own
-  }
-  old->UnRegister(this);
-  this->Modified();
+  vtkIllustration::SetOwnedOrDefault(this, this->EffectCamera, value);
 }
 
 void vtkCameraEffect::GetParameters(vtkIllustration::ParameterTable& table)

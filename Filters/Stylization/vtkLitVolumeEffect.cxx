@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLitVolumeEffect.h"
 
+#include "vtkIllustrationOwned.h"
+
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
@@ -23,22 +25,7 @@ vtkLitVolumeEffect::~vtkLitVolumeEffect()
 //------------------------------------------------------------------------------
 void vtkLitVolumeEffect::SetLight(vtkLight* value)
 {
-  if (value && value == this->Light)
-  {
-    return;
-  }
-  vtkLight* old = this->Light;
-  if (value)
-  {
-    value->Register(this);
-    this->Light = value;
-  }
-  else
-  {
-    this->Light = vtkLight::New(); // never null: a default one of its own
-  }
-  old->UnRegister(this);
-  this->Modified();
+  vtkIllustration::SetOwnedOrDefault(this, this->Light, value);
 }
 
 void vtkLitVolumeEffect::GetParameters(vtkIllustration::ParameterTable& table)

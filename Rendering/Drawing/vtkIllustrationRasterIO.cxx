@@ -10,6 +10,24 @@
 #include <string>
 #include <vector>
 
+namespace
+{
+// 1 when nothing failed, else 0 with the reason copied into `error`.
+int Report(const std::string& failure, char* error, int errorSize)
+{
+  if (failure.empty())
+  {
+    return 1;
+  }
+  if (error && errorSize > 0)
+  {
+    std::strncpy(error, failure.c_str(), static_cast<size_t>(errorSize) - 1);
+    error[errorSize - 1] = '\0';
+  }
+  return 0;
+}
+}
+
 extern "C"
 {
   /// Write 8-bit pixels (rows top to bottom, channels interleaved) to `path`; the
@@ -44,16 +62,7 @@ extern "C"
         }
       }
     }
-    if (!failure.empty())
-    {
-      if (error && errorSize > 0)
-      {
-        std::strncpy(error, failure.c_str(), static_cast<size_t>(errorSize) - 1);
-        error[errorSize - 1] = '\0';
-      }
-      return 0;
-    }
-    return 1;
+    return Report(failure, error, errorSize);
   }
 
   /// Assemble `count` image files of one size into an animated GIF at `fps` frames per
@@ -125,15 +134,6 @@ extern "C"
     {
       failure = out->geterror();
     }
-    if (!failure.empty())
-    {
-      if (error && errorSize > 0)
-      {
-        std::strncpy(error, failure.c_str(), static_cast<size_t>(errorSize) - 1);
-        error[errorSize - 1] = '\0';
-      }
-      return 0;
-    }
-    return 1;
+    return Report(failure, error, errorSize);
   }
 }

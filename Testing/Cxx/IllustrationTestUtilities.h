@@ -77,6 +77,34 @@ inline int Result(const char* name)
   return EXIT_SUCCESS;
 }
 
+/// Runs of pipeline stages, in order: 1 for each of `stages`, 0 for the others.
+inline std::vector<int> Only(std::initializer_list<int> stages, size_t count)
+{
+  std::vector<int> runs(count, 0);
+  for (int s : stages)
+  {
+    runs[static_cast<size_t>(s)] = 1;
+  }
+  return runs;
+}
+
+/// Check that two lists of stage runs are equal; print both where they are not.
+#define CHECK_RUNS(a, b)                                                                           \
+  do                                                                                               \
+  {                                                                                                \
+    const std::vector<int> va = (a), vb = (b);                                                     \
+    if (va != vb)                                                                                  \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": runs differ (got/expected):";                 \
+      for (size_t i = 0; i < va.size() && i < vb.size(); ++i)                                      \
+      {                                                                                            \
+        std::cerr << " " << va[i] << "/" << vb[i];                                                 \
+      }                                                                                            \
+      std::cerr << std::endl;                                                                      \
+      ++test::Failures();                                                                          \
+    }                                                                                              \
+  } while (0)
+
 /// Records the errors and warnings of the objects it watches (and keeps them off the
 /// console): a test of bad input checks the message a user would read.
 class ErrorCatcher : public vtkCommand

@@ -116,12 +116,7 @@ struct Frames
 
 std::vector<int> Only(std::initializer_list<int> stages)
 {
-  std::vector<int> runs(6, 0);
-  for (int s : stages)
-  {
-    runs[s] = 1;
-  }
-  return runs;
+  return test::Only(stages, 6);
 }
 
 vtkSmartPointer<vtkKeyframeTrack> Track(const char* target, int n, bool rotation = false)
@@ -136,21 +131,6 @@ vtkSmartPointer<vtkKeyframeTrack> Track(const char* target, int n, bool rotation
   return t;
 }
 
-#define CHECK_RUNS(a, b)                                                                           \
-  do                                                                                               \
-  {                                                                                                \
-    const std::vector<int> va = (a), vb = (b);                                                     \
-    if (va != vb)                                                                                  \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": runs differ:";                                \
-      for (size_t i = 0; i < va.size(); ++i)                                                       \
-      {                                                                                            \
-        std::cerr << " " << va[i] << "/" << vb[i];                                                 \
-      }                                                                                            \
-      std::cerr << std::endl;                                                                      \
-      ++test::Failures();                                                                          \
-    }                                                                                              \
-  } while (0)
 }
 
 int TestAnimation(int, char*[])
