@@ -17,7 +17,7 @@ PACKAGES=(
   build-essential cmake ccache pkg-config git clang-format
   libvtk9-dev python3-vtk9 python3
   libembree-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
-  libopenimageio-dev openimageio-tools libcairo2-dev
+  libopenimageio-dev openimageio-tools libcairo2-dev ffmpeg
   xvfb xauth
 )
 

@@ -601,27 +601,23 @@ int Animate(const Options& given)
       ++it;
     }
   }
-  // An animated GIF: PNG frames in a temporary folder beside it, assembled at the end.
+  // An animated GIF or a video: PNG frames in a temporary folder beside it, assembled at
+  // the end.
   const std::string gif = options.Output;
-  const bool animatedImage =
-    gif.size() > 4 && gif.substr(gif.size() - 4) == ".gif" && gif.find('%') == std::string::npos;
-  for (const char* video : { ".mp4", ".webm" })
+  bool animatedImage = false;
+  for (const char* ext : { ".gif", ".mp4", ".webm" })
   {
-    const std::string ext = video;
-    if (gif.size() > ext.size() && gif.substr(gif.size() - ext.size()) == ext)
-    {
-      return UsageError("video output (" + ext +
-        ") is not available yet: write an animated GIF "
-        "(-o anim.gif) or frames (-o frames/frame_%04d.png)");
-    }
+    const size_t n = std::strlen(ext);
+    animatedImage |= gif.size() > n && gif.compare(gif.size() - n, n, ext) == 0 &&
+      gif.find('%') == std::string::npos;
   }
   std::string frameFolder;
   if (animatedImage)
   {
     if (options.Resume)
     {
-      return UsageError("--resume keeps frame files; an animated GIF has none (write frames "
-                        "with a %04d pattern to resume)");
+      return UsageError("--resume keeps frame files; an animated GIF or a video has none "
+                        "(write frames with a %04d pattern to resume)");
     }
     const size_t slash = gif.find_last_of('/');
     std::string folder = (slash == std::string::npos ? std::string(".") : gif.substr(0, slash)) +

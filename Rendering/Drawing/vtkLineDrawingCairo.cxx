@@ -9,7 +9,14 @@
 #include <cairo-ps.h>
 #include <cairo.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -281,5 +288,92 @@ bool WriteAnimation(
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool WriteVideo(const std::string& path, const std::vector<std::string>& frames, double fps,
+  bool webm, std::string& error)
+{
+  // ffmpeg reads numbered files: links to the frames in a folder of their own.
+  std::string folder = path + ".frames-XXXXXX";
+  std::vector<char> name(folder.begin(), folder.end());
+  name.push_back('\0');
+  if (!mkdtemp(name.data()))
+  {
+    error = std::string("cannot make a folder for the frames (") + std::strerror(errno) + ")";
+    return false;
+  }
+  folder = name.data();
+  std::vector<std::string> links;
+  bool ok = true;
+  for (size_t i = 0; i < frames.size() && ok; ++i)
+  {
+    char leaf[32];
+    std::snprintf(leaf, sizeof(leaf), "/%08zu.png", i);
+    links.push_back(folder + leaf);
+    char* real = realpath(frames[i].c_str(), nullptr);
+    ok = real && symlink(real, links.back().c_str()) == 0;
+    std::free(real);
+  }
+  if (!ok)
+  {
+    error = "cannot link the frames for ffmpeg";
+  }
+  char rate[64];
+  std::snprintf(rate, sizeof(rate), "%.6g", fps);
+  const std::string input = folder + "/%08d.png";
+  std::vector<std::string> args = { "ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate",
+    rate, "-i", input, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white" };
+  if (webm)
+  {
+    args.insert(
+      args.end(), { "-c:v", "libvpx-vp9", "-b:v", "0", "-crf", "32", "-pix_fmt", "yuv420p" });
+  }
+  else
+  {
+    args.insert(args.end(),
+      { "-c:v", "libx264", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart" });
+  }
+  args.push_back(path);
+  if (ok)
+  {
+    std::vector<char*> argv;
+    for (std::string& a : args)
+    {
+      argv.push_back(&a[0]);
+    }
+    argv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0)
+    {
+      const int null = open("/dev/null", O_RDWR);
+      if (null >= 0)
+      {
+        dup2(null, STDIN_FILENO);
+        dup2(null, STDOUT_FILENO);
+      }
+      execvp("ffmpeg", argv.data());
+      _exit(127);
+    }
+    int status = 0;
+    if (pid < 0 || waitpid(pid, &status, 0) != pid)
+    {
+      ok = false;
+      error = "cannot run ffmpeg";
+    }
+    else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    {
+      ok = false;
+      error = WIFEXITED(status) && WEXITSTATUS(status) == 127
+        ? "ffmpeg is not installed (Debian's package ffmpeg; setup.sh installs it)"
+        : "ffmpeg failed to encode the frames";
+    }
+  }
+  for (const std::string& l : links)
+  {
+    unlink(l.c_str());
+  }
+  rmdir(folder.c_str());
+  return ok;
 }
 }

@@ -107,6 +107,11 @@ bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::st
 bool WriteAnimation(
   const std::string& path, const std::vector<std::string>& frames, double fps, std::string& error);
 
+/// Frames (PNG files of one size) encoded by Debian's `ffmpeg` (found on PATH) as H.264
+/// MP4, or VP9 WebM when `webm`, at `fps`.
+bool WriteVideo(const std::string& path, const std::vector<std::string>& frames, double fps,
+  bool webm, std::string& error);
+
 bool WriteCairo(const std::string& path, int format, Layers& layers,
   const std::vector<std::string>& names, int width, int height, double dpi,
   const double background[3], bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes,

@@ -110,9 +110,15 @@ void vtkLineDrawingWriter::Fail(const std::string& reason, unsigned long code)
 std::string vtkLineDrawingWriter::WriteAnimatedImage(
   const std::string& path, const std::vector<std::string>& frames, double fps)
 {
-  if (path.size() < 4 || path.substr(path.size() - 4) != ".gif")
+  auto endsWith = [&](const char* ext)
   {
-    return "animated images are GIF files (.gif)";
+    const size_t n = std::strlen(ext);
+    return path.size() > n && path.compare(path.size() - n, n, ext) == 0;
+  };
+  const bool gif = endsWith(".gif"), mp4 = endsWith(".mp4"), webm = endsWith(".webm");
+  if (!gif && !mp4 && !webm)
+  {
+    return "animated output is a .gif, .mp4 or .webm file";
   }
   if (frames.empty() || !(fps > 0) || !std::isfinite(fps))
   {
@@ -120,8 +126,9 @@ std::string vtkLineDrawingWriter::WriteAnimatedImage(
   }
   const std::string temp = vtkIllustration::TemporaryFileName(path);
   std::string error;
-  if (!vtkLineDrawing::WriteAnimation(temp, frames, fps, error) ||
-    std::rename(temp.c_str(), path.c_str()) != 0)
+  const bool ok = gif ? vtkLineDrawing::WriteAnimation(temp, frames, fps, error)
+                      : vtkLineDrawing::WriteVideo(temp, frames, fps, webm, error);
+  if (!ok || std::rename(temp.c_str(), path.c_str()) != 0)
   {
     std::remove(temp.c_str());
     return error.empty() ? std::string("cannot write the file") : error;

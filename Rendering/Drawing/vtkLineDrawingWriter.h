@@ -61,9 +61,10 @@ public:
   /// Format implied by a file name's extension (case-insensitive).
   static int GetFormatFromFileName(const char* fileName);
 
-  /// Assemble raster frames (image files of one size, in order) into the animated GIF
-  /// `path`, playing at `fps` frames per second and looping; written under a temporary
-  /// name and renamed when complete. Returns an empty string, or the reason it failed.
+  /// Assemble raster frames (image files of one size, in order) into `path`: an animated
+  /// GIF (looping), or an MP4 (H.264) or WebM (VP9) video encoded by `ffmpeg` from PATH,
+  /// playing at `fps` frames per second; written under a temporary name and renamed when
+  /// complete. Returns an empty string, or the reason it failed.
   VTK_WRAPEXCLUDE static std::string WriteAnimatedImage(
     const std::string& path, const std::vector<std::string>& frames, double fps);
 

@@ -121,8 +121,16 @@ with tempfile.TemporaryDirectory() as tmp:
     check(data.count(b"\x21\xf9\x04") == 25, "25 frames in the GIF (got %d)" % data.count(b"\x21\xf9\x04"))
     check(b"NETSCAPE2.0" in data, "the GIF loops")
     check(not [f for f in os.listdir(tmp) if f.startswith(".illustrate-frames")], "no frames left over")
-    expect_error("video output", ["animate", EXAMPLE, reveal, "-o", os.path.join(tmp, "a.mp4")],
-                 ".mp4", code=2)
+    # Videos through ffmpeg: an MP4 (ftyp box) and a WebM (EBML header), complete files.
+    for ext, magic in ((".mp4", b"ftyp"), (".webm", b"\x1a\x45\xdf\xa3")):
+        video = os.path.join(tmp, "reveal" + ext)
+        rc, stdout, stderr = run("animate", EXAMPLE, reveal, "-o", video, "--size", "161x121",
+                                 "--quiet")
+        data = open(video, "rb").read() if os.path.exists(video) else b""
+        check(rc == 0 and magic in data[:64] and len(data) > 1000,
+              "%s video written (%s)" % (ext, stderr))
+    check(not [f for f in os.listdir(tmp) if ".frames-" in f or ".illustrate-frames" in f
+               or ".part" in f], "no frames or partial files left over")
     expect_error("animate without a frame pattern", ["animate", EXAMPLE, reveal, "-o",
                  os.path.join(tmp, "one.svg")], "pattern", code=2)
     still = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Effects", "foot_joints.json")
