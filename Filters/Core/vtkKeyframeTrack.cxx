@@ -379,8 +379,7 @@ bool vtkKeyframeTrack::GetTimeRange(double range[2]) const
 }
 
 //------------------------------------------------------------------------------
-void vtkKeyframeTrack::Tangents(
-  size_t i, const std::vector<double>*, std::vector<double>& out, std::vector<double>& in) const
+void vtkKeyframeTrack::Tangents(size_t i, std::vector<double>& out, std::vector<double>& in) const
 {
   // Chords before and after key i (a missing neighbour is the key itself), and the
   // intervals (a missing one is the other, so that the spacing adjustment is 1).
@@ -445,8 +444,8 @@ void vtkKeyframeTrack::EvaluateRotation(size_t k, double u, double* value) const
   {
     // A spherical Bezier segment: control rotations a third of the tangents from the keys.
     std::vector<double> outA, inA, outB, inB;
-    this->Tangents(k, nullptr, outA, inA);
-    this->Tangents(k + 1, nullptr, outB, inB);
+    this->Tangents(k, outA, inA);
+    this->Tangents(k + 1, outB, inB);
     const Quat c1 = Mul(qa, Exp({ outA[0] / 3, outA[1] / 3, outA[2] / 3 }));
     const Quat c2 = Mul(qb, Exp({ -inB[0] / 3, -inB[1] / 3, -inB[2] / 3 }));
     const Quat p01 = Slerp(qa, c1, u), p12 = Slerp(c1, c2, u), p23 = Slerp(c2, qb, u);
@@ -511,8 +510,8 @@ bool vtkKeyframeTrack::Evaluate(double time, double* value) const
     return true;
   }
   std::vector<double> outA, inA, outB, inB;
-  this->Tangents(k, nullptr, outA, inA);
-  this->Tangents(k + 1, nullptr, outB, inB);
+  this->Tangents(k, outA, inA);
+  this->Tangents(k + 1, outB, inB);
   for (int c = 0; c < n; ++c)
   {
     value[c] = H00(u) * a.Value[c] + H10(u) * outA[c] + H01(u) * b.Value[c] + H11(u) * inB[c];

@@ -132,8 +132,7 @@ private:
 
   // Kochanek-Bartels tangents of key i (per segment parameter): the outgoing one, for
   // the segment after it, and the incoming one, for the segment before it.
-  void Tangents(size_t i, const std::vector<double>* values, std::vector<double>& out,
-    std::vector<double>& in) const;
+  void Tangents(size_t i, std::vector<double>& out, std::vector<double>& in) const;
   void EvaluateRotation(size_t k, double u, double* value) const;
 };
 

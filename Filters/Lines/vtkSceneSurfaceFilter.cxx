@@ -245,6 +245,20 @@ struct WeldAndTriangulate
           this->M.TriLabel.push_back(labels ? labels->GetComponent(cellId, 0) : 0.0);
         }
       };
+      // Every id of a cell names a point of the object; otherwise the reason, and false.
+      auto validIds = [&](vtkIdType n, const vtkIdType* ids, const char* what, vtkIdType k)
+      {
+        for (vtkIdType j = 0; j < n; ++j)
+        {
+          if (ids[j] < 0 || ids[j] >= np)
+          {
+            this->Error = "Object " + std::to_string(object) + ": " + what + " " +
+              std::to_string(k) + " refers to a point that does not exist.";
+            return false;
+          }
+        }
+        return true;
+      };
       const vtkIdType polyOffset = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
       if (vtkCellArray* polys = pd->GetPolys())
       {
@@ -255,14 +269,9 @@ struct WeldAndTriangulate
           vtkIdType n;
           const vtkIdType* ids;
           iter->GetCurrentCell(n, ids);
-          for (vtkIdType j = 0; j < n; ++j)
+          if (!validIds(n, ids, "polygon", k))
           {
-            if (ids[j] < 0 || ids[j] >= np)
-            {
-              this->Error = "Object " + std::to_string(object) + ": polygon " + std::to_string(k) +
-                " refers to a point that does not exist.";
-              return false;
-            }
+            return false;
           }
           vtkIllustration::TriangulatePolygon(n, ids, pts, polygon, triIds, localTris);
           for (const auto& t : localTris)
@@ -281,14 +290,9 @@ struct WeldAndTriangulate
           vtkIdType n;
           const vtkIdType* ids;
           iter->GetCurrentCell(n, ids);
-          for (vtkIdType j = 0; j < n; ++j)
+          if (!validIds(n, ids, "strip", k))
           {
-            if (ids[j] < 0 || ids[j] >= np)
-            {
-              this->Error = "Object " + std::to_string(object) + ": strip " + std::to_string(k) +
-                " refers to a point that does not exist.";
-              return false;
-            }
+            return false;
           }
           for (vtkIdType j = 0; j + 2 < n; ++j)
           {
