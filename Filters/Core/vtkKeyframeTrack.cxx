@@ -188,7 +188,7 @@ int vtkKeyframeTrack::GetInterpolationFromName(const char* name)
 //------------------------------------------------------------------------------
 void vtkKeyframeTrack::SetNumberOfComponents(int n)
 {
-  n = std::min(16, std::max(1, n));
+  n = std::min(64, std::max(1, n));
   if (this->Rotation)
   {
     n = 4;

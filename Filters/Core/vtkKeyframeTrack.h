@@ -62,7 +62,8 @@ public:
   ///@}
 
   ///@{
-  /// Numbers per value, 1 to 16. Default: 1. Changing it removes every key.
+  /// Numbers per value, 1 to 64 (a glTF mesh may have 64 morph weights). Default: 1. Changing it
+  /// removes every key.
   void SetNumberOfComponents(int n);
   vtkGetMacro(NumberOfComponents, int);
   ///@}

@@ -1,5 +1,6 @@
 set(classes
   vtkIllustrationAnimation
+  vtkIllustrationGLTFReader
   vtkIllustrationMeshReader
   vtkIllustrationSceneReader
   vtkIllustrationSceneWriter)

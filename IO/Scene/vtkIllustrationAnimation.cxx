@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationAnimation.h"
 
+#include "vtkIllustrationGLTFReader.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationParameters.h"
 #include "vtkIllustrationView.h"
@@ -28,6 +29,7 @@ vtkCxxSetObjectMacro(vtkIllustrationAnimation, EffectFilter, vtkIllustrativeEffe
 vtkCxxSetObjectMacro(vtkIllustrationAnimation, StyleFilter, vtkLineStyleFilter);
 vtkCxxSetObjectMacro(vtkIllustrationAnimation, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 vtkCxxSetObjectMacro(vtkIllustrationAnimation, View, vtkIllustrationView);
+vtkCxxSetObjectMacro(vtkIllustrationAnimation, MeshSource, vtkIllustrationGLTFReader);
 
 namespace
 {
@@ -169,6 +171,7 @@ vtkIllustrationAnimation::~vtkIllustrationAnimation()
   this->SetStyleFilter(nullptr);
   this->SetObjectHierarchy(nullptr);
   this->SetView(nullptr);
+  this->SetMeshSource(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -244,6 +247,10 @@ double vtkIllustrationAnimation::GetEffectiveEndTime() const
     return this->EndTime;
   }
   double end = this->StartTime;
+  if (this->MeshSource)
+  {
+    end = std::max(end, this->MeshSource->GetDuration());
+  }
   for (const auto& t : this->Impl->Tracks)
   {
     double range[2];
@@ -566,6 +573,10 @@ int vtkIllustrationAnimation::SetTime(double time)
       this->ObjectHierarchy->SetTransform(kv.first.c_str(), m);
     }
   }
+  if (this->MeshSource)
+  {
+    this->MeshSource->SetTime(time); // modified only when some object deforms
+  }
   return 1;
 }
 
@@ -587,6 +598,7 @@ void vtkIllustrationAnimation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StyleFilter: " << this->StyleFilter << "\n";
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "View: " << this->View << "\n";
+  os << indent << "MeshSource: " << this->MeshSource << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
   os << indent << "StartTime: " << this->StartTime << "\n";
   os << indent << "EndTime: " << this->EndTime << "\n";

@@ -31,6 +31,9 @@
  *   transform in the hierarchy (a component without a track keeps the object's base
  *   value, SetObjectBase; children follow their parents).
  *
+ * - Time itself: the mesh source (SetMeshSource), e.g. a glTF scene whose skins and
+ *   morph targets deform with its own animations.
+ *
  * Bind() resolves every target (it is also called by SetTime when the tracks or the
  * targets changed) and reports the first that cannot be resolved, with its path, in
  * GetLastError(). Interpolated values outside a parameter's range (a spline's overshoot)
@@ -49,6 +52,7 @@
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
+class vtkIllustrationGLTFReader;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 class vtkIllustrativeEffectFilter;
@@ -72,6 +76,14 @@ public:
   vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   virtual void SetView(vtkIllustrationView* view);
   vtkGetObjectMacro(View, vtkIllustrationView);
+  ///@}
+
+  ///@{
+  /// A time-dependent mesh source: SetTime() sets its Time, so skinned and morphing
+  /// objects deform (vtkIllustrationGLTFReader::FillAnimation sets it). Its animations
+  /// count in the effective end time. Default: none.
+  virtual void SetMeshSource(vtkIllustrationGLTFReader* reader);
+  vtkGetObjectMacro(MeshSource, vtkIllustrationGLTFReader);
   ///@}
 
   ///@{
@@ -143,6 +155,7 @@ protected:
   vtkLineStyleFilter* StyleFilter = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   vtkIllustrationView* View = nullptr;
+  vtkIllustrationGLTFReader* MeshSource = nullptr;
   double FrameRate = 24.0;
   double StartTime = 0.0;
   double EndTime = -1.0;

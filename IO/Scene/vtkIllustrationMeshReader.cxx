@@ -10,7 +10,8 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
-#include "vtkGLTFReader.h"
+#include "vtkExecutive.h"
+#include "vtkIllustrationGLTFReader.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
@@ -23,8 +24,6 @@
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataReader.h"
-
-#include <tiny_gltf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -464,9 +463,39 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   }
   else if (ext == "gltf" || ext == "glb")
   {
-    auto r = vtkSmartPointer<vtkGLTFReader>::New();
+    // The scene at time 0, in world coordinates, objects named after the file's nodes.
+    vtkNew<vtkIllustrationGLTFReader> r;
     r->SetFileName(path.c_str());
-    reader = r;
+    r->BakeTransformsOn();
+    vtkNew<MessageCatcher> catcher;
+    r->AddObserver(vtkCommand::ErrorEvent, catcher);
+    r->AddObserver(vtkCommand::WarningEvent, catcher);
+    r->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
+    r->Update();
+    if (*r->GetLastError())
+    {
+      error = r->GetLastError();
+      return false;
+    }
+    warning = r->GetLastWarning();
+    vtkMultiBlockDataSet* out = r->GetOutput();
+    for (unsigned int i = 0; i < out->GetNumberOfBlocks(); ++i)
+    {
+      auto* pd = vtkPolyData::SafeDownCast(out->GetBlock(i));
+      const std::string why = CheckObject(pd, triangles);
+      if (!why.empty())
+      {
+        error = why;
+        return false;
+      }
+      auto copy = vtkSmartPointer<vtkPolyData>::New();
+      copy->ShallowCopy(pd);
+      const unsigned int b = scene->GetNumberOfBlocks();
+      scene->SetBlock(b, copy);
+      scene->GetMetaData(b)->Set(
+        vtkCompositeDataSet::NAME(), out->GetMetaData(i)->Get(vtkCompositeDataSet::NAME()));
+    }
+    return true;
   }
   else
   {
@@ -509,48 +538,6 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   }
   std::vector<vtkIllustration::SceneObject> objects;
   vtkIllustration::CollectObjects(cds, objects, base);
-  // vtkGLTFReader 9.1 names blocks Node_<i> and Mesh_<i>; the file has real names
-  // (anatomical structures, parts): read them with tinygltf and use them.
-  std::map<std::string, std::string> gltfNames;
-  if (ext == "gltf" || ext == "glb")
-  {
-    tinygltf::TinyGLTF loader;
-    loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                            const unsigned char*, int, void*) { return true; },
-      nullptr);
-    tinygltf::Model model;
-    std::string err, warn;
-    const bool loaded = ext == "glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                     : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-    if (loaded)
-    {
-      for (size_t i = 0; i < model.meshes.size(); ++i)
-      {
-        if (!model.meshes[i].name.empty())
-        {
-          gltfNames["Mesh_" + std::to_string(i)] = model.meshes[i].name;
-        }
-      }
-      for (size_t i = 0; i < model.nodes.size(); ++i)
-      {
-        if (!model.nodes[i].name.empty())
-        {
-          gltfNames["Node_" + std::to_string(i)] = model.nodes[i].name;
-        }
-      }
-    }
-  }
-  for (auto& object : objects)
-  {
-    // "Mesh_3#2" keeps its suffix.
-    const size_t hash = object.Name.find('#');
-    const std::string stem = object.Name.substr(0, hash);
-    auto it = gltfNames.find(stem);
-    if (it != gltfNames.end())
-    {
-      object.Name = it->second + (hash == std::string::npos ? "" : object.Name.substr(hash));
-    }
-  }
   int added = 0;
   for (const auto& object : objects)
   {

@@ -5,9 +5,11 @@
  *
  * vtkIllustrationMeshReader reads one or more mesh files into one vtkMultiBlockDataSet
  * whose blocks are the objects of the scene, each named (block metadata NAME) after its
- * file ("foot_bones_26") or, for a glTF scene, after the file and the file's own mesh
- * name ("brain/51_right_putamen"; VTK's vtkGLTFReader only says Mesh_N, so names are
- * read with tinygltf). The format follows each file's extension.
+ * file ("foot_bones_26") or, for a glTF scene, after the file and the file's own node
+ * or mesh name ("brain/51_right_putamen"). glTF files are read by
+ * vtkIllustrationGLTFReader at time 0 with their transforms applied (for the node tree
+ * as an object hierarchy, animations, skins and morph targets use that reader
+ * directly). The format follows each file's extension.
  *
  * Every file is checked before VTK's reader sees it (VTK 9.1's PLY reader crashes on a
  * truncated file, its STL reader reads one silently): a regular, non-empty file; a PLY
