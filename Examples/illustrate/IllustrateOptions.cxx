@@ -91,6 +91,12 @@ const std::vector<Spec>& Specs()
       &Options::Frames },
     { "--fps", nullptr, NUMBER, "N", "animate: frames per second (default: the scene's, or 24)",
       nullptr, &Options::Fps, nullptr, 0.001, 1000 },
+    { "--animation", nullptr, TEXT, "NAME|N|none",
+      "a glTF scene's animation to play (default: the first, and later ones\n"
+      "                           that drive other nodes)",
+      &Options::Animation },
+    { "--time", nullptr, NUMBER, "SECONDS", "render: a glTF scene at this time (default 0)",
+      nullptr, &Options::Time, nullptr, -1e9, 1e9 },
     { "--resume", nullptr, FLAG, "", "animate: keep frames already written", nullptr, nullptr,
       &Options::Resume },
   };

@@ -2,11 +2,13 @@
 #include "IllustrateRender.h"
 
 #include "vtkConnectedPartsFilter.h"
+#include "vtkExecutive.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
 #include "vtkIllustrationAnimation.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFiles.h"
+#include "vtkIllustrationGLTFReader.h"
 #include "vtkIllustrationMeshReader.h"
 #include "vtkIllustrationMessages.h"
 #include "vtkIllustrationObjectHierarchy.h"
@@ -35,6 +37,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -141,6 +144,10 @@ struct Drawing
   bool ShowProgress;
   vtkNew<ProgressPrinter> Progress;
   vtkNew<vtkIllustrationMeshReader> Meshes;
+  vtkNew<vtkIllustrationGLTFReader> GLTF;           // a single glTF scene: its hierarchy and time
+  vtkSmartPointer<vtkMultiBlockDataSet> WorldScene; // that scene in world coordinates
+  bool UseGLTF = false;
+  bool GLTFCamera = false; // the view follows the scene's first camera
   vtkNew<vtkConnectedPartsFilter> Parts;
   vtkNew<vtkIllustrationView> View;
   vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
@@ -187,10 +194,22 @@ struct Drawing
     return error.empty();
   }
 
-  // ---- Stage: the meshes as named objects (one per part with --split-parts).
+  // ---- Stage: the meshes as named objects (one per part with --split-parts). A single
+  // glTF scene keeps its node tree as the object hierarchy and its own time.
   int ReadMeshes()
   {
-    for (const std::string& m : this->O.Meshes)
+    const std::vector<std::string>& meshes = this->O.Meshes;
+    this->UseGLTF = meshes.size() == 1 && IsGLTF(meshes[0]) && !this->O.SplitParts;
+    if (this->O.Has("--animation") && !this->UseGLTF)
+    {
+      return UsageError("--animation selects an animation of a glTF scene: give one .gltf or "
+                        ".glb file (without --split-parts)");
+    }
+    if (this->UseGLTF)
+    {
+      return this->ReadGLTF();
+    }
+    for (const std::string& m : meshes)
     {
       this->Meshes->AddFileName(m.c_str());
     }
@@ -220,8 +239,84 @@ struct Drawing
     return 0;
   }
 
+  static bool IsGLTF(const std::string& path)
+  {
+    std::string ext = path.substr(
+      path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".gltf" || ext == ".glb";
+  }
+
+  int ReadGLTF()
+  {
+    const std::string& file = this->O.Meshes[0];
+    vtkIllustrationGLTFReader* r = this->GLTF;
+    r->SetFileName(file.c_str());
+    if (!r->Load())
+    {
+      return Fail(file, r->GetLastError());
+    }
+    const std::string& a = this->O.Animation;
+    if (a == "none")
+    {
+      r->SetActiveAnimation(-2);
+    }
+    else if (!a.empty())
+    {
+      char* end = nullptr;
+      const long index = std::strtol(a.c_str(), &end, 10);
+      const int named = r->FindAnimation(a.c_str());
+      if (named >= 0)
+      {
+        r->SetActiveAnimation(named);
+      }
+      else if (end && *end == '\0' && index >= 0 && index < r->GetNumberOfAnimations())
+      {
+        r->SetActiveAnimation(static_cast<int>(index));
+      }
+      else
+      {
+        std::string names;
+        for (int i = 0; i < r->GetNumberOfAnimations(); ++i)
+        {
+          names += (i ? ", " : "") + std::to_string(i) +
+            (*r->GetAnimationName(i) ? std::string(" '") + r->GetAnimationName(i) + "'" : "");
+        }
+        return UsageError("--animation '" + a.substr(0, 100) + "': " + file + " has " +
+          (names.empty() ? std::string("no animations") : "the animations " + names) +
+          " (or use none)");
+      }
+    }
+    r->SetTime(this->O.Animate ? 0.0 : this->O.Time);
+    vtkNew<MessageCatcher> catcher;
+    r->AddObserver(vtkCommand::WarningEvent, catcher);
+    r->AddObserver(vtkCommand::ErrorEvent, catcher);
+    r->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
+    r->Update();
+    if (*r->GetLastError())
+    {
+      return Fail(file, r->GetLastError());
+    }
+    r->FillObjectHierarchy(this->Hierarchy);
+    // The same scene in world coordinates frames the named views.
+    vtkNew<vtkIllustrationGLTFReader> world;
+    world->SetFileName(file.c_str());
+    world->SetActiveAnimation(r->GetActiveAnimation());
+    world->SetTime(r->GetTime());
+    world->BakeTransformsOn();
+    world->Update();
+    this->WorldScene = world->GetOutput();
+    this->Surface->SetInputConnection(r->GetOutputPort());
+    return 0;
+  }
+
   vtkDataObject* Scene()
   {
+    if (this->UseGLTF)
+    {
+      return this->WorldScene;
+    }
     return this->O.SplitParts ? this->Parts->GetOutputDataObject(0)
                               : this->Meshes->GetOutputDataObject(0);
   }
@@ -271,6 +366,12 @@ struct Drawing
     }
     else if (documentCamera && !this->O.Has("--view"))
     {
+      this->View->ResetClippingRange(bounds);
+    }
+    else if (this->UseGLTF && this->GLTF->GetNumberOfCameras() > 0 && !this->O.Has("--view") &&
+      this->GLTF->GetCamera(0, this->View->GetCamera()))
+    {
+      this->GLTFCamera = true; // the scene's own camera
       this->View->ResetClippingRange(bounds);
     }
     else if (!this->View->SetNamedView(this->O.View.c_str(), this->Scene(), this->O.Parallel))
@@ -656,10 +757,16 @@ int Animate(const Options& given)
                       "frames/frame_%04d.svg, got '" +
       options.Output.substr(0, 200) + "'");
   }
-  if (options.EffectsFile.empty())
+  const bool gltf = options.Meshes.size() == 1 && Drawing::IsGLTF(options.Meshes[0]);
+  if (options.EffectsFile.empty() && !gltf)
   {
     return UsageError("'animate' needs a scene document with an \"animation\" section "
-                      "(--effects scene.json, or scene.json as an input)");
+                      "(--effects scene.json, or scene.json as an input) or an animated glTF "
+                      "scene");
+  }
+  if (gltf && options.SplitParts)
+  {
+    return UsageError("--split-parts cannot animate a glTF scene (its objects are its nodes)");
   }
   vtkSmartPointer<vtkLineStyle> style;
   Options check = options;
@@ -681,11 +788,16 @@ int Animate(const Options& given)
     return status;
   }
   vtkIllustrationAnimation* a = d.Animation;
-  if (a->GetNumberOfTracks() == 0)
+  if (d.UseGLTF)
   {
-    return Fail(options.EffectsFile,
-      "the scene document has no animation (an \"animation\" "
-      "section with tracks)");
+    d.GLTF->FillAnimation(a); // the scene's own animation, after the document's tracks
+  }
+  if (a->GetNumberOfTracks() == 0 && !(d.UseGLTF && d.GLTF->GetHasDeformations()))
+  {
+    return d.UseGLTF && options.EffectsFile.empty()
+      ? Fail(options.Meshes[0], "the glTF scene has no animation that moves anything")
+      : Fail(options.EffectsFile,
+          "the scene document has no animation (an \"animation\" section with tracks)");
   }
   if (options.Has("--fps"))
   {
@@ -698,7 +810,8 @@ int Animate(const Options& given)
   a->SetView(d.View);
   if (!a->Bind())
   {
-    return Fail(options.EffectsFile, a->GetLastError());
+    return Fail(
+      options.EffectsFile.empty() ? options.Meshes[0] : options.EffectsFile, a->GetLastError());
   }
   int from = 0, to = a->GetNumberOfFrames() - 1;
   if (!options.Frames.empty())
@@ -734,7 +847,14 @@ int Animate(const Options& given)
     }
     if (!a->SetFrame(frame))
     {
-      return Fail(options.EffectsFile, a->GetLastError());
+      return Fail(
+        options.EffectsFile.empty() ? options.Meshes[0] : options.EffectsFile, a->GetLastError());
+    }
+    if (d.GLTFCamera && d.GLTF->GetCamera(0, d.View->GetCamera())) // a camera node may move
+    {
+      double bounds[6];
+      vtkMultiBlockDataSet::SafeDownCast(d.Scene())->GetBounds(bounds);
+      d.View->ResetClippingRange(bounds);
     }
     d.Writer->SetFileName(name.c_str());
     status = d.Execute();

@@ -30,11 +30,15 @@ public:
 void Usage(std::ostream& os)
 {
   os << "usage: illustrate render MESH... -o OUTPUT [options]\n"
-        "       illustrate animate MESH... --effects SCENE.json -o FRAMES_%04d.svg [options]\n"
+        "       illustrate animate MESH... SCENE.json -o FRAMES_%04d.svg|ANIM.gif|.mp4|.webm\n"
+        "       illustrate animate SCENE.glb [SCENE.json] -o ... [--animation NAME]\n"
         "\n"
         "Draws the visible feature lines (contours, creases, boundaries, borders) of the\n"
-        "meshes as seen by a camera. Meshes: .ply .stl .obj .vtp .gltf .glb.\n"
-        "Output by extension: .svg .pdf .eps (vector), .png .tif .tiff (raster).\n"
+        "meshes as seen by a camera. Meshes: .ply .stl .obj .vtp .gltf .glb. A single\n"
+        "glTF scene keeps its node tree (objects and groups), its camera and its\n"
+        "animations (rigid motion, skins, morph targets).\n"
+        "Output by extension: .svg .pdf .eps (vector), .png .tif .tiff (raster); animate\n"
+        "also writes an animated .gif or a video (.mp4, .webm).\n"
         "\n";
   illustrate::PrintOptions(os);
 }

@@ -139,6 +139,42 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error("bad --frames", ["animate", EXAMPLE, reveal, "-o", pattern, "--frames", "9:2"],
                  "--frames", code=2)
 
+    # A glTF scene animates with its own animations: frame k at k/24 s; rigid motion and
+    # skinning both change the drawing; a named animation, none, and bad names.
+    if os.path.isdir(DATA):
+        box = os.path.join(DATA, "gltf", "BoxAnimated.glb")
+        rc, stdout, stderr = run("animate", box, "-o", os.path.join(tmp, "box_%03d.svg"),
+                                 "--size", "200x200", "--quiet")
+        frames = sorted(f for f in os.listdir(tmp) if f.startswith("box_"))
+        # Frames 0 to floor(last key time x 24), the last key read from the file's JSON.
+        raw = open(box, "rb").read()
+        doc = json.loads(raw[20:20 + int.from_bytes(raw[12:16], "little")])
+        end = max(doc["accessors"][s["input"]]["max"][0] for a in doc["animations"]
+                  for s in a["samplers"])
+        expected = int(end * 24 + 1e-9) + 1
+        check(rc == 0 and len(frames) == expected,
+              "glTF frames (%d, not %d; %s)" % (len(frames), expected, stderr))
+        if len(frames) == expected:
+            first = open(os.path.join(tmp, frames[0])).read()
+            middle = open(os.path.join(tmp, frames[30])).read()
+            check(first != middle, "the glTF animation moves the boxes")
+        fox = os.path.join(DATA, "gltf", "Fox.glb")
+        walk = os.path.join(tmp, "walk_%02d.svg")
+        rc, _, stderr = run("animate", fox, "--animation", "Walk", "-o", walk, "--frames", "0:3",
+                            "--size", "200x200", "--quiet")
+        texts = [open(walk.replace("%02d", "%02d" % k)).read() for k in range(4)] if rc == 0 else []
+        check(rc == 0 and len(set(texts)) == 4, "a skinned walk changes every frame (%s)" % stderr)
+        rc, _, stderr = run("render", fox, "--time", "0.5", "--animation", "Run", "-o",
+                            os.path.join(tmp, "run.svg"), "--quiet")
+        check(rc == 0, "render a glTF scene at a time (%s)" % stderr)
+        expect_error("unknown glTF animation", ["animate", fox, "--animation", "Fly", "-o",
+                     os.path.join(tmp, "fly_%d.svg")], "Survey", code=2)
+        expect_error("glTF animation none", ["animate", fox, "--animation", "none", "-o",
+                     os.path.join(tmp, "none_%d.svg")], "Fox.glb",
+                     out=os.path.join(tmp, "none_0.svg"))
+        expect_error("--animation without glTF", ["render", EXAMPLE, "--animation", "Walk", "-o",
+                     os.path.join(tmp, "x.svg")], "--animation", code=2)
+
     # Other formats and inputs.
     for ext in ("pdf", "eps", "png", "tiff"):
         out = os.path.join(tmp, "foot." + ext)
