@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFeatureLineChainer.h"
 
+#include "vtkFeatureLineExtractor.h"
+
 #include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationPieces.h"
@@ -62,6 +64,13 @@ struct KeyHash
 
 namespace
 {
+// Whether a segment's type is anchored on the model rather than on the view.
+bool Anchored(unsigned char type)
+{
+  return type != vtkFeatureLineExtractor::CONTOUR &&
+    type != vtkFeatureLineExtractor::SMOOTH_CONTOUR;
+}
+
 // ---- Stage 1: weld points by exact position, split every line cell into segments.
 struct Segments
 {
@@ -353,15 +362,31 @@ int vtkFeatureLineChainer::RequestData(
   std::vector<char> visited(static_cast<size_t>(numSegs), 0);
   std::vector<vtkIdType> pathPts, pathSegs;
   int pathId = 0;
-  for (vtkIdType s0 = 0; s0 < numSegs; ++s0)
+  // Paths anchored on the model (boundaries, borders, creases: their segments are the
+  // same in every view) first, then the view's contours: the anchored paths keep their
+  // PathId, start and PathParameter from frame to frame.
+  std::vector<vtkIdType> order;
+  order.reserve(static_cast<size_t>(numSegs));
+  for (int pass = 0; pass < 2; ++pass)
   {
+    for (vtkIdType s = 0; s < numSegs; ++s)
+    {
+      if (Anchored(in.Segs[s].Type) == (pass == 0))
+      {
+        order.push_back(s);
+      }
+    }
+  }
+  for (vtkIdType k = 0; k < numSegs; ++k)
+  {
+    const vtkIdType s0 = order[static_cast<size_t>(k)];
     if (visited[s0])
     {
       continue;
     }
-    if (s0 % 4096 == 0)
+    if (k % 4096 == 0)
     {
-      this->UpdateProgress(static_cast<double>(s0) / numSegs);
+      this->UpdateProgress(static_cast<double>(k) / numSegs);
       if (abort())
       {
         break;

@@ -20,7 +20,13 @@
  * ObjectId, Normals (mean of the adjacent segments' normals) and SegmentFaceIds (the
  * FaceIds of the segment starting at that point). Cell data: PathId, EdgeType,
  * ObjectId, PathLength, Closed. Field data is passed. The output is deterministic:
- * paths are ordered by their first input segment.
+ * the paths anchored on the model (every type but CONTOUR and SMOOTH_CONTOUR) come
+ * first, then the contours, each in the order of their first input segment; a path
+ * runs in the direction of its first segment. With the extractor's output (whose
+ * anchored edges, their types and their order do not depend on the view) an anchored
+ * path therefore keeps its PathId, its start and its PathParameter in every view and
+ * under rigid motion (paper 001, section 5: styles stay on the model from frame to
+ * frame), unless MergeEdgeTypes joins it to a contour.
  *
  * Pieces: the chainer reads the whole input and, asked for piece p of n, keeps the paths
  * with PathId % n == p (PathId and PathParameter stay those of the whole drawing).

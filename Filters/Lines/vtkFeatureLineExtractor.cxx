@@ -374,7 +374,9 @@ struct ClassifyEdges
       }
       const int a = this->W.Tris[3 * f + k], b = this->W.Tris[3 * f + (k + 1) % 3];
       FeatureEdge e{ std::min(a, b), std::max(a, b), f, f2, flip, 0, flags };
-      for (unsigned char type = E::BOUNDARY; type <= E::CREASE; ++type)
+      // Types anchored on the model win over the view's contours, so an edge keeps its
+      // type (and its path) from frame to frame; CONTOUR stays in its flags.
+      for (unsigned char type : { E::BOUNDARY, E::NON_MANIFOLD, E::BORDER, E::CREASE, E::CONTOUR })
       {
         if (flags & (1u << type))
         {
@@ -502,7 +504,9 @@ public:
       n = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : n1;
       object = std::min(object, this->W.Objects[e.F2]);
     }
-    if (e.Type == vtkFeatureLineExtractor::CONTOUR)
+    if (e.Type == vtkFeatureLineExtractor::CONTOUR ||
+      (e.Type == vtkFeatureLineExtractor::CREASE &&
+        (e.Flags & (1u << vtkFeatureLineExtractor::CONTOUR))))
     {
       const Vec3 a = Get(this->W.Points + 3 * e.A);
       const Vec3 b = Get(this->W.Points + 3 * e.B);

@@ -26,8 +26,9 @@
  * EdgeNeighbors, EdgeClasses, optionally Label; point array Normals; field array
  * ObjectNames).
  * Output: the feature edges as two-point line cells in world coordinates with the cell
- * arrays EdgeType (the first of BOUNDARY, NON_MANIFOLD, BORDER, CONTOUR,
- * SMOOTH_CONTOUR, CREASE that applies), EdgeFlags (a bit 1 << type for each type that
+ * arrays EdgeType (the first of BOUNDARY, NON_MANIFOLD, BORDER, CREASE, CONTOUR,
+ * SMOOTH_CONTOUR that applies: the types anchored on the model come first, so an edge
+ * has the same type in every view), EdgeFlags (a bit 1 << type for each type that
  * applies), ObjectId, FaceIds (the two scene triangles beside the edge, -1 for none) and
  * Normals (the mean normal of those faces; for contours its part perpendicular to the
  * view); field array ObjectNames. Cells are sorted by their end points, so the output
@@ -55,7 +56,8 @@ public:
   vtkTypeMacro(vtkFeatureLineExtractor, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Values of the EdgeType array. Lower values win when an edge has several types.
+  /// Values of the EdgeType array. When an edge has several types, BOUNDARY, NON_MANIFOLD,
+  /// BORDER and CREASE win over CONTOUR (see EdgeType above).
   enum EdgeTypes
   {
     BOUNDARY = 1,

@@ -44,9 +44,13 @@ visibility.Update()
 edges = extractor.GetOutput()
 check(edges.GetNumberOfLines() == 12, "12 cube edges")
 types = edges.GetCellData().GetArray("EdgeType")
-contours = sum(1 for i in range(types.GetNumberOfTuples())
-               if types.GetValue(i) == vtkFeatureLineExtractor.CONTOUR)
-check(contours == 6, "6 contour edges")
+flags = edges.GetCellData().GetArray("EdgeFlags")
+contours = sum(1 for i in range(flags.GetNumberOfTuples())
+               if flags.GetValue(i) & (1 << vtkFeatureLineExtractor.CONTOUR))
+creases = sum(1 for i in range(types.GetNumberOfTuples())
+              if types.GetValue(i) == vtkFeatureLineExtractor.CREASE)
+# Every edge is a crease (anchored on the model), six of them on the silhouette.
+check(contours == 6 and creases == 12, "12 creases, 6 of them contours")
 check(vtkFeatureLineExtractor.GetEdgeTypeName(vtkFeatureLineExtractor.CREASE) == "crease",
       "edge type names")
 
@@ -54,8 +58,8 @@ out = visibility.GetOutput()
 vis = out.GetCellData().GetArray("Visible")
 check(vis is not None, "Visible array")
 visible = [vis.GetValue(i) for i in range(vis.GetNumberOfTuples())]
-# One closed hexagon of contours and three creases visible, three creases hidden.
-check(visible.count(1) == 4 and visible.count(0) == 3, "4 visible, 3 hidden pieces: %s" % visible)
+# Six silhouette creases and three at the near corner visible, three creases hidden.
+check(visible.count(1) == 9 and visible.count(0) == 3, "9 visible, 3 hidden pieces: %s" % visible)
 for name in ("PathId", "PathParameter", "EdgeType", "ObjectId", "Visible"):
     check(out.GetPointData().GetArray(name) is not None, "point array " + name)
 
@@ -100,7 +104,7 @@ with tempfile.TemporaryDirectory() as tmp:
     writer.Write()
     check(writer.GetErrorCode() == 0, "write succeeded")
     text = open(path).read()
-    check(text.count("<path") == 4, "4 paths in the SVG")
+    check(text.count("<path") == 9, "9 paths in the SVG")
 
 print("TestPythonPipeline: module %s, %d failure(s)" % (vtkillustration.__name__, len(failures)))
 sys.exit(1 if failures else 0)

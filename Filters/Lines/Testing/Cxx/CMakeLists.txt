@@ -3,9 +3,12 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestChainer.cxx
   TestLinesMisuse.cxx
   TestCubeFeatureLines.cxx
+  TestFrameCoherence.cxx
   TestRealMeshes.cxx
   TestSphereBehindBox.cxx
   TestVisibilityOracle.cxx)
 vtk_test_cxx_executable(vtkIllustrationLinesCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
 include("${PROJECT_SOURCE_DIR}/Testing/Cxx/IllustrationTesting.cmake")
 illustration_test_driver(vtkIllustrationLinesCxxTests)
+target_compile_definitions(vtkIllustrationLinesCxxTests
+  PRIVATE "ILLUSTRATION_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

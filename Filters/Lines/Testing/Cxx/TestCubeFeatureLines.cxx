@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A unit cube seen from a corner: exactly 6 silhouette edges (all visible), 3 visible
-// and 3 hidden creases, in perspective and in parallel projection.
+// A unit cube seen from a corner: 12 creases, 6 of them on the silhouette (creases
+// that are contours too: CREASE, with the contour in EdgeFlags, so they keep their
+// paths in every view), 9 visible and 3 hidden, in perspective and in parallel
+// projection.
 #include "IllustrationTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -20,12 +22,13 @@ void CheckCorner(bool parallel, vtkPolyData* cube)
   test::Pipeline p(cube, camera);
   vtkPolyData* out = p.Run();
 
-  // Extraction: the 12 cube edges, 6 of them contours; the quad diagonals are not lines.
+  // Extraction: the 12 cube edges, all creases, 6 of them contours too; the quad
+  // diagonals are not lines.
   vtkPolyData* edges = p.Extractor->GetOutput();
   CHECK_EQ(edges->GetNumberOfLines(), 12);
   auto types = test::CountCells(edges, "EdgeType");
-  CHECK_EQ(types[vtkFeatureLineExtractor::CONTOUR], 6);
-  CHECK_EQ(types[vtkFeatureLineExtractor::CREASE], 6);
+  CHECK_EQ(types[vtkFeatureLineExtractor::CONTOUR], 0);
+  CHECK_EQ(types[vtkFeatureLineExtractor::CREASE], 12);
   CHECK_EQ(types[vtkFeatureLineExtractor::BOUNDARY], 0);
   // Every contour edge is a crease too (EdgeFlags keeps both).
   vtkDataArray* flags = edges->GetCellData()->GetArray("EdgeFlags");
@@ -41,29 +44,26 @@ void CheckCorner(bool parallel, vtkPolyData* cube)
   CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPoints(), 8);
   CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPolys(), 12);
 
-  // Chaining: one closed hexagon of contours, six single-edge crease paths.
+  // Chaining: three creases meet at every corner, so every edge is a path of its own.
   vtkPolyData* paths = p.Chainer->GetOutput();
-  CHECK_EQ(paths->GetNumberOfLines(), 7);
+  CHECK_EQ(paths->GetNumberOfLines(), 12);
   auto closed = test::CountCells(paths, "Closed");
-  CHECK_EQ(closed[1], 1);
+  CHECK_EQ(closed[1], 0);
   vtkDataArray* len = paths->GetCellData()->GetArray("PathLength");
-  vtkDataArray* ptype = paths->GetCellData()->GetArray("EdgeType");
   for (vtkIdType c = 0; c < paths->GetNumberOfLines(); ++c)
   {
-    CHECK_NEAR(len->GetComponent(c, 0),
-      ptype->GetComponent(c, 0) == vtkFeatureLineExtractor::CONTOUR ? 6.0 : 1.0, 1e-9);
+    CHECK_NEAR(len->GetComponent(c, 0), 1.0, 1e-9);
   }
 
-  // Visibility: the hexagon and the three creases at the near corner are visible.
-  CHECK_NEAR(test::Length(out, 1, vtkFeatureLineExtractor::CONTOUR), 6.0, 1e-6);
-  CHECK_NEAR(test::Length(out, 0, vtkFeatureLineExtractor::CONTOUR), 0.0, 1e-6);
-  CHECK_NEAR(test::Length(out, 1, vtkFeatureLineExtractor::CREASE), 3.0, 1e-6);
+  // Visibility: the silhouette hexagon and the three creases at the near corner are
+  // visible, the three at the far corner hidden.
+  CHECK_NEAR(test::Length(out, 1, vtkFeatureLineExtractor::CREASE), 9.0, 1e-6);
   CHECK_NEAR(test::Length(out, 0, vtkFeatureLineExtractor::CREASE), 3.0, 1e-6);
-  // Each crease is one piece, entirely visible or entirely hidden; the visible ones
-  // touch the corner nearest to the eye.
+  // Each crease is one piece, entirely visible or entirely hidden; the hidden ones
+  // touch the corner farthest from the eye, three of the visible ones the nearest.
   vtkDataArray* vis = out->GetCellData()->GetArray("Visible");
   vtkDataArray* et = out->GetCellData()->GetArray("EdgeType");
-  int visibleCreases = 0, hiddenCreases = 0;
+  int visibleCreases = 0, hiddenCreases = 0, nearVisible = 0;
   vtkIdType n;
   const vtkIdType* ids;
   vtkIdType c = 0;
@@ -75,16 +75,19 @@ void CheckCorner(bool parallel, vtkPolyData* cube)
     }
     const bool visible = vis->GetComponent(c, 0) != 0;
     (visible ? visibleCreases : hiddenCreases)++;
-    bool touchesNear = false;
+    bool touchesNear = false, touchesFar = false;
     for (vtkIdType i = 0; i < n; ++i)
     {
       double x[3];
       out->GetPoint(ids[i], x);
       touchesNear |= x[0] == 0.5 && x[1] == 0.5 && x[2] == 0.5;
+      touchesFar |= x[0] == -0.5 && x[1] == -0.5 && x[2] == -0.5;
     }
-    CHECK(touchesNear == visible);
+    CHECK(touchesFar == !visible);
+    nearVisible += touchesNear && visible;
   }
-  CHECK_EQ(visibleCreases, 3);
+  CHECK_EQ(nearVisible, 3);
+  CHECK_EQ(visibleCreases, 9);
   CHECK_EQ(hiddenCreases, 3);
 }
 }
