@@ -2,7 +2,8 @@
 # Set-up and build for a fresh Debian 12 machine (run as root, or with sudo).
 #
 #   ./setup.sh demo   install packages, build, draw the bundled foot bones to build/demo/
-#   ./setup.sh test   install packages, build, run the whole test suite (ctest)
+#   ./setup.sh test   install packages, build, run the whole test suite (ctest), then
+#                     the C++ tests and fuzz corpora again in an ASan + UBSan build
 #   ./setup.sh build  install packages and build only
 #   ./setup.sh deps   install packages only
 #
@@ -43,6 +44,22 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
+# The C++ tests and the fuzz targets' corpora under AddressSanitizer and
+# UndefinedBehaviorSanitizer (build-asan; no Python wrapping, no benchmarks).
+sanitize() {
+  local flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+  cmake -S "$ROOT" -B "${ASAN_BUILD_DIR:-build-asan}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DBUILD_TESTING=ON \
+    -DILLUSTRATION_WRAP_PYTHON=OFF -DILLUSTRATION_BUILD_BENCHMARKS=OFF
+  cmake --build "${ASAN_BUILD_DIR:-build-asan}" -j "$JOBS"
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
+    LSAN_OPTIONS=suppressions="$ROOT/Testing/Fuzz/lsan.supp" \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "${ASAN_BUILD_DIR:-build-asan}" --output-on-failure -j "$JOBS"
+}
+
 case "${1:-}" in
   deps) deps ;;
   build) build ;;
@@ -59,6 +76,11 @@ case "${1:-}" in
   test)
     build
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    sanitize
+    ;;
+  sanitize)
+    deps
+    sanitize
     ;;
   *)
     sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'

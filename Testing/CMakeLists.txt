@@ -1,4 +1,5 @@
 add_subdirectory(Benchmarks)
+add_subdirectory(Fuzz)
 
 # Python tests run with Debian's interpreter, on the build tree's package.
 if (ILLUSTRATION_WRAP_PYTHON)

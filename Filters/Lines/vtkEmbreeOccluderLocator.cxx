@@ -51,7 +51,26 @@ struct Instance
   RTCGeometry Geometry = nullptr; // the instance in the top-level scene
   double Transform[16];           // row-major, world
   bool IsIdentity = true;
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // of its (single-precision) vertices
 };
+
+// Whether a box is one Embree can build and trace in single precision: finite, within
+// +-1e18 (Embree's FLT_LARGE is 1.8e18) and wider than the range where denormals are
+// flushed to zero.
+bool Traceable(const double b[6])
+{
+  double extent = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!std::isfinite(b[2 * k]) || !std::isfinite(b[2 * k + 1]) || std::fabs(b[2 * k]) > 1e18 ||
+      std::fabs(b[2 * k + 1]) > 1e18)
+    {
+      return false;
+    }
+    extent = std::max(extent, b[2 * k + 1] - b[2 * k]);
+  }
+  return extent > 1e-30;
+}
 
 // What the locator holds: Embree's scenes and the buffers they share.
 struct OccluderData
@@ -543,6 +562,25 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     {
       continue;
     }
+    double* b = inst.Bounds;
+    b[0] = b[2] = b[4] = HUGE_VAL;
+    b[1] = b[3] = b[5] = -HUGE_VAL;
+    for (size_t k = 3 * static_cast<size_t>(inst.FirstTri);
+         k < 3 * static_cast<size_t>(inst.FirstTri + inst.NumTris); ++k)
+    {
+      const float* v = impl.Vertices.data() + 3 * static_cast<size_t>(impl.Indices[k]);
+      for (int c = 0; c < 3; ++c)
+      {
+        b[2 * c] = std::min(b[2 * c], static_cast<double>(v[c]));
+        b[2 * c + 1] = std::max(b[2 * c + 1], static_cast<double>(v[c]));
+      }
+    }
+    if (!Traceable(b))
+    {
+      // Collapsed to a point in single precision (or out of its range): it hides nothing,
+      // and Embree's builders assert on such boxes.
+      continue;
+    }
     inst.Scene = rtcNewScene(impl.Device);
     rtcSetSceneFlags(inst.Scene, flags);
     rtcSetSceneBuildQuality(inst.Scene, quality);
@@ -744,6 +782,28 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
     {
       this->ObjectHierarchy->GetWorldTransform(impl.Names[inst.Object].c_str(), m);
     }
+    double box[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double x[3] = { inst.Bounds[corner & 1], inst.Bounds[2 + ((corner >> 1) & 1)],
+        inst.Bounds[4 + ((corner >> 2) & 1)] };
+      for (int r = 0; r < 3; ++r)
+      {
+        const double y = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+        box[2 * r] = std::min(box[2 * r], y);
+        box[2 * r + 1] = std::max(box[2 * r + 1], y);
+      }
+    }
+    if (!Traceable(box))
+    {
+      impl.Error = "the transform of object " +
+        (inst.Object >= 0 && inst.Object < static_cast<int>(impl.Names.size())
+            ? "'" + impl.Names[inst.Object].substr(0, 200) + "'"
+            : std::to_string(inst.Object)) +
+        " moves it beyond +-1e18 or shrinks it below 1e-30, which single-precision rays "
+        "cannot trace";
+      return false;
+    }
     std::copy(m, m + 16, inst.Transform);
     inst.IsIdentity = std::equal(m, m + 16, Identity);
     anyMoved |= !inst.IsIdentity;
@@ -799,6 +859,20 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
 {
   const Internals& impl = *this->Impl;
   if (!impl.Top || impl.Instances.empty())
+  {
+    return 0;
+  }
+  // A ray Embree would assert on (non-finite or beyond its range: a NaN or huge offset
+  // given by a caller) finds nothing.
+  const float limit = 1.8e18f;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!(std::fabs(p[k]) <= limit) || !(std::fabs(dir[k]) <= limit))
+    {
+      return 0;
+    }
+  }
+  if (!(tnear >= 0 && tnear <= 1e38) || std::isnan(tfar) || tfar < tnear)
   {
     return 0;
   }

@@ -209,6 +209,14 @@ struct WeldAndTriangulate
             "): point " + std::to_string(i) + " has a non-finite coordinate.";
           return false;
         }
+        if (std::fabs(x[0]) > 1e18 || std::fabs(x[1]) > 1e18 || std::fabs(x[2]) > 1e18)
+        {
+          this->Error = "Object " + std::to_string(object) + " (" +
+            this->Leaves[object].Name.substr(0, 200) + "): point " + std::to_string(i) +
+            " lies beyond +-1e18, where single-precision rays cannot be traced (scale the "
+            "model).";
+          return false;
+        }
         for (double& v : x)
         {
           v = v == 0.0 ? 0.0 : v; // -0 welds with +0

@@ -32,7 +32,8 @@
  * face id), which vtkFeatureLineExtractor emits it from. FLIP marks a neighbour wound
  * against the face (inconsistent winding is handled, not refused).
  *
- * Errors (one line, no output): a non-finite coordinate, a polygon or strip referring to
+ * Errors (one line, no output): a non-finite coordinate or one beyond +-1e18 (rays are
+ * traced in single precision), a polygon or strip referring to
  * a point that does not exist, more than 2^29 points or triangles. The filter is
  * threaded with vtkSMPTools, reports progress and honours AbortExecute.
  *

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -114,8 +115,12 @@ std::string CheckPly(const std::string& path)
   ++body;
   struct Property
   {
+    std::string Name;
     int Size = 0;      // scalar size, or item size of a list
     int CountSize = 0; // > 0 for a list
+    char Kind = 'u';   // of the scalar or item: 'u' unsigned, 's' signed, 'f' float
+    bool CountSigned = false;
+    bool Index = false; // the face list whose items are vertex ids
   };
   struct Element
   {
@@ -144,6 +149,32 @@ std::string CheckPly(const std::string& path)
     }
     return 0;
   };
+  auto typeKind = [](const std::string& t)
+  {
+    if (t == "float" || t == "float32" || t == "double" || t == "float64")
+    {
+      return 'f';
+    }
+    return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32"
+      ? 's'
+      : 'u';
+  };
+  // Names VTK's reader matches with fixed buffers: printable, not too long.
+  auto badName = [](const std::string& name)
+  {
+    if (name.empty() || name.size() > 64)
+    {
+      return true;
+    }
+    for (unsigned char c : name)
+    {
+      if (c < 33 || c > 126)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   std::vector<Element> elements;
   std::string format;
   std::istringstream header(data.substr(0, end));
@@ -151,6 +182,14 @@ std::string CheckPly(const std::string& path)
   std::getline(header, line);
   while (std::getline(header, line))
   {
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    if (line.size() > 1000)
+    {
+      return "malformed PLY header (a line longer than 1000 characters)";
+    }
     std::istringstream words(line);
     std::string key;
     words >> key;
@@ -162,9 +201,9 @@ std::string CheckPly(const std::string& path)
     {
       Element e;
       words >> e.Name >> e.Count;
-      if (!words || e.Count < 0 || e.Count > (1ll << 31))
+      if (!words || e.Count < 0 || e.Count > (1ll << 31) || badName(e.Name))
       {
-        return "malformed PLY header line '" + line + "'";
+        return "malformed PLY header line '" + line.substr(0, 200) + "'";
       }
       elements.push_back(e);
     }
@@ -179,26 +218,75 @@ std::string CheckPly(const std::string& path)
         words >> countType >> itemType;
         prop.CountSize = typeSize(countType);
         prop.Size = typeSize(itemType);
-        if (!prop.CountSize || !prop.Size)
+        prop.Kind = typeKind(itemType);
+        prop.CountSigned = typeKind(countType) == 's';
+        if (!prop.CountSize || !prop.Size || typeKind(countType) == 'f')
         {
-          return "malformed PLY header line '" + line + "'";
+          return "malformed PLY header line '" + line.substr(0, 200) + "'";
         }
       }
       else if (!(prop.Size = typeSize(type)))
       {
-        return "malformed PLY header line '" + line + "'";
+        return "malformed PLY header line '" + line.substr(0, 200) + "'";
+      }
+      else
+      {
+        prop.Kind = typeKind(type);
+      }
+      words >> prop.Name;
+      if (!words || badName(prop.Name))
+      {
+        return "malformed PLY header line '" + line.substr(0, 200) + "'";
       }
       if (elements.empty())
       {
         return "malformed PLY header: a property before any element";
       }
+      prop.Index = elements.back().Name == "face" && prop.CountSize &&
+        (prop.Name == "vertex_indices" || prop.Name == "vertex_index");
       elements.back().Properties.push_back(prop);
     }
     else if (!key.empty() && key != "comment" && key != "obj_info")
     {
-      return "malformed PLY header line '" + line + "'";
+      return "malformed PLY header line '" + line.substr(0, 200) + "'";
     }
   }
+  // What VTK's reader needs: vertices with scalar x, y, z, and faces (if any) with a
+  // list of vertex indices; each indexed vertex must exist (checked below).
+  long long vertices = -1;
+  for (const Element& e : elements)
+  {
+    if (e.Name == "vertex" && vertices < 0)
+    {
+      int xyz = 0;
+      for (const Property& prop : e.Properties)
+      {
+        xyz += !prop.CountSize && (prop.Name == "x" || prop.Name == "y" || prop.Name == "z");
+      }
+      if (xyz != 3)
+      {
+        return "the PLY vertices have no scalar x, y and z properties";
+      }
+      vertices = e.Count;
+    }
+    if (e.Name == "face")
+    {
+      int lists = 0;
+      for (const Property& prop : e.Properties)
+      {
+        lists += prop.Index;
+      }
+      if (lists != 1)
+      {
+        return "the PLY faces have no list property vertex_indices";
+      }
+    }
+  }
+  if (vertices < 0)
+  {
+    return "the PLY file has no vertex element";
+  }
+  auto badIndex = [&](double v) { return !(v >= 0 && v < static_cast<double>(vertices)); };
   const size_t size = data.size();
   if (format == "ascii")
   {
@@ -247,6 +335,11 @@ std::string CheckPly(const std::string& path)
               if (!token(item))
               {
                 return "the file is truncated (element '" + e.Name + "' " + std::to_string(i) + ")";
+              }
+              if (prop.Index && badIndex(item))
+              {
+                return "face " + std::to_string(i) + " refers to vertex " +
+                  std::to_string(static_cast<long long>(item)) + ", which does not exist";
               }
             }
           }
@@ -302,12 +395,55 @@ std::string CheckPly(const std::string& path)
         {
           return "the file is truncated (element '" + e.Name + "' ends early)";
         }
-        const uint64_t n = readCount(pos, prop.CountSize);
+        uint64_t n = readCount(pos, prop.CountSize);
+        if (prop.CountSigned && (n >> (8 * prop.CountSize - 1)) != 0)
+        {
+          return "negative list length in element '" + e.Name + "'";
+        }
         if (n > 1000000)
         {
           return "malformed list length in element '" + e.Name + "'";
         }
-        pos += static_cast<size_t>(prop.CountSize) + static_cast<size_t>(n) * prop.Size;
+        pos += static_cast<size_t>(prop.CountSize);
+        if (prop.Index)
+        {
+          if (pos + static_cast<size_t>(n) * prop.Size > size)
+          {
+            return "the file is truncated (element '" + e.Name + "' ends early)";
+          }
+          for (uint64_t k = 0; k < n; ++k)
+          {
+            const size_t at = pos + static_cast<size_t>(k) * prop.Size;
+            double id = 0;
+            if (prop.Kind == 'f')
+            {
+              uint64_t bits = readCount(at, prop.Size);
+              if (prop.Size == 4)
+              {
+                uint32_t b32 = static_cast<uint32_t>(bits);
+                float f;
+                std::memcpy(&f, &b32, 4);
+                id = f;
+              }
+              else
+              {
+                std::memcpy(&id, &bits, 8);
+              }
+            }
+            else
+            {
+              const uint64_t u = readCount(at, prop.Size);
+              const bool negative = prop.Kind == 's' && (u >> (8 * prop.Size - 1)) != 0;
+              id = negative ? -1.0 : static_cast<double>(u);
+            }
+            if (badIndex(id))
+            {
+              return "face " + std::to_string(i) + " refers to vertex " +
+                std::to_string(static_cast<long long>(id)) + ", which does not exist";
+            }
+          }
+        }
+        pos += static_cast<size_t>(n) * prop.Size;
       }
       if (pos > size)
       {

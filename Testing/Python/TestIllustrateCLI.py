@@ -344,6 +344,52 @@ with tempfile.TemporaryDirectory() as tmp:
         glb = os.path.join(tmp, "cut.glb")
         open(glb, "wb").write(open(os.path.join(DATA, "gltf", "Fox.glb"), "rb").read()[:300])
         expect_error("truncated GLB", ["render", glb, "-o", out], "cut.glb", out=out)
+    # PLY files VTK's reader would index out of bounds or misread: refused by our check,
+    # ASCII and binary, before VTK sees them.
+    import struct
+
+    def ply(body_vertices, faces, header_extra="", fmt="ascii", count="uchar", item="int",
+            vertex_props="property float x\nproperty float y\nproperty float z\n", face_name="vertex_indices"):
+        head = ("ply\nformat %s 1.0\n%selement vertex %d\n%selement face %d\n"
+                "property list %s %s %s\nend_header\n" %
+                (fmt if fmt == "ascii" else "binary_little_endian", header_extra, len(body_vertices),
+                 vertex_props, len(faces), count, item, face_name))
+        if fmt == "ascii":
+            return (head + "".join("%g %g %g\n" % v for v in body_vertices) +
+                    "".join(" ".join(str(x) for x in [len(f)] + list(f)) + "\n" for f in faces)).encode()
+        cfmt = {"uchar": "B", "char": "b", "int": "i"}[count]
+        ifmt = {"int": "i", "uint": "I", "short": "h"}[item]
+        return head.encode() + b"".join(struct.pack("<3f", *v) for v in body_vertices) + b"".join(
+            struct.pack("<" + cfmt, len(f) if count != "char" else -1) + struct.pack("<%d%s" % (len(f), ifmt), *f)
+            for f in faces)
+
+    tri = [(0, 0, 0), (1, 0, 0), (0, 1, 0)]
+    bad_plies = {
+        "index_ascii": ply(tri, [(0, 1, 7)]),
+        "index_binary": ply(tri, [(0, 1, 70000)], fmt="binary"),
+        "negative_index": ply(tri, [(0, 1, -2)], fmt="binary"),
+        "signed_count": ply(tri, [(0, 1, 2)], fmt="binary", count="char"),
+        "no_xyz": ply(tri, [(0, 1, 2)], vertex_props="property float u\nproperty float v\nproperty float w\n"),
+        "face_list_name": ply(tri, [(0, 1, 2)], face_name="corners"),
+        "long_line": ply(tri, [(0, 1, 2)], header_extra="comment " + "x" * 5000 + "\n"),
+        "odd_name": ply(tri, [(0, 1, 2)], header_extra="element \x01\x02 0\n"),
+    }
+    for name, data in bad_plies.items():
+        path = os.path.join(tmp, "bad_%s.ply" % name)
+        open(path, "wb").write(data)
+        expect_error("PLY " + name, ["render", path, "-o", out], "bad_%s.ply" % name, out=out)
+    # Coordinates single-precision rays cannot trace: beyond 1e18 refused; a mesh in the
+    # denormal range draws without reaching Embree's asserts.
+    far = os.path.join(tmp, "far.ply")
+    open(far, "wb").write(ply([(0, 0, 0), (1, 0, 0), (0, 1, 0), (1e20, 0, 0), (1e20 + 1e6, 0, 0), (1e20, 1e6, 0)],
+                              [(0, 1, 2), (3, 4, 5)]))
+    expect_error("coordinates beyond 1e18", ["render", far, "-o", out], "1e18", out=out)
+    tiny = os.path.join(tmp, "tiny.ply")
+    open(tiny, "wb").write(ply([(0, 0, 0), (1e-42, 0, 0), (0, 1e-42, 0), (0, 0, 1e-42)],
+                               [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)], fmt="binary"))
+    rc, _, stderr = run("render", tiny, "-o", os.path.join(tmp, "tiny.svg"), "--quiet")
+    check(rc in (0, 1) and "illustrate: error" in stderr or rc == 0,
+          "denormal mesh: a drawing or an error, no crash (%d %s)" % (rc, stderr))
     nan = os.path.join(tmp, "nan.ply")
     open(nan, "w").write("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                          "property float y\nproperty float z\nelement face 1\n"

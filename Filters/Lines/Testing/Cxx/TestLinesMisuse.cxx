@@ -297,5 +297,44 @@ int TestLinesMisuse(int, char*[])
     p.Visibility->Update();
     CHECK(p.Visibility->GetOutput()->GetNumberOfLines() > 0); // and runs again when asked
   }
+  // ---- Single precision: an object collapsed below 1e-30 hides nothing (and does not
+  // reach Embree's builders, which assert on it); a ray with a NaN or huge origin or a
+  // NaN extent finds nothing instead of aborting; a transform to 1e20 is an error.
+  {
+    vtkNew<vtkCubeSource> big, tiny;
+    tiny->SetXLength(1e-40);
+    tiny->SetYLength(1e-40);
+    tiny->SetZLength(1e-40);
+    tiny->SetCenter(0.5, 0, 0);
+    vtkNew<vtkMultiBlockDataSet> scene;
+    big->Update();
+    tiny->Update();
+    scene->SetBlock(0, big->GetOutput());
+    scene->SetBlock(1, tiny->GetOutput());
+    scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "big");
+    scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "tiny");
+    vtkNew<vtkSceneSurfaceFilter> surface;
+    surface->SetInputData(scene);
+    surface->Update();
+    vtkNew<vtkIllustrationObjectHierarchy> h;
+    vtkNew<vtkEmbreeOccluderLocator> locator;
+    locator->SetDataSet(surface->GetOutput());
+    locator->SetObjectHierarchy(h);
+    locator->BuildLocator();
+    const double p[3] = { 0, 0, 5 }, down[3] = { 0, 0, -1 };
+    CHECK_EQ(locator->Occluders(p, down, 0, HUGE_VAL, nullptr, 0, true, 0), 2); // the big cube
+    const double nan[3] = { std::nan(""), 0, 5 }, huge[3] = { 1e30, 0, 5 };
+    CHECK_EQ(locator->Occluders(nan, down, 0, HUGE_VAL, nullptr, 0, true, 0), 0);
+    CHECK_EQ(locator->Occluders(huge, down, 0, HUGE_VAL, nullptr, 0, false, 0), 0);
+    CHECK_EQ(locator->Occluders(p, down, 0, std::nan(""), nullptr, 0, false, 0), 0);
+    vtkNew<vtkTransform> far;
+    far->Translate(1e20, 0, 0);
+    h->SetTransform("big", far->GetMatrix());
+    errors->Watch(locator);
+    errors->Clear();
+    locator->BuildLocator();
+    CHECK(errors->Saw("1e18"));
+  }
+
   return test::Result("TestLinesMisuse");
 }
