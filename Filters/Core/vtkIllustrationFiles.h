@@ -1,16 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkIllustrationFiles.h
- * @brief  Temporary names for outputs that are renamed into place when complete.
+ * @brief  Temporary names for outputs that are renamed into place when complete, and
+ *         the date documents carry.
  *
  * Every file the module or its programs write goes first to a temporary name in the
  * same folder (so that the final rename is atomic) with the same extension (some
  * writers pick their format from it), and is renamed only once complete: a failed
- * write never leaves a partial file behind. Not wrapped: an internal helper.
+ * write never leaves a partial file behind. Documents that record a date (PDF, EPS,
+ * TIFF) record SOURCE_DATE_EPOCH or none, so a drawing's bytes are the same on every
+ * run. Not wrapped: an internal helper.
  */
 #ifndef vtkIllustrationFiles_h
 #define vtkIllustrationFiles_h
 
+#include <cctype>
+#include <cstdlib>
+#include <ctime>
 #include <string>
 #include <unistd.h>
 
@@ -26,6 +32,38 @@ inline std::string TemporaryFileName(const std::string& path)
   const std::string stem = dot == std::string::npos ? base : base.substr(0, dot);
   const std::string ext = dot == std::string::npos ? "" : base.substr(dot);
   return dir + "." + stem + ".part" + std::to_string(static_cast<long>(getpid())) + ext;
+}
+
+/// SOURCE_DATE_EPOCH (seconds since 1970, UTC) formatted by strftime's `format`, or ""
+/// when it is not set or not a whole number of seconds up to the year 9999.
+inline std::string DocumentDate(const char* format)
+{
+  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
+  if (!epoch || !*epoch)
+  {
+    return std::string();
+  }
+  long long seconds = 0;
+  for (const char* c = epoch; *c; ++c)
+  {
+    if (!std::isdigit(static_cast<unsigned char>(*c)) || seconds > 253402300799LL / 10)
+    {
+      return std::string();
+    }
+    seconds = 10 * seconds + (*c - '0');
+  }
+  if (seconds > 253402300799LL)
+  {
+    return std::string();
+  }
+  const std::time_t t = static_cast<std::time_t>(seconds);
+  std::tm utc;
+  char buf[64];
+  if (!gmtime_r(&t, &utc) || std::strftime(buf, sizeof(buf), format, &utc) == 0)
+  {
+    return std::string();
+  }
+  return buf;
 }
 }
 

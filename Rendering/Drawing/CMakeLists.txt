@@ -24,6 +24,8 @@ vtk_module_link(Illustration::Drawing
 # process 0.4 s of start-up. The plug-in lives beside the module's library.
 add_library(vtkIllustrationRasterIO MODULE vtkIllustrationRasterIO.cxx)
 target_link_libraries(vtkIllustrationRasterIO PRIVATE OpenImageIO::OpenImageIO)
+# Header-only helpers of the Core module (the date documents carry).
+target_include_directories(vtkIllustrationRasterIO PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 set_target_properties(vtkIllustrationRasterIO PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS vtkIllustrationRasterIO LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

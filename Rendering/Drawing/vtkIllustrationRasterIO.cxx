@@ -3,6 +3,7 @@
 // vtkLineDrawingWriter loads with dlopen the first time it writes a raster file.
 // OpenImageIO links some 260 shared libraries; loading them only when a raster image
 // is written keeps vector output (and every program using the module) quick to start.
+#include "vtkIllustrationFiles.h"
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
@@ -47,6 +48,9 @@ extern "C"
       spec.attribute("XResolution", dpi);
       spec.attribute("YResolution", dpi);
       spec.attribute("ResolutionUnit", "in");
+      // The date of SOURCE_DATE_EPOCH, or none (OpenImageIO would write the time of the
+      // run into TIFF files).
+      spec.attribute("DateTime", vtkIllustration::DocumentDate("%Y:%m:%d %H:%M:%S"));
       const std::string p = path;
       if (p.size() > 4 && (p.substr(p.size() - 4) == ".tif" || p.substr(p.size() - 5) == ".tiff"))
       {

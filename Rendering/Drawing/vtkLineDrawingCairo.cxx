@@ -2,6 +2,7 @@
 // The Cairo back end of vtkLineDrawingWriter: PDF and EPS pages (points, scaled from
 // pixels by 72 / DPI) and anti-aliased raster images, which the OpenImageIO plug-in
 // (vtkIllustrationRasterIO.cxx, loaded on first use) writes as PNG or TIFF.
+#include "vtkIllustrationFiles.h"
 #include "vtkLineDrawingLayers.h"
 #include "vtkLineDrawingWriter.h"
 
@@ -27,6 +28,51 @@ namespace vtkLineDrawing
 {
 namespace
 {
+// Cairo writes the time of the run as %%CreationDate: put SOURCE_DATE_EPOCH there, or
+// leave the comment out (it is optional in DSC).
+bool SetPostScriptDate(const std::string& path, std::string& error)
+{
+  std::string text;
+  if (FILE* f = std::fopen(path.c_str(), "rb"))
+  {
+    char buf[65536];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0)
+    {
+      text.append(buf, n);
+    }
+    std::fclose(f);
+  }
+  const size_t at = text.find("%%CreationDate:");
+  if (at == std::string::npos || at > 4096)
+  {
+    return true;
+  }
+  const size_t end = text.find('\n', at);
+  if (end == std::string::npos)
+  {
+    return true;
+  }
+  const std::string date = vtkIllustration::DocumentDate("%a %b %d %H:%M:%S %Y");
+  text.replace(at, end + 1 - at, date.empty() ? std::string() : "%%CreationDate: " + date + "\n");
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size())
+  {
+    error = std::string("cannot rewrite the EPS header: ") + std::strerror(errno);
+    if (f)
+    {
+      std::fclose(f);
+    }
+    return false;
+  }
+  if (std::fclose(f) != 0)
+  {
+    error = std::string("cannot rewrite the EPS header: ") + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
 class CairoCanvas : public Canvas
 {
 public:
@@ -183,9 +229,16 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
   const bool page = format == vtkLineDrawingWriter::PDF || format == vtkLineDrawingWriter::EPS;
   const double ptW = width * 72.0 / dpi, ptH = height * 72.0 / dpi;
   cairo_surface_t* surface = nullptr;
+  // Documents carry the date of SOURCE_DATE_EPOCH, or none: the same drawing gives the
+  // same bytes on every run.
+  const std::string date = vtkIllustration::DocumentDate("%Y-%m-%dT%H:%M:%SZ");
   if (format == vtkLineDrawingWriter::PDF)
   {
     surface = cairo_pdf_surface_create(path.c_str(), ptW, ptH);
+    if (cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS)
+    {
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date.c_str());
+    }
   }
   else if (format == vtkLineDrawingWriter::EPS)
   {
@@ -240,6 +293,10 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
     {
       ok = false;
       error = cairo_status_to_string(cairo_surface_status(surface));
+    }
+    else if (format == vtkLineDrawingWriter::EPS && !SetPostScriptDate(path, error))
+    {
+      ok = false;
     }
   }
   else

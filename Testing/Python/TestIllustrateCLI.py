@@ -175,6 +175,22 @@ with tempfile.TemporaryDirectory() as tmp:
         expect_error("--animation without glTF", ["render", EXAMPLE, "--animation", "Walk", "-o",
                      os.path.join(tmp, "x.svg")], "--animation", code=2)
 
+    # Every format is byte-identical across runs; documents carry SOURCE_DATE_EPOCH's date
+    # (or none).
+    for ext in ("pdf", "eps", "tiff"):
+        outs = []
+        for k, env in enumerate((None, None, "1700000000")):
+            path = os.path.join(tmp, "same_%d.%s" % (k, ext))
+            e = dict(os.environ)
+            e.pop("SOURCE_DATE_EPOCH", None)
+            if env:
+                e["SOURCE_DATE_EPOCH"] = env
+            subprocess.run([ILLUSTRATE, "render", EXAMPLE, "-o", path, "--quiet", "--size", "200x150"],
+                           env=e, capture_output=True, timeout=120)
+            outs.append(open(path, "rb").read() if os.path.exists(path) else b"")
+        check(outs[0] and outs[0] == outs[1], ext + " byte-identical across runs")
+        check(b"2023" in outs[2], ext + " carries SOURCE_DATE_EPOCH")
+
     # Other formats and inputs.
     for ext in ("pdf", "eps", "png", "tiff"):
         out = os.path.join(tmp, "foot." + ext)
