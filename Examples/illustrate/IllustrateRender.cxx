@@ -44,6 +44,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -135,6 +136,77 @@ double LineLength(vtkPolyData* lines, bool visible)
   }
   return total;
 }
+
+// The files being written, removed if SIGINT or SIGTERM ends the program: the
+// temporary names of outputs (ours and the writers'). Set before a write starts.
+std::vector<std::string>& PendingFiles()
+{
+  static std::vector<std::string> files;
+  return files;
+}
+volatile std::sig_atomic_t Writing = 0;
+
+extern "C" void RemovePendingAndExit(int sig)
+{
+  if (Writing)
+  {
+    for (const std::string& f : PendingFiles())
+    {
+      unlink(f.c_str());
+    }
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+// Outputs written under temporary names and renamed into place together, only when
+// every one of them was written: a failing extra output replaces nothing.
+struct OutputSet
+{
+  std::vector<std::pair<std::string, std::string>> Files; // (temporary, final)
+
+  // The name to write `path` to now.
+  std::string Add(const std::string& path)
+  {
+    const std::string temp = vtkIllustration::TemporaryFileName(path + ".pending" +
+      path.substr(
+        path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.')));
+    this->Files.emplace_back(temp, path);
+    Writing = 0;
+    PendingFiles().push_back(temp);
+    PendingFiles().push_back(vtkIllustration::TemporaryFileName(temp)); // the writer's own
+    Writing = 1;
+    return temp;
+  }
+  bool Commit(std::string& failed)
+  {
+    for (const auto& f : this->Files)
+    {
+      if (std::rename(f.first.c_str(), f.second.c_str()) != 0)
+      {
+        failed = f.second;
+        this->Discard();
+        return false;
+      }
+    }
+    this->Files.clear();
+    Writing = 0;
+    PendingFiles().clear();
+    return true;
+  }
+  void Discard()
+  {
+    for (const auto& f : this->Files)
+    {
+      std::remove(f.first.c_str());
+      std::remove(vtkIllustration::TemporaryFileName(f.first).c_str());
+    }
+    this->Files.clear();
+    Writing = 0;
+    PendingFiles().clear();
+  }
+  ~OutputSet() { this->Discard(); }
+};
 
 // The pipeline of one drawing, its stages run one by one (for errors, progress and
 // times per stage).
@@ -466,8 +538,9 @@ struct Drawing
     return 0;
   }
 
-  // ---- Stage: the drawing, then the extra outputs.
-  int Write()
+  // ---- Stage: the drawing, then the extra outputs, each under a temporary name of
+  // `out` (renamed into place by out.Commit() once every output is written).
+  int Write(OutputSet& out)
   {
     const auto t = Clock::now();
     const std::string output = this->Writer->GetFileName() ? this->Writer->GetFileName() : "";
@@ -475,9 +548,13 @@ struct Drawing
     {
       std::fprintf(stderr, "\rillustrate: %-10s %s", "write", output.c_str());
     }
+    const std::string temp = out.Add(output);
+    this->Writer->SetFileName(temp.c_str());
     vtkNew<MessageCatcher> catcher;
-    this->Writer->AddObserver(vtkCommand::ErrorEvent, catcher);
+    const unsigned long tag = this->Writer->AddObserver(vtkCommand::ErrorEvent, catcher);
     this->Writer->Write();
+    this->Writer->RemoveObserver(tag);
+    this->Writer->SetFileName(output.c_str());
     if (this->Writer->GetErrorCode() != 0 || *this->Writer->GetLastError())
     {
       if (this->ShowProgress)
@@ -485,20 +562,23 @@ struct Drawing
         std::fprintf(stderr, "\n");
       }
       std::string msg = this->Writer->GetLastError();
-      const std::string prefix = output + ": ";
-      if (msg.compare(0, prefix.size(), prefix) == 0)
+      for (const std::string& name : { temp, output })
       {
-        msg = msg.substr(prefix.size());
+        const std::string prefix = name + ": ";
+        if (msg.compare(0, prefix.size(), prefix) == 0)
+        {
+          msg = msg.substr(prefix.size());
+        }
       }
       return Fail(output, msg.empty() ? catcher->Message : msg);
     }
     vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
-    if (!this->O.LinesFile.empty() && !this->WriteVtp(lines, this->O.LinesFile))
+    if (!this->O.LinesFile.empty() && !this->WriteVtp(lines, out.Add(this->O.LinesFile)))
     {
       return Fail(this->O.LinesFile, "cannot write the file");
     }
     if (!this->O.StrokesFile.empty() &&
-      !this->WriteVtp(this->Strokes->GetOutput(), this->O.StrokesFile))
+      !this->WriteVtp(this->Strokes->GetOutput(), out.Add(this->O.StrokesFile)))
     {
       return Fail(this->O.StrokesFile, "cannot write the file");
     }
@@ -553,7 +633,7 @@ struct Drawing
   }
 
   // ---- Stage: counts, lengths and times.
-  int WriteStats(Clock::time_point start)
+  int WriteStats(Clock::time_point start, OutputSet& out)
   {
     vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
     vtkDataArray* vis = lines->GetCellData()->GetArray(vtkIllustration::VisibleArray);
@@ -587,28 +667,117 @@ struct Drawing
     times["total"] = Seconds(start, Clock::now());
     s["time"] = times;
     const std::string file = this->O.StatsFile;
-    const std::string temp = vtkIllustration::TemporaryFileName(file);
+    const std::string temp = out.Add(file);
+    std::ofstream os(temp);
+    os << s.dump(2) << "\n";
+    os.close();
+    if (!os.good())
     {
-      std::ofstream os(temp);
-      os << s.dump(2) << "\n";
-      if (!os.good())
-      {
-        std::remove(temp.c_str());
-        return Fail(file, "cannot write the file");
-      }
-    }
-    if (std::rename(temp.c_str(), file.c_str()) != 0)
-    {
-      std::remove(temp.c_str());
       return Fail(file, "cannot write the file");
     }
     return 0;
   }
 };
 
+// The file a path names: its real path when it exists, else its folder's real path and
+// its name ("" when the folder does not exist).
+std::string Canonical(const std::string& path)
+{
+  if (char* real = realpath(path.c_str(), nullptr))
+  {
+    std::string r = real;
+    std::free(real);
+    return r;
+  }
+  const size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  char* real = realpath(dir.empty() ? "/" : dir.c_str(), nullptr);
+  if (!real)
+  {
+    return std::string();
+  }
+  std::string r = std::string(real) + "/" + path.substr(slash == std::string::npos ? 0 : slash + 1);
+  std::free(real);
+  return r;
+}
+
+// Outputs must not be inputs or each other, and their folders must exist and be
+// writable: checked before anything is read, so that nothing is overwritten by mistake.
+int CheckOutputs(const Options& o)
+{
+  std::vector<std::pair<std::string, std::string>> outputs = { { "-o", o.Output } };
+  if (!o.LinesFile.empty())
+  {
+    outputs.emplace_back("--lines", o.LinesFile);
+  }
+  if (!o.StrokesFile.empty())
+  {
+    outputs.emplace_back("--strokes", o.StrokesFile);
+  }
+  if (!o.StatsFile.empty())
+  {
+    outputs.emplace_back("--stats", o.StatsFile);
+  }
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const std::string& m : o.Meshes)
+  {
+    inputs.emplace_back("a mesh", m);
+  }
+  for (const auto& in : { std::make_pair(std::string("--effects"), o.EffectsFile),
+         std::make_pair(std::string("--camera"), o.CameraFile),
+         std::make_pair(std::string("--style"), o.StyleName) })
+  {
+    if (!in.second.empty())
+    {
+      inputs.push_back(in);
+    }
+  }
+  for (size_t i = 0; i < outputs.size(); ++i)
+  {
+    const std::string& path = outputs[i].second;
+    const std::string c = Canonical(path);
+    if (c.empty())
+    {
+      return Fail(path, "the folder does not exist");
+    }
+    const size_t slash = c.find_last_of('/');
+    const std::string dir = slash == 0 ? "/" : c.substr(0, slash);
+    if (access(dir.c_str(), W_OK) != 0)
+    {
+      return Fail(path, "the folder cannot be written (" + std::string(std::strerror(errno)) + ")");
+    }
+    struct stat st;
+    if (stat(c.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    {
+      return Fail(path, "exists and is not a regular file");
+    }
+    for (size_t j = 0; j < i; ++j)
+    {
+      if (Canonical(outputs[j].second) == c)
+      {
+        return Fail(path, "is given as both " + outputs[j].first + " and " + outputs[i].first);
+      }
+    }
+    for (const auto& in : inputs)
+    {
+      if (Canonical(in.second) == c)
+      {
+        return Fail(path,
+          "is given as both " + in.first + " and " + outputs[i].first +
+            " (an input would be overwritten)");
+      }
+    }
+  }
+  return 0;
+}
+
 // Checks that need no mesh: output names, the --style argument.
 int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
 {
+  if (const int status = CheckOutputs(o))
+  {
+    return status;
+  }
   if (vtkLineDrawingWriter::GetFormatFromFileName(o.Output.c_str()) ==
     vtkLineDrawingWriter::UNKNOWN_FORMAT)
   {
@@ -688,6 +857,8 @@ bool FrameName(const std::string& pattern, int frame, std::string& name)
 //------------------------------------------------------------------------------
 int Animate(const Options& given)
 {
+  std::signal(SIGINT, RemovePendingAndExit);
+  std::signal(SIGTERM, RemovePendingAndExit);
   Options options = given;
   // A scene document given as an input is the --effects document.
   for (auto it = options.Meshes.begin(); it != options.Meshes.end();)
@@ -858,7 +1029,14 @@ int Animate(const Options& given)
     }
     d.Writer->SetFileName(name.c_str());
     status = d.Execute();
-    status = status ? status : d.Write();
+    OutputSet out;
+    status = status ? status : d.Write(out);
+    std::string failed;
+    if (!status && !out.Commit(failed))
+    {
+      status = Fail(
+        failed, std::string("cannot rename the file into place (") + std::strerror(errno) + ")");
+    }
     if (status)
     {
       return status;
@@ -899,6 +1077,8 @@ int Animate(const Options& given)
 //------------------------------------------------------------------------------
 int Render(const Options& options)
 {
+  std::signal(SIGINT, RemovePendingAndExit);
+  std::signal(SIGTERM, RemovePendingAndExit);
   vtkSmartPointer<vtkLineStyle> style;
   if (const int status = CheckOptions(options, style))
   {
@@ -920,8 +1100,15 @@ int Render(const Options& options)
   }
   d.Connect();
   status = d.Execute();
-  status = status ? status : d.Write();
-  status = status || options.StatsFile.empty() ? status : d.WriteStats(start);
+  OutputSet out;
+  status = status ? status : d.Write(out);
+  status = status || options.StatsFile.empty() ? status : d.WriteStats(start, out);
+  std::string failed;
+  if (!status && !out.Commit(failed))
+  {
+    status =
+      Fail(failed, std::string("cannot rename the file into place (") + std::strerror(errno) + ")");
+  }
   if (!status)
   {
     std::cout << options.Output << std::endl;

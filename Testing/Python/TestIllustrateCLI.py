@@ -191,6 +191,25 @@ with tempfile.TemporaryDirectory() as tmp:
         check(outs[0] and outs[0] == outs[1], ext + " byte-identical across runs")
         check(b"2023" in outs[2], ext + " carries SOURCE_DATE_EPOCH")
 
+    # An output that is an input or another output is refused before anything runs; an
+    # extra output that cannot be written leaves the earlier drawing untouched.
+    keep = os.path.join(tmp, "keep.svg")
+    rc, _, _ = run("render", EXAMPLE, "-o", keep, "--quiet", "--size", "100x100")
+    before = open(keep, "rb").read()
+    mesh_copy = os.path.join(tmp, "mesh_copy.ply")
+    open(mesh_copy, "wb").write(open(EXAMPLE, "rb").read())
+    expect_error("--lines is the mesh", ["render", mesh_copy, "-o", os.path.join(tmp, "x.svg"),
+                 "--lines", mesh_copy], "mesh_copy.ply")
+    check(open(mesh_copy, "rb").read() == open(EXAMPLE, "rb").read(), "the mesh is untouched")
+    expect_error("--lines is --strokes", ["render", EXAMPLE, "-o", os.path.join(tmp, "x.svg"),
+                 "--lines", os.path.join(tmp, "l.vtp"), "--strokes", os.path.join(tmp, "l.vtp")],
+                 "l.vtp", out=os.path.join(tmp, "x.svg"))
+    expect_error("-o is --stats", ["render", EXAMPLE, "-o", keep, "--stats", keep], "keep.svg")
+    expect_error("--stats into a missing folder", ["render", EXAMPLE, "-o", keep, "--stats",
+                 os.path.join(tmp, "no", "such", "s.json")], "s.json")
+    check(open(keep, "rb").read() == before, "the earlier drawing is untouched")
+    check(not [f for f in os.listdir(tmp) if ".part" in f or ".pending" in f], "no pending files")
+
     # Other formats and inputs.
     for ext in ("pdf", "eps", "png", "tiff"):
         out = os.path.join(tmp, "foot." + ext)
