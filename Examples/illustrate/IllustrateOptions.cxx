@@ -204,6 +204,19 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       return 2;
     }
     const std::string v = args[++i];
+    // "--effects --quiet": the option's value is missing, not "--quiet".
+    bool isOption = false;
+    for (const Spec& s : Specs())
+    {
+      isOption |= v == s.Name || (s.Alias && v == s.Alias);
+    }
+    if (isOption || (spec->Type == TEXT && v.empty()))
+    {
+      error = std::string(spec->Name) + " needs " +
+        (spec->Type == TEXT ? "a value (" + std::string(spec->Value) + ")" : spec->Value) +
+        (v.empty() ? std::string(", not an empty one") : ", not the option " + v);
+      return 2;
+    }
     double x = 0;
     switch (spec->Type)
     {

@@ -12,6 +12,7 @@
 #include "vtkIllustrationMeshReader.h"
 #include "vtkIllustrationMessages.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationObjects.h"
 #include "vtkIllustrationSceneReader.h"
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffectFilter.h"
@@ -397,6 +398,21 @@ struct Drawing
   // win over the document, the document over the defaults.
   int ReadSceneAndView()
   {
+    if (!this->O.LabelArray.empty()) // an object without it gets label 0 (a warning)
+    {
+      bool found = false;
+      std::vector<vtkIllustration::SceneObject> objects;
+      vtkIllustration::CollectObjects(this->Scene(), objects);
+      for (const auto& object : objects)
+      {
+        found |= object.Data->GetCellData()->GetArray(this->O.LabelArray.c_str()) != nullptr;
+      }
+      if (!found)
+      {
+        return UsageError(
+          "--label-array: no object has a cell array '" + this->O.LabelArray.substr(0, 200) + "'");
+      }
+    }
     this->View->SetImageSize(static_cast<int>(this->O.Width), static_cast<int>(this->O.Height));
     this->View->SetDPI(this->O.DPI);
     bool documentCamera = false;
@@ -448,7 +464,7 @@ struct Drawing
     }
     else if (!this->View->SetNamedView(this->O.View.c_str(), this->Scene(), this->O.Parallel))
     {
-      return UsageError("unknown view '" + this->O.View.substr(0, 200) + "' (use " +
+      return UsageError("--view: unknown view '" + this->O.View.substr(0, 200) + "' (use " +
         vtkIllustrationView::GetNamedViews() + ")");
     }
     return 0;

@@ -37,6 +37,8 @@
 #ifndef vtkIllustrationArrayNames_h
 #define vtkIllustrationArrayNames_h
 
+#include <cstring> // for std::strcmp
+
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -73,6 +75,29 @@ constexpr const char* StrokeIndexArray = "StrokeIndex";
 constexpr const char* LineEndArray = "LineEnd";
 constexpr const char* DashArray = "Dash";
 constexpr const char* ImageSpaceArray = "ImageSpace";
+
+/// Whether `name` is an array the pipeline writes for itself (an effect that drove it
+/// would overwrite it): every name above but the attributes effects drive (Width,
+/// Saturation, Opacity, Color, Randomness, StyleMorph).
+inline bool IsReservedArrayName(const char* name)
+{
+  if (!name)
+  {
+    return false;
+  }
+  for (const char* reserved :
+    { EdgeTypeArray, EdgeFlagsArray, ObjectIdArray, FaceIdsArray, SegmentFaceIdsArray, PathIdArray,
+      PathParameterArray, PathLengthArray, ClosedArray, VisibleArray, QuantitativeInvisibilityArray,
+      NormalsArray, LabelArray, EdgeNeighborsArray, EdgeClassesArray, ObjectNamesArray,
+      StrokeIndexArray, LineEndArray, DashArray, ImageSpaceArray })
+  {
+    if (std::strcmp(name, reserved) == 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 /// The Color array of `data` when it has one of at least three components, else
 /// nullptr; `scale` maps its values to [0, 1] (1/255 for unsigned char arrays).

@@ -156,9 +156,17 @@ std::string vtkIllustrationView::ValidateCamera(vtkCamera* camera)
   }
   if (camera->GetParallelProjection())
   {
-    if (!(camera->GetParallelScale() > 0.0) || !std::isfinite(camera->GetParallelScale()))
+    const double scale = camera->GetParallelScale();
+    if (!(scale > 0.0) || !std::isfinite(scale))
     {
       return "camera parallel scale must be positive";
+    }
+    // The view's height against the distance to the focal point: beyond these the
+    // drawing is a dot or a zoom without bound.
+    if (scale < 1e-9 * dl || scale > 1e9 * dl)
+    {
+      return "camera parallel scale must lie within 1e-9 to 1e9 times the distance to the "
+             "focal point";
     }
   }
   else if (!(camera->GetViewAngle() > 0.0 && camera->GetViewAngle() < 180.0))

@@ -285,6 +285,17 @@ int vtkIllustrativeEffectFilter::RequestData(
     }
     attributes.insert(kv.first);
   }
+  for (const std::string& a : attributes)
+  {
+    if (vtkIllustration::IsReservedArrayName(a.c_str()))
+    {
+      vtkErrorMacro(<< "Effect hierarchy: attribute '" << a.substr(0, 200)
+                    << "' is the name of an array the pipeline itself writes; effects drive "
+                       "other attributes (Width, Saturation, Opacity, Color, Randomness, "
+                       "StyleMorph or a name of your own).");
+      return 0;
+    }
+  }
   if (attributes.count(vtkIllustration::ColorArray) && !this->ColorTransferFunction)
   {
     vtkErrorMacro(<< "An effect drives Color, but no ColorTransferFunction is set.");

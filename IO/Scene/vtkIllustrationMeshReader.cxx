@@ -26,6 +26,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -479,9 +480,90 @@ std::string CheckStl(const std::string& path, long long fileSize)
   }
   if (got >= 5 && std::string(head, 5) == "solid")
   {
-    return std::string();
+    // ASCII, unless it is a binary STL whose header happens to start with "solid" (and
+    // is then truncated): text has no control bytes and has facets.
+    std::ifstream text(path, std::ios::binary);
+    std::string start(4096, '\0');
+    text.read(&start[0], static_cast<std::streamsize>(start.size()));
+    start.resize(static_cast<size_t>(text.gcount()));
+    bool printable = true;
+    for (unsigned char c : start)
+    {
+      printable &= c == '\n' || c == '\r' || c == '\t' || (c >= 32 && c < 127);
+    }
+    if (printable && (start.find("facet") != std::string::npos || start.size() < 4096))
+    {
+      return std::string();
+    }
   }
   return "truncated or malformed binary STL (its header does not match its size)";
+}
+
+// VTK's OBJ reader reads words as zeros and wraps overflowing indices: every vertex
+// must be finite numbers and every face index a vertex that exists.
+std::string CheckObj(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  long long vertices = 0;
+  for (std::string line; std::getline(in, line);)
+  {
+    if (line.size() >= 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t'))
+    {
+      ++vertices;
+    }
+  }
+  in.clear();
+  in.seekg(0);
+  long long number = 0, seen = 0;
+  for (std::string line; std::getline(in, line);)
+  {
+    ++number;
+    const bool vertex = line.size() >= 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t');
+    const bool face = line.size() >= 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t');
+    if (!vertex && !face)
+    {
+      continue;
+    }
+    std::istringstream words(line.substr(2));
+    std::string w;
+    int count = 0;
+    while (words >> w)
+    {
+      if (vertex)
+      {
+        char* end = nullptr;
+        const double v = std::strtod(w.c_str(), &end);
+        if (count < 3 && (*end != '\0' || !std::isfinite(v)))
+        {
+          return "line " + std::to_string(number) +
+            ": a vertex coordinate is not a finite number ('" + w.substr(0, 40) + "')";
+        }
+      }
+      else
+      {
+        const std::string first = w.substr(0, w.find('/'));
+        char* end = nullptr;
+        errno = 0;
+        const long long i = std::strtoll(first.c_str(), &end, 10);
+        const long long id = i < 0 ? seen + i + 1 : i;
+        if (first.empty() || *end != '\0' || errno == ERANGE || i == 0 || id < 1 || id > vertices)
+        {
+          return "line " + std::to_string(number) + ": face index '" + first.substr(0, 40) +
+            "' is not a vertex that exists";
+        }
+      }
+      ++count;
+    }
+    if (vertex)
+    {
+      if (count < 3)
+      {
+        return "line " + std::to_string(number) + ": a vertex has fewer than 3 coordinates";
+      }
+      ++seen;
+    }
+  }
+  return std::string();
 }
 
 // Checks one object; returns an empty string when it can be drawn.
@@ -587,6 +669,12 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   }
   else if (ext == "obj")
   {
+    const std::string why = CheckObj(path);
+    if (!why.empty())
+    {
+      error = why;
+      return false;
+    }
     auto r = vtkSmartPointer<vtkOBJReader>::New();
     r->SetFileName(path.c_str());
     reader = r;

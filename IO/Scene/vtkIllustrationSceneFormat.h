@@ -45,8 +45,13 @@ constexpr int MaximumDepth = 256;
 struct Failure : std::runtime_error
 {
   Failure(const std::string& path, const std::string& what)
-    : std::runtime_error(path.empty() ? what : path + ": " + what)
+    : std::runtime_error(path.empty() ? Cut(what) : Cut(path) + ": " + Cut(what))
   {
+  }
+  /// A key path or message of at most 200 characters (a deep path keeps its end).
+  static std::string Cut(const std::string& text)
+  {
+    return text.size() <= 200 ? text : "..." + text.substr(text.size() - 197);
   }
 };
 
