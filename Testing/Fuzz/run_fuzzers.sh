@@ -32,12 +32,14 @@ for t in "${TARGETS[@]}"; do
   mkdir -p "$FB/corpus/$t" "$FB/findings/$t"
   log="$FB/findings/$t/log.txt"
   set +e
-  "$FB/bin/$t" -max_total_time="$SECONDS_PER_TARGET" -timeout=20 -rss_limit_mb=2560 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$FB/findings/$t/" \
+  # One forked worker that goes on after a finding (each is saved in findings/).
+  "$FB/bin/$t" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+    -max_total_time="$SECONDS_PER_TARGET" -timeout=20 -rss_limit_mb=2560 \
+    -max_len=65536 -artifact_prefix="$FB/findings/$t/" \
     "$FB/corpus/$t" "$FB/seeds/$t" "Testing/Fuzz/corpus/$t" >"$log" 2>&1
   rc=$?
   set -e
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  runs=$(grep -o '^#[0-9]*' "$log" | tr -d '#' | tail -1)
   found=$(find "$FB/findings/$t" -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' | wc -l)
   echo "$t: ${runs:-?} executions in ${SECONDS_PER_TARGET} s, exit $rc, $found finding(s) in $FB/findings/$t"
 done

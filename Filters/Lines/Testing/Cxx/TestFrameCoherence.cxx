@@ -236,7 +236,7 @@ double ContourJumpShare(
     std::unordered_map<long long, std::vector<size_t>> grid;
     auto key = [](double x, double y)
     {
-      return (static_cast<long long>(std::floor(x / 2)) << 32) ^
+      return static_cast<long long>(std::floor(x / 2)) * 1000003LL +
         static_cast<long long>(std::floor(y / 2));
     };
     for (size_t i = 0; i < previous.size(); ++i)
