@@ -101,7 +101,8 @@ struct FeatureEdge
 
 // Reads the surface of vtkSceneSurfaceFilter; a reason when it is not one.
 std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neighbors,
-  vtkUnsignedCharArray*& classes, vtkDoubleArray*& faceNormals, vtkDoubleArray*& vertexNormals)
+  vtkUnsignedCharArray*& classes, vtkDoubleArray*& faceNormals, vtkDoubleArray*& vertexNormals,
+  bool checkIds)
 {
   vtkCellData* cd = in->GetCellData();
   objects = vtkIntArray::SafeDownCast(cd->GetArray(vtkIllustration::ObjectIdArray));
@@ -120,6 +121,10 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
     vertexNormals->GetNumberOfComponents() != 3 || in->GetPolys()->IsStorage64Bit())
   {
     return "the input is not a scene surface (run vtkSceneSurfaceFilter on the meshes first)";
+  }
+  if (!checkIds)
+  {
+    return std::string();
   }
   // The ids the stages index with: points of the triangles, faces across the edges,
   // objects (all checked once, so that a hand-edited surface is refused, not read past).
@@ -677,12 +682,17 @@ int vtkFeatureLineExtractor::RequestData(
   vtkIntArray *objects, *neighbors;
   vtkUnsignedCharArray* classes;
   vtkDoubleArray *faceNormals, *vertexNormals;
-  const std::string bad = ReadScene(input, objects, neighbors, classes, faceNormals, vertexNormals);
+  const bool checkIds = this->CheckedInput != input || this->CheckedInputTime != input->GetMTime();
+  this->CheckedInput = nullptr;
+  const std::string bad =
+    ReadScene(input, objects, neighbors, classes, faceNormals, vertexNormals, checkIds);
   if (!bad.empty())
   {
     vtkErrorMacro(<< "Cannot extract feature lines: " << bad << ".");
     return 0;
   }
+  this->CheckedInput = input;
+  this->CheckedInputTime = input->GetMTime();
   const bool wantContours = this->ExtractContours || this->ExtractSmoothContours;
   Projection view;
   if (wantContours)

@@ -155,6 +155,10 @@ protected:
   bool ExtractBorders = true;
   bool ExtractCreases = true;
   double CreaseAngle = 60.0;
+  // The input whose ids were last checked, and its modification time: a frame that
+  // changes only the camera does not check them again.
+  const void* CheckedInput = nullptr;
+  vtkMTimeType CheckedInputTime = 0;
 
 private:
   vtkFeatureLineExtractor(const vtkFeatureLineExtractor&) = delete;
