@@ -226,7 +226,10 @@ bool ReadAccessor(const tinygltf::Model& model, int index, std::vector<double>& 
   const tinygltf::Accessor& a = model.accessors[static_cast<size_t>(index)];
   components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
   const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
-  if (components <= 0 || size <= 0 || a.count > MaxCount)
+  // At most 2^25 numbers (256 MiB as doubles) per accessor: an accessor without a buffer
+  // view (zeros) or a sparse one could otherwise claim any amount of memory.
+  if (components <= 0 || size <= 0 || a.count > MaxCount ||
+    a.count * static_cast<size_t>(components) > (size_t(1) << 25))
   {
     why = "accessor " + std::to_string(index) + " has an unknown type or too many elements";
     return false;
