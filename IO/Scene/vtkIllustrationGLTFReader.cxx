@@ -202,6 +202,76 @@ bool ConfinedRead(
   return true;
 }
 
+// The deepest nesting of a JSON text (outside strings); tinygltf's parser recurses, so a
+// deep file would overflow the stack.
+int JsonDepth(const char* text, size_t size)
+{
+  int depth = 0, deepest = 0;
+  bool inString = false;
+  for (size_t i = 0; i < size; ++i)
+  {
+    const char c = text[i];
+    if (inString)
+    {
+      if (c == '\\')
+      {
+        ++i;
+      }
+      else if (c == '"')
+      {
+        inString = false;
+      }
+    }
+    else if (c == '"')
+    {
+      inString = true;
+    }
+    else if (c == '{' || c == '[')
+    {
+      deepest = std::max(deepest, ++depth);
+    }
+    else if (c == '}' || c == ']')
+    {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// The JSON of a .gltf file or of a GLB's first chunk; false when it nests too deep.
+bool ShallowJson(const std::string& path, bool binary)
+{
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f)
+  {
+    return true; // tinygltf reports it
+  }
+  std::string text;
+  if (binary)
+  {
+    unsigned char head[20];
+    if (std::fread(head, 1, 20, f) == 20)
+    {
+      const uint32_t length = static_cast<uint32_t>(head[12]) |
+        (static_cast<uint32_t>(head[13]) << 8) | (static_cast<uint32_t>(head[14]) << 16) |
+        (static_cast<uint32_t>(head[15]) << 24);
+      text.resize(std::min<uint32_t>(length, 1u << 30));
+      text.resize(text.empty() ? 0 : std::fread(&text[0], 1, text.size(), f));
+    }
+  }
+  else
+  {
+    char buf[65536];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0)
+    {
+      text.append(buf, n);
+    }
+  }
+  std::fclose(f);
+  return JsonDepth(text.data(), text.size()) <= 256;
+}
+
 bool NoWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*)
 {
   return false;
@@ -800,6 +870,10 @@ int vtkIllustrationGLTFReader::Load()
     char magic[4] = { 0, 0, 0, 0 };
     binary = std::fread(magic, 1, 4, f) == 4 && std::memcmp(magic, "glTF", 4) == 0;
     std::fclose(f);
+  }
+  if (!ShallowJson(name, binary))
+  {
+    return fail("the file's JSON nests deeper than 256 levels");
   }
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, name)
                          : loader.LoadASCIIFromFile(&model, &err, &warn, name);

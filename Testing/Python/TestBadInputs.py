@@ -121,6 +121,11 @@ for body in (b"", b"\0" * 12, b"glTF", b"glTF\x02\0\0\0\xff\xff\xff\xff", b"{", 
     for ext in ("gltf", "glb"):
         name = "s." + ext
         case("%s %r" % (ext, body[:20]), [name, "-o", "OUT"], name, {name: body})
+deep = b'{"asset":{"version":"2.0"},"extras":' + b"[" * 200000 + b"]" * 200000 + b"}"
+case("gltf JSON 200000 deep", ["s.gltf", "-o", "OUT"], "s.gltf", {"s.gltf": deep})
+deep_chunk = deep + b" " * ((4 - len(deep) % 4) % 4)
+case("glb JSON 200000 deep", ["s.glb", "-o", "OUT"], "s.glb", {"s.glb": b"glTF" + struct.pack(
+    "<II", 2, 20 + len(deep_chunk)) + struct.pack("<I", len(deep_chunk)) + b"JSON" + deep_chunk})
 case("missing mesh", ["nothere.ply", "-o", "OUT"], "nothere.ply")
 case("mesh is a folder", ["adir", "-o", "OUT"], "adir", {"adir/": b""})
 case("unknown mesh extension", ["m.xyz", "-o", "OUT"], "m.xyz", {"m.xyz": b"1 2 3"})
