@@ -326,7 +326,12 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
   const double margin = 1.05;
   const double tanV = std::tan(0.5 * viewAngle * vtkMath::Pi() / 180.0);
   const double tanH = tanV * aspect;
-  const double extent = std::max(1e-9, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
+  // A floor only where the extent is below what double precision resolves at the scene's
+  // position (a model of 1e-12 units is framed as it is, not as a dot in a 1e-9 view).
+  const double position = std::max({ std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2]) });
+  const double floor = std::max(1e-290, 1e-12 * position);
+  const double extent =
+    std::max(floor, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
   // Perspective: the distance at which every point lies inside the frustum.
   double dist = 0.0;
   forEachPoint(

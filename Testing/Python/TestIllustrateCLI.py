@@ -210,6 +210,22 @@ with tempfile.TemporaryDirectory() as tmp:
     check(open(keep, "rb").read() == before, "the earlier drawing is untouched")
     check(not [f for f in os.listdir(tmp) if ".part" in f or ".pending" in f], "no pending files")
 
+    # A model of 1e-11 units is framed as it is (the named views' extent floor is relative
+    # to the scene's position), not drawn as a dot.
+    small = os.path.join(tmp, "small.obj")
+    sz = 1e-11
+    open(small, "w").write("v 0 0 0\nv %r 0 0\nv 0 %r 0\nv 0 0 %r\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+                           % (sz, sz, sz))
+    rc, _, stderr = run("render", small, "-o", os.path.join(tmp, "small.svg"), "--quiet",
+                        "--size", "400x400")
+    xs = []
+    if rc == 0:
+        import re
+        for m in re.finditer(r' d="M([0-9.]+) ([0-9.]+) L([0-9.]+) ([0-9.]+)"',
+                             open(os.path.join(tmp, "small.svg")).read()):
+            xs += [float(m.group(1)), float(m.group(3))]
+    check(rc == 0 and xs and max(xs) - min(xs) > 200, "a 1e-11 model fills the view (%s)" % stderr)
+
     # Other formats and inputs.
     for ext in ("pdf", "eps", "png", "tiff"):
         out = os.path.join(tmp, "foot." + ext)
