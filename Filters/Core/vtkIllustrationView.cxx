@@ -378,6 +378,22 @@ void vtkIllustrationView::ResetClippingRange(const double b[6])
 }
 
 //------------------------------------------------------------------------------
+void vtkIllustrationView::SetDPI(double dpi)
+{
+  if (!std::isfinite(dpi))
+  {
+    vtkErrorMacro(<< "DPI must be a finite number; " << dpi << " is ignored.");
+    return;
+  }
+  dpi = std::min(10000.0, std::max(1.0, dpi));
+  if (dpi != this->DPI)
+  {
+    this->DPI = dpi;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkIllustrationView::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -51,7 +51,8 @@ public:
   ///@{
   /// Resolution in dots per inch: the drawing's physical size is ImageSize / DPI.
   /// Default: 96. Range: [1, 10000].
-  vtkSetClampMacro(DPI, double, 1.0, 10000.0);
+  /// A non-finite value is refused (an error; the DPI is kept).
+  virtual void SetDPI(double dpi);
   vtkGetMacro(DPI, double);
   ///@}
 

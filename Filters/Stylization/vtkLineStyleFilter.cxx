@@ -1195,6 +1195,39 @@ int vtkLineStyleFilter::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+void vtkLineStyleFilter::SetLineWidth(double width)
+{
+  if (!std::isfinite(width))
+  {
+    vtkErrorMacro(<< "LineWidth must be a finite number; " << width << " is ignored.");
+    return;
+  }
+  width = std::min(1000.0, std::max(0.0, width));
+  if (width != this->LineWidth)
+  {
+    this->LineWidth = width;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkLineStyleFilter::SetLineColor(double r, double g, double b)
+{
+  if (!std::isfinite(r) || !std::isfinite(g) || !std::isfinite(b))
+  {
+    vtkErrorMacro(<< "LineColor must be finite numbers; it is kept.");
+    return;
+  }
+  if (r != this->LineColor[0] || g != this->LineColor[1] || b != this->LineColor[2])
+  {
+    this->LineColor[0] = r;
+    this->LineColor[1] = g;
+    this->LineColor[2] = b;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkLineStyleFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

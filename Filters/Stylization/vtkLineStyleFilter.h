@@ -97,9 +97,11 @@ public:
   ///@{
   /// Width (output units) and colour (RGB in [0, 1]) of the lines of objects drawn
   /// without a style, where the lines carry no Width or Color. Default: 1.5, black.
-  vtkSetClampMacro(LineWidth, double, 0.0, 1000.0);
+  /// Non-finite values are refused (an error; the setting is kept).
+  virtual void SetLineWidth(double width);
   vtkGetMacro(LineWidth, double);
-  vtkSetVector3Macro(LineColor, double);
+  virtual void SetLineColor(double r, double g, double b);
+  virtual void SetLineColor(const double rgb[3]) { this->SetLineColor(rgb[0], rgb[1], rgb[2]); }
   vtkGetVector3Macro(LineColor, double);
   ///@}
 

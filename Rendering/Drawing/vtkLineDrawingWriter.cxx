@@ -137,8 +137,44 @@ std::string vtkLineDrawingWriter::WriteAnimatedImage(
 }
 
 //------------------------------------------------------------------------------
+void vtkLineDrawingWriter::SetBackgroundColor(double r, double g, double b)
+{
+  if (!std::isfinite(r) || !std::isfinite(g) || !std::isfinite(b))
+  {
+    vtkErrorMacro(<< "BackgroundColor must be finite numbers; it is kept.");
+    return;
+  }
+  if (r != this->BackgroundColor[0] || g != this->BackgroundColor[1] ||
+    b != this->BackgroundColor[2])
+  {
+    this->BackgroundColor[0] = r;
+    this->BackgroundColor[1] = g;
+    this->BackgroundColor[2] = b;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkLineDrawingWriter::Write()
+{
+  this->Reached = false;
+  this->LastError.clear();
+  this->SetErrorCode(vtkErrorCode::NoError);
+  const int result = this->Superclass::Write();
+  if (!this->Reached && this->LastError.empty() && this->GetInputAlgorithm())
+  {
+    this->Fail(std::string(this->FileName ? this->FileName : "") +
+        ": nothing was written: a stage upstream failed (its error says why).",
+      vtkErrorCode::UnknownError);
+    return 0;
+  }
+  return result && this->GetErrorCode() == vtkErrorCode::NoError ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
 void vtkLineDrawingWriter::WriteData()
 {
+  this->Reached = true;
   this->LastError.clear();
   this->NumberOfVisibleStrokes = this->NumberOfHiddenStrokes = 0;
   vtkPolyData* input = this->GetInput();

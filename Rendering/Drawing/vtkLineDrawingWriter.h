@@ -48,6 +48,10 @@ public:
   vtkTypeMacro(vtkLineDrawingWriter, vtkWriter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Write the drawing. Returns 1, or 0 with GetLastError() when nothing could be written,
+  /// a stage upstream having failed included (VTK then skips the writer silently).
+  int Write() override;
+
   enum Formats
   {
     UNKNOWN_FORMAT = 0,
@@ -82,7 +86,12 @@ public:
 
   ///@{
   /// Background colour (RGB in [0,1]). Default: white.
-  vtkSetVector3Macro(BackgroundColor, double);
+  /// Non-finite values are refused (an error; the colour is kept).
+  virtual void SetBackgroundColor(double r, double g, double b);
+  virtual void SetBackgroundColor(const double rgb[3])
+  {
+    this->SetBackgroundColor(rgb[0], rgb[1], rgb[2]);
+  }
   vtkGetVector3Macro(BackgroundColor, double);
   ///@}
 
@@ -111,6 +120,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
+  bool Reached = false; // WriteData ran in this Write()
 
   char* FileName = nullptr;
   vtkIllustrationView* View = nullptr;
