@@ -265,7 +265,9 @@ double vtkIllustrationAnimation::GetEffectiveEndTime() const
 int vtkIllustrationAnimation::GetNumberOfFrames() const
 {
   const double duration = this->GetEffectiveEndTime() - this->StartTime;
-  return static_cast<int>(std::floor(duration * this->FrameRate + 1e-9)) + 1;
+  const double frames = std::floor(duration * this->FrameRate + 1e-9) + 1;
+  // At most 2^30 frames (keys far in the future would overflow an int).
+  return frames >= 1 ? static_cast<int>(std::min(frames, 1073741824.0)) : 1;
 }
 
 //------------------------------------------------------------------------------

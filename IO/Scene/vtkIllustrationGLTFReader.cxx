@@ -170,6 +170,20 @@ bool ConfinedRead(
   std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
 {
   auto* c = static_cast<Confinement*>(user);
+  // Images are not decoded: their files are not read either (one byte stands for them).
+  std::string lower = path;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+    [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  for (const char* ext :
+    { ".png", ".jpg", ".jpeg", ".ktx", ".ktx2", ".webp", ".basis", ".dds", ".gif", ".bmp", ".tga" })
+  {
+    const size_t n = std::strlen(ext);
+    if (lower.size() > n && lower.compare(lower.size() - n, n, ext) == 0)
+    {
+      out->assign(1, 0);
+      return true;
+    }
+  }
   struct stat st;
   if (stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || !Inside(path, c))
   {
@@ -238,7 +252,55 @@ int JsonDepth(const char* text, size_t size)
   return deepest;
 }
 
-// The JSON of a .gltf file or of a GLB's first chunk; false when it nests too deep.
+// A GLB's framing, checked before tinygltf reads it (tinygltf 2.7 lets a BIN chunk claim
+// bytes past the end of the file): the header's length is the file's, the JSON chunk and
+// an optional BIN chunk lie inside it. Empty when it is sound, else why not.
+std::string CheckGlb(const std::string& path, long long fileSize)
+{
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f)
+  {
+    return "cannot open the file";
+  }
+  unsigned char head[20];
+  const size_t got = std::fread(head, 1, 20, f);
+  auto u32 = [](const unsigned char* b)
+  {
+    return static_cast<uint64_t>(b[0]) | (static_cast<uint64_t>(b[1]) << 8) |
+      (static_cast<uint64_t>(b[2]) << 16) | (static_cast<uint64_t>(b[3]) << 24);
+  };
+  std::string why;
+  if (got < 20 || std::memcmp(head, "glTF", 4) != 0 || u32(head + 4) != 2)
+  {
+    why = "not a glTF 2.0 binary file (bad header)";
+  }
+  else if (static_cast<long long>(u32(head + 8)) != fileSize)
+  {
+    why = "the file is truncated or has trailing bytes (its header gives " +
+      std::to_string(u32(head + 8)) + " bytes)";
+  }
+  else if (std::memcmp(head + 16, "JSON", 4) != 0 ||
+    20 + static_cast<long long>(u32(head + 12)) > fileSize)
+  {
+    why = "the JSON chunk is missing or runs past the end of the file";
+  }
+  else
+  {
+    const long long bin = 20 + static_cast<long long>(u32(head + 12));
+    unsigned char chunk[8];
+    if (bin < fileSize &&
+      (bin + 8 > fileSize || std::fseek(f, static_cast<long>(bin), SEEK_SET) != 0 ||
+        std::fread(chunk, 1, 8, f) != 8 || bin + 8 + static_cast<long long>(u32(chunk)) > fileSize))
+    {
+      why = "the binary chunk runs past the end of the file";
+    }
+  }
+  std::fclose(f);
+  return why;
+}
+
+// The JSON of a .gltf file or of a GLB's first chunk (framing checked); false when it
+// nests too deep.
 bool ShallowJson(const std::string& path, bool binary)
 {
   FILE* f = std::fopen(path.c_str(), "rb");
@@ -523,6 +585,7 @@ struct vtkIllustrationGLTFReader::Internals
   std::vector<std::array<double, 3>> MaterialColors;
   std::vector<bool> HasMaterialColor;
   std::vector<Object> Objects;
+  std::vector<int> Order;    // the scene's nodes, depth first
   std::vector<bool> Playing; // per animation
 
   void Clear() { *this = Internals(); }
@@ -871,12 +934,29 @@ int vtkIllustrationGLTFReader::Load()
     binary = std::fread(magic, 1, 4, f) == 4 && std::memcmp(magic, "glTF", 4) == 0;
     std::fclose(f);
   }
+  if (binary)
+  {
+    const std::string why = CheckGlb(name, static_cast<long long>(st.st_size));
+    if (!why.empty())
+    {
+      return fail(why);
+    }
+  }
   if (!ShallowJson(name, binary))
   {
     return fail("the file's JSON nests deeper than 256 levels");
   }
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, name)
-                         : loader.LoadASCIIFromFile(&model, &err, &warn, name);
+  bool ok = false;
+  try // tinygltf 2.7 throws on some malformed files (a zero-length buffer)
+  {
+    ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, name)
+                : loader.LoadASCIIFromFile(&model, &err, &warn, name);
+  }
+  catch (const std::exception& e)
+  {
+    ok = false;
+    err = std::string("malformed file (") + e.what() + ")";
+  }
   if (!ok)
   {
     std::string why = !confinement.Error.empty() ? confinement.Error : err;
@@ -961,8 +1041,9 @@ int vtkIllustrationGLTFReader::Load()
     auto light = g.extensions.find("KHR_lights_punctual");
     if (light != g.extensions.end() && light->second.IsObject() && light->second.Has("light"))
     {
-      const int l = light->second.Get("light").GetNumberAsInt();
-      if (!check(l, model.lights.size(), "light"))
+      const tinygltf::Value& index = light->second.Get("light");
+      const int l = index.IsInt() ? index.GetNumberAsInt() : -2;
+      if (!check(l, model.lights.size(), "light") || l < 0)
       {
         return fail(this->LastError);
       }
@@ -980,14 +1061,28 @@ int vtkIllustrationGLTFReader::Load()
       n.Children.push_back(c);
     }
   }
-  for (size_t i = 0; i < nn; ++i) // a cycle has no root: walk up at most nn steps
   {
-    size_t steps = 0;
-    for (int k = static_cast<int>(i); k >= 0; k = impl.Nodes[static_cast<size_t>(k)].Parent)
+    // A cycle has no root: walk up from each node until a root or a node known to reach
+    // one (each node is walked once: linear in the nodes).
+    std::vector<char> state(nn, 0); // 0 unknown, 1 on the current walk, 2 reaches a root
+    std::vector<int> walk;
+    for (size_t i = 0; i < nn; ++i)
     {
-      if (++steps > nn)
+      walk.clear();
+      int k = static_cast<int>(i);
+      while (k >= 0 && state[static_cast<size_t>(k)] == 0)
+      {
+        state[static_cast<size_t>(k)] = 1;
+        walk.push_back(k);
+        k = impl.Nodes[static_cast<size_t>(k)].Parent;
+      }
+      if (k >= 0 && state[static_cast<size_t>(k)] == 1)
       {
         return fail("the node graph has a cycle");
+      }
+      for (int w : walk)
+      {
+        state[static_cast<size_t>(w)] = 2;
       }
     }
   }
@@ -1032,9 +1127,11 @@ int vtkIllustrationGLTFReader::Load()
       stack.insert(stack.end(), ch.rbegin(), ch.rend());
     }
   }
+  impl.Order = order;
   // Names: node, mesh, or node_I; unique within the file.
   {
     std::set<std::string> taken;
+    std::map<std::string, int> next;
     for (size_t i = 0; i < nn; ++i)
     {
       const tinygltf::Node& g = model.nodes[i];
@@ -1049,9 +1146,11 @@ int vtkIllustrationGLTFReader::Load()
       }
       base = stem + "/" + base.substr(0, 200);
       std::string unique = base;
-      for (int k = 2; taken.count(unique); ++k)
+      int& k = next[base]; // the next suffix to try: linear, however many share a name
+      while (taken.count(unique))
       {
-        unique = base + "#" + std::to_string(k);
+        k = std::max(k, 2);
+        unique = base + "#" + std::to_string(k++);
       }
       taken.insert(unique);
       impl.Nodes[i].Name = unique;
@@ -1059,6 +1158,7 @@ int vtkIllustrationGLTFReader::Load()
   }
   // Meshes: triangles of every triangle primitive, morph targets, skin influences.
   impl.Meshes.resize(model.meshes.size());
+  size_t budget = 0;
   std::vector<double> data;
   int nc = 0;
   std::string why;
@@ -1075,6 +1175,29 @@ int vtkIllustrationGLTFReader::Load()
     if (targets > static_cast<size_t>(MaxTargets))
     {
       return fail("mesh " + std::to_string(mi) + " has more than 64 morph targets");
+    }
+    {
+      // The mesh's vertices and targets together: at most 2^26 numbers (512 MiB).
+      size_t vertices = 0;
+      for (const auto& p : gm.primitives)
+      {
+        auto pos = p.attributes.find("POSITION");
+        if (pos != p.attributes.end() && pos->second >= 0 &&
+          pos->second < static_cast<int>(model.accessors.size()))
+        {
+          vertices += model.accessors[static_cast<size_t>(pos->second)].count;
+        }
+      }
+      if (vertices > MaxCount || 3 * vertices * (targets + 1) > (size_t(1) << 26))
+      {
+        return fail("mesh " + std::to_string(mi) + " is too large (" + std::to_string(vertices) +
+          " vertices, " + std::to_string(targets) + " morph targets)");
+      }
+      budget += 3 * vertices * (targets + 1);
+      if (budget > (size_t(1) << 27))
+      {
+        return fail("the scene's meshes are too large (over 2^27 coordinates in all)");
+      }
     }
     m.Targets.resize(targets);
     for (const tinygltf::Primitive& p : gm.primitives)
@@ -1571,13 +1694,12 @@ int vtkIllustrationGLTFReader::FillObjectHierarchy(vtkIllustrationObjectHierarch
   }
   const Internals& impl = *this->Impl;
   const std::vector<Matrix> local = impl.LocalMatrices(this->Time);
-  for (size_t i = 0; i < impl.Nodes.size(); ++i)
+  // Deepest nodes first: each new parent link then finds no ancestors to check for a
+  // cycle, so a chain of any depth is linked in linear time.
+  for (auto it = impl.Order.rbegin(); it != impl.Order.rend(); ++it)
   {
+    const size_t i = static_cast<size_t>(*it);
     const Node& n = impl.Nodes[i];
-    if (!n.InScene)
-    {
-      continue;
-    }
     hierarchy->SetParent(n.Name.c_str(),
       n.Parent >= 0 ? impl.Nodes[static_cast<size_t>(n.Parent)].Name.c_str() : nullptr);
     if (this->BakeTransforms)

@@ -616,6 +616,39 @@ void CamerasAndLights(const std::string& dir)
 }
 }
 
+// A chain of 20000 nodes (each moved by 1 along x) with a triangle at its end, and 20000
+// nodes of one name: linked and named in linear time, placed where the chain leads.
+void DeepAndCrowded(const std::string& dir)
+{
+  const int depth = 20000;
+  std::string nodes;
+  for (int i = 0; i < depth; ++i)
+  {
+    nodes += std::string(i ? "," : "") +
+      "{\"name\":\"same\",\"translation\":[1,0,0],\"children\":[" + std::to_string(i + 1) + "]}";
+  }
+  nodes += ",{\"name\":\"leaf\",\"mesh\":0}";
+  const std::string text =
+    "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[" + nodes +
+    "],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}]," +
+    "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}]," +
+    "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],\"buffers\":[{\"byteLength\":36,\"uri\":" +
+    "\"data:application/octet-stream;base64," +
+    Base64(std::string(
+      reinterpret_cast<const char*>(std::array<float, 9>{ { 0, 0, 0, 1, 0, 0, 0, 1, 0 } }.data()),
+      36)) +
+    "\"}]}";
+  vtkNew<vtkIllustrationGLTFReader> r;
+  r->SetFileName(Write(dir + "/deep.gltf", text).c_str());
+  CHECK(r->Load());
+  vtkNew<vtkIllustrationObjectHierarchy> h;
+  CHECK(r->FillObjectHierarchy(h));
+  double m[16];
+  CHECK(h->GetWorldTransform("deep/leaf", m));
+  CHECK_NEAR(m[3], depth, 1e-6);
+  CHECK(h->HasNode("deep/same#20000"));
+}
+
 int TestGLTFScene(int, char*[])
 {
   char tmpl[] = "/tmp/illustration-gltf-XXXXXX";
@@ -623,6 +656,7 @@ int TestGLTFScene(int, char*[])
   Constructed(dir);
   BadFiles(dir);
   CamerasAndLights(dir);
+  DeepAndCrowded(dir);
   const std::string data = test::DataDir();
   if (test::Exists(data + "/gltf/BoxAnimated.glb"))
   {
