@@ -621,6 +621,23 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
   return std::string();
 }
 
+// One object of the scene, checked, as a block named `name`; false with `error`.
+bool AddObject(vtkMultiBlockDataSet* scene, vtkPolyData* pd, const std::string& name,
+  long& triangles, std::string& error)
+{
+  error = CheckObject(pd, triangles);
+  if (!error.empty())
+  {
+    return false;
+  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(pd);
+  const unsigned int b = scene->GetNumberOfBlocks();
+  scene->SetBlock(b, copy);
+  scene->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), name.c_str());
+  return true;
+}
+
 bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triangles,
   std::string& error, std::string& warning)
 {
@@ -705,19 +722,11 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
     vtkMultiBlockDataSet* out = r->GetOutput();
     for (unsigned int i = 0; i < out->GetNumberOfBlocks(); ++i)
     {
-      auto* pd = vtkPolyData::SafeDownCast(out->GetBlock(i));
-      const std::string why = CheckObject(pd, triangles);
-      if (!why.empty())
+      if (!AddObject(scene, vtkPolyData::SafeDownCast(out->GetBlock(i)),
+            out->GetMetaData(i)->Get(vtkCompositeDataSet::NAME()), triangles, error))
       {
-        error = why;
         return false;
       }
-      auto copy = vtkSmartPointer<vtkPolyData>::New();
-      copy->ShallowCopy(pd);
-      const unsigned int b = scene->GetNumberOfBlocks();
-      scene->SetBlock(b, copy);
-      scene->GetMetaData(b)->Set(
-        vtkCompositeDataSet::NAME(), out->GetMetaData(i)->Get(vtkCompositeDataSet::NAME()));
     }
     return true;
   }
@@ -741,18 +750,7 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   const std::string base = BaseName(path);
   if (auto* pd = vtkPolyData::SafeDownCast(out))
   {
-    std::string why = CheckObject(pd, triangles);
-    if (!why.empty())
-    {
-      error = why;
-      return false;
-    }
-    auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->ShallowCopy(pd);
-    const unsigned int b = scene->GetNumberOfBlocks();
-    scene->SetBlock(b, copy);
-    scene->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), base.c_str());
-    return true;
+    return AddObject(scene, pd, base, triangles, error);
   }
   auto* cds = vtkCompositeDataSet::SafeDownCast(out);
   if (!cds)
@@ -770,18 +768,11 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
     {
       continue;
     }
-    std::string why = CheckObject(pd, triangles);
-    if (!why.empty())
+    if (!AddObject(
+          scene, pd, object.Name == base ? base : base + "/" + object.Name, triangles, error))
     {
-      error = why;
       return false;
     }
-    auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->ShallowCopy(pd);
-    const unsigned int b = scene->GetNumberOfBlocks();
-    scene->SetBlock(b, copy);
-    const std::string name = object.Name == base ? base : base + "/" + object.Name;
-    scene->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), name.c_str());
     ++added;
   }
   if (added == 0)
