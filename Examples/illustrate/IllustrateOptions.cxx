@@ -260,9 +260,14 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
         break;
     }
   }
-  if (o.Meshes.empty())
+  bool document = !o.EffectsFile.empty();
+  for (const std::string& m : o.Meshes)
   {
-    error = "no mesh file given";
+    document |= m.size() > 5 && m.compare(m.size() - 5, 5, ".json") == 0;
+  }
+  if (o.Meshes.empty() && !document)
+  {
+    error = "no mesh file given (or a scene document with a \"meshes\" section)";
     return 2;
   }
   if (o.Output.empty())

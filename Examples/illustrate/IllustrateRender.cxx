@@ -787,6 +787,31 @@ int CheckOutputs(const Options& o)
   return 0;
 }
 
+// Without a mesh on the command line, the scene document's "meshes" section names them.
+int MeshesFromDocument(Options& o)
+{
+  if (!o.Meshes.empty())
+  {
+    return 0;
+  }
+  vtkNew<vtkIllustrationSceneReader> reader;
+  reader->SetFileName(o.EffectsFile.c_str());
+  if (!reader->ReadMeshFileNames())
+  {
+    return Fail(o.EffectsFile, reader->GetLastError());
+  }
+  for (int i = 0; i < reader->GetNumberOfMeshFileNames(); ++i)
+  {
+    o.Meshes.emplace_back(reader->GetMeshFileName(i));
+  }
+  if (o.Meshes.empty())
+  {
+    return UsageError(
+      "no mesh file given, and " + o.EffectsFile.substr(0, 200) + " has no \"meshes\" section");
+  }
+  return 0;
+}
+
 // Checks that need no mesh: output names, the --style argument.
 int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
 {
@@ -937,6 +962,10 @@ int Animate(const Options& given)
       }
     }
   } cleanup{ frameFolder, {} };
+  if (const int status = MeshesFromDocument(options))
+  {
+    return status;
+  }
   std::string first;
   if (!FrameName(options.Output, 0, first))
   {
@@ -1091,10 +1120,28 @@ int Animate(const Options& given)
 }
 
 //------------------------------------------------------------------------------
-int Render(const Options& options)
+int Render(const Options& given)
 {
   std::signal(SIGINT, RemovePendingAndExit);
   std::signal(SIGTERM, RemovePendingAndExit);
+  Options options = given;
+  // A scene document given as an input is the --effects document.
+  for (auto it = options.Meshes.begin(); it != options.Meshes.end();)
+  {
+    if (it->size() > 5 && it->substr(it->size() - 5) == ".json" && options.EffectsFile.empty())
+    {
+      options.EffectsFile = *it;
+      it = options.Meshes.erase(it);
+    }
+    else
+    {
+      ++it;
+    }
+  }
+  if (const int status = MeshesFromDocument(options))
+  {
+    return status;
+  }
   vtkSmartPointer<vtkLineStyle> style;
   if (const int status = CheckOptions(options, style))
   {

@@ -225,11 +225,37 @@ void ReadObjects(const json& ob, Document& doc)
   }
 }
 
+// The "meshes" section: the mesh files of the scene, as paths (relative ones to the
+// document's folder).
+std::vector<std::string> ReadMeshList(const json& j)
+{
+  if (!j.is_array() || j.empty() || j.size() > 10000)
+  {
+    throw Failure("meshes", "must be an array of 1 to 10000 file names");
+  }
+  std::vector<std::string> names;
+  for (size_t i = 0; i < j.size(); ++i)
+  {
+    if (!j[i].is_string() || j[i].get<std::string>().empty() ||
+      j[i].get<std::string>().size() > 4096 ||
+      j[i].get<std::string>().find('\0') != std::string::npos)
+    {
+      throw Failure("meshes[" + std::to_string(i) + "]", "must be a file name");
+    }
+    names.push_back(j[i].get<std::string>());
+  }
+  return names;
+}
+
 void ReadDocument(const json& j, Document& doc)
 {
   Keys(j, "(top level)",
-    { "version", "attributes", "effects", "styles", "objects", "strokes", "camera", "view",
-      "animation" });
+    { "version", "meshes", "attributes", "effects", "styles", "objects", "strokes", "camera",
+      "view", "animation" });
+  if (j.contains("meshes"))
+  {
+    ReadMeshList(j["meshes"]); // the files are read by the caller (ReadMeshFileNames)
+  }
   if (j.contains("version"))
   {
     if (!j["version"].is_number() || j["version"].get<double>() != Version)
@@ -579,6 +605,46 @@ int vtkIllustrationSceneReader::ReadCamera(vtkCamera* camera)
   vtkIllustrationView::GetCameraParameters(table);
   CopyTable(table, read, camera, "");
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIllustrationSceneReader::ReadMeshFileNames()
+{
+  this->LastError.clear();
+  this->MeshFileNames.clear();
+  try
+  {
+    const json j = Parse(this->ReadFromInputString, this->InputString, this->FileName);
+    if (!j.is_object() || !j.contains("meshes"))
+    {
+      return 1;
+    }
+    std::string folder;
+    if (!this->ReadFromInputString && this->FileName)
+    {
+      const std::string f = this->FileName;
+      const size_t slash = f.find_last_of('/');
+      folder = slash == std::string::npos ? std::string() : f.substr(0, slash + 1);
+    }
+    for (const std::string& name : ReadMeshList(j["meshes"]))
+    {
+      this->MeshFileNames.push_back(name[0] == '/' ? name : folder + name);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->LastError = e.what();
+    this->MeshFileNames.clear();
+    return 0;
+  }
+  return 1;
+}
+
+const char* vtkIllustrationSceneReader::GetMeshFileName(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->MeshFileNames.size())
+    ? this->MeshFileNames[static_cast<size_t>(i)].c_str()
+    : nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -38,6 +38,7 @@
 #include "vtkWrappingHints.h" // for VTK_NEWINSTANCE
 
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkCamera;
 class vtkIllustrationAnimation;
@@ -92,6 +93,16 @@ public:
   /// Read a style document; the caller owns the result; nullptr on failure.
   VTK_NEWINSTANCE vtkLineStyle* ReadStyle();
 
+  ///@{
+  /// Read the "meshes" section of a scene document (an array of file names, relative
+  /// ones to the document's folder): the files a scene document draws when no mesh is
+  /// given (`illustrate animate scene.json`). Returns 1 (no names without the section),
+  /// 0 with GetLastError() on failure.
+  int ReadMeshFileNames();
+  int GetNumberOfMeshFileNames() const { return static_cast<int>(this->MeshFileNames.size()); }
+  const char* GetMeshFileName(int i) const;
+  ///@}
+
   /// Why the last read failed; empty after a success.
   const char* GetLastError() const { return this->LastError.c_str(); }
 
@@ -118,6 +129,7 @@ protected:
   vtkIllustrationView* View = nullptr;
   vtkIllustrationAnimation* Animation = nullptr;
   std::string LastError;
+  std::vector<std::string> MeshFileNames;
   bool HasEffects = false;
   bool HasStyles = false;
   bool HasCamera = false;

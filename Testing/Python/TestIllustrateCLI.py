@@ -226,6 +226,18 @@ with tempfile.TemporaryDirectory() as tmp:
             xs += [float(m.group(1)), float(m.group(3))]
     check(rc == 0 and xs and max(xs) - min(xs) > 200, "a 1e-11 model fills the view (%s)" % stderr)
 
+    # A scene document that names its meshes animates (and renders) alone, relative paths
+    # taken from its own folder.
+    alone = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Animation", "foot_reveal.json")
+    rc, stdout, stderr = run("animate", alone, "-o", os.path.join(tmp, "alone_%03d.svg"), "--quiet",
+                             "--frames", "0:1")
+    check(rc == 0 and os.path.exists(os.path.join(tmp, "alone_001.svg")),
+          "a document with meshes animates alone (%s)" % stderr)
+    nomesh = os.path.join(tmp, "nomesh.json")
+    open(nomesh, "w").write('{"version": 1}')
+    expect_error("a document without meshes, no mesh", ["render", nomesh, "-o",
+                 os.path.join(tmp, "nm.svg")], "meshes", code=2)
+
     # Other formats and inputs.
     for ext in ("pdf", "eps", "png", "tiff"):
         out = os.path.join(tmp, "foot." + ext)
