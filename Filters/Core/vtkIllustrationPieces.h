@@ -49,8 +49,9 @@ inline void RequestSamePiece(vtkInformationVector* inputs, vtkInformation* out)
   }
 }
 
-/// The piece an output was asked for: (piece, number of pieces).
-inline void RequestedPiece(vtkInformation* out, int& piece, int& pieces)
+/// The piece an output was asked for: (piece, number of pieces); false, with piece 0 of
+/// 1, when the request names a piece that does not exist (the caller reports it).
+inline bool RequestedPiece(vtkInformation* out, int& piece, int& pieces)
 {
   piece = out->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
     ? out->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
@@ -62,7 +63,9 @@ inline void RequestedPiece(vtkInformation* out, int& piece, int& pieces)
   {
     piece = 0;
     pieces = 1;
+    return false; // a piece that does not exist
   }
+  return true;
 }
 
 /// Declare that an output can produce any piece.

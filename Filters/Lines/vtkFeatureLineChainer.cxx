@@ -357,7 +357,17 @@ int vtkFeatureLineChainer::RequestData(
   // ---- Walk the paths, in the order of their first segment.
   vtkIllustration::AbortCheck abort(this);
   int piece = 0, pieces = 1;
-  vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces);
+  if (!vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces))
+  {
+    vtkErrorMacro(<< "Piece "
+                  << outputVector->GetInformationObject(0)->Get(
+                       vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+                  << " of "
+                  << outputVector->GetInformationObject(0)->Get(
+                       vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+                  << " does not exist.");
+    return 0;
+  }
   PathOutput out;
   std::vector<char> visited(static_cast<size_t>(numSegs), 0);
   std::vector<vtkIdType> pathPts, pathSegs;

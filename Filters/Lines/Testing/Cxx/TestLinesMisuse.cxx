@@ -297,6 +297,23 @@ int TestLinesMisuse(int, char*[])
     p.Visibility->Update();
     CHECK(p.Visibility->GetOutput()->GetNumberOfLines() > 0); // and runs again when asked
   }
+  // ---- A piece that does not exist is an error, not the whole drawing.
+  {
+    vtkNew<vtkCubeSource> cube;
+    cube->Update();
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(3, 2, 4);
+    test::Pipeline p(cube->GetOutput(), camera);
+    errors->Watch(p.Chainer);
+    errors->Watch(p.Chainer->GetExecutive());
+    errors->Clear();
+    p.Chainer->UpdatePiece(5, 2, 0);
+    CHECK(errors->Saw("does not exist"));
+    errors->Clear();
+    p.Chainer->UpdatePiece(1, 2, 0);
+    CHECK(!errors->Saw("does not exist"));
+  }
+
   // ---- Single precision: an object collapsed below 1e-30 hides nothing (and does not
   // reach Embree's builders, which assert on it); a ray with a NaN or huge origin or a
   // NaN extent finds nothing instead of aborting; a transform to 1e20 is an error.
