@@ -201,8 +201,15 @@ std::string CheckPly(const std::string& path)
     else if (key == "element")
     {
       Element e;
-      words >> e.Name >> e.Count;
-      if (!words || e.Count < 0 || e.Count > (1ll << 31) || badName(e.Name))
+      std::string count, extra;
+      words >> e.Name >> count;
+      bool digits = !count.empty() && count.size() <= 12;
+      for (char c : count)
+      {
+        digits &= c >= '0' && c <= '9';
+      }
+      e.Count = digits ? std::stoll(count) : -1;
+      if (!digits || (words >> extra) || e.Count > (1ll << 31) || badName(e.Name))
       {
         return "malformed PLY header line '" + line.substr(0, 200) + "'";
       }
@@ -234,8 +241,9 @@ std::string CheckPly(const std::string& path)
       {
         prop.Kind = typeKind(type);
       }
+      std::string extra;
       words >> prop.Name;
-      if (!words || badName(prop.Name))
+      if (!words || badName(prop.Name) || (words >> extra))
       {
         return "malformed PLY header line '" + line.substr(0, 200) + "'";
       }
@@ -291,57 +299,66 @@ std::string CheckPly(const std::string& path)
   const size_t size = data.size();
   if (format == "ascii")
   {
+    // VTK's reader takes one line per element and reads as many words as the element
+    // needs, past the end of a short line: every element must be one line that holds all
+    // of its values, each a number.
     size_t pos = body;
-    auto token = [&](double& v)
-    {
-      while (pos < size && std::isspace(static_cast<unsigned char>(data[pos])))
-      {
-        ++pos;
-      }
-      if (pos >= size)
-      {
-        return false;
-      }
-      const char* startPtr = data.c_str() + pos;
-      char* endPtr = nullptr;
-      v = std::strtod(startPtr, &endPtr);
-      if (endPtr == startPtr)
-      {
-        return false;
-      }
-      pos += static_cast<size_t>(endPtr - startPtr);
-      return true;
-    };
     for (const Element& e : elements)
     {
       for (long long i = 0; i < e.Count; ++i)
       {
+        const std::string where = " (element '" + e.Name + "' " + std::to_string(i) + ")";
+        if (pos >= size)
+        {
+          return "the file is truncated" + where;
+        }
+        size_t eol = data.find('\n', pos);
+        eol = eol == std::string::npos ? size : eol;
+        std::string line = data.substr(pos, eol - pos);
+        pos = eol + 1;
+        std::istringstream in(line);
+        std::vector<std::string> tokens;
+        for (std::string t; in >> t && tokens.size() <= 2000002;)
+        {
+          tokens.push_back(t);
+        }
+        size_t w = 0;
+        auto number = [&](double& v)
+        {
+          if (w >= tokens.size())
+          {
+            return false;
+          }
+          char* end = nullptr;
+          v = std::strtod(tokens[w].c_str(), &end);
+          return *end == '\0' && ++w > 0;
+        };
         for (const Property& prop : e.Properties)
         {
-          double v;
-          if (!token(v))
+          double v = 0;
+          if (!number(v))
           {
-            return "the file is truncated or malformed (element '" + e.Name + "' " +
-              std::to_string(i) + ")";
+            return "a line of the file has too few values or one that is not a number" + where;
           }
-          if (prop.CountSize)
+          if (!prop.CountSize)
           {
-            if (!(v >= 0 && v <= 1e6))
+            continue;
+          }
+          if (!(v >= 0 && v <= 1e6 && v == std::floor(v)))
+          {
+            return "malformed list length in element '" + e.Name + "'";
+          }
+          for (long long k = 0; k < static_cast<long long>(v); ++k)
+          {
+            double item = 0;
+            if (!number(item))
             {
-              return "malformed list length in element '" + e.Name + "'";
+              return "a line of the file has too few values or one that is not a number" + where;
             }
-            for (long long k = 0; k < static_cast<long long>(v); ++k)
+            if (prop.Index && badIndex(item))
             {
-              double item;
-              if (!token(item))
-              {
-                return "the file is truncated (element '" + e.Name + "' " + std::to_string(i) + ")";
-              }
-              if (prop.Index && badIndex(item))
-              {
-                return "face " + std::to_string(i) + " refers to vertex " +
-                  std::to_string(static_cast<long long>(item)) + ", which does not exist";
-              }
+              return "face " + std::to_string(i) + " refers to vertex " +
+                std::to_string(static_cast<long long>(item)) + ", which does not exist";
             }
           }
         }
