@@ -895,13 +895,13 @@ bool FrameName(const std::string& pattern, int frame, std::string& name)
 }
 }
 
-//------------------------------------------------------------------------------
-int Animate(const Options& given)
+// What both commands do first: files being written are removed on SIGINT/SIGTERM; a
+// scene document given as an input is the --effects document; without a mesh, the
+// document's "meshes" section names them.
+int PrepareInputs(Options& options)
 {
   std::signal(SIGINT, RemovePendingAndExit);
   std::signal(SIGTERM, RemovePendingAndExit);
-  Options options = given;
-  // A scene document given as an input is the --effects document.
   for (auto it = options.Meshes.begin(); it != options.Meshes.end();)
   {
     if (it->size() > 5 && it->substr(it->size() - 5) == ".json" && options.EffectsFile.empty())
@@ -913,6 +913,17 @@ int Animate(const Options& given)
     {
       ++it;
     }
+  }
+  return MeshesFromDocument(options);
+}
+
+//------------------------------------------------------------------------------
+int Animate(const Options& given)
+{
+  Options options = given;
+  if (const int status = PrepareInputs(options))
+  {
+    return status;
   }
   // An animated GIF or a video: PNG frames in a temporary folder beside it, assembled at
   // the end.
@@ -962,10 +973,6 @@ int Animate(const Options& given)
       }
     }
   } cleanup{ frameFolder, {} };
-  if (const int status = MeshesFromDocument(options))
-  {
-    return status;
-  }
   std::string first;
   if (!FrameName(options.Output, 0, first))
   {
@@ -1122,23 +1129,8 @@ int Animate(const Options& given)
 //------------------------------------------------------------------------------
 int Render(const Options& given)
 {
-  std::signal(SIGINT, RemovePendingAndExit);
-  std::signal(SIGTERM, RemovePendingAndExit);
   Options options = given;
-  // A scene document given as an input is the --effects document.
-  for (auto it = options.Meshes.begin(); it != options.Meshes.end();)
-  {
-    if (it->size() > 5 && it->substr(it->size() - 5) == ".json" && options.EffectsFile.empty())
-    {
-      options.EffectsFile = *it;
-      it = options.Meshes.erase(it);
-    }
-    else
-    {
-      ++it;
-    }
-  }
-  if (const int status = MeshesFromDocument(options))
+  if (const int status = PrepareInputs(options))
   {
     return status;
   }
