@@ -31,6 +31,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,13 @@ vtkCxxSetObjectMacro(vtkEmbreeOccluderLocator, ObjectHierarchy, vtkIllustrationO
 namespace
 {
 const double Identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+// The float points and the triangles a build traces (its BVHs are built from them).
+struct Buffers
+{
+  std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
+  std::vector<unsigned int> Indices; // 3 per triangle
+};
 
 // One object: a run of faces, its own BVH, an instance placing it.
 struct Instance
@@ -52,6 +60,10 @@ struct Instance
   double Transform[16];           // row-major, world
   bool IsIdentity = true;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // of its (single-precision) vertices
+  // The buffers its BVH reads and where its triangles start in them: the current build's,
+  // or an earlier build's when the object did not change since then.
+  std::shared_ptr<const Buffers> Built;
+  vtkIdType BuiltFirstTri = 0;
 };
 
 // Whether a box is one Embree can build and trace in single precision: finite, within
@@ -78,33 +90,41 @@ struct OccluderData
   RTCDevice Device = nullptr;
   RTCScene Top = nullptr;
   int DeviceThreads = 0;
-  bool Interleaved = false;    // objects not in runs: one BVH, which cannot move
-  std::vector<float> Vertices; // 3 per point and one spare (Embree reads 16 bytes)
+  bool Interleaved = false; // objects not in runs: one BVH, which cannot move
+  std::shared_ptr<Buffers> Buf = std::make_shared<Buffers>(); // of the current build
   // The points in double precision when the data set stores them so (held here), for
   // confirming hits exactly; otherwise hits are confirmed on the float vertices.
   vtkSmartPointer<vtkDataArray> PointArray;
   const double* ExactPoints = nullptr;
-  std::vector<unsigned int> Indices; // 3 per triangle
-  std::vector<vtkIdType> TriCell;    // the data set's cell of each triangle (empty: same)
+  std::vector<vtkIdType> TriCell; // the data set's cell of each triangle (empty: same)
   std::vector<Instance> Instances;
   std::vector<std::string> Names;
   vtkMTimeType TransformsFor = 0;
+  int BuiltQuality = -1; // of the BVHs in Instances
   double Diagonal = 1.0;
   std::string Error;
+
+  static void Release(Instance& inst)
+  {
+    if (inst.Geometry)
+    {
+      rtcReleaseGeometry(inst.Geometry);
+      inst.Geometry = nullptr;
+    }
+    if (inst.Scene)
+    {
+      rtcReleaseScene(inst.Scene);
+      inst.Scene = nullptr;
+    }
+    inst.Built = nullptr;
+  }
 
   // Everything but the device, which is kept for the next build.
   void ReleaseScenes()
   {
     for (Instance& inst : this->Instances)
     {
-      if (inst.Geometry)
-      {
-        rtcReleaseGeometry(inst.Geometry);
-      }
-      if (inst.Scene)
-      {
-        rtcReleaseScene(inst.Scene);
-      }
+      Release(inst);
     }
     this->Instances.clear();
     if (this->Top)
@@ -112,8 +132,7 @@ struct OccluderData
       rtcReleaseScene(this->Top);
       this->Top = nullptr;
     }
-    this->Vertices.clear();
-    this->Indices.clear();
+    this->Buf = std::make_shared<Buffers>(); // earlier ones live on while a BVH reads them
     this->TriCell.clear();
     this->Names.clear();
     this->PointArray = nullptr;
@@ -151,7 +170,7 @@ struct OccluderData
         const double* m = this->M;
         for (vtkIdType i = 3 * begin; i < 3 * end; ++i)
         {
-          const size_t v = this->D.Indices[static_cast<size_t>(i)];
+          const size_t v = this->D.Buf->Indices[static_cast<size_t>(i)];
           double x[3];
           this->D.Point(v, x);
           for (int k = 0; k < 3; ++k)
@@ -194,7 +213,7 @@ struct OccluderData
     }
     else
     {
-      const float* p = this->Vertices.data() + 3 * v;
+      const float* p = this->Buf->Vertices.data() + 3 * v;
       x[0] = p[0];
       x[1] = p[1];
       x[2] = p[2];
@@ -236,7 +255,8 @@ namespace
 bool ExactHit(const RayContext* rc, const Instance& inst, unsigned int prim, double& t)
 {
   const auto& impl = *rc->Impl;
-  const unsigned int* tri = impl.Indices.data() + 3 * (static_cast<size_t>(inst.FirstTri) + prim);
+  const unsigned int* tri =
+    impl.Buf->Indices.data() + 3 * (static_cast<size_t>(inst.FirstTri) + prim);
   double v[3][3];
   for (int c = 0; c < 3; ++c)
   {
@@ -369,7 +389,7 @@ const char* vtkEmbreeOccluderLocator::GetLastError() const
 //------------------------------------------------------------------------------
 vtkIdType vtkEmbreeOccluderLocator::GetNumberOfTriangles() const
 {
-  return static_cast<vtkIdType>(this->Impl->Indices.size() / 3);
+  return static_cast<vtkIdType>(this->Impl->Buf->Indices.size() / 3);
 }
 
 //------------------------------------------------------------------------------
@@ -417,6 +437,28 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   Internals& impl = *this->Impl;
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
+  // The objects of the last build: an object whose triangles have the same float
+  // corners in the new data set keeps its BVH (and the buffers Embree built it from);
+  // the rest are released when this build ends.
+  struct Previous
+  {
+    std::vector<Instance> Instances;
+    ~Previous()
+    {
+      for (Instance& inst : this->Instances)
+      {
+        OccluderData::Release(inst);
+      }
+    }
+  } previous;
+  previous.Instances.swap(impl.Instances);
+  if (impl.BuiltQuality != this->BuildQuality)
+  {
+    for (Instance& inst : previous.Instances)
+    {
+      OccluderData::Release(inst); // built at another quality
+    }
+  }
   impl.ReleaseScenes();
   impl.Error.clear();
   this->BuildTime.Modified(); // even a failed build is not retried until something changes
@@ -442,14 +484,14 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     impl.ReleaseScenes();
     return;
   }
-  const vtkIdType numTris = static_cast<vtkIdType>(impl.Indices.size() / 3);
+  const vtkIdType numTris = static_cast<vtkIdType>(impl.Buf->Indices.size() / 3);
 
   // Vertices, shared by every object's geometry.
-  impl.Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
+  impl.Buf->Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
   if (numPoints > 0)
   {
     vtkDataArray* data = pd->GetPoints()->GetData();
-    float* out = impl.Vertices.data();
+    float* out = impl.Buf->Vertices.data();
     if (auto* d = vtkDoubleArray::FastDownCast(data))
     {
       impl.PointArray = d;
@@ -536,6 +578,10 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   }
   if (!impl.Device)
   {
+    for (Instance& inst : previous.Instances)
+    {
+      OccluderData::Release(inst); // made by another device
+    }
     const std::string config = "threads=" + std::to_string(threads);
     impl.Device = rtcNewDevice(config.c_str());
     impl.DeviceThreads = threads;
@@ -555,6 +601,35 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   impl.Top = rtcNewScene(impl.Device);
   rtcSetSceneFlags(impl.Top, flags);
   rtcSetSceneBuildQuality(impl.Top, quality);
+  impl.BuiltQuality = this->BuildQuality;
+  const std::shared_ptr<const Buffers> current = impl.Buf;
+  // Whether `old` was built from the same triangles as `inst`, corner for corner.
+  auto unchanged = [&current](const Instance& old, const Instance& inst)
+  {
+    if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris)
+    {
+      return false;
+    }
+    const unsigned int* a = old.Built->Indices.data() + 3 * old.BuiltFirstTri;
+    const unsigned int* b = current->Indices.data() + 3 * inst.FirstTri;
+    const float* va = old.Built->Vertices.data();
+    const float* vb = current->Vertices.data();
+    std::atomic<bool> same(true);
+    vtkSMPTools::For(0, 3 * inst.NumTris,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType k = begin; k < end && same; ++k)
+        {
+          const float* x = va + 3 * static_cast<size_t>(a[k]);
+          const float* y = vb + 3 * static_cast<size_t>(b[k]);
+          if (x[0] != y[0] || x[1] != y[1] || x[2] != y[2])
+          {
+            same = false;
+          }
+        }
+      });
+    return same.load();
+  };
   for (size_t i = 0; i < runs.size(); ++i)
   {
     Instance& inst = runs[i];
@@ -568,7 +643,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     for (size_t k = 3 * static_cast<size_t>(inst.FirstTri);
          k < 3 * static_cast<size_t>(inst.FirstTri + inst.NumTris); ++k)
     {
-      const float* v = impl.Vertices.data() + 3 * static_cast<size_t>(impl.Indices[k]);
+      const float* v = impl.Buf->Vertices.data() + 3 * static_cast<size_t>(impl.Buf->Indices[k]);
       for (int c = 0; c < 3; ++c)
       {
         b[2 * c] = std::min(b[2 * c], static_cast<double>(v[c]));
@@ -581,21 +656,37 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       // and Embree's builders assert on such boxes.
       continue;
     }
-    inst.Scene = rtcNewScene(impl.Device);
-    rtcSetSceneFlags(inst.Scene, flags);
-    rtcSetSceneBuildQuality(inst.Scene, quality);
-    RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-      impl.Vertices.data(), 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-      impl.Indices.data(), 3 * sizeof(unsigned int) * static_cast<size_t>(inst.FirstTri),
-      3 * sizeof(unsigned int), static_cast<size_t>(inst.NumTris));
-    rtcSetGeometryBuildQuality(geom, quality);
-    rtcCommitGeometry(geom);
-    rtcAttachGeometry(inst.Scene, geom);
-    rtcReleaseGeometry(geom);
-    rtcCommitScene(inst.Scene);
-    ++this->NumberOfObjectBuilds;
+    for (Instance& old : previous.Instances)
+    {
+      if (unchanged(old, inst))
+      {
+        inst.Scene = old.Scene;
+        inst.Built = old.Built;
+        inst.BuiltFirstTri = old.BuiltFirstTri;
+        old.Scene = nullptr;
+        break;
+      }
+    }
+    if (!inst.Scene)
+    {
+      inst.Built = current;
+      inst.BuiltFirstTri = inst.FirstTri;
+      inst.Scene = rtcNewScene(impl.Device);
+      rtcSetSceneFlags(inst.Scene, flags);
+      rtcSetSceneBuildQuality(inst.Scene, quality);
+      RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+        impl.Buf->Vertices.data(), 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
+      rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+        impl.Buf->Indices.data(), 3 * sizeof(unsigned int) * static_cast<size_t>(inst.FirstTri),
+        3 * sizeof(unsigned int), static_cast<size_t>(inst.NumTris));
+      rtcSetGeometryBuildQuality(geom, quality);
+      rtcCommitGeometry(geom);
+      rtcAttachGeometry(inst.Scene, geom);
+      rtcReleaseGeometry(geom);
+      rtcCommitScene(inst.Scene);
+      ++this->NumberOfObjectBuilds;
+    }
     inst.Geometry = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst.Geometry, inst.Scene);
     rtcSetGeometryTimeStepCount(inst.Geometry, 1);
@@ -647,7 +738,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
   {
     // Only triangles: the connectivity is the index buffer, once its ids are checked.
     const vtkIdType numIds = polys->GetNumberOfConnectivityIds();
-    impl.Indices.resize(static_cast<size_t>(numIds));
+    impl.Buf->Indices.resize(static_cast<size_t>(numIds));
     std::atomic<bool> bad(false);
     auto copy = [&](const auto* ids)
     {
@@ -659,7 +750,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
           {
             const auto v = ids[i];
             outside |= v < 0 || v >= numPoints;
-            impl.Indices[static_cast<size_t>(i)] = static_cast<unsigned int>(v);
+            impl.Buf->Indices[static_cast<size_t>(i)] = static_cast<unsigned int>(v);
           }
           if (outside)
           {
@@ -685,7 +776,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
     }
     return true;
   }
-  impl.Indices.reserve(3 * static_cast<size_t>(pd->GetNumberOfPolys()));
+  impl.Buf->Indices.reserve(3 * static_cast<size_t>(pd->GetNumberOfPolys()));
   auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell)
   {
     for (vtkIdType v : { a, b, c })
@@ -696,9 +787,9 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
         return false;
       }
     }
-    impl.Indices.push_back(static_cast<unsigned int>(a));
-    impl.Indices.push_back(static_cast<unsigned int>(b));
-    impl.Indices.push_back(static_cast<unsigned int>(c));
+    impl.Buf->Indices.push_back(static_cast<unsigned int>(a));
+    impl.Buf->Indices.push_back(static_cast<unsigned int>(b));
+    impl.Buf->Indices.push_back(static_cast<unsigned int>(c));
     impl.TriCell.push_back(cell);
     return true;
   };
@@ -753,7 +844,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
       }
     }
   }
-  if (impl.Indices.size() / 3 > static_cast<size_t>(limit))
+  if (impl.Buf->Indices.size() / 3 > static_cast<size_t>(limit))
   {
     impl.Error = "too many occluders for 32-bit indices";
     return false;
@@ -845,10 +936,11 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   {
     this->DataSet->GetBounds(world); // exactly the occluders' own bounds
   }
-  impl.Diagonal = impl.Indices.empty() ? 1.0
-                                       : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
-                                           (world[3] - world[2]) * (world[3] - world[2]) +
-                                           (world[5] - world[4]) * (world[5] - world[4]));
+  impl.Diagonal = impl.Buf->Indices.empty()
+    ? 1.0
+    : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
+        (world[3] - world[2]) * (world[3] - world[2]) +
+        (world[5] - world[4]) * (world[5] - world[4]));
   impl.TransformsFor = this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
   return true;
 }

@@ -14,7 +14,10 @@
  * own coordinates, placed in a top-level scene by an instance whose transform is the
  * object's world transform in the object hierarchy (SetObjectHierarchy). When only
  * transforms change, Update() moves the instances and re-commits the top-level scene:
- * no object's BVH is rebuilt (GetNumberOfObjectBuilds() counts BVH builds).
+ * no object's BVH is rebuilt (GetNumberOfObjectBuilds() counts BVH builds). When the
+ * data set changes, an object whose triangles have the same corners (in single
+ * precision, in the same order) as in the last build keeps its BVH: only the objects
+ * that deform or are replaced by other geometry are built again.
  *
  * Every hit Embree finds in single precision is confirmed in double precision against
  * the triangle (rays that graze a silhouette otherwise report hits that are not there).

@@ -30,6 +30,7 @@
 #include "vtkStringArray.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <array>
@@ -142,6 +143,12 @@ private:
   size_t Mask = 0;
 };
 
+// Where one object's points and faces lie in a mesh or an output.
+struct Range
+{
+  vtkIdType FirstPoint = 0, NumPoints = 0, FirstTri = 0, NumTris = 0;
+};
+
 // The scene as the stages below build it.
 struct Mesh
 {
@@ -166,14 +173,21 @@ struct WeldAndTriangulate
   const char* LabelArrayName;
   vtkSceneSurfaceFilter* Filter;
   Mesh& M;
+  const std::vector<char>& Reused; // objects copied from the previous output: skipped
+  std::vector<Range>& Ranges;      // of every welded object in M
   std::string Error;
   std::vector<std::string> Warnings;
 
   bool operator()(vtkIllustration::AbortCheck& abort)
   {
     size_t estimate = 0;
-    for (const auto& leaf : this->Leaves)
+    for (size_t object = 0; object < this->Leaves.size(); ++object)
     {
+      const auto& leaf = this->Leaves[object];
+      if (this->Reused[object])
+      {
+        continue;
+      }
       for (vtkCellArray* cells : { leaf.Data->GetPolys(), leaf.Data->GetStrips() })
       {
         if (cells)
@@ -194,9 +208,15 @@ struct WeldAndTriangulate
     {
       vtkPolyData* pd = this->Leaves[object].Data;
       this->M.Names.push_back(this->Leaves[object].Name);
+      Range& range = this->Ranges[object];
+      range.FirstPoint = static_cast<vtkIdType>(this->M.Points.size());
+      range.FirstTri = static_cast<vtkIdType>(this->M.Tris.size());
+      if (this->Reused[object])
+      {
+        continue;
+      }
       vtkPoints* pts = pd->GetPoints();
       const vtkIdType np = pd->GetNumberOfPoints();
-      this->M.AllFloat &= !pts || pts->GetDataType() == VTK_FLOAT;
       WeldTable weld(static_cast<size_t>(np), this->M.Points);
       welded.assign(static_cast<size_t>(np), -1);
       for (vtkIdType i = 0; i < np; ++i)
@@ -315,6 +335,8 @@ struct WeldAndTriangulate
           }
         }
       }
+      range.NumPoints = static_cast<vtkIdType>(this->M.Points.size()) - range.FirstPoint;
+      range.NumTris = static_cast<vtkIdType>(this->M.Tris.size()) - range.FirstTri;
       this->Filter->UpdateProgress(0.3 * (object + 1) / this->Leaves.size());
       if (abort())
       {
@@ -490,8 +512,11 @@ struct EdgeTopology
 };
 
 // ---- Stage 5: seams. Boundary edges of different objects at the same positions
-// (exactly two of them) are each other's neighbours.
-void MatchSeams(Mesh& m)
+// (exactly two of them) are each other's neighbours. `point(v)` gives point v; `conn`
+// holds 3 point ids per face, `objects` each face's object.
+template <typename PointFn>
+void MatchSeams(size_t numTris, size_t numObjects, const int* conn, const int* objects,
+  int* neighbors, unsigned char* classes, PointFn point)
 {
   struct Open
   {
@@ -500,21 +525,20 @@ void MatchSeams(Mesh& m)
     bool Forward; // the face runs Lo -> Hi
   };
   std::vector<Open> open;
-  const size_t numTris = m.Tris.size();
   for (size_t f = 0; f < numTris; ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      if (m.Classes[3 * f + k] & vtkSceneSurfaceFilter::BOUNDARY)
+      if (classes[3 * f + k] & vtkSceneSurfaceFilter::BOUNDARY)
       {
-        const Vec3& p = m.Points[m.Tris[f][k]];
-        const Vec3& q = m.Points[m.Tris[f][(k + 1) % 3]];
+        const Vec3 p = point(conn[3 * f + k]);
+        const Vec3 q = point(conn[3 * f + (k + 1) % 3]);
         const bool forward = p < q;
         open.push_back({ forward ? p : q, forward ? q : p, static_cast<int>(f), k, forward });
       }
     }
   }
-  if (m.Names.size() < 2 || open.size() < 2)
+  if (numObjects < 2 || open.size() < 2)
   {
     return;
   }
@@ -529,33 +553,174 @@ void MatchSeams(Mesh& m)
     {
       ++j;
     }
-    if (j - i == 2 && m.TriObject[open[i].Face] != m.TriObject[open[i + 1].Face])
+    if (j - i == 2 && objects[open[i].Face] != objects[open[i + 1].Face])
     {
       const Open& x = open[i];
       const Open& y = open[i + 1];
       const unsigned char flip = x.Forward == y.Forward ? vtkSceneSurfaceFilter::FLIP : 0;
-      m.Neighbors[3 * static_cast<size_t>(x.Face) + x.Slot] = y.Face;
-      m.Classes[3 * static_cast<size_t>(x.Face) + x.Slot] =
+      neighbors[3 * static_cast<size_t>(x.Face) + x.Slot] = y.Face;
+      classes[3 * static_cast<size_t>(x.Face) + x.Slot] =
         vtkSceneSurfaceFilter::SEAM | vtkSceneSurfaceFilter::REPRESENTATIVE | flip;
-      m.Neighbors[3 * static_cast<size_t>(y.Face) + y.Slot] = x.Face;
-      m.Classes[3 * static_cast<size_t>(y.Face) + y.Slot] = vtkSceneSurfaceFilter::SEAM | flip;
+      neighbors[3 * static_cast<size_t>(y.Face) + y.Slot] = x.Face;
+      classes[3 * static_cast<size_t>(y.Face) + y.Slot] = vtkSceneSurfaceFilter::SEAM | flip;
     }
     i = j;
   }
 }
 
-// ---- The output: points, triangles and cell arrays, allocated once the welded mesh
-// is known; the stages after welding write normals and topology straight into them.
-void AllocateOutput(Mesh& m, vtkPolyData* out)
+void MatchSeams(Mesh& m)
+{
+  static_assert(sizeof(Tri) == 3 * sizeof(int), "faces are packed");
+  MatchSeams(m.Tris.size(), m.Names.size(), m.Tris.data()->data(), m.TriObject.data(), m.Neighbors,
+    m.Classes, [&m](int v) { return m.Points[v]; });
+}
+
+// ---- The output: points, triangles and cell arrays, allocated once the sizes are
+// known; the stages after welding write normals and topology straight into them.
+struct OutputArrays
+{
+  vtkPoints* Points = nullptr;
+  double* VertexNormals = nullptr; // 3 per point
+  int* Conn = nullptr;             // 3 per face
+  int* Objects = nullptr;
+  double* FaceNormals = nullptr; // 3 per face
+  int* Neighbors = nullptr;      // 3 per face
+  unsigned char* Classes = nullptr;
+  double* Labels = nullptr; // null without a label array
+  vtkIdType NumPoints = 0, NumTris = 0;
+
+  // The arrays of `pd` when it is an output of this filter (as AllocateArrays makes
+  // them); false otherwise.
+  bool Get(vtkPolyData* pd, bool labels)
+  {
+    namespace N = vtkIllustration;
+    this->Points = pd->GetPoints();
+    this->NumPoints = pd->GetNumberOfPoints();
+    this->NumTris = pd->GetNumberOfPolys();
+    vtkCellArray* polys = pd->GetPolys();
+    vtkCellData* cd = pd->GetCellData();
+    auto* vn = vtkDoubleArray::SafeDownCast(pd->GetPointData()->GetNormals());
+    auto* fn = vtkDoubleArray::SafeDownCast(cd->GetNormals());
+    auto* objects = vtkIntArray::SafeDownCast(cd->GetArray(N::ObjectIdArray));
+    auto* neighbors = vtkIntArray::SafeDownCast(cd->GetArray(N::EdgeNeighborsArray));
+    auto* classes = vtkUnsignedCharArray::SafeDownCast(cd->GetArray(N::EdgeClassesArray));
+    auto* lab = vtkDoubleArray::SafeDownCast(cd->GetArray(N::LabelArray));
+    const vtkIdType nt = this->NumTris;
+    if (!this->Points || !polys || polys->IsStorage64Bit() ||
+      polys->GetNumberOfConnectivityIds() != 3 * nt || pd->GetNumberOfCells() != nt || !vn ||
+      vn->GetNumberOfValues() != 3 * this->NumPoints || !fn || fn->GetNumberOfValues() != 3 * nt ||
+      !objects || objects->GetNumberOfValues() != nt || !neighbors ||
+      neighbors->GetNumberOfValues() != 3 * nt || !classes ||
+      classes->GetNumberOfValues() != 3 * nt ||
+      (labels && (!lab || lab->GetNumberOfValues() != nt)))
+    {
+      return false;
+    }
+    this->VertexNormals = vn->GetPointer(0);
+    this->Conn = polys->GetConnectivityArray32()->GetPointer(0);
+    this->Objects = objects->GetPointer(0);
+    this->FaceNormals = fn->GetPointer(0);
+    this->Neighbors = neighbors->GetPointer(0);
+    this->Classes = classes->GetPointer(0);
+    this->Labels = labels ? lab->GetPointer(0) : nullptr;
+    return true;
+  }
+};
+
+// Allocate the output's arrays for the sizes given (normals, neighbours and classes
+// left for the stages to fill) and name the objects.
+OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloat, bool labels,
+  const std::vector<std::string>& objectNames, vtkPolyData* out)
+{
+  OutputArrays a;
+  a.NumPoints = numPoints;
+  a.NumTris = numTris;
+  vtkNew<vtkPoints> points;
+  points->SetDataType(allFloat ? VTK_FLOAT : VTK_DOUBLE);
+  points->SetNumberOfPoints(numPoints);
+  a.Points = points;
+  vtkNew<vtkDoubleArray> pointNormals;
+  pointNormals->SetName(vtkIllustration::NormalsArray);
+  pointNormals->SetNumberOfComponents(3);
+  pointNormals->SetNumberOfTuples(numPoints);
+  a.VertexNormals = pointNormals->GetPointer(0);
+
+  vtkNew<vtkTypeInt32Array> offsets;
+  offsets->SetNumberOfValues(numTris + 1);
+  vtkNew<vtkTypeInt32Array> conn;
+  conn->SetNumberOfValues(3 * numTris);
+  a.Conn = conn->GetPointer(0);
+  {
+    int* off = offsets->GetPointer(0);
+    vtkSMPTools::For(0, numTris + 1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType f = begin; f < end; ++f)
+        {
+          off[f] = static_cast<int>(3 * f);
+        }
+      });
+  }
+  vtkNew<vtkIntArray> objects;
+  objects->SetName(vtkIllustration::ObjectIdArray);
+  objects->SetNumberOfValues(numTris);
+  a.Objects = objects->GetPointer(0);
+  vtkNew<vtkDoubleArray> faceNormals;
+  faceNormals->SetName(vtkIllustration::NormalsArray);
+  faceNormals->SetNumberOfComponents(3);
+  faceNormals->SetNumberOfTuples(numTris);
+  a.FaceNormals = faceNormals->GetPointer(0);
+  vtkNew<vtkIntArray> neighbors;
+  neighbors->SetName(vtkIllustration::EdgeNeighborsArray);
+  neighbors->SetNumberOfComponents(3);
+  neighbors->SetNumberOfTuples(numTris);
+  a.Neighbors = neighbors->GetPointer(0);
+  std::fill(a.Neighbors, a.Neighbors + 3 * numTris, -1);
+  vtkNew<vtkUnsignedCharArray> classes;
+  classes->SetName(vtkIllustration::EdgeClassesArray);
+  classes->SetNumberOfComponents(3);
+  classes->SetNumberOfTuples(numTris);
+  a.Classes = classes->GetPointer(0);
+  std::fill(a.Classes, a.Classes + 3 * numTris, static_cast<unsigned char>(0));
+
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, conn);
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  out->GetPointData()->SetNormals(pointNormals);
+  vtkCellData* cd = out->GetCellData();
+  cd->AddArray(objects);
+  cd->SetNormals(faceNormals);
+  cd->AddArray(neighbors);
+  cd->AddArray(classes);
+  if (labels)
+  {
+    vtkNew<vtkDoubleArray> labelArray;
+    labelArray->SetName(vtkIllustration::LabelArray);
+    labelArray->SetNumberOfValues(numTris);
+    a.Labels = labelArray->GetPointer(0);
+    cd->AddArray(labelArray);
+  }
+  vtkNew<vtkStringArray> names;
+  names->SetName(vtkIllustration::ObjectNamesArray);
+  for (const std::string& n : objectNames)
+  {
+    names->InsertNextValue(n);
+  }
+  out->GetFieldData()->AddArray(names);
+  return a;
+}
+
+// The output of the welded mesh `m`: its points, faces and labels copied, the arrays
+// of the later stages pointed to by `m`.
+void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
 {
   const vtkIdType numPoints = static_cast<vtkIdType>(m.Points.size());
   const vtkIdType numTris = static_cast<vtkIdType>(m.Tris.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataType(m.AllFloat ? VTK_FLOAT : VTK_DOUBLE);
-  points->SetNumberOfPoints(numPoints);
+  OutputArrays a = AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Names, out);
   if (m.AllFloat)
   {
-    float* xyz = static_cast<float*>(points->GetVoidPointer(0));
+    float* xyz = static_cast<float*>(a.Points->GetVoidPointer(0));
     vtkSMPTools::For(0, numPoints,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -570,91 +735,121 @@ void AllocateOutput(Mesh& m, vtkPolyData* out)
   }
   else
   {
-    double* xyz = static_cast<double*>(points->GetVoidPointer(0));
+    double* xyz = static_cast<double*>(a.Points->GetVoidPointer(0));
     for (vtkIdType i = 0; i < numPoints; ++i)
     {
       std::copy(m.Points[i].begin(), m.Points[i].end(), xyz + 3 * i);
     }
   }
-  vtkNew<vtkDoubleArray> pointNormals;
-  pointNormals->SetName(vtkIllustration::NormalsArray);
-  pointNormals->SetNumberOfComponents(3);
-  pointNormals->SetNumberOfTuples(numPoints);
-  m.VertexNormals = pointNormals->GetPointer(0);
-
-  vtkNew<vtkTypeInt32Array> offsets;
-  offsets->SetNumberOfValues(numTris + 1);
-  vtkNew<vtkTypeInt32Array> conn;
-  conn->SetNumberOfValues(3 * numTris);
-  vtkNew<vtkIntArray> objects;
-  objects->SetName(vtkIllustration::ObjectIdArray);
-  objects->SetNumberOfValues(numTris);
-  {
-    int* off = offsets->GetPointer(0);
-    int* cn = conn->GetPointer(0);
-    int* obj = objects->GetPointer(0);
-    vtkSMPTools::For(0, numTris,
-      [&](vtkIdType begin, vtkIdType end)
+  vtkSMPTools::For(0, numTris,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType f = begin; f < end; ++f)
       {
-        for (vtkIdType f = begin; f < end; ++f)
-        {
-          off[f] = static_cast<int>(3 * f);
-          cn[3 * f] = m.Tris[f][0];
-          cn[3 * f + 1] = m.Tris[f][1];
-          cn[3 * f + 2] = m.Tris[f][2];
-          obj[f] = m.TriObject[f];
-        }
-      });
-    off[numTris] = static_cast<int>(3 * numTris);
+        a.Conn[3 * f] = m.Tris[f][0];
+        a.Conn[3 * f + 1] = m.Tris[f][1];
+        a.Conn[3 * f + 2] = m.Tris[f][2];
+        a.Objects[f] = m.TriObject[f];
+      }
+    });
+  if (labels)
+  {
+    std::copy(m.TriLabel.begin(), m.TriLabel.end(), a.Labels);
   }
-  vtkNew<vtkDoubleArray> faceNormals;
-  faceNormals->SetName(vtkIllustration::NormalsArray);
-  faceNormals->SetNumberOfComponents(3);
-  faceNormals->SetNumberOfTuples(numTris);
-  m.FaceNormals = faceNormals->GetPointer(0);
-  vtkNew<vtkIntArray> neighbors;
-  neighbors->SetName(vtkIllustration::EdgeNeighborsArray);
-  neighbors->SetNumberOfComponents(3);
-  neighbors->SetNumberOfTuples(numTris);
-  m.Neighbors = neighbors->GetPointer(0);
-  std::fill(m.Neighbors, m.Neighbors + 3 * numTris, -1);
-  vtkNew<vtkUnsignedCharArray> classes;
-  classes->SetName(vtkIllustration::EdgeClassesArray);
-  classes->SetNumberOfComponents(3);
-  classes->SetNumberOfTuples(numTris);
-  m.Classes = classes->GetPointer(0);
-  std::fill(m.Classes, m.Classes + 3 * numTris, static_cast<unsigned char>(0));
+  m.VertexNormals = a.VertexNormals;
+  m.FaceNormals = a.FaceNormals;
+  m.Neighbors = a.Neighbors;
+  m.Classes = a.Classes;
+}
 
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, conn);
-  out->SetPoints(points);
-  out->SetPolys(polys);
-  out->GetPointData()->SetNormals(pointNormals);
-  vtkCellData* cd = out->GetCellData();
-  cd->AddArray(objects);
-  cd->SetNormals(faceNormals);
-  cd->AddArray(neighbors);
-  cd->AddArray(classes);
-  if (!m.TriLabel.empty())
+// Copy object `object`, at `from` in `src`, to `to` in `dst`: every array, with point
+// and face ids moved to their new places. Seams are undone (they are matched again
+// over the whole scene).
+void CopyObject(
+  const OutputArrays& src, const Range& from, OutputArrays& dst, const Range& to, int object)
+{
+  const vtkIdType np = from.NumPoints, nt = from.NumTris;
+  vtkDataArray* sp = src.Points->GetData();
+  vtkDataArray* dp = dst.Points->GetData();
+  if (sp->GetDataType() == dp->GetDataType())
   {
-    vtkNew<vtkDoubleArray> labels;
-    labels->SetName(vtkIllustration::LabelArray);
-    labels->SetNumberOfValues(numTris);
-    std::copy(m.TriLabel.begin(), m.TriLabel.end(), labels->GetPointer(0));
-    cd->AddArray(labels);
+    const int size = sp->GetDataTypeSize();
+    std::memcpy(static_cast<char*>(dp->GetVoidPointer(0)) + 3 * size * to.FirstPoint,
+      static_cast<char*>(sp->GetVoidPointer(0)) + 3 * size * from.FirstPoint,
+      static_cast<size_t>(3 * size * np));
   }
-  vtkNew<vtkStringArray> names;
-  names->SetName(vtkIllustration::ObjectNamesArray);
-  for (const std::string& n : m.Names)
+  else
   {
-    names->InsertNextValue(n);
+    for (vtkIdType v = 0; v < np; ++v)
+    {
+      double x[3];
+      sp->GetTuple(from.FirstPoint + v, x);
+      dp->SetTuple(to.FirstPoint + v, x);
+    }
   }
-  out->GetFieldData()->AddArray(names);
+  std::copy(src.VertexNormals + 3 * from.FirstPoint, src.VertexNormals + 3 * (from.FirstPoint + np),
+    dst.VertexNormals + 3 * to.FirstPoint);
+  std::copy(src.FaceNormals + 3 * from.FirstTri, src.FaceNormals + 3 * (from.FirstTri + nt),
+    dst.FaceNormals + 3 * to.FirstTri);
+  if (dst.Labels)
+  {
+    std::copy(
+      src.Labels + from.FirstTri, src.Labels + from.FirstTri + nt, dst.Labels + to.FirstTri);
+  }
+  const int pointShift = static_cast<int>(to.FirstPoint - from.FirstPoint);
+  const int faceShift = static_cast<int>(to.FirstTri - from.FirstTri);
+  vtkSMPTools::For(0, nt,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        const size_t s = 3 * static_cast<size_t>(from.FirstTri + f);
+        const size_t d = 3 * static_cast<size_t>(to.FirstTri + f);
+        dst.Objects[to.FirstTri + f] = object;
+        for (int k = 0; k < 3; ++k)
+        {
+          dst.Conn[d + k] = src.Conn[s + k] + pointShift;
+          const unsigned char c = src.Classes[s + k];
+          if (c & vtkSceneSurfaceFilter::SEAM)
+          {
+            dst.Classes[d + k] =
+              vtkSceneSurfaceFilter::BOUNDARY | vtkSceneSurfaceFilter::REPRESENTATIVE;
+            dst.Neighbors[d + k] = -1;
+          }
+          else
+          {
+            dst.Classes[d + k] = c;
+            dst.Neighbors[d + k] = src.Neighbors[s + k] < 0 ? -1 : src.Neighbors[s + k] + faceShift;
+          }
+        }
+      }
+    });
 }
 }
+
+// What the last execution made, for the next one to copy the objects that did not change.
+struct vtkSceneSurfaceFilter::Internals
+{
+  struct Record
+  {
+    vtkWeakPointer<vtkPolyData> Data; // the input object
+    vtkMTimeType MTime = 0;           // its modification time then
+    Range Where;                      // its place in Previous
+  };
+  std::vector<Record> Objects;
+  std::string LabelArrayName;
+  vtkSmartPointer<vtkPolyData> Previous; // the last output (its arrays, shared)
+
+  void Clear()
+  {
+    this->Objects.clear();
+    this->Previous = nullptr;
+  }
+};
 
 //------------------------------------------------------------------------------
 vtkSceneSurfaceFilter::vtkSceneSurfaceFilter()
+  : Impl(new Internals)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
@@ -686,9 +881,46 @@ int vtkSceneSurfaceFilter::RequestData(
     vtkIllustration::CollectObjects(
       inputVector[0]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT()), leaves);
   }
+  const bool useLabels = this->LabelArrayName && *this->LabelArrayName;
+  const std::string labelName = useLabels ? this->LabelArrayName : "";
+
+  // The objects unchanged since the last execution are copied from its output.
+  Internals& impl = *this->Impl;
+  OutputArrays previous;
+  std::vector<char> reused(leaves.size(), 0);
+  std::vector<Range> from(leaves.size());
+  if (this->ReuseUnchangedObjects && impl.Previous && impl.LabelArrayName == labelName &&
+    previous.Get(impl.Previous, useLabels))
+  {
+    for (size_t o = 0; o < leaves.size(); ++o)
+    {
+      for (const Internals::Record& r : impl.Objects)
+      {
+        if (r.Data == leaves[o].Data && r.MTime == leaves[o].Data->GetMTime() &&
+          r.Where.FirstPoint + r.Where.NumPoints <= previous.NumPoints &&
+          r.Where.FirstTri + r.Where.NumTris <= previous.NumTris)
+        {
+          reused[o] = 1;
+          from[o] = r.Where;
+          break;
+        }
+      }
+    }
+  }
+  const bool anyReused = std::find(reused.begin(), reused.end(), 1) != reused.end();
+  const vtkSmartPointer<vtkPolyData> keep = impl.Previous; // `previous` points into it
+  impl.Clear();
+  impl.LabelArrayName = labelName;
+  this->NumberOfRebuiltObjects = 0;
 
   Mesh mesh;
-  WeldAndTriangulate weld{ leaves, this->LabelArrayName, this, mesh, {}, {} };
+  for (const auto& leaf : leaves)
+  {
+    vtkPoints* pts = leaf.Data->GetPoints();
+    mesh.AllFloat &= !pts || pts->GetDataType() == VTK_FLOAT;
+  }
+  std::vector<Range> welded(leaves.size());
+  WeldAndTriangulate weld{ leaves, this->LabelArrayName, this, mesh, reused, welded, {}, {} };
   const bool ok = weld(abort);
   for (const std::string& w : weld.Warnings)
   {
@@ -704,8 +936,12 @@ int vtkSceneSurfaceFilter::RequestData(
     output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
+  // The objects welded now: normals and topology. Without reused objects this is the
+  // output itself; otherwise a scratch output that the objects are copied from.
+  vtkNew<vtkPolyData> scratch;
+  vtkPolyData* fresh = anyReused ? scratch.Get() : output;
   const vtkIdType numTris = static_cast<vtkIdType>(mesh.Tris.size());
-  AllocateOutput(mesh, output);
+  AllocateOutput(mesh, useLabels, fresh);
   FaceNormals faceNormals{ mesh };
   vtkSMPTools::For(0, numTris, faceNormals);
   VertexFacesAndNormals(mesh);
@@ -720,7 +956,63 @@ int vtkSceneSurfaceFilter::RequestData(
   }
   std::vector<int>().swap(mesh.VertexFaces);
   std::vector<int>().swap(mesh.RowStart);
-  MatchSeams(mesh);
+  this->NumberOfRebuiltObjects =
+    static_cast<vtkIdType>(std::count(reused.begin(), reused.end(), 0));
+  std::vector<Range> placed = welded;
+  if (!anyReused)
+  {
+    MatchSeams(mesh);
+  }
+  else
+  {
+    // Lay the objects out in order, copy each from where it is, match the seams again.
+    vtkIdType numPoints = 0, total = 0;
+    for (size_t o = 0; o < leaves.size(); ++o)
+    {
+      const Range& r = reused[o] ? from[o] : welded[o];
+      placed[o] = { numPoints, r.NumPoints, total, r.NumTris };
+      numPoints += r.NumPoints;
+      total += r.NumTris;
+    }
+    const vtkIdType limit = INT32_MAX / 4;
+    if (numPoints > limit || total > limit)
+    {
+      vtkErrorMacro(<< "The scene is too large (" << total << " triangles, " << numPoints
+                    << " points; at most " << limit << " each).");
+      return 0;
+    }
+    OutputArrays made;
+    made.Get(fresh, useLabels);
+    std::vector<std::string> names;
+    for (const auto& leaf : leaves)
+    {
+      names.push_back(leaf.Name);
+    }
+    vtkNew<vtkPolyData> assembled;
+    OutputArrays out = AllocateArrays(numPoints, total, mesh.AllFloat, useLabels, names, assembled);
+    for (size_t o = 0; o < leaves.size(); ++o)
+    {
+      CopyObject(reused[o] ? previous : made, reused[o] ? from[o] : welded[o], out, placed[o],
+        static_cast<int>(o));
+    }
+    vtkDataArray* xyz = out.Points->GetData();
+    MatchSeams(static_cast<size_t>(total), leaves.size(), out.Conn, out.Objects, out.Neighbors,
+      out.Classes,
+      [xyz](int v)
+      {
+        Vec3 x;
+        xyz->GetTuple(v, x.data());
+        return x;
+      });
+    output->ShallowCopy(assembled);
+  }
+  // Remember what was made, for the next execution.
+  impl.Previous = vtkSmartPointer<vtkPolyData>::New();
+  impl.Previous->ShallowCopy(output);
+  for (size_t o = 0; o < leaves.size(); ++o)
+  {
+    impl.Objects.push_back({ leaves[o].Data, leaves[o].Data->GetMTime(), placed[o] });
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -740,4 +1032,6 @@ void vtkSceneSurfaceFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")
      << "\n";
+  os << indent << "ReuseUnchangedObjects: " << this->ReuseUnchangedObjects << "\n";
+  os << indent << "NumberOfRebuiltObjects: " << this->NumberOfRebuiltObjects << "\n";
 }

@@ -32,6 +32,14 @@
  * face id), which vtkFeatureLineExtractor emits it from. FLIP marks a neighbour wound
  * against the face (inconsistent winding is handled, not refused).
  *
+ * Between executions the filter remembers which input objects it made each part of its
+ * output from. When it re-executes because some objects changed (a skinned or morphing
+ * glTF mesh, one object of several replaced), an object whose vtkPolyData is the same
+ * and unmodified is copied from the previous output instead of being welded and
+ * analysed again; seams are matched again over the whole scene. The output is the same
+ * as a full execution's, array for array (ReuseUnchangedObjects,
+ * GetNumberOfRebuiltObjects).
+ *
  * Errors (one line, no output): a non-finite coordinate or one beyond +-1e18 (rays are
  * traced in single precision), a polygon or strip referring to
  * a point that does not exist, more than 2^29 points or triangles. The filter is
@@ -44,6 +52,8 @@
 
 #include "vtkIllustrationLinesModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
 
 class VTKILLUSTRATIONLINES_EXPORT vtkSceneSurfaceFilter : public vtkPolyDataAlgorithm
 {
@@ -71,6 +81,17 @@ public:
   vtkGetStringMacro(LabelArrayName);
   ///@}
 
+  ///@{
+  /// Copy the objects that did not change since the last execution from its output
+  /// (see above) instead of analysing them again. Default: on.
+  vtkSetMacro(ReuseUnchangedObjects, bool);
+  vtkGetMacro(ReuseUnchangedObjects, bool);
+  vtkBooleanMacro(ReuseUnchangedObjects, bool);
+  ///@}
+
+  /// Objects welded and analysed by the last execution (the others were copied).
+  vtkGetMacro(NumberOfRebuiltObjects, vtkIdType);
+
 protected:
   vtkSceneSurfaceFilter();
   ~vtkSceneSurfaceFilter() override;
@@ -80,10 +101,15 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* LabelArrayName = nullptr;
+  bool ReuseUnchangedObjects = true;
+  vtkIdType NumberOfRebuiltObjects = 0;
 
 private:
   vtkSceneSurfaceFilter(const vtkSceneSurfaceFilter&) = delete;
   void operator=(const vtkSceneSurfaceFilter&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
 };
 
 #endif

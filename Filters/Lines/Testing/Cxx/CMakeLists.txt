@@ -5,6 +5,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestCubeFeatureLines.cxx
   TestFrameCoherence.cxx
   TestRealMeshes.cxx
+  TestSceneIncremental.cxx
   TestSphereBehindBox.cxx
   TestVisibilityOracle.cxx)
 vtk_test_cxx_executable(vtkIllustrationLinesCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)

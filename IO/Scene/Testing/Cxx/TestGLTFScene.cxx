@@ -9,6 +9,7 @@
 #include "vtkCamera.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkEmbreeOccluderLocator.h"
 #include "vtkGLTFReader.h"
 #include "vtkIllustrationAnimation.h"
 #include "vtkIllustrationGLTFReader.h"
@@ -360,6 +361,29 @@ void Constructed(const std::string& dir)
   const vtkMTimeType readerTime = reader->GetMTime();
   reader->SetTime(3);
   CHECK_EQ(reader->GetMTime(), readerTime);
+
+  // Downstream, a deforming frame analyses and builds again only the two deforming
+  // objects (the morph and the skin), and draws what a fresh pipeline draws.
+  {
+    const double eye[3] = { 0.5, 0.5, 6 }, focal[3] = { 0.5, 0.5, 0 };
+    auto camera = test::MakeCamera(eye, focal);
+    test::Pipeline p(nullptr, camera, 300, 300);
+    p.Surface->SetInputConnection(reader->GetOutputPort());
+    reader->SetTime(0.5);
+    p.Run();
+    CHECK_EQ(p.Surface->GetNumberOfRebuiltObjects(), 3);
+    const vtkIdType builds = p.Visibility->GetLocator()->GetNumberOfObjectBuilds();
+    reader->SetTime(0.7);
+    vtkPolyData* drawn = p.Run();
+    CHECK_EQ(p.Surface->GetNumberOfRebuiltObjects(), 2);
+    CHECK_EQ(p.Visibility->GetLocator()->GetNumberOfObjectBuilds(), builds + 2);
+    vtkNew<vtkMultiBlockDataSet> copy;
+    copy->DeepCopy(reader->GetOutput());
+    test::Pipeline fresh(copy, camera, 300, 300);
+    vtkPolyData* expected = fresh.Run();
+    CHECK_EQ(drawn->GetNumberOfLines(), expected->GetNumberOfLines());
+    CHECK_NEAR(test::Length(drawn, 1), test::Length(expected, 1), 1e-12);
+  }
 
   // Baked: world coordinates; the child scaled, rotated and carried by its parent.
   vtkNew<vtkIllustrationGLTFReader> baked;

@@ -200,10 +200,11 @@ int TestPipelineReexecution(int, char*[])
   CHECK_NEAR(test::Length(f.Lines.Visibility->GetOutput(), 1), test::Length(original.Run(), 1),
     1e-9 * test::Length(original.Run(), 1));
 
-  // A changed mesh rebuilds (both objects: the scene is one data set).
+  // A changed mesh runs the scene stage again; the box is the same as before, so only
+  // the moved ball's BVH is built.
   f.Lines.Surface->SetInputData(TwoObjects(0.0));
   CHECK_RUNS(f.Draw(), Only({ SURFACE, EXTRACT, CHAIN, VISIBILITY, EFFECTS, STYLE, WRITE }));
-  CHECK_EQ(locator->GetNumberOfObjectBuilds(), 4);
+  CHECK_EQ(locator->GetNumberOfObjectBuilds(), 3);
   std::remove(file.c_str());
   return test::Result("TestPipelineReexecution");
 }
