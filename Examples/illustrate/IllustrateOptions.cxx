@@ -95,6 +95,9 @@ const std::vector<Spec>& Specs()
       "a glTF scene's animation to play (default: the first, and later ones\n"
       "                           that drive other nodes)",
       &Options::Animation },
+    { "--material-colors", nullptr, FLAG, "",
+      "a glTF scene: each object's lines in its material's base colour", nullptr, nullptr,
+      &Options::MaterialColors },
     { "--time", nullptr, NUMBER, "SECONDS", "render: a glTF scene at this time (default 0)",
       nullptr, &Options::Time, nullptr, -1e9, 1e9 },
     { "--resume", nullptr, FLAG, "", "animate: keep frames already written", nullptr, nullptr,

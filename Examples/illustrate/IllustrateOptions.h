@@ -19,7 +19,7 @@ struct Options
          Threads = 0, Fps = 24, Time = 0;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
        NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,
-       Resume = false;
+       Resume = false, MaterialColors = false;
   bool Animate = false;        // the animate command
   std::set<std::string> Given; // the options on the command line, by their long name
 

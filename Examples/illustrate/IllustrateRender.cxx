@@ -39,7 +39,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cmath>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -221,6 +223,8 @@ struct Drawing
   vtkSmartPointer<vtkMultiBlockDataSet> WorldScene; // that scene in world coordinates
   bool UseGLTF = false;
   bool GLTFCamera = false; // the view follows the scene's first camera
+  // --material-colors: the objects' base colours (sRGB), applied after the document.
+  std::vector<std::pair<std::string, std::array<double, 3>>> MaterialColors;
   vtkNew<vtkConnectedPartsFilter> Parts;
   vtkNew<vtkIllustrationView> View;
   vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
@@ -273,6 +277,10 @@ struct Drawing
   {
     const std::vector<std::string>& meshes = this->O.Meshes;
     this->UseGLTF = meshes.size() == 1 && IsGLTF(meshes[0]) && !this->O.SplitParts;
+    if (this->O.MaterialColors && !this->UseGLTF)
+    {
+      return UsageError("--material-colors needs a single glTF scene (without --split-parts)");
+    }
     if (this->O.Has("--animation") && !this->UseGLTF)
     {
       return UsageError("--animation selects an animation of a glTF scene: give one .gltf or "
@@ -372,6 +380,23 @@ struct Drawing
       return Fail(file, r->GetLastError());
     }
     r->FillObjectHierarchy(this->Hierarchy);
+    if (this->O.MaterialColors)
+    {
+      // glTF's base colours are linear; drawings are in sRGB, as a viewer shows them.
+      auto sRGB = [](double c)
+      { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; };
+      std::vector<vtkIllustration::SceneObject> objects;
+      vtkIllustration::CollectObjects(r->GetOutput(), objects);
+      for (const auto& object : objects)
+      {
+        double rgb[3];
+        if (r->GetObjectColor(object.Name.c_str(), rgb))
+        {
+          this->MaterialColors.push_back(
+            { object.Name, { sRGB(rgb[0]), sRGB(rgb[1]), sRGB(rgb[2]) } });
+        }
+      }
+    }
     // The same scene in world coordinates frames the named views.
     vtkNew<vtkIllustrationGLTFReader> world;
     world->SetFileName(file.c_str());
@@ -438,6 +463,14 @@ struct Drawing
       if (this->O.Has("--dpi"))
       {
         this->View->SetDPI(this->O.DPI);
+      }
+    }
+    for (const auto& mc : this->MaterialColors) // where the document gives no colour
+    {
+      double rgb[3];
+      if (!this->Strokes->GetObjectColor(mc.first.c_str(), rgb))
+      {
+        this->Strokes->SetObjectColor(mc.first.c_str(), mc.second[0], mc.second[1], mc.second[2]);
       }
     }
     double bounds[6];
@@ -662,7 +695,21 @@ struct Drawing
     s["version"] = Version;
     s["meshes"] = this->O.Meshes;
     s["objects"] = vtkMultiBlockDataSet::SafeDownCast(this->Scene())->GetNumberOfBlocks();
-    s["triangles"] = this->Meshes->GetNumberOfTriangles();
+    vtkIdType triangles = 0;
+    if (this->UseGLTF) // triangles as the glTF scene gives them (its primitives)
+    {
+      std::vector<vtkIllustration::SceneObject> objects;
+      vtkIllustration::CollectObjects(this->GLTF->GetOutput(), objects);
+      for (const auto& object : objects)
+      {
+        triangles += object.Data->GetNumberOfPolys();
+      }
+    }
+    else
+    {
+      triangles = this->Meshes->GetNumberOfTriangles();
+    }
+    s["triangles"] = triangles;
     s["surface_triangles"] = this->Surface->GetOutput()->GetNumberOfPolys();
     s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };
     s["feature_edges"] = this->Extractor->GetOutput()->GetNumberOfLines();

@@ -100,6 +100,7 @@ struct ResolvedObject
   double Width, Saturation, Randomness;
   vtkLineStyle* MorphTarget;
   double MorphWeight;
+  double Color[3]; // Color[0] < 0: none (the style's colour, or LineColor)
 };
 
 // Grid samples of one path at most (about 400,000 pixels of path at the default spacing).
@@ -292,8 +293,9 @@ struct StylePaths
           node.Randomness = randomP ? std::max(0.0, randomP->GetComponent(id, 0)) : -1.0;
           for (int c = 0; c < 3; ++c)
           {
-            node.Color[c] =
-              colorP ? colorP->GetComponent(id, c) * colorScale : style->GetColor()[c];
+            node.Color[c] = colorP ? colorP->GetComponent(id, c) * colorScale
+              : ro.Color[0] >= 0   ? ro.Color[c]
+                                   : style->GetColor()[c];
           }
           if (!nodes.empty() && node.T <= nodes.back().T + eps)
           {
@@ -633,7 +635,9 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
         (c == 0      ? st.R
             : c == 1 ? st.G
                      : st.B)
-          .push_back(in.Color ? in.Color->GetComponent(ids[j], c) * in.ColorScale : lineColor[c]);
+          .push_back(in.Color    ? in.Color->GetComponent(ids[j], c) * in.ColorScale
+              : ro.Color[0] >= 0 ? ro.Color[c]
+                                 : lineColor[c]);
       }
     }
     flush();
@@ -809,6 +813,38 @@ void vtkLineStyleFilter::SetObjectRandomness(const char* object, double e0)
   }
 }
 
+void vtkLineStyleFilter::SetObjectColor(const char* object, double r, double g, double b)
+{
+  if (!object)
+  {
+    return;
+  }
+  if (!std::isfinite(r) || !std::isfinite(g) || !std::isfinite(b))
+  {
+    vtkErrorMacro(<< "An object's colour must be finite numbers; it is kept.");
+    return;
+  }
+  ObjectSettings& o = this->Objects[object];
+  const double rgb[3] = { std::min(1.0, std::max(0.0, r)), std::min(1.0, std::max(0.0, g)),
+    std::min(1.0, std::max(0.0, b)) };
+  if (!std::equal(rgb, rgb + 3, o.Color))
+  {
+    std::copy(rgb, rgb + 3, o.Color);
+    this->Modified();
+  }
+}
+
+bool vtkLineStyleFilter::GetObjectColor(const char* object, double rgb[3]) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  if (it == this->Objects.end() || it->second.Color[0] < 0)
+  {
+    return false;
+  }
+  std::copy(it->second.Color, it->second.Color + 3, rgb);
+  return true;
+}
+
 void vtkLineStyleFilter::SetObjectMorph(const char* object, vtkLineStyle* target, double weight)
 {
   if (object)
@@ -925,6 +961,25 @@ void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& ta
   weight.IsSet = [filter](vtkObject* o, const std::string& node)
   { return filter(o)->GetObjectMorphTarget(node.c_str()) != nullptr; };
   table.push_back(weight);
+  table.push_back(Parameter::Vector(
+    "color", 3,
+    [filter](vtkObject* o, const std::string& node, double* v)
+    {
+      if (!filter(o)->GetObjectColor(node.c_str(), v))
+      {
+        v[0] = v[1] = v[2] = 0.0;
+      }
+    },
+    [filter](vtkObject* o, const std::string& node, const double* v)
+    { filter(o)->SetObjectColor(node.c_str(), v[0], v[1], v[2]); })
+                    .AtLeast(0)
+                    .AtMost(1)
+                    .StoredWhen(
+                      [filter](vtkObject* o, const std::string& node)
+                      {
+                        double rgb[3];
+                        return filter(o)->GetObjectColor(node.c_str(), rgb);
+                      }));
 }
 
 void vtkLineStyleFilter::RemoveAllObjectSettings()
@@ -986,10 +1041,11 @@ bool vtkLineStyleFilter::HasStyles() const
 //------------------------------------------------------------------------------
 void vtkLineStyleFilter::ResolveObject(int object, vtkStringArray* names, vtkLineStyle*& style,
   double& width, double& saturation, double& randomness, vtkLineStyle*& morphTarget,
-  double& morphWeight) const
+  double& morphWeight, double color[3]) const
 {
   style = morphTarget = nullptr;
   width = saturation = randomness = morphWeight = -1;
+  color[0] = color[1] = color[2] = -1;
   std::string key = names && object >= 0 && object < names->GetNumberOfValues()
     ? std::string(names->GetValue(object))
     : std::to_string(object);
@@ -1012,6 +1068,10 @@ void vtkLineStyleFilter::ResolveObject(int object, vtkStringArray* names, vtkLin
     width = width < 0 ? s.Width : width;
     saturation = saturation < 0 ? s.Saturation : saturation;
     randomness = randomness < 0 ? s.Randomness : randomness;
+    if (color[0] < 0 && s.Color[0] >= 0)
+    {
+      std::copy(s.Color, s.Color + 3, color);
+    }
     if (!morphTarget && s.MorphTarget)
     {
       morphTarget = s.MorphTarget;
@@ -1104,8 +1164,8 @@ int vtkLineStyleFilter::RequestData(
   for (int object : in.Objects(input))
   {
     ResolvedObject& r = resolved[object];
-    this->ResolveObject(
-      object, in.Names, r.Style, r.Width, r.Saturation, r.Randomness, r.MorphTarget, r.MorphWeight);
+    this->ResolveObject(object, in.Names, r.Style, r.Width, r.Saturation, r.Randomness,
+      r.MorphTarget, r.MorphWeight, r.Color);
   }
   std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>> morphs;
   std::map<int, vtkLineStyle*> pathStyle;

@@ -22,8 +22,8 @@
  *
  * Styles are set per object (by name or ObjectId) and inherited through an object
  * hierarchy (SetObjectHierarchy): an object without a style of its own takes its parent's,
- * then the default style. Width, saturation and randomness factors per object are
- * inherited the same way; width 0 makes an object vanish. Randomness moves control
+ * then the default style. Width, saturation and randomness factors and colours per
+ * object are inherited the same way; width 0 makes an object vanish. Randomness moves control
  * vertices and path ends pseudo-randomly, seeded by object, path, stroke and Frame.
  * Effects can drive style parameters point by point: a Width array is the base width,
  * Saturation and Color pass through, and a Randomness point array (output units)
@@ -111,6 +111,10 @@ public:
   void SetObjectWidth(const char* object, double factor);
   void SetObjectSaturation(const char* object, double factor);
   void SetObjectRandomness(const char* object, double e0);
+  /// The colour (RGB, each clamped to [0, 1]; non-finite values are an error) of the
+  /// object's lines in place of its style's colour or LineColor, e.g. a glTF material's
+  /// base colour. A Color point array (from an effect) still takes precedence.
+  void SetObjectColor(const char* object, double r, double g, double b);
   /// Style morphing: draw the object in its style morphed towards `target` by `weight`
   /// in [0, 1] (vtkLineStyle::Morph; both styles must share their interpolation).
   void SetObjectMorph(const char* object, vtkLineStyle* target, double weight);
@@ -130,6 +134,8 @@ public:
   double GetObjectRandomness(const char* object) const;
   vtkLineStyle* GetObjectMorphTarget(const char* object) const;
   double GetObjectMorphWeight(const char* object) const;
+  /// False (rgb untouched) when the object has no colour of its own.
+  bool GetObjectColor(const char* object, double rgb[3]) const;
   ///@}
 
   /// The filter's own parameters in scene documents ("strokes" section): hidden
@@ -138,7 +144,7 @@ public:
 
   /// The per-object settings in scene documents ("objects" section; the node is the
   /// object's name): width (>= 0), saturation ([0, 1]), randomness (>= 0), morph_weight
-  /// ([0, 1]); each stored when the object has it.
+  /// ([0, 1]), color (3 numbers in [0, 1]); each stored when the object has it.
   VTK_WRAPEXCLUDE static void GetObjectParameters(vtkIllustration::ParameterTable& table);
 
   ///@{
@@ -179,7 +185,8 @@ protected:
     double Saturation = -1; // < 0: inherit
     double Randomness = -1; // < 0: inherit
     vtkSmartPointer<vtkLineStyle> MorphTarget;
-    double MorphWeight = -1; // < 0: inherit
+    double MorphWeight = -1;                // < 0: inherit
+    double Color[3] = { -1.0, -1.0, -1.0 }; // < 0: inherit
   };
 
   vtkIllustrationView* View = nullptr;
@@ -210,7 +217,8 @@ private:
   // The settings of an object after inheritance through the hierarchy (style null: the
   // lines as they are).
   void ResolveObject(int object, vtkStringArray* names, vtkLineStyle*& style, double& width,
-    double& saturation, double& randomness, vtkLineStyle*& morphTarget, double& morphWeight) const;
+    double& saturation, double& randomness, vtkLineStyle*& morphTarget, double& morphWeight,
+    double color[3]) const;
 
   vtkLineStyleFilter(const vtkLineStyleFilter&) = delete;
   void operator=(const vtkLineStyleFilter&) = delete;

@@ -2,6 +2,7 @@
 one-line error naming the file, a non-zero exit, and no output file."""
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -174,6 +175,35 @@ with tempfile.TemporaryDirectory() as tmp:
                      out=os.path.join(tmp, "none_0.svg"))
         expect_error("--animation without glTF", ["render", EXAMPLE, "--animation", "Walk", "-o",
                      os.path.join(tmp, "x.svg")], "--animation", code=2)
+
+        # Material colours: each box's lines in its material's base colour (linear in the
+        # file, sRGB in the drawing); black without the option.
+        def srgb(c):
+            return 12.92 * c if c <= 0.0031308 else 1.055 * c ** (1 / 2.4) - 0.055
+        colours = set()
+        for m in doc["materials"]:
+            f = m.get("pbrMetallicRoughness", {}).get("baseColorFactor", [1, 1, 1, 1])
+            colours.add("#%02x%02x%02x" % tuple(int(round(255 * srgb(c))) for c in f[:3]))
+        coloured = os.path.join(tmp, "box_colours.svg")
+        rc, _, stderr = run("render", box, "--material-colors", "-o", coloured, "--quiet")
+        strokes = set(re.findall(r'stroke="(#[0-9a-f]{6})"', open(coloured).read())) if rc == 0 else set()
+        check(rc == 0 and strokes == colours,
+              "material colours %s, not %s (%s)" % (sorted(strokes), sorted(colours), stderr))
+        # A document's colour for one object wins; the other keeps its material's.
+        doc_path = os.path.join(tmp, "box_colour.json")
+        json.dump({"version": 1, "objects": {"BoxAnimated/outer_box": {"color": [1, 0, 0]}}},
+                  open(doc_path, "w"))
+        rc, _, stderr = run("render", box, "--material-colors", "--effects", doc_path, "-o",
+                            coloured, "--quiet")
+        mixed = set(re.findall(r'stroke="(#[0-9a-f]{6})"', open(coloured).read())) if rc == 0 else set()
+        check(rc == 0 and "#ff0000" in mixed and len(mixed) == 2 and len(mixed & colours) == 1,
+              "a document's object colour wins over the material's (%s, %s)" % (sorted(mixed), stderr))
+        plain = os.path.join(tmp, "box_plain.svg")
+        run("render", box, "-o", plain, "--quiet")
+        check(set(re.findall(r'stroke="(#[0-9a-f]{6})"', open(plain).read())) == {"#000000"},
+              "black lines without --material-colors")
+        expect_error("--material-colors without glTF", ["render", EXAMPLE, "--material-colors",
+                     "-o", os.path.join(tmp, "x.svg")], "--material-colors", code=2)
 
     # Every format is byte-identical across runs; documents carry SOURCE_DATE_EPOCH's date
     # (or none).

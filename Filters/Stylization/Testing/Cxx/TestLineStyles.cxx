@@ -6,6 +6,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIllustrationObjectHierarchy.h"
@@ -19,6 +20,8 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -370,6 +373,57 @@ int TestLineStyles(int, char*[])
     p.Strokes->SetObjectWidth("road", 1.0); // reappears cleanly
     out = p.Run();
     CHECK_EQ(test::CountCells(out, "ObjectId")[2], 1);
+
+    // Colours per object (a material's base colour): inherited like widths, in place of
+    // the style's colour (styled objects) and of LineColor (plain ones).
+    p.Strokes->SetObjectColor("vehicle", 0.8, 0.1, 0.2);
+    p.Strokes->SetObjectColor("road", 0.0, 2.0, -1.0); // clamped to [0, 1]
+    p.Strokes->GlobalWarningDisplayOff();
+    p.Strokes->SetObjectColor("road", std::nan(""), 0, 0); // refused, kept
+    p.Strokes->GlobalWarningDisplayOn();
+    double rgb[3];
+    CHECK(p.Strokes->GetObjectColor("road", rgb) && rgb[0] == 0 && rgb[1] == 1 && rgb[2] == 0);
+    CHECK(!p.Strokes->GetObjectColor("wheel", rgb)); // its own: none
+    p.Strokes->SetObjectStyle("road", nullptr);
+    auto colourOf = [](vtkPolyData* o, int object)
+    {
+      vtkDataArray* c = o->GetPointData()->GetArray("Color");
+      vtkDataArray* id = o->GetPointData()->GetArray("ObjectId");
+      std::array<double, 3> v = { -1, -1, -1 };
+      for (vtkIdType i = 0; c && i < o->GetNumberOfPoints(); ++i)
+      {
+        if (static_cast<int>(id->GetComponent(i, 0)) == object)
+        {
+          std::array<double, 3> x = { c->GetComponent(i, 0), c->GetComponent(i, 1),
+            c->GetComponent(i, 2) };
+          CHECK(v[0] < 0 || v == x); // one colour along the object
+          v = x;
+        }
+      }
+      return v;
+    };
+    out = p.Run();
+    const std::array<double, 3> red = { 0.8f, 0.1f, 0.2f }, green = { 0, 1, 0 };
+    CHECK(colourOf(out, 0) == red); // the wheel inherits the vehicle's
+    CHECK(colourOf(out, 1) == red);
+    CHECK(colourOf(out, 2) == green);
+    // An effect's Color array still decides.
+    p.Visibility->Update();
+    vtkNew<vtkPolyData> coloured;
+    coloured->ShallowCopy(p.Visibility->GetOutput());
+    vtkNew<vtkDoubleArray> blue;
+    blue->SetName("Color");
+    blue->SetNumberOfComponents(3);
+    for (vtkIdType i = 0; i < coloured->GetNumberOfPoints(); ++i)
+    {
+      blue->InsertNextTuple3(0, 0, 1);
+    }
+    coloured->GetPointData()->AddArray(blue);
+    p.Strokes->SetInputData(coloured);
+    out = p.Run();
+    CHECK(colourOf(out, 1) == (std::array<double, 3>{ 0, 0, 1 }));
+    CHECK(colourOf(out, 2) == (std::array<double, 3>{ 0, 0, 1 }));
+    p.Strokes->SetInputConnection(p.Visibility->GetOutputPort());
   }
 
   // ---- Style morphing per object, and driven by an effect (StyleMorph).

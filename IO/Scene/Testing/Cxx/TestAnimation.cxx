@@ -235,6 +235,18 @@ int TestAnimation(int, char*[])
       positive &= f.Lens->GetRadius() > 0;
     }
     CHECK(positive);
+    // An object's line colour is keyframed like any style setting: styles and writing.
+    auto colour = Track("objects.ball.color", 3);
+    const double black[3] = { 0, 0, 0 }, red[3] = { 1, 0, 0 };
+    colour->AddKey(0.0, black, vtkKeyframeTrack::LINEAR);
+    colour->AddKey(1.0, red, vtkKeyframeTrack::LINEAR);
+    f.Animation->AddTrack(colour);
+    f.Draw(0);
+    CHECK_RUNS(f.Draw(12), Only({ EFFECTS, STYLE }));
+    double rgb[3];
+    CHECK(f.Strokes->GetObjectColor("ball", rgb));
+    CHECK_NEAR(rgb[0], 0.5, 1e-12);
+    CHECK_EQ(rgb[1], 0.0);
     for (const char* bad : { "effects.nolens.radius", "effects.lens.colour", "camera.zoom",
            "objects.ball.rotation", "sideways.x", "styles.ball.width" })
     {

@@ -191,7 +191,7 @@ int TestSceneDocument(int, char*[])
       "styles": {"default": "sketchy", "arm": {"base": "clean", "width": 3}},
       "objects": {"arm": {"parent": "body", "width": 0.5, "saturation": 0.25,
                           "transform": [1, 0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]},
-                  "leg": {"morph_to": "sketchy", "morph_weight": 0.75}}})";
+                  "leg": {"morph_to": "sketchy", "morph_weight": 0.75, "color": [0.5, 0, 1]}}})";
     std::string error;
     CHECK(t.Read(doc, &error) == 1);
     CHECK_EQ(error, std::string());
@@ -218,6 +218,9 @@ int TestSceneDocument(int, char*[])
     CHECK_EQ(t.Styles->GetObjectSaturation("arm"), 0.25);
     CHECK_EQ(t.Styles->GetObjectMorphWeight("leg"), 0.75);
     CHECK(t.Styles->GetObjectMorphTarget("leg") != nullptr);
+    double rgb[3];
+    CHECK(t.Styles->GetObjectColor("leg", rgb) && rgb[0] == 0.5 && rgb[1] == 0 && rgb[2] == 1);
+    CHECK(!t.Styles->GetObjectColor("arm", rgb));
     CHECK_EQ(std::string(t.Hierarchy->GetParent("arm")), std::string("body"));
     double m[16];
     CHECK(t.Hierarchy->GetTransform("arm", m));
@@ -279,6 +282,8 @@ int TestSceneDocument(int, char*[])
   ExpectError(R"({"objects": {"a": {"parent": "b"}, "b": {"parent": "a"}}})", "objects.b.parent");
   ExpectError(R"({"objects": {"a": {"morph_weight": 0.5}}})", "objects.a.morph_weight");
   ExpectError(R"({"objects": {"a": {"width": -1}}})", "objects.a.width");
+  ExpectError(R"({"objects": {"a": {"color": [0, 2, 0]}}})", "objects.a.color");
+  ExpectError(R"({"objects": {"a": {"color": [0, 0]}}})", "objects.a.color");
   ExpectError(
     R"({"objects": {"a": {"transform": [0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}})",
     "objects.a.transform");
