@@ -12,7 +12,8 @@ set(headers
   vtkIllustrationOwned.h
   vtkIllustrationParameters.h
   vtkIllustrationPieces.h
-  vtkIllustrationProjection.h)
+  vtkIllustrationProjection.h
+  vtkIllustrationSetters.h)
 
 # Helpers of the modules' own code (namespace vtkIllustration): installed for modules
 # built on these, never wrapped.

@@ -44,6 +44,7 @@
 #define vtkFeatureLineExtractor_h
 
 #include "vtkIllustrationLinesModule.h" // for export macro
+#include "vtkIllustrationSetters.h"     // for SetClamped, SetFinite
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkIllustrationObjectHierarchy;
@@ -129,7 +130,10 @@ public:
   ///@{
   /// Angle in degrees between adjacent face normals above which an edge is a crease.
   /// Default: 60. Range: [0, 180].
-  vtkSetClampMacro(CreaseAngle, double, 0.0, 180.0);
+  virtual void SetCreaseAngle(double value)
+  {
+    vtkIllustration::SetClamped(this, "CreaseAngle", this->CreaseAngle, value, 0.0, 180.0);
+  }
   vtkGetMacro(CreaseAngle, double);
   ///@}
 

@@ -36,6 +36,7 @@
 #define vtkLineVisibilityFilter_h
 
 #include "vtkIllustrationLinesModule.h" // for export macro
+#include "vtkIllustrationSetters.h"     // for SetClamped, SetFinite
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkEmbreeOccluderLocator;
@@ -81,14 +82,20 @@ public:
   ///@{
   /// Distance between visibility samples along a segment, in pixels. Default: 2.
   /// Range: [0.05, 1000]. Smaller finds smaller occluders, costs more rays.
-  vtkSetClampMacro(SampleSpacing, double, 0.05, 1000.0);
+  virtual void SetSampleSpacing(double value)
+  {
+    vtkIllustration::SetClamped(this, "SampleSpacing", this->SampleSpacing, value, 0.05, 1000.0);
+  }
   vtkGetMacro(SampleSpacing, double);
   ///@}
 
   ///@{
   /// Accuracy of a visibility change point, in pixels. Default: 0.01.
   /// Range: [1e-6, 10].
-  vtkSetClampMacro(Tolerance, double, 1e-6, 10.0);
+  virtual void SetTolerance(double value)
+  {
+    vtkIllustration::SetClamped(this, "Tolerance", this->Tolerance, value, 1e-6, 10.0);
+  }
   vtkGetMacro(Tolerance, double);
   ///@}
 
@@ -96,14 +103,21 @@ public:
   /// Pieces shorter than this many pixels take the visibility of a neighbouring piece
   /// (slivers where a line ends exactly on an occluding contour). Default: 0.5.
   /// Range: [0, 100]; 0 keeps every piece.
-  vtkSetClampMacro(MinimumPieceLength, double, 0.0, 100.0);
+  virtual void SetMinimumPieceLength(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "MinimumPieceLength", this->MinimumPieceLength, value, 0.0, 100.0);
+  }
   vtkGetMacro(MinimumPieceLength, double);
   ///@}
 
   ///@{
   /// Hits closer to the line than this fraction of the occluder's bounding-box
   /// diagonal are ignored. Default: 1e-5. Range: [0, 0.1].
-  vtkSetClampMacro(RelativeOffset, double, 0.0, 0.1);
+  virtual void SetRelativeOffset(double value)
+  {
+    vtkIllustration::SetClamped(this, "RelativeOffset", this->RelativeOffset, value, 0.0, 0.1);
+  }
   vtkGetMacro(RelativeOffset, double);
   ///@}
 

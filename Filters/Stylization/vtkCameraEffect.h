@@ -14,6 +14,7 @@
 #define vtkCameraEffect_h
 
 #include "vtkIllustrationProjection.h"        // for vtkIllustration::Projection
+#include "vtkIllustrationSetters.h"           // for SetClamped, SetFinite
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkIllustrativeEffect.h"
 
@@ -41,13 +42,19 @@ public:
 
   ///@{
   /// Width / height of the effect camera's view. Default: 1. Range: > 0.
-  vtkSetClampMacro(Aspect, double, 1e-6, 1e6);
+  virtual void SetAspect(double value)
+  {
+    vtkIllustration::SetClamped(this, "Aspect", this->Aspect, value, 1e-6, 1e6);
+  }
   vtkGetMacro(Aspect, double);
   ///@}
 
   ///@{
   /// t for points outside the frustum. Default: 1. Range: [0, 1].
-  vtkSetClampMacro(OutsideValue, double, 0.0, 1.0);
+  virtual void SetOutsideValue(double value)
+  {
+    vtkIllustration::SetClamped(this, "OutsideValue", this->OutsideValue, value, 0.0, 1.0);
+  }
   vtkGetMacro(OutsideValue, double);
   ///@}
 

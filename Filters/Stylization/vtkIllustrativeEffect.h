@@ -24,6 +24,7 @@
 #define vtkIllustrativeEffect_h
 
 #include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
+#include "vtkIllustrationSetters.h"           // for SetClamped, SetFinite
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkObject.h"
 #include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE, VTK_NEWINSTANCE
@@ -59,7 +60,10 @@ public:
 
   ///@{
   /// Factor on the influence. Default: 1. Range: >= 0.
-  vtkSetClampMacro(Weight, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetWeight(double value)
+  {
+    vtkIllustration::SetClamped(this, "Weight", this->Weight, value, 0.0, VTK_DOUBLE_MAX);
+  }
   vtkGetMacro(Weight, double);
   ///@}
 

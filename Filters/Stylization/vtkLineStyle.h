@@ -34,6 +34,7 @@
 #define vtkLineStyle_h
 
 #include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
+#include "vtkIllustrationSetters.h"           // for SetClamped, SetFinite
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkObject.h"
 #include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE, VTK_NEWINSTANCE
@@ -111,13 +112,19 @@ public:
 
   ///@{
   /// Length of one repetition, in output units. Default: 60. Range: > 0.
-  vtkSetClampMacro(Period, double, 1e-3, 1e6);
+  virtual void SetPeriod(double value)
+  {
+    vtkIllustration::SetClamped(this, "Period", this->Period, value, 1e-3, 1e6);
+  }
   vtkGetMacro(Period, double);
   ///@}
 
   ///@{
   /// Scale of the deviations. Default: 1.
-  vtkSetMacro(Amplitude, double);
+  virtual void SetAmplitude(double value)
+  {
+    vtkIllustration::SetFinite(this, "Amplitude", &this->Amplitude, &value, 1);
+  }
   vtkGetMacro(Amplitude, double);
   ///@}
 
@@ -129,26 +136,38 @@ public:
 
   ///@{
   /// Distance between neighbouring strokes, output units. Default: 1.5.
-  vtkSetClampMacro(StrokeSpacing, double, 0.0, 1000.0);
+  virtual void SetStrokeSpacing(double value)
+  {
+    vtkIllustration::SetClamped(this, "StrokeSpacing", this->StrokeSpacing, value, 0.0, 1000.0);
+  }
   vtkGetMacro(StrokeSpacing, double);
   ///@}
 
   ///@{
   /// Shift in s of each further stroke's style. Default: 0.37.
-  vtkSetMacro(StrokePhase, double);
+  virtual void SetStrokePhase(double value)
+  {
+    vtkIllustration::SetFinite(this, "StrokePhase", &this->StrokePhase, &value, 1);
+  }
   vtkGetMacro(StrokePhase, double);
   ///@}
 
   ///@{
   /// Angle of the drawing tool in degrees (0: a horizontal nib). Default: 45.
-  vtkSetMacro(ToolAngle, double);
+  virtual void SetToolAngle(double value)
+  {
+    vtkIllustration::SetFinite(this, "ToolAngle", &this->ToolAngle, &value, 1);
+  }
   vtkGetMacro(ToolAngle, double);
   ///@}
 
   ///@{
   /// How much the tool angle thins the stroke: width factor
   /// (1 - c) + c |sin(direction - ToolAngle)|. Default: 0 (round tool). Range: [0, 1].
-  vtkSetClampMacro(Calligraphy, double, 0.0, 1.0);
+  virtual void SetCalligraphy(double value)
+  {
+    vtkIllustration::SetClamped(this, "Calligraphy", this->Calligraphy, value, 0.0, 1.0);
+  }
   vtkGetMacro(Calligraphy, double);
   ///@}
 
@@ -160,38 +179,66 @@ public:
 
   ///@{
   /// Length of a taper (TAPERED), output units. Default: 12.
-  vtkSetClampMacro(TaperLength, double, 0.0, 1e6);
+  virtual void SetTaperLength(double value)
+  {
+    vtkIllustration::SetClamped(this, "TaperLength", this->TaperLength, value, 0.0, 1e6);
+  }
   vtkGetMacro(TaperLength, double);
   ///@}
 
   ///@{
   /// How far an OVERSHOOT end runs past the path, output units. Default: 4.
-  vtkSetClampMacro(Overshoot, double, 0.0, 1e6);
+  virtual void SetOvershoot(double value)
+  {
+    vtkIllustration::SetClamped(this, "Overshoot", this->Overshoot, value, 0.0, 1e6);
+  }
   vtkGetMacro(Overshoot, double);
   ///@}
 
   ///@{
   /// Dash and gap lengths in output units, measured along the path so that dashes stay
   /// on the model. Default: 0, 0 (solid).
-  vtkSetVector2Macro(Dash, double);
+  virtual void SetDash(double v0, double v1)
+  {
+    const double v[2] = { v0, v1 };
+    this->SetDash(v);
+  }
+  virtual void SetDash(const double v[2])
+  {
+    vtkIllustration::SetFinite(this, "Dash", this->Dash, v, 2);
+  }
   vtkGetVector2Macro(Dash, double);
   ///@}
 
   ///@{
   /// Stroke width in output units, used where the lines carry no Width. Default: 1.5.
-  vtkSetClampMacro(Width, double, 0.0, 1000.0);
+  virtual void SetWidth(double value)
+  {
+    vtkIllustration::SetClamped(this, "Width", this->Width, value, 0.0, 1000.0);
+  }
   vtkGetMacro(Width, double);
   ///@}
 
   ///@{
   /// Stroke colour, RGB in [0, 1]. Default: black.
-  vtkSetVector3Macro(Color, double);
+  virtual void SetColor(double v0, double v1, double v2)
+  {
+    const double v[3] = { v0, v1, v2 };
+    this->SetColor(v);
+  }
+  virtual void SetColor(const double v[3])
+  {
+    vtkIllustration::SetFinite(this, "Color", this->Color, v, 3);
+  }
   vtkGetVector3Macro(Color, double);
   ///@}
 
   ///@{
   /// Randomness e0 in output units. Default: 0 (fully coherent). Range: >= 0.
-  vtkSetClampMacro(Randomness, double, 0.0, 1e6);
+  virtual void SetRandomness(double value)
+  {
+    vtkIllustration::SetClamped(this, "Randomness", this->Randomness, value, 0.0, 1e6);
+  }
   vtkGetMacro(Randomness, double);
   ///@}
 

@@ -48,6 +48,7 @@
 #define vtkLineStyleFilter_h
 
 #include "vtkIllustrationParameters.h"        // for vtkIllustration::ParameterTable
+#include "vtkIllustrationSetters.h"           // for SetClamped, SetFinite
 #include "vtkIllustrationStylizationModule.h" // for export macro
 #include "vtkLineStyle.h"                     // for vtkSmartPointer<vtkLineStyle>
 #include "vtkPolyDataAlgorithm.h"
@@ -164,7 +165,10 @@ public:
   ///@{
   /// Step between samples of a styled path, in output units. Default: 1.5.
   /// Range: [0.1, 100].
-  vtkSetClampMacro(SampleSpacing, double, 0.1, 100.0);
+  virtual void SetSampleSpacing(double value)
+  {
+    vtkIllustration::SetClamped(this, "SampleSpacing", this->SampleSpacing, value, 0.1, 100.0);
+  }
   vtkGetMacro(SampleSpacing, double);
   ///@}
 

@@ -47,6 +47,7 @@
 #define vtkIllustrationAnimation_h
 
 #include "vtkIllustrationSceneIOModule.h" // for export macro
+#include "vtkIllustrationSetters.h"       // for SetClamped, SetFinite
 #include "vtkObject.h"
 
 #include <memory> // for std::unique_ptr
@@ -106,16 +107,25 @@ public:
 
   ///@{
   /// Frames per second. Default: 24. Range: (0, 1000].
-  vtkSetClampMacro(FrameRate, double, 1e-3, 1000.0);
+  virtual void SetFrameRate(double value)
+  {
+    vtkIllustration::SetClamped(this, "FrameRate", this->FrameRate, value, 1e-3, 1000.0);
+  }
   vtkGetMacro(FrameRate, double);
   ///@}
 
   ///@{
   /// The animated interval in seconds. Default: StartTime 0 and, while EndTime is below
   /// StartTime (the default -1), the last key of any track.
-  vtkSetMacro(StartTime, double);
+  virtual void SetStartTime(double value)
+  {
+    vtkIllustration::SetFinite(this, "StartTime", &this->StartTime, &value, 1);
+  }
   vtkGetMacro(StartTime, double);
-  vtkSetMacro(EndTime, double);
+  virtual void SetEndTime(double value)
+  {
+    vtkIllustration::SetFinite(this, "EndTime", &this->EndTime, &value, 1);
+  }
   vtkGetMacro(EndTime, double);
   /// EndTime, or the last key when EndTime is not set.
   double GetEffectiveEndTime() const;

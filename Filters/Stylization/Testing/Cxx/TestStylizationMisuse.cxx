@@ -8,6 +8,7 @@
 #include "vtkCameraEffect.h"
 #include "vtkCellArray.h"
 #include "vtkFeatureLineChainer.h"
+#include "vtkFeatureLineExtractor.h"
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIllustrativeEffectGroup.h"
@@ -19,6 +20,9 @@
 #include "vtkLitVolumeEffect.h"
 #include "vtkPoints.h"
 #include "vtkSphereEffect.h"
+
+#include <cmath>
+#include <functional>
 
 namespace
 {
@@ -222,6 +226,67 @@ int TestStylizationMisuse(int, char*[])
     t = strokes->GetMTime();
     strokes->SetObjectRandomness("bone", 0.0); // ... no change
     CHECK_EQ(strokes->GetMTime(), t);
+  }
+
+  // ---- NaN (and, for settings without a range, infinity) is refused by every numeric
+  // setter: an error naming the setting, the value and the modification time kept.
+  {
+    const double nan = std::nan(""), inf = HUGE_VAL;
+    auto refused = [&](vtkObject* o, const char* name, double bad,
+                     const std::function<void(double)>& set, const std::function<double()>& get)
+    {
+      errors->Clear();
+      errors->Watch(o);
+      const double before = get();
+      const vtkMTimeType t = o->GetMTime();
+      set(bad);
+      CHECK(errors->Saw(name));
+      CHECK(get() == before);
+      CHECK_EQ(o->GetMTime(), t);
+    };
+    vtkNew<vtkLineStyle> s;
+    vtkNew<vtkLineStyleFilter> f;
+    vtkNew<vtkCameraEffect> c;
+    vtkNew<vtkSphereEffect> e;
+    vtkNew<vtkLineVisibilityFilter> vis;
+    vtkNew<vtkFeatureLineExtractor> ext;
+#define REFUSED(obj, Name, bad)                                                                    \
+  refused(                                                                                         \
+    obj, #Name, bad, [&](double value) { obj->Set##Name(value); },                                 \
+    [&]() { return obj->Get##Name(); })
+    for (double bad : { nan })
+    {
+      REFUSED(s, Period, bad);
+      REFUSED(s, StrokeSpacing, bad);
+      REFUSED(s, Calligraphy, bad);
+      REFUSED(s, TaperLength, bad);
+      REFUSED(s, Overshoot, bad);
+      REFUSED(s, Width, bad);
+      REFUSED(s, Randomness, bad);
+      REFUSED(f, SampleSpacing, bad);
+      REFUSED(c, Aspect, bad);
+      REFUSED(c, OutsideValue, bad);
+      REFUSED(e, Weight, bad);
+      REFUSED(vis, SampleSpacing, bad);
+      REFUSED(vis, Tolerance, bad);
+      REFUSED(vis, MinimumPieceLength, bad);
+      REFUSED(vis, RelativeOffset, bad);
+      REFUSED(ext, CreaseAngle, bad);
+    }
+    for (double bad : { nan, inf, -inf })
+    {
+      REFUSED(s, Amplitude, bad);
+      REFUSED(s, StrokePhase, bad);
+      REFUSED(s, ToolAngle, bad);
+    }
+#undef REFUSED
+    refused(
+      s, "Dash", inf, [&](double v) { s->SetDash(2.0, v); }, [&]() { return s->GetDash()[1]; });
+    refused(
+      s, "Color", nan, [&](double v) { s->SetColor(v, 0, 0); }, [&]() { return s->GetColor()[0]; });
+    // Infinity is clamped where there is a range, as VTK's clamped setters do.
+    s->SetWidth(inf);
+    CHECK_EQ(s->GetWidth(), 1000.0);
   }
   return test::Result("TestStylizationMisuse");
 }
