@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -216,12 +217,18 @@ bool ConfinedRead(
   return true;
 }
 
-// The deepest nesting of a JSON text (outside strings); tinygltf's parser recurses, so a
-// deep file would overflow the stack.
-int JsonDepth(const char* text, size_t size)
+// What tinygltf would read wrongly in a JSON text, found in one pass; empty when none:
+// - nesting deeper than 256 levels (tinygltf's parser recurses: the stack would overflow);
+// - a NUL character written \u0000 in a string (tinygltf keeps it, and a URI would then
+//   open the file named by the part before it);
+// - a top-level "extensionsRequired" or "extensionsUsed" that is not an array (tinygltf
+//   ignores it, so a required extension would be skipped silently).
+std::string JsonProblem(const char* text, size_t size)
 {
-  int depth = 0, deepest = 0;
+  int depth = 0;
   bool inString = false;
+  size_t stringStart = 0;
+  std::string lastKey; // the last string closed at depth 1 (a top-level key or value)
   for (size_t i = 0; i < size; ++i)
   {
     const char c = text[i];
@@ -229,27 +236,52 @@ int JsonDepth(const char* text, size_t size)
     {
       if (c == '\\')
       {
+        if (i + 5 < size && text[i + 1] == 'u' && std::memcmp(text + i + 2, "0000", 4) == 0)
+        {
+          return "a string of the file's JSON holds a NUL character (\\u0000)";
+        }
         ++i;
       }
       else if (c == '"')
       {
         inString = false;
+        if (depth == 1)
+        {
+          lastKey.assign(text + stringStart, i - stringStart);
+        }
       }
     }
     else if (c == '"')
     {
       inString = true;
+      stringStart = i + 1;
+    }
+    else if (c == ':' && depth == 1 &&
+      (lastKey == "extensionsRequired" || lastKey == "extensionsUsed"))
+    {
+      size_t j = i + 1;
+      while (j < size && std::isspace(static_cast<unsigned char>(text[j])))
+      {
+        ++j;
+      }
+      if (j >= size || text[j] != '[')
+      {
+        return "the file's " + lastKey + " is not an array";
+      }
     }
     else if (c == '{' || c == '[')
     {
-      deepest = std::max(deepest, ++depth);
+      if (++depth > 256)
+      {
+        return "the file's JSON nests deeper than 256 levels";
+      }
     }
     else if (c == '}' || c == ']')
     {
       --depth;
     }
   }
-  return deepest;
+  return std::string();
 }
 
 // A GLB's framing, checked before tinygltf reads it (tinygltf 2.7 lets a BIN chunk claim
@@ -299,14 +331,14 @@ std::string CheckGlb(const std::string& path, long long fileSize)
   return why;
 }
 
-// The JSON of a .gltf file or of a GLB's first chunk (framing checked); false when it
-// nests too deep.
-bool ShallowJson(const std::string& path, bool binary)
+// What is wrong with the JSON of a .gltf file or of a GLB's first chunk (framing
+// checked) for tinygltf (JsonProblem); empty when nothing is.
+std::string CheckJson(const std::string& path, bool binary)
 {
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f)
   {
-    return true; // tinygltf reports it
+    return std::string(); // tinygltf reports it
   }
   std::string text;
   if (binary)
@@ -331,7 +363,7 @@ bool ShallowJson(const std::string& path, bool binary)
     }
   }
   std::fclose(f);
-  return JsonDepth(text.data(), text.size()) <= 256;
+  return JsonProblem(text.data(), text.size());
 }
 
 bool NoWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*)
@@ -942,9 +974,10 @@ int vtkIllustrationGLTFReader::Load()
       return fail(why);
     }
   }
-  if (!ShallowJson(name, binary))
+  const std::string jsonProblem = CheckJson(name, binary);
+  if (!jsonProblem.empty())
   {
-    return fail("the file's JSON nests deeper than 256 levels");
+    return fail(jsonProblem);
   }
   bool ok = false;
   try // tinygltf 2.7 throws on some malformed files (a zero-length buffer)

@@ -457,6 +457,15 @@ void BadFiles(const std::string& dir)
       "KHR_draco_mesh_compression" },
     { "nomesh.gltf", "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[{\"name\":\"x\"}]}",
       "no meshes" },
+    // tinygltf ignores a required extension that is not in an array ...
+    { "draco_string.gltf",
+      "{\"asset\":{\"version\":\"2.0\"},\"extensionsRequired\" : \"KHR_draco_mesh_compression\"}",
+      "extensionsRequired is not an array" },
+    // ... and opens the file named by a URI's part before a NUL.
+    { "nul.gltf",
+      "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":4,"
+      "\"uri\":\"nomesh.gltf\\u0000.bin\"}]}",
+      "NUL" },
   };
   for (const Case& c : cases)
   {
@@ -474,6 +483,16 @@ void BadFiles(const std::string& dir)
     }
     CHECK(!why.empty() && why.find(c.Why) != std::string::npos);
     CHECK_EQ(r->GetOutput()->GetNumberOfBlocks(), 0u);
+  }
+  // An escaped backslash before "u0000" is no NUL: the file reads.
+  {
+    const std::string path =
+      Write(dir + "/backslash.gltf", ConstructedScene("", ",{\"name\":\"a\\\\u0000b\"}"));
+    vtkNew<vtkIllustrationGLTFReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    CHECK_EQ(std::string(r->GetLastError()), std::string());
+    CHECK(r->GetOutput()->GetNumberOfBlocks() > 0u);
   }
   // A truncated GLB.
   const std::string data = test::DataDir();
