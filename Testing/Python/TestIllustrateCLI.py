@@ -3,6 +3,7 @@ one-line error naming the file, a non-zero exit, and no output file."""
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -516,6 +517,49 @@ with tempfile.TemporaryDirectory() as tmp:
                  code=2, out=out)
     expect_error("unknown view", ["render", EXAMPLE, "-o", out, "--view", "diagonal"],
                  "diagonal", code=2, out=out)
+
+# SIGTERM and SIGINT at any moment of an animation (frames written under temporary names,
+# renamed when whole) or of a render over an earlier drawing: no temporary file is left,
+# every frame on disk is whole, the earlier drawing is either untouched or whole.
+import signal
+import time
+reveal = os.path.join(os.path.dirname(os.path.abspath(EXAMPLE)), "..", "Animation", "foot_reveal.json")
+if os.path.exists(reveal):
+    for k, (sig, delay) in enumerate([(signal.SIGTERM, 0.3), (signal.SIGINT, 0.6),
+                                      (signal.SIGTERM, 1.0), (signal.SIGINT, 0.05)]):
+        folder = tempfile.mkdtemp(prefix="illustrate-signal-")
+        frames = os.path.join(folder, "f_%04d.svg")
+        p = subprocess.Popen([ILLUSTRATE, "animate", EXAMPLE, reveal, "--fps", "400", "-o", frames,
+                              "--size", "600x600", "--quiet"], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE)
+        time.sleep(delay)
+        p.send_signal(sig)
+        _, err = p.communicate(timeout=120)
+        names = os.listdir(folder)
+        left = [n for n in names if not (n.startswith("f_") and n.endswith(".svg"))]
+        whole = all(open(os.path.join(folder, n), "rb").read().rstrip().endswith(b"</svg>")
+                    for n in names if n not in left)
+        check(p.returncode != 0 and not left and whole,
+              "signal %d after %.2f s: exit %d, left %s, frames whole %s (%s)"
+              % (sig, delay, p.returncode, left[:3], whole, err.decode(errors="replace")[-200:]))
+        shutil.rmtree(folder, ignore_errors=True)
+    folder = tempfile.mkdtemp(prefix="illustrate-signal-")
+    drawing = os.path.join(folder, "drawing.png")
+    rc, _, _ = run("render", EXAMPLE, "-o", drawing, "--size", "300x300", "--quiet")
+    before = open(drawing, "rb").read()
+    for delay in (0.05, 0.2, 0.4):
+        p = subprocess.Popen([ILLUSTRATE, "render", EXAMPLE, "-o", drawing, "--size", "6000x6000",
+                              "--style", "sketchy", "--quiet"], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+        time.sleep(delay)
+        p.send_signal(signal.SIGTERM)
+        p.wait(timeout=120)
+        now = open(drawing, "rb").read()
+        check(sorted(os.listdir(folder)) == ["drawing.png"] and
+              (now == before or (p.returncode == 0 and now.startswith(b"\x89PNG"))),
+              "render interrupted after %.2f s: files %s, drawing %s" % (
+                  delay, os.listdir(folder), "untouched" if now == before else "replaced"))
+    shutil.rmtree(folder, ignore_errors=True)
 
 print("TestIllustrateCLI: %d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)
