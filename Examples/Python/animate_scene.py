@@ -51,6 +51,7 @@ lines.SetView(view)
 lines.SetObjectHierarchy(hierarchy)
 paths = vtkFeatureLineChainer()
 paths.SetInputConnection(lines.GetOutputPort())
+paths.FollowPreviousContoursOn()  # contours keep their parameterisation from frame to frame
 visibility = vtkLineVisibilityFilter()
 visibility.SetInputConnection(paths.GetOutputPort())
 visibility.SetOccluderConnection(surface.GetOutputPort())

@@ -1103,28 +1103,50 @@ int Animate(const Options& given)
   }
   const bool progress = !options.Quiet && isatty(STDERR_FILENO);
   d.ShowProgress = false; // one line per frame instead of one per stage
-  const auto start = Clock::now();
-  int written = 0, kept = 0;
-  for (int frame = from; frame <= to; ++frame)
+  // Contours follow the previous frame's parameterisation, so every frame is chained in
+  // order from frame 0: the frames before --frames A and those --resume keeps are chained
+  // (not drawn), and a partial or resumed render equals the same frames of a whole one.
+  d.Chainer->FollowPreviousContoursOn();
+  auto setFrame = [&](int frame)
   {
-    std::string name;
-    FrameName(options.Output, frame, name);
-    struct stat st;
-    if (options.Resume && stat(name.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
-    {
-      ++kept; // written whole before (frames are renamed into place when complete)
-      continue;
-    }
     if (!a->SetFrame(frame))
     {
-      return Fail(
-        options.EffectsFile.empty() ? options.Meshes[0] : options.EffectsFile, a->GetLastError());
+      return false;
     }
     if (d.GLTFCamera && d.GLTF->GetCamera(0, d.View->GetCamera())) // a camera node may move
     {
       double bounds[6];
       vtkMultiBlockDataSet::SafeDownCast(d.Scene())->GetBounds(bounds);
       d.View->ResetClippingRange(bounds);
+    }
+    return true;
+  };
+  const std::string animationSource =
+    options.EffectsFile.empty() ? options.Meshes[0] : options.EffectsFile;
+  for (int frame = 0; frame < from; ++frame)
+  {
+    if (!setFrame(frame))
+    {
+      return Fail(animationSource, a->GetLastError());
+    }
+    d.Chainer->Update();
+  }
+  const auto start = Clock::now();
+  int written = 0, kept = 0;
+  for (int frame = from; frame <= to; ++frame)
+  {
+    std::string name;
+    FrameName(options.Output, frame, name);
+    if (!setFrame(frame))
+    {
+      return Fail(animationSource, a->GetLastError());
+    }
+    struct stat st;
+    if (options.Resume && stat(name.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+    {
+      ++kept; // written whole before (frames are renamed into place when complete)
+      d.Chainer->Update();
+      continue;
     }
     d.Writer->SetFileName(name.c_str());
     status = d.Execute();

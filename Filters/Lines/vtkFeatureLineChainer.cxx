@@ -18,13 +18,16 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -215,6 +218,160 @@ struct Incidence
 };
 
 // ---- Stage 3: the output polylines and their arrays.
+// ---- Contours that follow the previous frame's (FollowPreviousContours).
+// The last frame's contour points: where they were and the PathParameter they had.
+struct ContourHistory
+{
+  vtkNew<vtkPoints> Points;
+  std::vector<double> Parameter, Length;
+  std::vector<int> Object;
+  vtkNew<vtkStaticPointLocator> Locator;
+  vtkNew<vtkPolyData> Data;
+  bool Built = false;
+
+  void Clear()
+  {
+    this->Points->Initialize();
+    this->Points->SetDataTypeToDouble();
+    this->Parameter.clear();
+    this->Length.clear();
+    this->Object.clear();
+    this->Built = false;
+  }
+  void Add(const double x[3], double t, double length, int object)
+  {
+    this->Points->InsertNextPoint(x);
+    this->Parameter.push_back(t);
+    this->Length.push_back(length);
+    this->Object.push_back(object);
+  }
+  void Build()
+  {
+    this->Data->SetPoints(this->Points);
+    this->Locator->SetDataSet(this->Data);
+    this->Built = this->Points->GetNumberOfPoints() > 0;
+    if (this->Built)
+    {
+      this->Locator->BuildLocator();
+    }
+  }
+};
+
+// The arc length at every point of a path.
+std::vector<double> ArcLengths(const std::vector<vtkIdType>& pts, const Segments& in)
+{
+  std::vector<double> s(pts.size(), 0.0);
+  for (size_t i = 1; i < pts.size(); ++i)
+  {
+    const auto& x = in.Points[pts[i]];
+    const auto& y = in.Points[pts[i - 1]];
+    s[i] = s[i - 1] +
+      std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+        (x[2] - y[2]) * (x[2] - y[2]));
+  }
+  return s;
+}
+
+// Turn a contour path so that its PathParameter follows the previous frame's at the same
+// places (the nearest previous contour point of its object within `radius`): a closed
+// loop starts where the previous parameter was 0 and runs the same way; an open path runs
+// from the end whose parameters agree best. Unmatched paths stay as they are.
+void FollowPrevious(const ContourHistory& h, double radius, int object, bool closed,
+  std::vector<vtkIdType>& pts, std::vector<vtkIdType>& segs, const Segments& in)
+{
+  const std::vector<double> s = ArcLengths(pts, in);
+  const double L = s.back();
+  if (!h.Built || !(L > 0))
+  {
+    return;
+  }
+  // Matches: (arc length here, parameter there, that path's length).
+  struct Match
+  {
+    double S, T, Length;
+  };
+  std::vector<Match> matches;
+  const size_t n = closed ? pts.size() - 1 : pts.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    double d2;
+    const vtkIdType id =
+      h.Locator->FindClosestPointWithinRadius(radius, in.Points[pts[i]].data(), d2);
+    if (id >= 0 && h.Object[static_cast<size_t>(id)] == object)
+    {
+      matches.push_back(
+        { s[i], h.Parameter[static_cast<size_t>(id)], h.Length[static_cast<size_t>(id)] });
+    }
+  }
+  if (matches.size() < 2)
+  {
+    return;
+  }
+  if (closed)
+  {
+    // The start's arc length, on the circle of circumference L, for either direction:
+    // the circular mean of s - t (same way) or s + t (the other way).
+    double sum[2][2] = { { 0, 0 }, { 0, 0 } };
+    for (const Match& m : matches)
+    {
+      for (int d = 0; d < 2; ++d)
+      {
+        const double a = 2 * vtkMath::Pi() * (d == 0 ? m.S - m.T : m.S + m.T) / L;
+        sum[d][0] += std::cos(a);
+        sum[d][1] += std::sin(a);
+      }
+    }
+    const int d = std::hypot(sum[1][0], sum[1][1]) > std::hypot(sum[0][0], sum[0][1]) ? 1 : 0;
+    double start = std::atan2(sum[d][1], sum[d][0]) * L / (2 * vtkMath::Pi());
+    start = start < 0 ? start + L : start;
+    // The vertex nearest that arc length (on the circle).
+    size_t j = 0;
+    double best = HUGE_VAL;
+    for (size_t i = 0; i < n; ++i)
+    {
+      const double gap = std::fabs(s[i] - start);
+      const double around = std::min(gap, L - gap);
+      if (around < best)
+      {
+        best = around;
+        j = i;
+      }
+    }
+    std::vector<vtkIdType> p2, s2;
+    for (size_t k = 0; k < n; ++k)
+    {
+      p2.push_back(pts[(j + k) % n]);
+      s2.push_back(segs[(j + k) % n]);
+    }
+    p2.push_back(pts[j]);
+    if (d == 1)
+    {
+      std::reverse(p2.begin(), p2.end());
+      std::reverse(s2.begin(), s2.end());
+    }
+    pts.swap(p2);
+    segs.swap(s2);
+    return;
+  }
+  // Open: the direction whose parameters differ least (median) from the previous ones.
+  std::vector<double> forward, backward;
+  for (const Match& m : matches)
+  {
+    forward.push_back(std::fabs(m.S - m.T));
+    backward.push_back(std::fabs(L - m.S - m.T));
+  }
+  auto median = [](std::vector<double>& v)
+  {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  if (median(backward) < median(forward))
+  {
+    std::reverse(pts.begin(), pts.end());
+    std::reverse(segs.begin(), segs.end());
+  }
+}
+
 struct PathOutput
 {
   vtkNew<vtkPoints> Points;
@@ -329,6 +486,27 @@ struct PathOutput
 };
 }
 
+struct vtkFeatureLineChainer::HistoryData : ContourHistory
+{
+};
+
+//------------------------------------------------------------------------------
+vtkFeatureLineChainer::vtkFeatureLineChainer()
+  : History(new HistoryData)
+{
+  this->History->Clear();
+}
+
+//------------------------------------------------------------------------------
+vtkFeatureLineChainer::~vtkFeatureLineChainer() = default;
+
+//------------------------------------------------------------------------------
+void vtkFeatureLineChainer::ResetContourHistory()
+{
+  this->History->Clear();
+  this->Modified();
+}
+
 //------------------------------------------------------------------------------
 int vtkFeatureLineChainer::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -369,6 +547,22 @@ int vtkFeatureLineChainer::RequestData(
     return 0;
   }
   PathOutput out;
+  // Contours that follow the previous frame's: matched within 2 % of the lines' extent.
+  const bool follow = this->FollowPreviousContours;
+  if (!follow)
+  {
+    this->History->Clear();
+  }
+  ContourHistory next;
+  next.Clear();
+  double radius = 0;
+  {
+    double b[6];
+    input->GetBounds(b);
+    radius = 0.02 *
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+        (b[5] - b[4]) * (b[5] - b[4]));
+  }
   std::vector<char> visited(static_cast<size_t>(numSegs), 0);
   std::vector<vtkIdType> pathPts, pathSegs;
   int pathId = 0;
@@ -442,6 +636,18 @@ int vtkFeatureLineChainer::RequestData(
       cur = t;
     }
     closed = pathPts.size() > 2 && pathPts.front() == pathPts.back();
+    const Segment& first = in.Segs[pathSegs.front()];
+    if (follow &&
+      std::none_of(
+        pathSegs.begin(), pathSegs.end(), [&in](vtkIdType g) { return Anchored(in.Segs[g].Type); }))
+    {
+      FollowPrevious(*this->History, radius, first.Object, closed, pathPts, pathSegs, in);
+      const std::vector<double> s = ArcLengths(pathPts, in);
+      for (size_t i = 0; i < pathPts.size(); ++i)
+      {
+        next.Add(in.Points[pathPts[i]].data(), s[i], s.back(), first.Object);
+      }
+    }
     if (pathId % pieces == piece) // another piece's path keeps its PathId all the same
     {
       out.Add(pathId, pathPts, pathSegs, closed, in);
@@ -452,6 +658,15 @@ int vtkFeatureLineChainer::RequestData(
   {
     output->Initialize(); // nothing half-made goes downstream
     return 1;
+  }
+  if (follow)
+  {
+    this->History->Clear();
+    this->History->Points->DeepCopy(next.Points);
+    this->History->Parameter.swap(next.Parameter);
+    this->History->Length.swap(next.Length);
+    this->History->Object.swap(next.Object);
+    this->History->Build();
   }
   out.Fill(output);
   this->UpdateProgress(1.0);
@@ -479,4 +694,5 @@ void vtkFeatureLineChainer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MergeEdgeTypes: " << this->MergeEdgeTypes << "\n";
+  os << indent << "FollowPreviousContours: " << this->FollowPreviousContours << "\n";
 }

@@ -28,6 +28,17 @@
  * under rigid motion (paper 001, section 5: styles stay on the model from frame to
  * frame), unless MergeEdgeTypes joins it to a contour.
  *
+ * Contours are the view's own. With FollowPreviousContours (for animations: frames in
+ * order), the chainer remembers each execution's contour points and their PathParameter,
+ * and turns every contour path of the next execution to follow them (paper 001, section
+ * 5: a style that stays put from frame to frame): a closed loop starts at the vertex
+ * where the nearest previous contour point of its object (within 2 % of the lines'
+ * extent) had parameter 0, and runs the same way round; an open path runs from the end
+ * whose parameters agree best with the previous ones. Its output then depends on the
+ * executions before it: a frame rendered alone differs from the same frame in a
+ * sequence, and a resumed sequence must run the frames before it (the chaining alone)
+ * first. ResetContourHistory() forgets them.
+ *
  * Pieces: the chainer reads the whole input and, asked for piece p of n, keeps the paths
  * with PathId % n == p (PathId and PathParameter stay those of the whole drawing).
  *
@@ -38,6 +49,8 @@
 
 #include "vtkIllustrationLinesModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
 
 class VTKILLUSTRATIONLINES_EXPORT vtkFeatureLineChainer : public vtkPolyDataAlgorithm
 {
@@ -54,19 +67,33 @@ public:
   vtkBooleanMacro(MergeEdgeTypes, bool);
   ///@}
 
+  ///@{
+  /// Turn contour paths to follow the previous execution's (see above). Default: off.
+  vtkSetMacro(FollowPreviousContours, bool);
+  vtkGetMacro(FollowPreviousContours, bool);
+  vtkBooleanMacro(FollowPreviousContours, bool);
+  ///@}
+
+  /// Forget the previous executions' contours (the next one is chained as if first).
+  void ResetContourHistory();
+
 protected:
-  vtkFeatureLineChainer() = default;
-  ~vtkFeatureLineChainer() override = default;
+  vtkFeatureLineChainer();
+  ~vtkFeatureLineChainer() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool MergeEdgeTypes = false;
+  bool FollowPreviousContours = false;
 
 private:
   vtkFeatureLineChainer(const vtkFeatureLineChainer&) = delete;
   void operator=(const vtkFeatureLineChainer&) = delete;
+
+  struct HistoryData;
+  std::unique_ptr<HistoryData> History;
 };
 
 #endif

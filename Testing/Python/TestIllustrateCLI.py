@@ -115,6 +115,32 @@ with tempfile.TemporaryDirectory() as tmp:
                         "--frames", "3:5", "--quiet")
     check(rc == 0 and sorted(f for f in os.listdir(tmp) if f.startswith("part_")) ==
           ["part_3.svg", "part_4.svg", "part_5.svg"], "--frames 3:5")
+    # A camera orbit: contours follow the previous frame's parameterisation, so frames are
+    # chained in order; --frames and --resume still give the bytes of the whole run.
+    orbit_doc = os.path.join(tmp, "orbit.json")
+    json.dump({"version": 1, "camera": {"position": [200, 100, 300], "focal_point": [0, 0, 0]},
+               "styles": {"default": "sketchy"},
+               "animation": {"fps": 10, "start": 0, "end": 1, "tracks": [
+                   {"target": "camera.position", "interpolation": "linear", "keys": [
+                       {"time": 0, "value": [200, 100, 300]}, {"time": 1, "value": [300, 100, 200]}]}]}},
+              open(orbit_doc, "w"))
+    orbit_dir = os.path.join(tmp, "orbit")
+    os.mkdir(orbit_dir)
+    opattern = os.path.join(orbit_dir, "o_%02d.svg")
+    rc, _, stderr = run("animate", EXAMPLE, orbit_doc, "-o", opattern, "--size", "320x240", "--quiet")
+    whole = {n: open(os.path.join(orbit_dir, n), "rb").read() for n in sorted(os.listdir(orbit_dir))}
+    check(rc == 0 and len(whole) == 11, "orbit frames (%d, %s)" % (len(whole), stderr))
+    for n in ("o_03.svg", "o_07.svg"):
+        os.remove(os.path.join(orbit_dir, n))
+    rc, _, _ = run("animate", EXAMPLE, orbit_doc, "-o", opattern, "--size", "320x240", "--quiet",
+                   "--resume")
+    check(rc == 0 and all(open(os.path.join(orbit_dir, n), "rb").read() == b for n, b in whole.items()),
+          "a resumed orbit equals the whole one byte for byte")
+    rc, _, _ = run("animate", EXAMPLE, orbit_doc, "-o", os.path.join(tmp, "op_%02d.svg"), "--size",
+                   "320x240", "--frames", "5:6", "--quiet")
+    check(rc == 0 and all(open(os.path.join(tmp, "op_%02d.svg" % k), "rb").read() ==
+                          whole["o_%02d.svg" % k] for k in (5, 6)),
+          "--frames 5:6 of an orbit equals those frames of the whole run")
     # An animated GIF: one graphic-control block per frame, looping, no frames left over.
     gif = os.path.join(tmp, "reveal.gif")
     rc, stdout, stderr = run("animate", EXAMPLE, reveal, "-o", gif, "--size", "160x120", "--quiet")

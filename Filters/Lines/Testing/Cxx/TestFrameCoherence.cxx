@@ -164,8 +164,8 @@ void AnchoredUnderMotion(vtkPolyData* mesh)
 // ---- Contours on a slow orbit: the share of contour length (in pixels) whose
 // PathParameter, at the nearest contour point of the previous frame (within 1.5
 // pixels), differs by more than one pixel.
-double ContourJumpShare(
-  vtkPolyData* mesh, double step, int frames, int size, bool smooth, double& grossShare)
+double ContourJumpShare(vtkPolyData* mesh, double step, int frames, int size, bool smooth,
+  double& grossShare, bool follow = false)
 {
   double b[6], c[3];
   mesh->GetBounds(b);
@@ -177,6 +177,7 @@ double ContourJumpShare(
   test::Pipeline p(mesh, Orbit(c, radius, 0, 15), size, size);
   p.Extractor->SetExtractSmoothContours(smooth);
   p.Extractor->SetExtractContours(!smooth);
+  p.Chainer->SetFollowPreviousContours(follow);
   const int type =
     smooth ? vtkFeatureLineExtractor::SMOOTH_CONTOUR : vtkFeatureLineExtractor::CONTOUR;
   struct Sample
@@ -321,5 +322,24 @@ int TestFrameCoherence(int, char*[])
   CHECK(sphereGross <= 0.22);
   CHECK(footGross <= 0.22);
   CHECK(sphereSmooth <= 0.56);
+  // The same with contours that follow the previous frame's parameterisation.
+  double sphereGrossF = 0, footGrossF = 0, grossF = 0;
+  const double sphereShareF =
+    ContourJumpShare(sphere->GetOutput(), 0.5, 20, 800, false, sphereGrossF, true);
+  const double footShareF = ContourJumpShare(foot, 0.5, 20, 800, false, footGrossF, true);
+  const double sphereSmoothF =
+    ContourJumpShare(sphere->GetOutput(), 0.5, 20, 800, true, grossF, true);
+  std::cout << "following the previous frame: sphere " << 100 * sphereShareF << "% ("
+            << 100 * sphereGrossF << "%), foot bones " << 100 * footShareF << "% ("
+            << 100 * footGrossF << "%); smooth contours of the sphere " << 100 * sphereSmoothF
+            << "% (" << 100 * grossF << "%)" << std::endl;
+  // Measured: 25.3% (12.0%), 41.0% (19.4%), 0.003% (0.003%): the loops of smooth
+  // contours keep their parameter; open mesh contours can only keep their direction.
+  CHECK(sphereShareF <= 0.28);
+  CHECK(sphereGrossF <= 0.14);
+  CHECK(footShareF <= 0.44);
+  CHECK(footGrossF <= 0.22);
+  CHECK(sphereSmoothF <= 0.01);
+  CHECK(grossF <= 0.01);
   return test::Result("TestFrameCoherence");
 }
