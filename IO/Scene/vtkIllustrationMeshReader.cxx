@@ -314,6 +314,21 @@ std::string CheckPly(const std::string& path)
         }
         size_t eol = data.find('\n', pos);
         eol = eol == std::string::npos ? size : eol;
+        // VTK's reader reads lines of at most 4095 bytes as C strings: a longer line is
+        // split, and one with a NUL is cut short.
+        if (eol - pos > 4000)
+        {
+          return "a line of the file is longer than 4000 characters" + where;
+        }
+        for (size_t k = pos; k < eol; ++k)
+        {
+          const unsigned char ch = static_cast<unsigned char>(data[k]);
+          if (ch < 0x20 && ch != '\t' && ch != '\r')
+          {
+            return "a line of the file holds a control character (byte " + std::to_string(ch) +
+              ")" + where;
+          }
+        }
         std::string line = data.substr(pos, eol - pos);
         pos = eol + 1;
         std::istringstream in(line);
@@ -329,9 +344,10 @@ std::string CheckPly(const std::string& path)
           {
             return false;
           }
+          const char* start = tokens[w].c_str();
           char* end = nullptr;
-          v = std::strtod(tokens[w].c_str(), &end);
-          return *end == '\0' && ++w > 0;
+          v = std::strtod(start, &end);
+          return end != start && end == start + tokens[w].size() && ++w > 0;
         };
         for (const Property& prop : e.Properties)
         {

@@ -115,6 +115,14 @@ case("obj huge index", ["m.obj", "-o", "OUT"], "m.obj",
 case("vtp claims more points", ["m.vtp", "-o", "OUT"], "m.vtp", {"m.vtp": vtp(npoints=1000000000)})
 case("ply long header line", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii(extra_header="comment " + "x" * 100000 + "\n")})
+# ASCII bodies as VTK's reader sees them (C strings of at most 4095 bytes a line).
+case("ply ascii NUL in a line", ["m.ply", "-o", "OUT"], "m.ply",
+     {"m.ply": ply_ascii().replace(b"1 0 0\n", b"1\0\0 0 0\n", 1)})
+case("ply ascii control byte", ["m.ply", "-o", "OUT"], "m.ply",
+     {"m.ply": ply_ascii().replace(b"\n0 1 0", b"\n0\x0b 1 0", 1)})
+case("ply ascii line over 4000 characters", ["m.ply", "-o", "OUT"], "m.ply",
+     {"m.ply": ply_ascii().replace(
+         b"3 0 2 1\n", b"3 0 2 1" + b" " * 5000 + b"\n", 1)})
 for body in (b"", b"\0" * 12, b"glTF", b"glTF\x02\0\0\0\xff\xff\xff\xff", b"{", b"[]", b"{}",
              b'{"asset":{"version":"2.0"}}', b'{"asset":{"version":"1.0"},"nodes":[]}',
              b"[" * 10000 + b"]" * 10000):
