@@ -219,10 +219,13 @@ struct Drawing
   bool ShowProgress;
   vtkNew<ProgressPrinter> Progress;
   vtkNew<vtkIllustrationMeshReader> Meshes;
-  vtkNew<vtkIllustrationGLTFReader> GLTF;           // a single glTF scene: its hierarchy and time
-  vtkSmartPointer<vtkMultiBlockDataSet> WorldScene; // that scene in world coordinates
+  // The glTF scenes, each with its node tree as hierarchy and its own time; the other
+  // meshes are read by Meshes, static.
+  std::vector<vtkSmartPointer<vtkIllustrationGLTFReader>> GLTFs;
+  vtkIllustrationGLTFReader* GLTF = nullptr;        // the first scene with a camera, or the first
+  vtkSmartPointer<vtkMultiBlockDataSet> WorldScene; // every object in world coordinates
   bool UseGLTF = false;
-  bool GLTFCamera = false; // the view follows the scene's first camera
+  bool GLTFCamera = false; // the view follows that scene's first camera
   // --material-colors: the objects' base colours (sRGB), applied after the document.
   std::vector<std::pair<std::string, std::array<double, 3>>> MaterialColors;
   vtkNew<vtkConnectedPartsFilter> Parts;
@@ -276,21 +279,53 @@ struct Drawing
   int ReadMeshes()
   {
     const std::vector<std::string>& meshes = this->O.Meshes;
-    this->UseGLTF = meshes.size() == 1 && IsGLTF(meshes[0]) && !this->O.SplitParts;
+    std::vector<std::string> scenes, others;
+    for (const std::string& m : meshes)
+    {
+      (IsGLTF(m) && !this->O.SplitParts ? scenes : others).push_back(m);
+    }
+    this->UseGLTF = !scenes.empty();
     if (this->O.MaterialColors && !this->UseGLTF)
     {
-      return UsageError("--material-colors needs a single glTF scene (without --split-parts)");
+      return UsageError("--material-colors needs a glTF scene (without --split-parts)");
     }
     if (this->O.Has("--animation") && !this->UseGLTF)
     {
-      return UsageError("--animation selects an animation of a glTF scene: give one .gltf or "
+      return UsageError("--animation selects an animation of a glTF scene: give a .gltf or "
                         ".glb file (without --split-parts)");
+    }
+    vtkNew<vtkMultiBlockDataSet> world;
+    for (const std::string& file : scenes)
+    {
+      if (const int status = this->ReadGLTF(file, world))
+      {
+        return status;
+      }
+    }
+    if (this->UseGLTF && !this->O.Animation.empty() && this->O.Animation != "none" &&
+      !this->AnimationFound)
+    {
+      return UsageError("--animation '" + this->O.Animation.substr(0, 100) +
+        "': " + this->AnimationChoices + " (or use none)");
     }
     if (this->UseGLTF)
     {
-      return this->ReadGLTF();
+      this->GLTF = this->GLTFs.front();
+      for (const auto& r : this->GLTFs)
+      {
+        if (r->GetNumberOfCameras() > 0)
+        {
+          this->GLTF = r;
+          break;
+        }
+      }
+      this->WorldScene = world;
     }
-    for (const std::string& m : meshes)
+    if (others.empty())
+    {
+      return 0;
+    }
+    for (const std::string& m : others)
     {
       this->Meshes->AddFileName(m.c_str());
     }
@@ -311,11 +346,15 @@ struct Drawing
       return Fail(this->Meshes->GetErrorFileName(), this->Meshes->GetLastError());
     }
     this->Parts->SetInputConnection(this->Meshes->GetOutputPort());
-    this->Surface->SetInputConnection(
+    this->Surface->AddInputConnection(
       this->O.SplitParts ? this->Parts->GetOutputPort() : this->Meshes->GetOutputPort());
     if (this->O.SplitParts)
     {
       this->Parts->Update();
+    }
+    if (this->UseGLTF) // the static meshes beside the scenes, for the named views
+    {
+      world->SetBlock(world->GetNumberOfBlocks(), this->Meshes->GetOutputDataObject(0));
     }
     return 0;
   }
@@ -329,10 +368,16 @@ struct Drawing
     return ext == ".gltf" || ext == ".glb";
   }
 
-  int ReadGLTF()
+  bool AnimationFound = false;  // --animation NAME|N matched some scene's animation
+  std::string AnimationChoices; // what the scenes have, for the message when none did
+
+  // One glTF scene: its reader (time, animation choice), hierarchy, material colours, and
+  // its objects in world coordinates added to `world`.
+  int ReadGLTF(const std::string& file, vtkMultiBlockDataSet* world)
   {
-    const std::string& file = this->O.Meshes[0];
-    vtkIllustrationGLTFReader* r = this->GLTF;
+    auto reader = vtkSmartPointer<vtkIllustrationGLTFReader>::New();
+    this->GLTFs.push_back(reader);
+    vtkIllustrationGLTFReader* r = reader;
     r->SetFileName(file.c_str());
     if (!r->Load())
     {
@@ -351,22 +396,24 @@ struct Drawing
       if (named >= 0)
       {
         r->SetActiveAnimation(named);
+        this->AnimationFound = true;
       }
       else if (end && *end == '\0' && index >= 0 && index < r->GetNumberOfAnimations())
       {
         r->SetActiveAnimation(static_cast<int>(index));
+        this->AnimationFound = true;
       }
       else
       {
+        r->SetActiveAnimation(-2); // this scene has no such animation: its rest pose
         std::string names;
         for (int i = 0; i < r->GetNumberOfAnimations(); ++i)
         {
           names += (i ? ", " : "") + std::to_string(i) +
             (*r->GetAnimationName(i) ? std::string(" '") + r->GetAnimationName(i) + "'" : "");
         }
-        return UsageError("--animation '" + a.substr(0, 100) + "': " + file + " has " +
-          (names.empty() ? std::string("no animations") : "the animations " + names) +
-          " (or use none)");
+        this->AnimationChoices += std::string(this->AnimationChoices.empty() ? "" : "; ") + file +
+          " has " + (names.empty() ? std::string("no animations") : "the animations " + names);
       }
     }
     r->SetTime(this->O.Animate ? 0.0 : this->O.Time);
@@ -398,14 +445,14 @@ struct Drawing
       }
     }
     // The same scene in world coordinates frames the named views.
-    vtkNew<vtkIllustrationGLTFReader> world;
-    world->SetFileName(file.c_str());
-    world->SetActiveAnimation(r->GetActiveAnimation());
-    world->SetTime(r->GetTime());
-    world->BakeTransformsOn();
-    world->Update();
-    this->WorldScene = world->GetOutput();
-    this->Surface->SetInputConnection(r->GetOutputPort());
+    vtkNew<vtkIllustrationGLTFReader> baked;
+    baked->SetFileName(file.c_str());
+    baked->SetActiveAnimation(r->GetActiveAnimation());
+    baked->SetTime(r->GetTime());
+    baked->BakeTransformsOn();
+    baked->Update();
+    world->SetBlock(world->GetNumberOfBlocks(), baked->GetOutput());
+    this->Surface->AddInputConnection(r->GetOutputPort());
     return 0;
   }
 
@@ -694,21 +741,25 @@ struct Drawing
     nlohmann::ordered_json s;
     s["version"] = Version;
     s["meshes"] = this->O.Meshes;
-    s["objects"] = vtkMultiBlockDataSet::SafeDownCast(this->Scene())->GetNumberOfBlocks();
+    {
+      std::vector<vtkIllustration::SceneObject> objects;
+      vtkIllustration::CollectObjects(this->Scene(), objects);
+      s["objects"] = objects.size();
+    }
     vtkIdType triangles = 0;
     if (this->UseGLTF) // triangles as the glTF scene gives them (its primitives)
     {
-      std::vector<vtkIllustration::SceneObject> objects;
-      vtkIllustration::CollectObjects(this->GLTF->GetOutput(), objects);
-      for (const auto& object : objects)
+      for (const auto& r : this->GLTFs)
       {
-        triangles += object.Data->GetNumberOfPolys();
+        std::vector<vtkIllustration::SceneObject> objects;
+        vtkIllustration::CollectObjects(r->GetOutput(), objects);
+        for (const auto& object : objects)
+        {
+          triangles += object.Data->GetNumberOfPolys();
+        }
       }
     }
-    else
-    {
-      triangles = this->Meshes->GetNumberOfTriangles();
-    }
+    triangles += this->Meshes->GetNumberOfTriangles();
     s["triangles"] = triangles;
     s["surface_triangles"] = this->Surface->GetOutput()->GetNumberOfPolys();
     s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };
@@ -1027,7 +1078,15 @@ int Animate(const Options& given)
                       "frames/frame_%04d.svg, got '" +
       options.Output.substr(0, 200) + "'");
   }
-  const bool gltf = options.Meshes.size() == 1 && Drawing::IsGLTF(options.Meshes[0]);
+  std::string gltfFile; // the first glTF scene among the inputs
+  for (const std::string& m : options.Meshes)
+  {
+    if (gltfFile.empty() && Drawing::IsGLTF(m))
+    {
+      gltfFile = m;
+    }
+  }
+  const bool gltf = !gltfFile.empty();
   if (options.EffectsFile.empty() && !gltf)
   {
     return UsageError("'animate' needs a scene document with an \"animation\" section "
@@ -1058,14 +1117,16 @@ int Animate(const Options& given)
     return status;
   }
   vtkIllustrationAnimation* a = d.Animation;
-  if (d.UseGLTF)
+  bool deforms = false;
+  for (const auto& r : d.GLTFs)
   {
-    d.GLTF->FillAnimation(a); // the scene's own animation, after the document's tracks
+    r->FillAnimation(a); // the scenes' own animations, after the document's tracks
+    deforms |= r->GetHasDeformations();
   }
-  if (a->GetNumberOfTracks() == 0 && !(d.UseGLTF && d.GLTF->GetHasDeformations()))
+  if (a->GetNumberOfTracks() == 0 && !deforms)
   {
     return d.UseGLTF && options.EffectsFile.empty()
-      ? Fail(options.Meshes[0], "the glTF scene has no animation that moves anything")
+      ? Fail(gltfFile, "the glTF scene has no animation that moves anything")
       : Fail(options.EffectsFile,
           "the scene document has no animation (an \"animation\" section with tracks)");
   }

@@ -29,7 +29,6 @@ vtkCxxSetObjectMacro(vtkIllustrationAnimation, EffectFilter, vtkIllustrativeEffe
 vtkCxxSetObjectMacro(vtkIllustrationAnimation, StyleFilter, vtkLineStyleFilter);
 vtkCxxSetObjectMacro(vtkIllustrationAnimation, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 vtkCxxSetObjectMacro(vtkIllustrationAnimation, View, vtkIllustrationView);
-vtkCxxSetObjectMacro(vtkIllustrationAnimation, MeshSource, vtkIllustrationGLTFReader);
 
 namespace
 {
@@ -156,7 +155,54 @@ struct vtkIllustrationAnimation::Internals
   std::map<std::string, Motion> Bases;
   std::vector<Binding> Bindings;
   std::map<std::string, Motion> Motions; // objects with motion tracks, at the current time
+  std::vector<vtkSmartPointer<vtkIllustrationGLTFReader>> MeshSources;
 };
+
+//------------------------------------------------------------------------------
+void vtkIllustrationAnimation::AddMeshSource(vtkIllustrationGLTFReader* reader)
+{
+  auto& sources = this->Impl->MeshSources;
+  if (reader && std::find(sources.begin(), sources.end(), reader) == sources.end())
+  {
+    sources.emplace_back(reader);
+    this->Modified();
+  }
+}
+
+void vtkIllustrationAnimation::RemoveAllMeshSources()
+{
+  if (!this->Impl->MeshSources.empty())
+  {
+    this->Impl->MeshSources.clear();
+    this->Modified();
+  }
+}
+
+int vtkIllustrationAnimation::GetNumberOfMeshSources() const
+{
+  return static_cast<int>(this->Impl->MeshSources.size());
+}
+
+vtkIllustrationGLTFReader* vtkIllustrationAnimation::GetMeshSource(int i) const
+{
+  const auto& sources = this->Impl->MeshSources;
+  return i >= 0 && i < static_cast<int>(sources.size()) ? sources[static_cast<size_t>(i)].Get()
+                                                        : nullptr;
+}
+
+void vtkIllustrationAnimation::SetMeshSource(vtkIllustrationGLTFReader* reader)
+{
+  if (this->GetNumberOfMeshSources() == (reader ? 1 : 0) && this->GetMeshSource(0) == reader)
+  {
+    return;
+  }
+  this->Impl->MeshSources.clear();
+  if (reader)
+  {
+    this->Impl->MeshSources.emplace_back(reader);
+  }
+  this->Modified();
+}
 
 //------------------------------------------------------------------------------
 vtkIllustrationAnimation::vtkIllustrationAnimation()
@@ -171,7 +217,6 @@ vtkIllustrationAnimation::~vtkIllustrationAnimation()
   this->SetStyleFilter(nullptr);
   this->SetObjectHierarchy(nullptr);
   this->SetView(nullptr);
-  this->SetMeshSource(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -247,9 +292,9 @@ double vtkIllustrationAnimation::GetEffectiveEndTime() const
     return this->EndTime;
   }
   double end = this->StartTime;
-  if (this->MeshSource)
+  for (const auto& source : this->Impl->MeshSources)
   {
-    end = std::max(end, this->MeshSource->GetDuration());
+    end = std::max(end, source->GetDuration());
   }
   for (const auto& t : this->Impl->Tracks)
   {
@@ -575,9 +620,9 @@ int vtkIllustrationAnimation::SetTime(double time)
       this->ObjectHierarchy->SetTransform(kv.first.c_str(), m);
     }
   }
-  if (this->MeshSource)
+  for (const auto& source : this->Impl->MeshSources)
   {
-    this->MeshSource->SetTime(time); // modified only when some object deforms
+    source->SetTime(time); // modified only when some object deforms
   }
   return 1;
 }
@@ -600,7 +645,7 @@ void vtkIllustrationAnimation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StyleFilter: " << this->StyleFilter << "\n";
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "View: " << this->View << "\n";
-  os << indent << "MeshSource: " << this->MeshSource << "\n";
+  os << indent << "MeshSources: " << this->Impl->MeshSources.size() << "\n";
   os << indent << "FrameRate: " << this->FrameRate << "\n";
   os << indent << "StartTime: " << this->StartTime << "\n";
   os << indent << "EndTime: " << this->EndTime << "\n";

@@ -31,8 +31,8 @@
  *   transform in the hierarchy (a component without a track keeps the object's base
  *   value, SetObjectBase; children follow their parents).
  *
- * - Time itself: the mesh source (SetMeshSource), e.g. a glTF scene whose skins and
- *   morph targets deform with its own animations.
+ * - Time itself: the mesh sources (AddMeshSource), e.g. glTF scenes whose skins and
+ *   morph targets deform with their own animations.
  *
  * Bind() resolves every target (it is also called by SetTime when the tracks or the
  * targets changed) and reports the first that cannot be resolved, with its path, in
@@ -80,11 +80,16 @@ public:
   ///@}
 
   ///@{
-  /// A time-dependent mesh source: SetTime() sets its Time, so skinned and morphing
-  /// objects deform (vtkIllustrationGLTFReader::FillAnimation sets it). Its animations
-  /// count in the effective end time. Default: none.
-  virtual void SetMeshSource(vtkIllustrationGLTFReader* reader);
-  vtkGetObjectMacro(MeshSource, vtkIllustrationGLTFReader);
+  /// Time-dependent mesh sources: SetTime() sets their Time, so skinned and morphing
+  /// objects deform (vtkIllustrationGLTFReader::FillAnimation adds itself). Their
+  /// animations count in the effective end time. Default: none. SetMeshSource makes
+  /// `reader` the only one (none for null); GetMeshSource() is the first.
+  void AddMeshSource(vtkIllustrationGLTFReader* reader);
+  void RemoveAllMeshSources();
+  int GetNumberOfMeshSources() const;
+  vtkIllustrationGLTFReader* GetMeshSource(int i) const;
+  void SetMeshSource(vtkIllustrationGLTFReader* reader);
+  vtkIllustrationGLTFReader* GetMeshSource() const { return this->GetMeshSource(0); }
   ///@}
 
   ///@{
@@ -165,7 +170,6 @@ protected:
   vtkLineStyleFilter* StyleFilter = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   vtkIllustrationView* View = nullptr;
-  vtkIllustrationGLTFReader* MeshSource = nullptr;
   double FrameRate = 24.0;
   double StartTime = 0.0;
   double EndTime = -1.0;

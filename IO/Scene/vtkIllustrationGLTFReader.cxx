@@ -1777,7 +1777,7 @@ int vtkIllustrationGLTFReader::FillAnimation(vtkIllustrationAnimation* animation
     animation->AddTrack(c.Track);
     ++added;
   }
-  animation->SetMeshSource(this);
+  animation->AddMeshSource(this);
   return added;
 }
 

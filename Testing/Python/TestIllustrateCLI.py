@@ -203,6 +203,26 @@ with tempfile.TemporaryDirectory() as tmp:
         expect_error("--animation without glTF", ["render", EXAMPLE, "--animation", "Walk", "-o",
                      os.path.join(tmp, "x.svg")], "--animation", code=2)
 
+        # Several glTF scenes and a static mesh animate together: each scene plays its own
+        # animations (the longest sets the frames), the mesh stays; --animation picks by
+        # name in the scenes that have it, the others keep their rest pose.
+        both = os.path.join(tmp, "both_%03d.svg")
+        rc, stdout, stderr = run("animate", box, fox, EXAMPLE, "-o", both, "--size", "200x200",
+                                 "--frames", "0:30", "--quiet")
+        made = sorted(f for f in os.listdir(tmp) if f.startswith("both_"))
+        check(rc == 0 and len(made) == 31, "two glTF scenes and a mesh animate (%s)" % stderr)
+        stats = os.path.join(tmp, "both.json")
+        rc, _, stderr = run("render", box, fox, EXAMPLE, "-o", os.path.join(tmp, "both.svg"),
+                            "--stats", stats, "--quiet")
+        objects = json.load(open(stats))["objects"] if rc == 0 else 0
+        check(rc == 0 and objects == 2 + 1 + 1, "objects of two scenes and a mesh (%s, %s)"
+              % (objects, stderr))
+        rc, _, stderr = run("animate", box, fox, "--animation", "Walk", "-o",
+                            os.path.join(tmp, "walkbox_%d.svg"), "--frames", "0:2", "--quiet")
+        check(rc == 0, "--animation of one scene among two (%s)" % stderr)
+        expect_error("--animation in no scene", ["animate", box, fox, "--animation", "Fly", "-o",
+                     os.path.join(tmp, "fly2_%d.svg")], "Survey", code=2)
+
         # Material colours: each box's lines in its material's base colour (linear in the
         # file, sRGB in the drawing); black without the option.
         def srgb(c):

@@ -309,6 +309,23 @@ void Constructed(const std::string& dir)
   animation->SetObjectHierarchy(h2);
   CHECK_EQ(reader->FillAnimation(animation), 3); // the weights deform in the reader
   CHECK(animation->GetMeshSource() == reader.GetPointer());
+  {
+    vtkNew<vtkIllustrationAnimation> two; // several scenes: every one is a mesh source
+    vtkNew<vtkIllustrationGLTFReader> other;
+    other->SetFileName(file.c_str());
+    CHECK(reader->FillAnimation(two) > 0 && other->FillAnimation(two) > 0);
+    reader->FillAnimation(two); // once each
+    vtkNew<vtkIllustrationObjectHierarchy> h3;
+    CHECK(reader->FillObjectHierarchy(h3));
+    two->SetObjectHierarchy(h3);
+    CHECK_EQ(two->GetNumberOfMeshSources(), 2);
+    CHECK(two->GetMeshSource(1) == other.GetPointer());
+    CHECK(two->SetTime(0.7));
+    CHECK_NEAR(other->GetTime(), 0.7, 0);
+    two->SetMeshSource(other);
+    CHECK_EQ(two->GetNumberOfMeshSources(), 1);
+    CHECK(two->GetMeshSource() == other.GetPointer());
+  }
   CHECK(animation->FindTrack("objects.scene/j1.translation") != nullptr);
   CHECK_NEAR(animation->GetEffectiveEndTime(), 2.0, 0);
   CHECK(animation->SetTime(t));
