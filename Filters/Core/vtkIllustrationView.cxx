@@ -14,8 +14,10 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 vtkStandardNewMacro(vtkIllustrationView);
 
@@ -341,9 +343,118 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
       dist = std::max(dist, z + margin * std::fabs(u - uc) / tanV);
     });
   dist = std::max(dist, margin * extent / tanV);
+  double focal[3] = { c[0], c[1], c[2] };
+  double eye[3] = { c[0] + dist * dir[0], c[1] + dist * dir[1], c[2] + dist * dir[2] };
+  if (!parallel && extent > floor)
+  {
+    // Perspective: near parts look larger, so centring the parallel extents leaves the
+    // drawing off-centre. Fit the projected points themselves: the camera's sideways
+    // offset centres their image extents, its distance makes the larger extent fill the
+    // frame less the margin. The points that can be extreme lie on the convex hulls of
+    // the (right, depth) and (up, depth) projections: the extremes of right and of up in
+    // thin slices of depth stand for them.
+    const int bins = 4096;
+    double zMin = HUGE_VAL, zMax = -HUGE_VAL;
+    forEachPoint(
+      [&](double, double, double z)
+      {
+        zMin = std::min(zMin, z);
+        zMax = std::max(zMax, z);
+      });
+    const double zSpan = std::max(zMax - zMin, 1e-300);
+    struct Slice
+    {
+      double Lo[2] = { HUGE_VAL, HUGE_VAL }, Hi[2] = { -HUGE_VAL, -HUGE_VAL };
+      double ZLo[2] = { 0, 0 }, ZHi[2] = { 0, 0 };
+    };
+    std::vector<Slice> slices(bins);
+    forEachPoint(
+      [&](double r, double u, double z)
+      {
+        Slice& sl = slices[std::min(bins - 1, static_cast<int>((z - zMin) / zSpan * bins))];
+        const double v[2] = { r, u };
+        for (int k = 0; k < 2; ++k)
+        {
+          if (v[k] < sl.Lo[k])
+          {
+            sl.Lo[k] = v[k];
+            sl.ZLo[k] = z;
+          }
+          if (v[k] > sl.Hi[k])
+          {
+            sl.Hi[k] = v[k];
+            sl.ZHi[k] = z;
+          }
+        }
+      });
+    std::vector<std::array<double, 2>> pts[2]; // (lateral, depth) for right and up
+    for (const Slice& sl : slices)
+    {
+      for (int k = 0; k < 2; ++k)
+      {
+        if (sl.Lo[k] <= sl.Hi[k])
+        {
+          pts[k].push_back({ sl.Lo[k], sl.ZLo[k] });
+          pts[k].push_back({ sl.Hi[k], sl.ZHi[k] });
+        }
+      }
+    }
+    // For the camera at depth cz, the sideways offset that centres axis k's image
+    // extent, and that half extent (in units of the frame's half width or height).
+    const double tans[2] = { tanH, tanV };
+    auto centre = [&](int k, double cz, double& offset)
+    {
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (const auto& q : pts[k])
+      {
+        lo = std::min(lo, q[0]);
+        hi = std::max(hi, q[0]);
+      }
+      auto extremes = [&](double o, double& mx, double& mn)
+      {
+        mx = -HUGE_VAL;
+        mn = HUGE_VAL;
+        for (const auto& q : pts[k])
+        {
+          const double x = (q[0] - o) / ((cz - q[1]) * tans[k]);
+          mx = std::max(mx, x);
+          mn = std::min(mn, x);
+        }
+      };
+      double mx, mn;
+      for (int it = 0; it < 60; ++it)
+      {
+        const double o = 0.5 * (lo + hi);
+        extremes(o, mx, mn);
+        (mx + mn > 0 ? lo : hi) = o;
+      }
+      offset = 0.5 * (lo + hi);
+      extremes(offset, mx, mn);
+      return 0.5 * (mx - mn);
+    };
+    double near = zMax + 1e-9 * std::max(1.0, std::fabs(zMax)), far = dist;
+    double offsets[2] = { rc, uc };
+    auto halfExtent = [&](double cz, double o[2])
+    { return std::max(centre(0, cz, o[0]), centre(1, cz, o[1])); };
+    if (far > near && halfExtent(far, offsets) <= 1.0 / margin)
+    {
+      for (int it = 0; it < 60; ++it)
+      {
+        const double cz = 0.5 * (near + far);
+        double o[2];
+        (halfExtent(cz, o) > 1.0 / margin ? near : far) = cz;
+      }
+      halfExtent(far, offsets);
+      for (int k = 0; k < 3; ++k)
+      {
+        focal[k] = c0[k] + offsets[0] * right[k] + offsets[1] * trueUp[k];
+        eye[k] = focal[k] + far * back[k];
+      }
+    }
+  }
   vtkCamera* camera = this->Camera;
-  camera->SetFocalPoint(c);
-  camera->SetPosition(c[0] + dist * dir[0], c[1] + dist * dir[1], c[2] + dist * dir[2]);
+  camera->SetFocalPoint(focal);
+  camera->SetPosition(eye);
   camera->SetViewUp(trueUp[0], trueUp[1], trueUp[2]);
   camera->SetViewAngle(viewAngle);
   camera->SetParallelProjection(parallel ? 1 : 0);

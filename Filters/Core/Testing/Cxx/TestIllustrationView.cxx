@@ -3,9 +3,15 @@
 // named views of an empty scene, clipping ranges from unusable bounds.
 #include "IllustrationTestUtilities.h"
 
+#include "vtkAppendPolyData.h"
+#include "vtkCubeSource.h"
+#include "vtkIllustrationProjection.h"
 #include "vtkIllustrationView.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkSphereSource.h"
+
+#include <algorithm>
+#include <cmath>
 
 int TestIllustrationView(int, char*[])
 {
@@ -83,6 +89,56 @@ int TestIllustrationView(int, char*[])
     view->GetCamera()->GetClippingRange(after);
     CHECK_EQ(after[0], range[0]);
     CHECK_EQ(after[1], range[1]);
+  }
+
+  // Named views frame the projected points themselves: the drawing is centred and its
+  // larger extent leaves the 5 % margin (1 / 1.05 of the frame) in perspective as in
+  // parallel, for a scene whose near parts look larger (a long box and a ball off to one
+  // side, seen from an oblique view).
+  {
+    vtkNew<vtkCubeSource> bar;
+    bar->SetBounds(-4, 4, -0.5, 0.5, -1, 1);
+    vtkNew<vtkSphereSource> ball;
+    ball->SetCenter(3, 2, 1.5);
+    ball->SetRadius(1.5);
+    ball->SetThetaResolution(64);
+    ball->SetPhiResolution(32);
+    vtkNew<vtkAppendPolyData> scene;
+    scene->AddInputConnection(bar->GetOutputPort());
+    scene->AddInputConnection(ball->GetOutputPort());
+    scene->Update();
+    vtkPolyData* pd = scene->GetOutput();
+    for (const char* name : { "iso", "front", "left", "top" })
+    {
+      for (bool parallel : { false, true })
+      {
+        vtkNew<vtkIllustrationView> view;
+        view->SetImageSize(800, 500);
+        CHECK(view->SetNamedView(name, pd, parallel));
+        vtkIllustration::Projection proj(view);
+        double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+        for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+        {
+          double p[3], x, y;
+          pd->GetPoint(i, p);
+          CHECK(proj.ToImage(p, x, y));
+          x0 = std::min(x0, x);
+          x1 = std::max(x1, x);
+          y0 = std::min(y0, y);
+          y1 = std::max(y1, y);
+        }
+        const double tol = 0.5; // pixels
+        CHECK_NEAR(x0, 800 - x1, tol);
+        CHECK_NEAR(y0, 500 - y1, tol);
+        const double fill = std::max((x1 - x0) / 800, (y1 - y0) / 500);
+        CHECK_NEAR(fill, 1 / 1.05, 1e-3);
+        if (std::fabs(x0 - (800 - x1)) > tol || std::fabs(y0 - (500 - y1)) > tol)
+        {
+          std::cerr << name << (parallel ? " parallel" : " perspective") << ": margins " << x0
+                    << " / " << 800 - x1 << ", " << y0 << " / " << 500 - y1 << std::endl;
+        }
+      }
+    }
   }
   return test::Result("TestIllustrationView");
 }
