@@ -399,6 +399,41 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
         }
       }
     }
+    // Only their convex hulls' vertices can be extreme (a ratio of linear functions is
+    // extreme at a vertex): Andrew's monotone chain keeps them.
+    for (auto& set : pts)
+    {
+      if (set.size() < 3)
+      {
+        continue;
+      }
+      std::sort(set.begin(), set.end(),
+        [](const std::array<double, 2>& a, const std::array<double, 2>& b)
+        { return a[1] < b[1] || (a[1] == b[1] && a[0] < b[0]); });
+      auto cross = [](const std::array<double, 2>& o, const std::array<double, 2>& a,
+                     const std::array<double, 2>& b)
+      { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); };
+      std::vector<std::array<double, 2>> hull(2 * set.size());
+      size_t h = 0;
+      for (size_t i = 0; i < set.size(); ++i)
+      {
+        while (h >= 2 && cross(hull[h - 2], hull[h - 1], set[i]) <= 0)
+        {
+          --h;
+        }
+        hull[h++] = set[i];
+      }
+      for (size_t i = set.size() - 1, lower = h + 1; i-- > 0;)
+      {
+        while (h >= lower && cross(hull[h - 2], hull[h - 1], set[i]) <= 0)
+        {
+          --h;
+        }
+        hull[h++] = set[i];
+      }
+      hull.resize(h - 1);
+      set.swap(hull);
+    }
     // For the camera at depth cz, the sideways offset that centres axis k's image
     // extent, and that half extent (in units of the frame's half width or height).
     const double tans[2] = { tanH, tanV };
