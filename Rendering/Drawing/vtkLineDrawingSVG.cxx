@@ -29,6 +29,15 @@ std::string Hex(const RGBA& c)
 // A number with at most two decimals and no trailing zeros. The layers hold finite
 // values within a few image sizes; anything else is pinned, never written as nan, inf
 // or a truncated string.
+// A physical size in inches, to 10 significant digits: 1600 px at 96 dpi is
+// 16.66666667 in, which a reader turns back into 1600 px (two decimals gave 1601).
+std::string Physical(double inches)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", std::isfinite(inches) ? inches : 0.0);
+  return buf;
+}
+
 std::string Num(double v)
 {
   if (!std::isfinite(v))
@@ -160,8 +169,8 @@ bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::st
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
      << "<svg xmlns=\"http://www.w3.org/2000/svg\" "
         "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\""
-     << Num(width / dpi) << "in\" height=\"" << Num(height / dpi) << "in\" viewBox=\"0 0 " << width
-     << ' ' << height << "\">\n";
+     << Physical(width / dpi) << "in\" height=\"" << Physical(height / dpi) << "in\" viewBox=\"0 0 "
+     << width << ' ' << height << "\">\n";
   if (!transparent)
   {
     const RGBA bg{ background[0], background[1], background[2], 1.0 };

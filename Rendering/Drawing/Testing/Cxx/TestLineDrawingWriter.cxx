@@ -19,6 +19,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdlib>
 #include <dirent.h>
 #include <fstream>
 #include <sstream>
@@ -117,6 +118,15 @@ int TestLineDrawingWriter(int, char*[])
     const std::string text = Slurp(svg);
     CHECK(text.rfind("<?xml", 0) == 0);
     CHECK(text.find("viewBox=\"0 0 640 480\"") != std::string::npos);
+    {
+      // The physical size gives back the pixel size at the view's DPI.
+      const size_t w = text.find(" width=\""), h = text.find(" height=\"");
+      CHECK(w != std::string::npos && h != std::string::npos);
+      const double inchesW = std::atof(text.c_str() + w + 8);
+      const double inchesH = std::atof(text.c_str() + h + 9);
+      CHECK_NEAR(inchesW * p.View->GetDPI(), 640.0, 1e-6);
+      CHECK_NEAR(inchesH * p.View->GetDPI(), 480.0, 1e-6);
+    }
     CHECK(text.find("</svg>") != std::string::npos);
     CHECK_EQ(Count(text, "inkscape:groupmode=\"layer\""), 4);
     CHECK(text.find("inkscape:label=\"cube visible\"") != std::string::npos);
