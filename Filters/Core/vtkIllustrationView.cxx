@@ -299,6 +299,10 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
     ForEachPoint(scene,
       [&](const double p[3])
       {
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        {
+          return; // not drawable: the scene stage refuses it
+        }
         const double d[3] = { p[0] - c0[0], p[1] - c0[1], p[2] - c0[2] };
         fn(d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
           d[0] * trueUp[0] + d[1] * trueUp[1] + d[2] * trueUp[2],
@@ -371,7 +375,8 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
     forEachPoint(
       [&](double r, double u, double z)
       {
-        Slice& sl = slices[std::min(bins - 1, static_cast<int>((z - zMin) / zSpan * bins))];
+        const double at = std::min(static_cast<double>(bins - 1), (z - zMin) / zSpan * bins);
+        Slice& sl = slices[at > 0 ? static_cast<size_t>(at) : 0];
         const double v[2] = { r, u };
         for (int k = 0; k < 2; ++k)
         {

@@ -29,7 +29,8 @@ void vtkLineStyle::GetParameters(vtkIllustration::ParameterTable& table)
     C, "interpolation", Interpolation, "polyline", "bspline", "chordal_spline"));
   table.push_back(vtkIllustrationChoiceParameter(C, "mapping", Mapping, "stretch", "repeat"));
   table.push_back(vtkIllustrationNumberParameter(C, "period", Period).AtLeast(1e-3).AtMost(1e6));
-  table.push_back(vtkIllustrationNumberParameter(C, "amplitude", Amplitude));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "amplitude", Amplitude).AtLeast(-1e4).AtMost(1e4));
   table.push_back(vtkIllustrationNumberParameter(C, "strokes", NumberOfStrokes)
                     .AtLeast(1)
                     .AtMost(16)
@@ -37,8 +38,10 @@ void vtkLineStyle::GetParameters(vtkIllustration::ParameterTable& table)
                     .Static());
   table.push_back(
     vtkIllustrationNumberParameter(C, "stroke_spacing", StrokeSpacing).AtLeast(0).AtMost(1000));
-  table.push_back(vtkIllustrationNumberParameter(C, "stroke_phase", StrokePhase));
-  table.push_back(vtkIllustrationNumberParameter(C, "tool_angle", ToolAngle));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "stroke_phase", StrokePhase).AtLeast(-1e3).AtMost(1e3));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "tool_angle", ToolAngle).AtLeast(-1e6).AtMost(1e6));
   table.push_back(
     vtkIllustrationNumberParameter(C, "calligraphy", Calligraphy).AtLeast(0).AtMost(1));
   table.push_back(vtkIllustrationChoiceParameter(
@@ -46,7 +49,7 @@ void vtkLineStyle::GetParameters(vtkIllustration::ParameterTable& table)
   table.push_back(
     vtkIllustrationNumberParameter(C, "taper_length", TaperLength).AtLeast(0).AtMost(1e6));
   table.push_back(vtkIllustrationNumberParameter(C, "overshoot", Overshoot).AtLeast(0).AtMost(1e6));
-  table.push_back(vtkIllustrationVectorParameter(C, "dash", 2, Dash).AtLeast(0));
+  table.push_back(vtkIllustrationVectorParameter(C, "dash", 2, Dash).AtLeast(0).AtMost(1e6));
   table.push_back(vtkIllustrationNumberParameter(C, "width", Width).AtLeast(0).AtMost(1000));
   table.push_back(vtkIllustrationVectorParameter(C, "color", 3, Color).AtLeast(0).AtMost(1));
   table.push_back(

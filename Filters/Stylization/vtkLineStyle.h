@@ -120,10 +120,10 @@ public:
   ///@}
 
   ///@{
-  /// Scale of the deviations. Default: 1.
+  /// Scale of the deviations. Default: 1. Range: [-1e4, 1e4].
   virtual void SetAmplitude(double value)
   {
-    vtkIllustration::SetFinite(this, "Amplitude", &this->Amplitude, &value, 1);
+    vtkIllustration::SetClamped(this, "Amplitude", this->Amplitude, value, -1e4, 1e4);
   }
   vtkGetMacro(Amplitude, double);
   ///@}
@@ -144,19 +144,20 @@ public:
   ///@}
 
   ///@{
-  /// Shift in s of each further stroke's style. Default: 0.37.
+  /// Shift in s of each further stroke's style. Default: 0.37. Range: [-1e3, 1e3].
   virtual void SetStrokePhase(double value)
   {
-    vtkIllustration::SetFinite(this, "StrokePhase", &this->StrokePhase, &value, 1);
+    vtkIllustration::SetClamped(this, "StrokePhase", this->StrokePhase, value, -1e3, 1e3);
   }
   vtkGetMacro(StrokePhase, double);
   ///@}
 
   ///@{
   /// Angle of the drawing tool in degrees (0: a horizontal nib). Default: 45.
+  /// Range: [-1e6, 1e6].
   virtual void SetToolAngle(double value)
   {
-    vtkIllustration::SetFinite(this, "ToolAngle", &this->ToolAngle, &value, 1);
+    vtkIllustration::SetClamped(this, "ToolAngle", this->ToolAngle, value, -1e6, 1e6);
   }
   vtkGetMacro(ToolAngle, double);
   ///@}
@@ -197,7 +198,8 @@ public:
 
   ///@{
   /// Dash and gap lengths in output units, measured along the path so that dashes stay
-  /// on the model. Default: 0, 0 (solid).
+  /// on the model. Default: 0, 0 (solid: either 0). Range: [0, 1e6]; a dash or gap below
+  /// 0.25 output units is drawn 0.25 long.
   virtual void SetDash(double v0, double v1)
   {
     const double v[2] = { v0, v1 };
@@ -205,7 +207,10 @@ public:
   }
   virtual void SetDash(const double v[2])
   {
-    vtkIllustration::SetFinite(this, "Dash", this->Dash, v, 2);
+    const bool finite = std::isfinite(v[0]) && std::isfinite(v[1]);
+    const double c[2] = { finite ? std::min(1e6, std::max(0.0, v[0])) : v[0],
+      finite ? std::min(1e6, std::max(0.0, v[1])) : v[1] };
+    vtkIllustration::SetFinite(this, "Dash", this->Dash, c, 2); // refuses non-finite values
   }
   vtkGetVector2Macro(Dash, double);
   ///@}

@@ -106,6 +106,11 @@ struct ResolvedObject
 // Grid samples of one path at most (about 400,000 pixels of path at the default spacing).
 constexpr size_t MaxSamplesPerPath = size_t(1) << 18;
 
+// The shortest dash or gap, in output units, and the most dashes in one visibility
+// interval (a path of MaxSamplesPerPath samples at the widest spacing holds fewer).
+constexpr double MinimumDash = 0.25;
+constexpr double MaxDashesPerInterval = 1 << 22;
+
 // A visibility piece of a path.
 struct Piece
 {
@@ -552,11 +557,19 @@ struct StylePaths
           }
           if (dash > 0 && gap > 0)
           {
-            // Dashes measured along the path, so they stay on the model.
-            const double period = (dash + gap) / ppw, on = dash / ppw;
-            for (double d0 = std::floor((iv.A - t0) / period) * period + t0; d0 < iv.B;
-                 d0 += period)
+            // Dashes measured along the path, so they stay on the model; a dash or gap
+            // is at least 0.25 output units (shorter ones would take without bound), and
+            // counted, so that a period far below the parameter's resolution still ends.
+            const double dd = std::max(dash, MinimumDash), gg = std::max(gap, MinimumDash);
+            const double period = (dd + gg) / ppw, on = dd / ppw;
+            const double first = std::floor((iv.A - t0) / period);
+            for (double k = first; k < first + MaxDashesPerInterval; ++k)
             {
+              const double d0 = t0 + k * period;
+              if (!(d0 < iv.B))
+              {
+                break;
+              }
               emit(std::max(iv.A, d0), std::min(iv.B, d0 + on), iv.Visible);
             }
           }

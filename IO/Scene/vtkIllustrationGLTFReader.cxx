@@ -1607,6 +1607,21 @@ int vtkIllustrationGLTFReader::RequestData(
   }
   Internals& impl = *this->Impl;
   const std::vector<Matrix> world = impl.WorldMatrices(impl.LocalMatrices(this->Time));
+  for (size_t n = 0; n < world.size(); ++n)
+  {
+    for (double v : world[n])
+    {
+      if (!std::isfinite(v) || std::fabs(v) > 1e18)
+      {
+        this->LastError = "the transforms of node " + std::to_string(n) +
+          " and its parents multiply beyond +-1e18 (or to infinity) at time " +
+          std::to_string(this->Time);
+        vtkErrorMacro(<< (this->FileName ? this->FileName : "") << ": " << this->LastError);
+        output->Initialize();
+        return 0;
+      }
+    }
+  }
   output->SetNumberOfBlocks(static_cast<unsigned int>(impl.Objects.size()));
   for (size_t i = 0; i < impl.Objects.size(); ++i)
   {

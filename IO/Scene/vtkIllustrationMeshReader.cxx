@@ -280,6 +280,12 @@ std::string CheckPly(const std::string& path)
     }
     if (e.Name == "face")
     {
+      if (vertices < 0)
+      {
+        // Legal PLY, but VTK's reader fills the faces' cells before it has any points.
+        return "the PLY face element comes before the vertex element, which VTK's PLY "
+               "reader cannot read (write the vertices first)";
+      }
       int lists = 0;
       for (const Property& prop : e.Properties)
       {

@@ -115,6 +115,10 @@ case("obj huge index", ["m.obj", "-o", "OUT"], "m.obj",
 case("vtp claims more points", ["m.vtp", "-o", "OUT"], "m.vtp", {"m.vtp": vtp(npoints=1000000000)})
 case("ply long header line", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii(extra_header="comment " + "x" * 100000 + "\n")})
+case("ply faces before vertices", ["m.ply", "-o", "OUT"], "m.ply",
+     {"m.ply": b"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+               b"element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+               b"end_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n"})
 # ASCII bodies as VTK's reader sees them (C strings of at most 4095 bytes a line).
 case("ply ascii NUL in a line", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii().replace(b"1 0 0\n", b"1\0\0 0 0\n", 1)})
@@ -134,6 +138,15 @@ case("gltf JSON 200000 deep", ["s.gltf", "-o", "OUT"], "s.gltf", {"s.gltf": deep
 deep_chunk = deep + b" " * ((4 - len(deep) % 4) % 4)
 case("glb JSON 200000 deep", ["s.glb", "-o", "OUT"], "s.glb", {"s.glb": b"glTF" + struct.pack(
     "<II", 2, 20 + len(deep_chunk)) + struct.pack("<I", len(deep_chunk)) + b"JSON" + deep_chunk})
+# Parent transforms whose product overflows (each scale 1e200 is finite).
+cube = ('{"asset": {"version": "2.0"}, "scenes": [{"nodes": [2]}], "nodes": [{"mesh": 0}, '
+        '{"children": [0], "matrix": [1e200,0,0,0, 0,1e200,0,0, 0,0,1e200,0, 0,0,0,1]}, '
+        '{"children": [1], "matrix": [1e200,0,0,0, 0,1e200,0,0, 0,0,1e200,0, 0,0,0,1]}], '
+        '"meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "buffers": [{"byteLength": 36, '
+        '"uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}], '
+        '"bufferViews": [{"buffer": 0, "byteLength": 36}], "accessors": [{"bufferView": 0, '
+        '"componentType": 5126, "type": "VEC3", "count": 3, "min": [0, 0, 0], "max": [1, 1, 0]}]}')
+case("gltf transforms overflowing", ["s.gltf", "-o", "OUT"], "s.gltf", {"s.gltf": cube.encode()})
 case("missing mesh", ["nothere.ply", "-o", "OUT"], "nothere.ply")
 case("mesh is a folder", ["adir", "-o", "OUT"], "adir", {"adir/": b""})
 case("unknown mesh extension", ["m.xyz", "-o", "OUT"], "m.xyz", {"m.xyz": b"1 2 3"})

@@ -607,5 +607,20 @@ int TestLineStyles(int, char*[])
       CHECK(x[0] == y[0] && x[1] == y[1]);
     }
   }
+  // ---- Dashes far below a pixel are drawn at the shortest dash (0.25 output units): a
+  // bounded number of strokes, not an endless loop or all of memory.
+  {
+    auto lines = Lines({ Segment(-8, 1, 8, 1, 24) }, { 0 }, { "part" });
+    StylePipeline p(lines, nothing, cam);
+    vtkNew<vtkLineStyle> dashed;
+    dashed->SetDash(1e-20, 1e-20);
+    p.Strokes->SetDefaultStyle(dashed);
+    vtkPolyData* out = p.Run();
+    double b[6];
+    out->GetBounds(b);
+    const double length = b[1] - b[0]; // the horizontal line, in pixels
+    CHECK(out->GetNumberOfLines() > 0);
+    CHECK(out->GetNumberOfLines() <= static_cast<vtkIdType>(length / 0.5) + 2);
+  }
   return test::Result("TestLineStyles");
 }

@@ -273,12 +273,9 @@ int TestStylizationMisuse(int, char*[])
       REFUSED(vis, RelativeOffset, bad);
       REFUSED(ext, CreaseAngle, bad);
     }
-    for (double bad : { nan, inf, -inf })
-    {
-      REFUSED(s, Amplitude, bad);
-      REFUSED(s, StrokePhase, bad);
-      REFUSED(s, ToolAngle, bad);
-    }
+    REFUSED(s, Amplitude, nan);
+    REFUSED(s, StrokePhase, nan);
+    REFUSED(s, ToolAngle, nan);
 #undef REFUSED
     refused(
       s, "Dash", inf, [&](double v) { s->SetDash(2.0, v); }, [&]() { return s->GetDash()[1]; });
@@ -287,6 +284,14 @@ int TestStylizationMisuse(int, char*[])
     // Infinity is clamped where there is a range, as VTK's clamped setters do.
     s->SetWidth(inf);
     CHECK_EQ(s->GetWidth(), 1000.0);
+    s->SetToolAngle(-inf); // far beyond any angle that draws differently
+    CHECK_EQ(s->GetToolAngle(), -1e6);
+    s->SetStrokePhase(1e308);
+    CHECK_EQ(s->GetStrokePhase(), 1e3);
+    s->SetAmplitude(inf);
+    CHECK_EQ(s->GetAmplitude(), 1e4);
+    s->SetDash(-1, 1e300);
+    CHECK(s->GetDash()[0] == 0 && s->GetDash()[1] == 1e6);
   }
   return test::Result("TestStylizationMisuse");
 }
