@@ -42,6 +42,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -149,6 +150,19 @@ std::vector<std::string>& PendingFiles()
 }
 volatile std::sig_atomic_t Writing = 0;
 
+// An animated GIF or video: the folder of its frames and the temporary name it is
+// assembled under, both set once before the first frame.
+std::string& FrameFolder()
+{
+  static std::string folder;
+  return folder;
+}
+std::string& AssemblyFile()
+{
+  static std::string file;
+  return file;
+}
+
 extern "C" void RemovePendingAndExit(int sig)
 {
   if (Writing)
@@ -157,6 +171,25 @@ extern "C" void RemovePendingAndExit(int sig)
     {
       unlink(f.c_str());
     }
+  }
+  if (!FrameFolder().empty())
+  {
+    if (DIR* dir = opendir(FrameFolder().c_str()))
+    {
+      while (const dirent* e = readdir(dir))
+      {
+        if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0)
+        {
+          unlink((FrameFolder() + "/" + e->d_name).c_str());
+        }
+      }
+      closedir(dir);
+    }
+    rmdir(FrameFolder().c_str());
+  }
+  if (!AssemblyFile().empty())
+  {
+    unlink(AssemblyFile().c_str());
   }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
@@ -1053,6 +1086,8 @@ int Animate(const Options& given)
     }
     frameFolder = buf.data();
     options.Output = frameFolder + "/frame_%06d.png";
+    FrameFolder() = frameFolder; // removed, with its frames, if a signal ends the program
+    AssemblyFile() = vtkIllustration::TemporaryFileName(gif);
   }
   // The frames of the temporary folder go when this returns, whatever happens.
   struct Cleanup

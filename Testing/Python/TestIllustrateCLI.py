@@ -589,6 +589,20 @@ if os.path.exists(reveal):
               "signal %d after %.2f s: exit %d, left %s, frames whole %s (%s)"
               % (sig, delay, p.returncode, left[:3], whole, err.decode(errors="replace")[-200:]))
         shutil.rmtree(folder, ignore_errors=True)
+    # An animated GIF: its folder of frames and its assembly go too.
+    for delay in (0.3, 1.5):
+        folder = tempfile.mkdtemp(prefix="illustrate-signal-")
+        p = subprocess.Popen([ILLUSTRATE, "animate", EXAMPLE, reveal, "--fps", "400", "-o",
+                              os.path.join(folder, "a.gif"), "--size", "64x64", "--quiet"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(delay)
+        p.send_signal(signal.SIGTERM)
+        p.wait(timeout=120)
+        left = os.listdir(folder)
+        whole = left == ["a.gif"] and open(os.path.join(folder, "a.gif"), "rb").read().endswith(b";")
+        check(left == [] or whole,  # a signal after the rename leaves the whole GIF
+              "GIF interrupted after %.1f s: left %s" % (delay, left[:3]))
+        shutil.rmtree(folder, ignore_errors=True)
     folder = tempfile.mkdtemp(prefix="illustrate-signal-")
     drawing = os.path.join(folder, "drawing.png")
     rc, _, _ = run("render", EXAMPLE, "-o", drawing, "--size", "300x300", "--quiet")
@@ -602,7 +616,7 @@ if os.path.exists(reveal):
         p.wait(timeout=120)
         now = open(drawing, "rb").read()
         check(sorted(os.listdir(folder)) == ["drawing.png"] and
-              (now == before or (p.returncode == 0 and now.startswith(b"\x89PNG"))),
+              (now == before or (now.startswith(b"\x89PNG") and b"IEND" in now[-12:])),
               "render interrupted after %.2f s: files %s, drawing %s" % (
                   delay, os.listdir(folder), "untouched" if now == before else "replaced"))
     shutil.rmtree(folder, ignore_errors=True)
