@@ -1179,6 +1179,19 @@ int Animate(const Options& given)
     return Fail(
       options.EffectsFile.empty() ? options.Meshes[0] : options.EffectsFile, a->GetLastError());
   }
+  // At most a million frames (11.5 hours at 24 frames/s): an end time far in the future
+  // would otherwise render for ever.
+  const double frameCount =
+    std::floor((a->GetEffectiveEndTime() - a->GetStartTime()) * a->GetFrameRate() + 1e-9) + 1;
+  if (!(frameCount <= 1e6))
+  {
+    char why[256];
+    std::snprintf(why, sizeof(why),
+      "the animation has %.6g frames (from %.6g s to %.6g s at %.6g frames/s); at most "
+      "1000000 are made: lower the end time or --fps",
+      frameCount, a->GetStartTime(), a->GetEffectiveEndTime(), a->GetFrameRate());
+    return Fail(options.EffectsFile.empty() ? gltfFile : options.EffectsFile, why);
+  }
   int from = 0, to = a->GetNumberOfFrames() - 1;
   if (!options.Frames.empty())
   {
@@ -1320,6 +1333,17 @@ int Render(const Options& given)
   }
   d.Connect();
   status = d.Execute();
+  if (!status && d.Surface->GetOutput()->GetNumberOfPolys() == 0)
+  {
+    // Every face collapsed (zero area, or points that single precision cannot tell apart):
+    // an empty drawing would look like success.
+    std::string names;
+    for (const std::string& m : options.Meshes)
+    {
+      names += (names.empty() ? "" : ", ") + m;
+    }
+    return Fail(names, "no face of non-zero area to draw (every face is degenerate)");
+  }
   OutputSet out;
   status = status ? status : d.Write(out);
   status = status || options.StatsFile.empty() ? status : d.WriteStats(start, out);

@@ -115,6 +115,8 @@ case("obj huge index", ["m.obj", "-o", "OUT"], "m.obj",
 case("vtp claims more points", ["m.vtp", "-o", "OUT"], "m.vtp", {"m.vtp": vtp(npoints=1000000000)})
 case("ply long header line", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii(extra_header="comment " + "x" * 100000 + "\n")})
+case("ply every face degenerate", ["m.ply", "-o", "OUT"], "m.ply",
+     {"m.ply": ply_ascii(points=[(0, 0, 0), (1, 1, 1), (2, 2, 2)], tris=[(0, 1, 2)])})
 case("ply faces before vertices", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": b"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
                b"element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"

@@ -161,6 +161,12 @@ with tempfile.TemporaryDirectory() as tmp:
                or ".part" in f], "no frames or partial files left over")
     expect_error("animate without a frame pattern", ["animate", EXAMPLE, reveal, "-o",
                  os.path.join(tmp, "one.svg")], "pattern", code=2)
+    endless = os.path.join(tmp, "endless.json")
+    json.dump({"version": 1, "animation": {"fps": 1000, "start": 0, "end": 1e9, "tracks": [
+        {"target": "strokes.line_width", "keys": [{"time": 0, "value": 1}, {"time": 1, "value": 2}]}]}},
+        open(endless, "w"))
+    expect_error("an animation of a billion frames", ["animate", EXAMPLE, endless, "-o",
+                 os.path.join(tmp, "e_%d.svg")], "1000000", out=os.path.join(tmp, "e_0.svg"))
     still = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Effects", "foot_joints.json")
     expect_error("animate without an animation", ["animate", EXAMPLE, still, "-o",
                  os.path.join(tmp, "j_%d.svg")], still, out=os.path.join(tmp, "j_0.svg"))
