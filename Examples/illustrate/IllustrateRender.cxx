@@ -383,7 +383,16 @@ struct Drawing
       this->O.SplitParts ? this->Parts->GetOutputPort() : this->Meshes->GetOutputPort());
     if (this->O.SplitParts)
     {
-      this->Parts->Update();
+      std::string error;
+      if (!this->Run(this->Parts, "parts", error))
+      {
+        std::string names;
+        for (const std::string& m : others)
+        {
+          names += (names.empty() ? "" : ", ") + m;
+        }
+        return Fail(names, "--split-parts: " + error);
+      }
     }
     if (this->UseGLTF) // the static meshes beside the scenes, for the named views
     {

@@ -55,7 +55,8 @@ PositionKey KeyOf(const double x[3])
 // whole. Vertices and lines go with the part of their first point. Point and cell data
 // are copied to the parts. `error` is set, and nothing returned, when a cell refers to
 // a point that does not exist.
-std::vector<vtkSmartPointer<vtkPolyData>> Parts(vtkPolyData* pd, std::string& error)
+std::vector<vtkSmartPointer<vtkPolyData>> Parts(
+  vtkPolyData* pd, std::string& error, size_t maxParts)
 {
   if (!pd || pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0)
   {
@@ -146,6 +147,12 @@ std::vector<vtkSmartPointer<vtkPolyData>> Parts(vtkPolyData* pd, std::string& er
   }
   // Build the parts: points (with their data) in order of first use, cells in order.
   const size_t numParts = partOf.size();
+  if (numParts > maxParts)
+  {
+    error = "it has " + std::to_string(numParts) + " connected parts, more than the " +
+      std::to_string(maxParts) + " left of MaximumNumberOfParts (each part is an object)";
+    return {};
+  }
   std::vector<vtkSmartPointer<vtkPolyData>> parts(numParts);
   std::vector<vtkSmartPointer<vtkCellArray>> partCells[4];
   std::vector<std::map<vtkIdType, vtkIdType>> remap(numParts);
@@ -228,8 +235,10 @@ int vtkConnectedPartsFilter::RequestData(
   for (size_t i = 0; i < objects.size() && !abort(); ++i)
   {
     std::string error = vtkIllustration::CheckArraySizes(objects[i].Data);
-    const std::vector<vtkSmartPointer<vtkPolyData>> parts =
-      error.empty() ? Parts(objects[i].Data, error) : std::vector<vtkSmartPointer<vtkPolyData>>();
+    const std::vector<vtkSmartPointer<vtkPolyData>> parts = error.empty()
+      ? Parts(objects[i].Data, error,
+          static_cast<size_t>(this->MaximumNumberOfParts) - result->GetNumberOfBlocks())
+      : std::vector<vtkSmartPointer<vtkPolyData>>();
     if (!error.empty())
     {
       vtkErrorMacro(<< "Object " << i << " (" << objects[i].Name << "): " << error << ".");
@@ -253,4 +262,5 @@ int vtkConnectedPartsFilter::RequestData(
 void vtkConnectedPartsFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumNumberOfParts: " << this->MaximumNumberOfParts << "\n";
 }

@@ -12,6 +12,8 @@
  * the parts; vertices and lines go with the part of their first point. A cell that
  * refers to a point that does not exist, or an array shorter than its data, is an error.
  * Use it to draw, style or scope the bones of a skeleton stored as one mesh separately.
+ * A scene of more than MaximumNumberOfParts parts is an error (each part is an object,
+ * with its own data set and BVH: a million specks of scanner noise would exhaust memory).
  */
 #ifndef vtkConnectedPartsFilter_h
 #define vtkConnectedPartsFilter_h
@@ -26,12 +28,21 @@ public:
   vtkTypeMacro(vtkConnectedPartsFilter, vtkMultiBlockDataSetAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /// The most parts the output may have, over all objects. Default: 100000.
+  /// Range: [1, 10000000].
+  vtkSetClampMacro(MaximumNumberOfParts, int, 1, 10000000);
+  vtkGetMacro(MaximumNumberOfParts, int);
+  ///@}
+
 protected:
   vtkConnectedPartsFilter() = default;
   ~vtkConnectedPartsFilter() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int MaximumNumberOfParts = 100000;
 
 private:
   vtkConnectedPartsFilter(const vtkConnectedPartsFilter&) = delete;

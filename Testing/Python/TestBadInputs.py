@@ -115,6 +115,11 @@ case("obj huge index", ["m.obj", "-o", "OUT"], "m.obj",
 case("vtp claims more points", ["m.vtp", "-o", "OUT"], "m.vtp", {"m.vtp": vtp(npoints=1000000000)})
 case("ply long header line", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii(extra_header="comment " + "x" * 100000 + "\n")})
+specks = [(i % 1000 + d[0], i // 1000 + d[1], 0.0) for i in range(100001)
+          for d in ((0, 0), (0.1, 0), (0, 0.1))]
+case("--split-parts into more than 100000 parts", ["m.ply", "--split-parts", "-o", "OUT"],
+     "100000", {"m.ply": ply_binary(points=specks,
+                                    tris=[(3 * i, 3 * i + 1, 3 * i + 2) for i in range(100001)])})
 case("ply every face degenerate", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii(points=[(0, 0, 0), (1, 1, 1), (2, 2, 2)], tris=[(0, 1, 2)])})
 case("ply faces before vertices", ["m.ply", "-o", "OUT"], "m.ply",
