@@ -150,17 +150,19 @@ std::vector<std::string>& PendingFiles()
 }
 volatile std::sig_atomic_t Writing = 0;
 
-// An animated GIF or video: the folder of its frames and the temporary name it is
-// assembled under, both set once before the first frame.
-std::string& FrameFolder()
+// An animated GIF or video: the folder of its frames (named frame_%06d.png, frames up
+// to LastFrame), and the temporary name it is assembled under; set before the first
+// frame, as fixed character buffers, so that the signal handler neither allocates nor
+// formats (it may interrupt malloc itself).
+char FrameFolder[4096] = "";
+char AssemblyFile[4096] = "";
+volatile std::sig_atomic_t LastFrame = -1;
+
+void CopyPath(char* to, const std::string& from)
 {
-  static std::string folder;
-  return folder;
-}
-std::string& AssemblyFile()
-{
-  static std::string file;
-  return file;
+  const size_t n = std::min(from.size(), size_t(4095));
+  std::memcpy(to, from.data(), n);
+  to[n] = '\0';
 }
 
 extern "C" void RemovePendingAndExit(int sig)
@@ -172,24 +174,34 @@ extern "C" void RemovePendingAndExit(int sig)
       unlink(f.c_str());
     }
   }
-  if (!FrameFolder().empty())
+  if (FrameFolder[0])
   {
-    if (DIR* dir = opendir(FrameFolder().c_str()))
+    // FOLDER/frame_NNNNNN.png for every frame begun (and its writer's temporary name is
+    // not needed: frames are written straight under these names in that private folder).
+    char name[4200];
+    const size_t n = std::strlen(FrameFolder);
+    std::memcpy(name, FrameFolder, n);
+    std::memcpy(name + n, "/frame_", 7);
+    for (int k = 0; k <= LastFrame; ++k)
     {
-      while (const dirent* e = readdir(dir))
+      char* d = name + n + 7;
+      int digits = 6;
+      for (int v = k / 1000000; v > 0; v /= 10)
       {
-        if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0)
-        {
-          unlink((FrameFolder() + "/" + e->d_name).c_str());
-        }
+        ++digits;
       }
-      closedir(dir);
+      for (int i = digits - 1, v = k; i >= 0; --i, v /= 10)
+      {
+        d[i] = static_cast<char>('0' + v % 10);
+      }
+      std::memcpy(d + digits, ".png", 5);
+      unlink(name);
     }
-    rmdir(FrameFolder().c_str());
+    rmdir(FrameFolder);
   }
-  if (!AssemblyFile().empty())
+  if (AssemblyFile[0])
   {
-    unlink(AssemblyFile().c_str());
+    unlink(AssemblyFile);
   }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
@@ -1095,8 +1107,8 @@ int Animate(const Options& given)
     }
     frameFolder = buf.data();
     options.Output = frameFolder + "/frame_%06d.png";
-    FrameFolder() = frameFolder; // removed, with its frames, if a signal ends the program
-    AssemblyFile() = vtkIllustration::TemporaryFileName(gif);
+    CopyPath(FrameFolder, frameFolder); // removed, with its frames, if a signal ends us
+    CopyPath(AssemblyFile, vtkIllustration::TemporaryFileName(gif));
   }
   // The frames of the temporary folder go when this returns, whatever happens.
   struct Cleanup
@@ -1255,6 +1267,7 @@ int Animate(const Options& given)
   {
     std::string name;
     FrameName(options.Output, frame, name);
+    LastFrame = frame;
     if (!setFrame(frame))
     {
       return Fail(animationSource, a->GetLastError());

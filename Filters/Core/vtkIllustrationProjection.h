@@ -57,6 +57,9 @@ public:
     this->Parallel = camera->GetParallelProjection() != 0;
     camera->GetPosition(this->Eye);
     camera->GetDirectionOfProjection(this->Direction);
+    // In front of the eye: relative to the camera's distance, so that a model of 1e-14
+    // units seen from 4e-14 units is not taken for one behind the eye.
+    this->MinDepth = 1e-12 * camera->GetDistance();
   }
 
   /// Project a world point. Returns false when the point lies at or behind the eye
@@ -68,7 +71,7 @@ public:
     {
       h[i] = M[i][0] * p[0] + M[i][1] * p[1] + M[i][2] * p[2] + M[i][3];
     }
-    if (!this->Parallel && !(h[3] > 1e-12))
+    if (!this->Parallel && !(h[3] > this->MinDepth))
     {
       return false;
     }
@@ -127,6 +130,7 @@ private:
   double Eye[3] = { 0, 0, 0 };
   double Direction[3] = { 0, 0, -1 };
   bool Parallel = false;
+  double MinDepth = 1e-12; // the least depth in front of the eye
   int Width = 1;
   int Height = 1;
 };

@@ -280,7 +280,7 @@ struct StylePaths
       // ---- Reconstruct the whole path.
       std::vector<Node> nodes;
       std::vector<Interval> intervals;
-      const double eps = 1e-12 * std::max(1.0, L);
+      const double eps = 1e-12 * L; // relative: a path of 1e-14 units is still a path
       for (const Piece& piece : pieces)
       {
         const size_t n = piece.Ids.size();
