@@ -570,6 +570,25 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error("unknown view", ["render", EXAMPLE, "-o", out, "--view", "diagonal"],
                  "diagonal", code=2, out=out)
 
+# A model of 1e-20 units draws (depth tests and node merging are relative; it drew
+# nothing): at least the unit model's paths (visibility may split them differently).
+octa_dir = tempfile.mkdtemp(prefix="illustrate-octa-")
+for scale in (1.0, 1e-20):
+    octa = os.path.join(octa_dir, "octa_%g.ply" % scale)
+    v = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
+    f = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
+    open(octa, "w").write("ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
+                          "property float z\nelement face 8\nproperty list uchar int vertex_indices\n"
+                          "end_header\n" + "".join("%r %r %r\n" % tuple(scale * c for c in p) for p in v)
+                          + "".join("3 %d %d %d\n" % t for t in f))
+    rc, _, stderr = run("render", octa, "-o", octa + ".svg", "--quiet")
+    paths = open(octa + ".svg").read().count("<path") if rc == 0 else -1
+    if scale == 1.0:
+        unit_paths = paths
+    check(rc == 0 and paths > 0 and paths >= unit_paths,
+          "an octahedron of %g units draws %d paths (%d at one unit; %s)" % (scale, paths, unit_paths, stderr))
+shutil.rmtree(octa_dir, ignore_errors=True)
+
 # SIGTERM and SIGINT at any moment of an animation (frames written under temporary names,
 # renamed when whole) or of a render over an earlier drawing: no temporary file is left,
 # every frame on disk is whole, the earlier drawing is either untouched or whole.
