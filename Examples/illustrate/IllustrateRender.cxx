@@ -53,6 +53,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -1070,6 +1071,47 @@ int PrepareInputs(Options& options)
 }
 
 //------------------------------------------------------------------------------
+// Whether a frame on disk ends as a whole file of its format does (--resume keeps only
+// those: frames this program writes are renamed into place whole, others may not be).
+bool LooksWhole(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string ext = path.substr(std::min(path.size(), path.find_last_of('.')));
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  auto endsWith = [&](const std::string& tail)
+  {
+    size_t end = data.size();
+    while (end > 0 && std::isspace(static_cast<unsigned char>(data[end - 1])))
+    {
+      --end;
+    }
+    return end >= tail.size() && data.compare(end - tail.size(), tail.size(), tail) == 0;
+  };
+  if (ext == ".svg")
+  {
+    return data.compare(0, 5, "<?xml") == 0 && endsWith("</svg>");
+  }
+  if (ext == ".png")
+  {
+    return data.size() > 20 && data.compare(0, 4, "\x89PNG") == 0 &&
+      data.compare(data.size() - 8, 4, "IEND") == 0;
+  }
+  if (ext == ".pdf" || ext == ".eps")
+  {
+    return endsWith("%%EOF");
+  }
+  if (ext == ".tif" || ext == ".tiff")
+  {
+    return data.size() > 8 &&
+      (data.compare(0, 4, std::string("II*\0", 4)) == 0 ||
+        data.compare(0, 4, std::string("MM\0*", 4)) == 0);
+  }
+  return !data.empty();
+}
+
+//------------------------------------------------------------------------------
 int Animate(const Options& given)
 {
   Options options = given;
@@ -1273,7 +1315,8 @@ int Animate(const Options& given)
       return Fail(animationSource, a->GetLastError());
     }
     struct stat st;
-    if (options.Resume && stat(name.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+    if (options.Resume && stat(name.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0 &&
+      LooksWhole(name))
     {
       ++kept; // written whole before (frames are renamed into place when complete)
       d.Chainer->Update();

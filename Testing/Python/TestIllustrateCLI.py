@@ -106,9 +106,11 @@ with tempfile.TemporaryDirectory() as tmp:
     check(all(b.rstrip().endswith(b"</svg>") for b in first.values()), "every frame complete")
     for n in ("f_005.svg", "f_017.svg"):
         os.remove(os.path.join(frames, n))
+    open(os.path.join(frames, "f_009.svg"), "wb").write(first["f_009.svg"][:100])  # cut short
     rc, stdout, stderr = run("animate", EXAMPLE, reveal, "-o", pattern, "--size", "320x240", "--quiet",
                              "--resume")
-    check(rc == 0 and "2 frame(s) written, 23 kept" in stdout, "resume writes the missing (%s)" % stdout)
+    check(rc == 0 and "3 frame(s) written, 22 kept" in stdout,
+          "resume writes the missing and the cut-short frames (%s)" % stdout)
     check(all(open(os.path.join(frames, n), "rb").read() == first[n] for n in names),
           "a resumed render equals an uninterrupted one byte for byte")
     rc, stdout, _ = run("animate", EXAMPLE, reveal, "-o", os.path.join(tmp, "part_%d.svg"),
