@@ -44,6 +44,9 @@ struct Binding
 {
   vtkKeyframeTrack* Track;
   std::function<void(const double*)> Apply;
+  // A further rule of the parameter (a view-up that is not zero, say): an interpolated
+  // value that breaks it is an error, not a value silently dropped downstream.
+  vtkIllustration::Parameter::Rule Check = nullptr;
 };
 
 // `value` clamped into the parameter's range (an interpolated overshoot).
@@ -365,7 +368,7 @@ int vtkIllustrationAnimation::Bind()
       const vtkIllustration::Parameter p = table[static_cast<size_t>(index)];
       vtkSmartPointer<vtkObject> keep = object;
       impl.Bindings.push_back(
-        { track, [p, keep, node](const double* v) { SetIfChanged(p, keep, node, v); } });
+        { track, [p, keep, node](const double* v) { SetIfChanged(p, keep, node, v); }, p.Extra });
       return 1;
     };
     if (section == "camera")
@@ -606,6 +609,14 @@ int vtkIllustrationAnimation::SetTime(double time)
     v.assign(static_cast<size_t>(b.Track->GetNumberOfComponents()), 0.0);
     if (b.Track->Evaluate(time, v.data()))
     {
+      const std::string why = b.Check ? b.Check(v.data()) : std::string();
+      if (!why.empty())
+      {
+        this->LastError = std::string(b.Track->GetTarget() ? b.Track->GetTarget() : "") + ": " +
+          why + " at time " + std::to_string(time);
+        vtkErrorMacro(<< "Cannot animate: " << this->LastError << ".");
+        return 0;
+      }
       b.Apply(v.data());
     }
   }

@@ -235,6 +235,22 @@ int TestAnimation(int, char*[])
       positive &= f.Lens->GetRadius() > 0;
     }
     CHECK(positive);
+    // A value that breaks its parameter's rule on the way (a view-up through zero) stops
+    // the animation with an error naming the track, not a frame silently left as it was.
+    {
+      vtkNew<vtkIllustrationAnimation> a;
+      a->SetView(f.Lines.View);
+      auto up = Track("camera.view_up", 3);
+      const double u0[3] = { 0, 1, 0 }, u1[3] = { 0, -1, 0 };
+      up->AddKey(0.0, u0, vtkKeyframeTrack::LINEAR);
+      up->AddKey(1.0, u1, vtkKeyframeTrack::LINEAR);
+      a->AddTrack(up);
+      CHECK_EQ(a->SetTime(0.25), 1);
+      a->GlobalWarningDisplayOff();
+      CHECK_EQ(a->SetTime(0.5), 0);
+      a->GlobalWarningDisplayOn();
+      CHECK(std::string(a->GetLastError()).find("camera.view_up") == 0);
+    }
     // An object's line colour is keyframed like any style setting: styles and writing.
     auto colour = Track("objects.ball.color", 3);
     const double black[3] = { 0, 0, 0 }, red[3] = { 1, 0, 0 };
