@@ -779,6 +779,15 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   reader->AddObserver(vtkCommand::WarningEvent, catcher);
   reader->Update();
   warning = catcher->Warning;
+  if (ext == "obj" && warning.find("Skipping") != std::string::npos)
+  {
+    // VTK's OBJ reader drops the faces it cannot read (a file that mixes "f 1//1" and
+    // "f 1 2 3", say) with a warning: a drawing with faces missing is not a success.
+    error = "VTK's OBJ reader dropped faces (" + warning.substr(0, 120) +
+      "); faces that mix the forms v, v/vt, v//vn and v/vt/vn cannot be read";
+    warning.clear(); // said in the error
+    return false;
+  }
   if (!catcher->Message.empty() || reader->GetErrorCode() != 0)
   {
     error =

@@ -109,6 +109,8 @@ case("stl count too large", ["m.stl", "-o", "OUT"], "m.stl", {"m.stl": stl_binar
 case("stl count too small", ["m.stl", "-o", "OUT"], "m.stl", {"m.stl": stl_binary(count=1)})
 case("stl solid header truncated", ["m.stl", "-o", "OUT"], "m.stl",
      {"m.stl": b"solid " + stl_binary()[6:-20]})
+case("obj mixed face forms", ["m.obj", "-o", "OUT"], "m.obj",
+     {"m.obj": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 4\n"})
 case("obj words", ["m.obj", "-o", "OUT"], "m.obj", {"m.obj": b"v abc def ghi\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"})
 case("obj huge index", ["m.obj", "-o", "OUT"], "m.obj",
      {"m.obj": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n"})
