@@ -532,7 +532,8 @@ struct Drawing
       vtkIllustration::CollectObjects(this->Scene(), objects);
       for (const auto& object : objects)
       {
-        found |= object.Data->GetCellData()->GetArray(this->O.LabelArray.c_str()) != nullptr;
+        found |=
+          object.Data->GetCellData()->GetAbstractArray(this->O.LabelArray.c_str()) != nullptr;
       }
       if (!found)
       {

@@ -247,10 +247,39 @@ struct WeldAndTriangulate
       if (useLabels)
       {
         labels = pd->GetCellData()->GetArray(this->LabelArrayName);
+        const std::string which = "Object " + std::to_string(object) + " (" +
+          this->Leaves[object].Name.substr(0, 200) + "): the label array '" +
+          std::string(this->LabelArrayName).substr(0, 100) + "' ";
+        if (!labels && pd->GetCellData()->GetAbstractArray(this->LabelArrayName))
+        {
+          this->Error = which + "is not numeric (labels are numbers)";
+          return false;
+        }
         if (!labels)
         {
           this->Warnings.push_back("Object " + std::to_string(object) + " has no cell array '" +
             this->LabelArrayName + "'; its faces get label 0.");
+        }
+        else if (labels->GetNumberOfComponents() != 1)
+        {
+          this->Error = which + "has " + std::to_string(labels->GetNumberOfComponents()) +
+            " components (labels are one number a cell)";
+          return false;
+        }
+        else
+        {
+          // Labels are compared as doubles: each must be finite and exact (|label| <= 2^53,
+          // beyond which neighbouring int64 labels become equal and their borders vanish).
+          for (vtkIdType c = 0; c < labels->GetNumberOfTuples(); ++c)
+          {
+            const double v = labels->GetComponent(c, 0);
+            if (!std::isfinite(v) || std::fabs(v) > 9007199254740992.0)
+            {
+              this->Error = which + "holds " + std::to_string(v) + " at cell " + std::to_string(c) +
+                " (labels must be finite and at most 2^53 in size)";
+              return false;
+            }
+          }
         }
       }
       auto addTri = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cellId)

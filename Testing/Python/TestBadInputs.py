@@ -77,6 +77,11 @@ def vtp(points=tet, tris=faces, npoints=None):
 
 
 good = {"ply": ply_binary(), "stl": stl_binary(), "obj": obj(), "vtp": vtp()}
+
+
+def vtp_labels(array):
+    # The tetrahedron with a cell array L given as a <DataArray> element.
+    return vtp().replace(b"<Polys>", b"<CellData>" + array.encode() + b"</CellData><Polys>")
 nan_pts = [(float("nan"), 0, 0)] + tet[1:]
 inf_pts = [(float("inf"), 0, 0)] + tet[1:]
 far_pts = [(1e30, 0, 0)] + tet[1:]
@@ -109,6 +114,15 @@ case("stl count too large", ["m.stl", "-o", "OUT"], "m.stl", {"m.stl": stl_binar
 case("stl count too small", ["m.stl", "-o", "OUT"], "m.stl", {"m.stl": stl_binary(count=1)})
 case("stl solid header truncated", ["m.stl", "-o", "OUT"], "m.stl",
      {"m.stl": b"solid " + stl_binary()[6:-20]})
+for what, array in (
+        ("string", '<DataArray type="String" Name="L" format="ascii">97 0 98 0 99 0 100 0</DataArray>'),
+        ("3 components", '<DataArray type="Float32" Name="L" NumberOfComponents="3" format="ascii">'
+                         + " ".join(["1"] * 12) + '</DataArray>'),
+        ("nan", '<DataArray type="Float32" Name="L" format="ascii">1 nan 2 3</DataArray>'),
+        ("beyond 2^53", '<DataArray type="Int64" Name="L" format="ascii">4611686018427387904 '
+                        '4611686018427387905 1 2</DataArray>')):
+    case("label array " + what, ["m.vtp", "--label-array", "L", "-o", "OUT"], "label array",
+         {"m.vtp": vtp_labels(array)})
 case("obj mixed face forms", ["m.obj", "-o", "OUT"], "m.obj",
      {"m.obj": b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 4\n"})
 case("obj words", ["m.obj", "-o", "OUT"], "m.obj", {"m.obj": b"v abc def ghi\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"})
