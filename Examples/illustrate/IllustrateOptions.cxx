@@ -74,8 +74,9 @@ const std::vector<Spec>& Specs()
       &Options::EffectsFile },
     { "--style", nullptr, TEXT, "NAME|FILE.json",
       "line style: clean, sketchy, calligraphic, dashed, or a file", &Options::StyleName },
-    { "--frame", nullptr, WHOLE, "N", "frame number (seeds a style's randomness; default 0)",
-      nullptr, &Options::Frame, nullptr, 0, 100000000 },
+    { "--frame", nullptr, WHOLE, "N",
+      "render: frame number (seeds a style's randomness; default 0)", nullptr, &Options::Frame,
+      nullptr, 0, 100000000 },
     { "--strokes", nullptr, TEXT, "FILE.vtp", "also write the styled strokes (image coordinates)",
       &Options::StrokesFile },
     { "--line-width", nullptr, NUMBER, "W", "stroke width in px (pt for PDF/EPS; default 1.5)",
@@ -192,6 +193,24 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       }
       o.Meshes.push_back(a);
       continue;
+    }
+    if (o.Given.count(spec->Name) && spec->Type != FLAG)
+    {
+      error = std::string(spec->Name) + " is given twice (the last would silently win)";
+      return 2;
+    }
+    // Options of the other command are errors, not silently ignored.
+    const std::string help = spec->Help;
+    if (help.compare(0, 8, "animate:") == 0 && !o.Animate)
+    {
+      error = std::string(spec->Name) + " is an option of 'animate', not of 'render'";
+      return 2;
+    }
+    if (help.compare(0, 7, "render:") == 0 && o.Animate)
+    {
+      error = std::string(spec->Name) + " is an option of 'render' (an animation sets each " +
+        "frame's time and style frame itself)";
+      return 2;
     }
     o.Given.insert(spec->Name);
     if (spec->Type == FLAG)

@@ -335,6 +335,11 @@ struct Drawing
     {
       return UsageError("--material-colors needs a glTF scene (without --split-parts)");
     }
+    if (this->O.Has("--time") && !this->UseGLTF)
+    {
+      return UsageError("--time sets the time of a glTF scene: give a .gltf or .glb file "
+                        "(without --split-parts)");
+    }
     if (this->O.Has("--animation") && !this->UseGLTF)
     {
       return UsageError("--animation selects an animation of a glTF scene: give a .gltf or "

@@ -68,6 +68,7 @@ int main(int argc, char* argv[])
       "unknown command '" + args[0].substr(0, 200) + "' (the commands are 'render' and 'animate')");
   }
   illustrate::Options options;
+  options.Animate = args[0] == "animate";
   std::string error;
   const int parsed = illustrate::ParseOptions(
     std::vector<std::string>(args.begin() + 1, args.end()), options, error);
@@ -83,6 +84,5 @@ int main(int argc, char* argv[])
   vtkNew<QuietOutputWindow> quiet;
   vtkOutputWindow::SetInstance(quiet);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  options.Animate = args[0] == "animate";
   return options.Animate ? illustrate::Animate(options) : illustrate::Render(options);
 }

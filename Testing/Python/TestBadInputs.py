@@ -255,6 +255,10 @@ for opt, v in (("--view", "sideways"), ("--hidden", "invisible"), ("--style", ""
                ("--animation", "Walk")):
     case("option %s %r" % (opt, v), [EXAMPLE, opt, v, "-o", "OUT"], opt if v == "" or opt in (
         "--bogus", "--view", "--hidden", "--animation") else v)
+case("option given twice", [EXAMPLE, "-o", "OUT", "--size", "10x10", "--size", "20x20"], "--size",
+     code=2)
+case("an option of animate", [EXAMPLE, "-o", "OUT", "--resume"], "--resume", code=2)
+case("--time without glTF", [EXAMPLE, "-o", "OUT", "--time", "1"], "--time", code=2)
 for ext in ("txt", "svgz", "", "jpg"):
     case("output extension %r" % ext, [EXAMPLE, "-o", "out." + ext if ext else "out"],
          "out", code=None)
