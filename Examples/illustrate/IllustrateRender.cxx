@@ -1202,8 +1202,29 @@ int Animate(const Options& given)
     return UsageError("--split-parts cannot animate a glTF scene (its objects are its nodes)");
   }
   vtkSmartPointer<vtkLineStyle> style;
+  // The 3D lines and the strokes of every frame: frame patterns like the drawing's.
+  const std::string linesPattern = options.LinesFile, strokesPattern = options.StrokesFile;
   Options check = options;
   check.Output = first;
+  for (auto extra : { std::make_pair("--lines", &check.LinesFile),
+         std::make_pair("--strokes", &check.StrokesFile) })
+  {
+    std::string name;
+    if (!extra.second->empty() && !FrameName(*extra.second, 0, name))
+    {
+      return UsageError(std::string("in 'animate', ") + extra.first +
+        " takes a frame pattern with one %d (or %04d), e.g. lines_%04d.vtp, got '" +
+        extra.second->substr(0, 200) + "'");
+    }
+    if (!extra.second->empty())
+    {
+      *extra.second = name;
+    }
+  }
+  if (!options.StatsFile.empty())
+  {
+    return UsageError("--stats is an option of 'render' (time a frame with 'render --time')");
+  }
   if (const int status = CheckOptions(check, style))
   {
     return status;
@@ -1329,6 +1350,14 @@ int Animate(const Options& given)
       continue;
     }
     d.Writer->SetFileName(name.c_str());
+    if (!linesPattern.empty())
+    {
+      FrameName(linesPattern, frame, options.LinesFile);
+    }
+    if (!strokesPattern.empty())
+    {
+      FrameName(strokesPattern, frame, options.StrokesFile);
+    }
     status = d.Execute();
     OutputSet out;
     status = status ? status : d.Write(out);

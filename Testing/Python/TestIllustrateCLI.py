@@ -113,6 +113,15 @@ with tempfile.TemporaryDirectory() as tmp:
           "resume writes the missing and the cut-short frames (%s)" % stdout)
     check(all(open(os.path.join(frames, n), "rb").read() == first[n] for n in names),
           "a resumed render equals an uninterrupted one byte for byte")
+    # The 3D lines and strokes of each frame, by frame patterns of their own.
+    rc, _, stderr = run("animate", EXAMPLE, reveal, "-o", os.path.join(tmp, "lf_%d.svg"),
+                        "--lines", os.path.join(tmp, "ll_%d.vtp"), "--strokes",
+                        os.path.join(tmp, "ls_%d.vtp"), "--frames", "0:1", "--quiet")
+    check(rc == 0 and all(os.path.exists(os.path.join(tmp, n % k)) for n in ("ll_%d.vtp", "ls_%d.vtp")
+                          for k in (0, 1)), "--lines and --strokes per frame (%s)" % stderr)
+    expect_error("--lines without a frame pattern", ["animate", EXAMPLE, reveal, "-o",
+                 os.path.join(tmp, "lg_%d.svg"), "--lines", os.path.join(tmp, "one.vtp")], "--lines",
+                 code=2, out=os.path.join(tmp, "lg_0.svg"))
     rc, stdout, _ = run("animate", EXAMPLE, reveal, "-o", os.path.join(tmp, "part_%d.svg"),
                         "--frames", "3:5", "--quiet")
     check(rc == 0 and sorted(f for f in os.listdir(tmp) if f.startswith("part_")) ==
