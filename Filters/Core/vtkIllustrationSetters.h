@@ -38,6 +38,20 @@ inline void SetClamped(
   }
 }
 
+/// SetClamped for a setting that infinity must not reach either (a DPI, a width):
+/// non-finite values refused.
+inline void SetFiniteClamped(
+  vtkObject* self, const char* name, double& member, double value, double lo, double hi)
+{
+  if (!std::isfinite(value))
+  {
+    vtkErrorWithObjectMacro(
+      self, << name << " must be a finite number; it is kept (" << value << " given).");
+    return;
+  }
+  SetClamped(self, name, member, value, lo, hi);
+}
+
 /// `member[0, n)` = `value[0, n)` (Modified() when it changes); non-finite values refused.
 inline void SetFinite(vtkObject* self, const char* name, double* member, const double* value, int n)
 {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationView.h"
 
+#include "vtkIllustrationSetters.h"
+
 #include "vtkIllustrationOwned.h"
 
 #include "vtkCamera.h"
@@ -311,13 +313,16 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
   };
   // Centre the projected extents, then fit them.
   double rMin = HUGE_VAL, rMax = -HUGE_VAL, uMin = HUGE_VAL, uMax = -HUGE_VAL;
+  double zMin = HUGE_VAL, zMax = -HUGE_VAL; // depth, for the perspective fit below
   forEachPoint(
-    [&](double r, double u, double)
+    [&](double r, double u, double z)
     {
       rMin = std::min(rMin, r);
       rMax = std::max(rMax, r);
       uMin = std::min(uMin, u);
       uMax = std::max(uMax, u);
+      zMin = std::min(zMin, z);
+      zMax = std::max(zMax, z);
     });
   if (!(rMax >= rMin))
   {
@@ -358,13 +363,6 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
     // the (right, depth) and (up, depth) projections: the extremes of right and of up in
     // thin slices of depth stand for them.
     const int bins = 4096;
-    double zMin = HUGE_VAL, zMax = -HUGE_VAL;
-    forEachPoint(
-      [&](double, double, double z)
-      {
-        zMin = std::min(zMin, z);
-        zMax = std::max(zMax, z);
-      });
     const double zSpan = std::max(zMax - zMin, 1e-300);
     struct Slice
     {
@@ -531,17 +529,7 @@ void vtkIllustrationView::ResetClippingRange(const double b[6])
 //------------------------------------------------------------------------------
 void vtkIllustrationView::SetDPI(double dpi)
 {
-  if (!std::isfinite(dpi))
-  {
-    vtkErrorMacro(<< "DPI must be a finite number; " << dpi << " is ignored.");
-    return;
-  }
-  dpi = std::min(10000.0, std::max(1.0, dpi));
-  if (dpi != this->DPI)
-  {
-    this->DPI = dpi;
-    this->Modified();
-  }
+  vtkIllustration::SetFiniteClamped(this, "DPI", this->DPI, dpi, 1.0, 10000.0);
 }
 
 //------------------------------------------------------------------------------

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLineStyleFilter.h"
 
+#include "vtkIllustrationSetters.h"
+
 #include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
@@ -1270,34 +1272,14 @@ int vtkLineStyleFilter::RequestInformation(
 //------------------------------------------------------------------------------
 void vtkLineStyleFilter::SetLineWidth(double width)
 {
-  if (!std::isfinite(width))
-  {
-    vtkErrorMacro(<< "LineWidth must be a finite number; " << width << " is ignored.");
-    return;
-  }
-  width = std::min(1000.0, std::max(0.0, width));
-  if (width != this->LineWidth)
-  {
-    this->LineWidth = width;
-    this->Modified();
-  }
+  vtkIllustration::SetFiniteClamped(this, "LineWidth", this->LineWidth, width, 0.0, 1000.0);
 }
 
 //------------------------------------------------------------------------------
 void vtkLineStyleFilter::SetLineColor(double r, double g, double b)
 {
-  if (!std::isfinite(r) || !std::isfinite(g) || !std::isfinite(b))
-  {
-    vtkErrorMacro(<< "LineColor must be finite numbers; it is kept.");
-    return;
-  }
-  if (r != this->LineColor[0] || g != this->LineColor[1] || b != this->LineColor[2])
-  {
-    this->LineColor[0] = r;
-    this->LineColor[1] = g;
-    this->LineColor[2] = b;
-    this->Modified();
-  }
+  const double rgb[3] = { r, g, b };
+  vtkIllustration::SetFinite(this, "LineColor", this->LineColor, rgb, 3);
 }
 
 //------------------------------------------------------------------------------

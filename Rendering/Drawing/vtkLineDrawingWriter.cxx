@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLineDrawingWriter.h"
 
+#include "vtkIllustrationSetters.h"
+
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFiles.h"
 #include "vtkIllustrationView.h"
@@ -139,19 +141,8 @@ std::string vtkLineDrawingWriter::WriteAnimatedImage(
 //------------------------------------------------------------------------------
 void vtkLineDrawingWriter::SetBackgroundColor(double r, double g, double b)
 {
-  if (!std::isfinite(r) || !std::isfinite(g) || !std::isfinite(b))
-  {
-    vtkErrorMacro(<< "BackgroundColor must be finite numbers; it is kept.");
-    return;
-  }
-  if (r != this->BackgroundColor[0] || g != this->BackgroundColor[1] ||
-    b != this->BackgroundColor[2])
-  {
-    this->BackgroundColor[0] = r;
-    this->BackgroundColor[1] = g;
-    this->BackgroundColor[2] = b;
-    this->Modified();
-  }
+  const double rgb[3] = { r, g, b };
+  vtkIllustration::SetFinite(this, "BackgroundColor", this->BackgroundColor, rgb, 3);
 }
 
 //------------------------------------------------------------------------------
