@@ -142,6 +142,17 @@ double LineLength(vtkPolyData* lines, bool visible)
   return total;
 }
 
+// Several files named in one message: "a.ply, b.ply".
+std::string JoinFiles(const std::vector<std::string>& files)
+{
+  std::string names;
+  for (const std::string& f : files)
+  {
+    names += (names.empty() ? "" : ", ") + f;
+  }
+  return names;
+}
+
 // The files being written, removed if SIGINT or SIGTERM ends the program: the
 // temporary names of outputs (ours and the writers'). Set before a write starts.
 std::vector<std::string>& PendingFiles()
@@ -404,12 +415,7 @@ struct Drawing
       std::string error;
       if (!this->Run(this->Parts, "parts", error))
       {
-        std::string names;
-        for (const std::string& m : others)
-        {
-          names += (names.empty() ? "" : ", ") + m;
-        }
-        return Fail(names, "--split-parts: " + error);
+        return Fail(JoinFiles(others), "--split-parts: " + error);
       }
     }
     if (this->UseGLTF) // the static meshes beside the scenes, for the named views
@@ -1437,12 +1443,8 @@ int Render(const Options& given)
   {
     // Every face collapsed (zero area, or points that single precision cannot tell apart):
     // an empty drawing would look like success.
-    std::string names;
-    for (const std::string& m : options.Meshes)
-    {
-      names += (names.empty() ? "" : ", ") + m;
-    }
-    return Fail(names, "no face of non-zero area to draw (every face is degenerate)");
+    return Fail(
+      JoinFiles(options.Meshes), "no face of non-zero area to draw (every face is degenerate)");
   }
   OutputSet out;
   status = status ? status : d.Write(out);
