@@ -662,7 +662,7 @@ int vtkFeatureLineChainer::RequestData(
   if (follow)
   {
     this->History->Clear();
-    this->History->Points->DeepCopy(next.Points);
+    this->History->Points->ShallowCopy(next.Points); // next is dropped: share its array
     this->History->Parameter.swap(next.Parameter);
     this->History->Length.swap(next.Length);
     this->History->Object.swap(next.Object);
