@@ -36,7 +36,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -178,6 +180,46 @@ struct WeldAndTriangulate
   std::string Error;
   std::vector<std::string> Warnings;
 
+  // Single-precision points far from the origin for their object's size are rounded to a
+  // coarse grid (1 unit apart at 1e7): the drawing shows that rounding, so the user hears why.
+  void CheckSinglePrecision(size_t object, const double lo[3], const double hi[3])
+  {
+    double reach = 0.0, size = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      reach = std::max({ reach, std::fabs(lo[a]), std::fabs(hi[a]) });
+      size = std::max(size, hi[a] - lo[a]);
+    }
+    const float far = static_cast<float>(reach);
+    const double spacing =
+      static_cast<double>(std::nextafter(far, std::numeric_limits<float>::infinity()) - far);
+    char text[400];
+    if (size == 0.0 && spacing >= 1.0)
+    {
+      // Every point rounded to one: the object may have been small, it is gone.
+      std::snprintf(text, sizeof(text),
+        "Object %zu (%s): its points are single precision and lie %.3g from the origin, "
+        "where they are rounded to steps of %.3g: all of them fall on one point. Store the "
+        "points in double precision or move the model near the origin.",
+        object, this->Leaves[object].Name.substr(0, 200).c_str(), reach, spacing);
+      this->Warnings.push_back(text);
+      return;
+    }
+    if (!(size > 0.0) || spacing <= 1e-3 * size)
+    {
+      return;
+    }
+    const double percent = 100.0 * spacing / size;
+    std::snprintf(text, sizeof(text),
+      "Object %zu (%s): its points are single precision and lie up to %.3g from the origin, "
+      "where they are rounded to steps of %.3g (%.*f%% of the object's size, %.3g); the "
+      "drawing shows that rounding. Store the points in double precision or move the model "
+      "near the origin.",
+      object, this->Leaves[object].Name.substr(0, 200).c_str(), reach, spacing,
+      percent < 1.0 ? 2 : 0, percent, size);
+    this->Warnings.push_back(text);
+  }
+
   bool operator()(vtkIllustration::AbortCheck& abort)
   {
     size_t estimate = 0;
@@ -219,10 +261,16 @@ struct WeldAndTriangulate
       const vtkIdType np = pd->GetNumberOfPoints();
       WeldTable weld(static_cast<size_t>(np), this->M.Points);
       welded.assign(static_cast<size_t>(np), -1);
+      double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
       for (vtkIdType i = 0; i < np; ++i)
       {
         double x[3];
         pts->GetPoint(i, x);
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min(lo[a], x[a]);
+          hi[a] = std::max(hi[a], x[a]);
+        }
         if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
         {
           this->Error = "Object " + std::to_string(object) + " (" + this->Leaves[object].Name +
@@ -242,6 +290,10 @@ struct WeldAndTriangulate
           v = v == 0.0 ? 0.0 : v; // -0 welds with +0
         }
         welded[i] = weld.Insert(x);
+      }
+      if (np > 1 && pts->GetDataType() == VTK_FLOAT)
+      {
+        this->CheckSinglePrecision(object, lo, hi);
       }
       vtkDataArray* labels = nullptr;
       if (useLabels)

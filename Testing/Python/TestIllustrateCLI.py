@@ -91,6 +91,41 @@ with tempfile.TemporaryDirectory() as tmp:
     check(len(warnings) == 1 and newer in warnings[0] and "(0x" not in warnings[0],
           "one readable warning naming the file (got %r)" % stderr)
 
+
+    # A unit ball far from the origin: in single precision its points are rounded to a coarse
+    # grid (a warning, with the grid's step); in double precision it draws as at the origin.
+    from vtkmodules.vtkCommonTransforms import vtkTransform
+    from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
+    from vtkmodules.vtkIOPLY import vtkPLYWriter
+    lengths = {}
+    for offset, precision, ext in ((0, 1, "vtp"), (1e6, 0, "ply"), (1e9, 1, "vtp"), (1e8, 0, "ply")):
+        move = vtkTransform()
+        move.Translate(offset, -offset, offset)
+        moved = vtkTransformFilter()
+        moved.SetTransform(move)
+        moved.SetOutputPointsPrecision(precision)  # 0: single, 1: double
+        moved.SetInputConnection(ball.GetOutputPort())
+        far = os.path.join(tmp, "far%g.%s" % (offset, ext))
+        w = vtkPLYWriter() if ext == "ply" else vtkXMLPolyDataWriter()
+        w.SetInputConnection(moved.GetOutputPort())
+        w.SetFileName(far)
+        w.Write()
+        far_stats = os.path.join(tmp, "far%g.json" % offset)
+        rc, _, stderr = run("render", far, "-o", os.path.join(tmp, "far%g.svg" % offset),
+                            "--stats", far_stats, "--quiet")
+        rounded = [l for l in stderr.splitlines() if "single precision" in l]
+        if offset == 1e8:
+            check(rc == 1 and rounded and "steps of 8" in rounded[0] and "degenerate" in stderr,
+                  "every face collapses at 1e8 in single precision: the warning says why (%r)" % stderr)
+            continue
+        check(rc == 0, "a ball at %g draws (%s)" % (offset, stderr))
+        check(bool(rounded) == (precision == 0),
+              "single-precision rounding at %g is reported, and only then (%r)" % (offset, stderr))
+        if precision == 0:
+            check("steps of 0.0625" in rounded[0] and "far1e+06" in rounded[0], rounded[0])
+        lengths[offset] = json.load(open(far_stats))["visible_length"]
+    check(abs(lengths[1e9] - lengths[0]) < 1e-6 * lengths[0],
+          "a double-precision ball at 1e9 draws as at the origin (%r)" % lengths)
     # Animation: every frame of the scene's animation, each written whole; --frames, and
     # --resume writes only what is missing, the same bytes as an uninterrupted run.
     reveal = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Animation", "foot_reveal.json")
