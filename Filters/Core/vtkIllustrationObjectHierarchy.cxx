@@ -115,6 +115,22 @@ bool IsIdentity(const double m[16])
   return true;
 }
 
+// Whether the linear part is zero: the node is scaled to nothing (glTF's way of hiding it).
+bool IsCollapse(const double m[16])
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (m[4 * r + c] != 0.0)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 // c = a * b (row-major 4x4).
 void Multiply(const double a[16], const double b[16], double c[16])
 {
@@ -140,6 +156,10 @@ std::string vtkIllustrationObjectHierarchy::CheckTransform(const double m[16])
       return "must have finite elements";
     }
   }
+  if (m[12] == 0.0 && m[13] == 0.0 && m[14] == 0.0 && m[15] == 1.0 && IsCollapse(m))
+  {
+    return std::string(); // scales the node to nothing: hides it
+  }
   const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
     m[2] * (m[4] * m[9] - m[5] * m[8]);
   // Invertible relative to its own scale: |det| against the product of the column
@@ -153,7 +173,8 @@ std::string vtkIllustrationObjectHierarchy::CheckTransform(const double m[16])
   if (!(std::fabs(det) > 1e-12 * scale) || !(scale > 0.0) || m[12] != 0.0 || m[13] != 0.0 ||
     m[14] != 0.0 || m[15] != 1.0)
   {
-    return "must be affine (last row 0 0 0 1) and invertible";
+    return "must be affine (last row 0 0 0 1) and invertible, or scale to nothing in every "
+           "direction (which hides the node)";
   }
   return std::string();
 }
@@ -278,6 +299,30 @@ void vtkIllustrationObjectHierarchy::RemoveAllTransforms()
     this->Transforms.clear();
     this->Modified();
   }
+}
+
+bool vtkIllustrationObjectHierarchy::IsHidden(const char* node) const
+{
+  if (!node || this->Transforms.empty())
+  {
+    return false;
+  }
+  std::string n = node;
+  for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
+  {
+    auto t = this->Transforms.find(n);
+    if (t != this->Transforms.end() && IsCollapse(t->second.data()))
+    {
+      return true;
+    }
+    auto p = this->Parents.find(n);
+    if (p == this->Parents.end())
+    {
+      break;
+    }
+    n = p->second;
+  }
+  return false;
 }
 
 bool vtkIllustrationObjectHierarchy::GetWorldTransform(const char* node, double m[16]) const

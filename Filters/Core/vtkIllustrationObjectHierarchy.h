@@ -55,8 +55,10 @@ public:
 
   ///@{
   /// The transform of `node` from its own coordinates to its parent's (row-major 4x4).
-  /// Setting the identity removes it. A matrix with a non-finite element, or an affine
-  /// part that is singular, is refused (returns 0, changing nothing).
+  /// Setting the identity removes it. A matrix whose linear part is zero (a scale of 0, as
+  /// glTF animations use to make an object vanish) hides the node and its sub-tree: no
+  /// lines are drawn for it and it hides nothing. A matrix with a non-finite element, or
+  /// an affine part that is otherwise singular, is refused (returns 0, changing nothing).
   int SetTransform(const char* node, const double elements[16]);
   int SetTransform(const char* node, vtkMatrix4x4* matrix);
   /// False (and the identity) for a node without a transform.
@@ -68,6 +70,8 @@ public:
   /// false, with the identity, when no node on the way has a transform.
   bool GetWorldTransform(const char* node, double elements[16]) const;
 
+  /// Whether `node` or one of its ancestors is scaled to nothing (see SetTransform).
+  bool IsHidden(const char* node) const;
   /// Whether any node has a transform.
   bool HasTransforms() const { return !this->Transforms.empty(); }
 
@@ -84,7 +88,8 @@ public:
   void DeepCopy(vtkIllustrationObjectHierarchy* other);
 
   /// An empty string when `elements` (row-major 4x4) can be a node's transform: finite,
-  /// affine (last row 0 0 0 1) and invertible; otherwise the reason.
+  /// affine (last row 0 0 0 1), and invertible or with a zero linear part; otherwise the
+  /// reason.
   static std::string CheckTransform(const double elements[16]);
 
   /// The parameters of a node in scene documents ("objects" section; the node is its

@@ -43,11 +43,42 @@ namespace
 const double Identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
 
 // The float points and the triangles a build traces (its BVHs are built from them).
+// The points are stored relative to Origin, so that single precision resolves a scene
+// by its own size wherever it lies (a model 1 unit across at 1e9 traces as at 0).
 struct Buffers
 {
   std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
   std::vector<unsigned int> Indices; // 3 per triangle
+  double Origin[3] = { 0, 0, 0 };    // of the vertices, in the data set's coordinates
 };
+
+// The origin of the float vertices for points within `b`: 0 for a scene near the origin
+// (within a few times its size: nothing changes), else its centre snapped to a grid as
+// coarse as the scene, so that an object moving or deforming within the scene keeps the
+// origin, and the unchanged objects their BVHs.
+void LocalOrigin(const double b[6], double origin[3])
+{
+  double size = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    size = std::max(size, b[2 * k + 1] - b[2 * k]);
+  }
+  bool near = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    near &= std::fabs(b[2 * k]) <= 4.0 * size && std::fabs(b[2 * k + 1]) <= 4.0 * size;
+  }
+  if (near || !(size > 0.0) || !std::isfinite(size))
+  {
+    origin[0] = origin[1] = origin[2] = 0.0;
+    return;
+  }
+  const double grid = std::ldexp(1.0, std::ilogb(size) + 1);
+  for (int k = 0; k < 3; ++k)
+  {
+    origin[k] = grid * std::round(0.5 * (b[2 * k] + b[2 * k + 1]) / grid);
+  }
+}
 
 // One object: a run of faces, its own BVH, an instance placing it.
 struct Instance
@@ -59,6 +90,7 @@ struct Instance
   RTCGeometry Geometry = nullptr; // the instance in the top-level scene
   double Transform[16];           // row-major, world
   bool IsIdentity = true;
+  bool Hidden = false; // scaled to nothing by its transform: disabled, hides nothing
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // of its (single-precision) vertices
   // The buffers its BVH reads and where its triangles start in them: the current build's,
   // or an earlier build's when the object did not change since then.
@@ -102,6 +134,7 @@ struct OccluderData
   vtkMTimeType TransformsFor = 0;
   int BuiltQuality = -1; // of the BVHs in Instances
   double Diagonal = 1.0;
+  double WorldOrigin[3] = { 0, 0, 0 }; // of the rays' frame (see UpdateTransforms)
   std::string Error;
 
   static void Release(Instance& inst)
@@ -201,7 +234,7 @@ struct OccluderData
     }
   }
 
-  // Point `v` in the data set's own precision.
+  // Point `v` in the data set's own precision (and coordinates).
   void Point(size_t v, double x[3]) const
   {
     if (this->ExactPoints)
@@ -214,9 +247,10 @@ struct OccluderData
     else
     {
       const float* p = this->Buf->Vertices.data() + 3 * v;
-      x[0] = p[0];
-      x[1] = p[1];
-      x[2] = p[2];
+      const double* o = this->Buf->Origin;
+      x[0] = p[0] + o[0];
+      x[1] = p[1] + o[1];
+      x[2] = p[2] + o[2];
     }
   }
 };
@@ -491,6 +525,11 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   if (numPoints > 0)
   {
     vtkDataArray* data = pd->GetPoints()->GetData();
+    double bounds[6];
+    pd->GetPoints()->GetBounds(bounds);
+    LocalOrigin(bounds, impl.Buf->Origin);
+    const double o[3] = { impl.Buf->Origin[0], impl.Buf->Origin[1], impl.Buf->Origin[2] };
+    const bool atZero = o[0] == 0.0 && o[1] == 0.0 && o[2] == 0.0;
     float* out = impl.Buf->Vertices.data();
     if (auto* d = vtkDoubleArray::FastDownCast(data))
     {
@@ -502,11 +541,11 @@ void vtkEmbreeOccluderLocator::BuildLocator()
         {
           for (vtkIdType i = begin; i < end; ++i)
           {
-            out[i] = static_cast<float>(in[i]);
+            out[i] = static_cast<float>(in[i] - o[i % 3]);
           }
         });
     }
-    else if (auto* f = vtkFloatArray::FastDownCast(data))
+    else if (auto* f = vtkFloatArray::FastDownCast(data); f && atZero)
     {
       std::copy(f->GetPointer(0), f->GetPointer(0) + 3 * numPoints, out);
     }
@@ -520,7 +559,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
           {
             for (int k = 0; k < 3; ++k)
             {
-              out[3 * i + k] = static_cast<float>(tuples[i][k]);
+              out[3 * i + k] = static_cast<float>(static_cast<double>(tuples[i][k]) - o[k]);
             }
           }
         });
@@ -606,7 +645,8 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   // Whether `old` was built from the same triangles as `inst`, corner for corner.
   auto unchanged = [&current](const Instance& old, const Instance& inst)
   {
-    if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris)
+    if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
+      !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin))
     {
       return false;
     }
@@ -862,16 +902,71 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
                  "move by their own transforms (make the occluders with vtkSceneSurfaceFilter)";
     return false;
   }
+  // First the world transforms, hidden objects and (roughly, by the corners of the objects'
+  // boxes) where the placed scene lies: the origin rays are traced from.
+  const double* o = impl.Buf->Origin; // of the vertices
   bool anyMoved = false;
-  double world[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  double corners[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
   for (Instance& inst : impl.Instances)
   {
-    double m[16];
+    double* m = inst.Transform;
     std::copy(Identity, Identity + 16, m);
-    if (this->ObjectHierarchy && inst.Object >= 0 &&
-      inst.Object < static_cast<int>(impl.Names.size()))
+    const bool named = this->ObjectHierarchy && inst.Object >= 0 &&
+      inst.Object < static_cast<int>(impl.Names.size());
+    if (named)
     {
       this->ObjectHierarchy->GetWorldTransform(impl.Names[inst.Object].c_str(), m);
+    }
+    const bool hidden = named && this->ObjectHierarchy->IsHidden(impl.Names[inst.Object].c_str());
+    if (hidden != inst.Hidden)
+    {
+      if (hidden)
+      {
+        rtcDisableGeometry(inst.Geometry);
+      }
+      else
+      {
+        rtcEnableGeometry(inst.Geometry);
+      }
+      inst.Hidden = hidden;
+    }
+    inst.IsIdentity = !hidden && std::equal(m, m + 16, Identity);
+    anyMoved |= !inst.IsIdentity;
+    for (int corner = 0; corner < 8 && !hidden; ++corner)
+    {
+      const double x[3] = { inst.Bounds[corner & 1] + o[0],
+        inst.Bounds[2 + ((corner >> 1) & 1)] + o[1], inst.Bounds[4 + ((corner >> 2) & 1)] + o[2] };
+      for (int r = 0; r < 3; ++r)
+      {
+        const double y = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+        corners[2 * r] = std::min(corners[2 * r], y);
+        corners[2 * r + 1] = std::max(corners[2 * r + 1], y);
+      }
+    }
+  }
+  if (anyMoved)
+  {
+    LocalOrigin(corners, impl.WorldOrigin);
+  }
+  else
+  {
+    std::copy(o, o + 3, impl.WorldOrigin);
+  }
+  const double* w = impl.WorldOrigin;
+  for (Instance& inst : impl.Instances)
+  {
+    if (inst.Hidden)
+    {
+      rtcCommitGeometry(inst.Geometry);
+      continue;
+    }
+    // From the vertices' frame to the rays': x -> m (x + o) - w.
+    const double* m = inst.Transform;
+    double local[16];
+    std::copy(m, m + 16, local);
+    for (int r = 0; r < 3; ++r)
+    {
+      local[4 * r + 3] += m[4 * r] * o[0] + m[4 * r + 1] * o[1] + m[4 * r + 2] * o[2] - w[r];
     }
     double box[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
     for (int corner = 0; corner < 8; ++corner)
@@ -880,7 +975,8 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
         inst.Bounds[4 + ((corner >> 2) & 1)] };
       for (int r = 0; r < 3; ++r)
       {
-        const double y = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+        const double y = local[4 * r] * x[0] + local[4 * r + 1] * x[1] + local[4 * r + 2] * x[2] +
+          local[4 * r + 3];
         box[2 * r] = std::min(box[2 * r], y);
         box[2 * r + 1] = std::max(box[2 * r + 1], y);
       }
@@ -895,20 +991,18 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
         "cannot trace";
       return false;
     }
-    std::copy(m, m + 16, inst.Transform);
-    inst.IsIdentity = std::equal(m, m + 16, Identity);
-    anyMoved |= !inst.IsIdentity;
     float columnMajor[16];
     for (int r = 0; r < 4; ++r)
     {
       for (int c = 0; c < 4; ++c)
       {
-        columnMajor[4 * c + r] = static_cast<float>(m[4 * r + c]);
+        columnMajor[4 * c + r] = static_cast<float>(local[4 * r + c]);
       }
     }
     rtcSetGeometryTransform(inst.Geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, columnMajor);
     rtcCommitGeometry(inst.Geometry);
   }
+  double world[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
   rtcCommitScene(impl.Top);
   ++this->NumberOfSceneCommits;
   if (const RTCError error = rtcGetDeviceError(impl.Device))
@@ -923,6 +1017,10 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
     // like the same object modelled in place.
     for (const Instance& inst : impl.Instances)
     {
+      if (inst.Hidden)
+      {
+        continue;
+      }
       double b[6];
       impl.WorldBounds(inst, inst.Transform, b);
       for (int k = 0; k < 3; ++k)
@@ -936,7 +1034,7 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   {
     this->DataSet->GetBounds(world); // exactly the occluders' own bounds
   }
-  impl.Diagonal = impl.Buf->Indices.empty()
+  impl.Diagonal = impl.Buf->Indices.empty() || !(world[1] >= world[0])
     ? 1.0
     : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
         (world[3] - world[2]) * (world[3] - world[2]) +
@@ -989,9 +1087,10 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
   rc.TNear = static_cast<float>(tnear);
   rc.TFar = std::isfinite(tfar) ? tfar : HUGE_VAL;
   RTCRayHit rh;
-  rh.ray.org_x = static_cast<float>(p[0]);
-  rh.ray.org_y = static_cast<float>(p[1]);
-  rh.ray.org_z = static_cast<float>(p[2]);
+  const double* o = impl.WorldOrigin;
+  rh.ray.org_x = static_cast<float>(p[0] - o[0]);
+  rh.ray.org_y = static_cast<float>(p[1] - o[1]);
+  rh.ray.org_z = static_cast<float>(p[2] - o[2]);
   rh.ray.dir_x = static_cast<float>(dir[0]);
   rh.ray.dir_y = static_cast<float>(dir[1]);
   rh.ray.dir_z = static_cast<float>(dir[2]);
@@ -1025,6 +1124,10 @@ void vtkEmbreeOccluderLocator::GenerateRepresentation(int, vtkPolyData* pd)
   vtkNew<vtkCellArray> lines;
   for (const Instance& inst : this->Impl->Instances)
   {
+    if (inst.Hidden)
+    {
+      continue;
+    }
     double b[6];
     this->Impl->WorldBounds(inst, inst.Transform, b);
     vtkIdType ids[8];

@@ -88,6 +88,18 @@ struct World
   // Per object, which world transform places it (0: none); empty when nothing moves.
   // Objects placed differently no longer meet along a seam they share in the scene.
   std::vector<int> Placement;
+  // Per object, whether a transform scales it to nothing (no lines); empty when none is.
+  std::vector<char> Hidden;
+
+  bool HiddenFace(vtkIdType f) const
+  {
+    if (this->Hidden.empty() || f < 0)
+    {
+      return false;
+    }
+    const int o = this->Objects[f];
+    return o >= 0 && o < static_cast<int>(this->Hidden.size()) && this->Hidden[o];
+  }
 };
 
 struct FeatureEdge
@@ -178,6 +190,11 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
   {
     double* m = xform[o].data();
     moves[o] = hierarchy->GetWorldTransform(w.Names->GetValue(o).c_str(), m) ? 1 : 0;
+    if (hierarchy->IsHidden(w.Names->GetValue(o).c_str()))
+    {
+      w.Hidden.resize(static_cast<size_t>(numObjects), 0);
+      w.Hidden[o] = 1;
+    }
     anyMoves |= moves[o] != 0;
     if (moves[o])
     {
@@ -325,13 +342,17 @@ struct ClassifyEdges
   vtkIllustration::AbortCheck& Abort;
   vtkSMPThreadLocal<std::vector<FeatureEdge>> Local;
 
-  // Whether the faces' objects are placed by the same world transform.
+  // Whether the faces' objects are placed by the same world transform (and both shown).
   bool Together(int f1, int f2) const
   {
     const std::vector<int>& p = this->W.Placement;
     if (p.empty() || f2 < 0)
     {
       return true;
+    }
+    if (this->W.HiddenFace(f2))
+    {
+      return false;
     }
     const int o1 = this->W.Objects[f1], o2 = this->W.Objects[f2];
     const int p1 = o1 < static_cast<int>(p.size()) ? p[o1] : 0;
@@ -396,6 +417,10 @@ struct ClassifyEdges
       if ((f - begin) % 65536 == 0 && this->Abort())
       {
         return;
+      }
+      if (this->W.HiddenFace(f))
+      {
+        continue;
       }
       for (int k = 0; k < 3; ++k)
       {
@@ -591,7 +616,7 @@ void SmoothContours(const World& w, const Projection& view, LineOutput& out)
   {
     const int* t = w.Tris + 3 * f;
     const bool s0 = g[t[0]] >= 0, s1 = g[t[1]] >= 0, s2 = g[t[2]] >= 0;
-    if (s0 == s1 && s1 == s2)
+    if ((s0 == s1 && s1 == s2) || w.HiddenFace(f))
     {
       continue;
     }

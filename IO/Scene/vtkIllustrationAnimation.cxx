@@ -624,6 +624,14 @@ int vtkIllustrationAnimation::SetTime(double time)
   {
     double m[16];
     Compose(kv.second, m);
+    const std::string why = vtkIllustrationObjectHierarchy::CheckTransform(m);
+    if (!why.empty())
+    {
+      this->LastError = "the transform of " + kv.first.substr(0, 200) + " " + why + " at time " +
+        std::to_string(time);
+      vtkErrorMacro(<< "Cannot animate: " << this->LastError << ".");
+      return 0;
+    }
     double now[16];
     const bool has = this->ObjectHierarchy->GetTransform(kv.first.c_str(), now);
     if (!has || !std::equal(m, m + 16, now))

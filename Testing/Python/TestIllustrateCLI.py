@@ -126,6 +126,39 @@ with tempfile.TemporaryDirectory() as tmp:
         lengths[offset] = json.load(open(far_stats))["visible_length"]
     check(abs(lengths[1e9] - lengths[0]) < 1e-6 * lengths[0],
           "a double-precision ball at 1e9 draws as at the origin (%r)" % lengths)
+    # Two balls, one behind the other, at 1e9 in double precision: the hidden lines are those
+    # at the origin (rays are traced in the scene's own frame).
+    from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+    behind = vtkTransform()
+    behind.Translate(0.6, 0.2, -1.5)
+    second = vtkTransformFilter()
+    second.SetTransform(behind)
+    second.SetInputConnection(ball.GetOutputPort())
+    pair = vtkAppendPolyData()
+    pair.AddInputConnection(ball.GetOutputPort())
+    pair.AddInputConnection(second.GetOutputPort())
+    hidden = {}
+    for offset in (0, 1e9):
+        move = vtkTransform()
+        move.Translate(offset, offset, -offset)
+        moved = vtkTransformFilter()
+        moved.SetTransform(move)
+        moved.SetOutputPointsPrecision(1)
+        moved.SetInputConnection(pair.GetOutputPort())
+        far = os.path.join(tmp, "pair%g.vtp" % offset)
+        w = vtkXMLPolyDataWriter()
+        w.SetInputConnection(moved.GetOutputPort())
+        w.SetFileName(far)
+        w.Write()
+        far_stats = os.path.join(tmp, "pair%g.json" % offset)
+        rc, _, stderr = run("render", far, "-o", os.path.join(tmp, "pair%g.svg" % offset),
+                            "--view", "front", "--stats", far_stats, "--quiet")
+        check(rc == 0, "two balls at %g draw (%s)" % (offset, stderr))
+        st = json.load(open(far_stats)) if rc == 0 else {}
+        hidden[offset] = (st.get("hidden_length", -1), st.get("pieces", -1))
+    check(hidden[0][0] > 0 and hidden[0][1] == hidden[1e9][1] and
+          abs(hidden[1e9][0] - hidden[0][0]) < 1e-6 * hidden[0][0],
+          "two balls at 1e9 hide each other as at the origin (%r)" % hidden)
     # Animation: every frame of the scene's animation, each written whole; --frames, and
     # --resume writes only what is missing, the same bytes as an uninterrupted run.
     reveal = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Animation", "foot_reveal.json")

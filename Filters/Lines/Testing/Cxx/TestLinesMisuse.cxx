@@ -344,9 +344,39 @@ int TestLinesMisuse(int, char*[])
     CHECK_EQ(locator->Occluders(nan, down, 0, HUGE_VAL, nullptr, 0, true, 0), 0);
     CHECK_EQ(locator->Occluders(huge, down, 0, HUGE_VAL, nullptr, 0, false, 0), 0);
     CHECK_EQ(locator->Occluders(p, down, 0, std::nan(""), nullptr, 0, false, 0), 0);
+    // Moved far from the origin (where single precision steps by 65536), the cube is
+    // traced in a frame of its own: still found.
+    vtkNew<vtkTransform> far;
+    far->Translate(1e12, 0, 0);
+    h->SetTransform("big", far->GetMatrix());
+    errors->Watch(locator);
+    errors->Clear();
+    locator->BuildLocator();
+    CHECK(errors->Messages.empty());
+    const double there[3] = { 1e12, 0, 5 };
+    CHECK_EQ(locator->Occluders(there, down, 0, HUGE_VAL, nullptr, 0, true, 0), 2);
+    CHECK_EQ(locator->Occluders(p, down, 0, HUGE_VAL, nullptr, 0, true, 0), 0);
+  }
+  {
+    // Two cubes 1e20 apart: no single-precision frame holds both.
+    vtkNew<vtkCubeSource> a, b;
+    a->Update();
+    b->Update();
+    vtkNew<vtkMultiBlockDataSet> scene;
+    scene->SetBlock(0, a->GetOutput());
+    scene->SetBlock(1, b->GetOutput());
+    scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "a");
+    scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "b");
+    vtkNew<vtkSceneSurfaceFilter> surface;
+    surface->SetInputData(scene);
+    surface->Update();
+    vtkNew<vtkIllustrationObjectHierarchy> h;
+    vtkNew<vtkEmbreeOccluderLocator> locator;
+    locator->SetDataSet(surface->GetOutput());
+    locator->SetObjectHierarchy(h);
     vtkNew<vtkTransform> far;
     far->Translate(1e20, 0, 0);
-    h->SetTransform("big", far->GetMatrix());
+    h->SetTransform("b", far->GetMatrix());
     errors->Watch(locator);
     errors->Clear();
     locator->BuildLocator();

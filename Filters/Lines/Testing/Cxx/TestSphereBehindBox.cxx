@@ -8,9 +8,12 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
+#include "vtkFieldData.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkSphereSource.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 
@@ -146,5 +149,57 @@ int TestSphereBehindBox(int, char*[])
   p.Run();
   CHECK_EQ(p.Visibility->GetBuildSeconds(), 0.0);
   CHECK(p.Visibility->GetNumberOfRays() > 0);
+
+  // A transform that scales the box to nothing hides it: no lines of its own, and it hides
+  // none of the sphere's; scaled back, everything is as before (no BVH is rebuilt).
+  auto count = [](vtkPolyData* pd, int which, int& hidden)
+  {
+    vtkDataArray* obj = pd->GetPointData()->GetArray("ObjectId");
+    vtkDataArray* vis = pd->GetPointData()->GetArray("Visible");
+    int points = 0;
+    hidden = 0;
+    for (vtkIdType i = 0; obj && vis && i < pd->GetNumberOfPoints(); ++i)
+    {
+      if (obj->GetComponent(i, 0) == which)
+      {
+        ++points;
+        hidden += vis->GetComponent(i, 0) == 0 ? 1 : 0;
+      }
+    }
+    return points;
+  };
+  camera->SetPosition(0, 0, 10);
+  vtkNew<vtkIllustrationObjectHierarchy> h;
+  p.Extractor->SetObjectHierarchy(h);
+  p.Visibility->SetObjectHierarchy(h);
+  int hiddenBefore = 0, boxHidden = 0;
+  const int spherePoints = count(p.Run(), 1, hiddenBefore);
+  const int boxPoints = count(p.Visibility->GetOutput(), 0, boxHidden);
+  CHECK(hiddenBefore > 0 && boxPoints > 0);
+  const double nothing[16] = { 0, 0, 0, 0.7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1 };
+  CHECK_EQ(vtkIllustrationObjectHierarchy::CheckTransform(nothing), std::string());
+  const char* boxName = vtkStringArray::SafeDownCast(
+    p.Surface->GetOutput()->GetFieldData()->GetAbstractArray("ObjectNames"))
+                          ->GetValue(0)
+                          .c_str();
+  CHECK_EQ(h->SetTransform(boxName, nothing), 1);
+  CHECK(h->IsHidden(boxName));
+  int hiddenNow = 0;
+  CHECK_EQ(count(p.Run(), 0, boxHidden), 0);
+  CHECK(count(p.Visibility->GetOutput(), 1, hiddenNow) > 0);
+  CHECK_EQ(hiddenNow, 0);
+  CHECK_EQ(p.Visibility->GetBuildSeconds(), 0.0);
+  // Flattened in one direction only is singular without hiding: refused.
+  const double flat[16] = { 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  CHECK(!vtkIllustrationObjectHierarchy::CheckTransform(flat).empty());
+  vtkNew<test::ErrorCatcher> errors;
+  errors->Watch(h);
+  CHECK_EQ(h->SetTransform(boxName, flat), 0);
+  CHECK(errors->Saw("invertible"));
+  h->RemoveAllTransforms();
+  CHECK(!h->IsHidden(boxName));
+  CHECK_EQ(count(p.Run(), 1, hiddenNow), spherePoints);
+  CHECK_EQ(hiddenNow, hiddenBefore);
+  CHECK_EQ(count(p.Visibility->GetOutput(), 0, boxHidden), boxPoints);
   return test::Result("TestSphereBehindBox");
 }

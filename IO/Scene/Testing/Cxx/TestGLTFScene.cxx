@@ -709,6 +709,47 @@ void DeepAndCrowded(const std::string& dir)
   CHECK(h->HasNode("deep/same#20000"));
 }
 
+// A scale key of 0 (glTF's way of making a node vanish) hides the node and its children
+// at that time; a still node scaled to 0 is hidden, not refused.
+void ZeroScale(const std::string& dir)
+{
+  Buffer b;
+  const int pos = b.AddFloats({ 0, 0, 0, 1, 0, 0, 0, 1, 0 }, "VEC3");
+  const int times = b.AddFloats({ 0, 1, 2 }, "SCALAR", true);
+  const int scales = b.AddFloats({ 1, 1, 1, 0, 0, 0, 1, 1, 1 }, "VEC3");
+  const std::string text = std::string("{\"asset\":{\"version\":\"2.0\"},\"scene\":0,") +
+    "\"scenes\":[{\"nodes\":[0,2]}]," +
+    "\"nodes\":[{\"name\":\"shrinks\",\"mesh\":0,\"children\":[1]}," +
+    "{\"name\":\"kid\",\"mesh\":0,\"translation\":[0,0,1]}," +
+    "{\"name\":\"gone\",\"mesh\":0,\"scale\":[0,0,0]}]," +
+    "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
+    "}}]}],\"animations\":[{\"samplers\":[{\"input\":" + std::to_string(times) +
+    ",\"output\":" + std::to_string(scales) +
+    "}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"scale\"}}]}]," +
+    "\"buffers\":[{\"byteLength\":" + std::to_string(b.Bytes.size()) +
+    ",\"uri\":\"data:application/octet-stream;base64," + Base64(b.Bytes) + "\"}]," +
+    "\"bufferViews\":[" + b.Views + "],\"accessors\":[" + b.Accessors + "]}";
+  const std::string file = Write(dir + "/zero.gltf", text);
+  vtkNew<vtkIllustrationGLTFReader> reader;
+  reader->SetFileName(file.c_str());
+  CHECK(reader->Load());
+  vtkNew<vtkIllustrationObjectHierarchy> h;
+  CHECK(reader->FillObjectHierarchy(h));
+  CHECK(std::string(reader->GetLastWarning() ? reader->GetLastWarning() : "").empty());
+  CHECK(h->IsHidden("zero/gone"));
+  CHECK(!h->IsHidden("zero/shrinks"));
+  vtkNew<vtkIllustrationAnimation> animation;
+  animation->SetObjectHierarchy(h);
+  CHECK_EQ(reader->FillAnimation(animation), 1);
+  CHECK(animation->SetTime(0.5));
+  CHECK(!h->IsHidden("zero/shrinks") && !h->IsHidden("zero/kid"));
+  CHECK(animation->SetTime(1.0));
+  CHECK(h->IsHidden("zero/shrinks") && h->IsHidden("zero/kid"));
+  CHECK(h->IsHidden("zero/gone")); // not animated: still hidden
+  CHECK(animation->SetTime(1.5));
+  CHECK(!h->IsHidden("zero/shrinks") && !h->IsHidden("zero/kid"));
+}
+
 int TestGLTFScene(int, char*[])
 {
   char tmpl[] = "/tmp/illustration-gltf-XXXXXX";
@@ -717,6 +758,7 @@ int TestGLTFScene(int, char*[])
   BadFiles(dir);
   CamerasAndLights(dir);
   DeepAndCrowded(dir);
+  ZeroScale(dir);
   const std::string data = test::DataDir();
   if (test::Exists(data + "/gltf/BoxAnimated.glb"))
   {
