@@ -1149,6 +1149,12 @@ int Animate(const Options& given)
       return UsageError("--resume keeps frame files; an animated GIF or a video has none "
                         "(write frames with a %04d pattern to resume)");
     }
+    // Before any frame is drawn: a missing encoder would otherwise be found at the end.
+    const std::string why = vtkLineDrawingWriter::CanWriteAnimatedImage(gif);
+    if (!why.empty())
+    {
+      return Fail(gif, why);
+    }
     const size_t slash = gif.find_last_of('/');
     std::string folder = (slash == std::string::npos ? std::string(".") : gif.substr(0, slash)) +
       "/.illustrate-frames-XXXXXX";

@@ -348,6 +348,97 @@ bool WriteAnimation(
 }
 
 //------------------------------------------------------------------------------
+// Runs ffmpeg with `args` (stdin and the other stream on /dev/null) and keeps the last line
+// it writes on `stream` (at most 200 characters) in `said`. Returns its exit status, 127
+// when it cannot be run, or -1.
+static int RunFFmpeg(std::vector<std::string>& args, int stream, std::string& said)
+{
+  std::vector<char*> argv;
+  for (std::string& a : args)
+  {
+    argv.push_back(&a[0]);
+  }
+  argv.push_back(nullptr);
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    return -1;
+  }
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    const int null = open("/dev/null", O_RDWR);
+    if (null >= 0)
+    {
+      dup2(null, STDIN_FILENO);
+      dup2(null, stream == STDOUT_FILENO ? STDERR_FILENO : STDOUT_FILENO);
+    }
+    dup2(fds[1], stream);
+    close(fds[0]);
+    close(fds[1]);
+    execvp("ffmpeg", argv.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string text;
+  char buf[4096];
+  ssize_t n;
+  while (pid > 0 && ((n = read(fds[0], buf, sizeof(buf))) > 0 || (n < 0 && errno == EINTR)))
+  {
+    text.append(buf, static_cast<size_t>(std::max<ssize_t>(n, 0)));
+    if (text.size() > 65536)
+    {
+      text.erase(0, text.size() - 65536); // the end is what matters
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid)
+  {
+    return -1;
+  }
+  said = text;
+  if (stream == STDERR_FILENO)
+  {
+    // The last non-empty line, printable, shortened.
+    while (!said.empty() && (said.back() == '\n' || said.back() == '\r' || said.back() == ' '))
+    {
+      said.pop_back();
+    }
+    const size_t nl = said.find_last_of("\r\n");
+    said = said.substr(nl == std::string::npos ? 0 : nl + 1);
+    for (char& c : said)
+    {
+      c = (c < 32 || c == 127) ? '?' : c;
+    }
+    said = said.size() > 200 ? said.substr(0, 200) + "..." : said;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+//------------------------------------------------------------------------------
+bool CanWriteVideo(bool webm, std::string& error)
+{
+  std::vector<std::string> args = { "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error",
+    "-encoders" };
+  std::string list;
+  const int status = RunFFmpeg(args, STDOUT_FILENO, list);
+  if (status == 127)
+  {
+    error = "ffmpeg is not installed (Debian's package ffmpeg; setup.sh installs it)";
+    return false;
+  }
+  const char* encoder = webm ? " libvpx-vp9 " : " libx264 ";
+  if (status != 0 || list.find(encoder) == std::string::npos)
+  {
+    error = std::string("this ffmpeg cannot encode ") + (webm ? "WebM (VP9)" : "MP4 (H.264)") +
+      ": it has no" + encoder + "encoder";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool WriteVideo(const std::string& path, const std::vector<std::string>& frames, double fps,
   bool webm, std::string& error)
 {
@@ -394,36 +485,16 @@ bool WriteVideo(const std::string& path, const std::vector<std::string>& frames,
   args.push_back(path);
   if (ok)
   {
-    std::vector<char*> argv;
-    for (std::string& a : args)
-    {
-      argv.push_back(&a[0]);
-    }
-    argv.push_back(nullptr);
-    const pid_t pid = fork();
-    if (pid == 0)
-    {
-      const int null = open("/dev/null", O_RDWR);
-      if (null >= 0)
-      {
-        dup2(null, STDIN_FILENO);
-        dup2(null, STDOUT_FILENO);
-      }
-      execvp("ffmpeg", argv.data());
-      _exit(127);
-    }
-    int status = 0;
-    if (pid < 0 || waitpid(pid, &status, 0) != pid)
+    std::string said;
+    const int status = RunFFmpeg(args, STDERR_FILENO, said);
+    if (status != 0)
     {
       ok = false;
-      error = "cannot run ffmpeg";
-    }
-    else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    {
-      ok = false;
-      error = WIFEXITED(status) && WEXITSTATUS(status) == 127
+      error = status == 127
         ? "ffmpeg is not installed (Debian's package ffmpeg; setup.sh installs it)"
-        : "ffmpeg failed to encode the frames";
+        : status < 0 ? std::string("cannot run ffmpeg")
+                     : "ffmpeg failed to encode the frames" +
+          (said.empty() ? std::string() : " (it said: " + said + ")");
     }
   }
   for (const std::string& l : links)

@@ -111,6 +111,8 @@ bool WriteAnimation(
 /// MP4, or VP9 WebM when `webm`, at `fps`.
 bool WriteVideo(const std::string& path, const std::vector<std::string>& frames, double fps,
   bool webm, std::string& error);
+/// Whether `ffmpeg` runs and has the encoder WriteVideo needs; otherwise false, with why.
+bool CanWriteVideo(bool webm, std::string& error);
 
 bool WriteCairo(const std::string& path, int format, Layers& layers,
   const std::vector<std::string>& names, int width, int height, double dpi,

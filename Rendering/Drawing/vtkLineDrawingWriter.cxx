@@ -109,6 +109,27 @@ void vtkLineDrawingWriter::Fail(const std::string& reason, unsigned long code)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkLineDrawingWriter::CanWriteAnimatedImage(const std::string& path)
+{
+  auto endsWith = [&](const char* ext)
+  {
+    const size_t n = std::strlen(ext);
+    return path.size() > n && path.compare(path.size() - n, n, ext) == 0;
+  };
+  const bool gif = endsWith(".gif"), mp4 = endsWith(".mp4"), webm = endsWith(".webm");
+  if (!gif && !mp4 && !webm)
+  {
+    return "animated output is a .gif, .mp4 or .webm file";
+  }
+  std::string error;
+  if (!gif && !vtkLineDrawing::CanWriteVideo(webm, error))
+  {
+    return error;
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 std::string vtkLineDrawingWriter::WriteAnimatedImage(
   const std::string& path, const std::vector<std::string>& frames, double fps)
 {

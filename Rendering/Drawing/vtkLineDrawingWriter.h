@@ -71,6 +71,9 @@ public:
   /// complete. Returns an empty string, or the reason it failed.
   VTK_WRAPEXCLUDE static std::string WriteAnimatedImage(
     const std::string& path, const std::vector<std::string>& frames, double fps);
+  /// Whether WriteAnimatedImage can write `path` here (for a video: ffmpeg runs and has
+  /// the encoder), asked before any frame is drawn. Returns an empty string, or why not.
+  VTK_WRAPEXCLUDE static std::string CanWriteAnimatedImage(const std::string& path);
 
   ///@{
   /// The output file. Default: none.

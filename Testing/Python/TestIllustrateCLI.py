@@ -238,6 +238,30 @@ with tempfile.TemporaryDirectory() as tmp:
               "%s video written (%s)" % (ext, stderr))
     check(not [f for f in os.listdir(tmp) if ".frames-" in f or ".illustrate-frames" in f
                or ".part" in f], "no frames or partial files left over")
+    # Without ffmpeg, or with one lacking the encoder, animate stops before drawing a frame;
+    # an ffmpeg that fails is quoted in one line (a stand-in ffmpeg on PATH plays each part).
+    fake = os.path.join(tmp, "fakebin")
+    os.mkdir(fake)
+    open(os.path.join(fake, "ffmpeg"), "w").write(
+        '#!/bin/sh\nfor a in "$@"; do [ "$a" = -encoders ] && { echo " V....D libx264   H.264"; '
+        'exit 0; }; done\necho "[libx264 @ 0x55] odd frame size" >&2\n'
+        'echo "Conversion failed!" >&2\nexit 1\n')
+    os.chmod(os.path.join(fake, "ffmpeg"), 0o755)
+    for what, path, ext, needle in (("no ffmpeg", os.path.join(tmp, "nobin"), ".mp4", "not installed"),
+                                    ("no VP9 encoder", fake, ".webm", "no libvpx-vp9 encoder"),
+                                    ("ffmpeg fails", fake, ".mp4", "(it said: Conversion failed!)")):
+        video = os.path.join(tmp, "fails" + ext)
+        p = subprocess.run([ILLUSTRATE, "animate", EXAMPLE, reveal, "-o", video, "--size", "64x48"],
+                           capture_output=True, text=True, timeout=120,
+                           env=dict(os.environ, PATH=path))
+        lines = [l for l in p.stderr.splitlines() if l.strip() and "%" not in l]
+        check(p.returncode == 1 and len(lines) == 1 and needle in lines[0] and video in lines[0],
+              "%s: one error line naming the file (%r)" % (what, p.stderr))
+        check(not os.path.exists(video), "%s: no video" % what)
+        if what != "ffmpeg fails":
+            check("frame" not in p.stderr.lower(), "%s: refused before the frames (%r)" % (what, p.stderr))
+    check(not [f for f in os.listdir(tmp) if ".frames-" in f or ".illustrate-frames" in f
+               or ".part" in f], "no frames or partial files left after ffmpeg failed")
     expect_error("animate without a frame pattern", ["animate", EXAMPLE, reveal, "-o",
                  os.path.join(tmp, "one.svg")], "pattern", code=2)
     endless = os.path.join(tmp, "endless.json")
