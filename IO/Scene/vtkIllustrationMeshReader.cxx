@@ -30,11 +30,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 vtkStandardNewMacro(vtkIllustrationMeshReader);
@@ -677,6 +679,91 @@ bool AddObject(vtkMultiBlockDataSet* scene, vtkPolyData* pd, const std::string& 
   return true;
 }
 
+// Text that some editors write and VTK's readers refuse: a UTF-8 byte-order mark before
+// the first line, or lines ended by a lone CR (classic Mac OS). When the file (OBJ, ASCII
+// STL, PLY) has either, `copy` names a copy without them in the temporary folder (the
+// caller removes it), lines kept one for one so that messages name the same line numbers;
+// of a binary PLY only the header is text. False, with why, when no copy can be made.
+bool NormaliseText(const std::string& path, const std::string& ext, long long size,
+  std::string& copy, std::string& error)
+{
+  copy.clear();
+  std::ifstream in(path, std::ios::binary);
+  std::string head(65536, '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const bool bom = head.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  const size_t brk = head.find_first_of("\r\n");
+  const bool crOnly = brk != std::string::npos && head[brk] == '\r' &&
+    (brk + 1 >= head.size() || head[brk + 1] != '\n');
+  if (!bom && !crOnly)
+  {
+    return true;
+  }
+  if (ext == "stl" && size >= 84)
+  {
+    const unsigned char* h = reinterpret_cast<const unsigned char*>(head.data());
+    const long long n = static_cast<long long>(h[80] | (h[81] << 8) | (h[82] << 16)) +
+      (static_cast<long long>(h[83]) << 24);
+    if (84 + 50 * n == size)
+    {
+      return true; // binary: its header is any 80 bytes
+    }
+  }
+  in.clear();
+  in.seekg(0);
+  std::string data(static_cast<size_t>(size), '\0');
+  in.read(&data[0], static_cast<std::streamsize>(data.size()));
+  data.resize(static_cast<size_t>(in.gcount()));
+  if (bom)
+  {
+    data.erase(0, 3);
+  }
+  size_t textEnd = data.size();
+  if (ext == "ply" && data.find("format ascii") == std::string::npos)
+  {
+    const size_t end = data.find("end_header");
+    textEnd = end == std::string::npos ? data.size() : std::min(data.size(), end + 11);
+  }
+  for (size_t i = 0; crOnly && i < textEnd; ++i)
+  {
+    if (data[i] == '\r' && (i + 1 >= data.size() || data[i + 1] != '\n'))
+    {
+      data[i] = '\n';
+    }
+  }
+  const char* dir = std::getenv("TMPDIR");
+  std::string name = std::string(dir && *dir ? dir : "/tmp") + "/illustrate-text-XXXXXX";
+  std::vector<char> buf(name.begin(), name.end());
+  buf.push_back('\0');
+  const int fd = mkstemp(buf.data());
+  if (fd < 0)
+  {
+    error = std::string("cannot make a temporary copy without its ") +
+      (bom ? "byte-order mark" : "CR line endings") + " (" + std::strerror(errno) + ")";
+    return false;
+  }
+  copy = buf.data();
+  size_t done = 0;
+  while (done < data.size())
+  {
+    const ssize_t n = write(fd, data.data() + done, data.size() - done);
+    if (n <= 0 && errno != EINTR)
+    {
+      break;
+    }
+    done += n > 0 ? static_cast<size_t>(n) : 0;
+  }
+  if (close(fd) != 0 || done != data.size())
+  {
+    error = std::string("cannot write a temporary copy of the file (") + std::strerror(errno) + ")";
+    std::remove(copy.c_str());
+    copy.clear();
+    return false;
+  }
+  return true;
+}
+
 bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triangles,
   std::string& error, std::string& warning)
 {
@@ -697,42 +784,65 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
     return false;
   }
   const std::string ext = Extension(path);
+  // What is read: the file, or its copy without a byte-order mark or lone CRs.
+  struct Copy
+  {
+    std::string Path;
+    ~Copy()
+    {
+      if (!this->Path.empty())
+      {
+        std::remove(this->Path.c_str());
+      }
+    }
+  } copy;
+  long long size = static_cast<long long>(st.st_size);
+  if ((ext == "ply" || ext == "stl" || ext == "obj") &&
+    !NormaliseText(path, ext, size, copy.Path, error))
+  {
+    return false;
+  }
+  const std::string& file = copy.Path.empty() ? path : copy.Path;
+  if (!copy.Path.empty() && stat(file.c_str(), &st) == 0)
+  {
+    size = static_cast<long long>(st.st_size);
+  }
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == "ply")
   {
-    const std::string why = CheckPly(path);
+    const std::string why = CheckPly(file);
     if (!why.empty())
     {
       error = why;
       return false;
     }
     auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
+    r->SetFileName(file.c_str());
     reader = r;
   }
   else if (ext == "stl")
   {
-    const std::string why = CheckStl(path, static_cast<long long>(st.st_size));
+    const std::string why = CheckStl(file, size);
     if (!why.empty())
     {
       error = why;
       return false;
     }
     auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
+    r->SetFileName(file.c_str());
     r->MergingOff(); // welding is done, exactly, by the extractor
     reader = r;
   }
   else if (ext == "obj")
   {
-    const std::string why = CheckObj(path);
+    const std::string why = CheckObj(file);
     if (!why.empty())
     {
       error = why;
       return false;
     }
     auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
+    r->SetFileName(file.c_str());
     reader = r;
   }
   else if (ext == "vtp")
@@ -778,6 +888,14 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   reader->AddObserver(vtkCommand::ErrorEvent, catcher);
   reader->AddObserver(vtkCommand::WarningEvent, catcher);
   reader->Update();
+  for (std::string* text : { &catcher->Warning, &catcher->Message })
+  {
+    // The readers name the file they read: the user's, not its temporary copy.
+    for (size_t at; !copy.Path.empty() && (at = text->find(copy.Path)) != std::string::npos;)
+    {
+      text->replace(at, copy.Path.size(), path);
+    }
+  }
   warning = catcher->Warning;
   if (ext == "obj" && warning.find("Skipping") != std::string::npos)
   {

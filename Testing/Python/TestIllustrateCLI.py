@@ -159,6 +159,53 @@ with tempfile.TemporaryDirectory() as tmp:
     check(hidden[0][0] > 0 and hidden[0][1] == hidden[1e9][1] and
           abs(hidden[1e9][0] - hidden[0][0]) < 1e-6 * hidden[0][0],
           "two balls at 1e9 hide each other as at the origin (%r)" % hidden)
+    # Text meshes with a UTF-8 byte-order mark or classic-Mac CR line endings read like the
+    # same files without (a binary PLY whose header lines end in CR too); a broken one still
+    # names its own file and line.
+    tet = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+    tris = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+    obj_text = "".join("v %g %g %g\n" % p for p in tet) + "".join(
+        "f %d %d %d\n" % tuple(i + 1 for i in t) for t in tris)
+    ply_head = ("ply\nformat %s 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                "end_header\n")
+    ply_ascii = ply_head % "ascii" + "".join("%g %g %g\n" % p for p in tet) + "".join(
+        "3 %d %d %d\n" % t for t in tris)
+    import struct
+    ply_bin = (ply_head % "binary_little_endian").encode() + b"".join(
+        struct.pack("<3f", *p) for p in tet) + b"".join(struct.pack("<B3i", 3, *t) for t in tris)
+    stl_text = "solid t\n" + "".join("facet normal 0 0 0\nouter loop\n" + "".join(
+        "vertex %g %g %g\n" % tet[i] for i in t) + "endloop\nendfacet\n" for t in tris) + "endsolid t\n"
+    copies = os.path.join(tmp, "copies")  # the temporary folder of these runs
+    os.mkdir(copies)
+    saved_tmpdir = os.environ.get("TMPDIR")
+    os.environ["TMPDIR"] = copies
+    variants = {}
+    for ext, text in (("obj", obj_text.encode()), ("ply", ply_ascii.encode()), ("stl", stl_text.encode())):
+        variants["bom." + ext] = b"\xef\xbb\xbf" + text
+        variants["cr." + ext] = text.replace(b"\n", b"\r")
+        variants["bomcr." + ext] = b"\xef\xbb\xbf" + text.replace(b"\n", b"\r")
+    head_end = ply_bin.index(b"end_header\n") + 11
+    variants["crbin.ply"] = ply_bin[:head_end].replace(b"\n", b"\r") + ply_bin[head_end:]
+    variants["bombin.ply"] = b"\xef\xbb\xbf" + ply_bin
+    for name, data in sorted(variants.items()):
+        mesh = os.path.join(tmp, name)
+        open(mesh, "wb").write(data)
+        st_file = os.path.join(tmp, name + ".json")
+        rc, _, stderr = run("render", mesh, "-o", os.path.join(tmp, name + ".svg"), "--stats",
+                            st_file, "--quiet")
+        check(rc == 0 and json.load(open(st_file))["triangles"] == 4,
+              "%s reads as 4 triangles (%s)" % (name, stderr))
+    broken = os.path.join(tmp, "broken_cr.obj")
+    open(broken, "wb").write(b"\xef\xbb\xbf" + obj_text.replace("f 1 2 4", "f 1 2 9").encode().replace(b"\n", b"\r"))
+    expect_error("a CR-only OBJ with a bad index", ["render", broken, "-o", os.path.join(tmp, "b.svg")],
+                 broken + ": line 6: face index '9'")
+    check(not os.listdir(copies), "no temporary text copies left (%r)" % os.listdir(copies))
+    if saved_tmpdir is None:
+        del os.environ["TMPDIR"]
+    else:
+        os.environ["TMPDIR"] = saved_tmpdir
+
     # Animation: every frame of the scene's animation, each written whole; --frames, and
     # --resume writes only what is missing, the same bytes as an uninterrupted run.
     reveal = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Animation", "foot_reveal.json")
