@@ -27,6 +27,7 @@
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <set>
@@ -1613,9 +1614,13 @@ int vtkIllustrationGLTFReader::RequestData(
     {
       if (!std::isfinite(v) || std::fabs(v) > 1e18)
       {
-        this->LastError = "the transforms of node " + std::to_string(n) +
-          " and its parents multiply beyond +-1e18 (or to infinity) at time " +
-          std::to_string(this->Time);
+        char when[64];
+        std::snprintf(when, sizeof(when), "%g", this->Time);
+        this->LastError = "the transforms of node " + std::to_string(n) + " ('" +
+          impl.Nodes[n].Name.substr(0, 200) +
+          "') and its parents place it beyond +-1e18 (or at "
+          "infinity) at time " +
+          when + ", too far to draw";
         vtkErrorMacro(<< (this->FileName ? this->FileName : "") << ": " << this->LastError);
         output->Initialize();
         return 0;
