@@ -21,6 +21,7 @@
 #include "vtkLineStyleFilter.h"
 #include "vtkLineVisibilityFilter.h"
 #include "vtkSceneSurfaceFilter.h"
+#include "vtkStringArray.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -567,6 +568,23 @@ struct Drawing
       if (!reader->Read())
       {
         return Fail(this->O.EffectsFile, reader->GetLastError());
+      }
+      // Settings for an object the scene does not have (a misspelt name) would do nothing.
+      std::vector<vtkIllustration::SceneObject> objects;
+      vtkIllustration::CollectObjects(this->Scene(), objects);
+      vtkNew<vtkStringArray> names;
+      for (const auto& object : objects)
+      {
+        names->InsertNextValue(object.Name);
+      }
+      if (!reader->CheckObjectNames(names))
+      {
+        std::string why = reader->GetLastError();
+        if (!this->O.SplitParts && why.find("/part ") != std::string::npos)
+        {
+          why += "; the parts of a mesh are objects only with --split-parts";
+        }
+        return Fail(this->O.EffectsFile, why);
       }
       this->HasEffects = reader->GetHasEffects();
       documentCamera = reader->GetHasCamera();

@@ -15,10 +15,12 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
 
 #include "vtkKeyframeTrack.h"
 
 #include <cstring>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -51,6 +53,8 @@ struct Document
   bool ObjectSettings = false;  // per-object style settings (width, ..., morph_to)
   bool ObjectPlacement = false; // parents or transforms
   bool DefaultGiven = false;    // styles.default, a style or null
+  // The object names the document gives settings for, with their key paths.
+  std::vector<std::pair<std::string, std::string>> ObjectKeys;
 };
 
 std::set<std::string> TableKeys(const vtkIllustration::ParameterTable& table)
@@ -172,6 +176,7 @@ void ReadStyles(const json& st, Document& doc)
     else
     {
       doc.Styles->SetObjectStyle(it.key().c_str(), style);
+      doc.ObjectKeys.emplace_back("styles." + it.key(), it.key());
     }
   }
 }
@@ -196,6 +201,7 @@ void ReadObjects(const json& ob, Document& doc)
     const std::string& name = it.key();
     const std::string p = "objects." + name;
     const json& o = it.value();
+    doc.ObjectKeys.emplace_back(p, name);
     if (o.is_object() && o.contains("morph_to"))
     {
       doc.Styles->SetObjectMorph(name.c_str(), ReadStyle(o["morph_to"], p + ".morph_to", 0), 0.0);
@@ -392,6 +398,39 @@ json Parse(bool fromString, const char* text, const char* file)
 }
 
 //------------------------------------------------------------------------------
+int vtkIllustrationSceneReader::CheckObjectNames(vtkStringArray* objects)
+{
+  this->LastError.clear();
+  std::set<std::string> known;
+  for (vtkIdType i = 0; objects && i < objects->GetNumberOfValues(); ++i)
+  {
+    known.insert(objects->GetValue(i));
+  }
+  for (const auto& key : this->ObjectKeys)
+  {
+    bool found = known.count(key.second) != 0;
+    for (auto it = known.begin(); !found && this->ObjectHierarchy && it != known.end(); ++it)
+    {
+      found = this->ObjectHierarchy->IsWithin(it->c_str(), key.second.c_str());
+    }
+    if (!found)
+    {
+      std::string some;
+      int listed = 0;
+      for (auto it = known.begin(); it != known.end() && listed < 3; ++it, ++listed)
+      {
+        some += (listed ? ", '" : "'") + it->substr(0, 60) + "'";
+      }
+      this->LastError = Failure::Cut(key.first) + ": no object of the scene is named '" +
+        key.second.substr(0, 200) + "' or lies within it (the scene's objects: " + some +
+        (known.size() > 3 ? ", ...)" : ")");
+      return 0;
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkIllustrationSceneReader::Read()
 {
   this->LastError.clear();
@@ -499,6 +538,19 @@ int vtkIllustrationSceneReader::Read()
     this->LastError = e.what();
     return 0;
   }
+  for (int i = 0; doc.AnimationSection && i < doc.Animation->GetNumberOfTracks(); ++i)
+  {
+    // "objects.NAME.KEY": NAME is an object too.
+    const std::string target =
+      doc.Animation->GetTrack(i)->GetTarget() ? doc.Animation->GetTrack(i)->GetTarget() : "";
+    const size_t last = target.find_last_of('.');
+    if (target.compare(0, 8, "objects.") == 0 && last != std::string::npos && last > 8)
+    {
+      doc.ObjectKeys.emplace_back(
+        "animation.tracks[" + std::to_string(i) + "].target", target.substr(8, last - 8));
+    }
+  }
+  this->ObjectKeys = doc.ObjectKeys;
 
   // ---- Apply: every check has passed. Each section replaces what it describes and
   // nothing else.

@@ -37,8 +37,9 @@
 #include "vtkObject.h"
 #include "vtkWrappingHints.h" // for VTK_NEWINSTANCE
 
-#include <string> // for std::string
-#include <vector> // for std::vector
+#include <string>  // for std::string
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
 
 class vtkCamera;
 class vtkIllustrationAnimation;
@@ -47,6 +48,7 @@ class vtkIllustrationView;
 class vtkIllustrativeEffectFilter;
 class vtkLineStyle;
 class vtkLineStyleFilter;
+class vtkStringArray;
 
 class VTKILLUSTRATIONSCENEIO_EXPORT vtkIllustrationSceneReader : public vtkObject
 {
@@ -86,6 +88,14 @@ public:
   /// Read a scene document into the targets. Returns 1 on success, 0 with
   /// GetLastError() set (and the targets unchanged) on failure.
   int Read();
+
+  /// After Read(): whether every object the document gives settings for (in "objects",
+  /// "styles" and the animation's "objects.NAME..." targets) is one of `objectNames` (the
+  /// scene's objects, e.g. the ObjectNames field of vtkSceneSurfaceFilter's output) or,
+  /// in the object hierarchy given with SetObjectHierarchy, has one of them below it.
+  /// Returns 1, or 0 with GetLastError() naming the key path ("objects.NAME: no object of
+  /// the scene is named ..."): a misspelt name would otherwise do nothing.
+  int CheckObjectNames(vtkStringArray* objectNames);
 
   /// Read a camera document into `camera`. Returns 1 on success, 0 otherwise.
   int ReadCamera(vtkCamera* camera);
@@ -130,6 +140,7 @@ protected:
   vtkIllustrationAnimation* Animation = nullptr;
   std::string LastError;
   std::vector<std::string> MeshFileNames;
+  std::vector<std::pair<std::string, std::string>> ObjectKeys; // key path, object name
   bool HasEffects = false;
   bool HasStyles = false;
   bool HasCamera = false;

@@ -230,6 +230,20 @@ for i, t in enumerate(tracks):
 for name, body in docs.items():
     case("scene " + name, [EXAMPLE, "--effects", "doc.json", "-o", "OUT"], "doc.json", {"doc.json": body})
 
+# Settings for objects the scene does not have (misspelt, or parts without --split-parts).
+unknown = {
+    "objects.foot_bones_26/part 99": {"objects": {"foot_bones_26/part 99": {"width": 2}}},
+    "objects.foot_bone": {"objects": {"foot_bone": {"color": [1, 0, 0]}}},
+    "objects.toes": {"objects": {"toes": {"parent": "foot_bones_26"}}},
+    "styles.foot_bones_2": {"styles": {"foot_bones_2": "sketchy"}},
+    "animation.tracks[0].target": {"animation": {"tracks": [
+        {"target": "objects.nobody.width", "keys": [{"time": 0, "value": 1}, {"time": 1, "value": 2}]}]}},
+}
+for path, body in unknown.items():
+    body["version"] = 1
+    case("scene names no object: " + path, [EXAMPLE, "--effects", "doc.json", "-o", "OUT"],
+         path + ": no object of the scene", {"doc.json": json.dumps(body).encode()})
+
 # ---- Camera files.
 for i, c in enumerate(cameras):
     case("camera file %d" % i, [EXAMPLE, "--camera", "cam.json", "-o", "OUT"], "cam.json",

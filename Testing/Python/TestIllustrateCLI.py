@@ -206,6 +206,14 @@ with tempfile.TemporaryDirectory() as tmp:
     else:
         os.environ["TMPDIR"] = saved_tmpdir
 
+    # Settings for a group name above the scene's objects are not a misspelling.
+    group_doc = os.path.join(tmp, "group.json")
+    json.dump({"version": 1, "objects": {"foot_bones_26": {"parent": "foot"}, "foot": {"width": 2}},
+               "styles": {"foot": "sketchy"}}, open(group_doc, "w"))
+    rc, _, stderr = run("render", EXAMPLE, "--effects", group_doc, "-o", os.path.join(tmp, "g.svg"),
+                        "--quiet")
+    check(rc == 0, "settings for a group above an object are accepted (%s)" % stderr)
+
     # Animation: every frame of the scene's animation, each written whole; --frames, and
     # --resume writes only what is missing, the same bytes as an uninterrupted run.
     reveal = os.path.join(os.path.dirname(os.path.dirname(EXAMPLE)), "Animation", "foot_reveal.json")
