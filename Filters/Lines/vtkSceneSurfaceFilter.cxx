@@ -592,6 +592,97 @@ struct EdgeTopology
   }
 };
 
+// ---- Stage 4b: vertex normals of consistently oriented faces. Faces wound against their
+// neighbours (a part of the mesh flipped by a bad export) would cancel in the vertex
+// normals and make smooth contours loop around them: each connected part (over manifold
+// edges) is oriented like the larger area of its faces, and the vertex normals are
+// summed over the faces turned so. The faces themselves are left as they are.
+void OrientVertexNormals(Mesh& m)
+{
+  using S = vtkSceneSurfaceFilter;
+  const size_t numTris = m.Tris.size();
+  std::vector<signed char> sign(numTris, 0);
+  std::vector<int> stack, part;
+  bool anyFlipped = false;
+  for (size_t seed = 0; seed < numTris; ++seed)
+  {
+    if (sign[seed])
+    {
+      continue;
+    }
+    sign[seed] = 1;
+    stack.assign(1, static_cast<int>(seed));
+    part.clear();
+    bool flips = false;
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      part.push_back(f);
+      for (int k = 0; k < 3; ++k)
+      {
+        const unsigned char c = m.Classes[3 * static_cast<size_t>(f) + k];
+        const int nb = m.Neighbors[3 * static_cast<size_t>(f) + k];
+        if (nb < 0 || (c & (S::NON_MANIFOLD | S::BOUNDARY | S::SEAM)))
+        {
+          continue;
+        }
+        const signed char want = (c & S::FLIP) ? static_cast<signed char>(-sign[f]) : sign[f];
+        flips |= want < 0;
+        if (!sign[nb])
+        {
+          sign[nb] = want;
+          stack.push_back(nb);
+        }
+      }
+    }
+    if (!flips)
+    {
+      continue; // consistently wound (the usual case)
+    }
+    double kept = 0.0, turned = 0.0;
+    for (int f : part)
+    {
+      const Tri& t = m.Tris[f];
+      (sign[f] > 0 ? kept : turned) +=
+        Norm(Cross(Sub(m.Points[t[1]], m.Points[t[0]]), Sub(m.Points[t[2]], m.Points[t[0]])));
+    }
+    const signed char keep = kept >= turned ? 1 : -1;
+    for (int f : part)
+    {
+      sign[f] = static_cast<signed char>(sign[f] * keep);
+      anyFlipped |= sign[f] < 0;
+    }
+  }
+  if (!anyFlipped)
+  {
+    return;
+  }
+  const size_t numPoints = m.Points.size();
+  std::fill(m.VertexNormals, m.VertexNormals + 3 * numPoints, 0.0);
+  for (size_t f = 0; f < numTris; ++f)
+  {
+    const Tri& t = m.Tris[f];
+    const Vec3 n = Cross(Sub(m.Points[t[1]], m.Points[t[0]]), Sub(m.Points[t[2]], m.Points[t[0]]));
+    for (int k = 0; k < 3; ++k)
+    {
+      double* v = m.VertexNormals + 3 * static_cast<size_t>(t[k]);
+      v[0] += sign[f] * n[0];
+      v[1] += sign[f] * n[1];
+      v[2] += sign[f] * n[2];
+    }
+  }
+  for (size_t v = 0; v < numPoints; ++v)
+  {
+    double* s = m.VertexNormals + 3 * v;
+    const double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      s[k] = l > 0 ? s[k] / l : 0.0;
+    }
+  }
+}
+
 // ---- Stage 5: seams. Boundary edges of different objects at the same positions
 // (exactly two of them) are each other's neighbours. `point(v)` gives point v; `conn`
 // holds 3 point ids per face, `objects` each face's object.
@@ -1035,6 +1126,7 @@ int vtkSceneSurfaceFilter::RequestData(
     output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
+  OrientVertexNormals(mesh);
   std::vector<int>().swap(mesh.VertexFaces);
   std::vector<int>().swap(mesh.RowStart);
   this->NumberOfRebuiltObjects =

@@ -22,7 +22,9 @@
  *   the input cell array LabelArrayName, when set), EdgeNeighbors (3 ints: the face
  *   across each edge, from corner k to corner k+1; -1 for none) and EdgeClasses
  *   (3 bytes of EdgeClassBits);
- * - point data Normals (area-weighted vertex normals, double);
+ * - point data Normals (area-weighted vertex normals, double; where a connected part's
+ *   faces are wound inconsistently, the minority by area counts turned, so that the
+ *   normals of a partly flipped mesh are those of the consistently wound one);
  * - field data ObjectNames.
  *
  * Topology is per object: an edge is a manifold pair, a boundary (one face), or

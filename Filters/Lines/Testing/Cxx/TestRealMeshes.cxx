@@ -329,6 +329,47 @@ int TestRealMeshes(int, char*[])
     CHECK(
       test::CountCells(ex->GetOutput(), "EdgeType")[vtkFeatureLineExtractor::CREASE] < creases60);
   }
+  // Fandisk with 30 % of its triangles wound the other way: the same smooth contours as the
+  // consistently wound mesh (faces are oriented per part before the vertex normals), and
+  // the same mesh contours and creases.
+  {
+    auto fandisk = ReadPLY(data + "/meshes/fandisk.ply");
+    vtkNew<vtkPolyData> mixed;
+    mixed->DeepCopy(fandisk);
+    vtkNew<vtkCellArray> polys;
+    vtkIdType n;
+    const vtkIdType* ids;
+    vtkIdType c = 0, reversed = 0;
+    for (fandisk->GetPolys()->InitTraversal(); fandisk->GetPolys()->GetNextCell(n, ids); ++c)
+    {
+      std::vector<vtkIdType> v(ids, ids + n);
+      if ((c * 7919) % 10 < 3)
+      {
+        std::reverse(v.begin(), v.end());
+        ++reversed;
+      }
+      polys->InsertNextCell(n, v.data());
+    }
+    mixed->SetPolys(polys);
+    CHECK(reversed > fandisk->GetNumberOfPolys() / 4);
+    std::map<int, int> types[2];
+    for (int which = 0; which < 2; ++which)
+    {
+      test::Extract ex;
+      ex.SetInputData(which ? mixed.Get() : fandisk.Get());
+      const double eye[3] = { 3, 2, 4 }, focal[3] = { 0, 0, 0 };
+      ex.SetCamera(test::MakeCamera(eye, focal));
+      ex->ExtractSmoothContoursOn();
+      ex->Update();
+      types[which] = test::CountCells(ex->GetOutput(), "EdgeType");
+    }
+    CHECK(types[0][vtkFeatureLineExtractor::SMOOTH_CONTOUR] > 100);
+    CHECK_EQ(types[1][vtkFeatureLineExtractor::SMOOTH_CONTOUR],
+      types[0][vtkFeatureLineExtractor::SMOOTH_CONTOUR]);
+    CHECK_EQ(
+      types[1][vtkFeatureLineExtractor::CONTOUR], types[0][vtkFeatureLineExtractor::CONTOUR]);
+    CHECK_EQ(types[1][vtkFeatureLineExtractor::CREASE], types[0][vtkFeatureLineExtractor::CREASE]);
+  }
   // Fandisk cut in two by a label (which half of the box each face's centroid lies in):
   // the border edges
   // are exactly the edges between faces of different labels, counted independently.
