@@ -672,6 +672,10 @@ struct Drawing
     {
       this->Strokes->SetLineWidth(o.LineWidth);
     }
+    if (o.Has("--min-path-length") || o.EffectsFile.empty())
+    {
+      this->Strokes->SetMinimumPathLength(o.MinPathLength);
+    }
     if (o.Has("--hidden") || o.EffectsFile.empty())
     {
       this->Strokes->SetHiddenLineMode(o.Hidden == "dashed"
@@ -850,6 +854,7 @@ struct Drawing
     s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };
     s["feature_edges"] = this->Extractor->GetOutput()->GetNumberOfLines();
     s["paths"] = this->Chainer->GetOutput()->GetNumberOfLines();
+    s["dropped_paths"] = this->Strokes->GetNumberOfDroppedPaths();
     s["pieces"] = lines->GetNumberOfLines();
     s["visible_pieces"] = visiblePieces;
     s["hidden_pieces"] = hiddenPieces;

@@ -231,6 +231,45 @@ struct Paths
 
 // ---- Styled paths: each path reconstructed, styled, sampled, and its visible (and
 // hidden) intervals cut out, one path per task.
+// The length in output units of every path's image (all its pieces, hidden ones too):
+// what the minimum path length and the overshoot are measured against.
+std::map<int, double> ImageLengths(
+  vtkPolyData* input, const Arrays& in, const vtkIllustration::Projection& proj)
+{
+  std::map<int, double> lengths;
+  if (!in.PathId)
+  {
+    return lengths;
+  }
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkCellArray* lines = input->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+  {
+    if (n < 1)
+    {
+      continue;
+    }
+    double& length = lengths[static_cast<int>(in.PathId->GetComponent(ids[0], 0))];
+    double last[2] = { 0, 0 };
+    bool have = false;
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      double x[3], px, py;
+      input->GetPoint(ids[j], x);
+      const bool ok = proj.ToImage(x, px, py);
+      if (ok && have)
+      {
+        length += std::hypot(px - last[0], py - last[1]);
+      }
+      last[0] = px;
+      last[1] = py;
+      have = ok;
+    }
+  }
+  return lengths;
+}
+
 struct StylePaths
 {
   vtkPolyData* input;
@@ -242,6 +281,8 @@ struct StylePaths
   const vtkIllustration::Projection& proj;
   double ppw, step;
   int hiddenMode, frame;
+  const std::map<int, double>& ImageLength;
+  double MinimumLength;
   std::vector<std::vector<Stroke>>& Results;
   vtkIllustration::AbortCheck& Abort;
 
@@ -270,6 +311,12 @@ struct StylePaths
       if (!style || !(L > 0) || ro.Width <= 0)
       {
         continue; // a point-like path, or an object drawn with width 0
+      }
+      const auto image = this->ImageLength.find(path);
+      const double imageLength = image == this->ImageLength.end() ? HUGE_VAL : image->second;
+      if (imageLength < this->MinimumLength)
+      {
+        continue; // a speck of scanner noise, say
       }
       std::sort(pieces.begin(), pieces.end(),
         [&](const Piece& a, const Piece& b)
@@ -524,10 +571,6 @@ struct StylePaths
               qw[i - 1] + u * (qw[i] - qw[i - 1]), n);
           };
           const bool startsAtEnd = a <= t0 + eps, endsAtEnd = b >= t1 - eps;
-          if (overshoot > 0 && startsAtEnd && ok[0])
-          {
-            push(qx[0] - tx[0] * overshoot, qy[0] - ty[0] * overshoot, qw[0], samples[0]);
-          }
           at(a);
           for (size_t i = 0; i < m; ++i)
           {
@@ -541,10 +584,30 @@ struct StylePaths
             }
           }
           at(b);
-          if (overshoot > 0 && endsAtEnd && ok[m - 1])
+          if (overshoot > 0 && (startsAtEnd || endsAtEnd) && st.X.size() >= 2)
           {
-            push(qx[m - 1] + tx[m - 1] * overshoot, qy[m - 1] + ty[m - 1] * overshoot, qw[m - 1],
-              samples[m - 1]);
+            // At most a quarter of the stroke's own length at each end: a short visible
+            // piece does not become a tick several times its length.
+            double length = 0.0;
+            for (size_t i = 1; i < st.X.size(); ++i)
+            {
+              length += std::hypot(st.X[i] - st.X[i - 1], st.Y[i] - st.Y[i - 1]);
+            }
+            const double run = std::min(overshoot, 0.25 * length);
+            if (startsAtEnd && ok[0] && run > 0)
+            {
+              const size_t last = st.X.size();
+              push(qx[0] - tx[0] * run, qy[0] - ty[0] * run, qw[0], samples[0]);
+              for (auto* v : { &st.X, &st.Y, &st.W, &st.Sat, &st.Op, &st.R, &st.G, &st.B })
+              {
+                std::rotate(v->begin(), v->begin() + static_cast<std::ptrdiff_t>(last), v->end());
+              }
+            }
+            if (endsAtEnd && ok[m - 1] && run > 0)
+            {
+              push(qx[m - 1] + tx[m - 1] * run, qy[m - 1] + ty[m - 1] * run, qw[m - 1],
+                samples[m - 1]);
+            }
           }
           if (st.X.size() >= 2)
           {
@@ -589,7 +652,8 @@ struct StylePaths
 // where it passes behind the eye).
 void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::Projection& proj,
   const std::map<int, ResolvedObject>& resolved, double lineWidth, const double lineColor[3],
-  bool omitHidden, std::vector<Stroke>& out)
+  bool omitHidden, const std::map<int, double>& imageLength, double minimumLength,
+  std::vector<Stroke>& out)
 {
   vtkIdType n;
   const vtkIdType* ids;
@@ -612,6 +676,14 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
     if (!visible && omitHidden)
     {
       continue;
+    }
+    if (minimumLength > 0 && in.PathId)
+    {
+      const auto length = imageLength.find(static_cast<int>(in.PathId->GetComponent(ids[0], 0)));
+      if (length != imageLength.end() && length->second < minimumLength)
+      {
+        continue;
+      }
     }
     Stroke st;
     st.Path = in.PathId ? static_cast<int>(in.PathId->GetComponent(ids[0], 0)) : -1;
@@ -941,6 +1013,10 @@ void vtkLineStyleFilter::GetParameters(vtkIllustration::ParameterTable& table)
       .AtLeast(0.1)
       .AtMost(100)
       .Static());
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkLineStyleFilter, "minimum_path_length", MinimumPathLength)
+      .AtLeast(0)
+      .AtMost(1e6));
 }
 
 void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& table)
@@ -1213,8 +1289,15 @@ int vtkLineStyleFilter::RequestData(
   const vtkIllustration::Projection proj(this->View);
   const double ppw = this->View->GetPixelsPerWorldUnit();
   std::vector<std::vector<Stroke>> styled(pathIds.size());
+  const std::map<int, double> imageLength = ImageLengths(input, in, proj);
+  this->NumberOfDroppedPaths = 0;
+  for (const auto& kv : imageLength)
+  {
+    this->NumberOfDroppedPaths += kv.second < this->MinimumPathLength ? 1 : 0;
+  }
   StylePaths style{ input, pathIds, paths, resolved, pathStyle, in, proj, ppw,
-    this->SampleSpacing / ppw, this->HiddenLineMode, this->Frame, styled, abort };
+    this->SampleSpacing / ppw, this->HiddenLineMode, this->Frame, imageLength,
+    this->MinimumPathLength, styled, abort };
   vtkSMPTools::For(0, static_cast<vtkIdType>(pathIds.size()), style);
   if (abort())
   {
@@ -1225,7 +1308,7 @@ int vtkLineStyleFilter::RequestData(
   if (anyPlain)
   {
     PlainStrokes(input, in, proj, resolved, this->LineWidth, this->LineColor,
-      this->HiddenLineMode == HIDDEN_OMIT, plain);
+      this->HiddenLineMode == HIDDEN_OMIT, imageLength, this->MinimumPathLength, plain);
   }
   this->UpdateProgress(0.8);
   std::vector<const std::vector<Stroke>*> lists;
@@ -1295,5 +1378,6 @@ void vtkLineStyleFilter::PrintSelf(ostream& os, vtkIndent indent)
      << this->LineColor[2] << "\n";
   os << indent << "HiddenLineMode: " << this->HiddenLineMode << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
+  os << indent << "MinimumPathLength: " << this->MinimumPathLength << "\n";
   os << indent << "Objects with settings: " << this->Objects.size() << "\n";
 }

@@ -31,6 +31,9 @@
  * the morph weight of objects that have a morph target (its mean over each path: the
  * style of a path is one morph, computed at 1/64 steps of the weight).
  *
+ * An OVERSHOOT line end runs past the path by the style's Overshoot, at most a quarter of
+ * the path's image length; paths shorter than MinimumPathLength are left out.
+ *
  * Hidden lines (Visible = 0) are drawn or not, and how, here and only here
  * (HiddenLineMode): omitted, dashed (each hidden stroke gets a Dash pattern of 3 and 2
  * times its mean width, at least 3 and 2 output units) or faint (opacity x 0.35,
@@ -140,7 +143,7 @@ public:
   ///@}
 
   /// The filter's own parameters in scene documents ("strokes" section): hidden
-  /// (omit, dashed, faint), line_width, line_color, sample_spacing.
+  /// (omit, dashed, faint), line_width, line_color, sample_spacing, minimum_path_length.
   VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
 
   /// The per-object settings in scene documents ("objects" section; the node is the
@@ -170,6 +173,19 @@ public:
     vtkIllustration::SetClamped(this, "SampleSpacing", this->SampleSpacing, value, 0.1, 100.0);
   }
   vtkGetMacro(SampleSpacing, double);
+  ///@}
+
+  ///@{
+  /// Paths whose image (all their pieces, hidden ones too) is shorter than this, in output
+  /// units, are not drawn: the specks that scanner noise leaves. Default: 0 (every path).
+  /// Range: [0, 1e6]. GetNumberOfDroppedPaths: how many the last execution left out.
+  virtual void SetMinimumPathLength(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "MinimumPathLength", this->MinimumPathLength, value, 0.0, 1e6);
+  }
+  vtkGetMacro(MinimumPathLength, double);
+  vtkGetMacro(NumberOfDroppedPaths, vtkIdType);
   ///@}
 
   /// Includes the view, the object hierarchy, the default style and every object style.
@@ -202,6 +218,8 @@ protected:
   double LineWidth = 1.5;
   double LineColor[3] = { 0.0, 0.0, 0.0 };
   double SampleSpacing = 1.5;
+  double MinimumPathLength = 0.0;
+  vtkIdType NumberOfDroppedPaths = 0;
 
 private:
   // Set an object's setting, Modified() only when it changes.

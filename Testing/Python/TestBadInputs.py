@@ -258,7 +258,7 @@ case("camera file missing", [EXAMPLE, "--camera", "none.json", "-o", "OUT"], "no
 numeric = {"--size": ["0x10", "10x0", "axb", "100000x100", "10", "-5x-5", "nanxnan"],
            "--dpi": ["0", "-1", "nan", "inf", "1e9", "x"], "--crease": ["-1", "181", "nan", "x"],
            "--line-width": ["-1", "1e9", "nan"], "--threads": ["0", "-2", "1.5", "100000"],
-           "--frame": ["-1", "1.5", "x"], "--fps": ["0", "-3", "nan"], "--time": ["nan", "x"]}
+           "--frame": ["-1", "1.5", "x"], "--min-path-length": ["-1", "nan", "x", "1e9"], "--fps": ["0", "-3", "nan"], "--time": ["nan", "x"]}
 for opt, values in numeric.items():
     for v in values:
         case("option %s %s" % (opt, v), [EXAMPLE, opt, v, "-o", "OUT"], opt, code=2)

@@ -206,6 +206,19 @@ with tempfile.TemporaryDirectory() as tmp:
     else:
         os.environ["TMPDIR"] = saved_tmpdir
 
+    # --min-path-length leaves out the short paths (counted in the stats), nothing else.
+    counts = {}
+    for m in ("0", "8"):
+        out_svg, out_stats = os.path.join(tmp, "mp%s.svg" % m), os.path.join(tmp, "mp%s.json" % m)
+        rc, _, stderr = run("render", EXAMPLE, "--split-parts", "--min-path-length", m, "-o", out_svg,
+                            "--stats", out_stats, "--quiet")
+        check(rc == 0, "--min-path-length %s draws (%s)" % (m, stderr))
+        st = json.load(open(out_stats))
+        counts[m] = (st["paths"], st["dropped_paths"], open(out_svg).read().count("<path"))
+    check(counts["0"][1] == 0 and counts["8"][1] > 0 and counts["8"][0] == counts["0"][0] and
+          counts["0"][2] - counts["8"][2] <= counts["8"][1] and counts["8"][2] < counts["0"][2],
+          "short paths dropped and counted (%r)" % counts)
+
     # Settings for a group name above the scene's objects are not a misspelling.
     group_doc = os.path.join(tmp, "group.json")
     json.dump({"version": 1, "objects": {"foot_bones_26": {"parent": "foot"}, "foot": {"width": 2}},

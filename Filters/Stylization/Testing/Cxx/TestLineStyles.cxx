@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -219,6 +220,57 @@ int TestLineStyles(int, char*[])
 
   auto cam = FrontCamera();
   vtkNew<vtkPolyData> nothing;
+
+  // ---- Overshoot ends scale with the stroke (at most a quarter of its length each), and
+  // paths shorter than MinimumPathLength are left out, styled or plain. 800 px show 24
+  // units: 33.3 px a unit.
+  {
+    auto lines =
+      Lines({ Segment(-8, 0, 2, 0, 10), Segment(0, 3, 0.06, 3, 1), Segment(0, 6, 0.3, 6, 2) },
+        { 0, 0, 0 });
+    StylePipeline p(lines, nothing, cam);
+    vtkNew<vtkLineStyle> s;
+    s->SetLineEnd(vtkLineStyle::OVERSHOOT);
+    s->SetOvershoot(5.0);
+    p.Strokes->SetDefaultStyle(s);
+    // The image length of each stroke, by the y of its image (which path it is).
+    auto lengths = [](vtkPolyData* out)
+    {
+      std::map<long, double> byRow;
+      vtkIdType n;
+      const vtkIdType* ids;
+      for (out->GetLines()->InitTraversal(); out->GetLines()->GetNextCell(n, ids);)
+      {
+        double len = 0, a[3], b[3];
+        for (vtkIdType i = 1; i < n; ++i)
+        {
+          out->GetPoint(ids[i - 1], a);
+          out->GetPoint(ids[i], b);
+          len += std::hypot(b[0] - a[0], b[1] - a[1]);
+        }
+        out->GetPoint(ids[0], a);
+        byRow[std::lround(a[1])] += len;
+      }
+      return byRow;
+    };
+    const double ppu = 800.0 / 24.0;
+    auto byRow = lengths(p.Run());
+    CHECK_EQ(byRow.size(), 3u);
+    const long r0 = std::lround(400.0), r1 = std::lround(400 - 3 * ppu),
+               r2 = std::lround(400 - 6 * ppu);
+    CHECK_NEAR(byRow[r0], 10 * ppu + 2 * 5.0, 0.05); // long: the full 5 px at each end
+    CHECK_NEAR(byRow[r1], 0.06 * ppu * 1.5, 0.01);   // 2 px: a quarter at each end
+    CHECK_NEAR(byRow[r2], 0.3 * ppu * 1.5, 0.01);    // 10 px: 2.5 px at each end
+    CHECK_EQ(p.Strokes->GetNumberOfDroppedPaths(), 0);
+    p.Strokes->SetMinimumPathLength(5.0);
+    byRow = lengths(p.Run());
+    CHECK(byRow.size() == 2u && byRow.count(r0) && byRow.count(r2) && !byRow.count(r1));
+    CHECK_EQ(p.Strokes->GetNumberOfDroppedPaths(), 1);
+    p.Strokes->SetDefaultStyle(nullptr); // plain lines: the same rule
+    byRow = lengths(p.Run());
+    CHECK(byRow.size() == 2u && byRow.count(r0) && byRow.count(r2) && !byRow.count(r1));
+    CHECK_NEAR(byRow[r0], 10 * ppu, 0.05);
+  }
 
   // ---- Strokes: count, lateral spacing, tool angle.
   {
