@@ -2,6 +2,7 @@
 #include "vtkLineVisibilityFilter.h"
 
 #include "vtkEmbreeOccluderLocator.h"
+#include "vtkFeatureLineExtractor.h"
 #include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
@@ -14,10 +15,12 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -160,6 +163,53 @@ void AbsorbShortPieces(std::vector<OutPoint>& out, double minLength, ScreenFn&& 
   }
 }
 
+// Per input point, the distance within which a smooth-contour point ignores hits: `factor`
+// times the longest edge of the face it lies on (its SegmentFaceIds). Empty when the
+// lines have no smooth contours.
+std::vector<double> ClearanceOfSmoothContours(
+  vtkPolyData* lines, vtkPolyData* occluders, double factor)
+{
+  std::vector<double> clearance;
+  vtkDataArray* type = lines->GetPointData()->GetArray(vtkIllustration::EdgeTypeArray);
+  auto* faces = vtkIdTypeArray::SafeDownCast(
+    lines->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray));
+  vtkCellArray* polys = occluders ? occluders->GetPolys() : nullptr;
+  if (!(factor > 0) || !type || !faces || faces->GetNumberOfComponents() != 2 || !polys ||
+    !occluders->GetPoints() || occluders->GetNumberOfVerts() + occluders->GetNumberOfLines() > 0)
+  {
+    return clearance;
+  }
+  const vtkIdType numPoints = lines->GetNumberOfPoints();
+  const vtkIdType numFaces = polys->GetNumberOfCells();
+  vtkPoints* pts = occluders->GetPoints();
+  vtkNew<vtkIdList> corners;
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    if (static_cast<int>(type->GetComponent(i, 0)) != vtkFeatureLineExtractor::SMOOTH_CONTOUR)
+    {
+      continue;
+    }
+    vtkIdType f[2];
+    faces->GetTypedTuple(i, f);
+    if (f[0] < 0 || f[0] >= numFaces)
+    {
+      continue;
+    }
+    clearance.resize(static_cast<size_t>(numPoints), 0.0);
+    polys->GetCellAtId(f[0], corners);
+    double longest = 0.0;
+    for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
+    {
+      double a[3], b[3];
+      pts->GetPoint(corners->GetId(k), a);
+      pts->GetPoint(corners->GetId((k + 1) % corners->GetNumberOfIds()), b);
+      longest = std::max(longest, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
+    }
+    clearance[static_cast<size_t>(i)] = factor * longest;
+  }
+  return clearance;
+}
+
 // Number of surfaces in front of a point (binary mode: 0 or 1); -1 behind the eye.
 struct Visibility
 {
@@ -168,7 +218,8 @@ struct Visibility
   bool Count;
   double TNear, Merge;
 
-  int operator()(const double p[3], const vtkIdType* ignore, int numIgnore) const
+  int operator()(
+    const double p[3], const vtkIdType* ignore, int numIgnore, double clearance = 0.0) const
   {
     double dir[3], dist;
     this->View.TowardsViewer(p, dir, dist);
@@ -183,7 +234,7 @@ struct Visibility
       }
     }
     return this->Locator->Occluders(
-      p, dir, this->TNear, dist, ignore, numIgnore, this->Count, this->Merge);
+      p, dir, std::max(this->TNear, clearance), dist, ignore, numIgnore, this->Count, this->Merge);
   }
 };
 
@@ -196,6 +247,7 @@ struct TraceLines
   const Projection& View;
   const Visibility& Visible;
   vtkIdTypeArray* FaceIds;
+  const std::vector<double>& Clearance; // per input point; empty: none
   double Spacing, Tolerance, MinimumPiece, OffScreenLength;
   vtkIllustration::AbortCheck& Abort;
   std::vector<std::vector<OutPoint>>& Results;
@@ -225,6 +277,10 @@ struct TraceLines
     std::vector<double> px(n), py(n);
     std::vector<char> onScreen(n);
     std::vector<int> vertexValue(n);
+    // Smooth contours lie on the smooth surface, inside the faceted one around them: hits
+    // within their clearance (a few faces' size) are that same surface, not occluders.
+    auto clearance = [&](size_t i)
+    { return this->Clearance.empty() ? 0.0 : this->Clearance[static_cast<size_t>(ids[i])]; };
     auto faces = [&](size_t i, vtkIdType* f)
     {
       if (this->FaceIds && i < n - 1)
@@ -251,7 +307,8 @@ struct TraceLines
       {
         ignore[2] = ignore[3] = -1;
       }
-      vertexValue[i] = this->Visible(p, ignore, 4);
+      vertexValue[i] =
+        this->Visible(p, ignore, 4, std::max(clearance(i), i > 0 ? clearance(i - 1) : 0.0));
       ++rays;
     }
     out.push_back({ 0, 0.0, vertexValue[0], true });
@@ -262,6 +319,7 @@ struct TraceLines
       inPoints->GetPoint(ids[i + 1], b);
       vtkIdType ignore[2];
       faces(i, ignore);
+      const double near = std::max(clearance(i), clearance(i + 1));
       auto value = [&](double u)
       {
         double p[3];
@@ -270,7 +328,7 @@ struct TraceLines
           p[k] = a[k] + u * (b[k] - a[k]);
         }
         ++rays;
-        return this->Visible(p, ignore, 2);
+        return this->Visible(p, ignore, 2, near);
       };
       const double lengthPx = onScreen[i] && onScreen[i + 1]
         ? std::hypot(px[i + 1] - px[i], py[i + 1] - py[i])
@@ -546,8 +604,10 @@ int vtkLineVisibilityFilter::RequestData(
       cellPoints[c].assign(ids, ids + n);
     }
   }
+  const std::vector<double> clearance =
+    ClearanceOfSmoothContours(input, occluders, this->SmoothContourClearance);
   const int* size = this->View->GetImageSize();
-  TraceLines trace{ input, cellPoints, view, visibility, faceIds, this->SampleSpacing,
+  TraceLines trace{ input, cellPoints, view, visibility, faceIds, clearance, this->SampleSpacing,
     this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]), abort, results };
   vtkSMPTools::For(0, numCells, trace);
   if (abort.Aborted())
@@ -593,6 +653,7 @@ void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MinimumPieceLength: " << this->MinimumPieceLength << "\n";
   os << indent << "RelativeOffset: " << this->RelativeOffset << "\n";
+  os << indent << "SmoothContourClearance: " << this->SmoothContourClearance << "\n";
   os << indent << "ComputeQuantitativeInvisibility: " << this->ComputeQuantitativeInvisibility
      << "\n";
   os << indent << "UseFaceIds: " << this->UseFaceIds << "\n";

@@ -122,6 +122,20 @@ public:
   ///@}
 
   ///@{
+  /// Smooth contours (EdgeType SMOOTH_CONTOUR) lie on the smooth surface that the mesh
+  /// approximates, which passes inside the faceted one around them: a ray from a smooth-
+  /// contour point ignores hits closer than this many times the longest edge of the face
+  /// the point lies on (its SegmentFaceIds), so the faces around it do not hide it.
+  /// Default: 1.5. Range: [0, 100]; 0 treats smooth contours like other lines.
+  virtual void SetSmoothContourClearance(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "SmoothContourClearance", this->SmoothContourClearance, value, 0.0, 100.0);
+  }
+  vtkGetMacro(SmoothContourClearance, double);
+  ///@}
+
+  ///@{
   /// Count the surfaces in front of each point (QuantitativeInvisibility). Default: off.
   vtkSetMacro(ComputeQuantitativeInvisibility, bool);
   vtkGetMacro(ComputeQuantitativeInvisibility, bool);
@@ -162,6 +176,7 @@ protected:
   double Tolerance = 0.01;
   double MinimumPieceLength = 0.5;
   double RelativeOffset = 1e-5;
+  double SmoothContourClearance = 1.5;
   bool ComputeQuantitativeInvisibility = false;
   bool UseFaceIds = true;
   vtkIdType NumberOfRays = 0;

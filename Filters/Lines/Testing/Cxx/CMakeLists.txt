@@ -6,6 +6,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestFrameCoherence.cxx
   TestRealMeshes.cxx
   TestSceneIncremental.cxx
+  TestSmoothContourOutline.cxx
   TestSphereBehindBox.cxx
   TestVisibilityOracle.cxx)
 vtk_test_cxx_executable(vtkIllustrationLinesCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
