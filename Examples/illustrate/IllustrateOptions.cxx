@@ -18,7 +18,8 @@ enum Kind
   NUMBER, // a number in [Min, Max]
   WHOLE,  // a whole number in [Min, Max]
   SIZE,   // WxH, each in [Min, Max]
-  CHOICE  // one of Choices
+  CHOICE, // one of Choices
+  LIST    // a string, the option repeatable
 };
 
 struct Spec
@@ -33,6 +34,7 @@ struct Spec
   bool Options::*Flag = nullptr;
   double Min = 0, Max = 0;
   std::vector<std::string> Choices = {};
+  std::vector<std::string> Options::*List = nullptr;
 };
 
 const std::vector<Spec>& Specs()
@@ -84,6 +86,10 @@ const std::vector<Spec>& Specs()
     { "--min-path-length", nullptr, NUMBER, "PX",
       "leave out paths whose image is shorter (scanner specks; default 0)", nullptr,
       &Options::MinPathLength, nullptr, 0, 1e6 },
+    { "--context", nullptr, LIST, "PATTERN",
+      "objects whose name (or file name) matches are context: drawn faint,\n"
+      "                           hiding nothing but their own lines (repeatable)",
+      nullptr, nullptr, nullptr, 0, 0, {}, &Options::Context },
     { "--lines", nullptr, TEXT, "FILE.vtp", "also write the 3D lines with their arrays",
       &Options::LinesFile },
     { "--stats", nullptr, TEXT, "FILE.json", "also write counts, lengths and time per stage",
@@ -197,7 +203,7 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       o.Meshes.push_back(a);
       continue;
     }
-    if (o.Given.count(spec->Name) && spec->Type != FLAG)
+    if (o.Given.count(spec->Name) && spec->Type != FLAG && spec->Type != LIST)
     {
       error = std::string(spec->Name) + " is given twice (the last would silently win)";
       return 2;
@@ -223,9 +229,10 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
     }
     if (i + 1 >= args.size())
     {
-      error = spec->Type == TEXT || spec->Type == CHOICE ? std::string(spec->Name) + " needs " +
-          (spec->Type == TEXT ? "a value (" + std::string(spec->Value) + ")" : spec->Value)
-                                                         : Expected(*spec, "");
+      const bool text = spec->Type == TEXT || spec->Type == LIST;
+      error = text || spec->Type == CHOICE ? std::string(spec->Name) + " needs " +
+          (text ? "a value (" + std::string(spec->Value) + ")" : spec->Value)
+                                           : Expected(*spec, "");
       return 2;
     }
     const std::string v = args[++i];
@@ -235,10 +242,11 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
     {
       isOption |= v == s.Name || (s.Alias && v == s.Alias);
     }
-    if (isOption || (spec->Type == TEXT && v.empty()))
+    const bool text = spec->Type == TEXT || spec->Type == LIST;
+    if (isOption || (text && v.empty()))
     {
       error = std::string(spec->Name) + " needs " +
-        (spec->Type == TEXT ? "a value (" + std::string(spec->Value) + ")" : spec->Value) +
+        (text ? "a value (" + std::string(spec->Value) + ")" : spec->Value) +
         (v.empty() ? std::string(", not an empty one") : ", not the option " + v);
       return 2;
     }
@@ -247,6 +255,9 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
     {
       case TEXT:
         o.*(spec->Text) = v;
+        break;
+      case LIST:
+        (o.*(spec->List)).push_back(v);
         break;
       case CHOICE:
         if (std::find(spec->Choices.begin(), spec->Choices.end(), v) == spec->Choices.end())

@@ -44,6 +44,7 @@
 #include <cctype>
 #include <cmath>
 #include <dirent.h>
+#include <fnmatch.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -533,6 +534,60 @@ struct Drawing
                               : this->Meshes->GetOutputDataObject(0);
   }
 
+  // ---- --context: the objects whose name, or whose name's first part (the file), matches
+  // a pattern (shell wildcards) occlude only their own lines and are drawn faint (width
+  // x0.75, saturation x0.35, hidden lines omitted) where the document does not say.
+  int ApplyContext()
+  {
+    if (this->O.Context.empty())
+    {
+      return 0;
+    }
+    std::vector<vtkIllustration::SceneObject> objects;
+    vtkIllustration::CollectObjects(this->Scene(), objects);
+    for (const std::string& pattern : this->O.Context)
+    {
+      int matched = 0;
+      for (const auto& object : objects)
+      {
+        const std::string& name = object.Name;
+        const std::string file = name.substr(0, name.find('/'));
+        if (fnmatch(pattern.c_str(), name.c_str(), 0) != 0 &&
+          fnmatch(pattern.c_str(), file.c_str(), 0) != 0)
+        {
+          continue;
+        }
+        ++matched;
+        const char* n = name.c_str();
+        this->Hierarchy->SetOccludes(n, false);
+        if (this->Strokes->GetObjectWidth(n) < 0)
+        {
+          this->Strokes->SetObjectWidth(n, 0.75);
+        }
+        if (this->Strokes->GetObjectSaturation(n) < 0)
+        {
+          this->Strokes->SetObjectSaturation(n, 0.35);
+        }
+        if (this->Strokes->GetObjectHiddenLineMode(n) < 0)
+        {
+          this->Strokes->SetObjectHiddenLineMode(n, vtkLineStyleFilter::HIDDEN_OMIT);
+        }
+      }
+      if (!matched)
+      {
+        std::string some;
+        for (size_t i = 0; i < objects.size() && i < 3; ++i)
+        {
+          some += (i ? ", '" : "'") + objects[i].Name.substr(0, 60) + "'";
+        }
+        return UsageError("--context '" + pattern.substr(0, 200) +
+          "' matches no object (the scene's objects: " + some +
+          (objects.size() > 3 ? ", ...)" : ")"));
+      }
+    }
+    return 0;
+  }
+
   // ---- Stage: the scene document, then the view: options given on the command line
   // win over the document, the document over the defaults.
   int ReadSceneAndView()
@@ -596,6 +651,10 @@ struct Drawing
       {
         this->View->SetDPI(this->O.DPI);
       }
+    }
+    if (const int status = this->ApplyContext())
+    {
+      return status;
     }
     for (const auto& mc : this->MaterialColors) // where the document gives no colour
     {

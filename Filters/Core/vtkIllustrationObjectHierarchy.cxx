@@ -91,12 +91,65 @@ bool vtkIllustrationObjectHierarchy::HasNode(const char* name) const
 
 void vtkIllustrationObjectHierarchy::RemoveAllNodes()
 {
-  if (!this->Parents.empty() || !this->Transforms.empty())
+  if (!this->Parents.empty() || !this->Transforms.empty() || !this->OccludeSettings.empty())
   {
     this->Parents.clear();
     this->Transforms.clear();
+    this->OccludeSettings.clear();
     this->Modified();
   }
+}
+
+void vtkIllustrationObjectHierarchy::SetOccludes(const char* node, bool occludes)
+{
+  if (!node || !*node)
+  {
+    return;
+  }
+  auto it = this->OccludeSettings.find(node);
+  if (it == this->OccludeSettings.end() || it->second != occludes)
+  {
+    this->OccludeSettings[node] = occludes;
+    this->Modified();
+  }
+}
+
+void vtkIllustrationObjectHierarchy::RemoveOccludes(const char* node)
+{
+  if (node && this->OccludeSettings.erase(node))
+  {
+    this->Modified();
+  }
+}
+
+int vtkIllustrationObjectHierarchy::GetOccludesSetting(const char* node) const
+{
+  auto it = node ? this->OccludeSettings.find(node) : this->OccludeSettings.end();
+  return it == this->OccludeSettings.end() ? -1 : (it->second ? 1 : 0);
+}
+
+bool vtkIllustrationObjectHierarchy::GetOccludes(const char* node) const
+{
+  if (!node || this->OccludeSettings.empty())
+  {
+    return true;
+  }
+  std::string n = node;
+  for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
+  {
+    auto o = this->OccludeSettings.find(n);
+    if (o != this->OccludeSettings.end())
+    {
+      return o->second;
+    }
+    auto p = this->Parents.find(n);
+    if (p == this->Parents.end())
+    {
+      break;
+    }
+    n = p->second;
+  }
+  return true;
 }
 
 namespace
@@ -243,6 +296,10 @@ const std::vector<std::string>& vtkIllustrationObjectHierarchy::Nodes() const
     {
       nodes.insert(kv.first);
     }
+    for (const auto& kv : this->OccludeSettings)
+    {
+      nodes.insert(kv.first);
+    }
     this->NodeList.assign(nodes.begin(), nodes.end());
     this->NodesTime = this->MTime.GetMTime();
   }
@@ -266,10 +323,12 @@ void vtkIllustrationObjectHierarchy::DeepCopy(vtkIllustrationObjectHierarchy* ot
   {
     return;
   }
-  if (this->Parents != other->Parents || this->Transforms != other->Transforms)
+  if (this->Parents != other->Parents || this->Transforms != other->Transforms ||
+    this->OccludeSettings != other->OccludeSettings)
   {
     this->Parents = other->Parents;
     this->Transforms = other->Transforms;
+    this->OccludeSettings = other->OccludeSettings;
     this->Modified();
   }
 }
@@ -290,6 +349,14 @@ void vtkIllustrationObjectHierarchy::GetParameters(vtkIllustration::ParameterTab
                         double m[16];
                         return self(o)->GetTransform(node.c_str(), m);
                       }));
+  table.push_back(vtkIllustration::Parameter::Boolean(
+    "occludes",
+    [self](vtkObject* o, const std::string& node, double* v)
+    { *v = self(o)->GetOccludes(node.c_str()) ? 1.0 : 0.0; },
+    [self](vtkObject* o, const std::string& node, const double* v)
+    { self(o)->SetOccludes(node.c_str(), *v != 0.0); })
+                    .StoredWhen([self](vtkObject* o, const std::string& node)
+                      { return self(o)->GetOccludesSetting(node.c_str()) >= 0; }));
 }
 
 void vtkIllustrationObjectHierarchy::RemoveAllTransforms()
@@ -368,5 +435,9 @@ void vtkIllustrationObjectHierarchy::PrintSelf(ostream& os, vtkIndent indent)
       os << " " << v;
     }
     os << "\n";
+  }
+  for (const auto& kv : this->OccludeSettings)
+  {
+    os << indent << kv.first << " occludes: " << (kv.second ? "yes" : "no") << "\n";
   }
 }

@@ -70,6 +70,17 @@ public:
   /// false, with the identity, when no node on the way has a transform.
   bool GetWorldTransform(const char* node, double elements[16]) const;
 
+  ///@{
+  /// Whether a node's objects hide the lines of other objects (default: yes). A context
+  /// object (a faint skin around the bones it contains, say) is drawn but occludes only
+  /// its own lines. Inherited: a node without a setting takes its nearest ancestor's.
+  /// GetOccludesSetting: the node's own setting, 1 or 0, or -1 for none.
+  void SetOccludes(const char* node, bool occludes);
+  void RemoveOccludes(const char* node);
+  bool GetOccludes(const char* node) const;
+  int GetOccludesSetting(const char* node) const;
+  ///@}
+
   /// Whether `node` or one of its ancestors is scaled to nothing (see SetTransform).
   bool IsHidden(const char* node) const;
   /// Whether any node has a transform.
@@ -79,7 +90,8 @@ public:
   int GetNumberOfParentLinks() const { return static_cast<int>(this->Parents.size()); }
 
   ///@{
-  /// Every node named as a child, a parent or with a transform, in name order.
+  /// Every node named as a child, a parent, with a transform or an occludes setting, in
+  /// name order.
   int GetNumberOfNodes() const;
   const char* GetNodeName(int i) const;
   ///@}
@@ -93,7 +105,8 @@ public:
   static std::string CheckTransform(const double elements[16]);
 
   /// The parameters of a node in scene documents ("objects" section; the node is its
-  /// name): transform (16 numbers, row-major; stored when the node has one).
+  /// name): transform (16 numbers, row-major; stored when the node has one), occludes
+  /// (true or false; stored when the node has its own setting).
   VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
 
 protected:
@@ -102,6 +115,7 @@ protected:
 
   std::map<std::string, std::string> Parents;
   std::map<std::string, std::array<double, 16>> Transforms;
+  std::map<std::string, bool> OccludeSettings;
   mutable std::vector<std::string> NodeList; // sorted node names, see Nodes()
   mutable vtkMTimeType NodesTime = 0;
 

@@ -90,7 +90,8 @@ struct Instance
   RTCGeometry Geometry = nullptr; // the instance in the top-level scene
   double Transform[16];           // row-major, world
   bool IsIdentity = true;
-  bool Hidden = false; // scaled to nothing by its transform: disabled, hides nothing
+  bool Hidden = false;  // scaled to nothing by its transform: disabled, hides nothing
+  bool Occludes = true; // false: a context object, which hides only its own lines
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // of its (single-precision) vertices
   // The buffers its BVH reads and where its triangles start in them: the current build's,
   // or an earlier build's when the object did not change since then.
@@ -272,6 +273,7 @@ struct RayContext
   vtkIdType Ignore[4];
   int NumIgnore = 0;
   bool Count = false;
+  int Object = -1; // of the line the ray starts from
   int NumHits = 0;
   float Hits[64];
   float MergeDistance = 0.f;
@@ -357,6 +359,11 @@ void RayFilter(const RTCFilterFunctionNArguments* args)
       continue;
     }
     const Instance& inst = impl.Instances[instID];
+    if (!inst.Occludes && inst.Object != rc->Object)
+    {
+      args->valid[i] = 0; // a context object hides only its own lines
+      continue;
+    }
     const vtkIdType tri = inst.FirstTri + prim;
     const vtkIdType face = impl.TriCell.empty() ? tri : impl.TriCell[tri];
     bool ignored = false;
@@ -918,6 +925,7 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
       this->ObjectHierarchy->GetWorldTransform(impl.Names[inst.Object].c_str(), m);
     }
     const bool hidden = named && this->ObjectHierarchy->IsHidden(impl.Names[inst.Object].c_str());
+    inst.Occludes = !named || this->ObjectHierarchy->GetOccludes(impl.Names[inst.Object].c_str());
     if (hidden != inst.Hidden)
     {
       if (hidden)
@@ -1011,13 +1019,16 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
       "Embree failed to place the objects (error " + std::to_string(static_cast<int>(error)) + ")";
     return false;
   }
-  if (anyMoved)
+  const bool anyContext = std::any_of(impl.Instances.begin(), impl.Instances.end(),
+    [](const Instance& inst) { return !inst.Occludes; });
+  if (anyMoved || anyContext)
   {
     // Exactly the bounds of the placed triangles, so that a moved object is measured
-    // like the same object modelled in place.
+    // like the same object modelled in place; of the occluding ones, so that a context
+    // object changes no offset the others' rays use.
     for (const Instance& inst : impl.Instances)
     {
-      if (inst.Hidden)
+      if (inst.Hidden || !inst.Occludes)
       {
         continue;
       }
@@ -1045,7 +1056,8 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
 
 //------------------------------------------------------------------------------
 int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], double tnear,
-  double tfar, const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance) const
+  double tfar, const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance,
+  int object) const
 {
   const Internals& impl = *this->Impl;
   if (!impl.Top || impl.Instances.empty())
@@ -1078,6 +1090,7 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
     }
   }
   rc.Count = count;
+  rc.Object = object;
   rc.MergeDistance = static_cast<float>(mergeDistance);
   for (int k = 0; k < 3; ++k)
   {

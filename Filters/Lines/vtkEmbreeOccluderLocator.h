@@ -100,9 +100,12 @@ public:
   /// (tnear, tfar) only, ignoring the faces (cells of the data set) `ignore` (numIgnore
   /// of them, at most 4; negative ids are skipped). count false: 1 at the first hit, else 0. count
   /// true: the number of distinct surfaces (hits closer than mergeDistance to one another count
-  /// once; at most 64). Thread-safe after Update().
+  /// once; at most 64). `object` is the ObjectId of the line the ray starts from: objects
+  /// that do not occlude (vtkIllustrationObjectHierarchy::SetOccludes) hide only their own
+  /// lines (-1: none of them hides anything). Thread-safe after Update().
   VTK_WRAPEXCLUDE int Occluders(const double p[3], const double dir[3], double tnear, double tfar,
-    const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance) const;
+    const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance,
+    int object = -1) const;
 
   /// Includes the object hierarchy's modification time.
   vtkMTimeType GetMTime() override;

@@ -219,7 +219,7 @@ struct Visibility
   double TNear, Merge;
 
   int operator()(
-    const double p[3], const vtkIdType* ignore, int numIgnore, double clearance = 0.0) const
+    const double p[3], const vtkIdType* ignore, int numIgnore, double clearance, int object) const
   {
     double dir[3], dist;
     this->View.TowardsViewer(p, dir, dist);
@@ -233,8 +233,8 @@ struct Visibility
         return -1;
       }
     }
-    return this->Locator->Occluders(
-      p, dir, std::max(this->TNear, clearance), dist, ignore, numIgnore, this->Count, this->Merge);
+    return this->Locator->Occluders(p, dir, std::max(this->TNear, clearance), dist, ignore,
+      numIgnore, this->Count, this->Merge, object);
   }
 };
 
@@ -247,6 +247,7 @@ struct TraceLines
   const Projection& View;
   const Visibility& Visible;
   vtkIdTypeArray* FaceIds;
+  vtkDataArray* Objects;                // ObjectId per cell, or null
   const std::vector<double>& Clearance; // per input point; empty: none
   double Spacing, Tolerance, MinimumPiece, OffScreenLength;
   vtkIllustration::AbortCheck& Abort;
@@ -273,6 +274,8 @@ struct TraceLines
     }
     vtkPoints* inPoints = this->Input->GetPoints();
     vtkIdType rays = 0;
+    // The line's object: context objects hide only their own lines.
+    const int object = this->Objects ? static_cast<int>(this->Objects->GetComponent(c, 0)) : -1;
     std::vector<OutPoint>& out = this->Results[c];
     std::vector<double> px(n), py(n);
     std::vector<char> onScreen(n);
@@ -308,7 +311,7 @@ struct TraceLines
         ignore[2] = ignore[3] = -1;
       }
       vertexValue[i] =
-        this->Visible(p, ignore, 4, std::max(clearance(i), i > 0 ? clearance(i - 1) : 0.0));
+        this->Visible(p, ignore, 4, std::max(clearance(i), i > 0 ? clearance(i - 1) : 0.0), object);
       ++rays;
     }
     out.push_back({ 0, 0.0, vertexValue[0], true });
@@ -328,7 +331,7 @@ struct TraceLines
           p[k] = a[k] + u * (b[k] - a[k]);
         }
         ++rays;
-        return this->Visible(p, ignore, 2, near);
+        return this->Visible(p, ignore, 2, near, object);
       };
       const double lengthPx = onScreen[i] && onScreen[i + 1]
         ? std::hypot(px[i + 1] - px[i], py[i + 1] - py[i])
@@ -607,8 +610,14 @@ int vtkLineVisibilityFilter::RequestData(
   const std::vector<double> clearance =
     ClearanceOfSmoothContours(input, occluders, this->SmoothContourClearance);
   const int* size = this->View->GetImageSize();
-  TraceLines trace{ input, cellPoints, view, visibility, faceIds, clearance, this->SampleSpacing,
-    this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]), abort, results };
+  vtkDataArray* objects = input->GetCellData()->GetArray(vtkIllustration::ObjectIdArray);
+  if (objects && (objects->GetNumberOfComponents() != 1 || objects->GetNumberOfTuples() < numCells))
+  {
+    objects = nullptr;
+  }
+  TraceLines trace{ input, cellPoints, view, visibility, faceIds, objects, clearance,
+    this->SampleSpacing, this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]),
+    abort, results };
   vtkSMPTools::For(0, numCells, trace);
   if (abort.Aborted())
   {

@@ -103,6 +103,7 @@ struct ResolvedObject
   vtkLineStyle* MorphTarget;
   double MorphWeight;
   double Color[3]; // Color[0] < 0: none (the style's colour, or LineColor)
+  int HiddenMode;  // how its hidden lines are drawn
 };
 
 // Grid samples of one path at most (about 400,000 pixels of path at the default spacing).
@@ -280,7 +281,7 @@ struct StylePaths
   const Arrays& A;
   const vtkIllustration::Projection& proj;
   double ppw, step;
-  int hiddenMode, frame;
+  int frame;
   const std::map<int, double>& ImageLength;
   double MinimumLength;
   std::vector<std::vector<Stroke>>& Results;
@@ -616,7 +617,7 @@ struct StylePaths
         };
         for (const Interval& iv : intervals)
         {
-          if (!iv.Visible && hiddenMode == vtkLineStyleFilter::HIDDEN_OMIT)
+          if (!iv.Visible && ro.HiddenMode == vtkLineStyleFilter::HIDDEN_OMIT)
           {
             continue;
           }
@@ -652,8 +653,7 @@ struct StylePaths
 // where it passes behind the eye).
 void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::Projection& proj,
   const std::map<int, ResolvedObject>& resolved, double lineWidth, const double lineColor[3],
-  bool omitHidden, const std::map<int, double>& imageLength, double minimumLength,
-  std::vector<Stroke>& out)
+  const std::map<int, double>& imageLength, double minimumLength, std::vector<Stroke>& out)
 {
   vtkIdType n;
   const vtkIdType* ids;
@@ -673,7 +673,7 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
     }
     const ResolvedObject& ro = it->second;
     const bool visible = in.IsVisible(cell, n, ids);
-    if (!visible && omitHidden)
+    if (!visible && ro.HiddenMode == vtkLineStyleFilter::HIDDEN_OMIT)
     {
       continue;
     }
@@ -731,16 +731,20 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
   }
 }
 
-// ---- The look of hidden strokes: a dash pattern from each stroke's mean width, or
-// faint (opacity x 0.35, width x 0.75).
-void HiddenLooks(int mode, std::vector<Stroke>& strokes)
+// ---- The look of hidden strokes, by their object's hidden-line mode: a dash pattern from
+// each stroke's mean width, or faint (opacity x 0.35, width x 0.75). Whether any is faint.
+bool HiddenLooks(const std::map<int, ResolvedObject>& resolved, std::vector<Stroke>& strokes)
 {
+  bool faint = false;
   for (Stroke& st : strokes)
   {
     if (st.Visible)
     {
       continue;
     }
+    const auto it = resolved.find(st.Object);
+    const int mode = it == resolved.end() ? vtkLineStyleFilter::HIDDEN_OMIT : it->second.HiddenMode;
+    faint |= mode == vtkLineStyleFilter::HIDDEN_FAINT;
     if (mode == vtkLineStyleFilter::HIDDEN_DASHED)
     {
       double mean = 0;
@@ -764,6 +768,7 @@ void HiddenLooks(int mode, std::vector<Stroke>& strokes)
       }
     }
   }
+  return faint;
 }
 
 // ---- The output strokes.
@@ -881,6 +886,21 @@ void vtkLineStyleFilter::SetObjectWidth(const char* object, double factor)
   {
     this->AssignObjectSetting(this->Objects[object].Width, std::max(0.0, factor));
   }
+}
+
+void vtkLineStyleFilter::SetObjectHiddenLineMode(const char* object, int mode)
+{
+  if (object)
+  {
+    this->AssignObjectSetting(
+      this->Objects[object].HiddenMode, mode < 0 ? -1 : std::min(mode, int(HIDDEN_FAINT)));
+  }
+}
+
+int vtkLineStyleFilter::GetObjectHiddenLineMode(const char* object) const
+{
+  auto it = this->Objects.find(object ? object : "");
+  return it == this->Objects.end() ? -1 : it->second.HiddenMode;
 }
 
 void vtkLineStyleFilter::SetObjectSaturation(const char* object, double factor)
@@ -1071,6 +1091,14 @@ void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& ta
                         double rgb[3];
                         return filter(o)->GetObjectColor(node.c_str(), rgb);
                       }));
+  table.push_back(Parameter::Choice(
+    "hidden", { "omit", "dashed", "faint" },
+    [filter](vtkObject* o, const std::string& node, double* v)
+    { *v = std::max(0, filter(o)->GetObjectHiddenLineMode(node.c_str())); },
+    [filter](vtkObject* o, const std::string& node, const double* v)
+    { filter(o)->SetObjectHiddenLineMode(node.c_str(), static_cast<int>(*v)); })
+                    .StoredWhen([filter](vtkObject* o, const std::string& node)
+                      { return filter(o)->GetObjectHiddenLineMode(node.c_str()) >= 0; }));
 }
 
 void vtkLineStyleFilter::RemoveAllObjectSettings()
@@ -1132,10 +1160,11 @@ bool vtkLineStyleFilter::HasStyles() const
 //------------------------------------------------------------------------------
 void vtkLineStyleFilter::ResolveObject(int object, vtkStringArray* names, vtkLineStyle*& style,
   double& width, double& saturation, double& randomness, vtkLineStyle*& morphTarget,
-  double& morphWeight, double color[3]) const
+  double& morphWeight, double color[3], int& hiddenMode) const
 {
   style = morphTarget = nullptr;
   width = saturation = randomness = morphWeight = -1;
+  hiddenMode = -1;
   color[0] = color[1] = color[2] = -1;
   std::string key = names && object >= 0 && object < names->GetNumberOfValues()
     ? std::string(names->GetValue(object))
@@ -1159,6 +1188,7 @@ void vtkLineStyleFilter::ResolveObject(int object, vtkStringArray* names, vtkLin
     width = width < 0 ? s.Width : width;
     saturation = saturation < 0 ? s.Saturation : saturation;
     randomness = randomness < 0 ? s.Randomness : randomness;
+    hiddenMode = hiddenMode < 0 ? s.HiddenMode : hiddenMode;
     if (color[0] < 0 && s.Color[0] >= 0)
     {
       std::copy(s.Color, s.Color + 3, color);
@@ -1170,6 +1200,7 @@ void vtkLineStyleFilter::ResolveObject(int object, vtkStringArray* names, vtkLin
     }
   }
   style = style ? style : this->DefaultStyle.Get(); // may be none: the lines as they are
+  hiddenMode = hiddenMode < 0 ? this->HiddenLineMode : hiddenMode;
   width = width < 0 ? 1.0 : width;
   saturation = saturation < 0 ? 1.0 : saturation;
   if (randomness < 0)
@@ -1256,7 +1287,7 @@ int vtkLineStyleFilter::RequestData(
   {
     ResolvedObject& r = resolved[object];
     this->ResolveObject(object, in.Names, r.Style, r.Width, r.Saturation, r.Randomness,
-      r.MorphTarget, r.MorphWeight, r.Color);
+      r.MorphTarget, r.MorphWeight, r.Color, r.HiddenMode);
   }
   std::map<std::pair<int, int>, vtkSmartPointer<vtkLineStyle>> morphs;
   std::map<int, vtkLineStyle*> pathStyle;
@@ -1296,8 +1327,7 @@ int vtkLineStyleFilter::RequestData(
     this->NumberOfDroppedPaths += kv.second < this->MinimumPathLength ? 1 : 0;
   }
   StylePaths style{ input, pathIds, paths, resolved, pathStyle, in, proj, ppw,
-    this->SampleSpacing / ppw, this->HiddenLineMode, this->Frame, imageLength,
-    this->MinimumPathLength, styled, abort };
+    this->SampleSpacing / ppw, this->Frame, imageLength, this->MinimumPathLength, styled, abort };
   vtkSMPTools::For(0, static_cast<vtkIdType>(pathIds.size()), style);
   if (abort())
   {
@@ -1307,15 +1337,16 @@ int vtkLineStyleFilter::RequestData(
   std::vector<Stroke> plain;
   if (anyPlain)
   {
-    PlainStrokes(input, in, proj, resolved, this->LineWidth, this->LineColor,
-      this->HiddenLineMode == HIDDEN_OMIT, imageLength, this->MinimumPathLength, plain);
+    PlainStrokes(input, in, proj, resolved, this->LineWidth, this->LineColor, imageLength,
+      this->MinimumPathLength, plain);
   }
   this->UpdateProgress(0.8);
   std::vector<const std::vector<Stroke>*> lists;
   bool anyStyled = false, anyHidden = false, plainSaturation = in.Saturation != nullptr;
+  bool anyFaint = false;
   for (auto& list : styled)
   {
-    HiddenLooks(this->HiddenLineMode, list);
+    anyFaint |= HiddenLooks(resolved, list);
     anyStyled |= !list.empty();
     for (const Stroke& st : list)
     {
@@ -1323,7 +1354,7 @@ int vtkLineStyleFilter::RequestData(
     }
     lists.push_back(&list);
   }
-  HiddenLooks(this->HiddenLineMode, plain);
+  anyFaint |= HiddenLooks(resolved, plain);
   for (const Stroke& st : plain)
   {
     anyHidden |= !st.Visible;
@@ -1333,7 +1364,7 @@ int vtkLineStyleFilter::RequestData(
 
   // Styled strokes always carry Saturation; plain ones when it varies.
   const bool saturation = anyStyled || plainSaturation;
-  const bool opacity = in.Opacity || (anyHidden && this->HiddenLineMode == HIDDEN_FAINT);
+  const bool opacity = in.Opacity || (anyHidden && anyFaint);
   Assemble(lists, saturation, opacity, output);
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkNew<vtkIntArray> imageSpace;

@@ -124,6 +124,9 @@ public:
   void SetObjectMorph(const char* object, vtkLineStyle* target, double weight);
   /// The morph weight alone (the object keeps its morph target).
   void SetObjectMorphWeight(const char* object, double weight);
+  /// How the object's hidden lines are drawn (HIDDEN_OMIT, HIDDEN_DASHED, HIDDEN_FAINT) in
+  /// place of HiddenLineMode; -1 removes the setting.
+  void SetObjectHiddenLineMode(const char* object, int mode);
   void RemoveAllObjectSettings();
   ///@}
 
@@ -140,6 +143,7 @@ public:
   double GetObjectMorphWeight(const char* object) const;
   /// False (rgb untouched) when the object has no colour of its own.
   bool GetObjectColor(const char* object, double rgb[3]) const;
+  int GetObjectHiddenLineMode(const char* object) const;
   ///@}
 
   /// The filter's own parameters in scene documents ("strokes" section): hidden
@@ -148,7 +152,8 @@ public:
 
   /// The per-object settings in scene documents ("objects" section; the node is the
   /// object's name): width (>= 0), saturation ([0, 1]), randomness (>= 0), morph_weight
-  /// ([0, 1]), color (3 numbers in [0, 1]); each stored when the object has it.
+  /// ([0, 1]), color (3 numbers in [0, 1]), hidden (omit, dashed, faint); each stored
+  /// when the object has it.
   VTK_WRAPEXCLUDE static void GetObjectParameters(vtkIllustration::ParameterTable& table);
 
   ///@{
@@ -207,6 +212,7 @@ protected:
     vtkSmartPointer<vtkLineStyle> MorphTarget;
     double MorphWeight = -1;                // < 0: inherit
     double Color[3] = { -1.0, -1.0, -1.0 }; // < 0: inherit
+    int HiddenMode = -1;                    // < 0: inherit
   };
 
   vtkIllustrationView* View = nullptr;
@@ -240,7 +246,7 @@ private:
   // lines as they are).
   void ResolveObject(int object, vtkStringArray* names, vtkLineStyle*& style, double& width,
     double& saturation, double& randomness, vtkLineStyle*& morphTarget, double& morphWeight,
-    double color[3]) const;
+    double color[3], int& hiddenMode) const;
 
   vtkLineStyleFilter(const vtkLineStyleFilter&) = delete;
   void operator=(const vtkLineStyleFilter&) = delete;

@@ -230,6 +230,12 @@ for i, t in enumerate(tracks):
 for name, body in docs.items():
     case("scene " + name, [EXAMPLE, "--effects", "doc.json", "-o", "OUT"], "doc.json", {"doc.json": body})
 
+for key, value in (("occludes", "no"), ("occludes", 2), ("hidden", "sometimes"), ("hidden", 1)):
+    case("scene objects.%s = %r" % (key, value), [EXAMPLE, "--effects", "doc.json", "-o", "OUT"],
+         "objects.foot_bones_26." + key,
+         {"doc.json": json.dumps({"version": 1, "objects": {"foot_bones_26": {key: value}}}).encode()})
+case("--context without a value", [EXAMPLE, "-o", "OUT", "--context"], "--context", code=2)
+
 # Settings for objects the scene does not have (misspelt, or parts without --split-parts).
 unknown = {
     "objects.foot_bones_26/part 99": {"objects": {"foot_bones_26/part 99": {"width": 2}}},

@@ -1,6 +1,7 @@
 """The `illustrate` program: a real run with all outputs, and bad input that must give a
 one-line error naming the file, a non-zero exit, and no output file."""
 import json
+import math
 import os
 import re
 import shutil
@@ -218,6 +219,76 @@ with tempfile.TemporaryDirectory() as tmp:
     check(counts["0"][1] == 0 and counts["8"][1] > 0 and counts["8"][0] == counts["0"][0] and
           counts["0"][2] - counts["8"][2] <= counts["8"][1] and counts["8"][2] < counts["0"][2],
           "short paths dropped and counted (%r)" % counts)
+
+    # Context objects: the foot bones inside an enclosing "skin" (an ellipsoid around them)
+    # made a context object have exactly the visible lines they have without it, seen by the
+    # same camera; without --context the skin hides almost all of them. A scene document's
+    # objects.skin.occludes false does the same; a pattern that matches nothing is an error.
+    from vtkmodules.vtkIOPLY import vtkPLYReader
+    foot_reader = vtkPLYReader()
+    foot_reader.SetFileName(EXAMPLE)
+    foot_reader.Update()
+    fb = foot_reader.GetOutput().GetBounds()
+    shell = vtkSphereSource()
+    shell.SetThetaResolution(64)
+    shell.SetPhiResolution(32)
+    fit = vtkTransform()
+    fit.Translate((fb[0] + fb[1]) / 2, (fb[2] + fb[3]) / 2, (fb[4] + fb[5]) / 2)
+    fit.Scale(1.3 * (fb[1] - fb[0]), 1.3 * (fb[3] - fb[2]), 1.3 * (fb[5] - fb[4]))
+    fitted = vtkTransformFilter()
+    fitted.SetTransform(fit)
+    fitted.SetInputConnection(shell.GetOutputPort())
+    skin = os.path.join(tmp, "skin.vtp")
+    w = vtkXMLPolyDataWriter()
+    w.SetInputConnection(fitted.GetOutputPort())
+    w.SetFileName(skin)
+    w.Write()
+
+    def lengths_by_object(vtp):
+        rd = vtkXMLPolyDataReader()
+        rd.SetFileName(vtp)
+        rd.Update()
+        pd = rd.GetOutput()
+        vis, obj = pd.GetCellData().GetArray("Visible"), pd.GetCellData().GetArray("ObjectId")
+        names = pd.GetFieldData().GetAbstractArray("ObjectNames")
+        out = {}
+        for c in range(pd.GetNumberOfCells()):
+            ids = pd.GetCell(c).GetPointIds()
+            length = sum(math.dist(pd.GetPoint(ids.GetId(k)), pd.GetPoint(ids.GetId(k + 1)))
+                         for k in range(ids.GetNumberOfIds() - 1))
+            key = (names.GetValue(int(obj.GetValue(c))), int(vis.GetValue(c)))
+            out[key] = out.get(key, 0) + length
+        return out
+
+    foot_cam = os.path.join(tmp, "foot_cam.json")
+    rd = vtkXMLPolyDataReader()
+    rd.SetFileName(lines_vtp)  # the first run's lines: their camera
+    rd.Update()
+    fdata = rd.GetOutput().GetFieldData()
+    comp = lambda n: [fdata.GetArray(n).GetComponent(0, k) for k in range(fdata.GetArray(n).GetNumberOfComponents())]
+    json.dump({"position": comp("CameraPosition"), "focal_point": comp("CameraFocalPoint"),
+               "view_up": comp("CameraViewUp"), "view_angle": comp("CameraViewAngle")[0]},
+              open(foot_cam, "w"))
+    context_doc = os.path.join(tmp, "context.json")
+    json.dump({"version": 1, "objects": {"skin": {"occludes": False}}}, open(context_doc, "w"))
+    runs = {"alone": [EXAMPLE], "context": [EXAMPLE, skin, "--context", "sk*"],
+            "document": [EXAMPLE, skin, "--effects", context_doc], "occluding": [EXAMPLE, skin]}
+    found = {}
+    for what, args in runs.items():
+        vtp = os.path.join(tmp, "ctx_%s.vtp" % what)
+        rc, _, stderr = run("render", *args, "-o", os.path.join(tmp, "ctx_%s.svg" % what), "--lines", vtp,
+                            "--camera", foot_cam, "--hidden", "dashed", "--quiet")
+        check(rc == 0, "context run %s (%s)" % (what, stderr))
+        found[what] = lengths_by_object(vtp) if rc == 0 else {}
+    bones = lambda d: (d.get(("foot_bones_26", 1), 0), d.get(("foot_bones_26", 0), 0))
+    check(bones(found["alone"])[0] > 0 and bones(found["context"]) == bones(found["alone"]) and
+          bones(found["document"]) == bones(found["alone"]),
+          "a context object changes none of the bones' lines (%r)" % found)
+    check(found["context"].get(("skin", 1), 0) > 0, "the context object is drawn (%r)" % found["context"])
+    check(bones(found["occluding"])[0] < 0.1 * bones(found["alone"])[0],
+          "an occluding skin hides the bones (%r)" % found["occluding"])
+    expect_error("--context matching nothing", ["render", EXAMPLE, "--context", "nosuch*", "-o",
+                 os.path.join(tmp, "nc.svg")], "nosuch*", code=2)
 
     # Settings for a group name above the scene's objects are not a misspelling.
     group_doc = os.path.join(tmp, "group.json")

@@ -198,6 +198,25 @@ int TestSphereBehindBox(int, char*[])
   CHECK(errors->Saw("invertible"));
   h->RemoveAllTransforms();
   CHECK(!h->IsHidden(boxName));
+
+  // A context box (occludes off, inherited from a group above it) hides none of the
+  // sphere's lines but still its own back edges; its lines are still drawn.
+  h->SetParent(boxName, "glass");
+  h->SetOccludes("glass", false);
+  CHECK(!h->GetOccludes(boxName) && h->GetOccludesSetting(boxName) == -1);
+  CHECK(h->GetOccludes("Object 1"));
+  int boxHiddenBefore = 0;
+  h->SetOccludes("glass", true);
+  const int boxAll = count(p.Run(), 0, boxHiddenBefore);
+  CHECK(boxHiddenBefore > 0);
+  h->SetOccludes("glass", false);
+  CHECK(count(p.Run(), 1, hiddenNow) > 0);
+  CHECK_EQ(hiddenNow, 0);
+  int boxHiddenNow = 0;
+  CHECK_EQ(count(p.Visibility->GetOutput(), 0, boxHiddenNow), boxAll);
+  CHECK_EQ(boxHiddenNow, boxHiddenBefore);
+  h->RemoveOccludes("glass");
+  CHECK(h->GetOccludes(boxName));
   CHECK_EQ(count(p.Run(), 1, hiddenNow), spherePoints);
   CHECK_EQ(hiddenNow, hiddenBefore);
   CHECK_EQ(count(p.Visibility->GetOutput(), 0, boxHidden), boxPoints);

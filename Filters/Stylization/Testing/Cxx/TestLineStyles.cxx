@@ -640,6 +640,56 @@ int TestLineStyles(int, char*[])
     }
   }
 
+  // ---- Hidden lines per object: two lines behind a box, dashed by the filter's mode; one
+  // object's own mode (inherited from a group above it) omits or fades its hidden lines.
+  {
+    auto lines = Lines(
+      { Segment(-8, 0, 8, 0, 16), Segment(-8, 2, 8, 2, 16) }, { 0, 1 }, { "first", "second" });
+    vtkNew<vtkCubeSource> box;
+    box->SetBounds(-2, 2, -3, 3, 2, 4);
+    box->Update();
+    StylePipeline p(lines, box->GetOutput(), cam);
+    vtkNew<vtkIllustrationObjectHierarchy> h;
+    h->SetParent("second", "group");
+    p.Strokes->SetObjectHierarchy(h);
+    auto hidden = [](vtkPolyData* out, int object, bool& dashed, bool& faint)
+    {
+      vtkDataArray* vis = out->GetCellData()->GetArray("Visible");
+      vtkDataArray* obj = out->GetCellData()->GetArray("ObjectId");
+      vtkDataArray* dash = out->GetCellData()->GetArray("Dash");
+      vtkDataArray* op = out->GetPointData()->GetArray("Opacity");
+      int count = 0;
+      dashed = faint = false;
+      vtkIdType n;
+      const vtkIdType* ids;
+      vtkIdType c = 0;
+      for (out->GetLines()->InitTraversal(); out->GetLines()->GetNextCell(n, ids); ++c)
+      {
+        if (vis->GetComponent(c, 0) == 0 && obj->GetComponent(c, 0) == object)
+        {
+          ++count;
+          dashed |= dash && dash->GetComponent(c, 0) > 0;
+          faint |= op && op->GetComponent(ids[0], 0) < 0.5;
+        }
+      }
+      return count;
+    };
+    bool dashed = false, faint = false;
+    vtkPolyData* out = p.Run();
+    CHECK(hidden(out, 0, dashed, faint) > 0 && dashed && !faint);
+    CHECK(hidden(out, 1, dashed, faint) > 0 && dashed && !faint);
+    p.Strokes->SetObjectHiddenLineMode("group", vtkLineStyleFilter::HIDDEN_OMIT);
+    CHECK_EQ(p.Strokes->GetObjectHiddenLineMode("group"), vtkLineStyleFilter::HIDDEN_OMIT);
+    CHECK_EQ(p.Strokes->GetObjectHiddenLineMode("second"), -1);
+    out = p.Run();
+    CHECK(hidden(out, 0, dashed, faint) > 0 && dashed);
+    CHECK_EQ(hidden(out, 1, dashed, faint), 0);
+    p.Strokes->SetObjectHiddenLineMode("second", vtkLineStyleFilter::HIDDEN_FAINT);
+    out = p.Run();
+    CHECK(hidden(out, 1, dashed, faint) > 0 && faint && !dashed);
+    CHECK(hidden(out, 0, dashed, faint) > 0 && dashed && !faint);
+  }
+
   // ---- Determinism: two runs give the same strokes.
   {
     auto lines = Lines({ Segment(-8, 0, 8, 3, 20) }, { 0 });
