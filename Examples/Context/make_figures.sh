@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Re-make the context-object pictures of Docs/UserGuide.md ("Drawing scanner data").
+#   Examples/Context/make_figures.sh [BUILD_DIR] [DATA_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+B=${1:-build}/bin/illustrate
+DATA=${2:-../shared/data}
+OUT=Docs/images
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+# The foot bones inside a faint enclosing surface (a smoothed hull standing in for skin).
+/usr/bin/python3 Examples/Context/make_skin.py Examples/Data/foot_bones_26.ply "$T/foot_skin.vtp"
+"$B" render Examples/Data/foot_bones_26.ply "$T/foot_skin.vtp" --context foot_skin \
+  --hidden dashed --size 900x700 -o "$OUT/context_foot.png" --quiet >/dev/null
+# The brain atlas's deep grey matter in its material colours, inside faint ventricles,
+# white matter, brainstem, cerebellum, optic pathways and orbits.
+ctx=()
+for p in '*ventricle*' '*horn*' '*aqueduct*' '*corpus_callosum*' '*fornix*' '*commissure*' \
+  '*cerebell*' '*pons*' '*midbrain*' '*medulla*' '*optic*' '*eyeball*' '*rectus*' '*oblique*' \
+  '*levator*'; do
+  ctx+=(--context "$p")
+done
+"$B" render "$DATA/anatomy/spl_brain_deep_structures_and_orbits.glb" "${ctx[@]}" --material-colors \
+  --hidden dashed --size 900x700 -o "$OUT/context_brain.png" --quiet >/dev/null
+echo "pictures written to $OUT"
