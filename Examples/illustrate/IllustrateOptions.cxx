@@ -86,6 +86,12 @@ const std::vector<Spec>& Specs()
     { "--min-path-length", nullptr, NUMBER, "PX",
       "leave out paths whose image is shorter (scanner specks; default 0)", nullptr,
       &Options::MinPathLength, nullptr, 0, 1e6 },
+    { "--only", nullptr, LIST, "PATTERN",
+      "draw only the objects whose name (or file name) matches (repeatable)", nullptr, nullptr,
+      nullptr, 0, 0, {}, &Options::Only },
+    { "--exclude", nullptr, LIST, "PATTERN",
+      "leave out the objects whose name (or file name) matches (repeatable)", nullptr, nullptr,
+      nullptr, 0, 0, {}, &Options::Exclude },
     { "--context", nullptr, LIST, "PATTERN",
       "objects whose name (or file name) matches are context: drawn faint,\n"
       "                           hiding nothing but their own lines (repeatable)",

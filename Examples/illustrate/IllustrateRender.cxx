@@ -534,58 +534,108 @@ struct Drawing
                               : this->Meshes->GetOutputDataObject(0);
   }
 
-  // ---- --context: the objects whose name, or whose name's first part (the file), matches
-  // a pattern (shell wildcards) occlude only their own lines and are drawn faint (width
-  // x0.75, saturation x0.35, hidden lines omitted) where the document does not say.
-  int ApplyContext()
+  // ---- Object patterns (shell wildcards on an object's name or its first part, the
+  // file): --only and --exclude leave objects out of the drawing (no lines, hiding
+  // nothing, not framed); --context objects occlude only their own lines and are drawn
+  // faint (width x0.75, saturation x0.35, hidden lines omitted) where the document does
+  // not say. A pattern that matches no object is an error.
+  int ApplyPatterns()
   {
-    if (this->O.Context.empty())
+    if (this->O.Context.empty() && this->O.Only.empty() && this->O.Exclude.empty())
     {
       return 0;
     }
     std::vector<vtkIllustration::SceneObject> objects;
     vtkIllustration::CollectObjects(this->Scene(), objects);
-    for (const std::string& pattern : this->O.Context)
+    auto matches = [](const std::string& pattern, const std::string& name)
     {
-      int matched = 0;
-      for (const auto& object : objects)
+      const std::string file = name.substr(0, name.find('/'));
+      return fnmatch(pattern.c_str(), name.c_str(), 0) == 0 ||
+        fnmatch(pattern.c_str(), file.c_str(), 0) == 0;
+    };
+    for (const auto* list : { &this->O.Only, &this->O.Exclude, &this->O.Context })
+    {
+      const char* option =
+        list == &this->O.Only ? "--only" : (list == &this->O.Exclude ? "--exclude" : "--context");
+      for (const std::string& pattern : *list)
       {
-        const std::string& name = object.Name;
-        const std::string file = name.substr(0, name.find('/'));
-        if (fnmatch(pattern.c_str(), name.c_str(), 0) != 0 &&
-          fnmatch(pattern.c_str(), file.c_str(), 0) != 0)
+        const bool any = std::any_of(objects.begin(), objects.end(),
+          [&](const vtkIllustration::SceneObject& object)
+          { return matches(pattern, object.Name); });
+        if (!any)
         {
-          continue;
+          std::string some;
+          for (size_t i = 0; i < objects.size() && i < 3; ++i)
+          {
+            some += (i ? ", '" : "'") + objects[i].Name.substr(0, 60) + "'";
+          }
+          return UsageError(std::string(option) + " '" + pattern.substr(0, 200) +
+            "' matches no object (the scene's objects: " + some +
+            (objects.size() > 3 ? ", ...)" : ")"));
         }
-        ++matched;
-        const char* n = name.c_str();
-        this->Hierarchy->SetOccludes(n, false);
-        if (this->Strokes->GetObjectWidth(n) < 0)
-        {
-          this->Strokes->SetObjectWidth(n, 0.75);
-        }
-        if (this->Strokes->GetObjectSaturation(n) < 0)
-        {
-          this->Strokes->SetObjectSaturation(n, 0.35);
-        }
-        if (this->Strokes->GetObjectHiddenLineMode(n) < 0)
-        {
-          this->Strokes->SetObjectHiddenLineMode(n, vtkLineStyleFilter::HIDDEN_OMIT);
-        }
-      }
-      if (!matched)
-      {
-        std::string some;
-        for (size_t i = 0; i < objects.size() && i < 3; ++i)
-        {
-          some += (i ? ", '" : "'") + objects[i].Name.substr(0, 60) + "'";
-        }
-        return UsageError("--context '" + pattern.substr(0, 200) +
-          "' matches no object (the scene's objects: " + some +
-          (objects.size() > 3 ? ", ...)" : ")"));
       }
     }
+    int shown = 0;
+    for (const auto& object : objects)
+    {
+      const char* n = object.Name.c_str();
+      auto anyOf = [&](const std::vector<std::string>& patterns)
+      {
+        return std::any_of(patterns.begin(), patterns.end(),
+          [&](const std::string& p) { return matches(p, object.Name); });
+      };
+      if ((!this->O.Only.empty() && !anyOf(this->O.Only)) || anyOf(this->O.Exclude))
+      {
+        this->Hierarchy->SetVisibility(n, false);
+        continue;
+      }
+      ++shown;
+      if (!anyOf(this->O.Context))
+      {
+        continue;
+      }
+      this->Hierarchy->SetOccludes(n, false);
+      if (this->Strokes->GetObjectWidth(n) < 0)
+      {
+        this->Strokes->SetObjectWidth(n, 0.75);
+      }
+      if (this->Strokes->GetObjectSaturation(n) < 0)
+      {
+        this->Strokes->SetObjectSaturation(n, 0.35);
+      }
+      if (this->Strokes->GetObjectHiddenLineMode(n) < 0)
+      {
+        this->Strokes->SetObjectHiddenLineMode(n, vtkLineStyleFilter::HIDDEN_OMIT);
+      }
+    }
+    if (!shown)
+    {
+      return UsageError("--only and --exclude leave no object to draw");
+    }
     return 0;
+  }
+
+  // The scene as the view frames it: without the objects left out.
+  vtkSmartPointer<vtkDataObject> Framed()
+  {
+    std::vector<vtkIllustration::SceneObject> objects;
+    vtkIllustration::CollectObjects(this->Scene(), objects);
+    auto kept = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    bool all = true;
+    for (const auto& object : objects)
+    {
+      if (this->Hierarchy->IsHidden(object.Name.c_str()))
+      {
+        all = false;
+        continue;
+      }
+      kept->SetBlock(kept->GetNumberOfBlocks(), object.Data);
+    }
+    if (all)
+    {
+      return this->Scene();
+    }
+    return kept;
   }
 
   // ---- Stage: the scene document, then the view: options given on the command line
@@ -652,7 +702,7 @@ struct Drawing
         this->View->SetDPI(this->O.DPI);
       }
     }
-    if (const int status = this->ApplyContext())
+    if (const int status = this->ApplyPatterns())
     {
       return status;
     }
@@ -665,7 +715,8 @@ struct Drawing
       }
     }
     double bounds[6];
-    vtkMultiBlockDataSet::SafeDownCast(this->Scene())->GetBounds(bounds);
+    const vtkSmartPointer<vtkDataObject> framed = this->Framed();
+    vtkMultiBlockDataSet::SafeDownCast(framed)->GetBounds(bounds);
     if (!this->O.CameraFile.empty())
     {
       vtkNew<vtkIllustrationSceneReader> reader;
@@ -686,7 +737,7 @@ struct Drawing
       this->GLTFCamera = true; // the scene's own camera
       this->View->ResetClippingRange(bounds);
     }
-    else if (!this->View->SetNamedView(this->O.View.c_str(), this->Scene(), this->O.Parallel))
+    else if (!this->View->SetNamedView(this->O.View.c_str(), framed, this->O.Parallel))
     {
       return UsageError("--view: unknown view '" + this->O.View.substr(0, 200) + "' (use " +
         vtkIllustrationView::GetNamedViews() + ")");

@@ -91,54 +91,60 @@ bool vtkIllustrationObjectHierarchy::HasNode(const char* name) const
 
 void vtkIllustrationObjectHierarchy::RemoveAllNodes()
 {
-  if (!this->Parents.empty() || !this->Transforms.empty() || !this->OccludeSettings.empty())
+  if (!this->Parents.empty() || !this->Transforms.empty() || !this->OccludeSettings.empty() ||
+    !this->VisibilitySettings.empty())
   {
     this->Parents.clear();
     this->Transforms.clear();
     this->OccludeSettings.clear();
+    this->VisibilitySettings.clear();
     this->Modified();
   }
 }
 
-void vtkIllustrationObjectHierarchy::SetOccludes(const char* node, bool occludes)
+void vtkIllustrationObjectHierarchy::SetFlag(
+  std::map<std::string, bool>& flags, const char* node, bool value)
 {
   if (!node || !*node)
   {
     return;
   }
-  auto it = this->OccludeSettings.find(node);
-  if (it == this->OccludeSettings.end() || it->second != occludes)
+  auto it = flags.find(node);
+  if (it == flags.end() || it->second != value)
   {
-    this->OccludeSettings[node] = occludes;
+    flags[node] = value;
     this->Modified();
   }
 }
 
-void vtkIllustrationObjectHierarchy::RemoveOccludes(const char* node)
+void vtkIllustrationObjectHierarchy::RemoveFlag(
+  std::map<std::string, bool>& flags, const char* node)
 {
-  if (node && this->OccludeSettings.erase(node))
+  if (node && flags.erase(node))
   {
     this->Modified();
   }
 }
 
-int vtkIllustrationObjectHierarchy::GetOccludesSetting(const char* node) const
+int vtkIllustrationObjectHierarchy::OwnFlag(
+  const std::map<std::string, bool>& flags, const char* node)
 {
-  auto it = node ? this->OccludeSettings.find(node) : this->OccludeSettings.end();
-  return it == this->OccludeSettings.end() ? -1 : (it->second ? 1 : 0);
+  auto it = node ? flags.find(node) : flags.end();
+  return it == flags.end() ? -1 : (it->second ? 1 : 0);
 }
 
-bool vtkIllustrationObjectHierarchy::GetOccludes(const char* node) const
+bool vtkIllustrationObjectHierarchy::InheritedFlag(
+  const std::map<std::string, bool>& flags, const char* node) const
 {
-  if (!node || this->OccludeSettings.empty())
+  if (!node || flags.empty())
   {
     return true;
   }
   std::string n = node;
   for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
   {
-    auto o = this->OccludeSettings.find(n);
-    if (o != this->OccludeSettings.end())
+    auto o = flags.find(n);
+    if (o != flags.end())
     {
       return o->second;
     }
@@ -296,9 +302,12 @@ const std::vector<std::string>& vtkIllustrationObjectHierarchy::Nodes() const
     {
       nodes.insert(kv.first);
     }
-    for (const auto& kv : this->OccludeSettings)
+    for (const auto* flags : { &this->OccludeSettings, &this->VisibilitySettings })
     {
-      nodes.insert(kv.first);
+      for (const auto& kv : *flags)
+      {
+        nodes.insert(kv.first);
+      }
     }
     this->NodeList.assign(nodes.begin(), nodes.end());
     this->NodesTime = this->MTime.GetMTime();
@@ -324,11 +333,13 @@ void vtkIllustrationObjectHierarchy::DeepCopy(vtkIllustrationObjectHierarchy* ot
     return;
   }
   if (this->Parents != other->Parents || this->Transforms != other->Transforms ||
-    this->OccludeSettings != other->OccludeSettings)
+    this->OccludeSettings != other->OccludeSettings ||
+    this->VisibilitySettings != other->VisibilitySettings)
   {
     this->Parents = other->Parents;
     this->Transforms = other->Transforms;
     this->OccludeSettings = other->OccludeSettings;
+    this->VisibilitySettings = other->VisibilitySettings;
     this->Modified();
   }
 }
@@ -357,6 +368,14 @@ void vtkIllustrationObjectHierarchy::GetParameters(vtkIllustration::ParameterTab
     { self(o)->SetOccludes(node.c_str(), *v != 0.0); })
                     .StoredWhen([self](vtkObject* o, const std::string& node)
                       { return self(o)->GetOccludesSetting(node.c_str()) >= 0; }));
+  table.push_back(vtkIllustration::Parameter::Boolean(
+    "visible",
+    [self](vtkObject* o, const std::string& node, double* v)
+    { *v = self(o)->GetVisibility(node.c_str()) ? 1.0 : 0.0; },
+    [self](vtkObject* o, const std::string& node, const double* v)
+    { self(o)->SetVisibility(node.c_str(), *v != 0.0); })
+                    .StoredWhen([self](vtkObject* o, const std::string& node)
+                      { return self(o)->GetVisibilitySetting(node.c_str()) >= 0; }));
 }
 
 void vtkIllustrationObjectHierarchy::RemoveAllTransforms()
@@ -370,7 +389,11 @@ void vtkIllustrationObjectHierarchy::RemoveAllTransforms()
 
 bool vtkIllustrationObjectHierarchy::IsHidden(const char* node) const
 {
-  if (!node || this->Transforms.empty())
+  if (!node || !this->GetVisibility(node))
+  {
+    return node != nullptr;
+  }
+  if (this->Transforms.empty())
   {
     return false;
   }
@@ -439,5 +462,9 @@ void vtkIllustrationObjectHierarchy::PrintSelf(ostream& os, vtkIndent indent)
   for (const auto& kv : this->OccludeSettings)
   {
     os << indent << kv.first << " occludes: " << (kv.second ? "yes" : "no") << "\n";
+  }
+  for (const auto& kv : this->VisibilitySettings)
+  {
+    os << indent << kv.first << " visible: " << (kv.second ? "yes" : "no") << "\n";
   }
 }

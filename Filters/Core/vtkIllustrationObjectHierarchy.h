@@ -75,13 +75,40 @@ public:
   /// object (a faint skin around the bones it contains, say) is drawn but occludes only
   /// its own lines. Inherited: a node without a setting takes its nearest ancestor's.
   /// GetOccludesSetting: the node's own setting, 1 or 0, or -1 for none.
-  void SetOccludes(const char* node, bool occludes);
-  void RemoveOccludes(const char* node);
-  bool GetOccludes(const char* node) const;
-  int GetOccludesSetting(const char* node) const;
+  void SetOccludes(const char* node, bool occludes)
+  {
+    this->SetFlag(this->OccludeSettings, node, occludes);
+  }
+  void RemoveOccludes(const char* node) { this->RemoveFlag(this->OccludeSettings, node); }
+  bool GetOccludes(const char* node) const
+  {
+    return this->InheritedFlag(this->OccludeSettings, node);
+  }
+  int GetOccludesSetting(const char* node) const { return OwnFlag(this->OccludeSettings, node); }
   ///@}
 
-  /// Whether `node` or one of its ancestors is scaled to nothing (see SetTransform).
+  ///@{
+  /// Whether a node's objects are in the drawing at all (default: yes; inherited). An
+  /// object that is not visible draws no lines and hides nothing, like one scaled to
+  /// nothing (illustrate --only and --exclude). GetVisibilitySetting: the node's own
+  /// setting, 1 or 0, or -1 for none.
+  void SetVisibility(const char* node, bool visible)
+  {
+    this->SetFlag(this->VisibilitySettings, node, visible);
+  }
+  void RemoveVisibility(const char* node) { this->RemoveFlag(this->VisibilitySettings, node); }
+  bool GetVisibility(const char* node) const
+  {
+    return this->InheritedFlag(this->VisibilitySettings, node);
+  }
+  int GetVisibilitySetting(const char* node) const
+  {
+    return OwnFlag(this->VisibilitySettings, node);
+  }
+  ///@}
+
+  /// Whether `node` is not drawn: it or one of its ancestors is not visible, or scaled to
+  /// nothing (see SetTransform).
   bool IsHidden(const char* node) const;
   /// Whether any node has a transform.
   bool HasTransforms() const { return !this->Transforms.empty(); }
@@ -105,8 +132,8 @@ public:
   static std::string CheckTransform(const double elements[16]);
 
   /// The parameters of a node in scene documents ("objects" section; the node is its
-  /// name): transform (16 numbers, row-major; stored when the node has one), occludes
-  /// (true or false; stored when the node has its own setting).
+  /// name): transform (16 numbers, row-major; stored when the node has one), occludes and
+  /// visible (true or false; stored when the node has its own setting).
   VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
 
 protected:
@@ -115,12 +142,16 @@ protected:
 
   std::map<std::string, std::string> Parents;
   std::map<std::string, std::array<double, 16>> Transforms;
-  std::map<std::string, bool> OccludeSettings;
+  std::map<std::string, bool> OccludeSettings, VisibilitySettings;
   mutable std::vector<std::string> NodeList; // sorted node names, see Nodes()
   mutable vtkMTimeType NodesTime = 0;
 
 private:
   const std::vector<std::string>& Nodes() const;
+  void SetFlag(std::map<std::string, bool>& flags, const char* node, bool value);
+  void RemoveFlag(std::map<std::string, bool>& flags, const char* node);
+  static int OwnFlag(const std::map<std::string, bool>& flags, const char* node);
+  bool InheritedFlag(const std::map<std::string, bool>& flags, const char* node) const;
 
   vtkIllustrationObjectHierarchy(const vtkIllustrationObjectHierarchy&) = delete;
   void operator=(const vtkIllustrationObjectHierarchy&) = delete;

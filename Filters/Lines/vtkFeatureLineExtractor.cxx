@@ -190,11 +190,6 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
   {
     double* m = xform[o].data();
     moves[o] = hierarchy->GetWorldTransform(w.Names->GetValue(o).c_str(), m) ? 1 : 0;
-    if (hierarchy->IsHidden(w.Names->GetValue(o).c_str()))
-    {
-      w.Hidden.resize(static_cast<size_t>(numObjects), 0);
-      w.Hidden[o] = 1;
-    }
     anyMoves |= moves[o] != 0;
     if (moves[o])
     {
@@ -214,6 +209,14 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
     n[6] = m[1] * m[6] - m[2] * m[5];
     n[7] = m[2] * m[4] - m[0] * m[6];
     n[8] = m[0] * m[5] - m[1] * m[4];
+  }
+  for (vtkIdType o = 0; hierarchy && o < numObjects; ++o)
+  {
+    if (hierarchy->IsHidden(w.Names->GetValue(o).c_str()))
+    {
+      w.Hidden.resize(static_cast<size_t>(numObjects), 0);
+      w.Hidden[o] = 1;
+    }
   }
   auto* doublePoints = vtkDoubleArray::FastDownCast(in->GetPoints()->GetData());
   w.FaceNormals = faceNormalsIn->GetPointer(0);

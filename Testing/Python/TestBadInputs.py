@@ -235,6 +235,11 @@ for key, value in (("occludes", "no"), ("occludes", 2), ("hidden", "sometimes"),
          "objects.foot_bones_26." + key,
          {"doc.json": json.dumps({"version": 1, "objects": {"foot_bones_26": {key: value}}}).encode()})
 case("--context without a value", [EXAMPLE, "-o", "OUT", "--context"], "--context", code=2)
+for opt in ("--only", "--exclude", "--context"):
+    case(opt + " matching nothing", [EXAMPLE, "-o", "OUT", opt, "no*such"], "no*such", code=2)
+case("scene objects.visible = 'no'", [EXAMPLE, "--effects", "doc.json", "-o", "OUT"],
+     "objects.foot_bones_26.visible",
+     {"doc.json": json.dumps({"version": 1, "objects": {"foot_bones_26": {"visible": "no"}}}).encode()})
 
 # Settings for objects the scene does not have (misspelt, or parts without --split-parts).
 unknown = {

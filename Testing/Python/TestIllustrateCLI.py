@@ -290,6 +290,26 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error("--context matching nothing", ["render", EXAMPLE, "--context", "nosuch*", "-o",
                  os.path.join(tmp, "nc.svg")], "nosuch*", code=2)
 
+    # --only and --exclude: the lines of the objects left are the only ones; the others draw
+    # nothing; a scene document's "visible": false leaves an object out too.
+    hide_doc = os.path.join(tmp, "hide.json")
+    json.dump({"version": 1, "objects": {"foot_bones_26/part 3": {"visible": False}}}, open(hide_doc, "w"))
+    picks = {"only": ["--only", "*/part 3"], "exclude": ["--exclude", "*/part 3"],
+             "document": ["--effects", hide_doc]}
+    for what, extra in picks.items():
+        vtp = os.path.join(tmp, "pick_%s.vtp" % what)
+        rc, _, stderr = run("render", EXAMPLE, "--split-parts", *extra, "-o",
+                            os.path.join(tmp, "pick_%s.svg" % what), "--lines", vtp, "--quiet")
+        check(rc == 0, "%s draws (%s)" % (what, stderr))
+        names = set(k[0] for k in lengths_by_object(vtp)) if rc == 0 else set()
+        if what == "only":
+            check(names == {"foot_bones_26/part 3"}, "--only keeps one object's lines (%r)" % names)
+        else:
+            check(len(names) > 10 and "foot_bones_26/part 3" not in names,
+                  "%s leaves one object out (%r)" % (what, sorted(names)[:5]))
+    expect_error("--exclude everything", ["render", EXAMPLE, "--exclude", "*", "-o",
+                 os.path.join(tmp, "none.svg")], "no object", code=2)
+
     # Settings for a group name above the scene's objects are not a misspelling.
     group_doc = os.path.join(tmp, "group.json")
     json.dump({"version": 1, "objects": {"foot_bones_26": {"parent": "foot"}, "foot": {"width": 2}},

@@ -217,6 +217,17 @@ int TestSphereBehindBox(int, char*[])
   CHECK_EQ(boxHiddenNow, boxHiddenBefore);
   h->RemoveOccludes("glass");
   CHECK(h->GetOccludes(boxName));
+
+  // Not visible (inherited): like scaled to nothing, no lines and hiding nothing.
+  h->SetVisibility("glass", false);
+  CHECK(
+    h->IsHidden(boxName) && !h->GetVisibility(boxName) && h->GetVisibilitySetting(boxName) == -1);
+  CHECK_EQ(count(p.Run(), 0, boxHiddenNow), 0);
+  CHECK(count(p.Visibility->GetOutput(), 1, hiddenNow) > 0);
+  CHECK_EQ(hiddenNow, 0);
+  h->RemoveVisibility("glass");
+  CHECK(!h->IsHidden(boxName));
+  CHECK_EQ(count(p.Run(), 0, boxHiddenNow), boxAll);
   CHECK_EQ(count(p.Run(), 1, hiddenNow), spherePoints);
   CHECK_EQ(hiddenNow, hiddenBefore);
   CHECK_EQ(count(p.Visibility->GetOutput(), 0, boxHidden), boxPoints);
