@@ -47,6 +47,16 @@ const std::vector<Spec>& Specs()
       "camera: {\"position\":[x,y,z],\"focal_point\":[x,y,z],\"view_up\":[x,y,z],\n"
       "                           \"view_angle\":30,\"parallel\":false,\"parallel_scale\":1}",
       &Options::CameraFile },
+    { "--orientation", nullptr, CHOICE, "LPS|RAS",
+      "the data's patient axes: --view then names anatomical views\n"
+      "                           (anterior, posterior, left, right, superior, inferior)",
+      &Options::Orientation, nullptr, nullptr, 0, 0, { "LPS", "RAS" } },
+    { "--azimuth", nullptr, NUMBER, "DEG", "turn a named view about its up (default 0)", nullptr,
+      &Options::Azimuth, nullptr, -360, 360 },
+    { "--elevation", nullptr, NUMBER, "DEG", "then tilt it towards its up (default 0)", nullptr,
+      &Options::Elevation, nullptr, -89, 89 },
+    { "--zoom", nullptr, NUMBER, "F", "then enlarge it F times (default 1)", nullptr,
+      &Options::Zoom, nullptr, 0.01, 100 },
     { "--parallel", nullptr, FLAG, "", "parallel projection for a named view", nullptr, nullptr,
       &Options::Parallel },
     { "--split-parts", nullptr, FLAG, "", "one object per connected part (e.g. each bone)", nullptr,

@@ -15,9 +15,9 @@ struct Options
   std::vector<std::string> Meshes;
   std::vector<std::string> Context, Only, Exclude; // object-name patterns
   std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile, LabelArray,
-                      EffectsFile, StyleName, StrokesFile, Frames, Animation;
+                      EffectsFile, StyleName, StrokesFile, Frames, Animation, Orientation;
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
-         Threads = 0, Fps = 24, Time = 0, MinPathLength = 0;
+         Threads = 0, Fps = 24, Time = 0, MinPathLength = 0, Azimuth = 0, Elevation = 0, Zoom = 1;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
        NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,
        Resume = false, MaterialColors = false;

@@ -717,6 +717,15 @@ struct Drawing
     double bounds[6];
     const vtkSmartPointer<vtkDataObject> framed = this->Framed();
     vtkMultiBlockDataSet::SafeDownCast(framed)->GetBounds(bounds);
+    const bool turned = this->O.Has("--azimuth") || this->O.Has("--elevation") ||
+      this->O.Has("--zoom") || this->O.Has("--orientation");
+    const bool named = this->O.CameraFile.empty() && !(documentCamera && !this->O.Has("--view")) &&
+      !(this->UseGLTF && this->GLTF->GetNumberOfCameras() > 0 && !this->O.Has("--view"));
+    if (turned && !named)
+    {
+      return UsageError("--orientation, --azimuth, --elevation and --zoom turn a named view "
+                        "(--view), not a camera from a file or a scene");
+    }
     if (!this->O.CameraFile.empty())
     {
       vtkNew<vtkIllustrationSceneReader> reader;
@@ -737,10 +746,52 @@ struct Drawing
       this->GLTFCamera = true; // the scene's own camera
       this->View->ResetClippingRange(bounds);
     }
-    else if (!this->View->SetNamedView(this->O.View.c_str(), framed, this->O.Parallel))
+    else
     {
-      return UsageError("--view: unknown view '" + this->O.View.substr(0, 200) + "' (use " +
-        vtkIllustrationView::GetNamedViews() + ")");
+      double dir[3], up[3];
+      const std::string& orientation = this->O.Orientation;
+      if (!vtkIllustrationView::GetNamedViewDirection(
+            this->O.View.c_str(), orientation.c_str(), dir, up))
+      {
+        return UsageError("--view: unknown view '" + this->O.View.substr(0, 200) + "' (use " +
+          (orientation.empty()
+              ? std::string(vtkIllustrationView::GetNamedViews()) +
+                ", or with --orientation LPS|RAS anterior, posterior, left, right, superior, "
+                "inferior"
+              : std::string("anterior, posterior, left, right, superior or inferior with "
+                            "--orientation ") +
+                orientation) +
+          ")");
+      }
+      // Turn the direction towards the eye: azimuth about the view's up, then elevation
+      // towards it; the view is then fitted to the scene from there.
+      auto rotate = [](double v[3], const double axis[3], double degrees)
+      {
+        const double a = vtkMath::RadiansFromDegrees(degrees), c = std::cos(a), s = std::sin(a);
+        double k[3] = { axis[0], axis[1], axis[2] };
+        vtkMath::Normalize(k);
+        double cross[3];
+        vtkMath::Cross(k, v, cross);
+        const double d = vtkMath::Dot(k, v);
+        for (int i = 0; i < 3; ++i)
+        {
+          v[i] = v[i] * c + cross[i] * s + k[i] * d * (1 - c);
+        }
+      };
+      rotate(dir, up, this->O.Azimuth);
+      double right[3];
+      vtkMath::Cross(up, dir, right);
+      rotate(dir, right, -this->O.Elevation);
+      rotate(up, right, -this->O.Elevation);
+      if (!this->View->FrameScene(dir, up, framed, this->O.Parallel))
+      {
+        return UsageError("--view: cannot frame the scene from there");
+      }
+      if (this->O.Zoom != 1.0)
+      {
+        this->View->GetCamera()->Zoom(this->O.Zoom);
+        this->View->ResetClippingRange(bounds);
+      }
     }
     return 0;
   }

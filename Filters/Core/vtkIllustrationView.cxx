@@ -245,19 +245,87 @@ const char* vtkIllustrationView::GetNamedViews()
 }
 
 //------------------------------------------------------------------------------
-bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, bool parallel)
+bool vtkIllustrationView::GetNamedViewDirection(
+  const char* name, const char* orientation, double towardsEye[3], double up[3])
 {
-  const NamedView* view = nullptr;
+  const std::string o = orientation ? orientation : "";
+  if (!o.empty())
+  {
+    // Patient coordinates: LPS (DICOM: +x left, +y posterior, +z superior) or RAS (+x
+    // right, +y anterior, +z superior). Side views have superior up; the superior and
+    // inferior views have anterior up.
+    if (o != "LPS" && o != "RAS")
+    {
+      return false;
+    }
+    const double s = o == "LPS" ? 1.0 : -1.0; // LPS axes are RAS axes with x, y negated
+    struct Anatomical
+    {
+      const char* Name;
+      double Direction[3]; // in LPS
+      double Up[3];
+    };
+    const Anatomical views[] = { { "anterior", { 0, -1, 0 }, { 0, 0, 1 } },
+      { "posterior", { 0, 1, 0 }, { 0, 0, 1 } }, { "left", { 1, 0, 0 }, { 0, 0, 1 } },
+      { "right", { -1, 0, 0 }, { 0, 0, 1 } }, { "superior", { 0, 0, 1 }, { 0, -1, 0 } },
+      { "inferior", { 0, 0, -1 }, { 0, -1, 0 } } };
+    for (const Anatomical& v : views)
+    {
+      if (name && std::strcmp(name, v.Name) == 0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const double flip = k < 2 ? s : 1.0;
+          towardsEye[k] = flip * v.Direction[k];
+          up[k] = flip * v.Up[k];
+        }
+        return true;
+      }
+    }
+    return false;
+  }
   for (const NamedView& v : NamedViews)
   {
     if (name && std::strcmp(name, v.Name) == 0)
     {
-      view = &v;
+      const double n = v.Direction[0] != 0 && v.Direction[1] != 0 ? 1.0 / std::sqrt(3.0) : 1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        towardsEye[k] = n * v.Direction[k];
+        up[k] = v.Up[k];
+      }
+      return true;
     }
   }
-  if (!view)
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, bool parallel)
+{
+  double dir[3], up[3];
+  return GetNamedViewDirection(name, nullptr, dir, up) &&
+    this->FrameScene(dir, up, scene, parallel);
+}
+
+//------------------------------------------------------------------------------
+bool vtkIllustrationView::FrameScene(
+  const double towardsEye[3], const double viewUp[3], vtkDataObject* scene, bool parallel)
+{
+  double dir[3] = { towardsEye[0], towardsEye[1], towardsEye[2] };
+  const double dl = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  const double up[3] = { viewUp[0], viewUp[1], viewUp[2] };
+  const double cross[3] = { up[1] * dir[2] - up[2] * dir[1], up[2] * dir[0] - up[0] * dir[2],
+    up[0] * dir[1] - up[1] * dir[0] };
+  if (!(dl > 0) || !std::isfinite(dl) ||
+    !(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2] > 1e-24 * dl * dl) ||
+    !std::isfinite(up[0] + up[1] + up[2]))
   {
-    return false;
+    return false; // no direction, or an up along it
+  }
+  for (double& v : dir)
+  {
+    v /= dl;
   }
   double b[6] = { 0, 0, 0, 0, 0, 0 };
   if (auto* cds = vtkCompositeDataSet::SafeDownCast(scene))
@@ -277,13 +345,6 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
       b[2 * k + 1] = 1.0;
     }
   }
-  double dir[3] = { view->Direction[0], view->Direction[1], view->Direction[2] };
-  if (dir[0] != 0 && dir[1] != 0)
-  {
-    const double s = 1.0 / std::sqrt(3.0);
-    dir[0] = dir[1] = dir[2] = s;
-  }
-  const double* up = view->Up;
   // Camera axes: right = up x back, true up = back x right (back = dir, towards viewer).
   const double* back = dir;
   double right[3] = { up[1] * back[2] - up[2] * back[1], up[2] * back[0] - up[0] * back[2],

@@ -90,6 +90,21 @@ public:
   /// name.
   bool SetNamedView(const char* name, vtkDataObject* scene, bool parallel);
 
+  /// Frame every point of `scene` as SetNamedView does, looking from `towardsEye` (the
+  /// direction from the scene towards the eye, any length) with `up` (not along it).
+  /// Returns false, changing nothing, for a zero direction or an up along it.
+  bool FrameScene(
+    const double towardsEye[3], const double up[3], vtkDataObject* scene, bool parallel);
+
+  /// The direction towards the eye (unit) and the up of a named view. With `orientation`
+  /// null or empty: the views of SetNamedView in world axes. With "LPS" (DICOM's patient
+  /// axes: +x left, +y posterior, +z superior) or "RAS": the anatomical views anterior,
+  /// posterior, left, right (the patient's), superior and inferior; side views have
+  /// superior up, the superior and inferior views anterior up. False for an unknown name
+  /// or orientation.
+  static bool GetNamedViewDirection(
+    const char* name, const char* orientation, double towardsEye[3], double up[3]);
+
   /// Set the camera's near and far planes so that `bounds` lie between them.
   void ResetClippingRange(const double bounds[6]);
 

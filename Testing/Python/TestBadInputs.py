@@ -235,6 +235,16 @@ for key, value in (("occludes", "no"), ("occludes", 2), ("hidden", "sometimes"),
          "objects.foot_bones_26." + key,
          {"doc.json": json.dumps({"version": 1, "objects": {"foot_bones_26": {key: value}}}).encode()})
 case("--context without a value", [EXAMPLE, "-o", "OUT", "--context"], "--context", code=2)
+case("anatomical view without --orientation", [EXAMPLE, "-o", "OUT", "--view", "anterior"],
+     "--orientation", code=2)
+case("world view with --orientation", [EXAMPLE, "-o", "OUT", "--view", "front", "--orientation", "LPS"],
+     "superior", code=2)
+case("--orientation XYZ", [EXAMPLE, "-o", "OUT", "--orientation", "XYZ"], "--orientation", code=2)
+case("--azimuth with a camera file", [EXAMPLE, "-o", "OUT", "--azimuth", "10", "--camera", "cam.json"],
+     "--azimuth", {"cam.json": json.dumps({"position": [0, 0, 5], "focal_point": [0, 0, 0]}).encode()},
+     code=2)
+for opt, v in (("--elevation", "90"), ("--zoom", "0"), ("--azimuth", "nan")):
+    case("%s %s" % (opt, v), [EXAMPLE, "-o", "OUT", opt, v], opt, code=2)
 for opt in ("--only", "--exclude", "--context"):
     case(opt + " matching nothing", [EXAMPLE, "-o", "OUT", opt, "no*such"], "no*such", code=2)
 case("scene objects.visible = 'no'", [EXAMPLE, "--effects", "doc.json", "-o", "OUT"],

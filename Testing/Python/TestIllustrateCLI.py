@@ -310,6 +310,36 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error("--exclude everything", ["render", EXAMPLE, "--exclude", "*", "-o",
                  os.path.join(tmp, "none.svg")], "no object", code=2)
 
+    # Anatomical views of the brain atlas (RAS, Z superior): from the front the left eye
+    # (on the patient's left, +x) lies right of the right eye; turned by --azimuth 180 it
+    # is the posterior view, mirrored.
+    atlas = os.path.join(DATA, "anatomy", "spl_brain_deep_structures_and_orbits.glb")
+    if os.path.exists(atlas):
+        def eye_x(args):
+            vtp = os.path.join(tmp, "anat.vtp")
+            rc, _, stderr = run("render", atlas, *args, "-o", os.path.join(tmp, "anat.svg"),
+                                "--strokes", vtp, "--quiet")
+            check(rc == 0, "anatomical view %r (%s)" % (args, stderr))
+            rd = vtkXMLPolyDataReader()
+            rd.SetFileName(vtp)
+            rd.Update()
+            pd = rd.GetOutput()
+            names = pd.GetFieldData().GetAbstractArray("ObjectNames")
+            obj = pd.GetPointData().GetArray("ObjectId")
+            xs = {}
+            for i in range(pd.GetNumberOfPoints()):
+                n = names.GetValue(int(obj.GetValue(i)))
+                for side in ("left_eyeball", "right_eyeball"):
+                    if n.endswith(side):
+                        xs.setdefault(side, []).append(pd.GetPoint(i)[0])
+            return {k: sum(v) / len(v) for k, v in xs.items()}
+        front = eye_x(["--orientation", "RAS", "--view", "anterior"])
+        back = eye_x(["--orientation", "RAS", "--view", "anterior", "--azimuth", "180"])
+        check(front.get("left_eyeball", 0) > front.get("right_eyeball", 1e9) and
+              back.get("left_eyeball", 1e9) < back.get("right_eyeball", 0),
+              "anterior view: the patient's left on the image's right, mirrored behind (%r %r)"
+              % (front, back))
+
     # Settings for a group name above the scene's objects are not a misspelling.
     group_doc = os.path.join(tmp, "group.json")
     json.dump({"version": 1, "objects": {"foot_bones_26": {"parent": "foot"}, "foot": {"width": 2}},

@@ -2,6 +2,8 @@
 // vtkIllustrationView: never without a camera, the camera's own modification time,
 // named views of an empty scene, clipping ranges from unusable bounds.
 #include "IllustrationTestUtilities.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkCubeSource.h"
@@ -139,6 +141,56 @@ int TestIllustrationView(int, char*[])
         }
       }
     }
+  }
+  // Anatomical views: from where the eye looks, with which way up, in LPS and RAS; the
+  // patient's left lies on the image's right in an anterior view.
+  {
+    struct Expect
+    {
+      const char* Name;
+      double Eye[3], Up[3]; // in LPS
+    };
+    const Expect expect[] = { { "anterior", { 0, -1, 0 }, { 0, 0, 1 } },
+      { "posterior", { 0, 1, 0 }, { 0, 0, 1 } }, { "left", { 1, 0, 0 }, { 0, 0, 1 } },
+      { "right", { -1, 0, 0 }, { 0, 0, 1 } }, { "superior", { 0, 0, 1 }, { 0, -1, 0 } },
+      { "inferior", { 0, 0, -1 }, { 0, -1, 0 } } };
+    for (const Expect& e : expect)
+    {
+      double dir[3], up[3], dirRAS[3], upRAS[3];
+      CHECK(vtkIllustrationView::GetNamedViewDirection(e.Name, "LPS", dir, up));
+      CHECK(vtkIllustrationView::GetNamedViewDirection(e.Name, "RAS", dirRAS, upRAS));
+      for (int k = 0; k < 3; ++k)
+      {
+        CHECK_EQ(dir[k], e.Eye[k]);
+        CHECK_EQ(up[k], e.Up[k]);
+        CHECK_EQ(dirRAS[k], (k < 2 ? -1 : 1) * e.Eye[k]);
+        CHECK_EQ(upRAS[k], (k < 2 ? -1 : 1) * e.Up[k]);
+      }
+    }
+    double dir[3], up[3];
+    CHECK(!vtkIllustrationView::GetNamedViewDirection("anterior", nullptr, dir, up));
+    CHECK(!vtkIllustrationView::GetNamedViewDirection("front", "LPS", dir, up));
+    CHECK(!vtkIllustrationView::GetNamedViewDirection("anterior", "XYZ", dir, up));
+    CHECK(vtkIllustrationView::GetNamedViewDirection("iso", "", dir, up));
+    CHECK_NEAR(dir[0], 1 / std::sqrt(3.0), 1e-15);
+    // A point on the patient's left (+x in LPS) projects right of one on the right.
+    vtkNew<vtkPoints> two;
+    two->InsertNextPoint(1, 0, 0);
+    two->InsertNextPoint(-1, 0, 0.5);
+    vtkNew<vtkPolyData> pair;
+    pair->SetPoints(two);
+    vtkNew<vtkIllustrationView> view;
+    view->SetImageSize(400, 400);
+    CHECK(vtkIllustrationView::GetNamedViewDirection("anterior", "LPS", dir, up));
+    CHECK(view->FrameScene(dir, up, pair, true));
+    const vtkIllustration::Projection proj(view);
+    double lx, ly, rx, ry;
+    CHECK(proj.ToImage(two->GetPoint(0), lx, ly) && proj.ToImage(two->GetPoint(1), rx, ry));
+    CHECK(lx > rx && ry < ly); // left on the right; the superior point higher
+    const double along[3] = { 0, -2, 0 };
+    CHECK(!view->FrameScene(dir, along, pair, true)); // up along the direction
+    const double zero[3] = { 0, 0, 0 };
+    CHECK(!view->FrameScene(zero, up, pair, true));
   }
   return test::Result("TestIllustrationView");
 }
