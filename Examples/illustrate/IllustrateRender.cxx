@@ -839,10 +839,24 @@ struct Drawing
     }
     if (o.Has("--hidden") || o.EffectsFile.empty())
     {
-      this->Strokes->SetHiddenLineMode(o.Hidden == "dashed"
-          ? vtkLineStyleFilter::HIDDEN_DASHED
-          : (o.Hidden == "faint" ? vtkLineStyleFilter::HIDDEN_FAINT
-                                 : vtkLineStyleFilter::HIDDEN_OMIT));
+      this->Strokes->SetHiddenLineMode(o.Hidden == "dashed" ? vtkLineStyleFilter::HIDDEN_DASHED
+          : o.Hidden == "faint"                             ? vtkLineStyleFilter::HIDDEN_FAINT
+          : o.Hidden == "dashed_faint" ? vtkLineStyleFilter::HIDDEN_DASHED_FAINT
+                                       : vtkLineStyleFilter::HIDDEN_OMIT);
+    }
+    if (o.Has("--hidden-width") || o.EffectsFile.empty())
+    {
+      this->Strokes->SetHiddenWidthFactor(o.HiddenWidth);
+    }
+    vtkLineStyle* style = this->Strokes->GetDefaultStyle();
+    if (style && style->GetDash()[0] > 0 && style->GetDash()[1] > 0 &&
+      this->Strokes->GetHiddenLineMode() == vtkLineStyleFilter::HIDDEN_DASHED &&
+      this->Strokes->GetHiddenWidthFactor() == 1.0)
+    {
+      std::cerr << "illustrate: warning: the style's lines are dashed, and so are hidden "
+                   "lines: visible and hidden lines look alike (use --hidden faint or "
+                   "dashed_faint, or --hidden-width)"
+                << std::endl;
     }
     this->Writer->SetInputConnection(this->Strokes->GetOutputPort());
     this->Writer->SetFileName(o.Output.c_str());

@@ -733,7 +733,8 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
 
 // ---- The look of hidden strokes, by their object's hidden-line mode: a dash pattern from
 // each stroke's mean width, or faint (opacity x 0.35, width x 0.75). Whether any is faint.
-bool HiddenLooks(const std::map<int, ResolvedObject>& resolved, std::vector<Stroke>& strokes)
+bool HiddenLooks(
+  const std::map<int, ResolvedObject>& resolved, double widthFactor, std::vector<Stroke>& strokes)
 {
   bool faint = false;
   for (Stroke& st : strokes)
@@ -744,8 +745,16 @@ bool HiddenLooks(const std::map<int, ResolvedObject>& resolved, std::vector<Stro
     }
     const auto it = resolved.find(st.Object);
     const int mode = it == resolved.end() ? vtkLineStyleFilter::HIDDEN_OMIT : it->second.HiddenMode;
-    faint |= mode == vtkLineStyleFilter::HIDDEN_FAINT;
-    if (mode == vtkLineStyleFilter::HIDDEN_DASHED)
+    const bool dashed =
+      mode == vtkLineStyleFilter::HIDDEN_DASHED || mode == vtkLineStyleFilter::HIDDEN_DASHED_FAINT;
+    const bool fade =
+      mode == vtkLineStyleFilter::HIDDEN_FAINT || mode == vtkLineStyleFilter::HIDDEN_DASHED_FAINT;
+    faint |= fade;
+    for (double& w : st.W)
+    {
+      w *= widthFactor;
+    }
+    if (dashed)
     {
       double mean = 0;
       for (double w : st.W)
@@ -756,7 +765,7 @@ bool HiddenLooks(const std::map<int, ResolvedObject>& resolved, std::vector<Stro
       st.Dash[0] = std::max(3.0, 3.0 * mean);
       st.Dash[1] = std::max(2.0, 2.0 * mean);
     }
-    else if (mode == vtkLineStyleFilter::HIDDEN_FAINT)
+    if (fade)
     {
       for (double& a : st.Op)
       {
@@ -893,7 +902,7 @@ void vtkLineStyleFilter::SetObjectHiddenLineMode(const char* object, int mode)
   if (object)
   {
     this->AssignObjectSetting(
-      this->Objects[object].HiddenMode, mode < 0 ? -1 : std::min(mode, int(HIDDEN_FAINT)));
+      this->Objects[object].HiddenMode, mode < 0 ? -1 : std::min(mode, int(HIDDEN_DASHED_FAINT)));
   }
 }
 
@@ -1021,7 +1030,11 @@ double vtkLineStyleFilter::GetObjectMorphWeight(const char* object) const
 void vtkLineStyleFilter::GetParameters(vtkIllustration::ParameterTable& table)
 {
   table.push_back(vtkIllustrationChoiceParameter(
-    vtkLineStyleFilter, "hidden", HiddenLineMode, "omit", "dashed", "faint"));
+    vtkLineStyleFilter, "hidden", HiddenLineMode, "omit", "dashed", "faint", "dashed_faint"));
+  table.push_back(
+    vtkIllustrationNumberParameter(vtkLineStyleFilter, "hidden_width", HiddenWidthFactor)
+      .AtLeast(0)
+      .AtMost(10));
   table.push_back(vtkIllustrationNumberParameter(vtkLineStyleFilter, "line_width", LineWidth)
                     .AtLeast(0)
                     .AtMost(1000));
@@ -1092,7 +1105,7 @@ void vtkLineStyleFilter::GetObjectParameters(vtkIllustration::ParameterTable& ta
                         return filter(o)->GetObjectColor(node.c_str(), rgb);
                       }));
   table.push_back(Parameter::Choice(
-    "hidden", { "omit", "dashed", "faint" },
+    "hidden", { "omit", "dashed", "faint", "dashed_faint" },
     [filter](vtkObject* o, const std::string& node, double* v)
     { *v = std::max(0, filter(o)->GetObjectHiddenLineMode(node.c_str())); },
     [filter](vtkObject* o, const std::string& node, const double* v)
@@ -1346,7 +1359,7 @@ int vtkLineStyleFilter::RequestData(
   bool anyFaint = false;
   for (auto& list : styled)
   {
-    anyFaint |= HiddenLooks(resolved, list);
+    anyFaint |= HiddenLooks(resolved, this->HiddenWidthFactor, list);
     anyStyled |= !list.empty();
     for (const Stroke& st : list)
     {
@@ -1354,7 +1367,7 @@ int vtkLineStyleFilter::RequestData(
     }
     lists.push_back(&list);
   }
-  anyFaint |= HiddenLooks(resolved, plain);
+  anyFaint |= HiddenLooks(resolved, this->HiddenWidthFactor, plain);
   for (const Stroke& st : plain)
   {
     anyHidden |= !st.Visible;
@@ -1408,6 +1421,7 @@ void vtkLineStyleFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LineColor: " << this->LineColor[0] << " " << this->LineColor[1] << " "
      << this->LineColor[2] << "\n";
   os << indent << "HiddenLineMode: " << this->HiddenLineMode << "\n";
+  os << indent << "HiddenWidthFactor: " << this->HiddenWidthFactor << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "MinimumPathLength: " << this->MinimumPathLength << "\n";
   os << indent << "Objects with settings: " << this->Objects.size() << "\n";

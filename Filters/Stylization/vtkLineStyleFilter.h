@@ -35,9 +35,9 @@
  * the path's image length; paths shorter than MinimumPathLength are left out.
  *
  * Hidden lines (Visible = 0) are drawn or not, and how, here and only here
- * (HiddenLineMode): omitted, dashed (each hidden stroke gets a Dash pattern of 3 and 2
- * times its mean width, at least 3 and 2 output units) or faint (opacity x 0.35,
- * width x 0.75).
+ * (HiddenLineMode, or an object's own): omitted, dashed (each hidden stroke gets a Dash
+ * pattern of 3 and 2 times its mean width, at least 3 and 2 output units), faint
+ * (opacity x 0.35, width x 0.75) or both; HiddenWidthFactor scales their width.
  *
  * Output: stroke polylines in image coordinates of the view (x right, y down, z = 0,
  * pixels of its ImageSize), with point arrays PathId, StrokeIndex, ObjectId, Visible,
@@ -76,7 +76,8 @@ public:
   {
     HIDDEN_OMIT = 0,
     HIDDEN_DASHED = 1,
-    HIDDEN_FAINT = 2
+    HIDDEN_FAINT = 2,
+    HIDDEN_DASHED_FAINT = 3 ///< dashed and faint together
   };
 
   ///@{
@@ -124,7 +125,7 @@ public:
   void SetObjectMorph(const char* object, vtkLineStyle* target, double weight);
   /// The morph weight alone (the object keeps its morph target).
   void SetObjectMorphWeight(const char* object, double weight);
-  /// How the object's hidden lines are drawn (HIDDEN_OMIT, HIDDEN_DASHED, HIDDEN_FAINT) in
+  /// How the object's hidden lines are drawn (HIDDEN_OMIT, ..., HIDDEN_DASHED_FAINT) in
   /// place of HiddenLineMode; -1 removes the setting.
   void SetObjectHiddenLineMode(const char* object, int mode);
   void RemoveAllObjectSettings();
@@ -164,10 +165,22 @@ public:
   ///@}
 
   ///@{
-  /// How hidden lines (Visible = 0) are drawn: HIDDEN_OMIT, HIDDEN_DASHED or
-  /// HIDDEN_FAINT. Default: HIDDEN_OMIT.
-  vtkSetClampMacro(HiddenLineMode, int, HIDDEN_OMIT, HIDDEN_FAINT);
+  /// How hidden lines (Visible = 0) are drawn: HIDDEN_OMIT, HIDDEN_DASHED, HIDDEN_FAINT
+  /// or HIDDEN_DASHED_FAINT. Default: HIDDEN_OMIT.
+  vtkSetClampMacro(HiddenLineMode, int, HIDDEN_OMIT, HIDDEN_DASHED_FAINT);
   vtkGetMacro(HiddenLineMode, int);
+  ///@}
+
+  ///@{
+  /// Hidden strokes are this many times as wide as the visible ones would be (after a
+  /// faint look's own x0.75): dashed hidden lines need not be as heavy as visible ones.
+  /// Default: 1. Range: [0, 10].
+  virtual void SetHiddenWidthFactor(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "HiddenWidthFactor", this->HiddenWidthFactor, value, 0.0, 10.0);
+  }
+  vtkGetMacro(HiddenWidthFactor, double);
   ///@}
 
   ///@{
@@ -221,6 +234,7 @@ protected:
   vtkSmartPointer<vtkLineStyle> DefaultStyle;
   std::map<std::string, ObjectSettings> Objects;
   int HiddenLineMode = HIDDEN_OMIT;
+  double HiddenWidthFactor = 1.0;
   double LineWidth = 1.5;
   double LineColor[3] = { 0.0, 0.0, 0.0 };
   double SampleSpacing = 1.5;

@@ -243,7 +243,8 @@ case("--orientation XYZ", [EXAMPLE, "-o", "OUT", "--orientation", "XYZ"], "--ori
 case("--azimuth with a camera file", [EXAMPLE, "-o", "OUT", "--azimuth", "10", "--camera", "cam.json"],
      "--azimuth", {"cam.json": json.dumps({"position": [0, 0, 5], "focal_point": [0, 0, 0]}).encode()},
      code=2)
-for opt, v in (("--elevation", "90"), ("--zoom", "0"), ("--azimuth", "nan")):
+for opt, v in (("--elevation", "90"), ("--zoom", "0"), ("--azimuth", "nan"), ("--hidden-width", "-1"),
+               ("--hidden-width", "11")):
     case("%s %s" % (opt, v), [EXAMPLE, "-o", "OUT", opt, v], opt, code=2)
 for opt in ("--only", "--exclude", "--context"):
     case(opt + " matching nothing", [EXAMPLE, "-o", "OUT", opt, "no*such"], "no*such", code=2)

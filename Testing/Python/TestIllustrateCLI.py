@@ -340,6 +340,14 @@ with tempfile.TemporaryDirectory() as tmp:
               "anterior view: the patient's left on the image's right, mirrored behind (%r %r)"
               % (front, back))
 
+    # A dashed style with dashed hidden lines: a warning that they look alike.
+    rc, _, stderr = run("render", EXAMPLE, "--style", "dashed", "--hidden", "dashed", "-o",
+                        os.path.join(tmp, "alike.svg"), "--quiet")
+    check(rc == 0 and "look alike" in stderr, "dashed style and dashed hidden lines: a warning (%r)" % stderr)
+    rc, _, stderr = run("render", EXAMPLE, "--style", "dashed", "--hidden", "dashed_faint", "-o",
+                        os.path.join(tmp, "alike.svg"), "--quiet")
+    check(rc == 0 and "look alike" not in stderr, "dashed_faint: no warning (%r)" % stderr)
+
     # Settings for a group name above the scene's objects are not a misspelling.
     group_doc = os.path.join(tmp, "group.json")
     json.dump({"version": 1, "objects": {"foot_bones_26": {"parent": "foot"}, "foot": {"width": 2}},

@@ -688,6 +688,27 @@ int TestLineStyles(int, char*[])
     out = p.Run();
     CHECK(hidden(out, 1, dashed, faint) > 0 && faint && !dashed);
     CHECK(hidden(out, 0, dashed, faint) > 0 && dashed && !faint);
+    // Dashed and faint together; hidden strokes half as wide as visible ones.
+    p.Strokes->SetHiddenLineMode(vtkLineStyleFilter::HIDDEN_DASHED_FAINT);
+    p.Strokes->SetHiddenWidthFactor(0.5);
+    out = p.Run();
+    CHECK(hidden(out, 0, dashed, faint) > 0 && dashed && faint);
+    vtkDataArray* vis = out->GetCellData()->GetArray("Visible");
+    vtkDataArray* obj = out->GetCellData()->GetArray("ObjectId");
+    vtkDataArray* width = out->GetPointData()->GetArray("Width");
+    double visibleWidth = -1, hiddenWidth = -1;
+    vtkIdType n;
+    const vtkIdType* ids;
+    vtkIdType c = 0;
+    for (out->GetLines()->InitTraversal(); out->GetLines()->GetNextCell(n, ids); ++c)
+    {
+      if (obj->GetComponent(c, 0) == 0)
+      {
+        (vis->GetComponent(c, 0) ? visibleWidth : hiddenWidth) = width->GetComponent(ids[0], 0);
+      }
+    }
+    CHECK(visibleWidth > 0);
+    CHECK_NEAR(hiddenWidth, 0.5 * 0.75 * visibleWidth, 1e-6); // faint's x0.75, then x0.5
   }
 
   // ---- Determinism: two runs give the same strokes.
