@@ -109,18 +109,30 @@ void vtkLineDrawingWriter::Fail(const std::string& reason, unsigned long code)
 }
 
 //------------------------------------------------------------------------------
-std::string vtkLineDrawingWriter::CanWriteAnimatedImage(const std::string& path)
+namespace
+{
+// The kind of animated output `path` names: 'g' GIF, 'm' MP4, 'w' WebM, 0 none.
+char AnimatedKind(const std::string& path)
 {
   auto endsWith = [&](const char* ext)
   {
     const size_t n = std::strlen(ext);
     return path.size() > n && path.compare(path.size() - n, n, ext) == 0;
   };
-  const bool gif = endsWith(".gif"), mp4 = endsWith(".mp4"), webm = endsWith(".webm");
-  if (!gif && !mp4 && !webm)
+  return endsWith(".gif") ? 'g' : endsWith(".mp4") ? 'm' : endsWith(".webm") ? 'w' : 0;
+}
+const char* const NotAnimated = "animated output is a .gif, .mp4 or .webm file";
+}
+
+//------------------------------------------------------------------------------
+std::string vtkLineDrawingWriter::CanWriteAnimatedImage(const std::string& path)
+{
+  const char kind = AnimatedKind(path);
+  if (!kind)
   {
-    return "animated output is a .gif, .mp4 or .webm file";
+    return NotAnimated;
   }
+  const bool gif = kind == 'g', webm = kind == 'w';
   std::string error;
   if (!gif && !vtkLineDrawing::CanWriteVideo(webm, error))
   {
@@ -133,16 +145,12 @@ std::string vtkLineDrawingWriter::CanWriteAnimatedImage(const std::string& path)
 std::string vtkLineDrawingWriter::WriteAnimatedImage(
   const std::string& path, const std::vector<std::string>& frames, double fps)
 {
-  auto endsWith = [&](const char* ext)
+  const char kind = AnimatedKind(path);
+  if (!kind)
   {
-    const size_t n = std::strlen(ext);
-    return path.size() > n && path.compare(path.size() - n, n, ext) == 0;
-  };
-  const bool gif = endsWith(".gif"), mp4 = endsWith(".mp4"), webm = endsWith(".webm");
-  if (!gif && !mp4 && !webm)
-  {
-    return "animated output is a .gif, .mp4 or .webm file";
+    return NotAnimated;
   }
+  const bool gif = kind == 'g', webm = kind == 'w';
   if (frames.empty() || !(fps > 0) || !std::isfinite(fps))
   {
     return "no frames, or a frame rate that is not positive";

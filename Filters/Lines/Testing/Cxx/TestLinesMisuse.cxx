@@ -61,6 +61,24 @@ vtkSmartPointer<vtkPolyData> TwoCubes()
 }
 }
 
+namespace
+{
+// The scene surface of two named objects.
+vtkSmartPointer<vtkPolyData> TwoObjects(
+  vtkPolyData* first, const char* firstName, vtkPolyData* second, const char* secondName)
+{
+  vtkNew<vtkMultiBlockDataSet> scene;
+  scene->SetBlock(0, first);
+  scene->SetBlock(1, second);
+  scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), firstName);
+  scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), secondName);
+  vtkNew<vtkSceneSurfaceFilter> surface;
+  surface->SetInputData(scene);
+  surface->Update();
+  return surface->GetOutput();
+}
+}
+
 int TestLinesMisuse(int, char*[])
 {
   vtkNew<test::ErrorCatcher> errors;
@@ -316,26 +334,20 @@ int TestLinesMisuse(int, char*[])
 
   // ---- Single precision: an object collapsed below 1e-30 hides nothing (and does not
   // reach Embree's builders, which assert on it); a ray with a NaN or huge origin or a
-  // NaN extent finds nothing instead of aborting; a transform to 1e20 is an error.
+  // NaN extent finds nothing instead of aborting; an object moved far away is traced in a
+  // frame of its own, two objects 1e20 apart are an error.
   {
     vtkNew<vtkCubeSource> big, tiny;
     tiny->SetXLength(1e-40);
     tiny->SetYLength(1e-40);
     tiny->SetZLength(1e-40);
     tiny->SetCenter(0.5, 0, 0);
-    vtkNew<vtkMultiBlockDataSet> scene;
     big->Update();
     tiny->Update();
-    scene->SetBlock(0, big->GetOutput());
-    scene->SetBlock(1, tiny->GetOutput());
-    scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "big");
-    scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "tiny");
-    vtkNew<vtkSceneSurfaceFilter> surface;
-    surface->SetInputData(scene);
-    surface->Update();
+    auto surface = TwoObjects(big->GetOutput(), "big", tiny->GetOutput(), "tiny");
     vtkNew<vtkIllustrationObjectHierarchy> h;
     vtkNew<vtkEmbreeOccluderLocator> locator;
-    locator->SetDataSet(surface->GetOutput());
+    locator->SetDataSet(surface);
     locator->SetObjectHierarchy(h);
     locator->BuildLocator();
     const double p[3] = { 0, 0, 5 }, down[3] = { 0, 0, -1 };
@@ -362,17 +374,10 @@ int TestLinesMisuse(int, char*[])
     vtkNew<vtkCubeSource> a, b;
     a->Update();
     b->Update();
-    vtkNew<vtkMultiBlockDataSet> scene;
-    scene->SetBlock(0, a->GetOutput());
-    scene->SetBlock(1, b->GetOutput());
-    scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "a");
-    scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "b");
-    vtkNew<vtkSceneSurfaceFilter> surface;
-    surface->SetInputData(scene);
-    surface->Update();
+    auto surface = TwoObjects(a->GetOutput(), "a", b->GetOutput(), "b");
     vtkNew<vtkIllustrationObjectHierarchy> h;
     vtkNew<vtkEmbreeOccluderLocator> locator;
-    locator->SetDataSet(surface->GetOutput());
+    locator->SetDataSet(surface);
     locator->SetObjectHierarchy(h);
     vtkNew<vtkTransform> far;
     far->Translate(1e20, 0, 0);
