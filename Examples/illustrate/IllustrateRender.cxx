@@ -414,11 +414,23 @@ struct Drawing
       this->O.SplitParts ? this->Parts->GetOutputPort() : this->Meshes->GetOutputPort());
     if (this->O.SplitParts)
     {
+      this->Parts->SetMinimumPartTriangles(static_cast<vtkIdType>(this->O.MinPartTriangles));
       std::string error;
       if (!this->Run(this->Parts, "parts", error))
       {
         return Fail(JoinFiles(others), "--split-parts: " + error);
       }
+      auto* parts = vtkMultiBlockDataSet::SafeDownCast(this->Parts->GetOutputDataObject(0));
+      if (parts && parts->GetNumberOfBlocks() == 0 && this->Parts->GetNumberOfDroppedParts() > 0)
+      {
+        return Fail(JoinFiles(others),
+          "--min-part-triangles: every part has fewer than " +
+            std::to_string(static_cast<long long>(this->O.MinPartTriangles)) + " triangles");
+      }
+    }
+    else if (this->O.Has("--min-part-triangles"))
+    {
+      return UsageError("--min-part-triangles needs --split-parts (it drops small parts)");
     }
     if (this->UseGLTF) // the static meshes beside the scenes, for the named views
     {
@@ -1030,6 +1042,7 @@ struct Drawing
     s["feature_edges"] = this->Extractor->GetOutput()->GetNumberOfLines();
     s["paths"] = this->Chainer->GetOutput()->GetNumberOfLines();
     s["dropped_paths"] = this->Strokes->GetNumberOfDroppedPaths();
+    s["dropped_parts"] = this->O.SplitParts ? this->Parts->GetNumberOfDroppedParts() : 0;
     s["pieces"] = lines->GetNumberOfLines();
     s["visible_pieces"] = visiblePieces;
     s["hidden_pieces"] = hiddenPieces;

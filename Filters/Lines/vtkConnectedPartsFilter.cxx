@@ -232,6 +232,7 @@ int vtkConnectedPartsFilter::RequestData(
   std::vector<vtkIllustration::SceneObject> objects;
   vtkIllustration::CollectObjects(input, objects);
   vtkIllustration::AbortCheck abort(this);
+  this->NumberOfDroppedParts = 0;
   for (size_t i = 0; i < objects.size() && !abort(); ++i)
   {
     std::string error = vtkIllustration::CheckArraySizes(objects[i].Data);
@@ -247,6 +248,20 @@ int vtkConnectedPartsFilter::RequestData(
     }
     for (size_t k = 0; k < parts.size(); ++k)
     {
+      if (this->MinimumPartTriangles > 0)
+      {
+        vtkIdType triangles = 0;
+        for (vtkCellArray* cells : { parts[k]->GetPolys(), parts[k]->GetStrips() })
+        {
+          triangles +=
+            cells ? cells->GetNumberOfConnectivityIds() - 2 * cells->GetNumberOfCells() : 0;
+        }
+        if (triangles < this->MinimumPartTriangles)
+        {
+          ++this->NumberOfDroppedParts;
+          continue;
+        }
+      }
       const unsigned int b = result->GetNumberOfBlocks();
       result->SetBlock(b, parts[k]);
       const std::string name =
@@ -263,4 +278,5 @@ void vtkConnectedPartsFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaximumNumberOfParts: " << this->MaximumNumberOfParts << "\n";
+  os << indent << "MinimumPartTriangles: " << this->MinimumPartTriangles << "\n";
 }

@@ -35,6 +35,15 @@ public:
   vtkGetMacro(MaximumNumberOfParts, int);
   ///@}
 
+  ///@{
+  /// Parts of fewer triangles than this are left out (scanner specks, a headrest's
+  /// fragments); the others keep their numbers ("NAME/part N" as without the minimum).
+  /// Default: 0 (every part). GetNumberOfDroppedParts: how many the last execution left out.
+  vtkSetClampMacro(MinimumPartTriangles, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MinimumPartTriangles, vtkIdType);
+  vtkGetMacro(NumberOfDroppedParts, vtkIdType);
+  ///@}
+
 protected:
   vtkConnectedPartsFilter() = default;
   ~vtkConnectedPartsFilter() override = default;
@@ -42,6 +51,8 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  vtkIdType MinimumPartTriangles = 0;
+  vtkIdType NumberOfDroppedParts = 0;
   int MaximumNumberOfParts = 100000;
 
 private:

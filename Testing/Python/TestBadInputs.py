@@ -243,7 +243,11 @@ case("--orientation XYZ", [EXAMPLE, "-o", "OUT", "--orientation", "XYZ"], "--ori
 case("--azimuth with a camera file", [EXAMPLE, "-o", "OUT", "--azimuth", "10", "--camera", "cam.json"],
      "--azimuth", {"cam.json": json.dumps({"position": [0, 0, 5], "focal_point": [0, 0, 0]}).encode()},
      code=2)
-for opt, v in (("--elevation", "90"), ("--zoom", "0"), ("--azimuth", "nan"), ("--hidden-width", "-1"),
+case("--min-part-triangles without --split-parts", [EXAMPLE, "-o", "OUT", "--min-part-triangles", "5"],
+     "--split-parts", code=2)
+case("--min-part-triangles dropping every part", [EXAMPLE, "-o", "OUT", "--split-parts",
+     "--min-part-triangles", "100000000"], "every part")
+for opt, v in (("--min-part-triangles", "-1"), ("--min-part-triangles", "2.5"), ("--elevation", "90"), ("--zoom", "0"), ("--azimuth", "nan"), ("--hidden-width", "-1"),
                ("--hidden-width", "11")):
     case("%s %s" % (opt, v), [EXAMPLE, "-o", "OUT", opt, v], opt, code=2)
 for opt in ("--only", "--exclude", "--context"):

@@ -307,6 +307,17 @@ with tempfile.TemporaryDirectory() as tmp:
         else:
             check(len(names) > 10 and "foot_bones_26/part 3" not in names,
                   "%s leaves one object out (%r)" % (what, sorted(names)[:5]))
+    # --min-part-triangles: small parts go, the others keep their names (part numbers).
+    vtp = os.path.join(tmp, "bigparts.vtp")
+    big_stats = os.path.join(tmp, "bigparts.json")
+    rc, _, stderr = run("render", EXAMPLE, "--split-parts", "--min-part-triangles", "200", "-o",
+                        os.path.join(tmp, "bigparts.svg"), "--lines", vtp, "--stats", big_stats, "--quiet")
+    all_names = set(k[0] for k in lengths_by_object(os.path.join(tmp, "pick_exclude.vtp"))) | {"foot_bones_26/part 3"}
+    big_names = set(k[0] for k in lengths_by_object(vtp)) if rc == 0 else set()
+    st = json.load(open(big_stats)) if rc == 0 else {}
+    check(rc == 0 and 0 < len(big_names) < len(all_names) and big_names <= all_names and
+          st.get("dropped_parts", 0) + st.get("objects", 0) == 26,
+          "--min-part-triangles drops small parts, keeping the others' names (%r, %r)" % (sorted(big_names), st.get("dropped_parts")))
     expect_error("--exclude everything", ["render", EXAMPLE, "--exclude", "*", "-o",
                  os.path.join(tmp, "none.svg")], "no object", code=2)
 
