@@ -2,6 +2,7 @@
 #include "IllustrateOptions.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +20,8 @@ enum Kind
   WHOLE,  // a whole number in [Min, Max]
   SIZE,   // WxH, each in [Min, Max]
   CHOICE, // one of Choices
-  LIST    // a string, the option repeatable
+  LIST,   // a string, the option repeatable
+  TRIPLE  // three numbers x,y,z, each in [Min, Max]
 };
 
 struct Spec
@@ -35,6 +37,7 @@ struct Spec
   double Min = 0, Max = 0;
   std::vector<std::string> Choices = {};
   std::vector<std::string> Options::*List = nullptr;
+  std::array<double, 3> Options::*Triple = nullptr;
 };
 
 const std::vector<Spec>& Specs()
@@ -57,6 +60,8 @@ const std::vector<Spec>& Specs()
       &Options::Elevation, nullptr, -89, 89 },
     { "--zoom", nullptr, NUMBER, "F", "then enlarge it F times (default 1)", nullptr,
       &Options::Zoom, nullptr, 0.01, 100 },
+    { "--up", nullptr, TRIPLE, "X,Y,Z", "the up of a named view, in place of its own", nullptr,
+      nullptr, nullptr, -1e300, 1e300, {}, nullptr, &Options::Up },
     { "--parallel", nullptr, FLAG, "", "parallel projection for a named view", nullptr, nullptr,
       &Options::Parallel },
     { "--split-parts", nullptr, FLAG, "", "one object per connected part (e.g. each bone)", nullptr,
@@ -94,6 +99,13 @@ const std::vector<Spec>& Specs()
       nullptr, 0, 100000000 },
     { "--strokes", nullptr, TEXT, "FILE.vtp", "also write the styled strokes (image coordinates)",
       &Options::StrokesFile },
+    { "--background", nullptr, TRIPLE, "R,G,B", "background colour, each in [0, 1] (default white)",
+      nullptr, nullptr, nullptr, 0, 1, {}, nullptr, &Options::Background },
+    { "--transparent", nullptr, FLAG, "", "no background (PNG, TIFF, SVG, PDF)", nullptr, nullptr,
+      &Options::Transparent },
+    { "--randomness", nullptr, NUMBER, "PX",
+      "with --style: move its control vertices and path ends this far at random", nullptr,
+      &Options::Randomness, nullptr, 0, 1000 },
     { "--line-width", nullptr, NUMBER, "W", "stroke width in px (pt for PDF/EPS; default 1.5)",
       nullptr, &Options::LineWidth, nullptr, 0, 1000 },
     { "--min-part-triangles", nullptr, WHOLE, "N",
@@ -281,6 +293,30 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       case LIST:
         (o.*(spec->List)).push_back(v);
         break;
+      case TRIPLE:
+      {
+        std::array<double, 3> t{};
+        size_t at = 0;
+        bool ok = true;
+        for (int k = 0; k < 3 && ok; ++k)
+        {
+          const size_t comma = k < 2 ? v.find(',', at) : std::string::npos;
+          ok = (k == 2 || comma != std::string::npos) &&
+            ParseNumber(
+              v.substr(at, comma == std::string::npos ? std::string::npos : comma - at), t[k]) &&
+            t[k] >= spec->Min && t[k] <= spec->Max;
+          at = comma == std::string::npos ? v.size() : comma + 1;
+        }
+        if (!ok)
+        {
+          error = std::string(spec->Name) + " needs " + spec->Value + " (three numbers" +
+            (spec->Min == 0 && spec->Max == 1 ? " in [0, 1]" : "") + "), got '" + v.substr(0, 200) +
+            "'";
+          return 2;
+        }
+        o.*(spec->Triple) = t;
+        break;
+      }
       case CHOICE:
         if (std::find(spec->Choices.begin(), spec->Choices.end(), v) == spec->Choices.end())
         {

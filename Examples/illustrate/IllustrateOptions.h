@@ -3,6 +3,7 @@
 #ifndef IllustrateOptions_h
 #define IllustrateOptions_h
 
+#include <array>
 #include <iosfwd>
 #include <set>
 #include <string>
@@ -21,7 +22,9 @@ struct Options
          HiddenWidth = 1, MinPartTriangles = 0;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
        NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,
-       Resume = false, MaterialColors = false;
+       Resume = false, MaterialColors = false, Transparent = false;
+  double Randomness = 0;
+  std::array<double, 3> Up{ { 0, 1, 0 } }, Background{ { 1, 1, 1 } };
   bool Animate = false;        // the animate command
   std::set<std::string> Given; // the options on the command line, by their long name
 

@@ -730,13 +730,13 @@ struct Drawing
     const vtkSmartPointer<vtkDataObject> framed = this->Framed();
     vtkMultiBlockDataSet::SafeDownCast(framed)->GetBounds(bounds);
     const bool turned = this->O.Has("--azimuth") || this->O.Has("--elevation") ||
-      this->O.Has("--zoom") || this->O.Has("--orientation");
+      this->O.Has("--zoom") || this->O.Has("--orientation") || this->O.Has("--up");
     const bool named = this->O.CameraFile.empty() && !(documentCamera && !this->O.Has("--view")) &&
       !(this->UseGLTF && this->GLTF->GetNumberOfCameras() > 0 && !this->O.Has("--view"));
     if (turned && !named)
     {
-      return UsageError("--orientation, --azimuth, --elevation and --zoom turn a named view "
-                        "(--view), not a camera from a file or a scene");
+      return UsageError("--orientation, --up, --azimuth, --elevation and --zoom turn a named "
+                        "view (--view), not a camera from a file or a scene");
     }
     if (!this->O.CameraFile.empty())
     {
@@ -790,6 +790,10 @@ struct Drawing
           v[i] = v[i] * c + cross[i] * s + k[i] * d * (1 - c);
         }
       };
+      if (this->O.Has("--up"))
+      {
+        std::copy(this->O.Up.begin(), this->O.Up.end(), up);
+      }
       rotate(dir, up, this->O.Azimuth);
       double right[3];
       vtkMath::Cross(up, dir, right);
@@ -797,7 +801,7 @@ struct Drawing
       rotate(up, right, -this->O.Elevation);
       if (!this->View->FrameScene(dir, up, framed, this->O.Parallel))
       {
-        return UsageError("--view: cannot frame the scene from there");
+        return UsageError("--up must be neither zero nor along the view direction");
       }
       if (this->O.Zoom != 1.0)
       {
@@ -873,6 +877,8 @@ struct Drawing
     this->Writer->SetInputConnection(this->Strokes->GetOutputPort());
     this->Writer->SetFileName(o.Output.c_str());
     this->Writer->SetView(this->View);
+    this->Writer->SetBackgroundColor(o.Background.data());
+    this->Writer->SetTransparentBackground(o.Transparent);
   }
 
   // ---- Stage: run the stages in order, timing each.
@@ -1209,11 +1215,17 @@ int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
   }
   if (o.StyleName.empty())
   {
-    return 0;
+    return o.Has("--randomness")
+      ? UsageError("--randomness needs --style (the randomness of a style's strokes)")
+      : 0;
   }
   style = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle(o.StyleName.c_str()));
   if (style)
   {
+    if (o.Has("--randomness"))
+    {
+      style->SetRandomness(o.Randomness);
+    }
     return 0;
   }
   vtkNew<vtkIllustrationSceneReader> reader;
@@ -1221,6 +1233,10 @@ int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
   style = vtk::TakeSmartPointer(reader->ReadStyle());
   if (style)
   {
+    if (o.Has("--randomness"))
+    {
+      style->SetRandomness(o.Randomness);
+    }
     return 0;
   }
   const std::string why = reader->GetLastError();

@@ -235,6 +235,10 @@ for key, value in (("occludes", "no"), ("occludes", 2), ("hidden", "sometimes"),
          "objects.foot_bones_26." + key,
          {"doc.json": json.dumps({"version": 1, "objects": {"foot_bones_26": {key: value}}}).encode()})
 case("--context without a value", [EXAMPLE, "-o", "OUT", "--context"], "--context", code=2)
+for opt, v in (("--background", "2,0,0"), ("--background", "a,b,c"), ("--background", "1,1"),
+               ("--up", "0,0,0"), ("--up", "0,0,1"), ("--up", "nan,1,0"), ("--randomness", "-1")):
+    case("%s %s" % (opt, v), [EXAMPLE, "-o", "OUT", "--view", "front", opt, v], opt, code=2)
+case("--randomness without --style", [EXAMPLE, "-o", "OUT", "--randomness", "2"], "--style", code=2)
 case("anatomical view without --orientation", [EXAMPLE, "-o", "OUT", "--view", "anterior"],
      "--orientation", code=2)
 case("world view with --orientation", [EXAMPLE, "-o", "OUT", "--view", "front", "--orientation", "LPS"],

@@ -351,6 +351,38 @@ with tempfile.TemporaryDirectory() as tmp:
               "anterior view: the patient's left on the image's right, mirrored behind (%r %r)"
               % (front, back))
 
+    # --background and --transparent reach the image; --randomness moves a style's strokes
+    # (the same for the same frame); --up turns a named view.
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    def corner(args):
+        png = os.path.join(tmp, "corner.png")
+        rc, _, stderr = run("render", EXAMPLE, *args, "-o", png, "--size", "64x48", "--quiet")
+        check(rc == 0, "render %r (%s)" % (args, stderr))
+        rd = vtkPNGReader()
+        rd.SetFileName(png)
+        rd.Update()
+        img = rd.GetOutput()
+        return [img.GetScalarComponentAsDouble(0, 0, 0, k) for k in range(img.GetNumberOfScalarComponents())]
+    check(corner(["--background", "0.2,0.4,0.6"])[:3] == [51, 102, 153], "--background colours the image")
+    check(corner(["--transparent"])[-1] == 0, "--transparent leaves the background clear")
+    svgs = []
+    for r in ("0", "3", "3"):
+        out_svg = os.path.join(tmp, "rnd.svg")
+        rc, _, stderr = run("render", EXAMPLE, "--style", "sketchy", "--randomness", r, "-o", out_svg, "--quiet")
+        svgs.append(open(out_svg).read() if rc == 0 else "")
+    check(svgs[0] != svgs[1] and svgs[1] == svgs[2] and svgs[1], "--randomness: other strokes, reproducible")
+    def aspect(args):
+        vtp = os.path.join(tmp, "up.vtp")
+        rc, _, stderr = run("render", EXAMPLE, "--view", "front", *args, "-o", os.path.join(tmp, "up.svg"),
+                            "--strokes", vtp, "--quiet")
+        rd = vtkXMLPolyDataReader()
+        rd.SetFileName(vtp)
+        rd.Update()
+        b = rd.GetOutput().GetBounds()
+        return (b[1] - b[0]) / (b[3] - b[2])
+    wide, turned = aspect([]), aspect(["--up", "1,0,0"])
+    check(wide > 1.2 and turned < 1 / 1.2, "--up 1,0,0 turns the front view a quarter (%g, %g)" % (wide, turned))
+
     # A dashed style with dashed hidden lines: a warning that they look alike.
     rc, _, stderr = run("render", EXAMPLE, "--style", "dashed", "--hidden", "dashed", "-o",
                         os.path.join(tmp, "alike.svg"), "--quiet")
