@@ -603,49 +603,74 @@ void OrientVertexNormals(Mesh& m)
   const size_t numTris = m.Tris.size();
   std::vector<signed char> sign(numTris, 0);
   std::vector<int> stack, part;
+  std::vector<char> collected; // made only when some part is wound inconsistently
   bool anyFlipped = false;
+  // The faces across manifold edges of face f, with the sign each should have.
+  auto neighbours = [&](int f, auto&& visit)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const unsigned char c = m.Classes[3 * static_cast<size_t>(f) + k];
+      const int nb = m.Neighbors[3 * static_cast<size_t>(f) + k];
+      if (nb >= 0 && !(c & (S::NON_MANIFOLD | S::BOUNDARY | S::SEAM)))
+      {
+        visit(nb, (c & S::FLIP) ? static_cast<signed char>(-sign[f]) : sign[f]);
+      }
+    }
+  };
   for (size_t seed = 0; seed < numTris; ++seed)
   {
     if (sign[seed])
     {
       continue;
     }
+    // Flood the part from the seed, giving each face the sign that agrees with its
+    // neighbour's winding; no memory beyond the stack unless a face turns out flipped.
     sign[seed] = 1;
     stack.assign(1, static_cast<int>(seed));
-    part.clear();
     bool flips = false;
     while (!stack.empty())
     {
       const int f = stack.back();
       stack.pop_back();
-      part.push_back(f);
-      for (int k = 0; k < 3; ++k)
-      {
-        const unsigned char c = m.Classes[3 * static_cast<size_t>(f) + k];
-        const int nb = m.Neighbors[3 * static_cast<size_t>(f) + k];
-        if (nb < 0 || (c & (S::NON_MANIFOLD | S::BOUNDARY | S::SEAM)))
+      neighbours(f,
+        [&](int nb, signed char want)
         {
-          continue;
-        }
-        const signed char want = (c & S::FLIP) ? static_cast<signed char>(-sign[f]) : sign[f];
-        flips |= want < 0;
-        if (!sign[nb])
-        {
-          sign[nb] = want;
-          stack.push_back(nb);
-        }
-      }
+          flips |= want < 0;
+          if (!sign[nb])
+          {
+            sign[nb] = want;
+            stack.push_back(nb);
+          }
+        });
     }
     if (!flips)
     {
       continue; // consistently wound (the usual case)
     }
+    // Flood it again to collect its faces and their areas by sign.
+    collected.resize(numTris, 0);
+    part.clear();
+    stack.assign(1, static_cast<int>(seed));
+    collected[seed] = 1;
     double kept = 0.0, turned = 0.0;
-    for (int f : part)
+    while (!stack.empty())
     {
+      const int f = stack.back();
+      stack.pop_back();
+      part.push_back(f);
       const Tri& t = m.Tris[f];
       (sign[f] > 0 ? kept : turned) +=
         Norm(Cross(Sub(m.Points[t[1]], m.Points[t[0]]), Sub(m.Points[t[2]], m.Points[t[0]])));
+      neighbours(f,
+        [&](int nb, signed char)
+        {
+          if (!collected[nb])
+          {
+            collected[nb] = 1;
+            stack.push_back(nb);
+          }
+        });
     }
     const signed char keep = kept >= turned ? 1 : -1;
     for (int f : part)
