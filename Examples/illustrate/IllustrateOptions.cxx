@@ -120,6 +120,12 @@ const std::vector<Spec>& Specs()
     { "--exclude", nullptr, LIST, "PATTERN",
       "leave out the objects whose name (or file name) matches (repeatable)", nullptr, nullptr,
       nullptr, 0, 0, {}, &Options::Exclude },
+    { "--color", nullptr, LIST, "PATTERN=R,G,B",
+      "the lines of the matching objects in this colour (each in [0, 1]; repeatable)", nullptr,
+      nullptr, nullptr, 0, 0, {}, &Options::Colors },
+    { "--width", nullptr, LIST, "PATTERN=F",
+      "the lines of the matching objects F times as wide (repeatable)", nullptr, nullptr, nullptr,
+      0, 0, {}, &Options::Widths },
     { "--context", nullptr, LIST, "PATTERN",
       "objects whose name (or file name) matches are context: drawn faint,\n"
       "                           hiding nothing but their own lines (repeatable)",

@@ -15,6 +15,7 @@ struct Options
 {
   std::vector<std::string> Meshes;
   std::vector<std::string> Context, Only, Exclude; // object-name patterns
+  std::vector<std::string> Colors, Widths;         // PATTERN=VALUE
   std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile, LabelArray,
                       EffectsFile, StyleName, StrokesFile, Frames, Animation, Orientation;
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,

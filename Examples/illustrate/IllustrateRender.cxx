@@ -553,9 +553,48 @@ struct Drawing
   // not say. A pattern that matches no object is an error.
   int ApplyPatterns()
   {
-    if (this->O.Context.empty() && this->O.Only.empty() && this->O.Exclude.empty())
+    if (this->O.Context.empty() && this->O.Only.empty() && this->O.Exclude.empty() &&
+      this->O.Colors.empty() && this->O.Widths.empty())
     {
       return 0;
+    }
+    // --color PATTERN=R,G,B and --width PATTERN=F: split at the last '='.
+    struct Setting
+    {
+      std::string Pattern;
+      double Value[3];
+      bool Color;
+    };
+    std::vector<Setting> settings;
+    std::vector<std::string> patterns;
+    for (const auto* list : { &this->O.Colors, &this->O.Widths })
+    {
+      const bool color = list == &this->O.Colors;
+      for (const std::string& given : *list)
+      {
+        const size_t eq = given.find_last_of('=');
+        Setting s{ eq == std::string::npos ? std::string() : given.substr(0, eq), { 0, 0, 0 },
+          color };
+        const std::string value = eq == std::string::npos ? std::string() : given.substr(eq + 1);
+        bool ok = !s.Pattern.empty();
+        char* end = nullptr;
+        const char* p = value.c_str();
+        for (int k = 0; ok && k < (color ? 3 : 1); ++k)
+        {
+          s.Value[k] = std::strtod(p, &end);
+          ok = end != p && std::isfinite(s.Value[k]) && s.Value[k] >= 0 &&
+            (color ? s.Value[k] <= 1 : s.Value[k] <= 1000) &&
+            (k + 1 < (color ? 3 : 1) ? *end == ',' : *end == '\0');
+          p = end + 1;
+        }
+        if (!ok)
+        {
+          return UsageError(std::string(color ? "--color" : "--width") + " needs " +
+            (color ? "PATTERN=R,G,B (each in [0, 1])" : "PATTERN=F (F in [0, 1000])") + ", got '" +
+            given.substr(0, 200) + "'");
+        }
+        settings.push_back(s);
+      }
     }
     std::vector<vtkIllustration::SceneObject> objects;
     vtkIllustration::CollectObjects(this->Scene(), objects);
@@ -565,10 +604,20 @@ struct Drawing
       return fnmatch(pattern.c_str(), name.c_str(), 0) == 0 ||
         fnmatch(pattern.c_str(), file.c_str(), 0) == 0;
     };
-    for (const auto* list : { &this->O.Only, &this->O.Exclude, &this->O.Context })
+    std::vector<std::string> colorPatterns, widthPatterns;
+    for (const Setting& s : settings)
     {
-      const char* option =
-        list == &this->O.Only ? "--only" : (list == &this->O.Exclude ? "--exclude" : "--context");
+      (s.Color ? colorPatterns : widthPatterns).push_back(s.Pattern);
+    }
+    const std::vector<std::string>* lists[] = { &this->O.Only, &this->O.Exclude, &this->O.Context,
+      &colorPatterns, &widthPatterns };
+    for (const std::vector<std::string>* list : lists)
+    {
+      const char* option = list == &this->O.Only ? "--only"
+        : list == &this->O.Exclude               ? "--exclude"
+        : list == &this->O.Context               ? "--context"
+        : list == &colorPatterns                 ? "--color"
+                                                 : "--width";
       for (const std::string& pattern : *list)
       {
         const bool any = std::any_of(objects.begin(), objects.end(),
@@ -602,6 +651,20 @@ struct Drawing
         continue;
       }
       ++shown;
+      for (const Setting& s : settings) // the command line wins over the document
+      {
+        if (matches(s.Pattern, object.Name))
+        {
+          if (s.Color)
+          {
+            this->Strokes->SetObjectColor(n, s.Value[0], s.Value[1], s.Value[2]);
+          }
+          else
+          {
+            this->Strokes->SetObjectWidth(n, s.Value[0]);
+          }
+        }
+      }
       if (!anyOf(this->O.Context))
       {
         continue;

@@ -238,6 +238,10 @@ case("--context without a value", [EXAMPLE, "-o", "OUT", "--context"], "--contex
 for opt, v in (("--background", "2,0,0"), ("--background", "a,b,c"), ("--background", "1,1"),
                ("--up", "0,0,0"), ("--up", "0,0,1"), ("--up", "nan,1,0"), ("--randomness", "-1")):
     case("%s %s" % (opt, v), [EXAMPLE, "-o", "OUT", "--view", "front", opt, v], opt, code=2)
+for opt, v in (("--color", "x=1,1"), ("--color", "*=1,2,0"), ("--color", "=0,0,0"), ("--color", "*"),
+               ("--width", "*=-1"), ("--width", "*=nan"), ("--width", "*=2x")):
+    case("%s %s" % (opt, v), [EXAMPLE, "-o", "OUT", opt, v], opt, code=2)
+case("--color matching nothing", [EXAMPLE, "-o", "OUT", "--color", "no*such=1,0,0"], "no*such", code=2)
 case("--randomness without --style", [EXAMPLE, "-o", "OUT", "--randomness", "2"], "--style", code=2)
 case("anatomical view without --orientation", [EXAMPLE, "-o", "OUT", "--view", "anterior"],
      "--orientation", code=2)

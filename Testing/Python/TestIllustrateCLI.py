@@ -383,6 +383,29 @@ with tempfile.TemporaryDirectory() as tmp:
     wide, turned = aspect([]), aspect(["--up", "1,0,0"])
     check(wide > 1.2 and turned < 1 / 1.2, "--up 1,0,0 turns the front view a quarter (%g, %g)" % (wide, turned))
 
+    # --color and --width per object (pattern=value), over the document's.
+    vtp = os.path.join(tmp, "colors.vtp")
+    rc, _, stderr = run("render", EXAMPLE, "--split-parts", "--color", "*/part 3=0.8,0,0.2",
+                        "--width", "*/part 4=3", "-o", os.path.join(tmp, "colors.svg"), "--strokes", vtp,
+                        "--quiet")
+    check(rc == 0, "--color and --width draw (%s)" % stderr)
+    rd = vtkXMLPolyDataReader()
+    rd.SetFileName(vtp)
+    rd.Update()
+    pd = rd.GetOutput()
+    names = pd.GetFieldData().GetAbstractArray("ObjectNames")
+    obj, col, wid = (pd.GetPointData().GetArray(a) for a in ("ObjectId", "Color", "Width"))
+    seen = {}
+    for i in range(pd.GetNumberOfPoints()):
+        n = names.GetValue(int(obj.GetValue(i)))
+        seen.setdefault(n, set()).add((tuple(round(col.GetComponent(i, k), 3) for k in range(3)),
+                                      round(wid.GetValue(i), 3)))
+    check(seen.get("foot_bones_26/part 3") == {((0.8, 0.0, 0.2), 1.5)} and
+          seen.get("foot_bones_26/part 4") == {((0.0, 0.0, 0.0), 4.5)} and
+          seen.get("foot_bones_26/part 5") == {((0.0, 0.0, 0.0), 1.5)},
+          "per-object colour and width from the command line (%r)" % {k: seen.get(k) for k in
+                                                                       ("foot_bones_26/part 3", "foot_bones_26/part 4")})
+
     # A dashed style with dashed hidden lines: a warning that they look alike.
     rc, _, stderr = run("render", EXAMPLE, "--style", "dashed", "--hidden", "dashed", "-o",
                         os.path.join(tmp, "alike.svg"), "--quiet")
