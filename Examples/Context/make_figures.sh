@@ -22,4 +22,10 @@ for p in '*ventricle*' '*horn*' '*aqueduct*' '*corpus_callosum*' '*fornix*' '*co
 done
 "$B" render "$DATA/anatomy/spl_brain_deep_structures_and_orbits.glb" "${ctx[@]}" --material-colors \
   --hidden dashed --size 900x700 -o "$OUT/context_brain.png" --quiet >/dev/null
+# The same from two anatomical views (the atlas is in RAS axes): anterior and left.
+for v in anterior left; do
+  "$B" render "$DATA/anatomy/spl_brain_deep_structures_and_orbits.glb" "${ctx[@]}" --material-colors \
+    --orientation RAS --view "$v" --hidden faint --size 600x600 -o "$T/brain_$v.png" --quiet >/dev/null
+done
+oiiotool "$T/brain_anterior.png" "$T/brain_left.png" --mosaic 2x1 -o "$OUT/context_brain_views.png"
 echo "pictures written to $OUT"
