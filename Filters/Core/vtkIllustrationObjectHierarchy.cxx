@@ -46,16 +46,18 @@ const char* vtkIllustrationObjectHierarchy::GetParent(const char* node) const
   return it == this->Parents.end() ? nullptr : it->second.c_str();
 }
 
-bool vtkIllustrationObjectHierarchy::IsWithin(const char* node, const char* ancestor) const
+template <typename Fn>
+bool vtkIllustrationObjectHierarchy::WalkUp(const char* node, Fn&& fn) const
 {
-  if (!node || !ancestor)
+  if (!node)
   {
     return false;
   }
   std::string n = node;
+  // Bounded by the number of links: SetParent refuses cycles, but a walk never hangs.
   for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
   {
-    if (n == ancestor)
+    if (fn(n))
     {
       return true;
     }
@@ -67,6 +69,11 @@ bool vtkIllustrationObjectHierarchy::IsWithin(const char* node, const char* ance
     n = it->second;
   }
   return false;
+}
+
+bool vtkIllustrationObjectHierarchy::IsWithin(const char* node, const char* ancestor) const
+{
+  return ancestor && this->WalkUp(node, [&](const std::string& n) { return n == ancestor; });
 }
 
 bool vtkIllustrationObjectHierarchy::HasNode(const char* name) const
@@ -136,26 +143,21 @@ int vtkIllustrationObjectHierarchy::OwnFlag(
 bool vtkIllustrationObjectHierarchy::InheritedFlag(
   const std::map<std::string, bool>& flags, const char* node) const
 {
-  if (!node || flags.empty())
+  bool value = true; // without a setting on the way up
+  if (!flags.empty())
   {
-    return true;
+    this->WalkUp(node,
+      [&](const std::string& n)
+      {
+        auto o = flags.find(n);
+        if (o != flags.end())
+        {
+          value = o->second;
+        }
+        return o != flags.end();
+      });
   }
-  std::string n = node;
-  for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
-  {
-    auto o = flags.find(n);
-    if (o != flags.end())
-    {
-      return o->second;
-    }
-    auto p = this->Parents.find(n);
-    if (p == this->Parents.end())
-    {
-      break;
-    }
-    n = p->second;
-  }
-  return true;
+  return value;
 }
 
 namespace
@@ -360,22 +362,21 @@ void vtkIllustrationObjectHierarchy::GetParameters(vtkIllustration::ParameterTab
                         double m[16];
                         return self(o)->GetTransform(node.c_str(), m);
                       }));
-  table.push_back(vtkIllustration::Parameter::Boolean(
-    "occludes",
-    [self](vtkObject* o, const std::string& node, double* v)
-    { *v = self(o)->GetOccludes(node.c_str()) ? 1.0 : 0.0; },
-    [self](vtkObject* o, const std::string& node, const double* v)
-    { self(o)->SetOccludes(node.c_str(), *v != 0.0); })
-                    .StoredWhen([self](vtkObject* o, const std::string& node)
-                      { return self(o)->GetOccludesSetting(node.c_str()) >= 0; }));
-  table.push_back(vtkIllustration::Parameter::Boolean(
-    "visible",
-    [self](vtkObject* o, const std::string& node, double* v)
-    { *v = self(o)->GetVisibility(node.c_str()) ? 1.0 : 0.0; },
-    [self](vtkObject* o, const std::string& node, const double* v)
-    { self(o)->SetVisibility(node.c_str(), *v != 0.0); })
-                    .StoredWhen([self](vtkObject* o, const std::string& node)
-                      { return self(o)->GetVisibilitySetting(node.c_str()) >= 0; }));
+  // The inherited flags, stored where a node has its own setting.
+  using H = vtkIllustrationObjectHierarchy;
+  auto flag = [self](const char* key, std::map<std::string, bool> H::*flags)
+  {
+    return vtkIllustration::Parameter::Boolean(
+      key,
+      [self, flags](vtkObject* o, const std::string& node, double* v)
+      { *v = self(o)->InheritedFlag(self(o)->*flags, node.c_str()) ? 1.0 : 0.0; },
+      [self, flags](vtkObject* o, const std::string& node, const double* v)
+      { self(o)->SetFlag(self(o)->*flags, node.c_str(), *v != 0.0); })
+      .StoredWhen([self, flags](vtkObject* o, const std::string& node)
+        { return OwnFlag(self(o)->*flags, node.c_str()) >= 0; });
+  };
+  table.push_back(flag("occludes", &H::OccludeSettings));
+  table.push_back(flag("visible", &H::VisibilitySettings));
 }
 
 void vtkIllustrationObjectHierarchy::RemoveAllTransforms()
@@ -389,30 +390,21 @@ void vtkIllustrationObjectHierarchy::RemoveAllTransforms()
 
 bool vtkIllustrationObjectHierarchy::IsHidden(const char* node) const
 {
-  if (!node || !this->GetVisibility(node))
-  {
-    return node != nullptr;
-  }
-  if (this->Transforms.empty())
+  if (!node)
   {
     return false;
   }
-  std::string n = node;
-  for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
+  if (!this->GetVisibility(node))
   {
-    auto t = this->Transforms.find(n);
-    if (t != this->Transforms.end() && IsCollapse(t->second.data()))
-    {
-      return true;
-    }
-    auto p = this->Parents.find(n);
-    if (p == this->Parents.end())
-    {
-      break;
-    }
-    n = p->second;
+    return true;
   }
-  return false;
+  return !this->Transforms.empty() &&
+    this->WalkUp(node,
+      [&](const std::string& n)
+      {
+        auto t = this->Transforms.find(n);
+        return t != this->Transforms.end() && IsCollapse(t->second.data());
+      });
 }
 
 bool vtkIllustrationObjectHierarchy::GetWorldTransform(const char* node, double m[16]) const
@@ -423,23 +415,18 @@ bool vtkIllustrationObjectHierarchy::GetWorldTransform(const char* node, double 
     return false;
   }
   bool any = false;
-  std::string n = node;
   // From the node up to its root: world = T_root * ... * T_parent * T_node.
-  for (size_t steps = 0; steps <= this->Parents.size(); ++steps)
-  {
-    auto t = this->Transforms.find(n);
-    if (t != this->Transforms.end())
+  this->WalkUp(node,
+    [&](const std::string& n)
     {
-      Multiply(t->second.data(), m, m);
-      any = true;
-    }
-    auto p = this->Parents.find(n);
-    if (p == this->Parents.end())
-    {
-      break;
-    }
-    n = p->second;
-  }
+      auto t = this->Transforms.find(n);
+      if (t != this->Transforms.end())
+      {
+        Multiply(t->second.data(), m, m);
+        any = true;
+      }
+      return false; // every node on the way
+    });
   return any;
 }
 

@@ -152,6 +152,10 @@ private:
   void RemoveFlag(std::map<std::string, bool>& flags, const char* node);
   static int OwnFlag(const std::map<std::string, bool>& flags, const char* node);
   bool InheritedFlag(const std::map<std::string, bool>& flags, const char* node) const;
+  // Calls fn(name) for `node`, its parent, ... up to its root, until fn returns true;
+  // whether it did.
+  template <typename Fn>
+  bool WalkUp(const char* node, Fn&& fn) const;
 
   vtkIllustrationObjectHierarchy(const vtkIllustrationObjectHierarchy&) = delete;
   void operator=(const vtkIllustrationObjectHierarchy&) = delete;
