@@ -80,6 +80,23 @@ void LocalOrigin(const double b[6], double origin[3])
   }
 }
 
+// Grow `box` by the corners of `bounds` moved by `shift`, then placed by `m` (row-major).
+void GrowByPlacedBox(
+  const double bounds[6], const double shift[3], const double m[16], double box[6])
+{
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double x[3] = { bounds[corner & 1] + shift[0], bounds[2 + ((corner >> 1) & 1)] + shift[1],
+      bounds[4 + ((corner >> 2) & 1)] + shift[2] };
+    for (int r = 0; r < 3; ++r)
+    {
+      const double y = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+      box[2 * r] = std::min(box[2 * r], y);
+      box[2 * r + 1] = std::max(box[2 * r + 1], y);
+    }
+  }
+}
+
 // One object: a run of faces, its own BVH, an instance placing it.
 struct Instance
 {
@@ -940,16 +957,9 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
     }
     inst.IsIdentity = !hidden && std::equal(m, m + 16, Identity);
     anyMoved |= !inst.IsIdentity;
-    for (int corner = 0; corner < 8 && !hidden; ++corner)
+    if (!hidden)
     {
-      const double x[3] = { inst.Bounds[corner & 1] + o[0],
-        inst.Bounds[2 + ((corner >> 1) & 1)] + o[1], inst.Bounds[4 + ((corner >> 2) & 1)] + o[2] };
-      for (int r = 0; r < 3; ++r)
-      {
-        const double y = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
-        corners[2 * r] = std::min(corners[2 * r], y);
-        corners[2 * r + 1] = std::max(corners[2 * r + 1], y);
-      }
+      GrowByPlacedBox(inst.Bounds, o, m, corners);
     }
   }
   if (anyMoved)
@@ -977,18 +987,8 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
       local[4 * r + 3] += m[4 * r] * o[0] + m[4 * r + 1] * o[1] + m[4 * r + 2] * o[2] - w[r];
     }
     double box[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double x[3] = { inst.Bounds[corner & 1], inst.Bounds[2 + ((corner >> 1) & 1)],
-        inst.Bounds[4 + ((corner >> 2) & 1)] };
-      for (int r = 0; r < 3; ++r)
-      {
-        const double y = local[4 * r] * x[0] + local[4 * r + 1] * x[1] + local[4 * r + 2] * x[2] +
-          local[4 * r + 3];
-        box[2 * r] = std::min(box[2 * r], y);
-        box[2 * r + 1] = std::max(box[2 * r + 1], y);
-      }
-    }
+    const double none[3] = { 0, 0, 0 };
+    GrowByPlacedBox(inst.Bounds, none, local, box);
     if (!Traceable(box))
     {
       impl.Error = "the transform of object " +
