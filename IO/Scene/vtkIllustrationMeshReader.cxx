@@ -502,22 +502,30 @@ std::string CheckPly(const std::string& path)
 
 // A binary STL must hold exactly the triangles its header announces (VTK reads a
 // truncated one silently); an ASCII one starts with "solid".
+// The triangle count of a binary STL whose 84-byte start is `head`, when the file's size
+// is exactly what that count gives; -1 otherwise (ASCII, or truncated).
+long long BinaryStlTriangles(const char* head, long long got, long long fileSize)
+{
+  if (got < 84)
+  {
+    return -1;
+  }
+  const uint32_t n = static_cast<uint32_t>(static_cast<unsigned char>(head[80])) |
+    (static_cast<uint32_t>(static_cast<unsigned char>(head[81])) << 8) |
+    (static_cast<uint32_t>(static_cast<unsigned char>(head[82])) << 16) |
+    (static_cast<uint32_t>(static_cast<unsigned char>(head[83])) << 24);
+  return 84 + 50ll * n == fileSize ? static_cast<long long>(n) : -1;
+}
+
 std::string CheckStl(const std::string& path, long long fileSize)
 {
   std::ifstream in(path, std::ios::binary);
   char head[84] = {};
   in.read(head, sizeof(head));
   const long long got = in.gcount();
-  if (got >= 84)
+  if (const long long n = BinaryStlTriangles(head, got, fileSize); n >= 0)
   {
-    const uint32_t n = static_cast<uint32_t>(static_cast<unsigned char>(head[80])) |
-      (static_cast<uint32_t>(static_cast<unsigned char>(head[81])) << 8) |
-      (static_cast<uint32_t>(static_cast<unsigned char>(head[82])) << 16) |
-      (static_cast<uint32_t>(static_cast<unsigned char>(head[83])) << 24);
-    if (84 + 50ll * n == fileSize)
-    {
-      return n == 0 ? "the mesh has no triangles" : std::string();
-    }
+    return n == 0 ? "the mesh has no triangles" : std::string();
   }
   if (got >= 5 && std::string(head, 5) == "solid")
   {
@@ -700,15 +708,10 @@ bool NormaliseText(const std::string& path, const std::string& ext, long long si
   {
     return true;
   }
-  if (ext == "stl" && size >= 84)
+  if (ext == "stl" &&
+    BinaryStlTriangles(head.data(), static_cast<long long>(head.size()), size) >= 0)
   {
-    const unsigned char* h = reinterpret_cast<const unsigned char*>(head.data());
-    const long long n = static_cast<long long>(h[80] | (h[81] << 8) | (h[82] << 16)) +
-      (static_cast<long long>(h[83]) << 24);
-    if (84 + 50 * n == size)
-    {
-      return true; // binary: its header is any 80 bytes
-    }
+    return true; // binary: its header is any 80 bytes
   }
   in.clear();
   in.seekg(0);
@@ -720,10 +723,16 @@ bool NormaliseText(const std::string& path, const std::string& ext, long long si
     data.erase(0, 3);
   }
   size_t textEnd = data.size();
-  if (ext == "ply" && data.find("format ascii") == std::string::npos)
+  if (ext == "ply")
   {
+    // A binary body is not text: only the header, where the format is named, is changed.
     const size_t end = data.find("end_header");
-    textEnd = end == std::string::npos ? data.size() : std::min(data.size(), end + 11);
+    const size_t header = end == std::string::npos ? data.size() : std::min(data.size(), end + 11);
+    const size_t ascii = data.rfind("format ascii", header);
+    if (ascii == std::string::npos || ascii + 12 > header)
+    {
+      textEnd = header;
+    }
   }
   for (size_t i = 0; crOnly && i < textEnd; ++i)
   {
