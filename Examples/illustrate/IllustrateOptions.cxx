@@ -199,6 +199,28 @@ std::string Expected(const Spec& s, const std::string& got)
 }
 
 //------------------------------------------------------------------------------
+bool ParseNumbers(const std::string& text, int count, double min, double max, double* values)
+{
+  size_t at = 0;
+  for (int k = 0; k < count; ++k)
+  {
+    const bool last = k + 1 == count;
+    const size_t comma = last ? std::string::npos : text.find(',', at);
+    if (!last && comma == std::string::npos)
+    {
+      return false;
+    }
+    if (!ParseNumber(text.substr(at, last ? std::string::npos : comma - at), values[k]) ||
+      values[k] < min || values[k] > max)
+    {
+      return false;
+    }
+    at = last ? text.size() : comma + 1;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void PrintOptions(std::ostream& os)
 {
   os << "options:\n";
@@ -302,18 +324,7 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       case TRIPLE:
       {
         std::array<double, 3> t{};
-        size_t at = 0;
-        bool ok = true;
-        for (int k = 0; k < 3 && ok; ++k)
-        {
-          const size_t comma = k < 2 ? v.find(',', at) : std::string::npos;
-          ok = (k == 2 || comma != std::string::npos) &&
-            ParseNumber(
-              v.substr(at, comma == std::string::npos ? std::string::npos : comma - at), t[k]) &&
-            t[k] >= spec->Min && t[k] <= spec->Max;
-          at = comma == std::string::npos ? v.size() : comma + 1;
-        }
-        if (!ok)
+        if (!ParseNumbers(v, 3, spec->Min, spec->Max, t.data()))
         {
           error = std::string(spec->Name) + " needs " + spec->Value + " (three numbers" +
             (spec->Min == 0 && spec->Max == 1 ? " in [0, 1]" : "") + "), got '" + v.substr(0, 200) +

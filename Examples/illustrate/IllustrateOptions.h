@@ -32,6 +32,10 @@ struct Options
   bool Has(const std::string& option) const { return this->Given.count(option) > 0; }
 };
 
+/// `count` numbers separated by commas ("x,y,z"), each finite and in [min, max], into
+/// `values`; false for anything else.
+bool ParseNumbers(const std::string& text, int count, double min, double max, double* values);
+
 /// The options' help text.
 void PrintOptions(std::ostream& os);
 

@@ -551,7 +551,7 @@ struct Drawing
   // nothing, not framed); --context objects occlude only their own lines and are drawn
   // faint (width x0.75, saturation x0.35, hidden lines omitted) where the document does
   // not say. A pattern that matches no object is an error.
-  int ApplyPatterns()
+  int ApplyPatterns(const std::vector<vtkIllustration::SceneObject>& objects)
   {
     if (this->O.Context.empty() && this->O.Only.empty() && this->O.Exclude.empty() &&
       this->O.Colors.empty() && this->O.Widths.empty())
@@ -566,7 +566,6 @@ struct Drawing
       bool Color;
     };
     std::vector<Setting> settings;
-    std::vector<std::string> patterns;
     for (const auto* list : { &this->O.Colors, &this->O.Widths })
     {
       const bool color = list == &this->O.Colors;
@@ -576,18 +575,8 @@ struct Drawing
         Setting s{ eq == std::string::npos ? std::string() : given.substr(0, eq), { 0, 0, 0 },
           color };
         const std::string value = eq == std::string::npos ? std::string() : given.substr(eq + 1);
-        bool ok = !s.Pattern.empty();
-        char* end = nullptr;
-        const char* p = value.c_str();
-        for (int k = 0; ok && k < (color ? 3 : 1); ++k)
-        {
-          s.Value[k] = std::strtod(p, &end);
-          ok = end != p && std::isfinite(s.Value[k]) && s.Value[k] >= 0 &&
-            (color ? s.Value[k] <= 1 : s.Value[k] <= 1000) &&
-            (k + 1 < (color ? 3 : 1) ? *end == ',' : *end == '\0');
-          p = end + 1;
-        }
-        if (!ok)
+        if (s.Pattern.empty() ||
+          !ParseNumbers(value, color ? 3 : 1, 0.0, color ? 1.0 : 1000.0, s.Value))
         {
           return UsageError(std::string(color ? "--color" : "--width") + " needs " +
             (color ? "PATTERN=R,G,B (each in [0, 1])" : "PATTERN=F (F in [0, 1000])") + ", got '" +
@@ -596,8 +585,6 @@ struct Drawing
         settings.push_back(s);
       }
     }
-    std::vector<vtkIllustration::SceneObject> objects;
-    vtkIllustration::CollectObjects(this->Scene(), objects);
     auto matches = [](const std::string& pattern, const std::string& name)
     {
       const std::string file = name.substr(0, name.find('/'));
@@ -691,10 +678,8 @@ struct Drawing
   }
 
   // The scene as the view frames it: without the objects left out.
-  vtkSmartPointer<vtkDataObject> Framed()
+  vtkSmartPointer<vtkDataObject> Framed(const std::vector<vtkIllustration::SceneObject>& objects)
   {
-    std::vector<vtkIllustration::SceneObject> objects;
-    vtkIllustration::CollectObjects(this->Scene(), objects);
     auto kept = vtkSmartPointer<vtkMultiBlockDataSet>::New();
     bool all = true;
     for (const auto& object : objects)
@@ -717,11 +702,11 @@ struct Drawing
   // win over the document, the document over the defaults.
   int ReadSceneAndView()
   {
+    std::vector<vtkIllustration::SceneObject> objects; // the scene's, by name
+    vtkIllustration::CollectObjects(this->Scene(), objects);
     if (!this->O.LabelArray.empty()) // an object without it gets label 0 (a warning)
     {
       bool found = false;
-      std::vector<vtkIllustration::SceneObject> objects;
-      vtkIllustration::CollectObjects(this->Scene(), objects);
       for (const auto& object : objects)
       {
         found |=
@@ -750,8 +735,6 @@ struct Drawing
         return Fail(this->O.EffectsFile, reader->GetLastError());
       }
       // Settings for an object the scene does not have (a misspelt name) would do nothing.
-      std::vector<vtkIllustration::SceneObject> objects;
-      vtkIllustration::CollectObjects(this->Scene(), objects);
       vtkNew<vtkStringArray> names;
       for (const auto& object : objects)
       {
@@ -777,7 +760,7 @@ struct Drawing
         this->View->SetDPI(this->O.DPI);
       }
     }
-    if (const int status = this->ApplyPatterns())
+    if (const int status = this->ApplyPatterns(objects))
     {
       return status;
     }
@@ -790,7 +773,7 @@ struct Drawing
       }
     }
     double bounds[6];
-    const vtkSmartPointer<vtkDataObject> framed = this->Framed();
+    const vtkSmartPointer<vtkDataObject> framed = this->Framed(objects);
     vtkMultiBlockDataSet::SafeDownCast(framed)->GetBounds(bounds);
     const bool turned = this->O.Has("--azimuth") || this->O.Has("--elevation") ||
       this->O.Has("--zoom") || this->O.Has("--orientation") || this->O.Has("--up");
@@ -842,16 +825,10 @@ struct Drawing
       // towards it; the view is then fitted to the scene from there.
       auto rotate = [](double v[3], const double axis[3], double degrees)
       {
-        const double a = vtkMath::RadiansFromDegrees(degrees), c = std::cos(a), s = std::sin(a);
-        double k[3] = { axis[0], axis[1], axis[2] };
-        vtkMath::Normalize(k);
-        double cross[3];
-        vtkMath::Cross(k, v, cross);
-        const double d = vtkMath::Dot(k, v);
-        for (int i = 0; i < 3; ++i)
-        {
-          v[i] = v[i] * c + cross[i] * s + k[i] * d * (1 - c);
-        }
+        double q[4] = { vtkMath::RadiansFromDegrees(degrees), axis[0], axis[1], axis[2] };
+        vtkMath::Normalize(q + 1); // RotateVectorByWXYZ takes a unit axis
+        const double was[3] = { v[0], v[1], v[2] };
+        vtkMath::RotateVectorByWXYZ(was, q, v);
       };
       if (this->O.Has("--up"))
       {
@@ -1283,17 +1260,12 @@ int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
       : 0;
   }
   style = vtk::TakeSmartPointer(vtkLineStyle::NewNamedStyle(o.StyleName.c_str()));
-  if (style)
-  {
-    if (o.Has("--randomness"))
-    {
-      style->SetRandomness(o.Randomness);
-    }
-    return 0;
-  }
   vtkNew<vtkIllustrationSceneReader> reader;
-  reader->SetFileName(o.StyleName.c_str());
-  style = vtk::TakeSmartPointer(reader->ReadStyle());
+  if (!style)
+  {
+    reader->SetFileName(o.StyleName.c_str());
+    style = vtk::TakeSmartPointer(reader->ReadStyle());
+  }
   if (style)
   {
     if (o.Has("--randomness"))
