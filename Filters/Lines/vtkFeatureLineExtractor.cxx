@@ -88,7 +88,8 @@ struct World
   // Per object, which world transform places it (0: none); empty when nothing moves.
   // Objects placed differently no longer meet along a seam they share in the scene.
   std::vector<int> Placement;
-  // Per object, whether a transform scales it to nothing (no lines); empty when none is.
+  // Per object, whether it is hidden (not visible, or scaled to nothing: no lines; see
+  // vtkIllustrationObjectHierarchy::IsHidden); empty when none is.
   std::vector<char> Hidden;
 
   bool HiddenFace(vtkIdType f) const

@@ -230,10 +230,8 @@ struct Paths
   }
 };
 
-// ---- Styled paths: each path reconstructed, styled, sampled, and its visible (and
-// hidden) intervals cut out, one path per task.
 // The length in output units of every path's image (all its pieces, hidden ones too):
-// what the minimum path length and the overshoot are measured against.
+// what MinimumPathLength is measured against.
 std::map<int, double> ImageLengths(
   vtkPolyData* input, const Arrays& in, const vtkIllustration::Projection& proj)
 {
@@ -271,6 +269,8 @@ std::map<int, double> ImageLengths(
   return lengths;
 }
 
+// ---- Styled paths: each path reconstructed, styled, sampled, and its visible (and
+// hidden) intervals cut out, one path per task.
 struct StylePaths
 {
   vtkPolyData* input;
@@ -1333,7 +1333,9 @@ int vtkLineStyleFilter::RequestData(
   const vtkIllustration::Projection proj(this->View);
   const double ppw = this->View->GetPixelsPerWorldUnit();
   std::vector<std::vector<Stroke>> styled(pathIds.size());
-  const std::map<int, double> imageLength = ImageLengths(input, in, proj);
+  // Only a minimum path length needs them (a projection of every line point).
+  const std::map<int, double> imageLength =
+    this->MinimumPathLength > 0 ? ImageLengths(input, in, proj) : std::map<int, double>();
   this->NumberOfDroppedPaths = 0;
   for (const auto& kv : imageLength)
   {
