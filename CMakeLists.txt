@@ -46,6 +46,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${_illustration_vtk_components})
 # Third-party libraries, all from Debian's packages.
 find_package(embree 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(PNG REQUIRED)
+find_package(TIFF REQUIRED)
 # Debian 12's OpenImageIO target lists /usr/include/opencv4 even when OpenCV's
 # headers are absent; drop include directories that do not exist.
 foreach (_oiio_target IN ITEMS OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
@@ -72,7 +74,7 @@ find_package(TinyGLTF REQUIRED)
 #   Filters/Lines        Illustration::Lines         scene surface, feature lines, paths, visibility (Embree)
 #   Filters/Stylization  Illustration::Stylization   spatial effects, line styles
 #   IO/Scene             Illustration::SceneIO       scene documents and mesh files (nlohmann-json, tinygltf)
-#   Rendering/Drawing    Illustration::Drawing       SVG/PDF/EPS (Cairo), PNG/TIFF (OpenImageIO plug-in)
+#   Rendering/Drawing    Illustration::Drawing       SVG/PDF/EPS (Cairo), PNG/TIFF (libpng, libtiff), GIF (OpenImageIO plug-in)
 # Each has its own Testing/Cxx (vtk_add_test_cxx).
 set(ILLUSTRATION_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder of the shared test meshes (see its SOURCES.md)")

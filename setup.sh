@@ -18,7 +18,7 @@ PACKAGES=(
   build-essential cmake ccache pkg-config git clang-format
   libvtk9-dev python3-vtk9 python3
   libembree-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
-  libopenimageio-dev openimageio-tools libcairo2-dev ffmpeg
+  libopenimageio-dev openimageio-tools libcairo2-dev libpng-dev libtiff-dev ffmpeg
   xvfb xauth
 )
 

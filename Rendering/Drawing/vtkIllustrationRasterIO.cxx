@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Raster image output (PNG, TIFF, ...) through OpenImageIO, as a small plug-in that
-// vtkLineDrawingWriter loads with dlopen the first time it writes a raster file.
-// OpenImageIO links some 260 shared libraries; loading them only when a raster image
-// is written keeps vector output (and every program using the module) quick to start.
-#include "vtkIllustrationFiles.h"
+// Animated GIFs assembled through OpenImageIO, as a small plug-in that
+// vtkLineDrawingWriter loads with dlopen the first time it writes one. OpenImageIO
+// links some 260 shared libraries; loading them only for animated GIFs keeps every
+// other output (and every program using the module) quick to start. Still images (PNG,
+// TIFF) are encoded by vtkLineDrawingRaster.cxx.
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
@@ -31,44 +31,6 @@ int Report(const std::string& failure, char* error, int errorSize)
 
 extern "C"
 {
-  /// Write 8-bit pixels (rows top to bottom, channels interleaved) to `path`; the
-  /// format follows the extension. Returns 1 on success, else 0 with a reason in `error`.
-  __attribute__((visibility("default"))) int vtkIllustrationWriteRaster(const char* path, int width,
-    int height, int channels, const unsigned char* pixels, float dpi, char* error, int errorSize)
-  {
-    std::string failure;
-    auto image = OIIO::ImageOutput::create(path);
-    if (!image)
-    {
-      failure = "no image writer for this format";
-    }
-    else
-    {
-      OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-      spec.attribute("XResolution", dpi);
-      spec.attribute("YResolution", dpi);
-      spec.attribute("ResolutionUnit", "in");
-      // The date of SOURCE_DATE_EPOCH, or none (OpenImageIO would write the time of the
-      // run into TIFF files).
-      spec.attribute("DateTime", vtkIllustration::DocumentDate("%Y:%m:%d %H:%M:%S"));
-      const std::string p = path;
-      if (p.size() > 4 && (p.substr(p.size() - 4) == ".tif" || p.substr(p.size() - 5) == ".tiff"))
-      {
-        spec.attribute("compression", "zip");
-      }
-      if (!(image->open(path, spec) && image->write_image(OIIO::TypeDesc::UINT8, pixels) &&
-            image->close()))
-      {
-        failure = image->geterror();
-        if (failure.empty())
-        {
-          failure = "write failed";
-        }
-      }
-    }
-    return Report(failure, error, errorSize);
-  }
-
   /// Assemble `count` image files of one size into an animated GIF at `fps` frames per
   /// second, looping. Returns 1 on success, else 0 with a reason in `error`.
   __attribute__((visibility("default"))) int vtkIllustrationWriteAnimation(

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Cairo back end of vtkLineDrawingWriter: PDF and EPS pages (points, scaled from
-// pixels by 72 / DPI) and anti-aliased raster images, which the OpenImageIO plug-in
-// (vtkIllustrationRasterIO.cxx, loaded on first use) writes as PNG or TIFF.
+// pixels by 72 / DPI) and anti-aliased raster images, written as PNG or TIFF by
+// vtkLineDrawingRaster.cxx. Animated GIFs are assembled by the OpenImageIO plug-in
+// (vtkIllustrationRasterIO.cxx, loaded on first use).
 #include "vtkIllustrationFiles.h"
 #include "vtkLineDrawingLayers.h"
 #include "vtkLineDrawingWriter.h"
@@ -176,14 +177,7 @@ Function RasterFunction(const char* symbol, std::string& error)
   return f;
 }
 
-using WriteRasterFunction = int (*)(
-  const char*, int, int, int, const unsigned char*, float, char*, int);
 using WriteAnimationFunction = int (*)(const char*, int, const char* const*, double, char*, int);
-
-WriteRasterFunction LoadRasterWriter(std::string& error)
-{
-  return RasterFunction<WriteRasterFunction>("vtkIllustrationWriteRaster", error);
-}
 
 // Cairo's premultiplied ARGB32 to straight RGB(A) bytes, rows top to bottom.
 std::vector<unsigned char> Pixels(cairo_surface_t* surface, int width, int height, int channels)
@@ -303,21 +297,9 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
   {
     const int channels = transparent ? 4 : 3;
     const std::vector<unsigned char> pixels = Pixels(surface, width, height, channels);
-    WriteRasterFunction writeRaster = LoadRasterWriter(error);
-    if (!writeRaster)
-    {
-      ok = false;
-    }
-    else
-    {
-      char reason[512] = "";
-      ok = writeRaster(path.c_str(), width, height, channels, pixels.data(),
-             static_cast<float>(dpi), reason, sizeof(reason)) != 0;
-      if (!ok)
-      {
-        error = reason;
-      }
-    }
+    ok = format == vtkLineDrawingWriter::TIFF
+      ? WriteTIFF(path, width, height, channels, pixels.data(), dpi, error)
+      : WritePNG(path, width, height, channels, pixels.data(), dpi, error);
   }
   cairo_surface_destroy(surface);
   return ok;

@@ -114,6 +114,13 @@ bool WriteVideo(const std::string& path, const std::vector<std::string>& frames,
 /// Whether `ffmpeg` runs and has the encoder WriteVideo needs; otherwise false, with why.
 bool CanWriteVideo(bool webm, std::string& error);
 
+/// 8-bit pixels (rows top to bottom; RGB, or RGBA with straight alpha) encoded as PNG
+/// or as deflate-compressed TIFF, with the resolution `dpi` (vtkLineDrawingRaster.cxx).
+bool WritePNG(const std::string& path, int width, int height, int channels,
+  const unsigned char* pixels, double dpi, std::string& error);
+bool WriteTIFF(const std::string& path, int width, int height, int channels,
+  const unsigned char* pixels, double dpi, std::string& error);
+
 bool WriteCairo(const std::string& path, int format, Layers& layers,
   const std::vector<std::string>& names, int width, int height, double dpi,
   const double background[3], bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes,

@@ -251,6 +251,59 @@ int TestLineDrawingWriter(int, char*[])
     (void)corner;
   }
 
+  // Transparent PNG and TIFF: four channels, alpha 0 in a face, opaque dark strokes on
+  // the near corner's edges, and straight (not premultiplied) colour in the strokes'
+  // anti-aliased fringes: a partly transparent pixel of a black stroke is still black.
+  writer->SetTransparentBackground(true);
+  for (const char* ext : { "png", "tif" })
+  {
+    const std::string path = dir + "/transparent." + ext;
+    writer->SetFileName(path.c_str());
+    writer->Write();
+    CHECK_EQ(writer->GetErrorCode(), 0ul);
+    auto in = OIIO::ImageInput::open(path);
+    CHECK(in != nullptr);
+    if (!in)
+    {
+      continue;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    CHECK_EQ(spec.nchannels, 4);
+    std::vector<unsigned char> px(static_cast<size_t>(W) * H * 4);
+    in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, px.data());
+    in->close();
+    if (spec.nchannels != 4)
+    {
+      continue;
+    }
+    vtkIllustration::Projection proj(camera, W, H);
+    double x = 0, y = 0;
+    const double top[3] = { 0.0, 0.5, 0.0 };
+    CHECK(proj.ToImage(top, x, y));
+    CHECK_EQ(int(px[(static_cast<size_t>(y) * W + static_cast<size_t>(x)) * 4 + 3]), 0);
+    const double edge[3] = { 0.0, 0.5, 0.5 };
+    CHECK(proj.ToImage(edge, x, y));
+    int opaque = 0, fringe = 0, fringeBright = 0;
+    for (int dy = -3; dy <= 3; ++dy)
+    {
+      for (int dx = -3; dx <= 3; ++dx)
+      {
+        const unsigned char* q =
+          &px[(static_cast<size_t>(y + dy) * W + static_cast<size_t>(x + dx)) * 4];
+        opaque += q[3] > 200;
+        if (q[3] > 20 && q[3] < 200)
+        {
+          ++fringe;
+          fringeBright += q[0] > 100;
+        }
+      }
+    }
+    CHECK(opaque > 0);
+    CHECK(fringe > 0);
+    CHECK_EQ(fringeBright, 0);
+  }
+  writer->SetTransparentBackground(false);
+
   // Bad output: unknown extension, missing folder. Nothing is left behind.
   {
     const int before = Entries(dir);
