@@ -260,6 +260,8 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
   cairo_t* cr = cairo_create(surface);
   if (page)
   {
+    // The drawing is in output pixels; the page in points. Widths and dashes scale with
+    // everything else, so a line has the same physical weight as in SVG and raster.
     cairo_scale(cr, 72.0 / dpi, 72.0 / dpi);
   }
   if (!transparent)
@@ -268,7 +270,7 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
     cairo_paint(cr);
   }
   CairoCanvas canvas(cr);
-  DrawLayers(canvas, layers, names, page ? dpi / 72.0 : 1.0, visibleStrokes, hiddenStrokes);
+  DrawLayers(canvas, layers, names, visibleStrokes, hiddenStrokes);
   // Cairo stops drawing at its first error (out of memory, an invalid value): report it
   // instead of writing a partial drawing.
   const cairo_status_t drawn = cairo_status(cr);

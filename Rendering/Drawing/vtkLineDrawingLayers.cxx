@@ -346,13 +346,13 @@ Layers BuildLayers(vtkPolyData* input, int width, int height)
 }
 
 //------------------------------------------------------------------------------
-Outline MakeOutline(const Piece& piece, double scale)
+Outline MakeOutline(const Piece& piece)
 {
   Outline o;
   const size_t n = piece.Points.size();
   for (size_t i = 0; i < n; ++i)
   {
-    const double r = 0.5 * piece.Widths[i] * scale;
+    const double r = 0.5 * piece.Widths[i];
     if (r > 0 && !(piece.Butt && (i == 0 || i + 1 == n)))
     {
       o.Discs.push_back({ piece.Points[i], r });
@@ -361,7 +361,7 @@ Outline MakeOutline(const Piece& piece, double scale)
   for (size_t i = 0; i + 1 < n; ++i)
   {
     const P2 a = piece.Points[i], b = piece.Points[i + 1];
-    const double ra = 0.5 * piece.Widths[i] * scale, rb = 0.5 * piece.Widths[i + 1] * scale;
+    const double ra = 0.5 * piece.Widths[i], rb = 0.5 * piece.Widths[i + 1];
     const double dx = b.X - a.X, dy = b.Y - a.Y, d = std::hypot(dx, dy);
     if (d <= std::fabs(ra - rb) || d == 0.0)
     {
@@ -393,7 +393,7 @@ Outline MakeOutline(const Piece& piece, double scale)
 
 //------------------------------------------------------------------------------
 void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& names,
-  double widthScale, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes)
+  vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes)
 {
   auto objectName = [&](int object) -> std::string
   {
@@ -429,7 +429,7 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
       const bool dashed = piece.Dash[0] > 0;
       if (piece.Varying && !dashed)
       {
-        canvas.FillOutline(MakeOutline(piece, widthScale), piece.Color);
+        canvas.FillOutline(MakeOutline(piece), piece.Color);
         continue;
       }
       double mean = 0;
@@ -438,9 +438,8 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
         mean += w;
       }
       mean /= piece.Widths.size();
-      const double dash[2] = { piece.Dash[0] * widthScale, piece.Dash[1] * widthScale };
-      canvas.StrokePolyline(piece.Points, mean * widthScale, piece.Color, dash,
-        piece.DashOffset * widthScale, piece.Butt);
+      canvas.StrokePolyline(
+        piece.Points, mean, piece.Color, piece.Dash, piece.DashOffset, piece.Butt);
     }
     canvas.EndGroup();
     (layer.Visible ? visibleStrokes : hiddenStrokes) += layer.Strokes;

@@ -76,7 +76,7 @@ struct Outline
   std::vector<std::array<P2, 4>> Quads;
   std::vector<std::pair<P2, double>> Discs;
 };
-Outline MakeOutline(const Piece& piece, double scale);
+Outline MakeOutline(const Piece& piece);
 
 /// A drawing back end.
 class Canvas
@@ -93,10 +93,11 @@ public:
 };
 
 /// Draw every layer in order, one group per object holding one group per visibility
-/// class; lengths are multiplied by widthScale. Returns the strokes drawn, visible and
-/// hidden.
+/// class, in output pixels (a page back end scales pixels to its own unit, so a width
+/// has one physical size, width / DPI inches, in every format). Returns the strokes
+/// drawn, visible and hidden.
 void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& objectNames,
-  double widthScale, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes);
+  vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes);
 
 /// Back ends: write `layers` to `path` (a temporary name; the caller renames it).
 /// Return false with a reason.

@@ -178,7 +178,7 @@ bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::st
        << "\" fill=\"" << Hex(bg) << "\"/>\n";
   }
   SvgCanvas canvas(os);
-  DrawLayers(canvas, layers, names, 1.0, visibleStrokes, hiddenStrokes);
+  DrawLayers(canvas, layers, names, visibleStrokes, hiddenStrokes);
   os << "</svg>\n";
   os.close();
   if (os.fail())

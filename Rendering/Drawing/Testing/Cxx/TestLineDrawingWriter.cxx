@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <dirent.h>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <unistd.h>
 
@@ -195,6 +196,29 @@ int TestLineDrawingWriter(int, char*[])
     const std::string e = Slurp(eps);
     CHECK(e.rfind("%!PS-Adobe-3.0 EPSF-3.0", 0) == 0);
     CHECK(e.find("%%BoundingBox:") != std::string::npos);
+    // One width unit: the SVG's 1.5 px strokes at 96 DPI are 1/64 in, 1.125 pt on the
+    // page, under no scaling matrix (every "cm" has a unit linear part).
+    int widths = 0;
+    for (size_t at = e.find(" w\n"); at != std::string::npos; at = e.find(" w\n", at + 1))
+    {
+      const size_t start = e.find_last_of(" \n", at - 1) + 1;
+      CHECK_NEAR(std::atof(e.c_str() + start), 1.5 * 72.0 / 96.0, 1e-9);
+      ++widths;
+    }
+    CHECK(widths > 0);
+    for (size_t at = e.find(" cm\n"); at != std::string::npos; at = e.find(" cm\n", at + 1))
+    {
+      const size_t from = e.rfind('\n', at) + 1;
+      std::istringstream line(e.substr(from, at - from));
+      const std::vector<std::string> words{ std::istream_iterator<std::string>(line), {} };
+      CHECK(words.size() >= 6);
+      if (words.size() >= 6)
+      {
+        const size_t m = words.size() - 6;
+        CHECK_EQ(std::fabs(std::atof(words[m].c_str())), 1.0);
+        CHECK_EQ(std::fabs(std::atof(words[m + 3].c_str())), 1.0);
+      }
+    }
   }
 
   // PNG and TIFF: size, DPI, dark pixels on a visible cube edge, white in a face.
