@@ -43,7 +43,9 @@ struct Spec
 const std::vector<Spec>& Specs()
 {
   static const std::vector<Spec> specs = {
-    { "--output", "-o", TEXT, "FILE", "the drawing to write (required)", &Options::Output },
+    { "--output", "-o", TEXT, "FILE",
+      "the drawing to write (render: optional with --lines, --strokes or --stats)",
+      &Options::Output },
     { "--view", nullptr, TEXT, "NAME", "front|back|left|right|top|bottom|iso (default iso; +Y up)",
       &Options::View },
     { "--camera", nullptr, TEXT, "CAM.json",
@@ -382,9 +384,12 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
     error = "no mesh file given (or a scene document with a \"meshes\" section)";
     return 2;
   }
-  if (o.Output.empty())
+  // render may write data alone: the lines, the strokes or the statistics, no drawing.
+  const bool data = !o.LinesFile.empty() || !o.StrokesFile.empty() || !o.StatsFile.empty();
+  if (o.Output.empty() && (o.Animate || !data))
   {
-    error = "no output file given (-o FILE)";
+    error = o.Animate ? "no output file given (-o FILE)"
+                      : "no output file given (-o FILE, or --lines, --strokes or --stats alone)";
     return 2;
   }
   return 0;

@@ -939,7 +939,12 @@ struct Drawing
     {
       steps.push_back({ this->Effects, "effects", "effects", this->O.EffectsFile });
     }
-    steps.push_back({ this->Strokes, "style", "style", "" });
+    // The strokes are for the drawing, --strokes and the counts of --stats; --lines
+    // alone needs none.
+    if (this->NeedsStrokes())
+    {
+      steps.push_back({ this->Strokes, "style", "style", "" });
+    }
     for (const Step& s : steps)
     {
       std::string error;
@@ -956,16 +961,55 @@ struct Drawing
     return 0;
   }
 
-  // ---- Stage: the drawing, then the extra outputs, each under a temporary name of
-  // `out` (renamed into place by out.Commit() once every output is written).
+  bool NeedsStrokes() const
+  {
+    return !this->O.Output.empty() || !this->O.StrokesFile.empty() || !this->O.StatsFile.empty();
+  }
+
+  // ---- Stage: the drawing (when asked for), then the extra outputs, each under a
+  // temporary name of `out` (renamed into place by out.Commit() once every output is
+  // written).
   int Write(OutputSet& out)
   {
     const auto t = Clock::now();
-    const std::string output = this->Writer->GetFileName() ? this->Writer->GetFileName() : "";
+    // The writer's file: -o, or the frame's name in an animation; none for data alone.
+    const std::string output = this->O.Output.empty() || !this->Writer->GetFileName()
+      ? std::string()
+      : std::string(this->Writer->GetFileName());
     if (this->ShowProgress)
     {
-      std::fprintf(stderr, "\rillustrate: %-10s %s", "write", output.c_str());
+      std::fprintf(stderr, "\rillustrate: %-10s %s", "write",
+        (output.empty() ? this->O.LinesFile.empty() ? this->O.StrokesFile : this->O.LinesFile
+                        : output)
+          .c_str());
     }
+    if (!output.empty())
+    {
+      if (const int status = this->WriteDrawing(output, out))
+      {
+        return status;
+      }
+    }
+    vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
+    if (!this->O.LinesFile.empty() && !this->WriteVtp(lines, out.Add(this->O.LinesFile)))
+    {
+      return Fail(this->O.LinesFile, "cannot write the file");
+    }
+    if (!this->O.StrokesFile.empty() &&
+      !this->WriteVtp(this->Strokes->GetOutput(), out.Add(this->O.StrokesFile)))
+    {
+      return Fail(this->O.StrokesFile, "cannot write the file");
+    }
+    this->Times["write"] = Seconds(t, Clock::now());
+    if (this->ShowProgress)
+    {
+      std::fprintf(stderr, "\rillustrate: done %-40s\n", "");
+    }
+    return 0;
+  }
+
+  int WriteDrawing(const std::string& output, OutputSet& out)
+  {
     const std::string temp = out.Add(output);
     this->Writer->SetFileName(temp.c_str());
     vtkNew<MessageCatcher> catcher;
@@ -989,21 +1033,6 @@ struct Drawing
         }
       }
       return Fail(output, msg.empty() ? catcher->Message : msg);
-    }
-    vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
-    if (!this->O.LinesFile.empty() && !this->WriteVtp(lines, out.Add(this->O.LinesFile)))
-    {
-      return Fail(this->O.LinesFile, "cannot write the file");
-    }
-    if (!this->O.StrokesFile.empty() &&
-      !this->WriteVtp(this->Strokes->GetOutput(), out.Add(this->O.StrokesFile)))
-    {
-      return Fail(this->O.StrokesFile, "cannot write the file");
-    }
-    this->Times["write"] = Seconds(t, Clock::now());
-    if (this->ShowProgress)
-    {
-      std::fprintf(stderr, "\rillustrate: done %-40s\n", "");
     }
     return 0;
   }
@@ -1143,7 +1172,11 @@ std::string Canonical(const std::string& path)
 // writable: checked before anything is read, so that nothing is overwritten by mistake.
 int CheckOutputs(const Options& o)
 {
-  std::vector<std::pair<std::string, std::string>> outputs = { { "-o", o.Output } };
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (!o.Output.empty())
+  {
+    outputs.emplace_back("-o", o.Output);
+  }
   if (!o.LinesFile.empty())
   {
     outputs.emplace_back("--lines", o.LinesFile);
@@ -1241,8 +1274,9 @@ int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
   {
     return status;
   }
-  if (vtkLineDrawingWriter::GetFormatFromFileName(o.Output.c_str()) ==
-    vtkLineDrawingWriter::UNKNOWN_FORMAT)
+  if (!o.Output.empty() &&
+    vtkLineDrawingWriter::GetFormatFromFileName(o.Output.c_str()) ==
+      vtkLineDrawingWriter::UNKNOWN_FORMAT)
   {
     return Fail(o.Output, "unknown output extension (use .svg, .pdf, .eps, .png, .tif or .tiff)");
   }
@@ -1725,7 +1759,15 @@ int Render(const Options& given)
   }
   if (!status)
   {
-    std::cout << options.Output << std::endl;
+    // The drawing's name, or without one the first data file's.
+    for (const std::string* f : { &options.Output, &options.LinesFile, &options.StrokesFile })
+    {
+      if (!f->empty())
+      {
+        std::cout << *f << std::endl;
+        break;
+      }
+    }
   }
   return status;
 }

@@ -72,6 +72,22 @@ with tempfile.TemporaryDirectory() as tmp:
         check(pd.GetPointData().GetArray(name) is not None, "lines.vtp point array " + name)
     check(pd.GetFieldData().GetArray("CameraPosition") is not None, "camera in field data")
 
+    # The lines alone, without a drawing: the same lines file, nothing else written.
+    alone = os.path.join(tmp, "alone")
+    os.mkdir(alone)
+    alone_vtp = os.path.join(alone, "foot.vtp")
+    rc, stdout, stderr = run("render", EXAMPLE, "--hidden", "dashed", "--size", "800x600",
+                             "--lines", alone_vtp, "--quiet")
+    check(rc == 0, "--lines without -o succeeds (%s)" % stderr)
+    check(stdout.strip() == alone_vtp, "prints the lines file")
+    check(os.listdir(alone) == ["foot.vtp"], "only the lines file (%s)" % os.listdir(alone))
+    check(open(alone_vtp, "rb").read() == open(lines_vtp, "rb").read(),
+          "the same lines as with a drawing")
+    expect_error("neither -o nor data", ["render", EXAMPLE], "-o FILE", code=2)
+    expect_error("animate needs -o", ["animate", EXAMPLE, os.path.join(os.path.dirname(
+                 os.path.abspath(EXAMPLE)), "..", "Animation", "foot_reveal.json"), "--lines",
+                 os.path.join(alone, "f_%d.vtp")], "-o FILE", code=2)
+
     # A reader's warning is passed on, once, in one line, and the drawing is still made.
     newer = os.path.join(tmp, "newer.vtp")
     from vtkmodules.vtkFiltersSources import vtkSphereSource
