@@ -12,6 +12,12 @@ trap 'rm -rf "$T"' EXIT
 /usr/bin/python3 Examples/Context/make_skin.py Examples/Data/foot_bones_26.ply "$T/foot_skin.vtp"
 "$B" render Examples/Data/foot_bones_26.ply "$T/foot_skin.vtp" --context foot_skin \
   --hidden dashed --size 900x700 -o "$OUT/context_foot.png" --quiet >/dev/null
+# The same, lines seen through the skin lighter than those outside it, hidden ones fainter.
+"$B" render Examples/Data/foot_bones_26.ply "$T/foot_skin.vtp" --context foot_skin \
+  --hidden dashed --size 900x700 -o "$T/foot_as_visible.png" --quiet >/dev/null
+"$B" render Examples/Data/foot_bones_26.ply "$T/foot_skin.vtp" --context foot_skin \
+  --hidden dashed_faint --through-context 0.6 --size 900x700 -o "$T/foot_through.png" --quiet >/dev/null
+oiiotool "$T/foot_as_visible.png" "$T/foot_through.png" --mosaic 2x1 -o "$OUT/context_foot_through.png"
 # The brain atlas's deep grey matter in its material colours, inside faint ventricles,
 # white matter, brainstem, cerebellum, optic pathways and orbits.
 ctx=()

@@ -20,7 +20,7 @@ struct Options
                       EffectsFile, StyleName, StrokesFile, Frames, Animation, Orientation;
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
          Threads = 0, Fps = 24, Time = 0, MinPathLength = 0, Azimuth = 0, Elevation = 0, Zoom = 1,
-         HiddenWidth = 1, MinPartTriangles = 0;
+         HiddenWidth = 1, MinPartTriangles = 0, ThroughContext = 1;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
        NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,
        Resume = false, MaterialColors = false, Transparent = false;

@@ -119,7 +119,9 @@ public:
   int Last = -1;
 };
 
-double LineLength(vtkPolyData* lines, bool visible)
+// The length of the lines of one visibility class (vtkIllustration::VisibilityClasses),
+// or of every visible one (-1).
+double LineLength(vtkPolyData* lines, int visibility)
 {
   vtkDataArray* vis = lines->GetCellData()->GetArray(vtkIllustration::VisibleArray);
   double total = 0.0;
@@ -129,7 +131,8 @@ double LineLength(vtkPolyData* lines, bool visible)
   vtkCellArray* ca = lines->GetLines();
   for (ca->InitTraversal(); ca->GetNextCell(n, ids); ++cell)
   {
-    if (vis && (vis->GetComponent(cell, 0) != 0.0) != visible)
+    const double v = vis ? vis->GetComponent(cell, 0) : 1.0;
+    if (visibility < 0 ? v == 0.0 : v != visibility)
     {
       continue;
     }
@@ -904,6 +907,10 @@ struct Drawing
     {
       this->Strokes->SetHiddenWidthFactor(o.HiddenWidth);
     }
+    if (o.Has("--through-context") || o.EffectsFile.empty())
+    {
+      this->Strokes->SetThroughContextOpacity(o.ThroughContext);
+    }
     vtkLineStyle* style = this->Strokes->GetDefaultStyle();
     if (style && style->GetDash()[0] > 0 && style->GetDash()[1] > 0 &&
       this->Strokes->GetHiddenLineMode() == vtkLineStyleFilter::HIDDEN_DASHED &&
@@ -1084,10 +1091,11 @@ struct Drawing
   {
     vtkPolyData* lines = vtkPolyData::SafeDownCast(this->Lines->GetOutputDataObject(0));
     vtkDataArray* vis = lines->GetCellData()->GetArray(vtkIllustration::VisibleArray);
-    long visiblePieces = 0, hiddenPieces = 0;
+    long visiblePieces = 0, hiddenPieces = 0, throughPieces = 0;
     for (vtkIdType c = 0; vis && c < vis->GetNumberOfTuples(); ++c)
     {
       (vis->GetComponent(c, 0) != 0.0 ? visiblePieces : hiddenPieces)++;
+      throughPieces += vis->GetComponent(c, 0) == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? 1 : 0;
     }
     nlohmann::ordered_json s;
     s["version"] = Version;
@@ -1121,8 +1129,11 @@ struct Drawing
     s["pieces"] = lines->GetNumberOfLines();
     s["visible_pieces"] = visiblePieces;
     s["hidden_pieces"] = hiddenPieces;
-    s["visible_length"] = LineLength(lines, true);
-    s["hidden_length"] = LineLength(lines, false);
+    s["through_context_pieces"] = throughPieces;
+    s["visible_length"] = LineLength(lines, -1);
+    s["hidden_length"] = LineLength(lines, vtkIllustration::HIDDEN);
+    // Of the visible lines, those seen through a context object (--context).
+    s["through_context_length"] = LineLength(lines, vtkIllustration::VISIBLE_THROUGH_CONTEXT);
     s["rays"] = this->Visibility->GetNumberOfRays();
     s["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
     nlohmann::ordered_json times;

@@ -18,7 +18,7 @@
  * | PathParameter     | point        | double          | arc length from the path's start (world)     |
  * | PathLength        | cell         | double          | length of the whole, unbroken path (world)   |
  * | Closed            | cell         | unsigned char   | 1 for a closed loop                          |
- * | Visible           | point, cell  | unsigned char   | 1 visible, 0 hidden                          |
+ * | Visible           | point, cell  | unsigned char   | 1 visible, 0 hidden, 2 visible through a context object |
  * | QuantitativeInvisibility | point, cell | int      | number of surfaces in front of the point     |
  * | Normals           | point, cell  | float x 3       | surface normal beside the line               |
  * | Label             | cell         | double          | part label of a scene face (LabelArrayName)  |
@@ -59,6 +59,14 @@ constexpr const char* PathParameterArray = "PathParameter";
 constexpr const char* PathLengthArray = "PathLength";
 constexpr const char* ClosedArray = "Closed";
 constexpr const char* VisibleArray = "Visible";
+/// Values of the Visible array: lines are classified by what lies in front of them.
+/// Nonzero is visible, so a reader that only asks "visible?" tests != 0.
+enum VisibilityClasses
+{
+  HIDDEN = 0,                 // an occluding surface is in front
+  VISIBLE = 1,                // nothing is in front
+  VISIBLE_THROUGH_CONTEXT = 2 // only context surfaces of other objects (they hide nothing)
+};
 constexpr const char* QuantitativeInvisibilityArray = "QuantitativeInvisibility";
 constexpr const char* NormalsArray = "Normals";
 constexpr const char* LabelArray = "Label";

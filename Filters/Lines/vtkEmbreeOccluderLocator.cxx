@@ -153,6 +153,7 @@ struct OccluderData
   int BuiltQuality = -1; // of the BVHs in Instances
   double Diagonal = 1.0;
   double WorldOrigin[3] = { 0, 0, 0 }; // of the rays' frame (see UpdateTransforms)
+  bool AnyContext = false;             // an object that does not occlude
   std::string Error;
 
   static void Release(Instance& inst)
@@ -190,6 +191,7 @@ struct OccluderData
     this->ExactPoints = nullptr;
     this->Interleaved = false;
     this->Diagonal = 1.0;
+    this->AnyContext = false;
   }
 
   void Release()
@@ -291,6 +293,10 @@ struct RayContext
   int NumIgnore = 0;
   bool Count = false;
   int Object = -1; // of the line the ray starts from
+  // Whether to note the context surfaces of other objects the ray crosses (they are not
+  // hits), and whether it crossed one.
+  bool NoteContext = false;
+  bool CrossedContext = false;
   int NumHits = 0;
   float Hits[64];
   float MergeDistance = 0.f;
@@ -376,7 +382,8 @@ void RayFilter(const RTCFilterFunctionNArguments* args)
       continue;
     }
     const Instance& inst = impl.Instances[instID];
-    if (!inst.Occludes && inst.Object != rc->Object)
+    const bool context = !inst.Occludes && inst.Object != rc->Object;
+    if (context && (!rc->NoteContext || rc->CrossedContext))
     {
       args->valid[i] = 0; // a context object hides only its own lines
       continue;
@@ -391,6 +398,12 @@ void RayFilter(const RTCFilterFunctionNArguments* args)
     double exact = 0.0;
     if (ignored || !ExactHit(rc, inst, prim, exact))
     {
+      args->valid[i] = 0;
+      continue;
+    }
+    if (context)
+    {
+      rc->CrossedContext = true; // seen through, not hidden
       args->valid[i] = 0;
       continue;
     }
@@ -448,6 +461,12 @@ const char* vtkEmbreeOccluderLocator::GetLastError() const
 vtkIdType vtkEmbreeOccluderLocator::GetNumberOfTriangles() const
 {
   return static_cast<vtkIdType>(this->Impl->Buf->Indices.size() / 3);
+}
+
+//------------------------------------------------------------------------------
+bool vtkEmbreeOccluderLocator::HasContextObjects() const
+{
+  return this->Impl->AnyContext;
 }
 
 //------------------------------------------------------------------------------
@@ -1021,6 +1040,7 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   }
   const bool anyContext = std::any_of(impl.Instances.begin(), impl.Instances.end(),
     [](const Instance& inst) { return !inst.Occludes; });
+  impl.AnyContext = anyContext;
   if (anyMoved || anyContext)
   {
     // Exactly the bounds of the placed triangles, so that a moved object is measured
@@ -1056,10 +1076,14 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
 
 //------------------------------------------------------------------------------
 int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], double tnear,
-  double tfar, const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance,
-  int object) const
+  double tfar, const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance, int object,
+  bool* throughContext) const
 {
   const Internals& impl = *this->Impl;
+  if (throughContext)
+  {
+    *throughContext = false;
+  }
   if (!impl.Top || impl.Instances.empty())
   {
     return 0;
@@ -1091,6 +1115,7 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
   }
   rc.Count = count;
   rc.Object = object;
+  rc.NoteContext = throughContext != nullptr && impl.AnyContext;
   rc.MergeDistance = static_cast<float>(mergeDistance);
   for (int k = 0; k < 3; ++k)
   {
@@ -1120,10 +1145,21 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(impl.Top, &rc.Context, &rh);
+    if (throughContext)
+    {
+      *throughContext = rc.NumHits == 0 && rc.CrossedContext;
+    }
     return rc.NumHits;
   }
   rtcOccluded1(impl.Top, &rc.Context, &rh.ray);
-  return rh.ray.tfar < 0.f ? 1 : 0;
+  const int hidden = rh.ray.tfar < 0.f ? 1 : 0;
+  if (throughContext)
+  {
+    // A ray stopped by an occluder may not have met every context surface: the class
+    // is only kept for points that nothing hides.
+    *throughContext = !hidden && rc.CrossedContext;
+  }
+  return hidden;
 }
 
 //------------------------------------------------------------------------------

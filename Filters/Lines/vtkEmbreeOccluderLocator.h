@@ -102,10 +102,15 @@ public:
   /// true: the number of distinct surfaces (hits closer than mergeDistance to one another count
   /// once; at most 64). `object` is the ObjectId of the line the ray starts from: objects
   /// that do not occlude (vtkIllustrationObjectHierarchy::SetOccludes) hide only their own
-  /// lines (-1: none of them hides anything). Thread-safe after Update().
+  /// lines (-1: none of them hides anything). When `throughContext` is given, it is set
+  /// to whether the ray, hidden by nothing, crosses a context surface of another object
+  /// (the line is seen through it). Thread-safe after Update().
   VTK_WRAPEXCLUDE int Occluders(const double p[3], const double dir[3], double tnear, double tfar,
-    const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance,
-    int object = -1) const;
+    const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance, int object = -1,
+    bool* throughContext = nullptr) const;
+
+  /// Whether an object of the last build does not occlude (a context object).
+  bool HasContextObjects() const;
 
   /// Includes the object hierarchy's modification time.
   vtkMTimeType GetMTime() override;

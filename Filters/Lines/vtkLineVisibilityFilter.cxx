@@ -50,7 +50,7 @@ struct OutPoint
 {
   vtkIdType Segment; // input segment start (point index within the cell)
   double U;          // parameter along that segment
-  int Value;         // surfaces in front (-1 behind the eye)
+  int Value;         // surfaces in front (-1 behind the eye, ThroughContext)
   bool StartsRun;    // first point of a new piece
 };
 
@@ -210,13 +210,19 @@ std::vector<double> ClearanceOfSmoothContours(
   return clearance;
 }
 
-// Number of surfaces in front of a point (binary mode: 0 or 1); -1 behind the eye.
+// A point that nothing hides, seen through a context surface of another object: its own
+// value, so that pieces are split where a line passes behind a context object.
+constexpr int ThroughContext = -2;
+
+// Number of surfaces in front of a point (binary mode: 0 or 1); -1 behind the eye;
+// ThroughContext when only context surfaces are (and Context asks for them).
 struct Visibility
 {
   const Projection& View;
   const vtkEmbreeOccluderLocator* Locator;
   bool Count;
   double TNear, Merge;
+  bool Context;
 
   int operator()(
     const double p[3], const vtkIdType* ignore, int numIgnore, double clearance, int object) const
@@ -233,8 +239,10 @@ struct Visibility
         return -1;
       }
     }
-    return this->Locator->Occluders(p, dir, std::max(this->TNear, clearance), dist, ignore,
-      numIgnore, this->Count, this->Merge, object);
+    bool through = false;
+    const int hits = this->Locator->Occluders(p, dir, std::max(this->TNear, clearance), dist,
+      ignore, numIgnore, this->Count, this->Merge, object, this->Context ? &through : nullptr);
+    return through ? ThroughContext : hits;
   }
 };
 
@@ -436,6 +444,14 @@ void AssemblePieces(vtkPolyData* input, const std::vector<std::vector<vtkIdType>
     const std::vector<vtkIdType>& ids = cellPoints[c];
     piece.clear();
     int pieceValue = 0;
+    // The Visible class and the surfaces in front (QuantitativeInvisibility) of a value.
+    auto visibleClass = [](int value) -> unsigned char
+    {
+      return value == 0           ? vtkIllustration::VISIBLE
+        : value == ThroughContext ? vtkIllustration::VISIBLE_THROUGH_CONTEXT
+                                  : vtkIllustration::HIDDEN;
+    };
+    auto inFront = [](int value) { return value == ThroughContext ? 0 : value; };
     auto flush = [&]()
     {
       if (piece.size() >= 2)
@@ -443,8 +459,8 @@ void AssemblePieces(vtkPolyData* input, const std::vector<std::vector<vtkIdType>
         const vtkIdType cellId =
           outLines->InsertNextCell(static_cast<vtkIdType>(piece.size()), piece.data());
         outCD->CopyData(inCD, static_cast<vtkIdType>(c), cellId);
-        visibleC->InsertNextValue(pieceValue == 0 ? 1 : 0);
-        qiC->InsertNextValue(pieceValue);
+        visibleC->InsertNextValue(visibleClass(pieceValue));
+        qiC->InsertNextValue(inFront(pieceValue));
       }
       piece.clear();
     };
@@ -475,8 +491,8 @@ void AssemblePieces(vtkPolyData* input, const std::vector<std::vector<vtkIdType>
         id = outPoints->InsertNextPoint(x);
         outPD->InterpolateEdge(inPD, id, ids[op.Segment], ids[op.Segment + 1], op.U);
       }
-      visibleP->InsertNextValue(pieceValue == 0 ? 1 : 0);
-      qiP->InsertNextValue(pieceValue);
+      visibleP->InsertNextValue(visibleClass(pieceValue));
+      qiP->InsertNextValue(inFront(pieceValue));
       piece.push_back(id);
     }
     flush();
@@ -583,8 +599,6 @@ int vtkLineVisibilityFilter::RequestData(
   // The hit offset and merge distance are single precision, as Embree's rays are.
   const double tnear = static_cast<float>(std::max(this->RelativeOffset * diagonal, 0.0));
   const double merge = static_cast<float>(std::max(1e-7 * diagonal, 0.0));
-  const Visibility visibility{ view, this->Locator, this->ComputeQuantitativeInvisibility, tnear,
-    merge };
   vtkIdTypeArray* faceIds = this->UseFaceIds
     ? vtkIdTypeArray::SafeDownCast(
         input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
@@ -615,6 +629,9 @@ int vtkLineVisibilityFilter::RequestData(
   {
     objects = nullptr;
   }
+  // Lines seen through a context object of another one get their own class.
+  const Visibility visibility{ view, this->Locator, this->ComputeQuantitativeInvisibility, tnear,
+    merge, this->Locator->HasContextObjects() };
   TraceLines trace{ input, cellPoints, view, visibility, faceIds, objects, clearance,
     this->SampleSpacing, this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]),
     abort, results };

@@ -20,10 +20,14 @@
  * rays ignore those triangles, which makes lines that lie on their own surface robust
  * at grazing angles; a ray also ignores hits closer than RelativeOffset times the
  * occluders' bounding-box diagonal.
- * Output: the pieces as polylines with point and cell array Visible (1/0) and, when
+ * Output: the pieces as polylines with point and cell array Visible and, when
  * ComputeQuantitativeInvisibility is on, QuantitativeInvisibility (number of surfaces
- * in front; pieces are then also split where that number changes). Points behind the
- * eye of a perspective camera are hidden.
+ * in front; pieces are then also split where that number changes). Visible classifies
+ * each piece by what lies in front of it (vtkIllustration::VisibilityClasses): 1
+ * nothing, 0 an occluding surface, 2 only context surfaces of other objects
+ * (vtkIllustrationObjectHierarchy::SetOccludes false: a line of a bone inside a context
+ * skin is seen through the skin); pieces are split where the class changes. Points
+ * behind the eye of a perspective camera are hidden.
  *
  * The view (SetView) gives the camera and the image size in which lengths are measured.
  * Rays are traced in parallel (vtkSMPTools) against a vtkEmbreeOccluderLocator, which

@@ -80,16 +80,18 @@ struct Node
   double Color[3];
 };
 
+// Visible below is a vtkIllustration::VisibilityClasses value: 0 hidden, 1 visible, 2
+// visible through a context object.
 struct Interval
 {
   double A, B;
-  bool Visible;
+  unsigned char Visible;
 };
 
 struct Stroke
 {
   int Path, Index, Object, LineEnd;
-  bool Visible;
+  unsigned char Visible;
   double Dash[2] = { 0.0, 0.0 };
   std::vector<double> X, Y, W, Sat, Op, R, G, B;
 };
@@ -119,7 +121,7 @@ struct Piece
 {
   vtkIdType Cell;
   std::vector<vtkIdType> Ids;
-  bool Visible;
+  unsigned char Visible;
 };
 
 // The input arrays the strokes read.
@@ -183,13 +185,15 @@ struct Arrays
     return objects;
   }
 
-  bool IsVisible(vtkIdType cell, vtkIdType n, const vtkIdType* ids) const
+  // The piece's visibility class (any other nonzero value is visible).
+  unsigned char IsVisible(vtkIdType cell, vtkIdType n, const vtkIdType* ids) const
   {
-    if (this->VisibleC)
-    {
-      return this->VisibleC->GetComponent(cell, 0) != 0;
-    }
-    return !this->VisibleP || this->VisibleP->GetComponent(ids[n / 2], 0) != 0;
+    const double v = this->VisibleC ? this->VisibleC->GetComponent(cell, 0)
+      : this->VisibleP              ? this->VisibleP->GetComponent(ids[n / 2], 0)
+                                    : 1.0;
+    return v == 0                                     ? vtkIllustration::HIDDEN
+      : v == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? vtkIllustration::VISIBLE_THROUGH_CONTEXT
+                                                      : vtkIllustration::VISIBLE;
   }
 };
 
@@ -536,7 +540,7 @@ struct StylePaths
           qw[i] = w;
         }
         // Cut the intervals out of the styled path.
-        auto emit = [&](double a, double b, bool visible)
+        auto emit = [&](double a, double b, unsigned char visible)
         {
           if (!(b > a))
           {
@@ -672,7 +676,7 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
       continue;
     }
     const ResolvedObject& ro = it->second;
-    const bool visible = in.IsVisible(cell, n, ids);
+    const unsigned char visible = in.IsVisible(cell, n, ids);
     if (!visible && ro.HiddenMode == vtkLineStyleFilter::HIDDEN_OMIT)
     {
       continue;
@@ -732,13 +736,27 @@ void PlainStrokes(vtkPolyData* input, const Arrays& in, const vtkIllustration::P
 }
 
 // ---- The look of hidden strokes, by their object's hidden-line mode: a dash pattern from
-// each stroke's mean width, or faint (opacity x 0.35, width x 0.75). Whether any is faint.
-bool HiddenLooks(
-  const std::map<int, ResolvedObject>& resolved, double widthFactor, std::vector<Stroke>& strokes)
+// each stroke's mean width, or faint (opacity x 0.35, width x 0.75); and of strokes seen
+// through a context object, their opacity and width scaled. Whether any is faint.
+bool HiddenLooks(const std::map<int, ResolvedObject>& resolved, double widthFactor,
+  double throughOpacity, double throughWidth, std::vector<Stroke>& strokes)
 {
   bool faint = false;
   for (Stroke& st : strokes)
   {
+    if (st.Visible == vtkIllustration::VISIBLE_THROUGH_CONTEXT)
+    {
+      for (double& a : st.Op)
+      {
+        a = std::min(1.0, std::max(0.0, a)) * throughOpacity;
+      }
+      for (double& w : st.W)
+      {
+        w *= throughWidth;
+      }
+      faint |= throughOpacity != 1.0;
+      continue;
+    }
     if (st.Visible)
     {
       continue;
@@ -818,7 +836,7 @@ void Assemble(const std::vector<const std::vector<Stroke>*>& lists, bool saturat
         pathP->InsertNextValue(st.Path);
         strokeP->InsertNextValue(st.Index);
         objP->InsertNextValue(st.Object);
-        visP->InsertNextValue(st.Visible ? 1 : 0);
+        visP->InsertNextValue(st.Visible);
         widthO->InsertNextValue(st.W[i]);
         satO->InsertNextValue(st.Sat[i]);
         opO->InsertNextValue(st.Op[i]);
@@ -828,7 +846,7 @@ void Assemble(const std::vector<const std::vector<Stroke>*>& lists, bool saturat
       pathC->InsertNextValue(st.Path);
       strokeC->InsertNextValue(st.Index);
       objC->InsertNextValue(st.Object);
-      visC->InsertNextValue(st.Visible ? 1 : 0);
+      visC->InsertNextValue(st.Visible);
       endC->InsertNextValue(static_cast<unsigned char>(st.LineEnd));
       dashC->InsertNextTuple2(st.Dash[0], st.Dash[1]);
     }
@@ -1035,6 +1053,14 @@ void vtkLineStyleFilter::GetParameters(vtkIllustration::ParameterTable& table)
     vtkIllustrationNumberParameter(vtkLineStyleFilter, "hidden_width", HiddenWidthFactor)
       .AtLeast(0)
       .AtMost(10));
+  table.push_back(vtkIllustrationNumberParameter(
+    vtkLineStyleFilter, "through_context_opacity", ThroughContextOpacity)
+                    .AtLeast(0)
+                    .AtMost(1));
+  table.push_back(vtkIllustrationNumberParameter(
+    vtkLineStyleFilter, "through_context_width", ThroughContextWidthFactor)
+                    .AtLeast(0)
+                    .AtMost(10));
   table.push_back(vtkIllustrationNumberParameter(vtkLineStyleFilter, "line_width", LineWidth)
                     .AtLeast(0)
                     .AtMost(1000));
@@ -1361,18 +1387,20 @@ int vtkLineStyleFilter::RequestData(
   bool anyFaint = false;
   for (auto& list : styled)
   {
-    anyFaint |= HiddenLooks(resolved, this->HiddenWidthFactor, list);
+    anyFaint |= HiddenLooks(resolved, this->HiddenWidthFactor, this->ThroughContextOpacity,
+      this->ThroughContextWidthFactor, list);
     anyStyled |= !list.empty();
     for (const Stroke& st : list)
     {
-      anyHidden |= !st.Visible;
+      anyHidden |= st.Visible != vtkIllustration::VISIBLE;
     }
     lists.push_back(&list);
   }
-  anyFaint |= HiddenLooks(resolved, this->HiddenWidthFactor, plain);
+  anyFaint |= HiddenLooks(resolved, this->HiddenWidthFactor, this->ThroughContextOpacity,
+    this->ThroughContextWidthFactor, plain);
   for (const Stroke& st : plain)
   {
-    anyHidden |= !st.Visible;
+    anyHidden |= st.Visible != vtkIllustration::VISIBLE;
     plainSaturation |= resolved.at(st.Object).Saturation != 1.0;
   }
   lists.push_back(&plain);
@@ -1424,6 +1452,8 @@ void vtkLineStyleFilter::PrintSelf(ostream& os, vtkIndent indent)
      << this->LineColor[2] << "\n";
   os << indent << "HiddenLineMode: " << this->HiddenLineMode << "\n";
   os << indent << "HiddenWidthFactor: " << this->HiddenWidthFactor << "\n";
+  os << indent << "ThroughContextOpacity: " << this->ThroughContextOpacity << "\n";
+  os << indent << "ThroughContextWidthFactor: " << this->ThroughContextWidthFactor << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "MinimumPathLength: " << this->MinimumPathLength << "\n";
   os << indent << "Objects with settings: " << this->Objects.size() << "\n";

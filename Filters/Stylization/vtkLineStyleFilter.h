@@ -37,10 +37,13 @@
  * Hidden lines (Visible = 0) are drawn or not, and how, here and only here
  * (HiddenLineMode, or an object's own): omitted, dashed (each hidden stroke gets a Dash
  * pattern of 3 and 2 times its mean width, at least 3 and 2 output units), faint
- * (opacity x 0.35, width x 0.75) or both; HiddenWidthFactor scales their width.
+ * (opacity x 0.35, width x 0.75) or both; HiddenWidthFactor scales their width. Lines
+ * seen through a context object (Visible = 2) are visible, drawn with their opacity and
+ * width scaled by ThroughContextOpacity and ThroughContextWidthFactor.
  *
  * Output: stroke polylines in image coordinates of the view (x right, y down, z = 0,
- * pixels of its ImageSize), with point arrays PathId, StrokeIndex, ObjectId, Visible,
+ * pixels of its ImageSize), with point arrays PathId, StrokeIndex, ObjectId, Visible (the
+ * class of the input: 0, 1 or 2),
  * Width, Color, Saturation and Opacity (Saturation and Opacity when they vary) and cell
  * arrays PathId, StrokeIndex, ObjectId, Visible, LineEnd (the style's
  * vtkLineStyle::LineEnds value) and Dash (dash and gap in output units, 0 0 for solid);
@@ -184,6 +187,26 @@ public:
   ///@}
 
   ///@{
+  /// Lines seen through a context object of another object (Visible = 2, see
+  /// vtkLineVisibilityFilter): their opacity and width are these many times those of
+  /// plainly visible lines, so bones seen through a glass-like skin can be drawn lighter
+  /// than the parts outside it. Defaults: 1 and 1 (drawn as visible). Ranges: [0, 1] and
+  /// [0, 10].
+  virtual void SetThroughContextOpacity(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "ThroughContextOpacity", this->ThroughContextOpacity, value, 0.0, 1.0);
+  }
+  vtkGetMacro(ThroughContextOpacity, double);
+  virtual void SetThroughContextWidthFactor(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "ThroughContextWidthFactor", this->ThroughContextWidthFactor, value, 0.0, 10.0);
+  }
+  vtkGetMacro(ThroughContextWidthFactor, double);
+  ///@}
+
+  ///@{
   /// Step between samples of a styled path, in output units. Default: 1.5.
   /// Range: [0.1, 100].
   virtual void SetSampleSpacing(double value)
@@ -235,6 +258,8 @@ protected:
   std::map<std::string, ObjectSettings> Objects;
   int HiddenLineMode = HIDDEN_OMIT;
   double HiddenWidthFactor = 1.0;
+  double ThroughContextOpacity = 1.0;
+  double ThroughContextWidthFactor = 1.0;
   double LineWidth = 1.5;
   double LineColor[3] = { 0.0, 0.0, 0.0 };
   double SampleSpacing = 1.5;

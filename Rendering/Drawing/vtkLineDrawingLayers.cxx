@@ -282,15 +282,15 @@ Layers BuildLayers(vtkPolyData* input, int width, int height)
     {
       continue;
     }
-    int visible = 1;
-    if (in.VisibleC)
-    {
-      visible = in.VisibleC->GetComponent(cellId, 0) != 0.0;
-    }
-    else if (in.VisibleP)
-    {
-      visible = in.VisibleP->GetComponent(ids[n / 2], 0) != 0.0;
-    }
+    const double v = in.VisibleC ? in.VisibleC->GetComponent(cellId, 0)
+      : in.VisibleP              ? in.VisibleP->GetComponent(ids[n / 2], 0)
+                                 : 1.0;
+    const int visibility = v == 0.0                   ? vtkIllustration::HIDDEN
+      : v == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? vtkIllustration::VISIBLE_THROUGH_CONTEXT
+                                                      : vtkIllustration::VISIBLE;
+    const int order = visibility == vtkIllustration::HIDDEN    ? 0
+      : visibility == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? 1
+                                                               : 2;
     int object = 0;
     if (in.ObjectC)
     {
@@ -318,9 +318,9 @@ Layers BuildLayers(vtkPolyData* input, int width, int height)
         }
       }
     }
-    Layer& layer = layers[{ object, visible }];
+    Layer& layer = layers[{ object, order }];
     layer.Object = object;
-    layer.Visible = visible != 0;
+    layer.Class = visibility;
     ++layer.Strokes;
     pts.clear();
     widths.clear();
@@ -421,9 +421,12 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
       open = true;
       currentObject = layer.Object;
     }
-    const std::string cls = layer.Visible ? "visible" : "hidden";
-    canvas.BeginGroup(
-      "object-" + std::to_string(layer.Object) + "-" + cls, objectName(layer.Object) + " " + cls);
+    const std::string cls = layer.Class == vtkIllustration::HIDDEN ? "hidden"
+      : layer.Class == vtkIllustration::VISIBLE_THROUGH_CONTEXT    ? "through-context"
+                                                                   : "visible";
+    canvas.BeginGroup("object-" + std::to_string(layer.Object) + "-" + cls,
+      objectName(layer.Object) +
+        (layer.Class == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? " through context" : " " + cls));
     for (const Piece& piece : layer.Pieces)
     {
       const bool dashed = piece.Dash[0] > 0;
@@ -442,7 +445,7 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
         piece.Points, mean, piece.Color, piece.Dash, piece.DashOffset, piece.Butt);
     }
     canvas.EndGroup();
-    (layer.Visible ? visibleStrokes : hiddenStrokes) += layer.Strokes;
+    (layer.Class != vtkIllustration::HIDDEN ? visibleStrokes : hiddenStrokes) += layer.Strokes;
   }
   if (open)
   {

@@ -52,12 +52,13 @@ struct Piece
 struct Layer
 {
   int Object;
-  bool Visible;
+  int Class; // vtkIllustration::VisibilityClasses: hidden, visible, visible through context
   std::vector<Piece> Pieces;
   vtkIdType Strokes = 0;
 };
 
-/// Layers keyed by (object, visible): hidden before visible within an object.
+/// Layers keyed by (object, drawing order): within an object hidden lines first, then
+/// those seen through a context object, then the plainly visible ones.
 using Layers = std::map<std::pair<int, int>, Layer>;
 
 /// The strokes of `input` (image coordinates; point arrays Width, Color, Saturation,

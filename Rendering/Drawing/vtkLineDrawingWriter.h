@@ -20,8 +20,8 @@
  * (ImageSize / DPI inches).
  *
  * SVG output has one layer (an Inkscape layer group) per object, named from the field
- * array ObjectNames, holding one sub-layer per visibility class: "hidden" (drawn first)
- * and "visible".
+ * array ObjectNames, holding one sub-layer per visibility class: "hidden" (drawn first),
+ * "through context" (Visible = 2: lines seen through a context object) and "visible".
  *
  * The file is written under a temporary name in the same folder and renamed when
  * complete, so a failed write never leaves a partial file. On failure Write() sets

@@ -296,10 +296,43 @@ with tempfile.TemporaryDirectory() as tmp:
                             "--camera", foot_cam, "--hidden", "dashed", "--quiet")
         check(rc == 0, "context run %s (%s)" % (what, stderr))
         found[what] = lengths_by_object(vtp) if rc == 0 else {}
-    bones = lambda d: (d.get(("foot_bones_26", 1), 0), d.get(("foot_bones_26", 0), 0))
-    check(bones(found["alone"])[0] > 0 and bones(found["context"]) == bones(found["alone"]) and
-          bones(found["document"]) == bones(found["alone"]),
+    # Visible is 1 (nothing in front), 2 (seen through the context skin) or 0 (hidden).
+    bones = lambda d: (d.get(("foot_bones_26", 1), 0) + d.get(("foot_bones_26", 2), 0),
+                       d.get(("foot_bones_26", 0), 0))
+    same = lambda a, b: all(abs(x - y) <= 1e-9 * max(1.0, abs(y)) for x, y in zip(a, b))
+    check(bones(found["alone"])[0] > 0 and same(bones(found["context"]), bones(found["alone"])) and
+          same(bones(found["document"]), bones(found["alone"])),
           "a context object changes none of the bones' lines (%r)" % found)
+    # Lines are classified by what is in front: the bones' lines inside the skin are seen
+    # through it, those of the toes' ends that poke out of it are plainly visible, as
+    # visible as when the skin occludes.
+    through = found["context"].get(("foot_bones_26", 2), 0)
+    plain, outside = found["context"].get(("foot_bones_26", 1), 0), found["occluding"].get(("foot_bones_26", 1), 0)
+    check(through > 0.9 * bones(found["alone"])[0] and found["alone"].get(("foot_bones_26", 2), 0) == 0,
+          "the bones' lines inside the skin are seen through it (%r)" % found["context"])
+    check(plain > 0 and abs(plain - outside) <= 1e-3 * outside,
+          "the lines outside the skin are plainly visible (%g, %g when it occludes)" % (plain, outside))
+    # Their own sub-layer in SVG, and their own look: --through-context (or the scene
+    # document's strokes.through_context_opacity) makes them lighter, nothing else.
+    through_doc = os.path.join(tmp, "through.json")
+    json.dump({"version": 1, "objects": {"skin": {"occludes": False}},
+               "strokes": {"through_context_opacity": 0.5}}, open(through_doc, "w"))
+    for what, extra in {"option": ["--context", "sk*", "--through-context", "0.5"],
+                        "document": ["--effects", through_doc]}.items():
+        out_svg = os.path.join(tmp, "through_%s.svg" % what)
+        rc, _, stderr = run("render", EXAMPLE, skin, *extra, "-o", out_svg, "--camera", foot_cam,
+                            "--quiet")
+        check(rc == 0, "--through-context %s (%s)" % (what, stderr))
+        text = open(out_svg).read() if rc == 0 else ""
+        layer = text.find('id="object-0-through-context"')
+        end = text.find("</g>", layer)
+        inside = text[layer:end]
+        rest = text[:layer] + text[end:]
+        check(layer >= 0 and 'inkscape:label="foot_bones_26 through context"' in text,
+              "%s: a through-context sub-layer" % what)
+        check(inside.count("<path") > 0 and inside.count("<path") == inside.count('stroke-opacity="0.5"'),
+              "%s: its lines at half opacity" % what)
+        check(rest.count('stroke-opacity="0.5"') == 0, "%s: no other line is lighter" % what)
     check(found["context"].get(("skin", 1), 0) > 0, "the context object is drawn (%r)" % found["context"])
     check(bones(found["occluding"])[0] < 0.1 * bones(found["alone"])[0],
           "an occluding skin hides the bones (%r)" % found["occluding"])

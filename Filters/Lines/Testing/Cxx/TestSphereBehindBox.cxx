@@ -9,6 +9,7 @@
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
 #include "vtkFieldData.h"
+#include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
@@ -215,6 +216,46 @@ int TestSphereBehindBox(int, char*[])
   int boxHiddenNow = 0;
   CHECK_EQ(count(p.Visibility->GetOutput(), 0, boxHiddenNow), boxAll);
   CHECK_EQ(boxHiddenNow, boxHiddenBefore);
+  // The sphere's lines behind the glass box are classified as seen through a context
+  // object (Visible 2): the same points, split at the same places, that the occluding box
+  // hid; the box's own lines never are (it hides its own back edges).
+  auto through = [](vtkPolyData* pd, int which)
+  {
+    vtkDataArray* obj = pd->GetPointData()->GetArray("ObjectId");
+    vtkDataArray* vis = pd->GetPointData()->GetArray("Visible");
+    int points = 0;
+    for (vtkIdType i = 0; obj && vis && i < pd->GetNumberOfPoints(); ++i)
+    {
+      points += obj->GetComponent(i, 0) == which &&
+          vis->GetComponent(i, 0) == vtkIllustration::VISIBLE_THROUGH_CONTEXT
+        ? 1
+        : 0;
+    }
+    return points;
+  };
+  CHECK_EQ(count(p.Visibility->GetOutput(), 1, hiddenNow), spherePoints);
+  CHECK_EQ(through(p.Visibility->GetOutput(), 1), hiddenBefore);
+  CHECK_EQ(through(p.Visibility->GetOutput(), 0), 0);
+  // The cells carry the class of their points.
+  {
+    vtkPolyData* out = p.Visibility->GetOutput();
+    vtkDataArray* visC = out->GetCellData()->GetArray("Visible");
+    vtkDataArray* visP = out->GetPointData()->GetArray("Visible");
+    int mismatched = 0, throughCells = 0;
+    for (vtkIdType c = 0; visC && c < out->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      out->GetCellPoints(c, n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        mismatched += visP->GetComponent(ids[k], 0) != visC->GetComponent(c, 0) ? 1 : 0;
+      }
+      throughCells += visC->GetComponent(c, 0) == 2 ? 1 : 0;
+    }
+    CHECK_EQ(mismatched, 0);
+    CHECK(throughCells > 0);
+  }
   h->RemoveOccludes("glass");
   CHECK(h->GetOccludes(boxName));
 

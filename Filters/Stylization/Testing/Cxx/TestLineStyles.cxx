@@ -9,6 +9,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIntArray.h"
@@ -709,6 +710,48 @@ int TestLineStyles(int, char*[])
     }
     CHECK(visibleWidth > 0);
     CHECK_NEAR(hiddenWidth, 0.5 * 0.75 * visibleWidth, 1e-6); // faint's x0.75, then x0.5
+
+    // Lines seen through a context object (Visible 2, as vtkLineVisibilityFilter marks
+    // them behind a box that does not occlude) are drawn even when hidden lines are
+    // omitted, keep their class, and take their own opacity and width factors.
+    vtkNew<vtkPolyData> glass;
+    glass->DeepCopy(p.Visibility->GetOutput());
+    for (vtkDataArray* a :
+      { glass->GetCellData()->GetArray("Visible"), glass->GetPointData()->GetArray("Visible") })
+    {
+      for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      {
+        a->SetComponent(i, 0, a->GetComponent(i, 0) == 0 ? 2 : 1);
+      }
+    }
+    vtkNew<vtkLineStyleFilter> through;
+    through->SetInputData(glass);
+    through->SetView(p.View);
+    through->SetHiddenLineMode(vtkLineStyleFilter::HIDDEN_OMIT);
+    through->SetThroughContextOpacity(0.4);
+    through->SetThroughContextWidthFactor(2.0);
+    through->Update();
+    vtkPolyData* seen = through->GetOutput();
+    vis = seen->GetCellData()->GetArray("Visible");
+    vtkDataArray* opacity = seen->GetPointData()->GetArray("Opacity");
+    width = seen->GetPointData()->GetArray("Width");
+    CHECK(opacity != nullptr);
+    int plainStrokes = 0, throughStrokes = 0, wrong = 0;
+    c = 0;
+    for (seen->GetLines()->InitTraversal(); opacity && seen->GetLines()->GetNextCell(n, ids); ++c)
+    {
+      const bool behind = vis->GetComponent(c, 0) == vtkIllustration::VISIBLE_THROUGH_CONTEXT;
+      (behind ? throughStrokes : plainStrokes)++;
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        wrong += std::fabs(opacity->GetComponent(ids[k], 0) - (behind ? 0.4 : 1.0)) > 1e-6;
+        wrong +=
+          std::fabs(width->GetComponent(ids[k], 0) - (behind ? 2.0 : 1.0) * visibleWidth) > 1e-6;
+      }
+    }
+    CHECK(plainStrokes > 0 && throughStrokes > 0);
+    CHECK_EQ(wrong, 0);
+    CHECK_EQ(through->GetNumberOfDroppedPaths(), 0);
   }
 
   // ---- Determinism: two runs give the same strokes.
