@@ -10,11 +10,20 @@ OUT=Docs/images
 FOOT=Examples/Data/foot_bones_26.ply
 ST=Examples/Styles
 T=$(mktemp -d)
-# Figure 1: one path, four styles of the library.
-for s in clean sketchy calligraphic dashed; do
+# Figure 1: one path, the five styles of the library.
+for s in clean sketchy pen calligraphic dashed; do
   "$B" render "$DATA/meshes/cad_joint.ply" --size 400x400 --style $s -o "$T/lib_$s.png" --quiet >/dev/null
 done
-oiiotool "$T"/lib_clean.png "$T"/lib_sketchy.png "$T"/lib_calligraphic.png "$T"/lib_dashed.png --mosaic 4x1 -o "$OUT/styles_library.png"
+oiiotool "$T"/lib_clean.png "$T"/lib_sketchy.png "$T"/lib_pen.png "$T"/lib_calligraphic.png \
+  "$T"/lib_dashed.png --mosaic 5x1 -o "$OUT/styles_library.png"
+# The hand-drawn styles close up: the corner of the CAD part's box in sketchy, pen and
+# calligraphic, the same in every frame (frames 0 and 1 of sketchy are identical).
+for s in sketchy pen calligraphic; do
+  "$B" render "$DATA/meshes/cad_joint.ply" --size 1200x1200 --style $s -o "$T/hand_$s.png" --quiet >/dev/null
+  oiiotool "$T/hand_$s.png" --cut 520x520+260+660 -o "$T/hand_${s}_cut.png"
+done
+oiiotool "$T"/hand_sketchy_cut.png "$T"/hand_pen_cut.png "$T"/hand_calligraphic_cut.png --mosaic 3x1 \
+  -o "$OUT/styles_hand.png"
 # Figure 5: gradual simplification of the foot by width; one bone keeps its width.
 for k in 1 2 3; do
   "$B" render "$FOOT" --split-parts --size 500x380 --effects "$ST/foot_simplify_$k.json" -o "$T/simplify_$k.png" --quiet >/dev/null

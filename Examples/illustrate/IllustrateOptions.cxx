@@ -98,7 +98,7 @@ const std::vector<Spec>& Specs()
       "a scene document: effects, styles, objects, camera (see the user guide)",
       &Options::EffectsFile },
     { "--style", nullptr, TEXT, "NAME|FILE.json",
-      "line style: clean, sketchy, calligraphic, dashed, or a file", &Options::StyleName },
+      "line style: clean, sketchy, pen, calligraphic, dashed, or a file", &Options::StyleName },
     { "--frame", nullptr, WHOLE, "N",
       "render: frame number (seeds a style's randomness; default 0)", nullptr, &Options::Frame,
       nullptr, 0, 100000000 },

@@ -54,6 +54,11 @@ void vtkLineStyle::GetParameters(vtkIllustration::ParameterTable& table)
   table.push_back(vtkIllustrationVectorParameter(C, "color", 3, Color).AtLeast(0).AtMost(1));
   table.push_back(
     vtkIllustrationNumberParameter(C, "randomness", Randomness).AtLeast(0).AtMost(1e6));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "irregularity", Irregularity).AtLeast(0).AtMost(1e4));
+  table.push_back(vtkIllustrationNumberParameter(C, "pressure", Pressure).AtLeast(0).AtMost(1));
+  table.push_back(
+    vtkIllustrationNumberParameter(C, "end_variation", EndVariation).AtLeast(0).AtMost(1e4));
 }
 
 //------------------------------------------------------------------------------
@@ -278,13 +283,16 @@ void vtkLineStyle::DeepCopy(vtkLineStyle* o)
     this->Color[k] = o->Color[k];
   }
   this->Randomness = o->Randomness;
+  this->Irregularity = o->Irregularity;
+  this->Pressure = o->Pressure;
+  this->EndVariation = o->EndVariation;
   this->Modified();
 }
 
 //------------------------------------------------------------------------------
 const char* vtkLineStyle::GetNamedStyles()
 {
-  return "clean, sketchy, calligraphic, dashed";
+  return "clean, sketchy, pen, calligraphic, dashed";
 }
 
 //------------------------------------------------------------------------------
@@ -298,7 +306,9 @@ vtkLineStyle* vtkLineStyle::NewNamedStyle(const char* name)
   }
   else if (n == "sketchy")
   {
-    // A hand-drawn look: two or three wavering strokes that overshoot the corners.
+    // A quick hand drawing: two strokes that waver irregularly (a faint repeating wobble
+    // under a non-periodic one), swell and thin with the pressure of the hand, and start
+    // and end at different places, some past the corners and some short of them.
     s->SetInterpolation(CHORDAL_SPLINE);
     s->SetMapping(REPEAT);
     s->SetPeriod(70.0);
@@ -308,11 +318,26 @@ vtkLineStyle* vtkLineStyle::NewNamedStyle(const char* name)
     {
       s->AddControlVertex(c[0], c[1]);
     }
-    s->SetNumberOfStrokes(3);
-    s->SetStrokeSpacing(1.2);
+    s->SetAmplitude(0.3);
+    s->SetNumberOfStrokes(2);
+    s->SetStrokeSpacing(1.0);
     s->SetWidth(0.8);
     s->SetLineEnd(OVERSHOOT);
     s->SetOvershoot(5.0);
+    s->SetIrregularity(1.2);
+    s->SetPressure(0.5);
+    s->SetEndVariation(6.0);
+  }
+  else if (n == "pen")
+  {
+    // An ink pen: one stroke, a slight unsteadiness, pressure that swells the line and
+    // lightens it where the pen is set down and lifted, ends not quite at the corners.
+    s->SetPeriod(90.0);
+    s->SetWidth(1.4);
+    s->SetLineEnd(ROUND);
+    s->SetIrregularity(0.5);
+    s->SetPressure(0.6);
+    s->SetEndVariation(2.0);
   }
   else if (n == "calligraphic")
   {
@@ -321,6 +346,8 @@ vtkLineStyle* vtkLineStyle::NewNamedStyle(const char* name)
     s->SetWidth(3.0);
     s->SetLineEnd(TAPERED);
     s->SetTaperLength(15.0);
+    s->SetIrregularity(0.3);
+    s->SetPressure(0.3);
   }
   else if (n == "dashed")
   {
@@ -434,6 +461,9 @@ vtkLineStyle* vtkLineStyle::Morph(vtkLineStyle* a, vtkLineStyle* b, double w)
     out->Color[k] = lerp(a->Color[k], b->Color[k]);
   }
   out->Randomness = lerp(a->Randomness, b->Randomness);
+  out->Irregularity = lerp(a->Irregularity, b->Irregularity);
+  out->Pressure = lerp(a->Pressure, b->Pressure);
+  out->EndVariation = lerp(a->EndVariation, b->EndVariation);
   // Discrete parameters switch half-way.
   const vtkLineStyle* nearer = w < 0.5 ? a : b;
   out->Mapping = nearer->Mapping;
@@ -464,6 +494,8 @@ void vtkLineStyle::PrintSelf(ostream& os, vtkIndent indent)
      << " Overshoot: " << this->Overshoot << "\n";
   os << indent << "Dash: " << this->Dash[0] << " " << this->Dash[1] << " Width: " << this->Width
      << " Randomness: " << this->Randomness << "\n";
+  os << indent << "Irregularity: " << this->Irregularity << " Pressure: " << this->Pressure
+     << " EndVariation: " << this->EndVariation << "\n";
   os << indent << "Color: " << this->Color[0] << " " << this->Color[1] << " " << this->Color[2]
      << "\n";
 }

@@ -23,10 +23,13 @@
  * ROUND, TAPERED over TaperLength, OVERSHOOT by Overshoot), a dash pattern, the stroke
  * Width and Color, and Randomness e0: control vertices and path ends move within e0
  * output units, pseudo-randomly but reproducibly (seeded by object, path and frame;
- * e0 = 0 is fully coherent).
+ * e0 = 0 is fully coherent). A hand's look that stays the same in every frame:
+ * Irregularity (a smooth non-periodic deviation), Pressure (width that swells and thins)
+ * and EndVariation (strokes that start and end at slightly different places), seeded by
+ * object, path and stroke only.
  *
- * NewNamedStyle() makes the library styles "clean", "sketchy", "calligraphic" and
- * "dashed"; Morph() interpolates two styles.
+ * NewNamedStyle() makes the library styles "clean", "sketchy", "pen", "calligraphic"
+ * and "dashed"; Morph() interpolates two styles.
  *
  * @sa vtkLineStyleFilter
  */
@@ -67,8 +70,8 @@ public:
     OVERSHOOT = 3
   };
 
-  /// A library style: "clean", "sketchy", "calligraphic" or "dashed"; nullptr for an
-  /// unknown name. The caller owns the result.
+  /// A library style: "clean", "sketchy", "pen", "calligraphic" or "dashed"; nullptr
+  /// for an unknown name. The caller owns the result.
   VTK_NEWINSTANCE static vtkLineStyle* NewNamedStyle(const char* name);
   /// The library's names, comma separated.
   static const char* GetNamedStyles();
@@ -87,7 +90,8 @@ public:
   /// The style's parameters in scene documents (all but the control vertices):
   /// interpolation, mapping, period, amplitude, strokes, stroke_spacing, stroke_phase,
   /// tool_angle, calligraphy, line_end, taper_length, overshoot, dash, width, color,
-  /// randomness, with the ranges their setters accept.
+  /// randomness, irregularity, pressure, end_variation, with the ranges their setters
+  /// accept.
   VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
 
   ///@{
@@ -247,6 +251,44 @@ public:
   vtkGetMacro(Randomness, double);
   ///@}
 
+  ///@{
+  /// The hand's own unsteadiness, which does not change from frame to frame (unlike
+  /// Randomness): a smooth, non-periodic deviation of up to about this many output units
+  /// added to the style's, different for every path and stroke, so that a repeating
+  /// style does not read as a regular pattern and the strokes of one line do not run
+  /// parallel. Its wavelengths follow the Period. Default: 0. Range: [0, 1e4].
+  virtual void SetIrregularity(double value)
+  {
+    vtkIllustration::SetClamped(this, "Irregularity", this->Irregularity, value, 0.0, 1e4);
+  }
+  vtkGetMacro(Irregularity, double);
+  ///@}
+
+  ///@{
+  /// Pressure-like width variation: the width swells and thins smoothly along each
+  /// stroke by up to about 45 % of Pressure, and an open path's stroke starts and ends
+  /// lighter, as a pen set down and lifted. Coherent from frame to frame. Default: 0
+  /// (constant width). Range: [0, 1].
+  virtual void SetPressure(double value)
+  {
+    vtkIllustration::SetClamped(this, "Pressure", this->Pressure, value, 0.0, 1.0);
+  }
+  vtkGetMacro(Pressure, double);
+  ///@}
+
+  ///@{
+  /// Each stroke of an open path starts and ends up to this many output units from the
+  /// path's ends, some short of them and some past them (at most a quarter of the path's
+  /// image length short), differently for every path and stroke but the same in every
+  /// frame: the strokes of a hand drawing do not all meet at the corners. Default: 0.
+  /// Range: [0, 1e4].
+  virtual void SetEndVariation(double value)
+  {
+    vtkIllustration::SetClamped(this, "EndVariation", this->EndVariation, value, 0.0, 1e4);
+  }
+  vtkGetMacro(EndVariation, double);
+  ///@}
+
   /// v(s) (before Amplitude) for this style's control vertices.
   double Evaluate(double s, bool cyclic) const;
 
@@ -280,6 +322,9 @@ protected:
   double Width = 1.5;
   double Color[3] = { 0.0, 0.0, 0.0 };
   double Randomness = 0.0;
+  double Irregularity = 0.0;
+  double Pressure = 0.0;
+  double EndVariation = 0.0;
 
 private:
   vtkLineStyle(const vtkLineStyle&) = delete;

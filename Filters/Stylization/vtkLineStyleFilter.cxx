@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -59,6 +60,38 @@ uint64_t Seed(int object, int path, int frame, int stroke)
     h = (h ^ static_cast<uint32_t>(v)) * 0x100000001b3ull;
   }
   return h;
+}
+
+// The seed of a stroke's hand-drawn variation (Irregularity, Pressure, EndVariation),
+// which does not depend on the frame.
+uint64_t HandSeed(int object, int path, int stroke, int what)
+{
+  return Seed(object, path, std::numeric_limits<int>::min() + what, stroke);
+}
+
+// Smooth value noise, about [-1, 1]: random values at whole x joined by a Catmull-Rom
+// cubic (C1). With period > 0 it repeats every `period` knots (closed paths).
+double Noise(uint64_t seed, double x, long period)
+{
+  if (!(std::fabs(x) < 1e15))
+  {
+    return 0.0;
+  }
+  const double f = std::floor(x), u = x - f;
+  const long j = static_cast<long>(f);
+  auto knot = [&](long i)
+  {
+    if (period > 0)
+    {
+      i %= period;
+      i += i < 0 ? period : 0;
+    }
+    return Random(seed, static_cast<uint64_t>(i) + (uint64_t(1) << 62));
+  };
+  const double p0 = knot(j - 1), p1 = knot(j), p2 = knot(j + 1), p3 = knot(j + 2);
+  return 0.5 *
+    (2 * p1 + (p2 - p0) * u + (2 * p0 - 5 * p1 + 4 * p2 - p3) * u * u +
+      (3 * (p1 - p2) + p3 - p0) * u * u * u);
 }
 
 // Stroke attributes keep float precision.
@@ -479,6 +512,23 @@ struct StylePaths
       const double taper = style->GetTaperLength();
       const double overshoot =
         lineEnd == vtkLineStyle::OVERSHOOT && !closed ? style->GetOvershoot() : 0.0;
+      // The hand's variation (coherent: the same in every frame). Its noise runs along the
+      // path's own parameter, so it sticks to the model like the style; on a closed path
+      // it repeats a whole number of times.
+      const double irregularity = style->GetIrregularity();
+      const double pressure = style->GetPressure();
+      const double endVariation = closed ? 0.0 : style->GetEndVariation();
+      auto noiseAt = [&](uint64_t seed, double t, double wavelength)
+      {
+        const double knots = L * ppw / wavelength;
+        if (closed)
+        {
+          const long n = std::max(1L, static_cast<long>(std::lround(std::min(knots, 1e12))));
+          return Noise(seed, t / L * static_cast<double>(n), n);
+        }
+        return Noise(seed, t * ppw / wavelength, 0);
+      };
+      const double period = style->GetPeriod();
 
       for (int k = 0; k < strokes; ++k)
       {
@@ -505,6 +555,22 @@ struct StylePaths
           }
         }
         const double lateral = (k - 0.5 * (strokes - 1)) * style->GetStrokeSpacing();
+        const uint64_t irregularSeed = HandSeed(object, path, k, 0);
+        const uint64_t pressureSeed = HandSeed(object, path, k, 1);
+        // Where this stroke starts and ends: short of the path's ends (trim) or past them
+        // (extension), the trims together at most half the path's image length.
+        double trim[2] = { 0.0, 0.0 }, extend[2] = { 0.0, 0.0 };
+        if (endVariation > 0)
+        {
+          const uint64_t endSeed = HandSeed(object, path, k, 2);
+          for (int e = 0; e < 2; ++e)
+          {
+            const double d = endVariation * Random(endSeed, static_cast<uint64_t>(e));
+            trim[e] = std::min(std::max(0.0, d), 0.25 * L * ppw);
+            extend[e] = std::max(0.0, -d);
+          }
+        }
+        const double s0 = t0 + trim[0] / ppw, s1 = t1 - trim[1] / ppw;
         // Styled samples.
         std::vector<double> qx(m), qy(m), qw(m);
         for (size_t i = 0; i < m; ++i)
@@ -521,6 +587,13 @@ struct StylePaths
             // e0 is in output units: the amplitude does not scale it.
             v += e * vtkLineStyle::EvaluateValues(cvS, cvR, style->GetInterpolation(), s, cyclic);
           }
+          if (irregularity > 0)
+          {
+            // Two octaves at wavelengths that share no period with the style's.
+            v += irregularity *
+              (0.7 * noiseAt(irregularSeed, t, 0.45 * period) +
+                0.3 * noiseAt(irregularSeed + 1, t, 0.17 * period));
+          }
           const double fu = closed ? 0.0 : u;
           const double je = random ? e : 0.0;
           qx[i] = px[i] + v * nx[i] + je * ((1 - fu) * jitter[0] + fu * jitter[2]);
@@ -536,6 +609,16 @@ struct StylePaths
           {
             const double fromEnd = std::min(t - t0, t1 - t) * ppw;
             w *= std::min(1.0, fromEnd / taper);
+          }
+          if (pressure > 0)
+          {
+            w *= 1.0 + 0.45 * pressure * noiseAt(pressureSeed, t, 1.3 * period);
+            if (!closed)
+            {
+              // Set down and lifted: lighter over the first and last 8 output units.
+              const double fromEnd = std::max(0.0, std::min(t - s0, s1 - t)) * ppw;
+              w *= 1.0 - 0.5 * pressure * std::max(0.0, 1.0 - fromEnd / 8.0);
+            }
           }
           qw[i] = w;
         }
@@ -589,7 +672,8 @@ struct StylePaths
             }
           }
           at(b);
-          if (overshoot > 0 && (startsAtEnd || endsAtEnd) && st.X.size() >= 2)
+          if ((overshoot > 0 || extend[0] > 0 || extend[1] > 0) && (startsAtEnd || endsAtEnd) &&
+            st.X.size() >= 2)
           {
             // At most a quarter of the stroke's own length at each end: a short visible
             // piece does not become a tick several times its length.
@@ -598,7 +682,9 @@ struct StylePaths
             {
               length += std::hypot(st.X[i] - st.X[i - 1], st.Y[i] - st.Y[i - 1]);
             }
-            const double run = std::min(overshoot, 0.25 * length);
+            const double runStart = std::min(overshoot + extend[0], 0.25 * length);
+            const double runEnd = std::min(overshoot + extend[1], 0.25 * length);
+            double run = runStart;
             if (startsAtEnd && ok[0] && run > 0)
             {
               const size_t last = st.X.size();
@@ -608,6 +694,7 @@ struct StylePaths
                 std::rotate(v->begin(), v->begin() + static_cast<std::ptrdiff_t>(last), v->end());
               }
             }
+            run = runEnd;
             if (endsAtEnd && ok[m - 1] && run > 0)
             {
               push(qx[m - 1] + tx[m - 1] * run, qy[m - 1] + ty[m - 1] * run, qw[m - 1],
@@ -619,11 +706,21 @@ struct StylePaths
             this->Results[pi].push_back(std::move(st));
           }
         };
-        for (const Interval& iv : intervals)
+        for (Interval iv : intervals)
         {
           if (!iv.Visible && ro.HiddenMode == vtkLineStyleFilter::HIDDEN_OMIT)
           {
             continue;
+          }
+          if (s0 > t0 || s1 < t1)
+          {
+            // This stroke stops short of the path's ends.
+            iv.A = std::max(iv.A, s0);
+            iv.B = std::min(iv.B, s1);
+            if (!(iv.B > iv.A))
+            {
+              continue;
+            }
           }
           if (dash > 0 && gap > 0)
           {

@@ -833,7 +833,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for name in ("PathId", "StrokeIndex", "Width", "Color"):
         check(st.GetPointData().GetArray(name) is not None, "strokes.vtp point array " + name)
     ks = st.GetCellData().GetArray("StrokeIndex")
-    check(ks is not None and ks.GetRange() == (0.0, 2.0), "three strokes per path")
+    check(ks is not None and ks.GetRange() == (0.0, 1.0), "two strokes per path")
     x0, x1, y0, y1, _, _ = st.GetBounds()
     check(x0 > -20 and x1 < 620 and y0 > -20 and y1 < 420, "strokes in image coordinates")
     again = os.path.join(tmp, "sketchy2.svg")

@@ -587,7 +587,9 @@ int TestLineStyles(int, char*[])
         }
       }
     }
-    CHECK_EQ(static_cast<int>(refStrokes.size()), 3);
+    const int strokes = s->GetNumberOfStrokes();
+    CHECK(strokes >= 2);
+    CHECK_EQ(static_cast<int>(refStrokes.size()), strokes);
     for (double boxX : { -6.0, 0.5, 5.0 })
     {
       vtkNew<vtkCubeSource> box;
@@ -599,7 +601,8 @@ int TestLineStyles(int, char*[])
       vtkDataArray* vis = out->GetCellData()->GetArray("Visible");
       vtkDataArray* k = out->GetCellData()->GetArray("StrokeIndex");
       auto counts = test::CountCells(out, "Visible");
-      CHECK(counts[0] >= 3 && counts[1] >= 6); // each stroke: two visible pieces, one hidden
+      // Each stroke: two visible pieces, one hidden.
+      CHECK(counts[0] >= strokes && counts[1] >= 2 * strokes);
       vtkIdType n;
       const vtkIdType* ids;
       vtkIdType c = 0;
@@ -773,6 +776,129 @@ int TestLineStyles(int, char*[])
       CHECK(x[0] == y[0] && x[1] == y[1]);
     }
   }
+  // ---- The hand's variation (Irregularity, Pressure, EndVariation): non-periodic, bounded,
+  // different for each stroke, and the same in every frame.
+  {
+    auto lines = Lines({ Segment(-8, 0, 8, 0, 64) }, { 0 });
+    StylePipeline p(lines, nothing, cam);
+    // The strokes' points by stroke, in image coordinates.
+    auto strokesOf = [&](vtkLineStyle* style, int frame)
+    {
+      p.Strokes->SetDefaultStyle(style);
+      p.Strokes->SetFrame(frame);
+      vtkPolyData* out = p.Run();
+      std::map<int, std::vector<std::array<double, 3>>> byStroke; // x, y, width
+      vtkDataArray* k = out->GetCellData()->GetArray("StrokeIndex");
+      vtkDataArray* w = out->GetPointData()->GetArray("Width");
+      vtkIdType n;
+      const vtkIdType* ids;
+      vtkIdType c = 0;
+      for (out->GetLines()->InitTraversal(); out->GetLines()->GetNextCell(n, ids); ++c)
+      {
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          double x[3];
+          out->GetPoint(ids[i], x);
+          byStroke[static_cast<int>(k->GetComponent(c, 0))].push_back(
+            { x[0], x[1], w->GetComponent(ids[i], 0) });
+        }
+      }
+      return byStroke;
+    };
+    vtkNew<vtkLineStyle> plain;
+    const auto straight = strokesOf(plain, 0);
+    CHECK_EQ(straight.size(), size_t(1));
+    const double y0 = straight.at(0).front()[1], xStart = straight.at(0).front()[0],
+                 xEnd = straight.at(0).back()[0];
+    // The deviation of a stroke at image x (linear between its points).
+    auto offsetAt = [&](const std::vector<std::array<double, 3>>& pts, double x)
+    {
+      for (size_t i = 0; i + 1 < pts.size(); ++i)
+      {
+        if ((pts[i][0] - x) * (pts[i + 1][0] - x) <= 0 && pts[i + 1][0] != pts[i][0])
+        {
+          const double u = (x - pts[i][0]) / (pts[i + 1][0] - pts[i][0]);
+          return pts[i][1] + u * (pts[i + 1][1] - pts[i][1]) - y0;
+        }
+      }
+      return std::nan("");
+    };
+    // A repeating style alone repeats every period; with Irregularity it does not, and
+    // stays within about the irregularity of the style's own curve.
+    vtkNew<vtkLineStyle> wave;
+    wave->AddControlVertex(0.0, 0.0);
+    wave->AddControlVertex(0.5, 2.0);
+    wave->SetInterpolation(vtkLineStyle::CHORDAL_SPLINE);
+    wave->SetPeriod(60.0);
+    auto periodicity = [&](const std::vector<std::array<double, 3>>& pts, double& largest)
+    {
+      double worst = 0.0;
+      largest = 0.0;
+      for (double x = xStart + 20; x + 60 < xEnd - 20; x += 3.7)
+      {
+        const double a = offsetAt(pts, x), b = offsetAt(pts, x + 60);
+        worst = std::max(worst, std::fabs(a - b));
+        largest = std::max(largest, std::fabs(a));
+      }
+      return worst;
+    };
+    double largest = 0.0;
+    CHECK(periodicity(strokesOf(wave, 0).at(0), largest) < 0.05); // sampling error only
+    wave->SetIrregularity(3.0);
+    const auto irregular = strokesOf(wave, 0);
+    CHECK(periodicity(irregular.at(0), largest) > 1.0);
+    CHECK(largest < 2.0 + 1.3 * 3.0);
+    // Coherent: another frame gives the same strokes (Randomness is 0).
+    const auto frame7 = strokesOf(wave, 7);
+    CHECK(frame7 == irregular);
+    // Two strokes of one line wander differently (not parallel copies).
+    wave->SetNumberOfStrokes(2);
+    wave->SetStrokeSpacing(0.0);
+    const auto two = strokesOf(wave, 0);
+    CHECK_EQ(two.size(), size_t(2));
+    double apart = 0.0;
+    for (double x = xStart + 20; x < xEnd - 20; x += 5)
+    {
+      apart = std::max(apart, std::fabs(offsetAt(two.at(0), x) - offsetAt(two.at(1), x)));
+    }
+    CHECK(apart > 1.0);
+    // Pressure: the width swells and thins within its bounds, lighter at the ends.
+    vtkNew<vtkLineStyle> pen;
+    pen->SetWidth(2.0);
+    pen->SetPressure(0.8);
+    const auto pressed = strokesOf(pen, 0).at(0);
+    double wMin = HUGE_VAL, wMax = 0.0;
+    for (const auto& q : pressed)
+    {
+      wMin = std::min(wMin, q[2]);
+      wMax = std::max(wMax, q[2]);
+    }
+    CHECK(wMax - wMin > 0.5);
+    CHECK(wMin >= 2.0 * (1 - 0.45 * 0.8 * 1.25) * (1 - 0.5 * 0.8) - 1e-6);
+    CHECK(wMax <= 2.0 * (1 + 0.45 * 0.8 * 1.25) + 1e-6);
+    CHECK(pressed.front()[2] < pressed[pressed.size() / 2][2] || pressed.front()[2] < 1.2);
+    CHECK(strokesOf(pen, 3).at(0) == pressed);
+    // EndVariation: the strokes of one line start and end at different places, each
+    // within the variation of the path's ends.
+    vtkNew<vtkLineStyle> ends;
+    ends->SetNumberOfStrokes(4);
+    ends->SetStrokeSpacing(0.0);
+    ends->SetEndVariation(10.0);
+    const auto varied = strokesOf(ends, 0);
+    CHECK_EQ(varied.size(), size_t(4));
+    std::set<double> starts, finishes;
+    for (const auto& kv : varied)
+    {
+      const double a = kv.second.front()[0], b = kv.second.back()[0];
+      CHECK(std::fabs(a - xStart) <= 10.0 + 1e-6 && std::fabs(b - xEnd) <= 10.0 + 1e-6);
+      starts.insert(std::round(a * 100));
+      finishes.insert(std::round(b * 100));
+    }
+    CHECK_EQ(starts.size(), size_t(4));
+    CHECK_EQ(finishes.size(), size_t(4));
+    CHECK(strokesOf(ends, 9) == varied);
+  }
+
   // ---- Dashes far below a pixel are drawn at the shortest dash (0.25 output units): a
   // bounded number of strokes, not an endless loop or all of memory.
   {
