@@ -986,8 +986,10 @@ struct Drawing
     if (this->ShowProgress)
     {
       std::fprintf(stderr, "\rillustrate: %-10s %s", "write",
-        (output.empty() ? this->O.LinesFile.empty() ? this->O.StrokesFile : this->O.LinesFile
-                        : output)
+        (!output.empty()                   ? output
+            : !this->O.LinesFile.empty()   ? this->O.LinesFile
+            : !this->O.StrokesFile.empty() ? this->O.StrokesFile
+                                           : this->O.StatsFile)
           .c_str());
     }
     if (!output.empty())
@@ -1771,7 +1773,8 @@ int Render(const Options& given)
   if (!status)
   {
     // The drawing's name, or without one the first data file's.
-    for (const std::string* f : { &options.Output, &options.LinesFile, &options.StrokesFile })
+    for (const std::string* f :
+      { &options.Output, &options.LinesFile, &options.StrokesFile, &options.StatsFile })
     {
       if (!f->empty())
       {

@@ -67,6 +67,13 @@ enum VisibilityClasses
   VISIBLE = 1,                // nothing is in front
   VISIBLE_THROUGH_CONTEXT = 2 // only context surfaces of other objects (they hide nothing)
 };
+/// The class of a Visible value: 0 hidden, 2 through context, any other value visible.
+inline VisibilityClasses VisibilityClassOf(double value)
+{
+  return value == 0.0                                       ? HIDDEN
+    : value == static_cast<double>(VISIBLE_THROUGH_CONTEXT) ? VISIBLE_THROUGH_CONTEXT
+                                                            : VISIBLE;
+}
 constexpr const char* QuantitativeInvisibilityArray = "QuantitativeInvisibility";
 constexpr const char* NormalsArray = "Normals";
 constexpr const char* LabelArray = "Label";

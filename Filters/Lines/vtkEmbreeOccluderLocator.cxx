@@ -1040,7 +1040,9 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   }
   const bool anyContext = std::any_of(impl.Instances.begin(), impl.Instances.end(),
     [](const Instance& inst) { return !inst.Occludes; });
-  impl.AnyContext = anyContext;
+  // Context tracing only for context objects that are shown.
+  impl.AnyContext = std::any_of(impl.Instances.begin(), impl.Instances.end(),
+    [](const Instance& inst) { return !inst.Occludes && !inst.Hidden; });
   if (anyMoved || anyContext)
   {
     // Exactly the bounds of the placed triangles, so that a moved object is measured

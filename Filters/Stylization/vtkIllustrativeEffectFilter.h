@@ -12,7 +12,7 @@
  * effect or a vtkIllustrativeEffectGroup) gives an influence i in [0, 1] (none where no
  * effect drives it there: i = 0), and the attribute is mapped onto its range:
  * value = base + (maximum - base) * i. Defaults: Width 0.3 to 3.0 (pixels of the
- * output; points for PDF/EPS), Saturation 0.15 to 1.0 and Opacity 0.15 to 1.0 (the
+ * output at its DPI, in every format), Saturation 0.15 to 1.0 and Opacity 0.15 to 1.0 (the
  * paper warns that background lines with width or saturation 0 vanish), any other
  * named scalar 0 to 1. "Color" maps i through the ColorTransferFunction into an RGB
  * array. Attributes given a range with SetAttributeRange are written even when no

@@ -11,8 +11,8 @@
  *   the first and last value on open paths;
  * - CHORDAL_SPLINE: an interpolating C1 cubic through every (s_i, v_i) whose tangents
  *   come from the chord lengths between neighbouring vertices (Bessel tangents).
- * v is a deviation perpendicular to the projected path, in output units (pixels; points
- * for PDF/EPS) times Amplitude. The style is indexed by the path's own parameter
+ * v is a deviation perpendicular to the projected path, in output units (pixels at the
+ * view's DPI, in every format) times Amplitude. The style is indexed by the path's own parameter
  * (PathParameter), so it sticks to the model: STRETCH maps the whole path to s in
  * [0, 1]; REPEAT repeats the style every Period output units. On closed paths the
  * style is cyclic and seamless (REPEAT fits a whole number of periods).
@@ -253,10 +253,11 @@ public:
 
   ///@{
   /// The hand's own unsteadiness, which does not change from frame to frame (unlike
-  /// Randomness): a smooth, non-periodic deviation of up to about this many output units
+  /// Randomness): a smooth, non-periodic deviation of at most this many output units
   /// added to the style's, different for every path and stroke, so that a repeating
   /// style does not read as a regular pattern and the strokes of one line do not run
-  /// parallel. Its wavelengths follow the Period. Default: 0. Range: [0, 1e4].
+  /// parallel. Its wavelengths follow the Period, and like a repeating style it is
+  /// measured at the view's scale (a zoom rescales it). Default: 0. Range: [0, 1e4].
   virtual void SetIrregularity(double value)
   {
     vtkIllustration::SetClamped(this, "Irregularity", this->Irregularity, value, 0.0, 1e4);
@@ -266,7 +267,7 @@ public:
 
   ///@{
   /// Pressure-like width variation: the width swells and thins smoothly along each
-  /// stroke by up to about 45 % of Pressure, and an open path's stroke starts and ends
+  /// stroke by at most 45 % of Pressure, and an open path's stroke starts and ends
   /// lighter, as a pen set down and lifted. Coherent from frame to frame. Default: 0
   /// (constant width). Range: [0, 1].
   virtual void SetPressure(double value)
@@ -277,11 +278,11 @@ public:
   ///@}
 
   ///@{
-  /// Each stroke of an open path starts and ends up to this many output units from the
-  /// path's ends, some short of them and some past them (at most a quarter of the path's
-  /// image length short), differently for every path and stroke but the same in every
-  /// frame: the strokes of a hand drawing do not all meet at the corners. Default: 0.
-  /// Range: [0, 1e4].
+  /// Each stroke of an open path starts and ends up to this many output units before or
+  /// after where the line end puts it (the path's end, or Overshoot past it): some short
+  /// of the path's ends (at most a quarter of its image length) and some past them,
+  /// differently for every path and stroke but the same in every frame: the strokes of
+  /// a hand drawing do not all meet at the corners. Default: 0. Range: [0, 1e4].
   virtual void SetEndVariation(double value)
   {
     vtkIllustration::SetClamped(this, "EndVariation", this->EndVariation, value, 0.0, 1e4);

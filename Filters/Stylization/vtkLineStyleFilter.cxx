@@ -69,24 +69,25 @@ uint64_t HandSeed(int object, int path, int stroke, int what)
   return Seed(object, path, std::numeric_limits<int>::min() + what, stroke);
 }
 
-// Smooth value noise, about [-1, 1]: random values at whole x joined by a Catmull-Rom
-// cubic (C1). With period > 0 it repeats every `period` knots (closed paths).
-double Noise(uint64_t seed, double x, long period)
+// Smooth value noise in [-1, 1]: random values at whole x joined by a Catmull-Rom cubic
+// (C1; it overshoots its knots by at most a quarter, hence the scale 0.8). With
+// period > 0 it repeats every `period` knots (closed paths).
+double Noise(uint64_t seed, double x, int64_t period)
 {
   if (!(std::fabs(x) < 1e15))
   {
     return 0.0;
   }
   const double f = std::floor(x), u = x - f;
-  const long j = static_cast<long>(f);
-  auto knot = [&](long i)
+  const int64_t j = static_cast<int64_t>(f);
+  auto knot = [&](int64_t i)
   {
     if (period > 0)
     {
       i %= period;
       i += i < 0 ? period : 0;
     }
-    return Random(seed, static_cast<uint64_t>(i) + (uint64_t(1) << 62));
+    return 0.8 * Random(seed, static_cast<uint64_t>(i) + (uint64_t(1) << 62));
   };
   const double p0 = knot(j - 1), p1 = knot(j), p2 = knot(j + 1), p3 = knot(j + 2);
   return 0.5 *
@@ -224,9 +225,7 @@ struct Arrays
     const double v = this->VisibleC ? this->VisibleC->GetComponent(cell, 0)
       : this->VisibleP              ? this->VisibleP->GetComponent(ids[n / 2], 0)
                                     : 1.0;
-    return v == 0                                     ? vtkIllustration::HIDDEN
-      : v == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? vtkIllustration::VISIBLE_THROUGH_CONTEXT
-                                                      : vtkIllustration::VISIBLE;
+    return static_cast<unsigned char>(vtkIllustration::VisibilityClassOf(v));
   }
 };
 
@@ -523,7 +522,8 @@ struct StylePaths
         const double knots = L * ppw / wavelength;
         if (closed)
         {
-          const long n = std::max(1L, static_cast<long>(std::lround(std::min(knots, 1e12))));
+          const int64_t n =
+            std::max<int64_t>(1, static_cast<int64_t>(std::llround(std::min(knots, 1e12))));
           return Noise(seed, t / L * static_cast<double>(n), n);
         }
         return Noise(seed, t * ppw / wavelength, 0);
@@ -557,17 +557,18 @@ struct StylePaths
         const double lateral = (k - 0.5 * (strokes - 1)) * style->GetStrokeSpacing();
         const uint64_t irregularSeed = HandSeed(object, path, k, 0);
         const uint64_t pressureSeed = HandSeed(object, path, k, 1);
-        // Where this stroke starts and ends: short of the path's ends (trim) or past them
-        // (extension), the trims together at most half the path's image length.
-        double trim[2] = { 0.0, 0.0 }, extend[2] = { 0.0, 0.0 };
+        // Where this stroke starts and ends: the style's overshoot varied by up to
+        // EndVariation either way, past the path's ends (extend) or short of them (trim,
+        // at most a quarter of the path's image length at each end).
+        double trim[2] = { 0.0, 0.0 }, extend[2] = { overshoot, overshoot };
         if (endVariation > 0)
         {
           const uint64_t endSeed = HandSeed(object, path, k, 2);
           for (int e = 0; e < 2; ++e)
           {
-            const double d = endVariation * Random(endSeed, static_cast<uint64_t>(e));
-            trim[e] = std::min(std::max(0.0, d), 0.25 * L * ppw);
-            extend[e] = std::max(0.0, -d);
+            const double run = overshoot + endVariation * Random(endSeed, static_cast<uint64_t>(e));
+            trim[e] = std::min(std::max(0.0, -run), 0.25 * L * ppw);
+            extend[e] = std::max(0.0, run);
           }
         }
         const double s0 = t0 + trim[0] / ppw, s1 = t1 - trim[1] / ppw;
@@ -607,7 +608,7 @@ struct StylePaths
           }
           if (lineEnd == vtkLineStyle::TAPERED && !closed && taper > 0)
           {
-            const double fromEnd = std::min(t - t0, t1 - t) * ppw;
+            const double fromEnd = std::max(0.0, std::min(t - s0, s1 - t)) * ppw;
             w *= std::min(1.0, fromEnd / taper);
           }
           if (pressure > 0)
@@ -672,8 +673,7 @@ struct StylePaths
             }
           }
           at(b);
-          if ((overshoot > 0 || extend[0] > 0 || extend[1] > 0) && (startsAtEnd || endsAtEnd) &&
-            st.X.size() >= 2)
+          if ((extend[0] > 0 || extend[1] > 0) && (startsAtEnd || endsAtEnd) && st.X.size() >= 2)
           {
             // At most a quarter of the stroke's own length at each end: a short visible
             // piece does not become a tick several times its length.
@@ -682,8 +682,8 @@ struct StylePaths
             {
               length += std::hypot(st.X[i] - st.X[i - 1], st.Y[i] - st.Y[i - 1]);
             }
-            const double runStart = std::min(overshoot + extend[0], 0.25 * length);
-            const double runEnd = std::min(overshoot + extend[1], 0.25 * length);
+            const double runStart = std::min(extend[0], 0.25 * length);
+            const double runEnd = std::min(extend[1], 0.25 * length);
             double run = runStart;
             if (startsAtEnd && ok[0] && run > 0)
             {

@@ -151,7 +151,8 @@ public:
   ///@}
 
   /// The filter's own parameters in scene documents ("strokes" section): hidden
-  /// (omit, dashed, faint), line_width, line_color, sample_spacing, minimum_path_length.
+  /// (omit, dashed, faint, dashed_faint), hidden_width, through_context_opacity,
+  /// through_context_width, line_width, line_color, sample_spacing, minimum_path_length.
   VTK_WRAPEXCLUDE static void GetParameters(vtkIllustration::ParameterTable& table);
 
   /// The per-object settings in scene documents ("objects" section; the node is the

@@ -285,9 +285,7 @@ Layers BuildLayers(vtkPolyData* input, int width, int height)
     const double v = in.VisibleC ? in.VisibleC->GetComponent(cellId, 0)
       : in.VisibleP              ? in.VisibleP->GetComponent(ids[n / 2], 0)
                                  : 1.0;
-    const int visibility = v == 0.0                   ? vtkIllustration::HIDDEN
-      : v == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? vtkIllustration::VISIBLE_THROUGH_CONTEXT
-                                                      : vtkIllustration::VISIBLE;
+    const int visibility = vtkIllustration::VisibilityClassOf(v);
     const int order = visibility == vtkIllustration::HIDDEN    ? 0
       : visibility == vtkIllustration::VISIBLE_THROUGH_CONTEXT ? 1
                                                                : 2;

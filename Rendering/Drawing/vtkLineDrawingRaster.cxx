@@ -42,7 +42,10 @@ int TiffError(TIFF*, void* user, const char* module, const char* format, va_list
   char text[512];
   std::vsnprintf(text, sizeof(text), format, args);
   auto* error = static_cast<std::string*>(user);
-  *error = module && *module ? std::string(module) + ": " + text : std::string(text);
+  if (error->empty()) // the first error is the cause; later ones follow from it
+  {
+    *error = module && *module ? std::string(module) + ": " + text : std::string(text);
+  }
   return 1;
 }
 int TiffWarning(TIFF*, void*, const char*, const char*, va_list)
@@ -115,6 +118,11 @@ bool WriteTIFF(const std::string& path, int width, int height, int channels,
   std::string reason;
 #if TIFFLIB_VERSION >= 20221213
   TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
+  if (!options)
+  {
+    error = "out of memory";
+    return false;
+  }
   TIFFOpenOptionsSetErrorHandlerExtR(options, TiffError, &reason);
   TIFFOpenOptionsSetWarningHandlerExtR(options, TiffWarning, nullptr);
   TIFF* tiff = TIFFOpenExt(path.c_str(), "w", options);

@@ -847,7 +847,7 @@ int TestLineStyles(int, char*[])
     wave->SetIrregularity(3.0);
     const auto irregular = strokesOf(wave, 0);
     CHECK(periodicity(irregular.at(0), largest) > 1.0);
-    CHECK(largest < 2.0 + 1.3 * 3.0);
+    CHECK(largest < 2.0 + 3.0 + 0.05);
     // Coherent: another frame gives the same strokes (Randomness is 0).
     const auto frame7 = strokesOf(wave, 7);
     CHECK(frame7 == irregular);
@@ -874,8 +874,8 @@ int TestLineStyles(int, char*[])
       wMax = std::max(wMax, q[2]);
     }
     CHECK(wMax - wMin > 0.5);
-    CHECK(wMin >= 2.0 * (1 - 0.45 * 0.8 * 1.25) * (1 - 0.5 * 0.8) - 1e-6);
-    CHECK(wMax <= 2.0 * (1 + 0.45 * 0.8 * 1.25) + 1e-6);
+    CHECK(wMin >= 2.0 * (1 - 0.45 * 0.8) * (1 - 0.5 * 0.8) - 1e-6);
+    CHECK(wMax <= 2.0 * (1 + 0.45 * 0.8) + 1e-6);
     CHECK(pressed.front()[2] < pressed[pressed.size() / 2][2] || pressed.front()[2] < 1.2);
     CHECK(strokesOf(pen, 3).at(0) == pressed);
     // EndVariation: the strokes of one line start and end at different places, each
