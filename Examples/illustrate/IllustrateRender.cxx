@@ -866,6 +866,8 @@ struct Drawing
     this->Extractor->SetCreaseAngle(o.Crease);
     this->Extractor->SetExtractContours(!o.NoContours);
     this->Extractor->SetExtractSmoothContours(o.SmoothContours);
+    this->Extractor->SetExtractIntersections(o.Intersections || o.SelfIntersections);
+    this->Extractor->SetIntersectionsWithinObjects(o.SelfIntersections);
     this->Extractor->SetExtractCreases(!o.NoCreases);
     this->Extractor->SetExtractBoundaries(!o.NoBoundaries);
     this->Extractor->SetExtractBorders(!o.NoBorders);
@@ -1125,6 +1127,22 @@ struct Drawing
     s["surface_triangles"] = this->Surface->GetOutput()->GetNumberOfPolys();
     s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };
     s["feature_edges"] = this->Extractor->GetOutput()->GetNumberOfLines();
+    {
+      // The feature edges by type (the extractor's EdgeTypes names).
+      nlohmann::ordered_json byType = nlohmann::ordered_json::object();
+      vtkDataArray* types =
+        this->Extractor->GetOutput()->GetCellData()->GetArray(vtkIllustration::EdgeTypeArray);
+      std::map<int, long> counts;
+      for (vtkIdType c = 0; types && c < types->GetNumberOfTuples(); ++c)
+      {
+        ++counts[static_cast<int>(types->GetComponent(c, 0))];
+      }
+      for (const auto& kv : counts)
+      {
+        byType[vtkFeatureLineExtractor::GetEdgeTypeName(kv.first)] = kv.second;
+      }
+      s["edge_types"] = byType;
+    }
     s["paths"] = this->Chainer->GetOutput()->GetNumberOfLines();
     s["dropped_paths"] = this->Strokes->GetNumberOfDroppedPaths();
     s["dropped_parts"] = this->O.SplitParts ? this->Parts->GetNumberOfDroppedParts() : 0;

@@ -8,5 +8,6 @@ set(classes
 
 vtk_module_add_module(Illustration::Lines
   CLASSES ${classes}
-  PRIVATE_HEADERS vtkIllustrationTriangulate.h)
+  SOURCES vtkSurfaceIntersections.cxx
+  PRIVATE_HEADERS vtkIllustrationTriangulate.h vtkSurfaceIntersections.h)
 vtk_module_link(Illustration::Lines PRIVATE embree)

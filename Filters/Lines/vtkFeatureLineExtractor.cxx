@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFeatureLineExtractor.h"
+#include "vtkSurfaceIntersections.h"
 
 #include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
@@ -578,6 +579,36 @@ private:
   vtkNew<vtkFloatArray> Normals;
 };
 
+// ---- Intersection curves: the segments where triangles of the scene cross, their end
+// points shared by name (an edge and the triangle it crosses).
+void AddIntersections(const World& w,
+  const std::vector<vtkIllustration::IntersectionSegment>& segments, LineOutput& out)
+{
+  std::map<vtkIllustration::IntersectionPoint, vtkIdType> ids;
+  auto point = [&](const vtkIllustration::IntersectionPoint& key, const std::array<double, 3>& x)
+  {
+    const auto it = ids.find(key);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    const vtkIdType id = out.NewPoint({ x[0], x[1], x[2] });
+    ids.emplace(key, id);
+    return id;
+  };
+  const unsigned char flags = 1u << vtkFeatureLineExtractor::INTERSECTION;
+  for (const auto& s : segments)
+  {
+    const Vec3 na = Get(w.FaceNormals + 3 * s.FaceA), nb = Get(w.FaceNormals + 3 * s.FaceB);
+    Vec3 n{ na[0] + nb[0], na[1] + nb[1], na[2] + nb[2] };
+    const double l = Norm(n);
+    n = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : na;
+    out.Add(point(s.Ends[0], s.Points[0]), point(s.Ends[1], s.Points[1]),
+      vtkFeatureLineExtractor::INTERSECTION, flags,
+      std::min(w.Objects[s.FaceA], w.Objects[s.FaceB]), s.FaceA, s.FaceB, n);
+  }
+}
+
 // ---- Smooth contours: the zero set of the interpolated n.v over each face.
 void SmoothContours(const World& w, const Projection& view, LineOutput& out)
 {
@@ -640,7 +671,18 @@ void SmoothContours(const World& w, const Projection& view, LineOutput& out)
 }
 
 //------------------------------------------------------------------------------
+struct vtkFeatureLineExtractor::IntersectionCache
+{
+  const void* Input = nullptr;
+  vtkMTimeType InputTime = 0, HierarchyTime = 0;
+  const void* Hierarchy = nullptr;
+  bool Within = false;
+  std::vector<vtkIllustration::IntersectionSegment> Segments;
+};
+
+//------------------------------------------------------------------------------
 vtkFeatureLineExtractor::vtkFeatureLineExtractor()
+  : Intersections(new IntersectionCache)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
@@ -670,6 +712,8 @@ const char* vtkFeatureLineExtractor::GetEdgeTypeName(int type)
       return "smooth_contour";
     case CREASE:
       return "crease";
+    case INTERSECTION:
+      return "intersection";
     default:
       return "unknown";
   }
@@ -808,6 +852,35 @@ int vtkFeatureLineExtractor::RequestData(
   {
     SmoothContours(w, view, lines);
   }
+  if (this->ExtractIntersections)
+  {
+    // They do not depend on the view: computed again only for other geometry, other
+    // transforms or another choice.
+    IntersectionCache& cache = *this->Intersections;
+    const vtkMTimeType hierarchyTime =
+      this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
+    if (cache.Input != input || cache.InputTime != input->GetMTime() ||
+      cache.Hierarchy != this->ObjectHierarchy || cache.HierarchyTime != hierarchyTime ||
+      cache.Within != this->IntersectionsWithinObjects)
+    {
+      cache.Input = nullptr;
+      cache.Segments = vtkIllustration::IntersectSurfaces(
+        w.Points, w.Tris, w.NumTris, w.Objects, this->IntersectionsWithinObjects,
+        [&w](vtkIdType f) { return w.HiddenFace(f); }, [&abort]() { return abort(); });
+      if (abort())
+      {
+        output->Initialize();
+        return 1;
+      }
+      cache.Input = input;
+      cache.InputTime = input->GetMTime();
+      cache.Hierarchy = this->ObjectHierarchy;
+      cache.HierarchyTime = hierarchyTime;
+      cache.Within = this->IntersectionsWithinObjects;
+      ++this->NumberOfIntersectionUpdates;
+    }
+    AddIntersections(w, cache.Segments, lines);
+  }
   lines.Fill(output);
   this->UpdateProgress(1.0);
   return 1;
@@ -834,5 +907,7 @@ void vtkFeatureLineExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExtractNonManifold: " << this->ExtractNonManifold << "\n";
   os << indent << "ExtractBorders: " << this->ExtractBorders << "\n";
   os << indent << "ExtractCreases: " << this->ExtractCreases << "\n";
+  os << indent << "ExtractIntersections: " << this->ExtractIntersections << "\n";
+  os << indent << "IntersectionsWithinObjects: " << this->IntersectionsWithinObjects << "\n";
   os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
 }

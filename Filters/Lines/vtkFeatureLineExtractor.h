@@ -14,7 +14,12 @@
  * - NON_MANIFOLD: edges used by more than two faces of an object;
  * - BORDER: edges between faces of different labels (the scene's Label array), and
  *   seams where two objects meet along their open edges;
- * - CREASE: edges whose adjacent face normals differ by more than CreaseAngle.
+ * - CREASE: edges whose adjacent face normals differ by more than CreaseAngle;
+ * - INTERSECTION: where the surfaces of two objects pass through each other (off by
+ *   default; IntersectionsWithinObjects adds those of two parts of one object), the
+ *   curves computed exactly from the crossing triangles (vtkSurfaceIntersections), in
+ *   world positions, so they follow objects that move; not recomputed when only the
+ *   camera changes.
  *
  * Only what depends on the view or on the objects' transforms is computed here (which
  * faces face the viewer, contours, smooth contours; world positions when the object
@@ -28,11 +33,13 @@
  * Output: the feature edges as two-point line cells in world coordinates with the cell
  * arrays EdgeType (the first of BOUNDARY, NON_MANIFOLD, BORDER, CREASE, CONTOUR,
  * SMOOTH_CONTOUR that applies: the types anchored on the model come first, so an edge
- * has the same type in every view), EdgeFlags (a bit 1 << type for each type that
- * applies), ObjectId, FaceIds (the two scene triangles beside the edge, -1 for none) and
- * Normals (the mean normal of those faces; for contours its part perpendicular to the
- * view); field array ObjectNames. Cells are sorted by their end points, so the output
- * is deterministic.
+ * has the same type in every view; INTERSECTION segments are their own cells),
+ * EdgeFlags (a bit 1 << type for each type that applies), ObjectId (for an intersection,
+ * the lower of the two objects'), FaceIds (the two scene triangles beside the edge, or
+ * the two that cross; -1 for none) and Normals (the mean normal of those faces; for
+ * contours its part perpendicular to the view); field array ObjectNames. Cells are
+ * sorted by their end points (intersections by their faces, after the other edges), so
+ * the output is deterministic.
  *
  * Contours need a view (SetView). Objects move by the world transforms of the object
  * hierarchy (SetObjectHierarchy), matched by name. The filter is threaded with
@@ -46,6 +53,8 @@
 #include "vtkIllustrationLinesModule.h" // for export macro
 #include "vtkIllustrationSetters.h"     // for SetClamped, SetFinite
 #include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
 
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
@@ -66,7 +75,8 @@ public:
     BORDER = 3,
     CONTOUR = 4,
     SMOOTH_CONTOUR = 5,
-    CREASE = 6
+    CREASE = 6,
+    INTERSECTION = 7
   };
 
   /// Name of an EdgeTypes value ("boundary", "crease", ...), "unknown" otherwise.
@@ -128,6 +138,25 @@ public:
   ///@}
 
   ///@{
+  /// Extract intersection curves between objects. Default: off.
+  vtkSetMacro(ExtractIntersections, bool);
+  vtkGetMacro(ExtractIntersections, bool);
+  vtkBooleanMacro(ExtractIntersections, bool);
+  ///@}
+
+  ///@{
+  /// With ExtractIntersections, also where two parts of one object pass through each
+  /// other (triangles of the object that share no corner). Default: off.
+  vtkSetMacro(IntersectionsWithinObjects, bool);
+  vtkGetMacro(IntersectionsWithinObjects, bool);
+  vtkBooleanMacro(IntersectionsWithinObjects, bool);
+  ///@}
+
+  /// How many times the intersection curves were computed (they are kept while the
+  /// scene and the objects' transforms stay the same).
+  vtkGetMacro(NumberOfIntersectionUpdates, vtkIdType);
+
+  ///@{
   /// Angle in degrees between adjacent face normals above which an edge is a crease.
   /// Default: 60. Range: [0, 180].
   virtual void SetCreaseAngle(double value)
@@ -158,6 +187,9 @@ protected:
   bool ExtractNonManifold = true;
   bool ExtractBorders = true;
   bool ExtractCreases = true;
+  bool ExtractIntersections = false;
+  bool IntersectionsWithinObjects = false;
+  vtkIdType NumberOfIntersectionUpdates = 0;
   double CreaseAngle = 60.0;
   // The input whose ids were last checked, and its modification time: a frame that
   // changes only the camera does not check them again.
@@ -165,6 +197,10 @@ protected:
   vtkMTimeType CheckedInputTime = 0;
 
 private:
+  // The intersection curves of the last computation, and what they were computed for.
+  struct IntersectionCache;
+  std::unique_ptr<IntersectionCache> Intersections;
+
   vtkFeatureLineExtractor(const vtkFeatureLineExtractor&) = delete;
   void operator=(const vtkFeatureLineExtractor&) = delete;
 };

@@ -821,6 +821,22 @@ with tempfile.TemporaryDirectory() as tmp:
              "fP": [[0, 1], [1, 0]], "scope": ["left_tibia"]}]}}, "left_tibia")
 
 
+    # Intersection lines: none by default, curves where the teapot's parts cross with
+    # --self-intersections, counted by type in the stats; only between objects with
+    # --intersections.
+    teapot = os.path.join(DATA, "meshes", "utah_teapot.ply") if DATA else ""
+    if teapot and os.path.exists(teapot):
+        counts = {}
+        for what, extra in {"none": [], "between": ["--intersections"],
+                            "within": ["--self-intersections"]}.items():
+            st_json = os.path.join(tmp, "tea_%s.json" % what)
+            rc, _, stderr = run("render", teapot, "--split-parts", *extra, "--stats", st_json,
+                                "--quiet")
+            check(rc == 0, "teapot %s (%s)" % (what, stderr))
+            counts[what] = json.load(open(st_json))["edge_types"].get("intersection", 0) if rc == 0 else -1
+        check(counts["none"] == 0 and counts["within"] > 100 and 0 <= counts["between"] < counts["within"],
+              "intersection lines by option (%r)" % counts)
+
     # Styles: named styles and style files; strokes in image space; frame coherence.
     strokes_vtp = os.path.join(tmp, "strokes.vtp")
     sk_svg = os.path.join(tmp, "sketchy.svg")

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Re-make the line-type pictures of Docs/UserGuide.md (intersection lines).
+#   Examples/Lines/make_figures.sh [BUILD_DIR] [DATA_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+B=${1:-build}/bin/illustrate
+DATA=${2:-../shared/data}
+OUT=Docs/images
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+# The teapot's spout and handle pass through its body: without and with --self-intersections
+# (they are parts of one object); the gears' shaft through their hubs (--intersections
+# between the parts).
+"$B" render "$DATA/meshes/utah_teapot.ply" --split-parts --size 600x480 -o "$T/teapot_without.png" --quiet >/dev/null
+"$B" render "$DATA/meshes/utah_teapot.ply" --split-parts --self-intersections --size 600x480 \
+  -o "$T/teapot_with.png" --quiet >/dev/null
+"$B" render "$DATA/meshes/qt_gears_scene.ply" --split-parts --intersections --size 600x480 \
+  -o "$T/gears_with.png" --quiet >/dev/null
+oiiotool "$T/teapot_without.png" "$T/teapot_with.png" "$T/gears_with.png" --mosaic 3x1 \
+  -o "$OUT/intersections.png"
+echo "pictures written to $OUT"

@@ -1,0 +1,449 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSurfaceIntersections.h"
+
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace vtkIllustration
+{
+namespace
+{
+using Box = std::array<double, 6>; // xmin, xmax, ymin, ymax, zmin, zmax
+
+bool Overlap(const Box& a, const Box& b)
+{
+  return a[0] <= b[1] && b[0] <= a[1] && a[2] <= b[3] && b[2] <= a[3] && a[4] <= b[5] &&
+    b[4] <= a[5];
+}
+
+// Signed distance (times the normal's length) of point x from the plane of triangle t,
+// from t's corners in their stored order: the same number whichever pair asks.
+double Side(const double* P, const int* t, const double* x)
+{
+  const double* p0 = P + 3 * t[0];
+  const double* p1 = P + 3 * t[1];
+  const double* p2 = P + 3 * t[2];
+  const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+  const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+  const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+    e1[0] * e2[1] - e1[1] * e2[0] };
+  return n[0] * (x[0] - p0[0]) + n[1] * (x[1] - p0[1]) + n[2] * (x[2] - p0[2]);
+}
+
+std::array<double, 3> Normal(const double* P, const int* t)
+{
+  const double* p0 = P + 3 * t[0];
+  const double* p1 = P + 3 * t[1];
+  const double* p2 = P + 3 * t[2];
+  const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+  const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+  return { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+    e1[0] * e2[1] - e1[1] * e2[0] };
+}
+
+// The two points where the edges of triangle `t` cross the plane of triangle `other`
+// (corners on the plane count as above it); false when it does not cross it.
+bool Crossing(const double* P, const int* tris, int t, int other, IntersectionPoint ends[2],
+  std::array<double, 3> points[2])
+{
+  const int* c = tris + 3 * t;
+  const int* o = tris + 3 * other;
+  bool above[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    above[k] = Side(P, o, P + 3 * c[k]) >= 0.0;
+  }
+  if (above[0] == above[1] && above[1] == above[2])
+  {
+    return false;
+  }
+  int found = 0;
+  for (int k = 0; k < 3 && found < 2; ++k)
+  {
+    if (above[k] == above[(k + 1) % 3])
+    {
+      continue;
+    }
+    const int u = std::min(c[k], c[(k + 1) % 3]), v = std::max(c[k], c[(k + 1) % 3]);
+    const double du = Side(P, o, P + 3 * u), dv = Side(P, o, P + 3 * v);
+    const double s = du / (du - dv); // du and dv lie on different sides
+    const double* pu = P + 3 * u;
+    const double* pv = P + 3 * v;
+    ends[found] = { u, v, other, -1 };
+    points[found] = { pu[0] + s * (pv[0] - pu[0]), pu[1] + s * (pv[1] - pu[1]),
+      pu[2] + s * (pv[2] - pu[2]) };
+    ++found;
+  }
+  return found == 2;
+}
+
+// The longest edge of a triangle.
+double Size(const double* P, const int* t)
+{
+  double longest = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* p = P + 3 * t[k];
+    const double* q = P + 3 * t[(k + 1) % 3];
+    longest = std::max(longest,
+      std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+        (p[2] - q[2]) * (p[2] - q[2])));
+  }
+  return longest;
+}
+
+// Where the edges of two edge-plane end points cross: named by the two edges, placed
+// by them alone (the midpoint of their closest points), the same for every pair of
+// triangles that meets there.
+void EdgeCrossing(const double* P, const IntersectionPoint& e1, const IntersectionPoint& e2,
+  IntersectionPoint& key, std::array<double, 3>& x)
+{
+  int a = e1.U, b = e1.V, c = e2.U, d = e2.V;
+  if (c < a || (c == a && d < b))
+  {
+    std::swap(a, c);
+    std::swap(b, d);
+  }
+  key = { a, b, c, d };
+  const double* p = P + 3 * a;
+  const double* q = P + 3 * c;
+  const double u[3] = { P[3 * b] - p[0], P[3 * b + 1] - p[1], P[3 * b + 2] - p[2] };
+  const double v[3] = { P[3 * d] - q[0], P[3 * d + 1] - q[1], P[3 * d + 2] - q[2] };
+  const double w[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
+  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  const double uv = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  const double uw = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+  const double vw = v[0] * w[0] + v[1] * w[1] + v[2] * w[2];
+  const double den = uu * vv - uv * uv;
+  double s = den > 0 ? (uv * vw - vv * uw) / den : 0.0;
+  double t = den > 0 ? (uu * vw - uv * uw) / den : (vv > 0 ? vw / vv : 0.0);
+  s = std::min(1.0, std::max(0.0, s));
+  t = std::min(1.0, std::max(0.0, t));
+  for (int k = 0; k < 3; ++k)
+  {
+    x[k] = 0.5 * ((p[k] + s * u[k]) + (q[k] + t * v[k]));
+  }
+}
+
+// The segment where triangles a < b pass through each other, if they do.
+bool Intersect(const double* P, const int* tris, int a, int b, IntersectionSegment& out)
+{
+  IntersectionPoint ea[2], eb[2];
+  std::array<double, 3> pa[2], pb[2];
+  if (!Crossing(P, tris, a, b, ea, pa) || !Crossing(P, tris, b, a, eb, pb))
+  {
+    return false;
+  }
+  const auto na = Normal(P, tris + 3 * a), nb = Normal(P, tris + 3 * b);
+  const double d[3] = { na[1] * nb[2] - na[2] * nb[1], na[2] * nb[0] - na[0] * nb[2],
+    na[0] * nb[1] - na[1] * nb[0] };
+  if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 0.0))
+  {
+    return false; // parallel planes
+  }
+  auto along = [&](const std::array<double, 3>& x)
+  { return d[0] * x[0] + d[1] * x[1] + d[2] * x[2]; };
+  double sa[2] = { along(pa[0]), along(pa[1]) }, sb[2] = { along(pb[0]), along(pb[1]) };
+  if (sa[0] > sa[1])
+  {
+    std::swap(sa[0], sa[1]);
+    std::swap(ea[0], ea[1]);
+    std::swap(pa[0], pa[1]);
+  }
+  if (sb[0] > sb[1])
+  {
+    std::swap(sb[0], sb[1]);
+    std::swap(eb[0], eb[1]);
+    std::swap(pb[0], pb[1]);
+  }
+  // Lengths along the common line, in world units; what is shorter than `tol` is a
+  // point: the crossings end together, or the triangles only touch.
+  const double dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (double* v : { sa, sa + 1, sb, sb + 1 })
+  {
+    *v /= dl;
+  }
+  const double tol = 1e-9 * (Size(P, tris + 3 * a) + Size(P, tris + 3 * b));
+  const double lo = std::max(sa[0], sb[0]), hi = std::min(sa[1], sb[1]);
+  if (!(hi - lo > tol))
+  {
+    return false;
+  }
+  out.FaceA = a;
+  out.FaceB = b;
+  // Each end: the later start (the earlier finish) of the two crossings, or both edges'
+  // crossing when they end together.
+  auto end = [&](int k, bool fromA, IntersectionPoint& key, std::array<double, 3>& x)
+  {
+    if (std::fabs(sa[k] - sb[k]) <= tol)
+    {
+      EdgeCrossing(P, ea[k], eb[k], key, x);
+      return;
+    }
+    key = fromA ? ea[k] : eb[k];
+    x = fromA ? pa[k] : pb[k];
+  };
+  end(0, sa[0] >= sb[0], out.Ends[0], out.Points[0]);
+  end(1, sa[1] <= sb[1], out.Ends[1], out.Points[1]);
+  return !(out.Ends[0] == out.Ends[1]);
+}
+}
+
+//------------------------------------------------------------------------------
+std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const int* tris,
+  vtkIdType numTris, const int* objects, bool withinObjects,
+  const std::function<bool(vtkIdType)>& skip, const std::function<bool()>& abort)
+{
+  std::vector<IntersectionSegment> result;
+  if (numTris < 2)
+  {
+    return result;
+  }
+  // ---- Boxes of triangles and objects.
+  std::vector<Box> boxes(static_cast<size_t>(numTris));
+  vtkSMPTools::For(0, numTris,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        Box& b = boxes[f];
+        b = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+        for (int k = 0; k < 3; ++k)
+        {
+          const double* p = points + 3 * tris[3 * f + k];
+          for (int c = 0; c < 3; ++c)
+          {
+            b[2 * c] = std::min(b[2 * c], p[c]);
+            b[2 * c + 1] = std::max(b[2 * c + 1], p[c]);
+          }
+        }
+      }
+    });
+  int numObjects = 0;
+  for (vtkIdType f = 0; f < numTris; ++f)
+  {
+    numObjects = std::max(numObjects, objects[f] + 1);
+  }
+  std::vector<Box> objectBox(static_cast<size_t>(numObjects),
+    Box{ HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL });
+  std::vector<char> skipped(static_cast<size_t>(numTris), 0);
+  for (vtkIdType f = 0; f < numTris; ++f)
+  {
+    skipped[f] = objects[f] < 0 || (skip && skip(f)) ? 1 : 0;
+    if (skipped[f])
+    {
+      continue;
+    }
+    Box& o = objectBox[objects[f]];
+    for (int c = 0; c < 6; c += 2)
+    {
+      o[c] = std::min(o[c], boxes[f][c]);
+      o[c + 1] = std::max(o[c + 1], boxes[f][c + 1]);
+    }
+  }
+  // Which objects' boxes overlap which: a triangle is a candidate when its box overlaps
+  // another object's (or, within objects, always).
+  std::vector<std::vector<int>> overlapping(static_cast<size_t>(numObjects));
+  for (int i = 0; i < numObjects; ++i)
+  {
+    for (int j = 0; j < numObjects; ++j)
+    {
+      if (i != j && Overlap(objectBox[i], objectBox[j]))
+      {
+        overlapping[i].push_back(j);
+      }
+    }
+  }
+  std::vector<int> candidates;
+  for (vtkIdType f = 0; f < numTris; ++f)
+  {
+    if (skipped[f])
+    {
+      continue;
+    }
+    bool candidate = withinObjects;
+    for (int j : overlapping[objects[f]])
+    {
+      candidate = candidate || Overlap(boxes[f], objectBox[j]);
+    }
+    if (candidate)
+    {
+      candidates.push_back(static_cast<int>(f));
+    }
+  }
+  if (candidates.size() < 2 || abort())
+  {
+    return result;
+  }
+
+  // ---- A uniform grid: cells twice the median triangle size, at most 2^20 per axis.
+  Box all{ HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  std::vector<double> sizes;
+  sizes.reserve(candidates.size());
+  for (int f : candidates)
+  {
+    const Box& b = boxes[f];
+    for (int c = 0; c < 6; c += 2)
+    {
+      all[c] = std::min(all[c], b[c]);
+      all[c + 1] = std::max(all[c + 1], b[c + 1]);
+    }
+    sizes.push_back(std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] }));
+  }
+  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+  double cell = 2.0 * sizes[sizes.size() / 2];
+  const double span = std::max({ all[1] - all[0], all[3] - all[2], all[5] - all[4] });
+  cell = std::max({ cell, span / double(1 << 20), 1e-300 });
+  if (!std::isfinite(cell) || !(span > 0))
+  {
+    return result;
+  }
+  auto cellOf = [&](double x, int axis)
+  {
+    return static_cast<int64_t>(
+      std::min(double((1 << 21) - 1), std::max(0.0, std::floor((x - all[2 * axis]) / cell))));
+  };
+  // Triangles far larger than a cell (a floor under small parts, say) are tested against
+  // every candidate whose box they overlap instead of filling thousands of cells.
+  std::vector<std::pair<uint64_t, int>> entries;
+  std::vector<int> large;
+  for (int f : candidates)
+  {
+    const Box& b = boxes[f];
+    int64_t lo[3], hi[3], count = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = cellOf(b[2 * a], a);
+      hi[a] = cellOf(b[2 * a + 1], a);
+      count *= hi[a] - lo[a] + 1;
+    }
+    if (count > 64)
+    {
+      large.push_back(f);
+      continue;
+    }
+    for (int64_t x = lo[0]; x <= hi[0]; ++x)
+    {
+      for (int64_t y = lo[1]; y <= hi[1]; ++y)
+      {
+        for (int64_t z = lo[2]; z <= hi[2]; ++z)
+        {
+          entries.emplace_back((static_cast<uint64_t>(x) << 42) | (static_cast<uint64_t>(y) << 21) |
+              static_cast<uint64_t>(z),
+            f);
+        }
+      }
+    }
+  }
+  vtkSMPTools::Sort(entries.begin(), entries.end());
+  std::vector<size_t> starts;
+  for (size_t i = 0; i < entries.size(); ++i)
+  {
+    if (i == 0 || entries[i].first != entries[i - 1].first)
+    {
+      starts.push_back(i);
+    }
+  }
+  starts.push_back(entries.size());
+
+  // ---- Test each pair once: in the first cell both boxes share.
+  auto shareCorner = [&](int a, int b)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        if (tris[3 * a + i] == tris[3 * b + j])
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  auto testable = [&](int a, int b)
+  {
+    if (objects[a] == objects[b] && (!withinObjects || shareCorner(a, b)))
+    {
+      return false;
+    }
+    return Overlap(boxes[a], boxes[b]);
+  };
+  vtkSMPThreadLocal<std::vector<IntersectionSegment>> found;
+  auto test = [&](int a, int b, std::vector<IntersectionSegment>& out)
+  {
+    IntersectionSegment s;
+    if (Intersect(points, tris, std::min(a, b), std::max(a, b), s))
+    {
+      out.push_back(s);
+    }
+  };
+  vtkSMPTools::For(0, static_cast<vtkIdType>(starts.size() - 1),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<IntersectionSegment>& out = found.Local();
+      for (vtkIdType c = begin; c < end && !abort(); ++c)
+      {
+        const uint64_t key = entries[starts[c]].first;
+        const int64_t cx = static_cast<int64_t>(key >> 42),
+                      cy = static_cast<int64_t>((key >> 21) & ((1u << 21) - 1)),
+                      cz = static_cast<int64_t>(key & ((1u << 21) - 1));
+        for (size_t i = starts[c]; i < starts[c + 1]; ++i)
+        {
+          for (size_t j = i + 1; j < starts[c + 1]; ++j)
+          {
+            const int a = entries[i].second, b = entries[j].second;
+            if (!testable(a, b))
+            {
+              continue;
+            }
+            // The first cell of the boxes' common part: only there is the pair tested.
+            const Box& p = boxes[a];
+            const Box& q = boxes[b];
+            if (cellOf(std::max(p[0], q[0]), 0) != cx || cellOf(std::max(p[2], q[2]), 1) != cy ||
+              cellOf(std::max(p[4], q[4]), 2) != cz)
+            {
+              continue;
+            }
+            test(a, b, out);
+          }
+        }
+      }
+    });
+  // Large triangles against every candidate (and each other), each pair once.
+  std::vector<char> isLarge(static_cast<size_t>(numTris), 0);
+  for (int f : large)
+  {
+    isLarge[f] = 1;
+  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(large.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<IntersectionSegment>& out = found.Local();
+      for (vtkIdType i = begin; i < end && !abort(); ++i)
+      {
+        const int a = large[i];
+        for (int b : candidates)
+        {
+          if (b != a && (!isLarge[b] || b > a) && testable(a, b))
+          {
+            test(a, b, out);
+          }
+        }
+      }
+    });
+  for (auto& local : found)
+  {
+    result.insert(result.end(), local.begin(), local.end());
+  }
+  std::sort(result.begin(), result.end(),
+    [](const IntersectionSegment& x, const IntersectionSegment& y)
+    { return x.FaceA < y.FaceA || (x.FaceA == y.FaceA && x.FaceB < y.FaceB); });
+  return result;
+}
+}
