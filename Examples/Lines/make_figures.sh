@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Re-make the line-type pictures of Docs/UserGuide.md (intersection lines).
+# Re-make the line-type pictures of Docs/UserGuide.md (intersection lines, suggestive
+# contours).
 #   Examples/Lines/make_figures.sh [BUILD_DIR] [DATA_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -18,4 +19,15 @@ trap 'rm -rf "$T"' EXIT
   -o "$T/gears_with.png" --quiet >/dev/null
 oiiotool "$T/teapot_without.png" "$T/teapot_with.png" "$T/gears_with.png" --mosaic 3x1 \
   -o "$OUT/intersections.png"
+# Suggestive contours (DeCarlo et al. 2003): the bunny without and with them, the femur
+# and the brain atlas's caudate nuclei with them.
+"$B" render "$DATA/meshes/stanford_bunny.ply" --view front --size 500x480 -o "$T/bunny_without.png" --quiet >/dev/null
+"$B" render "$DATA/meshes/stanford_bunny.ply" --view front --suggestive-contours --size 500x480 \
+  -o "$T/bunny_with.png" --quiet >/dev/null
+"$B" render "$DATA/anatomy/femur_proximal.ply" --view left --suggestive-contours --size 500x480 \
+  -o "$T/femur_with.png" --quiet >/dev/null
+"$B" render "$DATA/anatomy/spl_brain_deep_structures_and_orbits.glb" --only '*audate*' \
+  --orientation RAS --view left --suggestive-contours --size 500x480 -o "$T/caudate_with.png" --quiet >/dev/null
+oiiotool "$T/bunny_without.png" "$T/bunny_with.png" "$T/femur_with.png" "$T/caudate_with.png" \
+  --mosaic 4x1 -o "$OUT/suggestive_contours.png"
 echo "pictures written to $OUT"

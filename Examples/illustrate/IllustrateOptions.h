@@ -22,9 +22,9 @@ struct Options
          Threads = 0, Fps = 24, Time = 0, MinPathLength = 0, Azimuth = 0, Elevation = 0, Zoom = 1,
          HiddenWidth = 1, MinPartTriangles = 0, ThroughContext = 1;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
-       Intersections = false, SelfIntersections = false, NoContours = false, NoCreases = false,
-       NoBoundaries = false, NoBorders = false, Resume = false, MaterialColors = false,
-       Transparent = false;
+       Intersections = false, SelfIntersections = false, SuggestiveContours = false,
+       NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,
+       Resume = false, MaterialColors = false, Transparent = false;
   double Randomness = 0;
   std::array<double, 3> Up{ { 0, 1, 0 } }, Background{ { 1, 1, 1 } };
   bool Animate = false;        // the animate command

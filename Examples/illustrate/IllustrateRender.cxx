@@ -866,6 +866,7 @@ struct Drawing
     this->Extractor->SetCreaseAngle(o.Crease);
     this->Extractor->SetExtractContours(!o.NoContours);
     this->Extractor->SetExtractSmoothContours(o.SmoothContours);
+    this->Extractor->SetExtractSuggestiveContours(o.SuggestiveContours);
     this->Extractor->SetExtractIntersections(o.Intersections || o.SelfIntersections);
     this->Extractor->SetIntersectionsWithinObjects(o.SelfIntersections);
     this->Extractor->SetExtractCreases(!o.NoCreases);

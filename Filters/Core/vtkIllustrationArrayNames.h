@@ -10,7 +10,7 @@
  * | name              | where        | type            | meaning                                      |
  * |-------------------|--------------|-----------------|----------------------------------------------|
  * | EdgeType          | point, cell  | unsigned char   | vtkFeatureLineExtractor::EdgeTypes value     |
- * | EdgeFlags         | cell         | unsigned char   | bit (1 << type) for every type the edge has  |
+ * | EdgeFlags         | cell         | unsigned short  | bit (1 << type) for every type the edge has  |
  * | ObjectId          | point, cell  | int             | index of the scene object the line lies on   |
  * | FaceIds           | cell         | vtkIdType x 2   | surface triangles beside the edge (-1: none) |
  * | SegmentFaceIds    | point        | vtkIdType x 2   | FaceIds of the segment that starts here      |

@@ -8,6 +8,6 @@ set(classes
 
 vtk_module_add_module(Illustration::Lines
   CLASSES ${classes}
-  SOURCES vtkSurfaceIntersections.cxx
-  PRIVATE_HEADERS vtkIllustrationTriangulate.h vtkSurfaceIntersections.h)
+  SOURCES vtkSurfaceCurvature.cxx vtkSurfaceIntersections.cxx
+  PRIVATE_HEADERS vtkIllustrationTriangulate.h vtkSurfaceCurvature.h vtkSurfaceIntersections.h)
 vtk_module_link(Illustration::Lines PRIVATE embree)

@@ -71,7 +71,8 @@ namespace
 bool Anchored(unsigned char type)
 {
   return type != vtkFeatureLineExtractor::CONTOUR &&
-    type != vtkFeatureLineExtractor::SMOOTH_CONTOUR;
+    type != vtkFeatureLineExtractor::SMOOTH_CONTOUR &&
+    type != vtkFeatureLineExtractor::SUGGESTIVE_CONTOUR;
 }
 
 // ---- Stage 1: weld points by exact position, split every line cell into segments.

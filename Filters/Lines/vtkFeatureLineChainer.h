@@ -20,7 +20,8 @@
  * ObjectId, Normals (mean of the adjacent segments' normals) and SegmentFaceIds (the
  * FaceIds of the segment starting at that point). Cell data: PathId, EdgeType,
  * ObjectId, PathLength, Closed. Field data is passed. The output is deterministic:
- * the paths anchored on the model (every type but CONTOUR and SMOOTH_CONTOUR) come
+ * the paths anchored on the model (every type but CONTOUR, SMOOTH_CONTOUR and
+ * SUGGESTIVE_CONTOUR) come
  * first, then the contours, each in the order of their first input segment; a path
  * runs in the direction of its first segment. With the extractor's output (whose
  * anchored edges, their types and their order do not depend on the view) an anchored

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFeatureLineExtractor.h"
+#include "vtkSurfaceCurvature.h"
 #include "vtkSurfaceIntersections.h"
 
 #include "vtkIllustrationAbort.h"
@@ -32,6 +33,7 @@
 #include "vtkStringArray.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
 #include <array>
@@ -510,7 +512,7 @@ public:
   }
   vtkIdType NewPoint(const Vec3& p) { return this->Points->InsertNextPoint(p.data()); }
 
-  void Add(vtkIdType p0, vtkIdType p1, unsigned char type, unsigned char flags, int object,
+  void Add(vtkIdType p0, vtkIdType p1, unsigned char type, unsigned short flags, int object,
     vtkIdType f1, vtkIdType f2, const Vec3& normal)
   {
     const vtkIdType ids[2] = { p0, p1 };
@@ -573,7 +575,8 @@ private:
   std::vector<vtkIdType> OutId;
   vtkNew<vtkPoints> Points;
   vtkNew<vtkCellArray> Lines;
-  vtkNew<vtkUnsignedCharArray> Types, Flags;
+  vtkNew<vtkUnsignedCharArray> Types;
+  vtkNew<vtkUnsignedShortArray> Flags;
   vtkNew<vtkIntArray> Objects;
   vtkNew<vtkIdTypeArray> Faces;
   vtkNew<vtkFloatArray> Normals;
@@ -596,7 +599,7 @@ void AddIntersections(const World& w,
     ids.emplace(key, id);
     return id;
   };
-  const unsigned char flags = 1u << vtkFeatureLineExtractor::INTERSECTION;
+  const unsigned short flags = 1u << vtkFeatureLineExtractor::INTERSECTION;
   for (const auto& s : segments)
   {
     const Vec3 na = Get(w.FaceNormals + 3 * s.FaceA), nb = Get(w.FaceNormals + 3 * s.FaceB);
@@ -606,6 +609,111 @@ void AddIntersections(const World& w,
     out.Add(point(s.Ends[0], s.Points[0]), point(s.Ends[1], s.Points[1]),
       vtkFeatureLineExtractor::INTERSECTION, flags,
       std::min(w.Objects[s.FaceA], w.Objects[s.FaceB]), s.FaceA, s.FaceB, n);
+  }
+}
+
+// ---- Suggestive contours: on front faces, the zero set of the radial curvature kr
+// (interpolated from the vertices) where its derivative along the projected view
+// direction is positive and large enough, away from where the view meets the surface
+// squarely.
+void SuggestiveContours(const World& w, const Projection& view,
+  const std::vector<std::array<double, 6>>& tensor, const std::vector<double>& objectSize,
+  double minDerivative, double minAngle, LineOutput& out)
+{
+  const size_t n = static_cast<size_t>(w.NumPoints);
+  std::vector<double> kr(n), sinView(n), ndv(n);
+  vtkSMPTools::For(0, w.NumPoints,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        double dir[3], dist;
+        view.TowardsViewer(w.Points + 3 * v, dir, dist);
+        const Vec3 nv = Get(w.VertexNormals + 3 * v);
+        const double d = Dot(nv, { dir[0], dir[1], dir[2] });
+        const double t[3] = { dir[0] - d * nv[0], dir[1] - d * nv[1], dir[2] - d * nv[2] };
+        ndv[v] = d;
+        sinView[v] = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+        kr[v] = vtkIllustration::NormalCurvature(tensor[v], t);
+      }
+    });
+  const double sinMin = std::sin(vtkMath::RadiansFromDegrees(minAngle));
+  std::unordered_map<uint64_t, vtkIdType> zeros;
+  auto zeroOn = [&](int a, int b)
+  {
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    const uint64_t key = (static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b);
+    auto it = zeros.find(key);
+    if (it != zeros.end())
+    {
+      return it->second;
+    }
+    const double t = kr[a] / (kr[a] - kr[b]);
+    const Vec3 pa = Get(w.Points + 3 * a), pb = Get(w.Points + 3 * b);
+    return zeros
+      .emplace(key,
+        out.NewPoint({ pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]),
+          pa[2] + t * (pb[2] - pa[2]) }))
+      .first->second;
+  };
+  for (vtkIdType f = 0; f < w.NumTris; ++f)
+  {
+    const int* c = w.Tris + 3 * f;
+    const bool s0 = kr[c[0]] >= 0, s1 = kr[c[1]] >= 0, s2 = kr[c[2]] >= 0;
+    if ((s0 == s1 && s1 == s2) || w.HiddenFace(f))
+    {
+      continue;
+    }
+    bool frontal = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      frontal = frontal && ndv[c[k]] > 0 && sinView[c[k]] >= sinMin;
+    }
+    if (!frontal)
+    {
+      continue;
+    }
+    // The derivative of kr along the projected view direction at the face's centre:
+    // kr is linear over the face; its gradient in the face's plane.
+    const Vec3 p0 = Get(w.Points + 3 * c[0]), p1 = Get(w.Points + 3 * c[1]),
+               p2 = Get(w.Points + 3 * c[2]);
+    const Vec3 e1{ p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    const Vec3 e2{ p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+    const Vec3 nf = Get(w.FaceNormals + 3 * f);
+    const double g11 = Dot(e1, e1), g12 = Dot(e1, e2), g22 = Dot(e2, e2);
+    const double det = g11 * g22 - g12 * g12;
+    if (!(det > 0))
+    {
+      continue;
+    }
+    const double d1 = kr[c[1]] - kr[c[0]], d2 = kr[c[2]] - kr[c[0]];
+    const double a = (g22 * d1 - g12 * d2) / det, b = (g11 * d2 - g12 * d1) / det;
+    const Vec3 grad{ a * e1[0] + b * e2[0], a * e1[1] + b * e2[1], a * e1[2] + b * e2[2] };
+    const Vec3 centre{ (p0[0] + p1[0] + p2[0]) / 3, (p0[1] + p1[1] + p2[1]) / 3,
+      (p0[2] + p1[2] + p2[2]) / 3 };
+    double dir[3], dist;
+    view.TowardsViewer(centre.data(), dir, dist);
+    const Vec3 v{ dir[0], dir[1], dir[2] };
+    const double dv = Dot(v, nf);
+    Vec3 wdir{ v[0] - dv * nf[0], v[1] - dv * nf[1], v[2] - dv * nf[2] };
+    const double wl = Norm(wdir);
+    if (!(wl > 0))
+    {
+      continue;
+    }
+    const double size = objectSize[w.Objects[f]];
+    if (!(Dot(grad, wdir) / wl * size * size > minDerivative))
+    {
+      continue;
+    }
+    const int lone = (s0 != s1 && s0 != s2) ? 0 : ((s1 != s0 && s1 != s2) ? 1 : 2);
+    const int x = c[lone], y = c[(lone + 1) % 3], z = c[(lone + 2) % 3];
+    const unsigned short flags = 1u << vtkFeatureLineExtractor::SUGGESTIVE_CONTOUR;
+    out.Add(zeroOn(x, y), zeroOn(x, z), vtkFeatureLineExtractor::SUGGESTIVE_CONTOUR, flags,
+      w.Objects[f], f, -1, nf);
   }
 }
 
@@ -681,8 +789,20 @@ struct vtkFeatureLineExtractor::IntersectionCache
 };
 
 //------------------------------------------------------------------------------
+struct vtkFeatureLineExtractor::CurvatureCache
+{
+  const void* Input = nullptr;
+  vtkMTimeType InputTime = 0, HierarchyTime = 0;
+  const void* Hierarchy = nullptr;
+  int Smoothing = -1;
+  std::vector<std::array<double, 6>> Tensors;
+  std::vector<double> ObjectSize; // bounding-box diagonal per object
+};
+
+//------------------------------------------------------------------------------
 vtkFeatureLineExtractor::vtkFeatureLineExtractor()
   : Intersections(new IntersectionCache)
+  , Curvatures(new CurvatureCache)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
@@ -714,6 +834,8 @@ const char* vtkFeatureLineExtractor::GetEdgeTypeName(int type)
       return "crease";
     case INTERSECTION:
       return "intersection";
+    case SUGGESTIVE_CONTOUR:
+      return "suggestive_contour";
     default:
       return "unknown";
   }
@@ -724,7 +846,8 @@ vtkMTimeType vtkFeatureLineExtractor::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
   // Only contours depend on the view, and only on its camera (not its image size).
-  if (this->View && (this->ExtractContours || this->ExtractSmoothContours))
+  if (this->View &&
+    (this->ExtractContours || this->ExtractSmoothContours || this->ExtractSuggestiveContours))
   {
     t = std::max(t, this->View->GetCameraMTime());
   }
@@ -766,7 +889,8 @@ int vtkFeatureLineExtractor::RequestData(
   }
   this->CheckedInput = input;
   this->CheckedInputTime = input->GetMTime();
-  const bool wantContours = this->ExtractContours || this->ExtractSmoothContours;
+  const bool wantContours =
+    this->ExtractContours || this->ExtractSmoothContours || this->ExtractSuggestiveContours;
   Projection view;
   if (wantContours)
   {
@@ -788,8 +912,8 @@ int vtkFeatureLineExtractor::RequestData(
   w.Labels = input->GetCellData()->GetArray(vtkIllustration::LabelArray);
   w.Names = vtkStringArray::SafeDownCast(
     input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray));
-  MakeWorld(
-    input, this->ObjectHierarchy, this->ExtractSmoothContours, faceNormals, vertexNormals, w);
+  MakeWorld(input, this->ObjectHierarchy,
+    this->ExtractSmoothContours || this->ExtractSuggestiveContours, faceNormals, vertexNormals, w);
   this->UpdateProgress(0.2);
 
   std::vector<unsigned char> front(static_cast<size_t>(w.NumTris), 1);
@@ -852,6 +976,55 @@ int vtkFeatureLineExtractor::RequestData(
   {
     SmoothContours(w, view, lines);
   }
+  if (this->ExtractSuggestiveContours)
+  {
+    // Curvature does not depend on the view: computed again only for other geometry or
+    // other transforms.
+    CurvatureCache& cache = *this->Curvatures;
+    const vtkMTimeType hierarchyTime =
+      this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
+    if (cache.Input != input || cache.InputTime != input->GetMTime() ||
+      cache.Hierarchy != this->ObjectHierarchy || cache.HierarchyTime != hierarchyTime ||
+      cache.Smoothing != this->CurvatureSmoothing)
+    {
+      cache.Smoothing = this->CurvatureSmoothing;
+      cache.Tensors = vtkIllustration::CurvatureTensors(
+        w.Points, w.NumPoints, w.Tris, w.NumTris, w.VertexNormals, this->CurvatureSmoothing);
+      const int numObjects = w.Names ? static_cast<int>(w.Names->GetNumberOfValues()) : 0;
+      std::vector<std::array<double, 6>> box(static_cast<size_t>(std::max(numObjects, 1)),
+        { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL });
+      for (vtkIdType f = 0; f < w.NumTris; ++f)
+      {
+        const int o = w.Objects[f];
+        if (o < 0 || o >= static_cast<int>(box.size()))
+        {
+          continue;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          const double* p = w.Points + 3 * w.Tris[3 * f + k];
+          for (int c = 0; c < 3; ++c)
+          {
+            box[o][2 * c] = std::min(box[o][2 * c], p[c]);
+            box[o][2 * c + 1] = std::max(box[o][2 * c + 1], p[c]);
+          }
+        }
+      }
+      cache.ObjectSize.assign(box.size(), 0.0);
+      for (size_t o = 0; o < box.size(); ++o)
+      {
+        const double dx = box[o][1] - box[o][0], dy = box[o][3] - box[o][2],
+                     dz = box[o][5] - box[o][4];
+        cache.ObjectSize[o] = box[o][1] >= box[o][0] ? std::sqrt(dx * dx + dy * dy + dz * dz) : 0.0;
+      }
+      cache.Input = input;
+      cache.InputTime = input->GetMTime();
+      cache.Hierarchy = this->ObjectHierarchy;
+      cache.HierarchyTime = hierarchyTime;
+    }
+    SuggestiveContours(w, view, cache.Tensors, cache.ObjectSize, this->SuggestiveContourDerivative,
+      this->SuggestiveContourAngle, lines);
+  }
   if (this->ExtractIntersections)
   {
     // They do not depend on the view: computed again only for other geometry, other
@@ -907,6 +1080,10 @@ void vtkFeatureLineExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExtractNonManifold: " << this->ExtractNonManifold << "\n";
   os << indent << "ExtractBorders: " << this->ExtractBorders << "\n";
   os << indent << "ExtractCreases: " << this->ExtractCreases << "\n";
+  os << indent << "ExtractSuggestiveContours: " << this->ExtractSuggestiveContours << "\n";
+  os << indent << "SuggestiveContourDerivative: " << this->SuggestiveContourDerivative << "\n";
+  os << indent << "SuggestiveContourAngle: " << this->SuggestiveContourAngle << "\n";
+  os << indent << "CurvatureSmoothing: " << this->CurvatureSmoothing << "\n";
   os << indent << "ExtractIntersections: " << this->ExtractIntersections << "\n";
   os << indent << "IntersectionsWithinObjects: " << this->IntersectionsWithinObjects << "\n";
   os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";

@@ -15,6 +15,13 @@
  * - BORDER: edges between faces of different labels (the scene's Label array), and
  *   seams where two objects meet along their open edges;
  * - CREASE: edges whose adjacent face normals differ by more than CreaseAngle;
+ * - SUGGESTIVE_CONTOUR: suggestive contours (DeCarlo et al. 2003; off by default): on
+ *   faces that face the viewer, the zero set of the radial curvature (the normal
+ *   curvature in the direction of the view vector projected onto the tangent plane)
+ *   where its derivative in that direction is positive, above
+ *   SuggestiveContourDerivative, and where the view is at least SuggestiveContourAngle
+ *   from the normal; from per-vertex curvature tensors (vtkSurfaceCurvature), which are
+ *   kept while the scene and its transforms stay;
  * - INTERSECTION: where the surfaces of two objects pass through each other (off by
  *   default; IntersectionsWithinObjects adds those of two parts of one object), the
  *   curves computed exactly from the crossing triangles (vtkSurfaceIntersections), in
@@ -76,7 +83,8 @@ public:
     CONTOUR = 4,
     SMOOTH_CONTOUR = 5,
     CREASE = 6,
-    INTERSECTION = 7
+    INTERSECTION = 7,
+    SUGGESTIVE_CONTOUR = 8
   };
 
   /// Name of an EdgeTypes value ("boundary", "crease", ...), "unknown" otherwise.
@@ -138,6 +146,46 @@ public:
   ///@}
 
   ///@{
+  /// Extract suggestive contours. Default: off.
+  vtkSetMacro(ExtractSuggestiveContours, bool);
+  vtkGetMacro(ExtractSuggestiveContours, bool);
+  vtkBooleanMacro(ExtractSuggestiveContours, bool);
+  ///@}
+
+  ///@{
+  /// The least derivative of the radial curvature along the projected view direction for
+  /// a suggestive contour, in units of 1 / (object size)^2 (the object's bounding-box
+  /// diagonal): larger keeps only the strongest. Default: 300. Range: [0, 1e6].
+  virtual void SetSuggestiveContourDerivative(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "SuggestiveContourDerivative", this->SuggestiveContourDerivative, value, 0.0, 1e6);
+  }
+  vtkGetMacro(SuggestiveContourDerivative, double);
+  ///@}
+
+  ///@{
+  /// The least angle in degrees between the view direction and the surface normal for a
+  /// suggestive contour: where the surface faces the viewer almost squarely the radial
+  /// direction, and with it the radial curvature, is not defined. Default: 30.
+  /// Range: [0, 89].
+  virtual void SetSuggestiveContourAngle(double value)
+  {
+    vtkIllustration::SetClamped(
+      this, "SuggestiveContourAngle", this->SuggestiveContourAngle, value, 0.0, 89.0);
+  }
+  vtkGetMacro(SuggestiveContourAngle, double);
+  ///@}
+
+  ///@{
+  /// Passes of smoothing of the curvature tensors that suggestive contours come from
+  /// (each averages a vertex's tensor over one more ring of faces): scanned surfaces need
+  /// a few, or their noise draws lines everywhere. Default: 6. Range: [0, 100].
+  vtkSetClampMacro(CurvatureSmoothing, int, 0, 100);
+  vtkGetMacro(CurvatureSmoothing, int);
+  ///@}
+
+  ///@{
   /// Extract intersection curves between objects. Default: off.
   vtkSetMacro(ExtractIntersections, bool);
   vtkGetMacro(ExtractIntersections, bool);
@@ -188,6 +236,10 @@ protected:
   bool ExtractBorders = true;
   bool ExtractCreases = true;
   bool ExtractIntersections = false;
+  bool ExtractSuggestiveContours = false;
+  double SuggestiveContourDerivative = 300.0;
+  double SuggestiveContourAngle = 30.0;
+  int CurvatureSmoothing = 6;
   bool IntersectionsWithinObjects = false;
   vtkIdType NumberOfIntersectionUpdates = 0;
   double CreaseAngle = 60.0;
@@ -200,6 +252,8 @@ private:
   // The intersection curves of the last computation, and what they were computed for.
   struct IntersectionCache;
   std::unique_ptr<IntersectionCache> Intersections;
+  struct CurvatureCache;
+  std::unique_ptr<CurvatureCache> Curvatures;
 
   vtkFeatureLineExtractor(const vtkFeatureLineExtractor&) = delete;
   void operator=(const vtkFeatureLineExtractor&) = delete;

@@ -837,6 +837,17 @@ with tempfile.TemporaryDirectory() as tmp:
         check(counts["none"] == 0 and counts["within"] > 100 and 0 <= counts["between"] < counts["within"],
               "intersection lines by option (%r)" % counts)
 
+    # Suggestive contours: none by default, some on the bunny with --suggestive-contours.
+    bunny = os.path.join(DATA, "meshes", "stanford_bunny.ply") if DATA else ""
+    if bunny and os.path.exists(bunny):
+        found = {}
+        for what, extra in {"none": [], "with": ["--suggestive-contours"]}.items():
+            st_json = os.path.join(tmp, "sc_%s.json" % what)
+            rc, _, stderr = run("render", bunny, "--view", "front", *extra, "--stats", st_json, "--quiet")
+            check(rc == 0, "bunny %s (%s)" % (what, stderr))
+            found[what] = json.load(open(st_json))["edge_types"].get("suggestive_contour", 0) if rc == 0 else -1
+        check(found["none"] == 0 and found["with"] > 100, "suggestive contours by option (%r)" % found)
+
     # Styles: named styles and style files; strokes in image space; frame coherence.
     strokes_vtp = os.path.join(tmp, "strokes.vtp")
     sk_svg = os.path.join(tmp, "sketchy.svg")

@@ -8,6 +8,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestSceneIncremental.cxx
   TestSmoothContourOutline.cxx
   TestSphereBehindBox.cxx
+  TestSuggestiveContours.cxx
   TestSurfaceIntersections.cxx
   TestVisibilityOracle.cxx)
 vtk_test_cxx_executable(vtkIllustrationLinesCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
