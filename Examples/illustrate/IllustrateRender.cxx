@@ -929,6 +929,19 @@ struct Drawing
     this->Writer->SetView(this->View);
     this->Writer->SetBackgroundColor(o.Background.data());
     this->Writer->SetTransparentBackground(o.Transparent);
+    if (o.Transparent && o.Has("--background"))
+    {
+      std::cerr << "illustrate: warning: --transparent leaves the background out, so "
+                   "--background has no effect"
+                << std::endl;
+    }
+    if (o.Has("--through-context") && o.Context.empty() && !this->AnyContextObject())
+    {
+      std::cerr << "illustrate: warning: --through-context has no effect: no object is a "
+                   "context object (--context PATTERN, or \"occludes\": false in a scene "
+                   "document)"
+                << std::endl;
+    }
   }
 
   // ---- Stage: run the stages in order, timing each.
@@ -969,6 +982,21 @@ struct Drawing
     }
     this->Times["bvh_build"] = this->Visibility->GetBuildSeconds();
     return 0;
+  }
+
+  // Whether an object of the scene hides nothing (a context object).
+  bool AnyContextObject()
+  {
+    std::vector<vtkIllustration::SceneObject> objects;
+    vtkIllustration::CollectObjects(this->Scene(), objects);
+    for (const auto& object : objects)
+    {
+      if (!this->Hierarchy->GetOccludes(object.Name.c_str()))
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   bool NeedsStrokes() const
@@ -1044,6 +1072,10 @@ struct Drawing
           msg = msg.substr(prefix.size());
         }
       }
+      for (size_t at = msg.find(temp); at != std::string::npos; at = msg.find(temp))
+      {
+        msg.replace(at, temp.size(), output); // the user's file, not the temporary one
+      }
       return Fail(output, msg.empty() ? catcher->Message : msg);
     }
     return 0;
@@ -1083,7 +1115,8 @@ struct Drawing
     lw->SetFileName(temp.c_str());
     lw->SetDataModeToAppended();
     lw->EncodeAppendedDataOff();
-    if (!lw->Write() || std::rename(temp.c_str(), file.c_str()) != 0)
+    // A write error (a full disk) leaves a cut file: it must not be renamed into place.
+    if (!lw->Write() || lw->GetErrorCode() != 0 || std::rename(temp.c_str(), file.c_str()) != 0)
     {
       std::remove(temp.c_str());
       return false;
@@ -1337,6 +1370,10 @@ int CheckOptions(const Options& o, vtkSmartPointer<vtkLineStyle>& style)
     if (o.Has("--randomness"))
     {
       style->SetRandomness(o.Randomness);
+    }
+    if (o.Has("--line-width"))
+    {
+      style->SetWidth(o.LineWidth); // the width of the style's strokes
     }
     return 0;
   }

@@ -22,16 +22,29 @@
 
 namespace vtkIllustration
 {
-/// "dir/name.ext" -> "dir/.name.part<pid>.ext".
+/// "dir/name.ext" -> "dir/.name.part<pid>.ext". The name is shortened where the result
+/// would pass the 255-byte limit of a file name (a long name is still writable; the
+/// process id keeps the temporary name unique).
 inline std::string TemporaryFileName(const std::string& path)
 {
   const size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   const size_t dot = base.find_last_of('.');
-  const std::string stem = dot == std::string::npos ? base : base.substr(0, dot);
-  const std::string ext = dot == std::string::npos ? "" : base.substr(dot);
-  return dir + "." + stem + ".part" + std::to_string(static_cast<long>(getpid())) + ext;
+  std::string stem = dot == std::string::npos ? base : base.substr(0, dot);
+  std::string ext = dot == std::string::npos ? "" : base.substr(dot);
+  const std::string part = ".part" + std::to_string(static_cast<long>(getpid()));
+  const size_t limit = 255;
+  if (ext.size() > 32)
+  {
+    ext.clear(); // an "extension" that long is part of the name
+    stem = base;
+  }
+  if (1 + stem.size() + part.size() + ext.size() > limit)
+  {
+    stem.resize(limit - 1 - part.size() - ext.size());
+  }
+  return dir + "." + stem + part + ext;
 }
 
 /// SOURCE_DATE_EPOCH (seconds since 1970, UTC) formatted by strftime's `format`, or ""

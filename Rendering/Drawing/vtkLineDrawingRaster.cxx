@@ -11,10 +11,12 @@
 #include <tiffio.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <csetjmp>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -62,7 +64,7 @@ bool WritePNG(const std::string& path, int width, int height, int channels,
   FILE* file = std::fopen(path.c_str(), "wb");
   if (!file)
   {
-    error = "cannot open the file for writing";
+    error = std::string("cannot open the file for writing: ") + std::strerror(errno);
     return false;
   }
   std::string reason;

@@ -249,11 +249,26 @@ void vtkLineDrawingWriter::WriteData()
     : vtkLineDrawing::WriteCairo(temp, format, layers, names, size[0], size[1], dpi,
         this->BackgroundColor, this->TransparentBackground, this->NumberOfVisibleStrokes,
         this->NumberOfHiddenStrokes, failure);
+  const int writeErrno = errno;
   if (!ok || std::rename(temp.c_str(), fileName.c_str()) != 0)
   {
     if (ok)
     {
       failure = std::strerror(errno);
+    }
+    else
+    {
+      // The back ends' messages name the temporary file: name the user's; a full disk
+      // is said as such.
+      for (size_t at = failure.find(temp); at != std::string::npos; at = failure.find(temp))
+      {
+        failure.replace(at, temp.size(), fileName);
+      }
+      if ((writeErrno == ENOSPC || writeErrno == EDQUOT || writeErrno == EFBIG) &&
+        failure.find(std::strerror(writeErrno)) == std::string::npos)
+      {
+        failure += std::string(": ") + std::strerror(writeErrno);
+      }
     }
     std::remove(temp.c_str());
     this->NumberOfVisibleStrokes = this->NumberOfHiddenStrokes = 0;

@@ -837,6 +837,27 @@ with tempfile.TemporaryDirectory() as tmp:
         check(counts["none"] == 0 and counts["within"] > 100 and 0 <= counts["between"] < counts["within"],
               "intersection lines by option (%r)" % counts)
 
+    # A file name near the 255-byte limit is written (its temporary names are shortened).
+    for ext in ("svg", "png"):
+        long_name = os.path.join(tmp, "n" * (250 - len(ext)) + "." + ext)
+        rc, _, stderr = run("render", EXAMPLE, "-o", long_name, "--quiet")
+        check(rc == 0 and os.path.exists(long_name), "a 250-byte file name (%s): %s" % (ext, stderr))
+        if os.path.exists(long_name):
+            os.remove(long_name)
+    # Options that cannot act say so; --line-width sets a style's width.
+    for what, extra, said in (("through-context alone", ["--through-context", "0.5"], "--through-context"),
+                              ("background and transparent", ["--transparent", "--background", "1,0,0"],
+                               "--background")):
+        rc, _, stderr = run("render", EXAMPLE, *extra, "-o", os.path.join(tmp, "warn.png"), "--quiet")
+        check(rc == 0 and "warning" in stderr and said in stderr, "%s warns (%r)" % (what, stderr))
+    widths = {}
+    for w in ("1", "4"):
+        out_svg = os.path.join(tmp, "lw%s.svg" % w)
+        rc, _, stderr = run("render", EXAMPLE, "--style", "clean", "--line-width", w, "-o", out_svg, "--quiet")
+        widths[w] = re.findall(r'stroke-width="([0-9.]+)"', open(out_svg).read()) if rc == 0 else []
+    check(widths["1"] and widths["4"] and float(widths["4"][0]) == 4 * float(widths["1"][0]),
+          "--line-width sets the style's width (%r)" % {k: v[:2] for k, v in widths.items()})
+
     # Suggestive contours: none by default, some on the bunny with --suggestive-contours.
     bunny = os.path.join(DATA, "meshes", "stanford_bunny.ply") if DATA else ""
     if bunny and os.path.exists(bunny):
