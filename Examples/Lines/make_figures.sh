@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Re-make the line-type pictures of Docs/UserGuide.md (intersection lines, suggestive
-# contours).
+# contours, labels).
 #   Examples/Lines/make_figures.sh [BUILD_DIR] [DATA_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -30,4 +30,13 @@ oiiotool "$T/teapot_without.png" "$T/teapot_with.png" "$T/gears_with.png" --mosa
   --orientation RAS --view left --suggestive-contours --size 500x480 -o "$T/caudate_with.png" --quiet >/dev/null
 oiiotool "$T/bunny_without.png" "$T/bunny_with.png" "$T/femur_with.png" "$T/caudate_with.png" \
   --mosaic 4x1 -o "$OUT/suggestive_contours.png"
+# A labelled plate: the brain atlas's deep grey matter in its colours, the ventricles
+# faint context, each structure named by a label with a leader line.
+lab=()
+for p in '*caudate*' '*putamen*' '*pallidus*' '*hippocampus*' '*amygdala*'; do
+  lab+=(--labels-for "$p" --only "$p")
+done
+"$B" render "$DATA/anatomy/spl_brain_deep_structures_and_orbits.glb" "${lab[@]}" \
+  --only '*lateral_ventricle*' --context '*lateral_ventricle*' --material-colors \
+  --orientation RAS --view left --size 1100x700 -o "$OUT/labels_brain.png" --quiet >/dev/null
 echo "pictures written to $OUT"

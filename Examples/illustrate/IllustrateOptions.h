@@ -14,15 +14,16 @@ namespace illustrate
 struct Options
 {
   std::vector<std::string> Meshes;
-  std::vector<std::string> Context, Only, Exclude; // object-name patterns
-  std::vector<std::string> Colors, Widths;         // PATTERN=VALUE
+  std::vector<std::string> Context, Only, Exclude, LabelsFor; // object-name patterns
+  std::vector<std::string> Colors, Widths;                    // PATTERN=VALUE
   std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile, LabelArray,
-                      EffectsFile, StyleName, StrokesFile, Frames, Animation, Orientation;
+                      EffectsFile, StyleName, StrokesFile, Frames, Animation, Orientation,
+                      LabelSide = "auto";
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
          Threads = 0, Fps = 24, Time = 0, MinPathLength = 0, Azimuth = 0, Elevation = 0, Zoom = 1,
-         HiddenWidth = 1, MinPartTriangles = 0, ThroughContext = 1;
+         HiddenWidth = 1, MinPartTriangles = 0, ThroughContext = 1, LabelSize = 12;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
-       Intersections = false, SelfIntersections = false, SuggestiveContours = false,
+       Intersections = false, SelfIntersections = false, SuggestiveContours = false, Labels = false,
        NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,
        Resume = false, MaterialColors = false, Transparent = false;
   double Randomness = 0;

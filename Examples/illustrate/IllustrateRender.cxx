@@ -557,7 +557,7 @@ struct Drawing
   int ApplyPatterns(const std::vector<vtkIllustration::SceneObject>& objects)
   {
     if (this->O.Context.empty() && this->O.Only.empty() && this->O.Exclude.empty() &&
-      this->O.Colors.empty() && this->O.Widths.empty())
+      this->O.Colors.empty() && this->O.Widths.empty() && this->O.LabelsFor.empty())
     {
       return 0;
     }
@@ -600,14 +600,15 @@ struct Drawing
       (s.Color ? colorPatterns : widthPatterns).push_back(s.Pattern);
     }
     const std::vector<std::string>* lists[] = { &this->O.Only, &this->O.Exclude, &this->O.Context,
-      &colorPatterns, &widthPatterns };
+      &colorPatterns, &widthPatterns, &this->O.LabelsFor };
     for (const std::vector<std::string>* list : lists)
     {
       const char* option = list == &this->O.Only ? "--only"
         : list == &this->O.Exclude               ? "--exclude"
         : list == &this->O.Context               ? "--context"
         : list == &colorPatterns                 ? "--color"
-                                                 : "--width";
+        : list == &widthPatterns                 ? "--width"
+                                                 : "--labels-for";
       for (const std::string& pattern : *list)
       {
         const bool any = std::any_of(objects.begin(), objects.end(),
@@ -641,6 +642,10 @@ struct Drawing
         continue;
       }
       ++shown;
+      if (anyOf(this->O.LabelsFor))
+      {
+        this->Writer->AddLabelObject(n);
+      }
       for (const Setting& s : settings) // the command line wins over the document
       {
         if (matches(s.Pattern, object.Name))
@@ -846,9 +851,11 @@ struct Drawing
       {
         return UsageError("--up must be neither zero nor along the view direction");
       }
-      if (this->O.Zoom != 1.0)
+      // Labels need room beside the drawing: it takes the middle two thirds.
+      const double zoom = this->O.Zoom * (this->LabelsWanted() ? 0.68 : 1.0);
+      if (zoom != 1.0)
       {
-        this->View->GetCamera()->Zoom(this->O.Zoom);
+        this->View->GetCamera()->Zoom(zoom);
         this->View->ResetClippingRange(bounds);
       }
     }
@@ -929,6 +936,11 @@ struct Drawing
     this->Writer->SetView(this->View);
     this->Writer->SetBackgroundColor(o.Background.data());
     this->Writer->SetTransparentBackground(o.Transparent);
+    this->Writer->SetLabels(this->LabelsWanted());
+    this->Writer->SetLabelFontSize(o.LabelSize);
+    this->Writer->SetLabelSide(o.LabelSide == "left" ? vtkLineDrawingWriter::LABELS_LEFT
+        : o.LabelSide == "right"                     ? vtkLineDrawingWriter::LABELS_RIGHT
+                                                     : vtkLineDrawingWriter::LABELS_AUTO);
     if (o.Transparent && o.Has("--background"))
     {
       std::cerr << "illustrate: warning: --transparent leaves the background out, so "
@@ -998,6 +1010,8 @@ struct Drawing
     }
     return false;
   }
+
+  bool LabelsWanted() const { return this->O.Labels || !this->O.LabelsFor.empty(); }
 
   bool NeedsStrokes() const
   {

@@ -6,6 +6,7 @@ set(classes
 # whose pixels libpng and libtiff encode (vtkLineDrawingRaster).
 set(private_sources
   vtkLineDrawingCairo.cxx
+  vtkLineDrawingLabels.cxx
   vtkLineDrawingLayers.cxx
   vtkLineDrawingRaster.cxx
   vtkLineDrawingSVG.cxx)

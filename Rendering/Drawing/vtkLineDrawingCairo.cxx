@@ -99,6 +99,18 @@ public:
     cairo_set_dash(this->CR, dash[0] > 0 ? dash : nullptr, dash[0] > 0 ? 2 : 0, dashOffset);
     cairo_stroke(this->CR);
   }
+  void Text(const P2& at, const std::string& text, const std::string& font, double size,
+    const RGBA& c) override
+  {
+    cairo_new_path(this->CR);
+    cairo_select_font_face(
+      this->CR, font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(this->CR, size);
+    cairo_set_source_rgba(this->CR, c.R, c.G, c.B, c.A);
+    cairo_move_to(this->CR, at.X, at.Y);
+    cairo_show_text(this->CR, text.c_str());
+    cairo_new_path(this->CR);
+  }
   void FillOutline(const Outline& o, const RGBA& c) override
   {
     cairo_new_path(this->CR);
@@ -216,9 +228,9 @@ std::vector<unsigned char> Pixels(cairo_surface_t* surface, int width, int heigh
 
 //------------------------------------------------------------------------------
 bool WriteCairo(const std::string& path, int format, Layers& layers,
-  const std::vector<std::string>& names, int width, int height, double dpi,
-  const double background[3], bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes,
-  std::string& error)
+  const std::vector<std::string>& names, const std::vector<Label>& labels,
+  const LabelOptions& labelOptions, int width, int height, double dpi, const double background[3],
+  bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error)
 {
   const bool page = format == vtkLineDrawingWriter::PDF || format == vtkLineDrawingWriter::EPS;
   const double ptW = width * 72.0 / dpi, ptH = height * 72.0 / dpi;
@@ -271,6 +283,7 @@ bool WriteCairo(const std::string& path, int format, Layers& layers,
   }
   CairoCanvas canvas(cr);
   DrawLayers(canvas, layers, names, visibleStrokes, hiddenStrokes);
+  DrawLabels(canvas, labels, labelOptions);
   // Cairo stops drawing at its first error (out of memory, an invalid value): report it
   // instead of writing a partial drawing.
   const cairo_status_t drawn = cairo_status(cr);

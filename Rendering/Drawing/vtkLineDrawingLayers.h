@@ -17,6 +17,7 @@
 
 #include <array>
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -91,7 +92,49 @@ public:
   virtual void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c,
     const double dash[2], double dashOffset, bool butt) = 0;
   virtual void FillOutline(const Outline& o, const RGBA& c) = 0;
+  /// Text with its baseline's left end at `at`, `size` output units high.
+  virtual void Text(
+    const P2& at, const std::string& text, const std::string& font, double size, const RGBA& c) = 0;
 };
+
+/// What the label layer shows (vtkLineDrawingLabels.cxx).
+struct LabelOptions
+{
+  enum Sides
+  {
+    AUTO = 0,
+    LEFT = 1,
+    RIGHT = 2
+  };
+  bool Enabled = false;
+  std::set<std::string> Objects;            // by name; empty: every object
+  std::map<std::string, std::string> Texts; // by name; otherwise LabelText(name)
+  double FontSize = 12.0;
+  std::string Font = "sans-serif";
+  int Side = AUTO;
+  double Color[3] = { 0.0, 0.0, 0.0 };
+};
+
+/// A placed label: its text's baseline starts at Position; its leader runs from Attach
+/// (beside the text) to Anchor (a visible stroke point of its object).
+struct Label
+{
+  int Object = -1;
+  std::string Text;
+  P2 Anchor{ 0, 0 }, Position{ 0, 0 }, Attach{ 0, 0 };
+  bool Left = true;
+  double Width = 0, Size = 0;
+};
+
+/// "11_left_caudate_nucleus" -> "left caudate nucleus": an object name as a label.
+std::string LabelText(const std::string& objectName);
+/// The labels of the chosen objects that have visible strokes, placed in columns beside
+/// the drawing: anchors on visible strokes, no two labels overlapping, no two leaders
+/// crossing.
+std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::string>& names,
+  const LabelOptions& options, int width, int height);
+/// The label layer (a group named "labels"): leaders, anchor dots, texts.
+void DrawLabels(Canvas& canvas, const std::vector<Label>& labels, const LabelOptions& options);
 
 /// Draw every layer in order, one group per object holding one group per visibility
 /// class, in output pixels (a page back end scales pixels to its own unit, so a width
@@ -103,8 +146,9 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
 /// Back ends: write `layers` to `path` (a temporary name; the caller renames it).
 /// Return false with a reason.
 bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::string>& names,
-  int width, int height, double dpi, const double background[3], bool transparent,
-  vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error);
+  const std::vector<Label>& labels, const LabelOptions& labelOptions, int width, int height,
+  double dpi, const double background[3], bool transparent, vtkIdType& visibleStrokes,
+  vtkIdType& hiddenStrokes, std::string& error);
 /// Frames (image files of one size) assembled into an animated image (GIF) at `fps`.
 bool WriteAnimation(
   const std::string& path, const std::vector<std::string>& frames, double fps, std::string& error);
@@ -124,9 +168,9 @@ bool WriteTIFF(const std::string& path, int width, int height, int channels,
   const unsigned char* pixels, double dpi, std::string& error);
 
 bool WriteCairo(const std::string& path, int format, Layers& layers,
-  const std::vector<std::string>& names, int width, int height, double dpi,
-  const double background[3], bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes,
-  std::string& error);
+  const std::vector<std::string>& names, const std::vector<Label>& labels,
+  const LabelOptions& labelOptions, int width, int height, double dpi, const double background[3],
+  bool transparent, vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error);
 }
 
 #endif

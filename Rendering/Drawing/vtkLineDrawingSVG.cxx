@@ -123,6 +123,14 @@ public:
     }
     this->OS << "/>\n";
   }
+  void Text(const P2& at, const std::string& text, const std::string& font, double size,
+    const RGBA& c) override
+  {
+    // Editable text, one element per label.
+    this->OS << "<text x=\"" << Num(at.X) << "\" y=\"" << Num(at.Y) << "\" font-family=\""
+             << XmlEscape(font) << "\" font-size=\"" << Num(size) << "\" fill=\"" << Hex(c) << "\">"
+             << XmlEscape(text) << "</text>\n";
+  }
   void FillOutline(const Outline& o, const RGBA& c) override
   {
     this->OS << "<path d=\"";
@@ -157,8 +165,9 @@ private:
 
 //------------------------------------------------------------------------------
 bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::string>& names,
-  int width, int height, double dpi, const double background[3], bool transparent,
-  vtkIdType& visibleStrokes, vtkIdType& hiddenStrokes, std::string& error)
+  const std::vector<Label>& labels, const LabelOptions& labelOptions, int width, int height,
+  double dpi, const double background[3], bool transparent, vtkIdType& visibleStrokes,
+  vtkIdType& hiddenStrokes, std::string& error)
 {
   std::ofstream os(path, std::ios::out | std::ios::trunc);
   if (!os)
@@ -179,6 +188,7 @@ bool WriteSVG(const std::string& path, Layers& layers, const std::vector<std::st
   }
   SvgCanvas canvas(os);
   DrawLayers(canvas, layers, names, visibleStrokes, hiddenStrokes);
+  DrawLabels(canvas, labels, labelOptions);
   os << "</svg>\n";
   os.close();
   if (os.fail())

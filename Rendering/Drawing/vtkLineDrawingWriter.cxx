@@ -240,15 +240,26 @@ void vtkLineDrawingWriter::WriteData()
   }
   const int* size = this->View->GetImageSize();
   const double dpi = this->View->GetDPI();
+  vtkLineDrawing::LabelOptions labelOptions;
+  labelOptions.Enabled = this->Labels;
+  labelOptions.Objects = this->LabelObjects;
+  labelOptions.Texts = this->LabelTexts;
+  labelOptions.FontSize = this->LabelFontSize;
+  labelOptions.Font = this->LabelFont;
+  labelOptions.Side = this->LabelSide;
+  const std::vector<vtkLineDrawing::Label> labels = this->Labels
+    ? vtkLineDrawing::PlaceLabels(input, names, labelOptions, size[0], size[1])
+    : std::vector<vtkLineDrawing::Label>();
+  this->NumberOfLabels = static_cast<int>(labels.size());
   const std::string temp = vtkIllustration::TemporaryFileName(fileName);
   std::string failure;
   const bool ok = format == SVG
-    ? vtkLineDrawing::WriteSVG(temp, layers, names, size[0], size[1], dpi, this->BackgroundColor,
-        this->TransparentBackground, this->NumberOfVisibleStrokes, this->NumberOfHiddenStrokes,
-        failure)
-    : vtkLineDrawing::WriteCairo(temp, format, layers, names, size[0], size[1], dpi,
+    ? vtkLineDrawing::WriteSVG(temp, layers, names, labels, labelOptions, size[0], size[1], dpi,
         this->BackgroundColor, this->TransparentBackground, this->NumberOfVisibleStrokes,
-        this->NumberOfHiddenStrokes, failure);
+        this->NumberOfHiddenStrokes, failure)
+    : vtkLineDrawing::WriteCairo(temp, format, layers, names, labels, labelOptions, size[0],
+        size[1], dpi, this->BackgroundColor, this->TransparentBackground,
+        this->NumberOfVisibleStrokes, this->NumberOfHiddenStrokes, failure);
   const int writeErrno = errno;
   if (!ok || std::rename(temp.c_str(), fileName.c_str()) != 0)
   {
@@ -277,6 +288,56 @@ void vtkLineDrawingWriter::WriteData()
 }
 
 //------------------------------------------------------------------------------
+void vtkLineDrawingWriter::AddLabelObject(const char* name)
+{
+  if (name && this->LabelObjects.insert(name).second)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingWriter::RemoveAllLabelObjects()
+{
+  if (!this->LabelObjects.empty())
+  {
+    this->LabelObjects.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingWriter::SetObjectLabelText(const char* object, const char* text)
+{
+  const std::string key = object ? object : "";
+  if (!text || !*text)
+  {
+    if (this->LabelTexts.erase(key))
+    {
+      this->Modified();
+    }
+    return;
+  }
+  auto& t = this->LabelTexts[key];
+  if (t != text)
+  {
+    t = text;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingWriter::SetLabelFont(const char* family)
+{
+  const std::string f = family && *family ? family : "sans-serif";
+  if (f != this->LabelFont)
+  {
+    this->LabelFont = f;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkLineDrawingWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -285,6 +346,10 @@ void vtkLineDrawingWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BackgroundColor: " << this->BackgroundColor[0] << " " << this->BackgroundColor[1]
      << " " << this->BackgroundColor[2] << "\n";
   os << indent << "TransparentBackground: " << this->TransparentBackground << "\n";
+  os << indent << "Labels: " << this->Labels << " (" << this->LabelObjects.size()
+     << " label objects, " << this->LabelTexts.size() << " texts)\n";
+  os << indent << "LabelFontSize: " << this->LabelFontSize << " LabelFont: " << this->LabelFont
+     << " LabelSide: " << this->LabelSide << "\n";
   os << indent << "NumberOfVisibleStrokes: " << this->NumberOfVisibleStrokes << "\n";
   os << indent << "NumberOfHiddenStrokes: " << this->NumberOfHiddenStrokes << "\n";
   os << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";

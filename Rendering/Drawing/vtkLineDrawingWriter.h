@@ -33,8 +33,11 @@
 #define vtkLineDrawingWriter_h
 
 #include "vtkIllustrationDrawingModule.h" // for export macro
+#include "vtkIllustrationSetters.h"       // for SetClamped
 #include "vtkWriter.h"
 
+#include <map>    // for std::map
+#include <set>    // for std::set
 #include <string> // for std::string
 #include <vector> // for std::vector
 
@@ -105,6 +108,62 @@ public:
   vtkBooleanMacro(TransparentBackground, bool);
   ///@}
 
+  /// Where labels go: beside the drawing on the side nearer each anchor, or all on one.
+  enum LabelSides
+  {
+    LABELS_AUTO = 0,
+    LABELS_LEFT = 1,
+    LABELS_RIGHT = 2
+  };
+
+  ///@{
+  /// A label layer (SVG: a layer named "labels", editable text; PDF, EPS and raster
+  /// through Cairo's text): one label per object (or per label object, when any are
+  /// given) that has visible strokes, in a column beside the drawing, with a leader
+  /// line to an anchor on a visible stroke of the object: the one nearest the mean of
+  /// its visible stroke points, which moves smoothly from frame to frame. No two labels
+  /// overlap and no two leaders cross. The text is the object's label text, or its name
+  /// without a leading number, underscores as spaces ("11_left_caudate_nucleus": "left
+  /// caudate nucleus"). Default: off.
+  vtkSetMacro(Labels, bool);
+  vtkGetMacro(Labels, bool);
+  vtkBooleanMacro(Labels, bool);
+  ///@}
+
+  ///@{
+  /// The objects (by name) to label; none: every object.
+  void AddLabelObject(const char* name);
+  void RemoveAllLabelObjects();
+  int GetNumberOfLabelObjects() const { return static_cast<int>(this->LabelObjects.size()); }
+  ///@}
+
+  /// The text of an object's label (empty or null removes it).
+  void SetObjectLabelText(const char* object, const char* text);
+
+  ///@{
+  /// Label font size in output units (pixels at the DPI). Default: 12. Range: [1, 1000].
+  virtual void SetLabelFontSize(double value)
+  {
+    vtkIllustration::SetClamped(this, "LabelFontSize", this->LabelFontSize, value, 1.0, 1000.0);
+  }
+  vtkGetMacro(LabelFontSize, double);
+  ///@}
+
+  ///@{
+  /// Label font family (Cairo's, and SVG's font-family). Default: "sans-serif".
+  void SetLabelFont(const char* family);
+  const char* GetLabelFont() const { return this->LabelFont.c_str(); }
+  ///@}
+
+  ///@{
+  /// LABELS_AUTO, LABELS_LEFT or LABELS_RIGHT. Default: LABELS_AUTO.
+  vtkSetClampMacro(LabelSide, int, LABELS_AUTO, LABELS_RIGHT);
+  vtkGetMacro(LabelSide, int);
+  ///@}
+
+  /// Labels drawn by the last write.
+  vtkGetMacro(NumberOfLabels, int);
+
   /// Reason for the last failure, empty after a successful write.
   const char* GetLastError() const { return this->LastError.c_str(); }
 
@@ -129,6 +188,13 @@ protected:
   vtkIllustrationView* View = nullptr;
   double BackgroundColor[3] = { 1.0, 1.0, 1.0 };
   bool TransparentBackground = false;
+  bool Labels = false;
+  std::set<std::string> LabelObjects;
+  std::map<std::string, std::string> LabelTexts;
+  double LabelFontSize = 12.0;
+  std::string LabelFont = "sans-serif";
+  int LabelSide = LABELS_AUTO;
+  int NumberOfLabels = 0;
   std::string LastError;
   vtkIdType NumberOfVisibleStrokes = 0;
   vtkIdType NumberOfHiddenStrokes = 0;

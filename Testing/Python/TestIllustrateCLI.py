@@ -858,6 +858,65 @@ with tempfile.TemporaryDirectory() as tmp:
     check(widths["1"] and widths["4"] and float(widths["4"][0]) == 4 * float(widths["1"][0]),
           "--line-width sets the style's width (%r)" % {k: v[:2] for k, v in widths.items()})
 
+    # Labels with leader lines on the brain atlas's deep structures: one per labelled
+    # object, each anchor on a visible stroke of its object, no two leaders crossing, no
+    # two labels overlapping; in a layer named "labels"; PDF and PNG too.
+    atlas = os.path.join(DATA, "anatomy", "spl_brain_deep_structures_and_orbits.glb") if DATA else ""
+    if atlas and os.path.exists(atlas):
+        pick = []
+        for part in ("*caudate*", "*putamen*", "*hippocampus*", "*amygdala*", "*pallidus*"):
+            pick += ["--labels-for", part]
+        lab_svg, lab_vtp = os.path.join(tmp, "labels.svg"), os.path.join(tmp, "labels.vtp")
+        common = ["render", atlas, *pick, "--orientation", "RAS", "--view", "left", "--size", "1000x700"]
+        rc, _, stderr = run(*common, "-o", lab_svg, "--strokes", lab_vtp, "--quiet")
+        check(rc == 0, "labels render (%s)" % stderr)
+        text = open(lab_svg).read() if rc == 0 else ""
+        at = text.find('id="labels"')
+        layer = text[at:text.find("</g>", at)] if at >= 0 else ""
+        check(at >= 0 and 'inkscape:label="labels"' in layer, "a labels layer")
+        leaders = [tuple(map(float, m)) for m in
+                   re.findall(r'<path d="M([-0-9.]+) ([-0-9.]+) L([-0-9.]+) ([-0-9.]+)" fill="none"', layer)]
+        texts = re.findall(r'<text x="([-0-9.]+)" y="([-0-9.]+)"[^>]*font-size="([0-9.]+)"[^>]*>([^<]*)</text>', layer)
+        check(len(texts) >= 6 and len(leaders) == len(texts), "one label and leader each (%d, %d)" % (len(texts), len(leaders)))
+        # Anchors on visible strokes of the labelled object (the label names it).
+        reader.SetFileName(lab_vtp)
+        reader.Update()
+        st = reader.GetOutput()
+        names = st.GetFieldData().GetAbstractArray("ObjectNames")
+        label_of = lambda n: re.sub(r"^[0-9]+[_ ]", "", n.split("/")[-1]).replace("_", " ")
+        vis, obj = st.GetCellData().GetArray("Visible"), st.GetCellData().GetArray("ObjectId")
+        points = {}
+        for c in range(st.GetNumberOfCells()):
+            if vis.GetValue(c) == 0:
+                continue
+            ids = st.GetCell(c).GetPointIds()
+            name = label_of(names.GetValue(int(obj.GetValue(c))))
+            points.setdefault(name, []).extend(st.GetPoint(ids.GetId(k))[:2] for k in range(ids.GetNumberOfIds()))
+        far = 0.0
+        for (x0, y0, ax, ay), (tx, ty, size, label) in zip(leaders, texts):
+            near = min((math.hypot(ax - p[0], ay - p[1]) for p in points.get(label, [])), default=1e9)
+            far = max(far, near)
+        check(far < 0.02, "every anchor lies on a visible stroke of its object (%g px off)" % far)
+        def crosses(a, b):
+            o = lambda p, q, r: (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+            p1, p2, p3, p4 = a[:2], a[2:], b[:2], b[2:]
+            return o(p1, p2, p3) * o(p1, p2, p4) < 0 and o(p3, p4, p1) * o(p3, p4, p2) < 0
+        crossing = sum(crosses(leaders[i], leaders[j]) for i in range(len(leaders)) for j in range(i))
+        check(crossing == 0, "no two leaders cross (%d pairs do)" % crossing)
+        # Labels on one side share a column: their rows are at least a font size apart; the
+        # sides lie either side of the drawing.
+        overlapping = 0
+        for i in range(len(texts)):
+            for j in range(i):
+                same_side = (leaders[i][0] < 500) == (leaders[j][0] < 500)
+                if same_side and abs(float(texts[i][1]) - float(texts[j][1])) < float(texts[i][2]):
+                    overlapping += 1
+        check(overlapping == 0, "no two labels overlap (%d pairs do)" % overlapping)
+        for ext in ("pdf", "png"):
+            out = os.path.join(tmp, "labels." + ext)
+            rc, _, stderr = run(*common, "-o", out, "--quiet")
+            check(rc == 0 and os.path.getsize(out) > 1000, "labels as %s (%s)" % (ext, stderr))
+
     # Suggestive contours: none by default, some on the bunny with --suggestive-contours.
     bunny = os.path.join(DATA, "meshes", "stanford_bunny.ply") if DATA else ""
     if bunny and os.path.exists(bunny):

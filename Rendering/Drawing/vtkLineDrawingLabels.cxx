@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The label layer of vtkLineDrawingWriter: one text label per chosen object in a column
+// beside the drawing, with a leader line to an anchor on a visible stroke of the object.
+//
+// Anchor: the visible stroke point of the object nearest the mean of its visible stroke
+// points (strokes are sampled at fixed steps of the path parameter, so the anchor moves
+// smoothly from frame to frame). Side: the one nearer the anchor (or the one asked for).
+// Column: just outside the drawing's strokes, kept inside the page. Rows: in the order of
+// the anchors' heights, each label as near its anchor's height as the rows above allow,
+// at least 1.35 font sizes apart (no two labels overlap), pushed back up from the page's
+// foot; then leaders that cross swap rows until none does (swapping two crossing leaders
+// from one column shortens them, so this ends). Text widths are measured with Cairo.
+#include "vtkLineDrawingLayers.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkIllustrationArrayNames.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace vtkLineDrawing
+{
+namespace
+{
+double TextWidth(const std::string& text, const std::string& font, double size)
+{
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+  cairo_t* cr = cairo_create(s);
+  cairo_select_font_face(cr, font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  const double w =
+    cairo_status(cr) == CAIRO_STATUS_SUCCESS ? e.x_advance : 0.6 * size * text.size();
+  cairo_destroy(cr);
+  cairo_surface_destroy(s);
+  return w;
+}
+
+bool Cross(const P2& a, const P2& b, const P2& c, const P2& d)
+{
+  auto orient = [](const P2& p, const P2& q, const P2& r)
+  {
+    const double v = (q.X - p.X) * (r.Y - p.Y) - (q.Y - p.Y) * (r.X - p.X);
+    return v > 0 ? 1 : (v < 0 ? -1 : 0);
+  };
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return o1 * o2 < 0 && o3 * o4 < 0;
+}
+}
+
+//------------------------------------------------------------------------------
+std::string LabelText(const std::string& objectName)
+{
+  // "11_left_caudate_nucleus" or "foot/part 3": the last path element, without a leading
+  // number, underscores as spaces.
+  std::string s = objectName.substr(objectName.find_last_of('/') + 1);
+  size_t i = 0;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])))
+  {
+    ++i;
+  }
+  if (i > 0 && i < s.size() && (s[i] == '_' || s[i] == ' '))
+  {
+    s = s.substr(i + 1);
+  }
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s.empty() ? objectName : s;
+}
+
+//------------------------------------------------------------------------------
+std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::string>& names,
+  const LabelOptions& options, int width, int height)
+{
+  std::vector<Label> labels;
+  vtkDataArray* vis = strokes->GetCellData()->GetArray(vtkIllustration::VisibleArray);
+  vtkDataArray* obj = strokes->GetCellData()->GetArray(vtkIllustration::ObjectIdArray);
+  vtkCellArray* lines = strokes->GetLines();
+  if (!obj || !lines || strokes->GetNumberOfPoints() == 0)
+  {
+    return labels;
+  }
+  // ---- The visible points of each object, and the drawing's extent.
+  std::map<int, std::vector<P2>> visible;
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkIdType cell = strokes->GetNumberOfVerts();
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids); ++cell)
+  {
+    const int object = static_cast<int>(obj->GetComponent(cell, 0));
+    const bool shown = !vis || vis->GetComponent(cell, 0) != 0;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double p[3];
+      strokes->GetPoint(ids[k], p);
+      if (!(std::isfinite(p[0]) && std::isfinite(p[1])) || p[0] < 0 || p[1] < 0 || p[0] > width ||
+        p[1] > height)
+      {
+        continue;
+      }
+      x0 = std::min(x0, p[0]);
+      x1 = std::max(x1, p[0]);
+      if (shown)
+      {
+        visible[object].push_back({ p[0], p[1] });
+      }
+    }
+  }
+  if (visible.empty())
+  {
+    return labels;
+  }
+  const double size = options.FontSize;
+  const double centre = 0.5 * (x0 + x1);
+  for (const auto& kv : visible)
+  {
+    const int object = kv.first;
+    const std::string name =
+      object >= 0 && object < static_cast<int>(names.size()) ? names[object] : std::string();
+    if (!options.Objects.empty() && !options.Objects.count(name))
+    {
+      continue;
+    }
+    double mx = 0, my = 0;
+    for (const P2& p : kv.second)
+    {
+      mx += p.X;
+      my += p.Y;
+    }
+    mx /= kv.second.size();
+    my /= kv.second.size();
+    P2 anchor = kv.second.front();
+    double best = HUGE_VAL;
+    for (const P2& p : kv.second)
+    {
+      const double d = (p.X - mx) * (p.X - mx) + (p.Y - my) * (p.Y - my);
+      if (d < best)
+      {
+        best = d;
+        anchor = p;
+      }
+    }
+    Label l;
+    l.Object = object;
+    const auto text = options.Texts.find(name);
+    l.Text = text != options.Texts.end()
+      ? text->second
+      : LabelText(name.empty() ? "object " + std::to_string(object) : name);
+    l.Anchor = anchor;
+    l.Left = options.Side == LabelOptions::LEFT ||
+      (options.Side == LabelOptions::AUTO && anchor.X < centre);
+    l.Width = TextWidth(l.Text, options.Font, size);
+    l.Size = size;
+    labels.push_back(l);
+  }
+  // ---- Columns and rows, each side on its own.
+  const double gap = 1.5 * size, pad = 0.5 * size, row = 1.35 * size;
+  for (int side = 0; side < 2; ++side)
+  {
+    std::vector<Label*> column;
+    for (Label& l : labels)
+    {
+      if (l.Left == (side == 0))
+      {
+        column.push_back(&l);
+      }
+    }
+    if (column.empty())
+    {
+      continue;
+    }
+    std::sort(column.begin(), column.end(),
+      [](const Label* a, const Label* b) {
+        return a->Anchor.Y < b->Anchor.Y || (a->Anchor.Y == b->Anchor.Y && a->Object < b->Object);
+      });
+    double widest = 0;
+    for (Label* l : column)
+    {
+      widest = std::max(widest, l->Width);
+    }
+    // The text's end nearest the drawing.
+    const double edge =
+      side == 0 ? std::max(pad + widest, x0 - gap) : std::min(width - pad - widest, x1 + gap);
+    std::vector<double> rows(column.size());
+    double previous = -HUGE_VAL;
+    for (size_t i = 0; i < column.size(); ++i)
+    {
+      rows[i] = std::max({ column[i]->Anchor.Y, previous + row, pad + size });
+      previous = rows[i];
+    }
+    double next = height - pad;
+    for (size_t i = column.size(); i-- > 0;)
+    {
+      rows[i] = std::min(rows[i], next);
+      next = rows[i] - row;
+    }
+    auto attach = [&](size_t i) {
+      return P2{ side == 0 ? edge + 0.3 * size : edge - 0.3 * size, rows[i] - 0.35 * size };
+    };
+    // Uncross: swap the rows of crossing leaders (each swap shortens them).
+    for (size_t pass = 0; pass < column.size() * column.size(); ++pass)
+    {
+      bool swapped = false;
+      for (size_t i = 0; i < column.size() && !swapped; ++i)
+      {
+        for (size_t j = i + 1; j < column.size() && !swapped; ++j)
+        {
+          if (Cross(attach(i), column[i]->Anchor, attach(j), column[j]->Anchor))
+          {
+            std::swap(column[i], column[j]);
+            swapped = true;
+          }
+        }
+      }
+      if (!swapped)
+      {
+        break;
+      }
+    }
+    for (size_t i = 0; i < column.size(); ++i)
+    {
+      Label& l = *column[i];
+      l.Position = { side == 0 ? edge - l.Width : edge, rows[i] };
+      l.Attach = attach(i);
+    }
+  }
+  return labels;
+}
+
+//------------------------------------------------------------------------------
+void DrawLabels(Canvas& canvas, const std::vector<Label>& labels, const LabelOptions& options)
+{
+  if (labels.empty())
+  {
+    return;
+  }
+  canvas.BeginGroup("labels", "labels");
+  const RGBA ink{ options.Color[0], options.Color[1], options.Color[2], 1.0 };
+  const double none[2] = { 0.0, 0.0 };
+  for (const Label& l : labels)
+  {
+    canvas.StrokePolyline({ l.Attach, l.Anchor }, 0.6, ink, none, 0.0, false);
+    Outline dot;
+    dot.Discs.push_back({ l.Anchor, 1.4 });
+    canvas.FillOutline(dot, ink);
+    canvas.Text(l.Position, l.Text, options.Font, l.Size, ink);
+  }
+  canvas.EndGroup();
+}
+}
