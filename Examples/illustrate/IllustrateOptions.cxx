@@ -120,8 +120,9 @@ const std::vector<Spec>& Specs()
       "with --style: move its control vertices and path ends this far at random", nullptr,
       &Options::Randomness, nullptr, 0, 1000 },
     { "--line-width", nullptr, NUMBER, "W",
-      "stroke width in px at the DPI, in every format (default 1.5)", nullptr, &Options::LineWidth,
-      nullptr, 0, 1000 },
+      "stroke width in px at the DPI, in every format (default 1.5;\n"
+      "                           with --style, the style's width)",
+      nullptr, &Options::LineWidth, nullptr, 0, 1000 },
     { "--min-part-triangles", nullptr, WHOLE, "N",
       "with --split-parts: leave out parts of fewer triangles (default 0)", nullptr,
       &Options::MinPartTriangles, nullptr, 0, 1e9 },

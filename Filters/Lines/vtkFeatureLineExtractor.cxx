@@ -612,6 +612,65 @@ void AddIntersections(const World& w,
   }
 }
 
+// ---- Zero sets of a per-vertex field over the faces (smooth and suggestive contours).
+// Where the field changes sign on a face: its corners, the one whose sign differs from
+// both others first.
+bool SignChange(const int* t, const std::vector<double>& field, int corners[3])
+{
+  const bool s0 = field[t[0]] >= 0, s1 = field[t[1]] >= 0, s2 = field[t[2]] >= 0;
+  if (s0 == s1 && s1 == s2)
+  {
+    return false;
+  }
+  const int lone = (s0 != s1 && s0 != s2) ? 0 : ((s1 != s0 && s1 != s2) ? 1 : 2);
+  corners[0] = t[lone];
+  corners[1] = t[(lone + 1) % 3];
+  corners[2] = t[(lone + 2) % 3];
+  return true;
+}
+
+// The point where the field is zero on each edge, made once for the faces on both sides.
+class EdgeZeros
+{
+public:
+  EdgeZeros(const World& w, const std::vector<double>& field, LineOutput& out)
+    : W(w)
+    , Field(field)
+    , Out(out)
+  {
+  }
+  struct Zero
+  {
+    vtkIdType Point;
+    int A, B; // the edge's vertices, A < B
+    double T; // the zero's parameter from A to B
+  };
+  const Zero& On(int a, int b)
+  {
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    const uint64_t key = (static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b);
+    auto it = this->Zeros.find(key);
+    if (it != this->Zeros.end())
+    {
+      return it->second;
+    }
+    const double t = this->Field[a] / (this->Field[a] - this->Field[b]);
+    const Vec3 pa = Get(this->W.Points + 3 * a), pb = Get(this->W.Points + 3 * b);
+    const Vec3 p{ pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]),
+      pa[2] + t * (pb[2] - pa[2]) };
+    return this->Zeros.emplace(key, Zero{ this->Out.NewPoint(p), a, b, t }).first->second;
+  }
+
+private:
+  const World& W;
+  const std::vector<double>& Field;
+  LineOutput& Out;
+  std::unordered_map<uint64_t, Zero> Zeros;
+};
+
 // ---- Suggestive contours: on front faces, the zero set of the radial curvature kr
 // (interpolated from the vertices) where its derivative along the projected view
 // direction is positive and large enough, away from where the view meets the surface
@@ -638,32 +697,12 @@ void SuggestiveContours(const World& w, const Projection& view,
       }
     });
   const double sinMin = std::sin(vtkMath::RadiansFromDegrees(minAngle));
-  std::unordered_map<uint64_t, vtkIdType> zeros;
-  auto zeroOn = [&](int a, int b)
-  {
-    if (a > b)
-    {
-      std::swap(a, b);
-    }
-    const uint64_t key = (static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b);
-    auto it = zeros.find(key);
-    if (it != zeros.end())
-    {
-      return it->second;
-    }
-    const double t = kr[a] / (kr[a] - kr[b]);
-    const Vec3 pa = Get(w.Points + 3 * a), pb = Get(w.Points + 3 * b);
-    return zeros
-      .emplace(key,
-        out.NewPoint({ pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]),
-          pa[2] + t * (pb[2] - pa[2]) }))
-      .first->second;
-  };
+  EdgeZeros zeros(w, kr, out);
   for (vtkIdType f = 0; f < w.NumTris; ++f)
   {
     const int* c = w.Tris + 3 * f;
-    const bool s0 = kr[c[0]] >= 0, s1 = kr[c[1]] >= 0, s2 = kr[c[2]] >= 0;
-    if ((s0 == s1 && s1 == s2) || w.HiddenFace(f))
+    int corners[3];
+    if (!SignChange(c, kr, corners) || w.HiddenFace(f))
     {
       continue;
     }
@@ -709,11 +748,10 @@ void SuggestiveContours(const World& w, const Projection& view,
     {
       continue;
     }
-    const int lone = (s0 != s1 && s0 != s2) ? 0 : ((s1 != s0 && s1 != s2) ? 1 : 2);
-    const int x = c[lone], y = c[(lone + 1) % 3], z = c[(lone + 2) % 3];
     const unsigned short flags = 1u << vtkFeatureLineExtractor::SUGGESTIVE_CONTOUR;
-    out.Add(zeroOn(x, y), zeroOn(x, z), vtkFeatureLineExtractor::SUGGESTIVE_CONTOUR, flags,
-      w.Objects[f], f, -1, nf);
+    const vtkIdType z1 = zeros.On(corners[0], corners[1]).Point;
+    const vtkIdType z2 = zeros.On(corners[0], corners[2]).Point;
+    out.Add(z1, z2, vtkFeatureLineExtractor::SUGGESTIVE_CONTOUR, flags, w.Objects[f], f, -1, nf);
   }
 }
 
@@ -731,59 +769,60 @@ void SmoothContours(const World& w, const Projection& view, LineOutput& out)
         g[v] = Dot(Get(w.VertexNormals + 3 * v), { dir[0], dir[1], dir[2] });
       }
     });
-  std::unordered_map<uint64_t, std::pair<vtkIdType, Vec3>> zeros;
-  auto zeroOn = [&](int a, int b) -> std::pair<vtkIdType, Vec3>
+  EdgeZeros zeros(w, g, out);
+  // The vertex normals interpolated to a zero.
+  auto normalAt = [&](const EdgeZeros::Zero& z)
   {
-    if (a > b)
-    {
-      std::swap(a, b);
-    }
-    const uint64_t key = (static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b);
-    auto it = zeros.find(key);
-    if (it != zeros.end())
-    {
-      return it->second;
-    }
-    const double t = g[a] / (g[a] - g[b]);
-    const Vec3 pa = Get(w.Points + 3 * a);
-    const Vec3 pb = Get(w.Points + 3 * b);
-    const Vec3 p{ pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]),
-      pa[2] + t * (pb[2] - pa[2]) };
-    const Vec3 na = Get(w.VertexNormals + 3 * a);
-    const Vec3 nb = Get(w.VertexNormals + 3 * b);
-    const Vec3 n{ na[0] + t * (nb[0] - na[0]), na[1] + t * (nb[1] - na[1]),
-      na[2] + t * (nb[2] - na[2]) };
-    return zeros.emplace(key, std::make_pair(out.NewPoint(p), n)).first->second;
+    const Vec3 na = Get(w.VertexNormals + 3 * z.A), nb = Get(w.VertexNormals + 3 * z.B);
+    return Vec3{ na[0] + z.T * (nb[0] - na[0]), na[1] + z.T * (nb[1] - na[1]),
+      na[2] + z.T * (nb[2] - na[2]) };
   };
   for (vtkIdType f = 0; f < w.NumTris; ++f)
   {
-    const int* t = w.Tris + 3 * f;
-    const bool s0 = g[t[0]] >= 0, s1 = g[t[1]] >= 0, s2 = g[t[2]] >= 0;
-    if ((s0 == s1 && s1 == s2) || w.HiddenFace(f))
+    int corners[3];
+    if (!SignChange(w.Tris + 3 * f, g, corners) || w.HiddenFace(f))
     {
       continue;
     }
-    // The lone vertex is the one whose sign differs from both others.
-    const int lone = (s0 != s1 && s0 != s2) ? 0 : ((s1 != s0 && s1 != s2) ? 1 : 2);
-    const int a = t[lone], b = t[(lone + 1) % 3], c = t[(lone + 2) % 3];
-    const auto z1 = zeroOn(a, b);
-    const auto z2 = zeroOn(a, c);
-    Vec3 n{ z1.second[0] + z2.second[0], z1.second[1] + z2.second[1], z1.second[2] + z2.second[2] };
+    const EdgeZeros::Zero z1 = zeros.On(corners[0], corners[1]);
+    const EdgeZeros::Zero z2 = zeros.On(corners[0], corners[2]);
+    const Vec3 n1 = normalAt(z1), n2 = normalAt(z2);
+    Vec3 n{ n1[0] + n2[0], n1[1] + n2[1], n1[2] + n2[2] };
     const double l = Norm(n);
     n = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : Get(w.FaceNormals + 3 * f);
     const unsigned char flags = 1u << vtkFeatureLineExtractor::SMOOTH_CONTOUR;
     out.Add(
-      z1.first, z2.first, vtkFeatureLineExtractor::SMOOTH_CONTOUR, flags, w.Objects[f], f, -1, n);
+      z1.Point, z2.Point, vtkFeatureLineExtractor::SMOOTH_CONTOUR, flags, w.Objects[f], f, -1, n);
   }
 }
 }
 
 //------------------------------------------------------------------------------
-struct vtkFeatureLineExtractor::IntersectionCache
+namespace
+{
+// What a result that does not depend on the view was computed for: the scene (by
+// address and modification time) and the object hierarchy (its transforms).
+struct SceneKey
 {
   const void* Input = nullptr;
   vtkMTimeType InputTime = 0, HierarchyTime = 0;
   const void* Hierarchy = nullptr;
+  static SceneKey Of(vtkPolyData* input, vtkIllustrationObjectHierarchy* hierarchy)
+  {
+    return { input, input->GetMTime(), hierarchy ? hierarchy->GetMTime() : 0, hierarchy };
+  }
+  bool operator==(const SceneKey& o) const
+  {
+    return this->Input == o.Input && this->InputTime == o.InputTime &&
+      this->HierarchyTime == o.HierarchyTime && this->Hierarchy == o.Hierarchy;
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+struct vtkFeatureLineExtractor::IntersectionCache
+{
+  SceneKey Key;
   bool Within = false;
   std::vector<vtkIllustration::IntersectionSegment> Segments;
 };
@@ -791,9 +830,7 @@ struct vtkFeatureLineExtractor::IntersectionCache
 //------------------------------------------------------------------------------
 struct vtkFeatureLineExtractor::CurvatureCache
 {
-  const void* Input = nullptr;
-  vtkMTimeType InputTime = 0, HierarchyTime = 0;
-  const void* Hierarchy = nullptr;
+  SceneKey Key;
   int Smoothing = -1;
   std::vector<std::array<double, 6>> Tensors;
   std::vector<double> ObjectSize; // bounding-box diagonal per object
@@ -981,11 +1018,8 @@ int vtkFeatureLineExtractor::RequestData(
     // Curvature does not depend on the view: computed again only for other geometry or
     // other transforms.
     CurvatureCache& cache = *this->Curvatures;
-    const vtkMTimeType hierarchyTime =
-      this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
-    if (cache.Input != input || cache.InputTime != input->GetMTime() ||
-      cache.Hierarchy != this->ObjectHierarchy || cache.HierarchyTime != hierarchyTime ||
-      cache.Smoothing != this->CurvatureSmoothing)
+    const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy);
+    if (!(cache.Key == key) || cache.Smoothing != this->CurvatureSmoothing)
     {
       cache.Smoothing = this->CurvatureSmoothing;
       cache.Tensors = vtkIllustration::CurvatureTensors(
@@ -1017,10 +1051,7 @@ int vtkFeatureLineExtractor::RequestData(
                      dz = box[o][5] - box[o][4];
         cache.ObjectSize[o] = box[o][1] >= box[o][0] ? std::sqrt(dx * dx + dy * dy + dz * dz) : 0.0;
       }
-      cache.Input = input;
-      cache.InputTime = input->GetMTime();
-      cache.Hierarchy = this->ObjectHierarchy;
-      cache.HierarchyTime = hierarchyTime;
+      cache.Key = key;
     }
     SuggestiveContours(w, view, cache.Tensors, cache.ObjectSize, this->SuggestiveContourDerivative,
       this->SuggestiveContourAngle, lines);
@@ -1030,13 +1061,10 @@ int vtkFeatureLineExtractor::RequestData(
     // They do not depend on the view: computed again only for other geometry, other
     // transforms or another choice.
     IntersectionCache& cache = *this->Intersections;
-    const vtkMTimeType hierarchyTime =
-      this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
-    if (cache.Input != input || cache.InputTime != input->GetMTime() ||
-      cache.Hierarchy != this->ObjectHierarchy || cache.HierarchyTime != hierarchyTime ||
-      cache.Within != this->IntersectionsWithinObjects)
+    const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy);
+    if (!(cache.Key == key) || cache.Within != this->IntersectionsWithinObjects)
     {
-      cache.Input = nullptr;
+      cache.Key = SceneKey();
       cache.Segments = vtkIllustration::IntersectSurfaces(
         w.Points, w.Tris, w.NumTris, w.Objects, this->IntersectionsWithinObjects,
         [&w](vtkIdType f) { return w.HiddenFace(f); }, [&abort]() { return abort(); });
@@ -1045,10 +1073,7 @@ int vtkFeatureLineExtractor::RequestData(
         output->Initialize();
         return 1;
       }
-      cache.Input = input;
-      cache.InputTime = input->GetMTime();
-      cache.Hierarchy = this->ObjectHierarchy;
-      cache.HierarchyTime = hierarchyTime;
+      cache.Key = key;
       cache.Within = this->IntersectionsWithinObjects;
       ++this->NumberOfIntersectionUpdates;
     }
