@@ -154,6 +154,12 @@ const std::vector<Spec>& Specs()
       &Options::LabelSize, nullptr, 1, 1000 },
     { "--label-side", nullptr, CHOICE, "SIDE", "auto|left|right (default auto)",
       &Options::LabelSide, nullptr, nullptr, 0, 0, { "auto", "left", "right" } },
+    { "--label-font", nullptr, TEXT, "FAMILY", "label font family (default sans-serif)",
+      &Options::LabelFont },
+    { "--label-names", nullptr, TEXT, "FILE.csv",
+      "label texts: a CSV with a header naming the columns name (the text) and\n"
+      "                           file or label (matched against the object names)",
+      &Options::LabelNames },
     { "--lines", nullptr, TEXT, "FILE.vtp", "also write the 3D lines with their arrays",
       &Options::LinesFile },
     { "--stats", nullptr, TEXT, "FILE.json", "also write counts, lengths and time per stage",

@@ -18,7 +18,7 @@ struct Options
   std::vector<std::string> Colors, Widths;                    // PATTERN=VALUE
   std::string Output, View = "iso", CameraFile, Hidden = "omit", LinesFile, StatsFile, LabelArray,
                       EffectsFile, StyleName, StrokesFile, Frames, Animation, Orientation,
-                      LabelSide = "auto";
+                      LabelSide = "auto", LabelFont = "sans-serif", LabelNames;
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
          Threads = 0, Fps = 24, Time = 0, MinPathLength = 0, Azimuth = 0, Elevation = 0, Zoom = 1,
          HiddenWidth = 1, MinPartTriangles = 0, ThroughContext = 1, LabelSize = 12;

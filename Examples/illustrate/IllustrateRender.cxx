@@ -58,6 +58,7 @@
 #include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace illustrate
 {
@@ -768,6 +769,10 @@ struct Drawing
         this->View->SetDPI(this->O.DPI);
       }
     }
+    if (const int status = this->ReadLabelNames(objects))
+    {
+      return status;
+    }
     if (const int status = this->ApplyPatterns(objects))
     {
       return status;
@@ -938,6 +943,7 @@ struct Drawing
     this->Writer->SetTransparentBackground(o.Transparent);
     this->Writer->SetLabels(this->LabelsWanted());
     this->Writer->SetLabelFontSize(o.LabelSize);
+    this->Writer->SetLabelFont(o.LabelFont.c_str());
     this->Writer->SetLabelSide(o.LabelSide == "left" ? vtkLineDrawingWriter::LABELS_LEFT
         : o.LabelSide == "right"                     ? vtkLineDrawingWriter::LABELS_RIGHT
                                                      : vtkLineDrawingWriter::LABELS_AUTO);
@@ -1012,6 +1018,113 @@ struct Drawing
   }
 
   bool LabelsWanted() const { return this->O.Labels || !this->O.LabelsFor.empty(); }
+
+  // --label-names FILE.csv: a header with the columns name (the text: underscores become
+  // spaces) and file (a mesh file of one structure) or label (its number); an object is
+  // named by a row whose name or file stem is the object's own name (its last path
+  // element), or whose label is the number its name starts with ("11_left_caudate...").
+  int ReadLabelNames(const std::vector<vtkIllustration::SceneObject>& objects)
+  {
+    if (this->O.LabelNames.empty())
+    {
+      return 0;
+    }
+    std::ifstream in(this->O.LabelNames);
+    std::string line;
+    if (!in || !std::getline(in, line))
+    {
+      return Fail(this->O.LabelNames, "cannot read the file");
+    }
+    auto split = [](std::string text)
+    {
+      std::vector<std::string> cells;
+      if (!text.empty() && text.back() == '\r')
+      {
+        text.pop_back();
+      }
+      std::stringstream ss(text);
+      std::string cell;
+      while (std::getline(ss, cell, ','))
+      {
+        if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"')
+        {
+          cell = cell.substr(1, cell.size() - 2);
+        }
+        cells.push_back(cell);
+      }
+      return cells;
+    };
+    const std::vector<std::string> header = split(line);
+    auto column = [&](const char* name)
+    {
+      const auto it = std::find(header.begin(), header.end(), name);
+      return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+    };
+    const int nameColumn = column("name"), fileColumn = column("file"),
+              labelColumn = column("label");
+    if (nameColumn < 0)
+    {
+      return Fail(this->O.LabelNames, "the first line names no 'name' column");
+    }
+    std::map<std::string, std::string> texts;    // name or file stem -> text
+    std::map<std::string, std::string> byNumber; // label number -> text
+    int row = 1;
+    while (std::getline(in, line))
+    {
+      ++row;
+      const std::vector<std::string> cells = split(line);
+      if (cells.empty() || (cells.size() == 1 && cells[0].empty()))
+      {
+        continue;
+      }
+      if (static_cast<int>(cells.size()) <= nameColumn)
+      {
+        return Fail(this->O.LabelNames, "line " + std::to_string(row) + " has no name");
+      }
+      std::string text = cells[nameColumn];
+      std::replace(text.begin(), text.end(), '_', ' ');
+      texts[cells[nameColumn]] = text;
+      if (fileColumn >= 0 && static_cast<int>(cells.size()) > fileColumn)
+      {
+        const std::string& f = cells[fileColumn];
+        texts[f.substr(0, f.find_last_of('.'))] = text;
+      }
+      if (labelColumn >= 0 && static_cast<int>(cells.size()) > labelColumn &&
+        !cells[labelColumn].empty())
+      {
+        byNumber[cells[labelColumn]] = text;
+      }
+    }
+    int named = 0;
+    for (const auto& object : objects)
+    {
+      const std::string last = object.Name.substr(object.Name.find_last_of('/') + 1);
+      // "11_left_caudate_nucleus": label 11 (a glTF atlas names its nodes so).
+      const size_t digits = last.find_first_not_of("0123456789");
+      const std::string number = digits != std::string::npos && digits > 0 && last[digits] == '_'
+        ? last.substr(0, digits).erase(0, std::min(last.find_first_not_of('0'), digits - 1))
+        : std::string();
+      auto it = texts.find(last);
+      if (it == texts.end() && !number.empty())
+      {
+        it = byNumber.find(number);
+        if (it == byNumber.end())
+        {
+          it = texts.end();
+        }
+      }
+      if (it != texts.end() && it != byNumber.end())
+      {
+        this->Writer->SetObjectLabelText(object.Name.c_str(), it->second.c_str());
+        ++named;
+      }
+    }
+    if (!named)
+    {
+      return Fail(this->O.LabelNames, "names none of the scene's objects");
+    }
+    return 0;
+  }
 
   bool NeedsStrokes() const
   {

@@ -912,6 +912,20 @@ with tempfile.TemporaryDirectory() as tmp:
                 if same_side and abs(float(texts[i][1]) - float(texts[j][1])) < float(texts[i][2]):
                     overlapping += 1
         check(overlapping == 0, "no two labels overlap (%d pairs do)" % overlapping)
+        # Label texts from a CSV (by the label number that starts a glTF node's name), in
+        # the font asked for; a CSV that names nothing is an error.
+        names_csv = os.path.join(tmp, "names.csv")
+        open(names_csv, "w").write("label,name\n11,Nucleus_caudatus_sinister\n50,Nucleus_caudatus_dexter\n")
+        named_svg = os.path.join(tmp, "named.svg")
+        rc, _, stderr = run(*common, "--label-names", names_csv, "--label-font", "serif", "-o", named_svg,
+                            "--quiet")
+        named = re.findall(r'font-family="([^"]*)"[^>]*>([^<]*)</text>', open(named_svg).read()) if rc == 0 else []
+        check(rc == 0 and ("serif", "Nucleus caudatus sinister") in named and
+              ("serif", "left putamen") in named and all(f == "serif" for f, _ in named),
+              "label texts from a CSV (%s %r)" % (stderr, named[:4]))
+        open(names_csv, "w").write("label,name\n999,Nothing\n")
+        expect_error("a CSV that names nothing", [*common, "--label-names", names_csv, "-o", named_svg],
+                     "names none")
         for ext in ("pdf", "png"):
             out = os.path.join(tmp, "labels." + ext)
             rc, _, stderr = run(*common, "-o", out, "--quiet")
