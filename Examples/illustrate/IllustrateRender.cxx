@@ -777,6 +777,7 @@ struct Drawing
     {
       return status;
     }
+    this->LabelZoom = this->ZoomForLabels(objects);
     for (const auto& mc : this->MaterialColors) // where the document gives no colour
     {
       double rgb[3];
@@ -857,7 +858,7 @@ struct Drawing
         return UsageError("--up must be neither zero nor along the view direction");
       }
       // Labels need room beside the drawing: it takes the middle two thirds.
-      const double zoom = this->O.Zoom * (this->LabelsWanted() ? 0.68 : 1.0);
+      const double zoom = this->O.Zoom * this->LabelZoom;
       if (zoom != 1.0)
       {
         this->View->GetCamera()->Zoom(zoom);
@@ -1018,6 +1019,33 @@ struct Drawing
   }
 
   bool LabelsWanted() const { return this->O.Labels || !this->O.LabelsFor.empty(); }
+
+  // How much to shrink a named view so that the labels fit beside the drawing: room for
+  // the longest label (its width estimated at 0.55 font sizes a character) and its gap
+  // on each side, at most two thirds of the width for the drawing.
+  double ZoomForLabels(const std::vector<vtkIllustration::SceneObject>& objects)
+  {
+    if (!this->LabelsWanted())
+    {
+      return 1.0;
+    }
+    size_t longest = 0;
+    for (const auto& object : objects)
+    {
+      if (this->Hierarchy->IsHidden(object.Name.c_str()) ||
+        (!this->O.LabelsFor.empty() && !this->Writer->IsLabelObject(object.Name.c_str())))
+      {
+        continue;
+      }
+      const char* text = this->Writer->GetObjectLabelText(object.Name.c_str());
+      longest = std::max(
+        longest, text ? std::strlen(text) : object.Name.size() - object.Name.find_last_of('/') - 1);
+    }
+    const double width = this->View->GetImageSize()[0];
+    const double margin = (0.55 * longest + 1.5) * this->O.LabelSize;
+    return std::max(0.25, std::min(0.68, (width - 2 * margin) / width));
+  }
+  double LabelZoom = 1.0;
 
   // --label-names FILE.csv: a header with the columns name (the text: underscores become
   // spaces) and file (a mesh file of one structure) or label (its number); an object is

@@ -743,7 +743,8 @@ void SuggestiveContours(const World& w, const Projection& view,
     {
       continue;
     }
-    const double size = objectSize[w.Objects[f]];
+    const int o = w.Objects[f];
+    const double size = o >= 0 && o < static_cast<int>(objectSize.size()) ? objectSize[o] : 0.0;
     if (!(Dot(grad, wdir) / wl * size * size > minDerivative))
     {
       continue;
@@ -1024,7 +1025,11 @@ int vtkFeatureLineExtractor::RequestData(
       cache.Smoothing = this->CurvatureSmoothing;
       cache.Tensors = vtkIllustration::CurvatureTensors(
         w.Points, w.NumPoints, w.Tris, w.NumTris, w.VertexNormals, this->CurvatureSmoothing);
-      const int numObjects = w.Names ? static_cast<int>(w.Names->GetNumberOfValues()) : 0;
+      int numObjects = w.Names ? static_cast<int>(w.Names->GetNumberOfValues()) : 0;
+      for (vtkIdType f = 0; f < w.NumTris; ++f)
+      {
+        numObjects = std::max(numObjects, w.Objects[f] + 1); // ids beyond the names too
+      }
       std::vector<std::array<double, 6>> box(static_cast<size_t>(std::max(numObjects, 1)),
         { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL });
       for (vtkIdType f = 0; f < w.NumTris; ++f)
@@ -1111,5 +1116,6 @@ void vtkFeatureLineExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurvatureSmoothing: " << this->CurvatureSmoothing << "\n";
   os << indent << "ExtractIntersections: " << this->ExtractIntersections << "\n";
   os << indent << "IntersectionsWithinObjects: " << this->IntersectionsWithinObjects << "\n";
+  os << indent << "NumberOfIntersectionUpdates: " << this->NumberOfIntersectionUpdates << "\n";
   os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
 }

@@ -70,9 +70,20 @@ bool Crossing(const double* P, const int* tris, int t, int other, IntersectionPo
     }
     const int u = std::min(c[k], c[(k + 1) % 3]), v = std::max(c[k], c[(k + 1) % 3]);
     const double du = Side(P, o, P + 3 * u), dv = Side(P, o, P + 3 * v);
-    const double s = du / (du - dv); // du and dv lie on different sides
     const double* pu = P + 3 * u;
     const double* pv = P + 3 * v;
+    if (du == 0.0 || dv == 0.0)
+    {
+      // A corner exactly on the plane: the end is the corner itself, named by it (every
+      // edge of the fan around it crosses there), at its exact position.
+      const int c0 = du == 0.0 ? u : v;
+      const double* pc = P + 3 * c0;
+      ends[found] = { c0, c0, other, -1 };
+      points[found] = { pc[0], pc[1], pc[2] };
+      ++found;
+      continue;
+    }
+    const double s = du / (du - dv); // du and dv lie on different sides
     ends[found] = { u, v, other, -1 };
     points[found] = { pu[0] + s * (pv[0] - pu[0]), pu[1] + s * (pv[1] - pu[1]),
       pu[2] + s * (pv[2] - pu[2]) };
@@ -234,7 +245,10 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
   std::vector<char> skipped(static_cast<size_t>(numTris), 0);
   for (vtkIdType f = 0; f < numTris; ++f)
   {
-    skipped[f] = objects[f] < 0 || (skip && skip(f)) ? 1 : 0;
+    const Box& b = boxes[f];
+    const bool finite = std::isfinite(b[0]) && std::isfinite(b[1]) && std::isfinite(b[2]) &&
+      std::isfinite(b[3]) && std::isfinite(b[4]) && std::isfinite(b[5]);
+    skipped[f] = !finite || objects[f] < 0 || (skip && skip(f)) ? 1 : 0;
     if (skipped[f])
     {
       continue;

@@ -2,14 +2,14 @@
 // The label layer of vtkLineDrawingWriter: one text label per chosen object in a column
 // beside the drawing, with a leader line to an anchor on a visible stroke of the object.
 //
-// Anchor: the visible stroke point of the object nearest the mean of its visible stroke
-// points (strokes are sampled at fixed steps of the path parameter, so the anchor moves
-// smoothly from frame to frame). Side: the one nearer the anchor (or the one asked for).
-// Column: just outside the drawing's strokes, kept inside the page. Rows: in the order of
-// the anchors' heights, each label as near its anchor's height as the rows above allow,
-// at least 1.35 font sizes apart (no two labels overlap), pushed back up from the page's
-// foot; then leaders that cross swap rows until none does (swapping two crossing leaders
-// from one column shortens them, so this ends). Text widths are measured with Cairo.
+// Anchor: the visible stroke point of the object nearest its anchor in the previous frame
+// (when its strokes pass that close), else nearest the mean of its visible stroke points. Side: the
+// one nearer the anchor (or the one asked for). Column: just outside the drawing's strokes, kept
+// inside the page. Rows: in the order of the anchors' heights, each label as near its anchor's
+// height as the rows above allow, at least 1.35 font sizes apart (no two labels overlap), pushed
+// back up from the page's foot; then leaders that cross swap rows until none does (swapping two
+// crossing leaders from one column shortens them, so this ends). Text widths are measured with
+// Cairo.
 #include "vtkLineDrawingLayers.h"
 
 #include "vtkCellArray.h"
@@ -57,6 +57,52 @@ bool Cross(const P2& a, const P2& b, const P2& c, const P2& d)
 }
 
 //------------------------------------------------------------------------------
+std::string PrintableUtf8(const std::string& text)
+{
+  std::string out;
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t i = 0; i < n;)
+  {
+    const unsigned char c = s[i];
+    const size_t len = c < 0x80 ? 1
+      : (c >> 5) == 0x6         ? 2
+      : (c >> 4) == 0xE         ? 3
+      : (c >> 3) == 0x1E        ? 4
+                                : 0;
+    bool ok = len > 0 && i + len <= n;
+    for (size_t k = 1; ok && k < len; ++k)
+    {
+      ok = (s[i + k] & 0xC0) == 0x80;
+    }
+    if (ok && len == 2)
+    {
+      ok = c >= 0xC2; // no overlong forms
+    }
+    if (ok && len == 3)
+    {
+      const unsigned cp = ((c & 0x0Fu) << 12) | ((s[i + 1] & 0x3Fu) << 6) | (s[i + 2] & 0x3Fu);
+      ok = cp >= 0x800 && (cp < 0xD800 || cp > 0xDFFF);
+    }
+    if (ok && len == 4)
+    {
+      const unsigned cp = ((c & 0x07u) << 18) | ((s[i + 1] & 0x3Fu) << 12) |
+        ((s[i + 2] & 0x3Fu) << 6) | (s[i + 3] & 0x3Fu);
+      ok = cp >= 0x10000 && cp <= 0x10FFFF;
+    }
+    if (!ok || (len == 1 && (c < 0x20 || c == 0x7F)))
+    {
+      out += '?';
+      ++i;
+      continue;
+    }
+    out.append(text, i, len);
+    i += len;
+  }
+  return out;
+}
+
+//------------------------------------------------------------------------------
 std::string LabelText(const std::string& objectName)
 {
   // "11_left_caudate_nucleus" or "foot/part 3": the last path element, without a leading
@@ -77,7 +123,7 @@ std::string LabelText(const std::string& objectName)
 
 //------------------------------------------------------------------------------
 std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::string>& names,
-  const LabelOptions& options, int width, int height)
+  const LabelOptions& options, int width, int height, const std::map<int, P2>& previous)
 {
   std::vector<Label> labels;
   vtkDataArray* vis = strokes->GetCellData()->GetArray(vtkIllustration::VisibleArray);
@@ -129,31 +175,45 @@ std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::stri
     {
       continue;
     }
-    double mx = 0, my = 0;
-    for (const P2& p : kv.second)
+    auto nearest = [&](double x, double y, double& distance)
     {
-      mx += p.X;
-      my += p.Y;
-    }
-    mx /= kv.second.size();
-    my /= kv.second.size();
-    P2 anchor = kv.second.front();
-    double best = HUGE_VAL;
-    for (const P2& p : kv.second)
-    {
-      const double d = (p.X - mx) * (p.X - mx) + (p.Y - my) * (p.Y - my);
-      if (d < best)
+      P2 found = kv.second.front();
+      double best = HUGE_VAL;
+      for (const P2& p : kv.second)
       {
-        best = d;
-        anchor = p;
+        const double d = (p.X - x) * (p.X - x) + (p.Y - y) * (p.Y - y);
+        if (d < best)
+        {
+          best = d;
+          found = p;
+        }
       }
+      distance = std::sqrt(best);
+      return found;
+    };
+    double distance = HUGE_VAL;
+    P2 anchor{ 0, 0 };
+    const auto last = previous.find(object);
+    if (last != previous.end())
+    {
+      anchor = nearest(last->second.X, last->second.Y, distance);
+    }
+    if (!(distance <= 2 * size))
+    {
+      double mx = 0, my = 0;
+      for (const P2& p : kv.second)
+      {
+        mx += p.X;
+        my += p.Y;
+      }
+      anchor = nearest(mx / kv.second.size(), my / kv.second.size(), distance);
     }
     Label l;
     l.Object = object;
     const auto text = options.Texts.find(name);
-    l.Text = text != options.Texts.end()
-      ? text->second
-      : LabelText(name.empty() ? "object " + std::to_string(object) : name);
+    l.Text = PrintableUtf8(text != options.Texts.end()
+        ? text->second
+        : LabelText(name.empty() ? "object " + std::to_string(object) : name));
     l.Anchor = anchor;
     l.Left = options.Side == LabelOptions::LEFT ||
       (options.Side == LabelOptions::AUTO && anchor.X < centre);
@@ -162,7 +222,7 @@ std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::stri
     labels.push_back(l);
   }
   // ---- Columns and rows, each side on its own.
-  const double gap = 1.5 * size, pad = 0.5 * size, row = 1.35 * size;
+  const double gap = 1.5 * size, pad = 0.5 * size;
   for (int side = 0; side < 2; ++side)
   {
     std::vector<Label*> column;
@@ -181,6 +241,19 @@ std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::stri
       [](const Label* a, const Label* b) {
         return a->Anchor.Y < b->Anchor.Y || (a->Anchor.Y == b->Anchor.Y && a->Object < b->Object);
       });
+    // A column taller than the page gets a smaller font (at least 4 output units), so
+    // that its rows still do not overlap.
+    double fit = 1.0;
+    if (column.size() * 1.35 * size > height - 2 * pad)
+    {
+      fit = std::max(4.0 / size, (height - 2 * pad) / (column.size() * 1.35 * size));
+      for (Label* l : column)
+      {
+        l->Size = size * fit;
+        l->Width = TextWidth(l->Text, options.Font, l->Size);
+      }
+    }
+    const double row = 1.35 * size * fit;
     double widest = 0;
     for (Label* l : column)
     {
@@ -202,8 +275,15 @@ std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::stri
       rows[i] = std::min(rows[i], next);
       next = rows[i] - row;
     }
+    // Pushed back up, the top rows may have left the page: down again from its top.
+    previous = pad + size * fit - row;
+    for (size_t i = 0; i < column.size(); ++i)
+    {
+      rows[i] = std::max(rows[i], previous + row);
+      previous = rows[i];
+    }
     auto attach = [&](size_t i) {
-      return P2{ side == 0 ? edge + 0.3 * size : edge - 0.3 * size, rows[i] - 0.35 * size };
+      return P2{ side == 0 ? edge + 0.3 * size : edge - 0.3 * size, rows[i] - 0.35 * size * fit };
     };
     // Uncross: swap the rows of crossing leaders (each swap shortens them).
     for (size_t pass = 0; pass < column.size() * column.size(); ++pass)

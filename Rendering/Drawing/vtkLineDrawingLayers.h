@@ -126,13 +126,21 @@ struct Label
   double Width = 0, Size = 0;
 };
 
+/// `text` with every byte that is not part of a valid UTF-8 sequence, and every control
+/// character, replaced by '?' (names from files may be in any encoding; XML and Cairo
+/// take only UTF-8).
+std::string PrintableUtf8(const std::string& text);
+
 /// "11_left_caudate_nucleus" -> "left caudate nucleus": an object name as a label.
 std::string LabelText(const std::string& objectName);
 /// The labels of the chosen objects that have visible strokes, placed in columns beside
 /// the drawing: anchors on visible strokes, no two labels overlapping, no two leaders
 /// crossing.
+/// `previous`: the anchors of the last frame, by object; an object whose visible strokes
+/// pass within two font sizes of its previous anchor keeps the point nearest it, so
+/// anchors follow their objects from frame to frame.
 std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::string>& names,
-  const LabelOptions& options, int width, int height);
+  const LabelOptions& options, int width, int height, const std::map<int, P2>& previous);
 /// The label layer (a group named "labels"): leaders, anchor dots, texts.
 void DrawLabels(Canvas& canvas, const std::vector<Label>& labels, const LabelOptions& options);
 

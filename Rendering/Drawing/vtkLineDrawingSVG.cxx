@@ -59,8 +59,10 @@ std::string Num(double v)
   return s == "-0" ? "0" : s;
 }
 
-std::string XmlEscape(const std::string& in)
+std::string XmlEscape(const std::string& text)
 {
+  // Names come from files: only valid UTF-8 without control characters is well-formed XML.
+  const std::string in = PrintableUtf8(text);
   std::string out;
   for (char ch : in)
   {

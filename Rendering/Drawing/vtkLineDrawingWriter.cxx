@@ -247,10 +247,32 @@ void vtkLineDrawingWriter::WriteData()
   labelOptions.FontSize = this->LabelFontSize;
   labelOptions.Font = this->LabelFont;
   labelOptions.Side = this->LabelSide;
+  if (this->LabelColor[0] >= 0)
+  {
+    std::copy(this->LabelColor, this->LabelColor + 3, labelOptions.Color);
+  }
+  else
+  {
+    // Black on a light background, white on a dark one.
+    const double* bg = this->BackgroundColor;
+    const double luminance = 0.2126 * bg[0] + 0.7152 * bg[1] + 0.0722 * bg[2];
+    const double ink = this->TransparentBackground || luminance >= 0.5 ? 0.0 : 1.0;
+    std::fill(labelOptions.Color, labelOptions.Color + 3, ink);
+  }
+  std::map<int, vtkLineDrawing::P2> previous;
+  for (const auto& kv : this->LabelAnchors)
+  {
+    previous[kv.first] = { kv.second[0], kv.second[1] };
+  }
   const std::vector<vtkLineDrawing::Label> labels = this->Labels
-    ? vtkLineDrawing::PlaceLabels(input, names, labelOptions, size[0], size[1])
+    ? vtkLineDrawing::PlaceLabels(input, names, labelOptions, size[0], size[1], previous)
     : std::vector<vtkLineDrawing::Label>();
   this->NumberOfLabels = static_cast<int>(labels.size());
+  this->LabelAnchors.clear();
+  for (const auto& l : labels)
+  {
+    this->LabelAnchors[l.Object] = { l.Anchor.X, l.Anchor.Y };
+  }
   const std::string temp = vtkIllustration::TemporaryFileName(fileName);
   std::string failure;
   const bool ok = format == SVG
@@ -327,6 +349,22 @@ void vtkLineDrawingWriter::SetObjectLabelText(const char* object, const char* te
 }
 
 //------------------------------------------------------------------------------
+void vtkLineDrawingWriter::SetLabelColor(double r, double g, double b)
+{
+  const double rgb[3] = { r, g, b };
+  if (!(std::isfinite(r) && std::isfinite(g) && std::isfinite(b)))
+  {
+    vtkErrorMacro(<< "LabelColor must be finite.");
+    return;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    this->LabelColor[k] = std::min(1.0, std::max(0.0, rgb[k]));
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 void vtkLineDrawingWriter::SetLabelFont(const char* family)
 {
   const std::string f = family && *family ? family : "sans-serif";
@@ -349,7 +387,7 @@ void vtkLineDrawingWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Labels: " << this->Labels << " (" << this->LabelObjects.size()
      << " label objects, " << this->LabelTexts.size() << " texts)\n";
   os << indent << "LabelFontSize: " << this->LabelFontSize << " LabelFont: " << this->LabelFont
-     << " LabelSide: " << this->LabelSide << "\n";
+     << " LabelSide: " << this->LabelSide << " NumberOfLabels: " << this->NumberOfLabels << "\n";
   os << indent << "NumberOfVisibleStrokes: " << this->NumberOfVisibleStrokes << "\n";
   os << indent << "NumberOfHiddenStrokes: " << this->NumberOfHiddenStrokes << "\n";
   os << indent << "LastError: " << (this->LastError.empty() ? "(none)" : this->LastError) << "\n";

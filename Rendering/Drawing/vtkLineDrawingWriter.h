@@ -36,6 +36,7 @@
 #include "vtkIllustrationSetters.h"       // for SetClamped
 #include "vtkWriter.h"
 
+#include <array>  // for std::array
 #include <map>    // for std::map
 #include <set>    // for std::set
 #include <string> // for std::string
@@ -121,9 +122,10 @@ public:
   /// through Cairo's text): one label per object (or per label object, when any are
   /// given) that has visible strokes, in a column beside the drawing, with a leader
   /// line to an anchor on a visible stroke of the object: the one nearest the mean of
-  /// its visible stroke points, which moves smoothly from frame to frame. No two labels
-  /// overlap and no two leaders cross. The text is the object's label text, or its name
-  /// without a leading number, underscores as spaces ("11_left_caudate_nucleus": "left
+  /// its visible stroke points or, frame after frame, nearest its anchor in the frame
+  /// before (see ResetLabelHistory). No two labels overlap (a column too tall for the
+  /// page gets a smaller font) and no two leaders cross. The text is the object's label text, or
+  /// its name without a leading number, underscores as spaces ("11_left_caudate_nucleus": "left
   /// caudate nucleus"). Default: off.
   vtkSetMacro(Labels, bool);
   vtkGetMacro(Labels, bool);
@@ -135,10 +137,18 @@ public:
   void AddLabelObject(const char* name);
   void RemoveAllLabelObjects();
   int GetNumberOfLabelObjects() const { return static_cast<int>(this->LabelObjects.size()); }
+  bool IsLabelObject(const char* name) const { return name && this->LabelObjects.count(name) > 0; }
   ///@}
 
-  /// The text of an object's label (empty or null removes it).
+  ///@{
+  /// The text of an object's label (empty or null removes it); null when none is set.
   void SetObjectLabelText(const char* object, const char* text);
+  const char* GetObjectLabelText(const char* object) const
+  {
+    const auto it = this->LabelTexts.find(object ? object : "");
+    return it == this->LabelTexts.end() ? nullptr : it->second.c_str();
+  }
+  ///@}
 
   ///@{
   /// Label font size in output units (pixels at the DPI). Default: 12. Range: [1, 1000].
@@ -163,6 +173,18 @@ public:
 
   /// Labels drawn by the last write.
   vtkGetMacro(NumberOfLabels, int);
+
+  ///@{
+  /// Colour of labels and leaders, RGB in [0, 1]. Default: black on a light background,
+  /// white on a dark one (whatever is set here is used as it is once set).
+  virtual void SetLabelColor(double r, double g, double b);
+  ///@}
+
+  /// Forget the anchors of the last write. A writer that draws the frames of an
+  /// animation in order keeps each anchor near its place in the frame before (where the
+  /// object's visible strokes pass within two font sizes of it), so labels do not jump;
+  /// call this before drawing frames that do not follow one another.
+  void ResetLabelHistory() { this->LabelAnchors.clear(); }
 
   /// Reason for the last failure, empty after a successful write.
   const char* GetLastError() const { return this->LastError.c_str(); }
@@ -195,6 +217,8 @@ protected:
   std::string LabelFont = "sans-serif";
   int LabelSide = LABELS_AUTO;
   int NumberOfLabels = 0;
+  double LabelColor[3] = { -1.0, 0.0, 0.0 };         // [0] < 0: from the background
+  std::map<int, std::array<double, 2>> LabelAnchors; // by ObjectId, from the last write
   std::string LastError;
   vtkIdType NumberOfVisibleStrokes = 0;
   vtkIdType NumberOfHiddenStrokes = 0;

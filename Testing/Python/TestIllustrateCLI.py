@@ -527,6 +527,22 @@ with tempfile.TemporaryDirectory() as tmp:
                    "--resume")
     check(rc == 0 and all(open(os.path.join(orbit_dir, n), "rb").read() == b for n, b in whole.items()),
           "a resumed orbit equals the whole one byte for byte")
+    # Labels in an animation keep their anchors near those of the frame before.
+    lab_dir = os.path.join(tmp, "orbit_labels")
+    os.mkdir(lab_dir)
+    rc, _, stderr = run("animate", EXAMPLE, orbit_doc, "-o", os.path.join(lab_dir, "l_%02d.svg"), "--size",
+                        "640x480", "--split-parts", "--labels-for", "*part 3", "--labels-for", "*part 15",
+                        "--labels-for", "*part 20", "--quiet")
+    anchors = []
+    for n in sorted(os.listdir(lab_dir)):
+        t = open(os.path.join(lab_dir, n)).read()
+        t = t[t.find('id="labels"'):]
+        anchors.append(dict(zip(re.findall(r'>([^<]*)</text>', t), [tuple(map(float, m)) for m in re.findall(
+            r'<path d="M[-0-9.]+ [-0-9.]+ L([-0-9.]+) ([-0-9.]+)" fill="none"', t)])))
+    steps = [math.hypot(a[k][0] - b[k][0], a[k][1] - b[k][1]) for a, b in zip(anchors, anchors[1:])
+             for k in a if k in b]
+    check(rc == 0 and len(anchors) == 11 and len(steps) >= 20 and max(steps) < 25,
+          "label anchors follow the previous frame (%s %r)" % (stderr, [round(x, 1) for x in steps][:12]))
     rc, _, _ = run("animate", EXAMPLE, orbit_doc, "-o", os.path.join(tmp, "op_%02d.svg"), "--size",
                    "320x240", "--frames", "5:6", "--quiet")
     check(rc == 0 and all(open(os.path.join(tmp, "op_%02d.svg" % k), "rb").read() ==

@@ -78,19 +78,19 @@ int TestSuggestiveContours(int, char*[])
     CHECK(out->GetNumberOfCells() > 20);
     CHECK_EQ(test::CountCells(out, "EdgeType")[vtkFeatureLineExtractor::SUGGESTIVE_CONTOUR],
       static_cast<int>(out->GetNumberOfCells()));
-    double worst = 0;
-    int back = 0;
-    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    // The analytic radial curvature at a point of the torus (projected onto it), the
+    // normal's agreement with the view, and the unit radial direction.
+    auto analytic = [&](const double q[3], double& vnOut, double wdir[3])
     {
-      double x[3];
-      out->GetPoint(i, x);
-      const double phi = std::atan2(x[1], x[0]), rho = std::hypot(x[0], x[1]);
-      double n[3] = { x[0] - R * std::cos(phi), x[1] - R * std::sin(phi), x[2] };
+      const double phi = std::atan2(q[1], q[0]);
+      double n[3] = { q[0] - R * std::cos(phi), q[1] - R * std::sin(phi), q[2] };
       const double ln = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       for (double& c : n)
       {
         c /= ln;
       }
+      const double x[3] = { R * std::cos(phi) + r * n[0], R * std::sin(phi) + r * n[1], r * n[2] };
+      const double rho = std::hypot(x[0], x[1]);
       const double ephi[3] = { -std::sin(phi), std::cos(phi), 0 };
       const double e1[3] = { ephi[1] * n[2] - ephi[2] * n[1], ephi[2] * n[0] - ephi[0] * n[2],
         ephi[0] * n[1] - ephi[1] * n[0] };
@@ -101,15 +101,33 @@ int TestSuggestiveContours(int, char*[])
         c /= lv;
       }
       const double vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
-      back += vn <= 0 ? 1 : 0;
+      vnOut = vn;
       const double w[3] = { v[0] - vn * n[0], v[1] - vn * n[1], v[2] - vn * n[2] };
       const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        wdir[k] = w[k] / std::sqrt(ww);
+      }
       const double a = w[0] * e1[0] + w[1] * e1[1] + w[2] * e1[2];
       const double b = w[0] * ephi[0] + w[1] * ephi[1] + w[2] * ephi[2];
       const double cosu = (rho - R) / r;
-      const double kr = (a * a / r + b * b * cosu / (R + r * cosu)) / ww;
+      return (a * a / r + b * b * cosu / (R + r * cosu)) / ww;
+    };
+    double worst = 0;
+    int back = 0, rising = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double x[3], wdir[3], vn = 0, vn2 = 0, w2[3];
+      out->GetPoint(i, x);
+      const double kr = analytic(x, vn, wdir);
+      back += vn <= 0 ? 1 : 0;
       worst = std::max(worst, std::fabs(kr) * r);
+      // The derivative along the radial direction is positive: the definition's other half.
+      const double h = 1e-3;
+      const double ahead[3] = { x[0] + h * wdir[0], x[1] + h * wdir[1], x[2] + h * wdir[2] };
+      rising += analytic(ahead, vn2, w2) > kr ? 1 : 0;
     }
+    CHECK(rising >= 0.9 * out->GetNumberOfPoints());
     CHECK(worst < 0.01);
     CHECK_EQ(back, 0);
     // Another camera: other lines, no new curvature (the same cached tensors give the

@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPLYReader.h"
+#include "vtkPoints.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -308,6 +309,58 @@ int TestSurfaceIntersections(int, char*[])
     CHECK(Agree(Scene({ Sphere(0, 0.6, 11), Sphere(0.8, 0.5, 14), Sphere(1.5, 0.45, 9) }), false,
             "three")
             .first > 30);
+  }
+
+  // ---- A CAD shaft through a plate whose top face holds a ring of the shaft's vertices
+  // exactly: the crossing ends at those vertices, named by them, and closes into one loop.
+  {
+    const int n = 24;
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> tris;
+    const double z[3] = { -0.5, 0.0, 1.0 };
+    for (double h : z)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        pts->InsertNextPoint(0.4 * std::cos(2 * M_PI * i / n), 0.4 * std::sin(2 * M_PI * i / n), h);
+      }
+    }
+    for (int ring = 0; ring < 2; ++ring)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const vtkIdType a = ring * n + i, b = ring * n + (i + 1) % n, c = a + n, e = b + n;
+        const vtkIdType t1[3] = { a, b, e }, t2[3] = { a, e, c };
+        tris->InsertNextCell(3, t1);
+        tris->InsertNextCell(3, t2);
+      }
+    }
+    auto shaft = vtkSmartPointer<vtkPolyData>::New();
+    shaft->SetPoints(pts);
+    shaft->SetPolys(tris);
+    vtkNew<vtkCubeSource> plate;
+    plate->SetBounds(-2, 2, -2, 2, -1, 0);
+    vtkNew<vtkTriangleFilter> plateTris;
+    plateTris->SetInputConnection(plate->GetOutputPort());
+    plateTris->Update();
+    auto slab = vtkSmartPointer<vtkPolyData>::New();
+    slab->DeepCopy(plateTris->GetOutput());
+    const double eye[3] = { 1, 2, 5 }, focal[3] = { 0, 0, 0 };
+    test::Pipeline p(Scene({ shaft, slab }), test::MakeCamera(eye, focal));
+    Configure(p, false);
+    p.Chainer->Update();
+    vtkPolyData* paths = p.Chainer->GetOutput();
+    CHECK_EQ(paths->GetNumberOfCells(), 1);
+    CHECK(paths->GetNumberOfCells() == 1 &&
+      paths->GetCellData()->GetArray("Closed")->GetComponent(0, 0) == 1.0);
+    double worst = 0;
+    for (vtkIdType i = 0; i < paths->GetNumberOfPoints(); ++i)
+    {
+      const double* x = paths->GetPoint(i);
+      worst = std::max({ worst, std::fabs(x[2]), std::fabs(std::hypot(x[0], x[1]) - 0.4) });
+    }
+    CHECK(worst < 1e-12);
   }
 
   // ---- Real meshes, one object per connected part: gears on a shaft, meshing gears, the
