@@ -262,14 +262,29 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
   }
   // Which objects' boxes overlap which: a triangle is a candidate when its box overlaps
   // another object's (or, within objects, always).
+  // Swept along x: only objects whose x ranges overlap are compared (thousands of parts
+  // of a scan, one beside the other, are not compared all with all).
   std::vector<std::vector<int>> overlapping(static_cast<size_t>(numObjects));
+  std::vector<int> byX;
   for (int i = 0; i < numObjects; ++i)
   {
-    for (int j = 0; j < numObjects; ++j)
+    if (objectBox[i][0] <= objectBox[i][1])
     {
-      if (i != j && Overlap(objectBox[i], objectBox[j]))
+      byX.push_back(i);
+    }
+  }
+  std::sort(byX.begin(), byX.end(),
+    [&](int a, int b)
+    { return objectBox[a][0] < objectBox[b][0] || (objectBox[a][0] == objectBox[b][0] && a < b); });
+  for (size_t i = 0; i < byX.size(); ++i)
+  {
+    const Box& a = objectBox[byX[i]];
+    for (size_t j = i + 1; j < byX.size() && objectBox[byX[j]][0] <= a[1]; ++j)
+    {
+      if (Overlap(a, objectBox[byX[j]]))
       {
-        overlapping[i].push_back(j);
+        overlapping[byX[i]].push_back(byX[j]);
+        overlapping[byX[j]].push_back(byX[i]);
       }
     }
   }
@@ -295,77 +310,7 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
     return result;
   }
 
-  // ---- A uniform grid: cells twice the median triangle size, at most 2^20 per axis.
-  Box all{ HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
-  std::vector<double> sizes;
-  sizes.reserve(candidates.size());
-  for (int f : candidates)
-  {
-    const Box& b = boxes[f];
-    for (int c = 0; c < 6; c += 2)
-    {
-      all[c] = std::min(all[c], b[c]);
-      all[c + 1] = std::max(all[c + 1], b[c + 1]);
-    }
-    sizes.push_back(std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] }));
-  }
-  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-  double cell = 2.0 * sizes[sizes.size() / 2];
-  const double span = std::max({ all[1] - all[0], all[3] - all[2], all[5] - all[4] });
-  cell = std::max({ cell, span / double(1 << 20), 1e-300 });
-  if (!std::isfinite(cell) || !(span > 0))
-  {
-    return result;
-  }
-  auto cellOf = [&](double x, int axis)
-  {
-    return static_cast<int64_t>(
-      std::min(double((1 << 21) - 1), std::max(0.0, std::floor((x - all[2 * axis]) / cell))));
-  };
-  // Triangles far larger than a cell (a floor under small parts, say) are tested against
-  // every candidate whose box they overlap instead of filling thousands of cells.
-  std::vector<std::pair<uint64_t, int>> entries;
-  std::vector<int> large;
-  for (int f : candidates)
-  {
-    const Box& b = boxes[f];
-    int64_t lo[3], hi[3], count = 1;
-    for (int a = 0; a < 3; ++a)
-    {
-      lo[a] = cellOf(b[2 * a], a);
-      hi[a] = cellOf(b[2 * a + 1], a);
-      count *= hi[a] - lo[a] + 1;
-    }
-    if (count > 64)
-    {
-      large.push_back(f);
-      continue;
-    }
-    for (int64_t x = lo[0]; x <= hi[0]; ++x)
-    {
-      for (int64_t y = lo[1]; y <= hi[1]; ++y)
-      {
-        for (int64_t z = lo[2]; z <= hi[2]; ++z)
-        {
-          entries.emplace_back((static_cast<uint64_t>(x) << 42) | (static_cast<uint64_t>(y) << 21) |
-              static_cast<uint64_t>(z),
-            f);
-        }
-      }
-    }
-  }
-  vtkSMPTools::Sort(entries.begin(), entries.end());
-  std::vector<size_t> starts;
-  for (size_t i = 0; i < entries.size(); ++i)
-  {
-    if (i == 0 || entries[i].first != entries[i - 1].first)
-    {
-      starts.push_back(i);
-    }
-  }
-  starts.push_back(entries.size());
-
-  // ---- Test each pair once: in the first cell both boxes share.
+  // ---- Pair tests, each pair once.
   auto shareCorner = [&](int a, int b)
   {
     for (int i = 0; i < 3; ++i)
@@ -397,54 +342,156 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
       out.push_back(s);
     }
   };
-  vtkSMPTools::For(0, static_cast<vtkIdType>(starts.size() - 1),
-    [&](vtkIdType begin, vtkIdType end)
+  Box all{ HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  for (int f : candidates)
+  {
+    for (int c = 0; c < 6; c += 2)
     {
-      std::vector<IntersectionSegment>& out = found.Local();
-      for (vtkIdType c = begin; c < end && !abort(); ++c)
+      all[c] = std::min(all[c], boxes[f][c]);
+      all[c + 1] = std::max(all[c + 1], boxes[f][c + 1]);
+    }
+  }
+  const double span = std::max({ all[1] - all[0], all[3] - all[2], all[5] - all[4] });
+  if (!std::isfinite(span) || !(span > 0))
+  {
+    return result;
+  }
+  // Cells twice the median size of `members` (triangles of zero size left out), at most
+  // 2^20 per axis.
+  auto cellFor = [&](const std::vector<int>& members)
+  {
+    std::vector<double> sizes;
+    for (int f : members)
+    {
+      const Box& b = boxes[f];
+      const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+      if (size > 0)
       {
-        const uint64_t key = entries[starts[c]].first;
-        const int64_t cx = static_cast<int64_t>(key >> 42),
-                      cy = static_cast<int64_t>((key >> 21) & ((1u << 21) - 1)),
-                      cz = static_cast<int64_t>(key & ((1u << 21) - 1));
-        for (size_t i = starts[c]; i < starts[c + 1]; ++i)
+        sizes.push_back(size);
+      }
+    }
+    double cell = span;
+    if (!sizes.empty())
+    {
+      std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+      cell = 2.0 * sizes[sizes.size() / 2];
+    }
+    return std::max({ cell, span / double(1 << 20), 1e-300 });
+  };
+  // One uniform grid: `members` in the cells their boxes cover (those that would cover
+  // more than 64 are returned instead), and every pair that shares a cell, `wanted` and
+  // testable, tested in the first cell of the two boxes' common part only.
+  auto gridPass = [&](const std::vector<int>& members, double cell, auto&& wanted)
+  {
+    auto cellOf = [&](double x, int axis)
+    {
+      return static_cast<int64_t>(
+        std::min(double((1 << 21) - 1), std::max(0.0, std::floor((x - all[2 * axis]) / cell))));
+    };
+    std::vector<std::pair<uint64_t, int>> entries;
+    std::vector<int> overflow;
+    for (int f : members)
+    {
+      const Box& b = boxes[f];
+      int64_t lo[3], hi[3], count = 1;
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = cellOf(b[2 * k], k);
+        hi[k] = cellOf(b[2 * k + 1], k);
+        count *= hi[k] - lo[k] + 1;
+      }
+      if (count > 64)
+      {
+        overflow.push_back(f);
+        continue;
+      }
+      for (int64_t x = lo[0]; x <= hi[0]; ++x)
+      {
+        for (int64_t y = lo[1]; y <= hi[1]; ++y)
         {
-          for (size_t j = i + 1; j < starts[c + 1]; ++j)
+          for (int64_t z = lo[2]; z <= hi[2]; ++z)
           {
-            const int a = entries[i].second, b = entries[j].second;
-            if (!testable(a, b))
-            {
-              continue;
-            }
-            // The first cell of the boxes' common part: only there is the pair tested.
-            const Box& p = boxes[a];
-            const Box& q = boxes[b];
-            if (cellOf(std::max(p[0], q[0]), 0) != cx || cellOf(std::max(p[2], q[2]), 1) != cy ||
-              cellOf(std::max(p[4], q[4]), 2) != cz)
-            {
-              continue;
-            }
-            test(a, b, out);
+            entries.emplace_back((static_cast<uint64_t>(x) << 42) |
+                (static_cast<uint64_t>(y) << 21) | static_cast<uint64_t>(z),
+              f);
           }
         }
       }
-    });
-  // Large triangles against every candidate (and each other), each pair once.
-  std::vector<char> isLarge(static_cast<size_t>(numTris), 0);
-  for (int f : large)
+    }
+    vtkSMPTools::Sort(entries.begin(), entries.end());
+    std::vector<size_t> starts;
+    for (size_t i = 0; i < entries.size(); ++i)
+    {
+      if (i == 0 || entries[i].first != entries[i - 1].first)
+      {
+        starts.push_back(i);
+      }
+    }
+    starts.push_back(entries.size());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(starts.size() - 1),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        std::vector<IntersectionSegment>& out = found.Local();
+        for (vtkIdType c = begin; c < end && !abort(); ++c)
+        {
+          const uint64_t key = entries[starts[c]].first;
+          const int64_t cx = static_cast<int64_t>(key >> 42),
+                        cy = static_cast<int64_t>((key >> 21) & ((1u << 21) - 1)),
+                        cz = static_cast<int64_t>(key & ((1u << 21) - 1));
+          for (size_t i = starts[c]; i < starts[c + 1]; ++i)
+          {
+            for (size_t j = i + 1; j < starts[c + 1]; ++j)
+            {
+              const int a = entries[i].second, b = entries[j].second;
+              if (!wanted(a, b) || !testable(a, b))
+              {
+                continue;
+              }
+              const Box& p = boxes[a];
+              const Box& q = boxes[b];
+              if (cellOf(std::max(p[0], q[0]), 0) != cx || cellOf(std::max(p[2], q[2]), 1) != cy ||
+                cellOf(std::max(p[4], q[4]), 2) != cz)
+              {
+                continue;
+              }
+              test(a, b, out);
+            }
+          }
+        }
+      });
+    return overflow;
+  };
+  // ---- Three levels. The fine grid pairs the triangles of about the usual size. Those
+  // far larger than its cells (a coarse implant beside a fine scan, a floor under small
+  // parts) meet every triangle in a coarse grid of their own size, and the few larger
+  // still every candidate whose box they overlap; no level repeats a pair.
+  std::vector<char> level(static_cast<size_t>(numTris), 0); // 1 large, 2 huge
+  const std::vector<int> large =
+    gridPass(candidates, cellFor(candidates), [](int, int) { return true; });
+  std::vector<int> huge;
+  if (!large.empty())
   {
-    isLarge[f] = 1;
+    for (int f : large)
+    {
+      level[f] = 1;
+    }
+    huge = gridPass(
+      candidates, cellFor(large), [&](int a, int b) { return level[a] == 1 || level[b] == 1; });
+    for (int f : huge)
+    {
+      level[f] = 2;
+    }
   }
-  vtkSMPTools::For(0, static_cast<vtkIdType>(large.size()),
+  vtkSMPTools::For(0, static_cast<vtkIdType>(huge.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<IntersectionSegment>& out = found.Local();
       for (vtkIdType i = begin; i < end && !abort(); ++i)
       {
-        const int a = large[i];
+        const int a = huge[i];
         for (int b : candidates)
         {
-          if (b != a && (!isLarge[b] || b > a) && testable(a, b))
+          if (b != a && (level[b] != 2 || b > a) && testable(a, b))
           {
             test(a, b, out);
           }

@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPLYReader.h"
+#include "vtkPlaneSource.h"
 #include "vtkPoints.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
@@ -306,6 +307,18 @@ int TestSurfaceIntersections(int, char*[])
     CHECK(Agree(Scene({ Sphere(0, 0.8, 13), box }), false, "sphere and cube").first > 20);
     CHECK_EQ(
       Agree(Scene({ Sphere(0, 1.0, 17), Sphere(0.1, 0.3, 9) }), true, "nested").second, size_t(0));
+    // Triangles of three sizes: a fine sphere, a coarse turned box through it, and a floor
+    // of two vast triangles through both (the three levels of the pair search).
+    vtkNew<vtkPlaneSource> floor;
+    floor->SetOrigin(-40, -40, 0.05);
+    floor->SetPoint1(40, -40, 0.05);
+    floor->SetPoint2(-40, 40, 0.05);
+    vtkNew<vtkTriangleFilter> floorTris;
+    floorTris->SetInputConnection(floor->GetOutputPort());
+    floorTris->Update();
+    auto ground = vtkSmartPointer<vtkPolyData>::New();
+    ground->DeepCopy(floorTris->GetOutput());
+    CHECK(Agree(Scene({ Sphere(0, 0.8, 61), box, ground }), true, "three sizes").first > 100);
     CHECK(Agree(Scene({ Sphere(0, 0.6, 11), Sphere(0.8, 0.5, 14), Sphere(1.5, 0.45, 9) }), false,
             "three")
             .first > 30);
