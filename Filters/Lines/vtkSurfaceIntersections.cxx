@@ -110,7 +110,7 @@ double Size(const double* P, const int* t)
 // Where the edges of two edge-plane end points cross: named by the two edges, placed
 // by them alone (the midpoint of their closest points), the same for every pair of
 // triangles that meets there.
-void EdgeCrossing(const double* P, const IntersectionPoint& e1, const IntersectionPoint& e2,
+double EdgeCrossing(const double* P, const IntersectionPoint& e1, const IntersectionPoint& e2,
   IntersectionPoint& key, std::array<double, 3>& x)
 {
   int a = e1.U, b = e1.V, c = e2.U, d = e2.V;
@@ -135,10 +135,27 @@ void EdgeCrossing(const double* P, const IntersectionPoint& e1, const Intersecti
   double t = den > 0 ? (uu * vw - uv * uw) / den : (vv > 0 ? vw / vv : 0.0);
   s = std::min(1.0, std::max(0.0, s));
   t = std::min(1.0, std::max(0.0, t));
+  double gap = 0.0;
   for (int k = 0; k < 3; ++k)
   {
     x[k] = 0.5 * ((p[k] + s * u[k]) + (q[k] + t * v[k]));
+    gap += ((p[k] + s * u[k]) - (q[k] + t * v[k])) * ((p[k] + s * u[k]) - (q[k] + t * v[k]));
   }
+  // How far apart the edges pass, against their lengths: 0 where they meet.
+  return std::sqrt(gap) / std::max(std::sqrt(uu) + std::sqrt(vv), 1e-300);
+}
+
+// Whether two edge ends are one point: the edges meet (within 1e-9 of their lengths). It
+// depends on the two edges alone, so every pair of triangles around the meeting point
+// decides alike.
+bool EdgesMeet(const double* P, const IntersectionPoint& e1, const IntersectionPoint& e2,
+  IntersectionPoint& key, std::array<double, 3>& x)
+{
+  if (e1.U == e1.V || e2.U == e2.V)
+  {
+    return false; // a corner on the plane is its own end
+  }
+  return EdgeCrossing(P, e1, e2, key, x) <= 1e-9;
 }
 
 // The segment where triangles a < b pass through each other, if they do.
@@ -191,9 +208,17 @@ bool Intersect(const double* P, const int* tris, int a, int b, IntersectionSegme
   // crossing when they end together.
   auto end = [&](int k, bool fromA, IntersectionPoint& key, std::array<double, 3>& x)
   {
-    if (std::fabs(sa[k] - sb[k]) <= tol)
+    // A corner on the other plane that the other crossing also ends at (an edge of the
+    // other triangle runs through it): the corner, at its exact position.
+    const bool cornerA = ea[k].U == ea[k].V, cornerB = eb[k].U == eb[k].V;
+    if ((cornerA || cornerB) && std::fabs(sa[k] - sb[k]) <= tol)
     {
-      EdgeCrossing(P, ea[k], eb[k], key, x);
+      key = cornerA ? ea[k] : eb[k];
+      x = cornerA ? pa[k] : pb[k];
+      return;
+    }
+    if (EdgesMeet(P, ea[k], eb[k], key, x))
+    {
       return;
     }
     key = fromA ? ea[k] : eb[k];

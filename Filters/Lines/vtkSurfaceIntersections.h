@@ -13,7 +13,9 @@
 // Corners lying exactly on the other plane count as above it (symbolic perturbation),
 // so coplanar contact gives no segment and every crossing has two end points. Where the
 // crossings of the two triangles end at the same place (an edge of each meets the other
-// there, as in mirror-symmetric scenes), the end is named by the two edges; segments
+// there, as in mirror-symmetric scenes; decided from the two edges alone), the end is named
+// by the two edges; a corner lying exactly on the other plane is an end of its own, at
+// its exact position; segments
 // shorter than 1e-9 of the triangles' size are left out.
 #ifndef vtkSurfaceIntersections_h
 #define vtkSurfaceIntersections_h
