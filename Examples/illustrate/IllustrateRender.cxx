@@ -778,6 +778,9 @@ struct Drawing
       return status;
     }
     this->LabelZoom = this->ZoomForLabels(objects);
+    this->AnyContext = std::any_of(objects.begin(), objects.end(),
+      [this](const vtkIllustration::SceneObject& object)
+      { return !this->Hierarchy->GetOccludes(object.Name.c_str()); });
     for (const auto& mc : this->MaterialColors) // where the document gives no colour
     {
       double rgb[3];
@@ -954,7 +957,7 @@ struct Drawing
                    "--background has no effect"
                 << std::endl;
     }
-    if (o.Has("--through-context") && o.Context.empty() && !this->AnyContextObject())
+    if (o.Has("--through-context") && !this->AnyContext)
     {
       std::cerr << "illustrate: warning: --through-context has no effect: no object is a "
                    "context object (--context PATTERN, or \"occludes\": false in a scene "
@@ -1003,20 +1006,9 @@ struct Drawing
     return 0;
   }
 
-  // Whether an object of the scene hides nothing (a context object).
-  bool AnyContextObject()
-  {
-    std::vector<vtkIllustration::SceneObject> objects;
-    vtkIllustration::CollectObjects(this->Scene(), objects);
-    for (const auto& object : objects)
-    {
-      if (!this->Hierarchy->GetOccludes(object.Name.c_str()))
-      {
-        return true;
-      }
-    }
-    return false;
-  }
+  // Whether an object of the scene hides nothing (a context object): found with the
+  // object patterns, from the one walk over the scene's objects.
+  bool AnyContext = false;
 
   bool LabelsWanted() const { return this->O.Labels || !this->O.LabelsFor.empty(); }
 
