@@ -31,6 +31,7 @@ hierarchy = vtkIllustrationObjectHierarchy()
 effects = vtkIllustrativeEffectFilter()
 strokes = vtkLineStyleFilter()
 animation = vtkIllustrationAnimation()
+writer = vtkLineDrawingWriter()
 reader = vtkIllustrationSceneReader()
 reader.SetFileName(scene)
 reader.SetEffectFilter(effects)
@@ -38,6 +39,7 @@ reader.SetStyleFilter(strokes)
 reader.SetObjectHierarchy(hierarchy)
 reader.SetView(view)
 reader.SetAnimation(animation)
+reader.SetDrawingWriter(writer)  # labels
 if not reader.Read():
     sys.exit("%s: %s" % (scene, reader.GetLastError()))
 if not reader.GetHasCamera():
@@ -64,7 +66,6 @@ effects.SetObjectHierarchy(hierarchy)
 strokes.SetInputConnection(effects.GetOutputPort())
 strokes.SetView(view)
 strokes.SetObjectHierarchy(hierarchy)
-writer = vtkLineDrawingWriter()
 writer.SetInputConnection(strokes.GetOutputPort())
 writer.SetView(view)
 

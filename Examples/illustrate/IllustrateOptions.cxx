@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 
 namespace illustrate
@@ -21,6 +22,7 @@ enum Kind
   SIZE,   // WxH, each in [Min, Max]
   CHOICE, // one of Choices
   LIST,   // a string, the option repeatable
+  SOME,   // a flag with an optional string (--labels or --labels PATTERN), repeatable
   TRIPLE  // three numbers x,y,z, each in [Min, Max]
 };
 
@@ -145,11 +147,13 @@ const std::vector<Spec>& Specs()
       "objects whose name (or file name) matches are context: drawn faint,\n"
       "                           hiding nothing but their own lines (repeatable)",
       nullptr, nullptr, nullptr, 0, 0, {}, &Options::Context },
-    { "--labels", nullptr, FLAG, "", "label every object, with leader lines to its visible lines",
-      nullptr, nullptr, &Options::Labels },
-    { "--labels-for", nullptr, LIST, "PATTERN",
-      "label the objects whose name (or file name) matches (repeatable)", nullptr, nullptr, nullptr,
-      0, 0, {}, &Options::LabelsFor },
+    { "--labels", nullptr, SOME, "[PATTERN]",
+      "label every object, or those whose name (or file name) matches the\n"
+      "                           pattern (repeatable; write --labels=PATTERN when a file\n"
+      "                           has that name), with leader lines to their visible lines",
+      nullptr, nullptr, &Options::Labels, 0, 0, {}, &Options::LabelsFor },
+    { "--labels-for", nullptr, LIST, "PATTERN", "the same as --labels PATTERN", nullptr, nullptr,
+      nullptr, 0, 0, {}, &Options::LabelsFor },
     { "--label-size", nullptr, NUMBER, "PX", "label font size (default 12)", nullptr,
       &Options::LabelSize, nullptr, 1, 1000 },
     { "--label-side", nullptr, CHOICE, "SIDE", "auto|left|right (default auto)",
@@ -272,10 +276,20 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
 {
   for (size_t i = 0; i < args.size(); ++i)
   {
-    const std::string& a = args[i];
+    std::string a = args[i];
     if (a == "-h" || a == "--help")
     {
       return 1;
+    }
+    // --name=value: the value given with the option.
+    std::string inlineValue;
+    bool hasInline = false;
+    const size_t equals = a.find('=');
+    if (a.compare(0, 2, "--") == 0 && equals != std::string::npos)
+    {
+      inlineValue = a.substr(equals + 1);
+      a = a.substr(0, equals);
+      hasInline = true;
     }
     const Spec* spec = nullptr;
     for (const Spec& s : Specs())
@@ -284,6 +298,16 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       {
         spec = &s;
       }
+    }
+    if (!spec && hasInline)
+    {
+      error = "unknown option '" + a.substr(0, 200) + "'";
+      return 2;
+    }
+    if (spec && hasInline && spec->Type == FLAG)
+    {
+      error = std::string(spec->Name) + " takes no value";
+      return 2;
     }
     if (!spec)
     {
@@ -295,7 +319,7 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       o.Meshes.push_back(a);
       continue;
     }
-    if (o.Given.count(spec->Name) && spec->Type != FLAG && spec->Type != LIST)
+    if (o.Given.count(spec->Name) && spec->Type != FLAG && spec->Type != LIST && spec->Type != SOME)
     {
       error = std::string(spec->Name) + " is given twice (the last would silently win)";
       return 2;
@@ -319,7 +343,34 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       o.*(spec->Flag) = true;
       continue;
     }
-    if (i + 1 >= args.size())
+    auto isOptionName = [](const std::string& v)
+    {
+      return std::any_of(Specs().begin(), Specs().end(),
+        [&](const Spec& s) { return v == s.Name || (s.Alias && v == s.Alias); });
+    };
+    if (spec->Type == SOME)
+    {
+      // The next argument is the pattern unless it is an option or a file (an input).
+      std::string v = inlineValue;
+      if (!hasInline && i + 1 < args.size() && !args[i + 1].empty() && args[i + 1][0] != '-' &&
+        !std::ifstream(args[i + 1]).good())
+      {
+        v = args[++i];
+      }
+      else if (!hasInline)
+      {
+        o.*(spec->Flag) = true; // no pattern: every object
+        continue;
+      }
+      if (v.empty())
+      {
+        error = std::string(spec->Name) + "= needs a pattern";
+        return 2;
+      }
+      (o.*(spec->List)).push_back(v);
+      continue;
+    }
+    if (i + 1 >= args.size() && !hasInline)
     {
       const bool text = spec->Type == TEXT || spec->Type == LIST;
       error = text || spec->Type == CHOICE ? std::string(spec->Name) + " needs " +
@@ -327,13 +378,9 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
                                            : Expected(*spec, "");
       return 2;
     }
-    const std::string v = args[++i];
+    const std::string v = hasInline ? inlineValue : args[++i];
     // "--effects --quiet": the option's value is missing, not "--quiet".
-    bool isOption = false;
-    for (const Spec& s : Specs())
-    {
-      isOption |= v == s.Name || (s.Alias && v == s.Alias);
-    }
+    const bool isOption = !hasInline && isOptionName(v);
     const bool text = spec->Type == TEXT || spec->Type == LIST;
     if (isOption || (text && v.empty()))
     {

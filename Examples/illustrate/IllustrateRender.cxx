@@ -609,7 +609,7 @@ struct Drawing
         : list == &this->O.Context               ? "--context"
         : list == &colorPatterns                 ? "--color"
         : list == &widthPatterns                 ? "--width"
-                                                 : "--labels-for";
+                                                 : "--labels";
       for (const std::string& pattern : *list)
       {
         const bool any = std::any_of(objects.begin(), objects.end(),
@@ -739,10 +739,12 @@ struct Drawing
       reader->SetObjectHierarchy(this->Hierarchy);
       reader->SetView(this->View);
       reader->SetAnimation(this->Animation);
+      reader->SetDrawingWriter(this->Writer);
       if (!reader->Read())
       {
         return Fail(this->O.EffectsFile, reader->GetLastError());
       }
+      this->DocumentLabels = reader->GetHasLabels();
       // Settings for an object the scene does not have (a misspelt name) would do nothing.
       vtkNew<vtkStringArray> names;
       for (const auto& object : objects)
@@ -776,6 +778,10 @@ struct Drawing
     if (const int status = this->ApplyPatterns(objects))
     {
       return status;
+    }
+    if (this->O.Labels)
+    {
+      this->Writer->RemoveAllLabelObjects(); // --labels without a pattern: every object
     }
     this->LabelZoom = this->ZoomForLabels(objects);
     this->AnyContext = std::any_of(objects.begin(), objects.end(),
@@ -946,11 +952,21 @@ struct Drawing
     this->Writer->SetBackgroundColor(o.Background.data());
     this->Writer->SetTransparentBackground(o.Transparent);
     this->Writer->SetLabels(this->LabelsWanted());
-    this->Writer->SetLabelFontSize(o.LabelSize);
-    this->Writer->SetLabelFont(o.LabelFont.c_str());
-    this->Writer->SetLabelSide(o.LabelSide == "left" ? vtkLineDrawingWriter::LABELS_LEFT
-        : o.LabelSide == "right"                     ? vtkLineDrawingWriter::LABELS_RIGHT
-                                                     : vtkLineDrawingWriter::LABELS_AUTO);
+    // The command line wins over the document's "labels" section.
+    if (o.Has("--label-size") || !this->DocumentLabels)
+    {
+      this->Writer->SetLabelFontSize(o.LabelSize);
+    }
+    if (o.Has("--label-font") || !this->DocumentLabels)
+    {
+      this->Writer->SetLabelFont(o.LabelFont.c_str());
+    }
+    if (o.Has("--label-side") || !this->DocumentLabels)
+    {
+      this->Writer->SetLabelSide(o.LabelSide == "left" ? vtkLineDrawingWriter::LABELS_LEFT
+          : o.LabelSide == "right"                     ? vtkLineDrawingWriter::LABELS_RIGHT
+                                                       : vtkLineDrawingWriter::LABELS_AUTO);
+    }
     if (o.Transparent && o.Has("--background"))
     {
       std::cerr << "illustrate: warning: --transparent leaves the background out, so "
@@ -1010,7 +1026,11 @@ struct Drawing
   // object patterns, from the one walk over the scene's objects.
   bool AnyContext = false;
 
-  bool LabelsWanted() const { return this->O.Labels || !this->O.LabelsFor.empty(); }
+  bool LabelsWanted() const
+  {
+    return this->O.Labels || !this->O.LabelsFor.empty() || this->DocumentLabels;
+  }
+  bool DocumentLabels = false; // the scene document has labels
 
   // How much to shrink a named view so that the labels fit beside the drawing: room for
   // the longest label (its width estimated at 0.55 font sizes a character) and its gap
@@ -1025,7 +1045,8 @@ struct Drawing
     for (const auto& object : objects)
     {
       if (this->Hierarchy->IsHidden(object.Name.c_str()) ||
-        (!this->O.LabelsFor.empty() && !this->Writer->IsLabelObject(object.Name.c_str())))
+        (this->Writer->GetNumberOfLabelObjects() > 0 &&
+          !this->Writer->IsLabelObject(object.Name.c_str())))
       {
         continue;
       }
@@ -1846,13 +1867,27 @@ int Animate(const Options& given)
   };
   const std::string animationSource =
     options.EffectsFile.empty() ? options.Meshes[0] : options.EffectsFile;
+  // A frame not drawn: its lines chained and, with labels, its labels placed (each
+  // frame's anchors follow the frame before).
+  auto followFrame = [&]()
+  {
+    if (!d.Writer->GetLabels())
+    {
+      d.Chainer->Update();
+      return true;
+    }
+    return d.Writer->UpdateLabelHistory() >= 0;
+  };
   for (int frame = 0; frame < from; ++frame)
   {
     if (!setFrame(frame))
     {
       return Fail(animationSource, a->GetLastError());
     }
-    d.Chainer->Update();
+    if (!followFrame())
+    {
+      return Fail(animationSource, d.Writer->GetLastError());
+    }
   }
   const auto start = Clock::now();
   int written = 0, kept = 0;
@@ -1870,7 +1905,10 @@ int Animate(const Options& given)
       LooksWhole(name))
     {
       ++kept; // written whole before (frames are renamed into place when complete)
-      d.Chainer->Update();
+      if (!followFrame())
+      {
+        return Fail(animationSource, d.Writer->GetLastError());
+      }
       continue;
     }
     d.Writer->SetFileName(name.c_str());

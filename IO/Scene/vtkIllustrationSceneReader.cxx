@@ -8,6 +8,7 @@
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffect.h"
 #include "vtkIllustrativeEffectFilter.h"
+#include "vtkLineDrawingWriter.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
 
@@ -30,6 +31,7 @@ vtkCxxSetObjectMacro(vtkIllustrationSceneReader, StyleFilter, vtkLineStyleFilter
 vtkCxxSetObjectMacro(vtkIllustrationSceneReader, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 vtkCxxSetObjectMacro(vtkIllustrationSceneReader, View, vtkIllustrationView);
 vtkCxxSetObjectMacro(vtkIllustrationSceneReader, Animation, vtkIllustrationAnimation);
+vtkCxxSetObjectMacro(vtkIllustrationSceneReader, DrawingWriter, vtkLineDrawingWriter);
 
 namespace
 {
@@ -46,7 +48,13 @@ struct Document
   vtkNew<vtkCamera> Camera;
   vtkNew<vtkIllustrationView> View;
   vtkNew<vtkIllustrationAnimation> Animation;
+  vtkNew<vtkLineDrawingWriter> Labels; // "labels" settings
+  std::string LabelFont;               // empty: not given
+  int LabelAll = -1;                   // "labels.all"; -1: not given
+  // Objects with a "label" key: name, text (empty: the object's own name).
+  std::vector<std::pair<std::string, std::string>> Labelled;
   bool AnimationSection = false;
+  bool LabelsSection = false;
   bool AttributesSection = false, EffectsSection = false, StylesSection = false;
   bool StrokesSection = false, CameraSection = false, ViewSection = false;
   bool ObjectsSection = false;
@@ -191,7 +199,7 @@ void ReadObjects(const json& ob, Document& doc)
   vtkLineStyleFilter::GetObjectParameters(settings);
   vtkIllustrationObjectHierarchy::GetParameters(placement);
   std::set<std::string> forSettings = TableKeys(placement), forPlacement = TableKeys(settings);
-  for (const char* key : { "parent", "morph_to" })
+  for (const char* key : { "parent", "morph_to", "label" })
   {
     forSettings.insert(key);
     forPlacement.insert(key);
@@ -221,6 +229,27 @@ void ReadObjects(const json& ob, Document& doc)
       }
       doc.Hierarchy->SetParent(name.c_str(), parent.c_str());
     }
+    if (o.contains("label"))
+    {
+      const json& l = o["label"];
+      if (l.is_boolean() && l.get<bool>())
+      {
+        doc.Labelled.emplace_back(name, std::string());
+      }
+      else if (l.is_string())
+      {
+        const std::string text = String(l, p + ".label");
+        if (text.empty() || text.size() > 1000)
+        {
+          throw Failure(p + ".label", "must be a text of 1 to 1000 bytes, or true");
+        }
+        doc.Labelled.emplace_back(name, text);
+      }
+      else
+      {
+        throw Failure(p + ".label", "must be the label's text, or true for the object's name");
+      }
+    }
     doc.ObjectSettings |= o.contains("width") || o.contains("saturation") ||
       o.contains("randomness") || o.contains("morph_to");
     doc.ObjectPlacement |= o.contains("parent");
@@ -229,6 +258,35 @@ void ReadObjects(const json& ob, Document& doc)
       doc.ObjectPlacement |= o.contains(key);
     }
   }
+}
+
+// The "labels" section: the label layer's settings.
+void ReadLabels(const json& l, Document& doc)
+{
+  if (!l.is_object())
+  {
+    throw Failure("labels", "must be an object of label settings (side, size, font, color, all)");
+  }
+  vtkIllustration::ParameterTable table;
+  vtkLineDrawingWriter::GetLabelParameters(table);
+  ReadTable(l, "labels", table, doc.Labels, "", { "font", "all" });
+  if (l.contains("font"))
+  {
+    doc.LabelFont = String(l["font"], "labels.font");
+    if (doc.LabelFont.empty() || doc.LabelFont.size() > 200)
+    {
+      throw Failure("labels.font", "must be a font family of 1 to 200 bytes");
+    }
+  }
+  if (l.contains("all"))
+  {
+    if (!l["all"].is_boolean())
+    {
+      throw Failure("labels.all", "must be true or false");
+    }
+    doc.LabelAll = l["all"].get<bool>() ? 1 : 0;
+  }
+  doc.LabelsSection = true;
 }
 
 // The "meshes" section: the mesh files of the scene, as paths (relative ones to the
@@ -257,7 +315,7 @@ void ReadDocument(const json& j, Document& doc)
 {
   Keys(j, "(top level)",
     { "version", "meshes", "attributes", "effects", "styles", "objects", "strokes", "camera",
-      "view", "animation" });
+      "view", "animation", "labels" });
   if (j.contains("meshes"))
   {
     ReadMeshList(j["meshes"]); // the files are read by the caller (ReadMeshFileNames)
@@ -307,6 +365,10 @@ void ReadDocument(const json& j, Document& doc)
     vtkIllustrationView::GetParameters(table);
     ReadTable(j["view"], "view", table, doc.View, "", {});
     doc.ViewSection = true;
+  }
+  if (j.contains("labels"))
+  {
+    ReadLabels(j["labels"], doc);
   }
   if (j.contains("animation"))
   {
@@ -369,6 +431,7 @@ vtkIllustrationSceneReader::~vtkIllustrationSceneReader()
   this->SetObjectHierarchy(nullptr);
   this->SetView(nullptr);
   this->SetAnimation(nullptr);
+  this->SetDrawingWriter(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -435,6 +498,7 @@ int vtkIllustrationSceneReader::Read()
 {
   this->LastError.clear();
   this->HasEffects = this->HasStyles = this->HasCamera = this->HasView = false;
+  this->HasAnimation = this->HasLabels = false;
   Document doc;
   // Sections that set some keys of a target keep its other settings: the document's
   // copies start from the targets' values.
@@ -478,6 +542,12 @@ int vtkIllustrationSceneReader::Read()
     refuse(doc.CameraSection || doc.ViewSection, this->View, doc.CameraSection ? "camera" : "view",
       "a camera or view settings", "SetView");
     refuse(doc.AnimationSection, this->Animation, "animation", "an animation", "SetAnimation");
+    refuse(doc.LabelsSection || !doc.Labelled.empty(), this->DrawingWriter,
+      doc.LabelsSection ? "labels" : "objects", "labels", "SetDrawingWriter");
+    if (doc.LabelAll == 0 && doc.Labelled.empty())
+    {
+      throw Failure("labels.all", "is false, but no object has a \"label\"");
+    }
     if (doc.AnimationSection)
     {
       // The targets as they will be: the document's own stages where it has them.
@@ -618,6 +688,33 @@ int vtkIllustrationSceneReader::Read()
   }
   this->HasView = doc.ViewSection;
   this->HasAnimation = doc.AnimationSection;
+  this->HasLabels = doc.LabelsSection || !doc.Labelled.empty();
+  if (this->DrawingWriter && this->HasLabels)
+  {
+    vtkLineDrawingWriter* w = this->DrawingWriter;
+    w->SetLabels(true);
+    if (doc.LabelsSection)
+    {
+      vtkIllustration::ParameterTable table;
+      vtkLineDrawingWriter::GetLabelParameters(table);
+      CopyTable(table, doc.Labels, w, "");
+      w->SetLabelFont(doc.LabelFont.empty() ? nullptr : doc.LabelFont.c_str());
+    }
+    for (int i = w->GetNumberOfObjectLabelTexts() - 1; i >= 0; --i)
+    {
+      w->SetObjectLabelText(w->GetObjectLabelTextObject(i), nullptr);
+    }
+    w->RemoveAllLabelObjects();
+    const bool all = doc.LabelAll >= 0 ? doc.LabelAll == 1 : doc.Labelled.empty();
+    for (const auto& l : doc.Labelled)
+    {
+      if (!all)
+      {
+        w->AddLabelObject(l.first.c_str());
+      }
+      w->SetObjectLabelText(l.first.c_str(), l.second.empty() ? nullptr : l.second.c_str());
+    }
+  }
   return 1;
 }
 
@@ -728,4 +825,6 @@ void vtkIllustrationSceneReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "View: " << this->View << "\n";
   os << indent << "Animation: " << this->Animation << "\n";
+  os << indent << "DrawingWriter: " << this->DrawingWriter << "\n";
+  os << indent << "HasLabels: " << this->HasLabels << "\n";
 }

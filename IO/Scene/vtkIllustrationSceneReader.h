@@ -28,6 +28,12 @@
  * ReadCamera() reads a camera document (the keys of a scene's "camera" section at the
  * top level), ReadStyle() a style document (a style object at the top level).
  *
+ * Labels go to the drawing writer (SetDrawingWriter): a "labels" section ("side": auto,
+ * left or right; "size"; "font"; "color"; "all": label every object, by default when no
+ * object has a "label") turns them on, and an object's "label" (a text, or true for its
+ * own name) labels that object. Either replaces the writer's label settings, objects
+ * and texts.
+ *
  * @sa vtkIllustrationSceneWriter
  */
 #ifndef vtkIllustrationSceneReader_h
@@ -46,6 +52,7 @@ class vtkIllustrationAnimation;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 class vtkIllustrativeEffectFilter;
+class vtkLineDrawingWriter;
 class vtkLineStyle;
 class vtkLineStyleFilter;
 class vtkStringArray;
@@ -83,6 +90,9 @@ public:
   /// other targets before anything changes.
   virtual void SetAnimation(vtkIllustrationAnimation* animation);
   vtkGetObjectMacro(Animation, vtkIllustrationAnimation);
+  /// The "labels" section and the objects' "label" keys go to this writer.
+  virtual void SetDrawingWriter(vtkLineDrawingWriter* writer);
+  vtkGetObjectMacro(DrawingWriter, vtkLineDrawingWriter);
   ///@}
 
   /// Read a scene document into the targets. Returns 1 on success, 0 with
@@ -118,12 +128,13 @@ public:
 
   ///@{
   /// What the last document read had: effects or attribute ranges; styles or
-  /// per-object style settings; a camera; view settings.
+  /// per-object style settings; a camera; view settings; an animation; labels.
   vtkGetMacro(HasEffects, bool);
   vtkGetMacro(HasStyles, bool);
   vtkGetMacro(HasCamera, bool);
   vtkGetMacro(HasView, bool);
   vtkGetMacro(HasAnimation, bool);
+  vtkGetMacro(HasLabels, bool);
   ///@}
 
 protected:
@@ -138,6 +149,7 @@ protected:
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   vtkIllustrationView* View = nullptr;
   vtkIllustrationAnimation* Animation = nullptr;
+  vtkLineDrawingWriter* DrawingWriter = nullptr;
   std::string LastError;
   std::vector<std::string> MeshFileNames;
   std::vector<std::pair<std::string, std::string>> ObjectKeys; // key path, object name
@@ -146,6 +158,7 @@ protected:
   bool HasCamera = false;
   bool HasView = false;
   bool HasAnimation = false;
+  bool HasLabels = false;
 
 private:
   vtkIllustrationSceneReader(const vtkIllustrationSceneReader&) = delete;

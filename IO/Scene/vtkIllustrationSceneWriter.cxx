@@ -9,6 +9,7 @@
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffect.h"
 #include "vtkIllustrativeEffectFilter.h"
+#include "vtkLineDrawingWriter.h"
 #include "vtkLineStyle.h"
 #include "vtkLineStyleFilter.h"
 
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 
 vtkStandardNewMacro(vtkIllustrationSceneWriter);
@@ -27,6 +29,7 @@ vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, StyleFilter, vtkLineStyleFilter
 vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
 vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, View, vtkIllustrationView);
 vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, Animation, vtkIllustrationAnimation);
+vtkCxxSetObjectMacro(vtkIllustrationSceneWriter, DrawingWriter, vtkLineDrawingWriter);
 
 namespace
 {
@@ -81,9 +84,36 @@ ordered_json Attributes(vtkIllustrativeEffectFilter* f)
 }
 
 // The "objects" section: parents, transforms and per-object settings.
-ordered_json Objects(vtkLineStyleFilter* styles, vtkIllustrationObjectHierarchy* hierarchy)
+ordered_json Objects(vtkLineStyleFilter* styles, vtkIllustrationObjectHierarchy* hierarchy,
+  vtkLineDrawingWriter* drawing)
 {
+  // Labelled objects: the writer's label objects or, when it labels every object, those
+  // with a text of their own (a text without a label object is not stored).
+  std::map<std::string, std::string> labels; // name -> text (empty: true)
+  if (drawing && drawing->GetLabels())
+  {
+    if (drawing->GetNumberOfLabelObjects() > 0)
+    {
+      for (int i = 0; i < drawing->GetNumberOfLabelObjects(); ++i)
+      {
+        const char* text = drawing->GetObjectLabelText(drawing->GetLabelObject(i));
+        labels[drawing->GetLabelObject(i)] = text ? text : "";
+      }
+    }
+    else
+    {
+      for (int i = 0; i < drawing->GetNumberOfObjectLabelTexts(); ++i)
+      {
+        const char* name = drawing->GetObjectLabelTextObject(i);
+        labels[name] = drawing->GetObjectLabelText(name);
+      }
+    }
+  }
   std::set<std::string> names;
+  for (const auto& l : labels)
+  {
+    names.insert(l.first);
+  }
   for (int i = 0; styles && i < styles->GetNumberOfObjectSettings(); ++i)
   {
     names.insert(styles->GetObjectSettingsName(i));
@@ -115,6 +145,18 @@ ordered_json Objects(vtkLineStyleFilter* styles, vtkIllustrationObjectHierarchy*
       }
       WriteTable(o, "objects." + name, settings, styles, name);
     }
+    const auto label = labels.find(name);
+    if (label != labels.end())
+    {
+      if (label->second.empty())
+      {
+        o["label"] = true;
+      }
+      else
+      {
+        o["label"] = label->second;
+      }
+    }
     if (!o.empty())
     {
       objects[name] = o;
@@ -125,7 +167,7 @@ ordered_json Objects(vtkLineStyleFilter* styles, vtkIllustrationObjectHierarchy*
 
 ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilter* styles,
   vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view,
-  vtkIllustrationAnimation* animation)
+  vtkIllustrationAnimation* animation, vtkLineDrawingWriter* drawing)
 {
   ordered_json j = ordered_json::object();
   j["version"] = Version;
@@ -193,10 +235,20 @@ ordered_json MakeDocument(vtkIllustrativeEffectFilter* effects, vtkLineStyleFilt
       j["styles"] = st;
     }
   }
-  ordered_json objects = Objects(styles, hierarchy);
+  ordered_json objects = Objects(styles, hierarchy, drawing);
   if (!objects.empty())
   {
     j["objects"] = objects;
+  }
+  if (drawing && drawing->GetLabels())
+  {
+    vtkIllustration::ParameterTable table;
+    vtkLineDrawingWriter::GetLabelParameters(table);
+    ordered_json l = ordered_json::object();
+    WriteTable(l, "labels", table, drawing, "");
+    l["font"] = drawing->GetLabelFont();
+    l["all"] = drawing->GetNumberOfLabelObjects() == 0;
+    j["labels"] = l;
   }
   if (animation)
   {
@@ -218,6 +270,7 @@ vtkIllustrationSceneWriter::~vtkIllustrationSceneWriter()
   this->SetObjectHierarchy(nullptr);
   this->SetView(nullptr);
   this->SetAnimation(nullptr);
+  this->SetDrawingWriter(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -227,7 +280,7 @@ const char* vtkIllustrationSceneWriter::GetDocument()
   try
   {
     this->Document = MakeDocument(this->EffectFilter, this->StyleFilter, this->ObjectHierarchy,
-                       this->View, this->Animation)
+                       this->View, this->Animation, this->DrawingWriter)
                        .dump(2) +
       "\n";
   }
@@ -284,4 +337,5 @@ void vtkIllustrationSceneWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
   os << indent << "View: " << this->View << "\n";
   os << indent << "Animation: " << this->Animation << "\n";
+  os << indent << "DrawingWriter: " << this->DrawingWriter << "\n";
 }

@@ -37,6 +37,7 @@ class vtkIllustrationAnimation;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 class vtkIllustrativeEffectFilter;
+class vtkLineDrawingWriter;
 class vtkLineStyleFilter;
 
 class VTKILLUSTRATIONSCENEIO_EXPORT vtkIllustrationSceneWriter : public vtkObject
@@ -65,6 +66,9 @@ public:
   virtual void SetAnimation(vtkIllustrationAnimation* animation);
   vtkGetObjectMacro(Animation, vtkIllustrationAnimation);
   vtkGetObjectMacro(View, vtkIllustrationView);
+  /// Its labels, when on, as the "labels" section and the objects' "label" keys.
+  virtual void SetDrawingWriter(vtkLineDrawingWriter* writer);
+  vtkGetObjectMacro(DrawingWriter, vtkLineDrawingWriter);
   ///@}
 
   /// Write the document to FileName. Returns 1 on success, 0 with GetLastError().
@@ -86,6 +90,7 @@ protected:
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   vtkIllustrationView* View = nullptr;
   vtkIllustrationAnimation* Animation = nullptr;
+  vtkLineDrawingWriter* DrawingWriter = nullptr;
   std::string LastError;
   std::string Document;
 

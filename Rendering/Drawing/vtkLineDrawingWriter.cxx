@@ -8,6 +8,7 @@
 #include "vtkIllustrationView.h"
 #include "vtkLineDrawingLayers.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -192,6 +194,83 @@ int vtkLineDrawingWriter::Write()
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The object names of the strokes' ObjectNames field.
+std::vector<std::string> ObjectNames(vtkPolyData* input)
+{
+  std::vector<std::string> names;
+  if (auto* n = vtkStringArray::SafeDownCast(
+        input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))
+  {
+    for (vtkIdType i = 0; i < n->GetNumberOfValues(); ++i)
+    {
+      names.push_back(n->GetValue(i));
+    }
+  }
+  return names;
+}
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkLineDrawing::Label> vtkLineDrawingWriter::PlaceLabels(vtkLineDrawingWriter* self,
+  vtkPolyData* input, const std::vector<std::string>& names, const int size[2],
+  std::map<int, std::array<double, 2>>& anchors, vtkLineDrawing::LabelOptions& options)
+{
+  options.Enabled = self->Labels;
+  options.Objects = self->LabelObjects;
+  options.Texts = self->LabelTexts;
+  options.FontSize = self->LabelFontSize;
+  options.Font = self->LabelFont;
+  options.Side = self->LabelSide;
+  self->GetLabelColor(options.Color);
+  if (!self->Labels)
+  {
+    return {};
+  }
+  std::map<int, vtkLineDrawing::P2> previous;
+  for (const auto& kv : anchors)
+  {
+    previous[kv.first] = { kv.second[0], kv.second[1] };
+  }
+  std::vector<vtkLineDrawing::Label> labels =
+    vtkLineDrawing::PlaceLabels(input, names, options, size[0], size[1], previous);
+  anchors.clear();
+  for (const auto& l : labels)
+  {
+    anchors[l.Object] = { l.Anchor.X, l.Anchor.Y };
+  }
+  return labels;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineDrawingWriter::UpdateLabelHistory()
+{
+  this->LastError.clear();
+  if (!this->Labels)
+  {
+    return 0;
+  }
+  const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
+  if (this->GetNumberOfInputConnections(0) < 1 || !why.empty())
+  {
+    this->LastError = this->GetNumberOfInputConnections(0) < 1 ? "no input" : why;
+    return -1;
+  }
+  vtkAlgorithmOutput* port = this->GetInputConnection(0, 0);
+  if (!port->GetProducer()->Update(port->GetIndex(), nullptr) || !this->GetInput())
+  {
+    this->LastError = "the strokes could not be computed";
+    return -1;
+  }
+  vtkPolyData* input = this->GetInput();
+  vtkLineDrawing::LabelOptions options;
+  return static_cast<int>(PlaceLabels(
+    this, input, ObjectNames(input), this->View->GetImageSize(), this->LabelAnchors, options)
+                            .size());
+}
+
+//------------------------------------------------------------------------------
 void vtkLineDrawingWriter::WriteData()
 {
   this->Reached = true;
@@ -229,50 +308,13 @@ void vtkLineDrawingWriter::WriteData()
 
   const int* imageSize = this->View->GetImageSize();
   vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(input, imageSize[0], imageSize[1]);
-  std::vector<std::string> names;
-  if (auto* n = vtkStringArray::SafeDownCast(
-        input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))
-  {
-    for (vtkIdType i = 0; i < n->GetNumberOfValues(); ++i)
-    {
-      names.push_back(n->GetValue(i));
-    }
-  }
+  const std::vector<std::string> names = ObjectNames(input);
   const int* size = this->View->GetImageSize();
   const double dpi = this->View->GetDPI();
   vtkLineDrawing::LabelOptions labelOptions;
-  labelOptions.Enabled = this->Labels;
-  labelOptions.Objects = this->LabelObjects;
-  labelOptions.Texts = this->LabelTexts;
-  labelOptions.FontSize = this->LabelFontSize;
-  labelOptions.Font = this->LabelFont;
-  labelOptions.Side = this->LabelSide;
-  if (this->LabelColor[0] >= 0)
-  {
-    std::copy(this->LabelColor, this->LabelColor + 3, labelOptions.Color);
-  }
-  else
-  {
-    // Black on a light background, white on a dark one.
-    const double* bg = this->BackgroundColor;
-    const double luminance = 0.2126 * bg[0] + 0.7152 * bg[1] + 0.0722 * bg[2];
-    const double ink = this->TransparentBackground || luminance >= 0.5 ? 0.0 : 1.0;
-    std::fill(labelOptions.Color, labelOptions.Color + 3, ink);
-  }
-  std::map<int, vtkLineDrawing::P2> previous;
-  for (const auto& kv : this->LabelAnchors)
-  {
-    previous[kv.first] = { kv.second[0], kv.second[1] };
-  }
-  const std::vector<vtkLineDrawing::Label> labels = this->Labels
-    ? vtkLineDrawing::PlaceLabels(input, names, labelOptions, size[0], size[1], previous)
-    : std::vector<vtkLineDrawing::Label>();
+  const std::vector<vtkLineDrawing::Label> labels =
+    PlaceLabels(this, input, names, size, this->LabelAnchors, labelOptions);
   this->NumberOfLabels = static_cast<int>(labels.size());
-  this->LabelAnchors.clear();
-  for (const auto& l : labels)
-  {
-    this->LabelAnchors[l.Object] = { l.Anchor.X, l.Anchor.Y };
-  }
   const std::string temp = vtkIllustration::TemporaryFileName(fileName);
   std::string failure;
   const bool ok = format == SVG
@@ -362,6 +404,62 @@ void vtkLineDrawingWriter::SetLabelColor(double r, double g, double b)
     this->LabelColor[k] = std::min(1.0, std::max(0.0, rgb[k]));
   }
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingWriter::GetLabelColor(double rgb[3]) const
+{
+  if (this->LabelColor[0] >= 0)
+  {
+    std::copy(this->LabelColor, this->LabelColor + 3, rgb);
+    return;
+  }
+  // Black on a light background, white on a dark one.
+  const double* bg = this->BackgroundColor;
+  const double luminance = 0.2126 * bg[0] + 0.7152 * bg[1] + 0.0722 * bg[2];
+  std::fill(rgb, rgb + 3, this->TransparentBackground || luminance >= 0.5 ? 0.0 : 1.0);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkLineDrawingWriter::GetLabelObject(int i) const
+{
+  if (i < 0 || i >= static_cast<int>(this->LabelObjects.size()))
+  {
+    return nullptr;
+  }
+  return std::next(this->LabelObjects.begin(), i)->c_str();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkLineDrawingWriter::GetObjectLabelTextObject(int i) const
+{
+  if (i < 0 || i >= static_cast<int>(this->LabelTexts.size()))
+  {
+    return nullptr;
+  }
+  return std::next(this->LabelTexts.begin(), i)->first.c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingWriter::GetLabelParameters(vtkIllustration::ParameterTable& table)
+{
+  table.push_back(vtkIllustrationChoiceParameter(
+    vtkLineDrawingWriter, "side", LabelSide, "auto", "left", "right"));
+  table.push_back(vtkIllustrationNumberParameter(vtkLineDrawingWriter, "size", LabelFontSize)
+                    .AtLeast(1)
+                    .AtMost(1000)
+                    .Static());
+  table.push_back(vtkIllustration::Parameter::Vector(
+    "color", 3,
+    [](vtkObject* o, const std::string&, double* v)
+    { static_cast<vtkLineDrawingWriter*>(o)->GetLabelColor(v); },
+    [](vtkObject* o, const std::string&, const double* v)
+    { static_cast<vtkLineDrawingWriter*>(o)->SetLabelColor(v[0], v[1], v[2]); })
+                    .AtLeast(0)
+                    .AtMost(1)
+                    .Static()
+                    .StoredWhen([](vtkObject* o, const std::string&)
+                      { return static_cast<vtkLineDrawingWriter*>(o)->GetLabelColorIsSet(); }));
 }
 
 //------------------------------------------------------------------------------

@@ -33,6 +33,7 @@
 #define vtkLineDrawingWriter_h
 
 #include "vtkIllustrationDrawingModule.h" // for export macro
+#include "vtkIllustrationParameters.h"    // for ParameterTable
 #include "vtkIllustrationSetters.h"       // for SetClamped
 #include "vtkWriter.h"
 
@@ -44,6 +45,11 @@
 
 class vtkIllustrationView;
 class vtkPolyData;
+namespace vtkLineDrawing
+{
+struct Label;
+struct LabelOptions;
+}
 
 class VTKILLUSTRATIONDRAWING_EXPORT vtkLineDrawingWriter : public vtkWriter
 {
@@ -138,6 +144,8 @@ public:
   void RemoveAllLabelObjects();
   int GetNumberOfLabelObjects() const { return static_cast<int>(this->LabelObjects.size()); }
   bool IsLabelObject(const char* name) const { return name && this->LabelObjects.count(name) > 0; }
+  /// The i-th label object, in name order; null out of range.
+  const char* GetLabelObject(int i) const;
   ///@}
 
   ///@{
@@ -148,6 +156,10 @@ public:
     const auto it = this->LabelTexts.find(object ? object : "");
     return it == this->LabelTexts.end() ? nullptr : it->second.c_str();
   }
+  /// The objects with a label text, in name order: their number, and the i-th one's name
+  /// (null out of range).
+  int GetNumberOfObjectLabelTexts() const { return static_cast<int>(this->LabelTexts.size()); }
+  const char* GetObjectLabelTextObject(int i) const;
   ///@}
 
   ///@{
@@ -178,13 +190,29 @@ public:
   /// Colour of labels and leaders, RGB in [0, 1]. Default: black on a light background,
   /// white on a dark one (whatever is set here is used as it is once set).
   virtual void SetLabelColor(double r, double g, double b);
+  void SetLabelColor(const double rgb[3]) { this->SetLabelColor(rgb[0], rgb[1], rgb[2]); }
+  /// False until a colour is set: the labels then take theirs from the background.
+  bool GetLabelColorIsSet() const { return this->LabelColor[0] >= 0.0; }
+  /// The colour set, or black or white as the background makes it.
+  void GetLabelColor(double rgb[3]) const;
   ///@}
+
+  /// The label settings a scene document stores ("labels" section: "side", "size",
+  /// "color"; the font and which objects are labelled are not numbers and are read by
+  /// the scene reader itself). C++ only.
+  VTK_WRAPEXCLUDE static void GetLabelParameters(vtkIllustration::ParameterTable& table);
 
   /// Forget the anchors of the last write. A writer that draws the frames of an
   /// animation in order keeps each anchor near its place in the frame before (where the
   /// object's visible strokes pass within two font sizes of it), so labels do not jump;
   /// call this before drawing frames that do not follow one another.
   void ResetLabelHistory() { this->LabelAnchors.clear(); }
+
+  /// Place the labels of the input's strokes as a write would, without writing: their
+  /// anchors become the history the next write follows (an animation resumed after
+  /// frames already on disk places its labels as a whole run would). Returns the number of
+  /// labels (0 with labels off), or -1 with GetLastError() when the strokes cannot be had.
+  int UpdateLabelHistory();
 
   /// Reason for the last failure, empty after a successful write.
   const char* GetLastError() const { return this->LastError.c_str(); }
@@ -227,6 +255,11 @@ private:
   vtkLineDrawingWriter(const vtkLineDrawingWriter&) = delete;
   void operator=(const vtkLineDrawingWriter&) = delete;
   void Fail(const std::string& reason, unsigned long code);
+  // The labels of `input` as the settings of `self` place them after `anchors` (the last
+  // frame's, replaced by this one's); `options` as the back ends draw them.
+  static std::vector<vtkLineDrawing::Label> PlaceLabels(vtkLineDrawingWriter* self,
+    vtkPolyData* input, const std::vector<std::string>& names, const int size[2],
+    std::map<int, std::array<double, 2>>& anchors, vtkLineDrawing::LabelOptions& options);
 };
 
 #endif

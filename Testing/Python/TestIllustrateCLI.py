@@ -543,6 +543,20 @@ with tempfile.TemporaryDirectory() as tmp:
              for k in a if k in b]
     check(rc == 0 and len(anchors) == 11 and len(steps) >= 20 and max(steps) < 25,
           "label anchors follow the previous frame (%s %r)" % (stderr, [round(x, 1) for x in steps][:12]))
+    # Resumed, or only some frames: the labels are placed as in the whole run (the frames
+    # not drawn still place theirs, which the next frame follows).
+    lab_whole = {n: open(os.path.join(lab_dir, n), "rb").read() for n in sorted(os.listdir(lab_dir))}
+    lab_args = ["animate", EXAMPLE, orbit_doc, "--size", "640x480", "--split-parts", "--labels", "*part 3",
+                "--labels", "*part 15", "--labels=*part 20", "--quiet"]
+    for n in ("l_04.svg", "l_08.svg"):
+        os.remove(os.path.join(lab_dir, n))
+    rc, _, stderr = run(*lab_args, "-o", os.path.join(lab_dir, "l_%02d.svg"), "--resume")
+    check(rc == 0 and all(open(os.path.join(lab_dir, n), "rb").read() == b for n, b in lab_whole.items()),
+          "a resumed labelled orbit equals the whole one byte for byte (%s)" % stderr)
+    rc, _, stderr = run(*lab_args, "-o", os.path.join(tmp, "lp_%02d.svg"), "--frames", "6:7")
+    check(rc == 0 and all(open(os.path.join(tmp, "lp_%02d.svg" % k), "rb").read() ==
+                          lab_whole["l_%02d.svg" % k] for k in (6, 7)),
+          "--frames 6:7 of a labelled orbit equals those frames of the whole run (%s)" % stderr)
     rc, _, _ = run("animate", EXAMPLE, orbit_doc, "-o", os.path.join(tmp, "op_%02d.svg"), "--size",
                    "320x240", "--frames", "5:6", "--quiet")
     check(rc == 0 and all(open(os.path.join(tmp, "op_%02d.svg" % k), "rb").read() ==
@@ -879,9 +893,9 @@ with tempfile.TemporaryDirectory() as tmp:
     # two labels overlapping; in a layer named "labels"; PDF and PNG too.
     atlas = os.path.join(DATA, "anatomy", "spl_brain_deep_structures_and_orbits.glb") if DATA else ""
     if atlas and os.path.exists(atlas):
-        pick = []
-        for part in ("*caudate*", "*putamen*", "*hippocampus*", "*amygdala*", "*pallidus*"):
-            pick += ["--labels-for", part]
+        # The three spellings of a pattern: --labels PATTERN, --labels=PATTERN, --labels-for.
+        pick = ["--labels", "*caudate*", "--labels=*putamen*", "--labels-for", "*hippocampus*",
+                "--labels", "*amygdala*", "--labels", "*pallidus*"]
         lab_svg, lab_vtp = os.path.join(tmp, "labels.svg"), os.path.join(tmp, "labels.vtp")
         common = ["render", atlas, *pick, "--orientation", "RAS", "--view", "left", "--size", "1000x700"]
         rc, _, stderr = run(*common, "-o", lab_svg, "--strokes", lab_vtp, "--quiet")
@@ -942,6 +956,38 @@ with tempfile.TemporaryDirectory() as tmp:
         open(names_csv, "w").write("label,name\n999,Nothing\n")
         expect_error("a CSV that names nothing", [*common, "--label-names", names_csv, "-o", named_svg],
                      "names none")
+        # A scene document's labels: its "labels" section (side, size, font) and the
+        # objects' "label" keys (a text, or true for the object's own name) label just
+        # those objects; --labels then labels every object, with the document's texts;
+        # command-line settings win over the document's.
+        atlas_root = "spl_brain_deep_structures_and_orbits/"
+        doc_json = os.path.join(tmp, "labels_doc.json")
+        json.dump({"version": 1, "labels": {"side": "left", "size": 15, "font": "serif"},
+                   "objects": {atlas_root + "11_left_caudate_nucleus": {"label": "Nucleus caudatus"},
+                               atlas_root + "12_left_putamen": {"label": True}}},
+                  open(doc_json, "w"))
+        doc_svg = os.path.join(tmp, "labels_doc.svg")
+        doc_common = ["render", atlas, "--effects", doc_json, "--orientation", "RAS", "--view", "left",
+                      "--size", "1000x700"]
+        rc, _, stderr = run(*doc_common, "-o", doc_svg, "--quiet")
+        got = re.findall(r'<text x="([0-9.]+)"[^>]*font-family="([^"]*)" font-size="([0-9.]+)"[^>]*>([^<]*)</text>',
+                         open(doc_svg).read()) if rc == 0 else []
+        check(rc == 0 and sorted(t for _, _, _, t in got) == ["Nucleus caudatus", "left putamen"] and
+              all(f == "serif" and float(z) == 15 and float(x) < 500 for x, f, z, _ in got),
+              "labels from a scene document (%s %r)" % (stderr, got))
+        rc, _, stderr = run(*doc_common, "--labels", "--label-size", "9", "-o", doc_svg, "--quiet")
+        got = re.findall(r'font-size="([0-9.]+)"[^>]*>([^<]*)</text>', open(doc_svg).read()) if rc == 0 else []
+        check(rc == 0 and len(got) > 10 and ("9", "Nucleus caudatus") in got and
+              all(z == "9" for z, _ in got), "--labels with a document's texts (%s %r)" % (stderr, got[:3]))
+        json.dump({"objects": {atlas_root + "12_left_putamen": {"label": 7}}}, open(doc_json, "w"))
+        expect_error("a label that is a number", [*doc_common, "-o", doc_svg],
+                     "objects." + atlas_root + "12_left_putamen.label")
+        json.dump({"objects": {atlas_root + "12_left_putamenn": {"label": True}}}, open(doc_json, "w"))
+        expect_error("a label for a misspelt object", [*doc_common, "-o", doc_svg], "12_left_putamenn")
+        expect_error("--labels= without a pattern", ["render", atlas, "--labels=", "-o", doc_svg],
+                     "--labels", code=2)
+        expect_error("--labels PATTERN that matches nothing", ["render", atlas, "--labels", "*nothing*",
+                     "-o", doc_svg], "'*nothing*' matches no object", code=2)
         for ext in ("pdf", "png"):
             out = os.path.join(tmp, "labels." + ext)
             rc, _, stderr = run(*common, "-o", out, "--quiet")

@@ -609,6 +609,104 @@ int TestSceneDocument(int, char*[])
     std::remove(file.c_str());
   }
 
+  // ---- Labels: the "labels" section and the objects' "label" keys go to the drawing
+  // writer, replace its label settings, and are written back as they were read.
+  {
+    auto readLabels = [](vtkLineDrawingWriter* into, const std::string& text, std::string* error)
+    {
+      vtkNew<vtkIllustrationSceneReader> r;
+      vtkNew<vtkLineStyleFilter> styles;
+      vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
+      r->SetStyleFilter(styles);
+      r->SetObjectHierarchy(hierarchy);
+      r->SetDrawingWriter(into);
+      r->ReadFromInputStringOn();
+      r->SetInputString(text.c_str());
+      const int ok = r->Read();
+      *error = r->GetLastError();
+      return ok;
+    };
+    const std::string doc = R"({"labels": {"side": "left", "size": 15, "font": "serif",
+      "color": [0.2, 0.3, 0.4]},
+      "objects": {"caudate": {"label": "Nucleus caudatus", "width": 2},
+                  "putamen": {"label": true}}})";
+    vtkNew<vtkLineDrawingWriter> w;
+    w->AddLabelObject("stale");
+    w->SetObjectLabelText("stale", "gone");
+    std::string error;
+    CHECK(readLabels(w, doc, &error) == 1);
+    CHECK_EQ(error, std::string());
+    CHECK(w->GetLabels());
+    CHECK_EQ(w->GetLabelSide(), static_cast<int>(vtkLineDrawingWriter::LABELS_LEFT));
+    CHECK_EQ(w->GetLabelFontSize(), 15.0);
+    CHECK_EQ(std::string(w->GetLabelFont()), std::string("serif"));
+    double rgb[3];
+    w->GetLabelColor(rgb);
+    CHECK(w->GetLabelColorIsSet() && rgb[0] == 0.2 && rgb[1] == 0.3 && rgb[2] == 0.4);
+    // Only the objects with a "label" are labelled, and the section replaced the old ones.
+    CHECK_EQ(w->GetNumberOfLabelObjects(), 2);
+    CHECK(w->IsLabelObject("caudate") && w->IsLabelObject("putamen") && !w->IsLabelObject("stale"));
+    CHECK_EQ(std::string(w->GetObjectLabelText("caudate")), std::string("Nucleus caudatus"));
+    CHECK(w->GetObjectLabelText("putamen") == nullptr && w->GetObjectLabelText("stale") == nullptr);
+    // Written back (with the style settings beside the label) and read again: equal.
+    vtkNew<vtkIllustrationSceneWriter> sw;
+    vtkNew<vtkLineStyleFilter> styles;
+    styles->SetObjectWidth("caudate", 2);
+    sw->SetStyleFilter(styles);
+    sw->SetDrawingWriter(w);
+    const std::string written = sw->GetDocument();
+    CHECK(written.find("\"label\": \"Nucleus caudatus\"") != std::string::npos);
+    CHECK(written.find("\"all\": false") != std::string::npos);
+    vtkNew<vtkLineDrawingWriter> back;
+    CHECK(readLabels(back, written, &error) == 1);
+    vtkNew<vtkIllustrationSceneWriter> sw2;
+    sw2->SetStyleFilter(styles);
+    sw2->SetDrawingWriter(back);
+    CHECK_EQ(std::string(sw2->GetDocument()), written);
+    // "all": every object labelled, the texts kept; without a colour the background's.
+    vtkNew<vtkLineDrawingWriter> all;
+    CHECK(readLabels(all, R"({"labels": {"all": true}, "objects": {"caudate": {"label": "C"}}})",
+            &error) == 1);
+    CHECK(all->GetLabels() && all->GetNumberOfLabelObjects() == 0);
+    CHECK_EQ(std::string(all->GetObjectLabelText("caudate")), std::string("C"));
+    CHECK(!all->GetLabelColorIsSet());
+    // A "labels" section alone labels every object; a writer without labels writes none.
+    vtkNew<vtkLineDrawingWriter> section;
+    CHECK(readLabels(section, R"({"labels": {}})", &error) == 1 && section->GetLabels());
+    vtkNew<vtkLineDrawingWriter> none;
+    vtkNew<vtkIllustrationSceneWriter> sw3;
+    sw3->SetDrawingWriter(none);
+    CHECK(std::string(sw3->GetDocument()).find("labels") == std::string::npos);
+    // Errors name the key path and leave the writer as it was.
+    auto labelError = [&](const std::string& text, const std::string& path)
+    {
+      vtkNew<vtkLineDrawingWriter> fresh;
+      std::string why;
+      CHECK_EQ(readLabels(fresh, text, &why), 0);
+      CHECK(!fresh->GetLabels());
+      if (why.compare(0, path.size() + 1, path + ":") != 0)
+      {
+        std::cerr << "expected an error at '" << path << "', got '" << why << "'" << std::endl;
+        ++test::Failures();
+      }
+    };
+    labelError(R"({"labels": {"side": "up"}})", "labels.side");
+    labelError(R"({"labels": {"size": 0}})", "labels.size");
+    labelError(R"({"labels": {"color": [0, 2, 0]}})", "labels.color");
+    labelError(R"({"labels": {"font": ""}})", "labels.font");
+    labelError(R"({"labels": {"all": 1}})", "labels.all");
+    labelError(R"({"labels": {"all": false}})", "labels.all");
+    labelError(R"({"labels": {"gap": 3}})", "labels.gap");
+    labelError(R"({"labels": []})", "labels");
+    labelError(R"({"objects": {"caudate": {"label": 3}}})", "objects.caudate.label");
+    labelError(R"({"objects": {"caudate": {"label": false}}})", "objects.caudate.label");
+    labelError(R"({"objects": {"caudate": {"label": ""}}})", "objects.caudate.label");
+    // A document with labels needs a writer to put them in.
+    Targets t;
+    CHECK_EQ(t.Read(R"({"labels": {}})", &error), 0);
+    CHECK(error.compare(0, 7, "labels:") == 0);
+  }
+
   // ---- A drawing from a document equals the drawing from the document written back.
   {
     vtkNew<vtkIllustrationMeshReader> mesh;
