@@ -1072,7 +1072,8 @@ int vtkFeatureLineExtractor::RequestData(
       cache.Key = SceneKey();
       cache.Segments = vtkIllustration::IntersectSurfaces(
         w.Points, w.Tris, w.NumTris, w.Objects, this->IntersectionsWithinObjects,
-        [&w](vtkIdType f) { return w.HiddenFace(f); }, [&abort]() { return abort(); });
+        [&w](vtkIdType f) { return w.HiddenFace(f); }, [&abort]() { return abort(); },
+        &this->NumberOfIntersectionPairs);
       if (abort())
       {
         output->Initialize();
@@ -1117,5 +1118,6 @@ void vtkFeatureLineExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExtractIntersections: " << this->ExtractIntersections << "\n";
   os << indent << "IntersectionsWithinObjects: " << this->IntersectionsWithinObjects << "\n";
   os << indent << "NumberOfIntersectionUpdates: " << this->NumberOfIntersectionUpdates << "\n";
+  os << indent << "NumberOfIntersectionPairs: " << this->NumberOfIntersectionPairs << "\n";
   os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
 }

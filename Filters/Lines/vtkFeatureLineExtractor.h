@@ -204,6 +204,10 @@ public:
   /// scene and the objects' transforms stay the same).
   vtkGetMacro(NumberOfIntersectionUpdates, vtkIdType);
 
+  /// The candidate pairs of triangles the last computation of the intersection curves
+  /// looked at: near linear in the triangles, however unevenly sized and crowded.
+  vtkGetMacro(NumberOfIntersectionPairs, long long);
+
   ///@{
   /// Angle in degrees between adjacent face normals above which an edge is a crease.
   /// Default: 60. Range: [0, 180].
@@ -242,6 +246,7 @@ protected:
   int CurvatureSmoothing = 6;
   bool IntersectionsWithinObjects = false;
   vtkIdType NumberOfIntersectionUpdates = 0;
+  long long NumberOfIntersectionPairs = 0;
   double CreaseAngle = 60.0;
   // The input whose ids were last checked, and its modification time: a frame that
   // changes only the camera does not check them again.

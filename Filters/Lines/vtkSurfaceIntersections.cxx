@@ -5,6 +5,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -233,9 +234,14 @@ bool Intersect(const double* P, const int* tris, int a, int b, IntersectionSegme
 //------------------------------------------------------------------------------
 std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const int* tris,
   vtkIdType numTris, const int* objects, bool withinObjects,
-  const std::function<bool(vtkIdType)>& skip, const std::function<bool()>& abort)
+  const std::function<bool(vtkIdType)>& skip, const std::function<bool()>& abort,
+  long long* pairsConsidered)
 {
   std::vector<IntersectionSegment> result;
+  if (pairsConsidered)
+  {
+    *pairsConsidered = 0;
+  }
   if (numTris < 2)
   {
     return result;
@@ -403,16 +409,37 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
     }
     return std::max({ cell, span / double(1 << 20), 1e-300 });
   };
+  // The cell of size `cell` (from the corner of `all`) that holds the lower corner of the
+  // common part of two boxes: where a pair sharing cells is tested.
+  using CellKey = std::array<int64_t, 3>;
+  auto cellOf = [&](double x, int axis, double cell)
+  {
+    return static_cast<int64_t>(
+      std::min(double((1 << 21) - 1), std::max(0.0, std::floor((x - all[2 * axis]) / cell))));
+  };
+  auto commonCell = [&](int a, int b, double cell)
+  {
+    const Box& p = boxes[a];
+    const Box& q = boxes[b];
+    return CellKey{ cellOf(std::max(p[0], q[0]), 0, cell), cellOf(std::max(p[2], q[2]), 1, cell),
+      cellOf(std::max(p[4], q[4]), 2, cell) };
+  };
+  std::atomic<long long> considered(0); // pairs of cell members looked at
+  using Wanted = std::function<bool(int, int)>;
   // One uniform grid: `members` in the cells their boxes cover (those that would cover
   // more than 64 are returned instead), and every pair that shares a cell, `wanted` and
-  // testable, tested in the first cell of the two boxes' common part only.
-  auto gridPass = [&](const std::vector<int>& members, double cell, auto&& wanted)
+  // testable, tested in the first cell of the two boxes' common part only. A crowded cell
+  // (many triangles far smaller than the cell, a finely meshed part among coarse ones)
+  // gets a finer grid of its own, for the pairs whose first common cell it is, and so on
+  // down: no cell compares all its members with all unless they are of its size.
+  // With `anchors`, only pairs with at least one anchor are wanted, and a cell compares
+  // its anchors with its members (the large triangles of a coarse level with the fine
+  // ones around them), unrefined.
+  std::function<std::vector<int>(
+    const std::vector<int>&, double, const Wanted&, int, const std::vector<char>*)>
+    gridPass = [&](const std::vector<int>& members, double cell, const Wanted& wanted, int depth,
+                 const std::vector<char>* anchors)
   {
-    auto cellOf = [&](double x, int axis)
-    {
-      return static_cast<int64_t>(
-        std::min(double((1 << 21) - 1), std::max(0.0, std::floor((x - all[2 * axis]) / cell))));
-    };
     std::vector<std::pair<uint64_t, int>> entries;
     std::vector<int> overflow;
     for (int f : members)
@@ -421,8 +448,8 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
       int64_t lo[3], hi[3], count = 1;
       for (int k = 0; k < 3; ++k)
       {
-        lo[k] = cellOf(b[2 * k], k);
-        hi[k] = cellOf(b[2 * k + 1], k);
+        lo[k] = cellOf(b[2 * k], k, cell);
+        hi[k] = cellOf(b[2 * k + 1], k, cell);
         count *= hi[k] - lo[k] + 1;
       }
       if (count > 64)
@@ -453,37 +480,126 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
       }
     }
     starts.push_back(entries.size());
+    auto keyOf = [&](size_t c)
+    {
+      const uint64_t key = entries[starts[c]].first;
+      return CellKey{ static_cast<int64_t>(key >> 42),
+        static_cast<int64_t>((key >> 21) & ((1u << 21) - 1)),
+        static_cast<int64_t>(key & ((1u << 21) - 1)) };
+    };
+    // Cells of more than this many members, whose members are mostly far smaller than
+    // the cell, are refined.
+    const size_t crowded = 96;
+    vtkSMPThreadLocal<std::vector<size_t>> refine;
     vtkSMPTools::For(0, static_cast<vtkIdType>(starts.size() - 1),
       [&](vtkIdType begin, vtkIdType end)
       {
         std::vector<IntersectionSegment>& out = found.Local();
+        long long looked = 0;
         for (vtkIdType c = begin; c < end && !abort(); ++c)
         {
-          const uint64_t key = entries[starts[c]].first;
-          const int64_t cx = static_cast<int64_t>(key >> 42),
-                        cy = static_cast<int64_t>((key >> 21) & ((1u << 21) - 1)),
-                        cz = static_cast<int64_t>(key & ((1u << 21) - 1));
-          for (size_t i = starts[c]; i < starts[c + 1]; ++i)
+          const size_t first = starts[c], last = starts[c + 1];
+          const CellKey here = keyOf(static_cast<size_t>(c));
+          if (anchors)
           {
-            for (size_t j = i + 1; j < starts[c + 1]; ++j)
+            for (size_t i = first; i < last; ++i)
+            {
+              const int a = entries[i].second;
+              if (!(*anchors)[a])
+              {
+                continue;
+              }
+              looked += static_cast<long long>(last - first);
+              for (size_t j = first; j < last; ++j)
+              {
+                const int b = entries[j].second;
+                if (j != i && (!(*anchors)[b] || i < j) && wanted(a, b) && testable(a, b) &&
+                  commonCell(a, b, cell) == here)
+                {
+                  test(a, b, out);
+                }
+              }
+            }
+            continue;
+          }
+          if (last - first > crowded && depth < 16)
+          {
+            refine.Local().push_back(static_cast<size_t>(c));
+            continue;
+          }
+          looked += static_cast<long long>((last - first) * (last - first - 1) / 2);
+          for (size_t i = first; i < last; ++i)
+          {
+            for (size_t j = i + 1; j < last; ++j)
             {
               const int a = entries[i].second, b = entries[j].second;
-              if (!wanted(a, b) || !testable(a, b))
+              if (wanted(a, b) && testable(a, b) && commonCell(a, b, cell) == here)
               {
-                continue;
+                test(a, b, out);
               }
-              const Box& p = boxes[a];
-              const Box& q = boxes[b];
-              if (cellOf(std::max(p[0], q[0]), 0) != cx || cellOf(std::max(p[2], q[2]), 1) != cy ||
-                cellOf(std::max(p[4], q[4]), 2) != cz)
-              {
-                continue;
-              }
-              test(a, b, out);
             }
           }
         }
+        considered += looked;
       });
+    std::vector<size_t> crowdedCells;
+    for (auto& local : refine)
+    {
+      crowdedCells.insert(crowdedCells.end(), local.begin(), local.end());
+    }
+    std::sort(crowdedCells.begin(), crowdedCells.end());
+    for (size_t c : crowdedCells)
+    {
+      if (abort())
+      {
+        break;
+      }
+      std::vector<int> inside;
+      for (size_t i = starts[c]; i < starts[c + 1]; ++i)
+      {
+        inside.push_back(entries[i].second);
+      }
+      const CellKey here = keyOf(c);
+      // The pairs this cell owns, and no other.
+      const Wanted owned = [&, here, cell](int a, int b)
+      { return wanted(a, b) && commonCell(a, b, cell) == here; };
+      const double finer = cellFor(inside);
+      std::vector<int> big;
+      if (finer <= 0.5 * cell)
+      {
+        big = gridPass(inside, finer, owned, depth + 1, nullptr);
+      }
+      else
+      {
+        big = inside; // members of the cell's own size: all with all
+      }
+      // What the finer grid could not hold (or every member, unrefined) meets every
+      // member of the cell, each pair once.
+      std::vector<char> isBig(inside.size(), 0);
+      std::sort(big.begin(), big.end());
+      for (size_t i = 0; i < inside.size(); ++i)
+      {
+        isBig[i] = std::binary_search(big.begin(), big.end(), inside[i]) ? 1 : 0;
+      }
+      considered += static_cast<long long>(big.size() * inside.size());
+      vtkSMPTools::For(0, static_cast<vtkIdType>(big.size()),
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          std::vector<IntersectionSegment>& out = found.Local();
+          for (vtkIdType k = begin; k < end && !abort(); ++k)
+          {
+            const int a = big[static_cast<size_t>(k)];
+            for (size_t i = 0; i < inside.size(); ++i)
+            {
+              const int b = inside[i];
+              if (b != a && (!isBig[i] || a < b) && owned(a, b) && testable(a, b))
+              {
+                test(a, b, out);
+              }
+            }
+          }
+        });
+    }
     return overflow;
   };
   // ---- Three levels. The fine grid pairs the triangles of about the usual size. Those
@@ -491,8 +607,8 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
   // parts) meet every triangle in a coarse grid of their own size, and the few larger
   // still every candidate whose box they overlap; no level repeats a pair.
   std::vector<char> level(static_cast<size_t>(numTris), 0); // 1 large, 2 huge
-  const std::vector<int> large =
-    gridPass(candidates, cellFor(candidates), [](int, int) { return true; });
+  const std::vector<int> large = gridPass(
+    candidates, cellFor(candidates), [](int, int) { return true; }, 0, nullptr);
   std::vector<int> huge;
   if (!large.empty())
   {
@@ -501,7 +617,7 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
       level[f] = 1;
     }
     huge = gridPass(
-      candidates, cellFor(large), [&](int a, int b) { return level[a] == 1 || level[b] == 1; });
+      candidates, cellFor(large), [](int, int) { return true; }, 0, &level);
     for (int f : huge)
     {
       level[f] = 2;
@@ -511,6 +627,7 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<IntersectionSegment>& out = found.Local();
+      considered += static_cast<long long>((end - begin) * candidates.size());
       for (vtkIdType i = begin; i < end && !abort(); ++i)
       {
         const int a = huge[i];
@@ -523,6 +640,10 @@ std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const i
         }
       }
     });
+  if (pairsConsidered)
+  {
+    *pairsConsidered = considered.load();
+  }
   for (auto& local : found)
   {
     result.insert(result.end(), local.begin(), local.end());

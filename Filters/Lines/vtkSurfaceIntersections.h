@@ -4,7 +4,9 @@
 //
 // Candidate pairs come from a uniform grid over the regions where objects' bounding
 // boxes overlap (or over each object, for intersections within one object), each pair
-// tested once (in the first grid cell both boxes share); every candidate is tested
+// tested once (in the first grid cell both boxes share); triangles far larger than the
+// grid's cells meet the others in coarser grids, and a cell crowded with triangles far
+// smaller than itself is refined by a grid of its own; every candidate is tested
 // exactly (signs of the corners against the other triangle's plane, then the overlap of
 // the two crossings along the planes' common line). An end point of a segment is where
 // an edge of one triangle crosses the other triangle, computed from that edge and that
@@ -60,10 +62,13 @@ struct IntersectionSegment
 /// triangle) are tested; with `withinObjects`, also triangles of one object that share
 /// no corner. `skip(face)` leaves a triangle out (hidden objects). `abort()` is polled;
 /// when it returns true the result is incomplete. Segments are sorted by their faces,
-/// so the result does not depend on the number of threads.
+/// so the result does not depend on the number of threads. `pairsConsidered`, when
+/// given, is set to the number of candidate pairs looked at (the work of the search:
+/// near linear in the triangles, however unevenly sized and crowded they are).
 std::vector<IntersectionSegment> IntersectSurfaces(const double* points, const int* tris,
   vtkIdType numTris, const int* objects, bool withinObjects,
-  const std::function<bool(vtkIdType)>& skip, const std::function<bool()>& abort);
+  const std::function<bool(vtkIdType)>& skip, const std::function<bool()>& abort,
+  long long* pairsConsidered = nullptr);
 }
 
 #endif

@@ -185,12 +185,23 @@ std::set<std::pair<vtkIdType, vtkIdType>> Found(vtkPolyData* lines)
 // Oracle and filter agree on a scene, within objects too when `within`, and between
 // objects only (the oracle's pairs of different objects) in any case; the pairs the
 // filter finds: {between, within}.
+// The candidate pairs the search looked at stay near linear in the triangles: at most
+// 200 per triangle (a search that compares the members of a crowded cell all with all
+// looks at several times more on the crowded scenes below).
 std::pair<size_t, size_t> Agree(vtkDataObject* scene, bool within, const char* what)
 {
   const double eye[3] = { 0, 0, 10 }, focal[3] = { 0, 0, 0 };
   test::Pipeline p(scene, test::MakeCamera(eye, focal));
   Configure(p, within);
   p.Extractor->Update();
+  const long long pairs = p.Extractor->GetNumberOfIntersectionPairs();
+  const vtkIdType triangles = p.Surface->GetOutput()->GetNumberOfPolys();
+  if (pairs > 200LL * triangles)
+  {
+    std::cerr << what << ": " << pairs << " candidate pairs looked at for " << triangles
+              << " triangles" << std::endl;
+    ++test::Failures();
+  }
   auto found = Found(p.Extractor->GetOutput());
   const auto oracle = BruteForce(p.Surface->GetOutput(), within);
   auto compare = [&](const std::set<std::pair<vtkIdType, vtkIdType>>& expected, const char* how)
@@ -322,6 +333,24 @@ int TestSurfaceIntersections(int, char*[])
     CHECK(Agree(Scene({ Sphere(0, 0.6, 11), Sphere(0.8, 0.5, 14), Sphere(1.5, 0.45, 9) }), false,
             "three")
             .first > 30);
+    // Crowded cells: two finely meshed small spheres through each other and through a
+    // coarse floor of many more triangles, all within a cell or two of the floor's grid
+    // (a detailed part among coarse ones); and a coarse box through a fine sphere, whose
+    // large triangles' grid holds the whole sphere in a few cells.
+    vtkNew<vtkPlaneSource> tiles;
+    tiles->SetOrigin(-1.5, -1.5, 0.013);
+    tiles->SetPoint1(1.5, -1.5, 0.013);
+    tiles->SetPoint2(-1.5, 1.5, 0.013);
+    tiles->SetResolution(50, 50);
+    vtkNew<vtkTriangleFilter> tileTris;
+    tileTris->SetInputConnection(tiles->GetOutputPort());
+    tileTris->Update();
+    auto tiled = vtkSmartPointer<vtkPolyData>::New();
+    tiled->DeepCopy(tileTris->GetOutput());
+    CHECK(Agree(Scene({ tiled, Sphere(0.011, 0.04, 32), Sphere(0.042, 0.035, 31) }), true,
+            "crowded cell")
+            .first > 100);
+    CHECK(Agree(Scene({ Sphere(0, 0.8, 61), box }), false, "coarse box, fine sphere").first > 100);
   }
 
   // ---- A CAD shaft through a plate whose top face holds a ring of the shaft's vertices
