@@ -14,6 +14,9 @@
 #include "vtkOutputWindow.h"
 
 #include <iostream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -46,6 +49,14 @@ void Usage(std::ostream& os)
 
 int main(int argc, char* argv[])
 {
+#ifdef __GLIBC__
+  // The stages allocate and free arrays of tens of megabytes one after another: kept in
+  // the heap (not returned to the system at each free and faulted in again at the next
+  // allocation), a million-triangle drawing spends a third less time in the kernel.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+#endif
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty())
   {

@@ -2,6 +2,7 @@ set(classes
   vtkIllustrationAnimation
   vtkIllustrationGLTFReader
   vtkIllustrationMeshReader
+  vtkIllustrationPLYReader
   vtkIllustrationSceneReader
   vtkIllustrationSceneWriter)
 

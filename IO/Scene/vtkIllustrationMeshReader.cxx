@@ -12,13 +12,13 @@
 #include "vtkErrorCode.h"
 #include "vtkExecutive.h"
 #include "vtkIllustrationGLTFReader.h"
+#include "vtkIllustrationPLYReader.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
-#include "vtkPLYReader.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
@@ -83,421 +83,6 @@ std::string BaseName(const std::string& path)
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   const size_t dot = base.find_last_of('.');
   return dot == std::string::npos ? base : base.substr(0, dot);
-}
-
-// vtkPLYReader (VTK 9.1) can crash on a truncated or inconsistent file, so every PLY
-// file is walked once before it is read: the header must parse, and the body must hold
-// every element it announces. Returns an empty string when the file is sound.
-std::string CheckPly(const std::string& path)
-{
-  std::string data;
-  if (FILE* f = std::fopen(path.c_str(), "rb"))
-  {
-    std::fseek(f, 0, SEEK_END);
-    const long n = std::ftell(f);
-    std::fseek(f, 0, SEEK_SET);
-    data.resize(n > 0 ? static_cast<size_t>(n) : 0);
-    const size_t got = data.empty() ? 0 : std::fread(&data[0], 1, data.size(), f);
-    std::fclose(f);
-    data.resize(got);
-  }
-  if (data.compare(0, 3, "ply") != 0 || (data.size() > 3 && data[3] != '\n' && data[3] != '\r'))
-  {
-    return "not a PLY file (no 'ply' magic line)";
-  }
-  const size_t end = data.find("end_header");
-  if (end == std::string::npos)
-  {
-    return "malformed PLY header (no end_header)";
-  }
-  size_t body = data.find('\n', end);
-  if (body == std::string::npos)
-  {
-    return "the file is truncated (nothing after the header)";
-  }
-  ++body;
-  struct Property
-  {
-    std::string Name;
-    int Size = 0;      // scalar size, or item size of a list
-    int CountSize = 0; // > 0 for a list
-    char Kind = 'u';   // of the scalar or item: 'u' unsigned, 's' signed, 'f' float
-    bool CountSigned = false;
-    bool Index = false; // the face list whose items are vertex ids
-  };
-  struct Element
-  {
-    std::string Name;
-    long long Count = 0;
-    std::vector<Property> Properties;
-  };
-  auto typeSize = [](const std::string& t)
-  {
-    if (t == "char" || t == "int8" || t == "uchar" || t == "uint8")
-    {
-      return 1;
-    }
-    if (t == "short" || t == "int16" || t == "ushort" || t == "uint16")
-    {
-      return 2;
-    }
-    if (t == "int" || t == "int32" || t == "uint" || t == "uint32" || t == "float" ||
-      t == "float32")
-    {
-      return 4;
-    }
-    if (t == "double" || t == "float64")
-    {
-      return 8;
-    }
-    return 0;
-  };
-  auto typeKind = [](const std::string& t)
-  {
-    if (t == "float" || t == "float32" || t == "double" || t == "float64")
-    {
-      return 'f';
-    }
-    return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32"
-      ? 's'
-      : 'u';
-  };
-  // Names VTK's reader matches with fixed buffers: printable, not too long.
-  auto badName = [](const std::string& name)
-  {
-    if (name.empty() || name.size() > 64)
-    {
-      return true;
-    }
-    for (unsigned char c : name)
-    {
-      if (c < 33 || c > 126)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
-  std::vector<Element> elements;
-  std::string format;
-  std::istringstream header(data.substr(0, end));
-  std::string line;
-  std::getline(header, line);
-  while (std::getline(header, line))
-  {
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
-    if (line.size() > 1000)
-    {
-      return "malformed PLY header (a line longer than 1000 characters)";
-    }
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "format")
-    {
-      words >> format;
-    }
-    else if (key == "element")
-    {
-      Element e;
-      std::string count, extra;
-      words >> e.Name >> count;
-      bool digits = !count.empty() && count.size() <= 12;
-      for (char c : count)
-      {
-        digits &= c >= '0' && c <= '9';
-      }
-      e.Count = digits ? std::stoll(count) : -1;
-      if (!digits || (words >> extra) || e.Count > (1ll << 31) || badName(e.Name))
-      {
-        return "malformed PLY header line '" + line.substr(0, 200) + "'";
-      }
-      elements.push_back(e);
-    }
-    else if (key == "property")
-    {
-      std::string type;
-      words >> type;
-      Property prop;
-      if (type == "list")
-      {
-        std::string countType, itemType;
-        words >> countType >> itemType;
-        prop.CountSize = typeSize(countType);
-        prop.Size = typeSize(itemType);
-        prop.Kind = typeKind(itemType);
-        prop.CountSigned = typeKind(countType) == 's';
-        if (!prop.CountSize || !prop.Size || typeKind(countType) == 'f')
-        {
-          return "malformed PLY header line '" + line.substr(0, 200) + "'";
-        }
-      }
-      else if (!(prop.Size = typeSize(type)))
-      {
-        return "malformed PLY header line '" + line.substr(0, 200) + "'";
-      }
-      else
-      {
-        prop.Kind = typeKind(type);
-      }
-      std::string extra;
-      words >> prop.Name;
-      if (!words || badName(prop.Name) || (words >> extra))
-      {
-        return "malformed PLY header line '" + line.substr(0, 200) + "'";
-      }
-      if (elements.empty())
-      {
-        return "malformed PLY header: a property before any element";
-      }
-      prop.Index = elements.back().Name == "face" && prop.CountSize &&
-        (prop.Name == "vertex_indices" || prop.Name == "vertex_index");
-      elements.back().Properties.push_back(prop);
-    }
-    else if (!key.empty() && key != "comment" && key != "obj_info")
-    {
-      return "malformed PLY header line '" + line.substr(0, 200) + "'";
-    }
-  }
-  // What VTK's reader needs: vertices with scalar x, y, z, and faces (if any) with a
-  // list of vertex indices; each indexed vertex must exist (checked below).
-  long long vertices = -1;
-  for (const Element& e : elements)
-  {
-    if (e.Name == "vertex" && vertices < 0)
-    {
-      int xyz = 0;
-      for (const Property& prop : e.Properties)
-      {
-        xyz += !prop.CountSize && (prop.Name == "x" || prop.Name == "y" || prop.Name == "z");
-      }
-      if (xyz != 3)
-      {
-        return "the PLY vertices have no scalar x, y and z properties";
-      }
-      vertices = e.Count;
-    }
-    if (e.Name == "face")
-    {
-      if (vertices < 0)
-      {
-        // Legal PLY, but VTK's reader fills the faces' cells before it has any points.
-        return "the PLY face element comes before the vertex element, which VTK's PLY "
-               "reader cannot read (write the vertices first)";
-      }
-      int lists = 0;
-      for (const Property& prop : e.Properties)
-      {
-        lists += prop.Index;
-      }
-      if (lists != 1)
-      {
-        return "the PLY faces have no list property vertex_indices";
-      }
-    }
-  }
-  if (vertices < 0)
-  {
-    return "the PLY file has no vertex element";
-  }
-  auto badIndex = [&](double v) { return !(v >= 0 && v < static_cast<double>(vertices)); };
-  const size_t size = data.size();
-  if (format == "ascii")
-  {
-    // VTK's reader takes one line per element and reads as many words as the element
-    // needs, past the end of a short line: every element must be one line that holds all
-    // of its values, each a number.
-    size_t pos = body;
-    for (const Element& e : elements)
-    {
-      for (long long i = 0; i < e.Count; ++i)
-      {
-        const std::string where = " (element '" + e.Name + "' " + std::to_string(i) + ")";
-        if (pos >= size)
-        {
-          return "the file is truncated" + where;
-        }
-        size_t eol = data.find('\n', pos);
-        eol = eol == std::string::npos ? size : eol;
-        // VTK's reader reads lines of at most 4095 bytes as C strings: a longer line is
-        // split, and one with a NUL is cut short.
-        if (eol - pos > 4000)
-        {
-          return "a line of the file is longer than 4000 characters" + where;
-        }
-        for (size_t k = pos; k < eol; ++k)
-        {
-          const unsigned char ch = static_cast<unsigned char>(data[k]);
-          if (ch < 0x20 && ch != '\t' && ch != '\r')
-          {
-            return "a line of the file holds a control character (byte " + std::to_string(ch) +
-              ")" + where;
-          }
-        }
-        std::string line = data.substr(pos, eol - pos);
-        pos = eol + 1;
-        std::istringstream in(line);
-        std::vector<std::string> tokens;
-        for (std::string t; in >> t && tokens.size() <= 2000002;)
-        {
-          tokens.push_back(t);
-        }
-        size_t w = 0;
-        auto number = [&](double& v)
-        {
-          if (w >= tokens.size())
-          {
-            return false;
-          }
-          const char* start = tokens[w].c_str();
-          char* end = nullptr;
-          v = std::strtod(start, &end);
-          return end != start && end == start + tokens[w].size() && ++w > 0;
-        };
-        for (const Property& prop : e.Properties)
-        {
-          double v = 0;
-          if (!number(v))
-          {
-            return "a line of the file has too few values or one that is not a number" + where;
-          }
-          if (!prop.CountSize)
-          {
-            continue;
-          }
-          if (!(v >= 0 && v <= 1e6 && v == std::floor(v)))
-          {
-            return "malformed list length in element '" + e.Name + "'";
-          }
-          for (long long k = 0; k < static_cast<long long>(v); ++k)
-          {
-            double item = 0;
-            if (!number(item))
-            {
-              return "a line of the file has too few values or one that is not a number" + where;
-            }
-            if (prop.Index && badIndex(item))
-            {
-              return "face " + std::to_string(i) + " refers to vertex " +
-                std::to_string(static_cast<long long>(item)) + ", which does not exist";
-            }
-          }
-        }
-      }
-    }
-    return std::string();
-  }
-  if (format != "binary_little_endian" && format != "binary_big_endian")
-  {
-    return "unknown PLY format '" + format + "'";
-  }
-  const bool little = format == "binary_little_endian";
-  auto readCount = [&](size_t at, int bytes)
-  {
-    uint64_t v = 0;
-    for (int k = 0; k < bytes; ++k)
-    {
-      const uint64_t byte = static_cast<unsigned char>(data[at + (little ? k : bytes - 1 - k)]);
-      v |= byte << (8 * k);
-    }
-    return v;
-  };
-  size_t pos = body;
-  for (const Element& e : elements)
-  {
-    bool fixed = true;
-    size_t row = 0;
-    for (const Property& prop : e.Properties)
-    {
-      fixed &= prop.CountSize == 0;
-      row += static_cast<size_t>(prop.Size);
-    }
-    if (fixed)
-    {
-      if ((size - pos) / std::max<size_t>(row, 1) < static_cast<size_t>(e.Count))
-      {
-        return "the file is truncated (element '" + e.Name + "' ends early)";
-      }
-      pos += row * static_cast<size_t>(e.Count);
-      continue;
-    }
-    for (long long i = 0; i < e.Count; ++i)
-    {
-      for (const Property& prop : e.Properties)
-      {
-        if (!prop.CountSize)
-        {
-          pos += static_cast<size_t>(prop.Size);
-          continue;
-        }
-        if (pos + static_cast<size_t>(prop.CountSize) > size)
-        {
-          return "the file is truncated (element '" + e.Name + "' ends early)";
-        }
-        uint64_t n = readCount(pos, prop.CountSize);
-        if (prop.CountSigned && (n >> (8 * prop.CountSize - 1)) != 0)
-        {
-          return "negative list length in element '" + e.Name + "'";
-        }
-        if (n > 1000000)
-        {
-          return "malformed list length in element '" + e.Name + "'";
-        }
-        pos += static_cast<size_t>(prop.CountSize);
-        if (prop.Index)
-        {
-          if (pos + static_cast<size_t>(n) * prop.Size > size)
-          {
-            return "the file is truncated (element '" + e.Name + "' ends early)";
-          }
-          for (uint64_t k = 0; k < n; ++k)
-          {
-            const size_t at = pos + static_cast<size_t>(k) * prop.Size;
-            double id = 0;
-            if (prop.Kind == 'f')
-            {
-              uint64_t bits = readCount(at, prop.Size);
-              if (prop.Size == 4)
-              {
-                uint32_t b32 = static_cast<uint32_t>(bits);
-                float f;
-                std::memcpy(&f, &b32, 4);
-                id = f;
-              }
-              else
-              {
-                std::memcpy(&id, &bits, 8);
-              }
-            }
-            else
-            {
-              const uint64_t u = readCount(at, prop.Size);
-              const bool negative = prop.Kind == 's' && (u >> (8 * prop.Size - 1)) != 0;
-              id = negative ? -1.0 : static_cast<double>(u);
-            }
-            if (badIndex(id))
-            {
-              return "face " + std::to_string(i) + " refers to vertex " +
-                std::to_string(static_cast<long long>(id)) + ", which does not exist";
-            }
-          }
-        }
-        pos += static_cast<size_t>(n) * prop.Size;
-      }
-      if (pos > size)
-      {
-        return "the file is truncated (element '" + e.Name + "' ends early)";
-      }
-    }
-  }
-  if (pos > size)
-  {
-    return "the file is truncated";
-  }
-  return std::string();
 }
 
 // A binary STL must hold exactly the triangles its header announces (VTK reads a
@@ -689,9 +274,9 @@ bool AddObject(vtkMultiBlockDataSet* scene, vtkPolyData* pd, const std::string& 
 
 // Text that some editors write and VTK's readers refuse: a UTF-8 byte-order mark before
 // the first line, or lines ended by a lone CR (classic Mac OS). When the file (OBJ, ASCII
-// STL, PLY) has either, `copy` names a copy without them in the temporary folder (the
-// caller removes it), lines kept one for one so that messages name the same line numbers;
-// of a binary PLY only the header is text. False, with why, when no copy can be made.
+// STL) has either, `copy` names a copy without them in the temporary folder (the caller
+// removes it), lines kept one for one so that messages name the same line numbers (our
+// PLY reader reads both itself). False, with why, when no copy can be made.
 bool NormaliseText(const std::string& path, const std::string& ext, long long size,
   std::string& copy, std::string& error)
 {
@@ -722,18 +307,7 @@ bool NormaliseText(const std::string& path, const std::string& ext, long long si
   {
     data.erase(0, 3);
   }
-  size_t textEnd = data.size();
-  if (ext == "ply")
-  {
-    // A binary body is not text: only the header, where the format is named, is changed.
-    const size_t end = data.find("end_header");
-    const size_t header = end == std::string::npos ? data.size() : std::min(data.size(), end + 11);
-    const size_t ascii = data.rfind("format ascii", header);
-    if (ascii == std::string::npos || ascii + 12 > header)
-    {
-      textEnd = header;
-    }
-  }
+  const size_t textEnd = data.size();
   for (size_t i = 0; crOnly && i < textEnd; ++i)
   {
     if (data[i] == '\r' && (i + 1 >= data.size() || data[i + 1] != '\n'))
@@ -806,8 +380,7 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
     }
   } copy;
   long long size = static_cast<long long>(st.st_size);
-  if ((ext == "ply" || ext == "stl" || ext == "obj") &&
-    !NormaliseText(path, ext, size, copy.Path, error))
+  if ((ext == "stl" || ext == "obj") && !NormaliseText(path, ext, size, copy.Path, error))
   {
     return false;
   }
@@ -819,15 +392,20 @@ bool ReadMesh(const std::string& path, vtkMultiBlockDataSet* scene, long& triang
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == "ply")
   {
-    const std::string why = CheckPly(file);
-    if (!why.empty())
+    // Our own reader: it checks the whole file (VTK 9.1's crashes on a truncated or
+    // inconsistent one), reads byte-order marks and CR line ends, and is fast.
+    vtkNew<vtkIllustrationPLYReader> r;
+    r->SetFileName(file.c_str());
+    vtkNew<MessageCatcher> catcher;
+    r->AddObserver(vtkCommand::ErrorEvent, catcher);
+    r->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, catcher);
+    r->Update();
+    if (*r->GetLastError())
     {
-      error = why;
+      error = r->GetLastError();
       return false;
     }
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(file.c_str());
-    reader = r;
+    return AddObject(scene, r->GetOutput(), BaseName(path), triangles, error);
   }
   else if (ext == "stl")
   {

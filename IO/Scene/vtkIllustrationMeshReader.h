@@ -11,11 +11,12 @@
  * as an object hierarchy, animations, skins and morph targets use that reader
  * directly). The format follows each file's extension.
  *
- * Every file is checked before VTK's reader sees it (VTK 9.1's PLY reader crashes on a
- * truncated file, its STL reader reads one silently): a regular, non-empty file; a PLY
- * header that parses and a body that holds every element it announces; a binary STL of
- * exactly the size its triangle count gives. Then every object must have points with
- * finite coordinates and polygons that refer to points that exist.
+ * PLY files are read by vtkIllustrationPLYReader, which checks the whole file as it reads
+ * it (VTK 9.1's PLY reader crashes on a truncated one) and is several times faster; the
+ * other formats are checked before VTK's reader sees them (its STL reader reads a
+ * truncated file silently): a regular, non-empty file; a binary STL of exactly the size
+ * its triangle count gives. Then every object must have points with finite coordinates
+ * and polygons that refer to points that exist.
  *
  * A failure sets the error code, GetLastError() (one line, without the file name) and
  * GetErrorFileName(); the output is then empty. GetNumberOfTriangles() counts the

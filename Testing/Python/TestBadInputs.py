@@ -138,18 +138,12 @@ case("--split-parts into more than 100000 parts", ["m.ply", "--split-parts", "-o
                                     tris=[(3 * i, 3 * i + 1, 3 * i + 2) for i in range(100001)])})
 case("ply every face degenerate", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii(points=[(0, 0, 0), (1, 1, 1), (2, 2, 2)], tris=[(0, 1, 2)])})
-case("ply faces before vertices", ["m.ply", "-o", "OUT"], "m.ply",
-     {"m.ply": b"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
-               b"element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-               b"end_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n"})
-# ASCII bodies as VTK's reader sees them (C strings of at most 4095 bytes a line).
+# ASCII bodies with bytes that are neither values nor white space. (Faces before the
+# vertices and long lines are valid PLY, read by our reader: TestPLYReader.)
 case("ply ascii NUL in a line", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii().replace(b"1 0 0\n", b"1\0\0 0 0\n", 1)})
 case("ply ascii control byte", ["m.ply", "-o", "OUT"], "m.ply",
      {"m.ply": ply_ascii().replace(b"\n0 1 0", b"\n0\x0b 1 0", 1)})
-case("ply ascii line over 4000 characters", ["m.ply", "-o", "OUT"], "m.ply",
-     {"m.ply": ply_ascii().replace(
-         b"3 0 2 1\n", b"3 0 2 1" + b" " * 5000 + b"\n", 1)})
 for body in (b"", b"\0" * 12, b"glTF", b"glTF\x02\0\0\0\xff\xff\xff\xff", b"{", b"[]", b"{}",
              b'{"asset":{"version":"2.0"}}', b'{"asset":{"version":"1.0"},"nodes":[]}',
              b"[" * 10000 + b"]" * 10000):

@@ -2,6 +2,7 @@ vtk_add_test_cxx(vtkIllustrationSceneIOCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestAnimation.cxx
   TestGLTFScene.cxx
+  TestPLYReader.cxx
   TestSceneDocument.cxx)
 vtk_test_cxx_executable(vtkIllustrationSceneIOCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
 include("${PROJECT_SOURCE_DIR}/Testing/Cxx/IllustrationTesting.cmake")
