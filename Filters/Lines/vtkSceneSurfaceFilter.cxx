@@ -768,7 +768,11 @@ void MatchSeams(size_t numTris, size_t numObjects, const int* conn, const int* o
 void MatchSeams(Mesh& m)
 {
   static_assert(sizeof(Tri) == 3 * sizeof(int), "faces are packed");
-  MatchSeams(m.Tris.size(), m.Names.size(), m.Tris.data()->data(), m.TriObject.data(), m.Neighbors,
+  if (m.Tris.empty())
+  {
+    return;
+  }
+  MatchSeams(m.Tris.size(), m.Names.size(), m.Tris.front().data(), m.TriObject.data(), m.Neighbors,
     m.Classes, [&m](int v) { return m.Points[v]; });
 }
 
