@@ -13,9 +13,15 @@
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #ifdef __GLIBC__
 #include <malloc.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #endif
 #include <string>
 #include <vector>
@@ -47,17 +53,61 @@ void Usage(std::ostream& os)
 }
 }
 
-int main(int argc, char* argv[])
+// The stages allocate arrays of tens of megabytes one after another, and on a virtual
+// machine every page the first touch of one faults in costs microseconds: a third of a
+// million-triangle drawing went to the kernel. Freed arrays stay in the heap (not
+// returned to the system and faulted in again at the next allocation), and for large
+// inputs the heap is grown once, ahead, by about what the drawing will take, and marked
+// for transparent huge pages: 512 times fewer faults.
+static void PrepareHeap(const std::vector<std::string>& args)
 {
 #ifdef __GLIBC__
-  // The stages allocate and free arrays of tens of megabytes one after another: kept in
-  // the heap (not returned to the system at each free and faulted in again at the next
-  // allocation), a million-triangle drawing spends a third less time in the kernel.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  size_t input = 0;
+  for (const std::string& a : args)
+  {
+    struct stat st;
+    if (stat(a.c_str(), &st) == 0 && S_ISREG(st.st_mode))
+    {
+      input += static_cast<size_t>(st.st_size);
+    }
+  }
+  const size_t page = size_t(2) << 20;
+  if (input < (size_t(4) << 20))
+  {
+    mallopt(M_TOP_PAD, 16 << 20);
+    return;
+  }
+  // About 16 bytes of arrays a byte of binary mesh, within [256 MiB, 1 GiB] of address
+  // space (only what is touched becomes memory).
+  const size_t ahead = std::min(std::max(16 * input, size_t(256) << 20), size_t(1) << 30);
+  mallopt(M_TOP_PAD, static_cast<int>(ahead));
+  char* before = static_cast<char*>(sbrk(0));
+  // From the heap (below the mmap threshold): grows it. Used, so that the compiler keeps it.
+  volatile char* grow = static_cast<volatile char*>(std::malloc(16 << 20));
+  if (grow)
+  {
+    grow[0] = 0;
+  }
+  char* after = static_cast<char*>(sbrk(0));
+  std::free(const_cast<char*>(grow));
   mallopt(M_TOP_PAD, 64 << 20);
+  const uintptr_t lo = (reinterpret_cast<uintptr_t>(before) + page - 1) & ~(page - 1);
+  const uintptr_t hi = reinterpret_cast<uintptr_t>(after) & ~(page - 1);
+  if (before != reinterpret_cast<char*>(-1) && hi > lo)
+  {
+    madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE); // advice: failure is harmless
+  }
+#else
+  (void)args;
 #endif
+}
+
+int main(int argc, char* argv[])
+{
   const std::vector<std::string> args(argv + 1, argv + argc);
+  PrepareHeap(args);
   if (args.empty())
   {
     Usage(std::cerr);

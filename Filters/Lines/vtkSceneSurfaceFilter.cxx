@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -80,70 +81,6 @@ size_t HashPosition(const double x[3])
   h ^= h >> 31;
   return static_cast<size_t>(h);
 }
-
-// Open-addressing table from exact positions to welded point ids of one object.
-class WeldTable
-{
-public:
-  WeldTable(size_t expected, std::vector<Vec3>& points)
-    : Points(points)
-    , First(points.size())
-  {
-    size_t n = 16;
-    while (n < 2 * expected)
-    {
-      n <<= 1;
-    }
-    this->Slots.assign(n, -1);
-    this->Mask = n - 1;
-  }
-  // Id of the point at x (-0 already folded onto +0), adding it when new.
-  int Insert(const double x[3])
-  {
-    size_t h = HashPosition(x) & this->Mask;
-    for (;;)
-    {
-      const int id = this->Slots[h];
-      if (id < 0)
-      {
-        const int added = static_cast<int>(this->Points.size());
-        this->Points.push_back({ x[0], x[1], x[2] });
-        this->Slots[h] = added;
-        if (2 * (this->Points.size() - this->First) > this->Slots.size())
-        {
-          this->Grow();
-        }
-        return added;
-      }
-      const Vec3& p = this->Points[id];
-      if (p[0] == x[0] && p[1] == x[1] && p[2] == x[2])
-      {
-        return id;
-      }
-      h = (h + 1) & this->Mask;
-    }
-  }
-
-private:
-  void Grow()
-  {
-    this->Slots.assign(this->Slots.size() * 2, -1);
-    this->Mask = this->Slots.size() - 1;
-    for (size_t i = this->First; i < this->Points.size(); ++i)
-    {
-      size_t h = HashPosition(this->Points[i].data()) & this->Mask;
-      while (this->Slots[h] >= 0)
-      {
-        h = (h + 1) & this->Mask;
-      }
-      this->Slots[h] = static_cast<int>(i);
-    }
-  }
-  std::vector<Vec3>& Points;
-  size_t First; // the object's first point
-  std::vector<int> Slots;
-  size_t Mask = 0;
-};
 
 // Where one object's points and faces lie in a mesh or an output.
 struct Range
@@ -220,6 +157,332 @@ struct WeldAndTriangulate
     this->Warnings.push_back(text);
   }
 
+  // The points of one object welded (exact positions; -0 folded onto +0) into M.Points,
+  // in the order of their first occurrence: welded[i] is the welded id of point i. In
+  // parallel: each point's position hashed, the (hash, index) pairs sorted, each run of
+  // one hash split by position; the first of each position is its representative, and
+  // the representatives are numbered in index order (as one pass inserting the points
+  // in order would). False, with Error, for a point that is not finite or lies too far.
+  bool WeldPoints(size_t object, vtkPoints* pts, vtkIdType np, std::vector<int>& welded,
+    double lo[3], double hi[3])
+  {
+    welded.assign(static_cast<size_t>(np), -1);
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = HUGE_VAL;
+      hi[a] = -HUGE_VAL;
+    }
+    if (np == 0)
+    {
+      return true;
+    }
+    vtkDataArray* data = pts->GetData();
+    const float* floats = data->GetNumberOfComponents() == 3 && vtkFloatArray::FastDownCast(data)
+      ? vtkFloatArray::FastDownCast(data)->GetPointer(0)
+      : nullptr;
+    const double* doubles = data->GetNumberOfComponents() == 3 && vtkDoubleArray::FastDownCast(data)
+      ? vtkDoubleArray::FastDownCast(data)->GetPointer(0)
+      : nullptr;
+    auto position = [&](vtkIdType i, double x[3])
+    {
+      if (floats)
+      {
+        x[0] = floats[3 * i];
+        x[1] = floats[3 * i + 1];
+        x[2] = floats[3 * i + 2];
+      }
+      else if (doubles)
+      {
+        x[0] = doubles[3 * i];
+        x[1] = doubles[3 * i + 1];
+        x[2] = doubles[3 * i + 2];
+      }
+      else
+      {
+        pts->GetPoint(i, x);
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = x[k] == 0.0 ? 0.0 : x[k]; // -0 welds with +0
+      }
+    };
+    struct Key
+    {
+      uint64_t Hash;
+      int Index;
+      bool operator<(const Key& o) const
+      {
+        return this->Hash < o.Hash || (this->Hash == o.Hash && this->Index < o.Index);
+      }
+    };
+    std::vector<Key> keys(static_cast<size_t>(np));
+    struct Local
+    {
+      double Lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, Hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+      vtkIdType Bad = std::numeric_limits<vtkIdType>::max();
+    };
+    vtkSMPThreadLocal<Local> locals;
+    vtkSMPTools::For(0, np,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        Local& l = locals.Local();
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          double x[3];
+          position(i, x);
+          for (int a = 0; a < 3; ++a)
+          {
+            l.Lo[a] = std::min(l.Lo[a], x[a]);
+            l.Hi[a] = std::max(l.Hi[a], x[a]);
+          }
+          if (!(std::fabs(x[0]) <= 1e18 && std::fabs(x[1]) <= 1e18 && std::fabs(x[2]) <= 1e18))
+          {
+            l.Bad = std::min(l.Bad, i);
+          }
+          keys[static_cast<size_t>(i)] = { HashPosition(x), static_cast<int>(i) };
+        }
+      });
+    vtkIdType bad = std::numeric_limits<vtkIdType>::max();
+    for (const Local& l : locals)
+    {
+      bad = std::min(bad, l.Bad);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], l.Lo[a]);
+        hi[a] = std::max(hi[a], l.Hi[a]);
+      }
+    }
+    if (bad < np)
+    {
+      double x[3];
+      position(bad, x);
+      const std::string which =
+        "Object " + std::to_string(object) + " (" + this->Leaves[object].Name.substr(0, 200) + ")";
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        this->Error = "Object " + std::to_string(object) + " (" + this->Leaves[object].Name +
+          "): point " + std::to_string(bad) + " has a non-finite coordinate.";
+      }
+      else
+      {
+        this->Error = which + ": point " + std::to_string(bad) +
+          " lies beyond +-1e18, where single-precision rays cannot be traced (scale the model).";
+      }
+      return false;
+    }
+    vtkSMPTools::Sort(keys.begin(), keys.end());
+    // Runs of one hash: each point's representative, the first point at its position.
+    std::vector<int> rep(static_cast<size_t>(np));
+    vtkSMPTools::For(0, np,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        // Runs that start in [begin, end); a run starting before begin is another's.
+        vtkIdType r = begin;
+        while (r < end && r > 0 && keys[r].Hash == keys[r - 1].Hash)
+        {
+          ++r;
+        }
+        while (r < end)
+        {
+          vtkIdType q = r + 1;
+          while (q < np && keys[q].Hash == keys[r].Hash)
+          {
+            ++q;
+          }
+          if (q == r + 1)
+          {
+            rep[keys[r].Index] = keys[r].Index;
+          }
+          else
+          {
+            for (vtkIdType k = r; k < q; ++k)
+            {
+              double x[3];
+              position(keys[k].Index, x);
+              int first = keys[k].Index;
+              for (vtkIdType m = r; m < k; ++m)
+              {
+                double y[3];
+                position(keys[m].Index, y);
+                if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+                {
+                  first = rep[keys[m].Index];
+                  break;
+                }
+              }
+              rep[keys[k].Index] = first;
+            }
+          }
+          r = q;
+        }
+      });
+    std::vector<Key>().swap(keys);
+    // Representatives numbered in index order.
+    const int base = static_cast<int>(this->M.Points.size());
+    int count = 0;
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      if (rep[i] == i)
+      {
+        welded[i] = base + count++;
+      }
+    }
+    this->M.Points.resize(static_cast<size_t>(base) + static_cast<size_t>(count));
+    vtkSMPTools::For(0, np,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          if (rep[i] == i)
+          {
+            double x[3];
+            position(i, x);
+            this->M.Points[welded[i]] = { x[0], x[1], x[2] };
+          }
+          else
+          {
+            welded[i] = -2 - rep[i]; // resolved below, once every representative has its id
+          }
+        }
+      });
+    vtkSMPTools::For(0, np,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          if (welded[i] < -1)
+          {
+            welded[i] = welded[-2 - welded[i]];
+          }
+        }
+      });
+    return true;
+  }
+
+  // The polygons of one object when every one is a triangle, in parallel: each mapped to
+  // the welded points and kept unless two corners weld together or its area is zero,
+  // appended to M in cell order (blocks counted, then written at their offsets). 1 when
+  // done, 0 when some polygon is not a triangle (the caller triangulates them in order),
+  // -1 with Error for an id that names no point.
+  int WeldTriangles(size_t object, vtkCellArray* polys, vtkIdType np,
+    const std::vector<int>& welded, vtkDataArray* labels, vtkIdType polyOffset)
+  {
+    const vtkIdType numCells = polys->GetNumberOfCells();
+    if (numCells == 0 || polys->GetNumberOfConnectivityIds() != 3 * numCells)
+    {
+      return 0;
+    }
+    const bool wide = polys->IsStorage64Bit();
+    const vtkTypeInt64* offsets64 = wide ? polys->GetOffsetsArray64()->GetPointer(0) : nullptr;
+    const vtkTypeInt64* conn64 = wide ? polys->GetConnectivityArray64()->GetPointer(0) : nullptr;
+    const vtkTypeInt32* offsets32 = wide ? nullptr : polys->GetOffsetsArray32()->GetPointer(0);
+    const vtkTypeInt32* conn32 = wide ? nullptr : polys->GetConnectivityArray32()->GetPointer(0);
+    auto offset = [&](vtkIdType k)
+    { return wide ? static_cast<vtkIdType>(offsets64[k]) : static_cast<vtkIdType>(offsets32[k]); };
+    auto id = [&](vtkIdType j)
+    { return wide ? static_cast<vtkIdType>(conn64[j]) : static_cast<vtkIdType>(conn32[j]); };
+    // Every cell a triangle (3 ids each, given the total) and every id a point.
+    std::atomic<bool> triangles(true);
+    std::atomic<vtkIdType> badCell(std::numeric_limits<vtkIdType>::max());
+    vtkSMPTools::For(0, numCells,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        vtkIdType bad = std::numeric_limits<vtkIdType>::max();
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          if (offset(k + 1) - offset(k) != 3)
+          {
+            triangles = false;
+            return;
+          }
+          for (vtkIdType j = 3 * k; j < 3 * k + 3; ++j)
+          {
+            const vtkIdType v = id(j);
+            if (v < 0 || v >= np)
+            {
+              bad = std::min(bad, k);
+            }
+          }
+        }
+        vtkIdType seen = badCell.load();
+        while (bad < seen && !badCell.compare_exchange_weak(seen, bad))
+        {
+        }
+      });
+    if (!triangles)
+    {
+      return 0;
+    }
+    if (badCell.load() < numCells)
+    {
+      this->Error = "Object " + std::to_string(object) + ": polygon " +
+        std::to_string(badCell.load()) + " refers to a point that does not exist.";
+      return -1;
+    }
+    auto kept = [&](vtkIdType k, Tri& t)
+    {
+      t = { welded[id(3 * k)], welded[id(3 * k + 1)], welded[id(3 * k + 2)] };
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      {
+        return false;
+      }
+      const Vec3 n = Cross(Sub(this->M.Points[t[1]], this->M.Points[t[0]]),
+        Sub(this->M.Points[t[2]], this->M.Points[t[0]]));
+      return Norm(n) > 0.0; // not of zero area
+    };
+    const vtkIdType block = 65536;
+    const vtkIdType numBlocks = (numCells + block - 1) / block;
+    std::vector<size_t> at(static_cast<size_t>(numBlocks) + 1, 0);
+    vtkSMPTools::For(0, numBlocks,
+      [&](vtkIdType b0, vtkIdType b1)
+      {
+        for (vtkIdType b = b0; b < b1; ++b)
+        {
+          size_t n = 0;
+          Tri t;
+          for (vtkIdType k = b * block; k < std::min(numCells, (b + 1) * block); ++k)
+          {
+            n += kept(k, t) ? 1 : 0;
+          }
+          at[static_cast<size_t>(b) + 1] = n;
+        }
+      });
+    const size_t first = this->M.Tris.size();
+    for (size_t b = 0; b < static_cast<size_t>(numBlocks); ++b)
+    {
+      at[b + 1] += at[b];
+    }
+    const bool useLabels = this->LabelArrayName && *this->LabelArrayName;
+    this->M.Tris.resize(first + at.back());
+    this->M.TriObject.resize(first + at.back(), static_cast<int>(object));
+    if (useLabels)
+    {
+      this->M.TriLabel.resize(first + at.back());
+    }
+    vtkSMPTools::For(0, numBlocks,
+      [&](vtkIdType b0, vtkIdType b1)
+      {
+        for (vtkIdType b = b0; b < b1; ++b)
+        {
+          size_t out = first + at[static_cast<size_t>(b)];
+          Tri t;
+          for (vtkIdType k = b * block; k < std::min(numCells, (b + 1) * block); ++k)
+          {
+            if (kept(k, t))
+            {
+              this->M.Tris[out] = t;
+              if (useLabels)
+              {
+                this->M.TriLabel[out] = labels ? labels->GetComponent(polyOffset + k, 0) : 0.0;
+              }
+              ++out;
+            }
+          }
+        }
+      });
+    return 1;
+  }
+
   bool operator()(vtkIllustration::AbortCheck& abort)
   {
     size_t estimate = 0;
@@ -259,37 +522,10 @@ struct WeldAndTriangulate
       }
       vtkPoints* pts = pd->GetPoints();
       const vtkIdType np = pd->GetNumberOfPoints();
-      WeldTable weld(static_cast<size_t>(np), this->M.Points);
-      welded.assign(static_cast<size_t>(np), -1);
-      double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-      for (vtkIdType i = 0; i < np; ++i)
+      double lo[3], hi[3];
+      if (!this->WeldPoints(object, pts, np, welded, lo, hi))
       {
-        double x[3];
-        pts->GetPoint(i, x);
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = std::min(lo[a], x[a]);
-          hi[a] = std::max(hi[a], x[a]);
-        }
-        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-        {
-          this->Error = "Object " + std::to_string(object) + " (" + this->Leaves[object].Name +
-            "): point " + std::to_string(i) + " has a non-finite coordinate.";
-          return false;
-        }
-        if (std::fabs(x[0]) > 1e18 || std::fabs(x[1]) > 1e18 || std::fabs(x[2]) > 1e18)
-        {
-          this->Error = "Object " + std::to_string(object) + " (" +
-            this->Leaves[object].Name.substr(0, 200) + "): point " + std::to_string(i) +
-            " lies beyond +-1e18, where single-precision rays cannot be traced (scale the "
-            "model).";
-          return false;
-        }
-        for (double& v : x)
-        {
-          v = v == 0.0 ? 0.0 : v; // -0 welds with +0
-        }
-        welded[i] = weld.Insert(x);
+        return false;
       }
       if (np > 1 && pts->GetDataType() == VTK_FLOAT)
       {
@@ -369,7 +605,13 @@ struct WeldAndTriangulate
         return true;
       };
       const vtkIdType polyOffset = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
-      if (vtkCellArray* polys = pd->GetPolys())
+      vtkCellArray* polys = pd->GetPolys();
+      int fast = polys ? this->WeldTriangles(object, polys, np, welded, labels, polyOffset) : 0;
+      if (fast < 0)
+      {
+        return false;
+      }
+      if (polys && !fast)
       {
         auto iter = vtk::TakeSmartPointer(polys->NewIterator());
         vtkIdType k = 0;
