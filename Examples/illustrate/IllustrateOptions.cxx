@@ -170,6 +170,10 @@ const std::vector<Spec>& Specs()
       &Options::StatsFile },
     { "--threads", nullptr, WHOLE, "N", "number of threads (default: all cores)", nullptr,
       &Options::Threads, nullptr, 1, 1024 },
+    { "--max-memory", nullptr, NUMBER, "GIB",
+      "refuse, before the heavy stages, a drawing estimated to need more\n"
+      "                           memory than this (default: what the system has available)",
+      nullptr, &Options::MaxMemory, nullptr, 0.001, 1e6 },
     { "--quiet", "-q", FLAG, "", "no progress on stderr", nullptr, nullptr, &Options::Quiet },
     { "--frames", nullptr, TEXT, "A:B", "animate: frames A to B only (default: all)",
       &Options::Frames },

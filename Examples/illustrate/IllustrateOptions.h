@@ -20,8 +20,9 @@ struct Options
                       EffectsFile, StyleName, StrokesFile, Frames, Animation, Orientation,
                       LabelSide = "auto", LabelFont = "sans-serif", LabelNames;
   double Frame = 0, Width = 1024, Height = 1024, DPI = 96, Crease = 60, LineWidth = 1.5,
-         Threads = 0, Fps = 24, Time = 0, MinPathLength = 0, Azimuth = 0, Elevation = 0, Zoom = 1,
-         HiddenWidth = 1, MinPartTriangles = 0, ThroughContext = 1, LabelSize = 12;
+         Threads = 0, MaxMemory = 0, Fps = 24, Time = 0, MinPathLength = 0, Azimuth = 0,
+         Elevation = 0, Zoom = 1, HiddenWidth = 1, MinPartTriangles = 0, ThroughContext = 1,
+         LabelSize = 12;
   bool Quiet = false, Parallel = false, SmoothContours = false, SplitParts = false,
        Intersections = false, SelfIntersections = false, SuggestiveContours = false, Labels = false,
        NoContours = false, NoCreases = false, NoBoundaries = false, NoBorders = false,

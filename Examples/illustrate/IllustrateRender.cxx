@@ -339,6 +339,109 @@ struct Drawing
 
   // ---- Stage: the meshes as named objects (one per part with --split-parts). A single
   // glTF scene keeps its node tree as the object hierarchy and its own time.
+  // The memory a drawing of the scene read will take at its peak, estimated from its
+  // triangles (230 bytes each and 40 MiB, from bench_scale.sh: 257 to 214 MiB a million
+  // triangles measured; more for the options that keep more per triangle), against what
+  // the system has available (or --max-memory): a drawing that cannot fit fails here,
+  // with both numbers, instead of being killed for memory halfway.
+  int CheckMemory()
+  {
+    double triangles = static_cast<double>(this->Meshes->GetNumberOfTriangles());
+    for (const auto& r : this->GLTFs)
+    {
+      std::vector<vtkIllustration::SceneObject> objects;
+      vtkIllustration::CollectObjects(r->GetOutput(), objects);
+      for (const auto& object : objects)
+      {
+        triangles += static_cast<double>(object.Data->GetNumberOfPolys());
+      }
+    }
+    double perTriangle = 230.0;
+    perTriangle += this->O.SuggestiveContours ? 120.0 : 0.0;
+    perTriangle += this->O.SplitParts ? 60.0 : 0.0;
+    perTriangle += this->O.Intersections || this->O.SelfIntersections ? 30.0 : 0.0;
+    const double need = (40.0 * 1048576.0 + perTriangle * triangles) *
+      (this->O.Animate ? 1.25 : 1.0); // an animation keeps the previous frame's paths
+    const bool given = this->O.Has("--max-memory");
+    const double have = given ? this->O.MaxMemory * 1073741824.0 : AvailableMemory();
+    if (!(have > 0) || need <= have)
+    {
+      return 0;
+    }
+    char text[400];
+    std::snprintf(text, sizeof(text),
+      "the drawing of %.3g million triangles needs about %.1f GiB of memory, and %.1f GiB %s "
+      "(draw fewer objects with --only, or use a machine with more memory)",
+      triangles / 1e6, need / 1073741824.0, have / 1073741824.0,
+      given ? "are allowed (--max-memory)" : "are available");
+    return Fail(JoinFiles(this->O.Meshes), text);
+  }
+
+  // What the process can still take: the system's available memory, within the limit of
+  // its control group (cgroup v2 or v1) when it has one; 0 when none can be read.
+  static double AvailableMemory()
+  {
+    double available = 0;
+    std::ifstream meminfo("/proc/meminfo");
+    for (std::string key; meminfo >> key;)
+    {
+      double kb = 0;
+      meminfo >> kb;
+      if (key == "MemAvailable:")
+      {
+        available = kb * 1024.0;
+        break;
+      }
+      meminfo.ignore(256, '\n');
+    }
+    auto number = [](const char* path, double& value)
+    {
+      std::ifstream in(path);
+      std::string text;
+      if (!(in >> text) || text == "max" ||
+        text.find_first_not_of("0123456789") != std::string::npos)
+      {
+        return false;
+      }
+      value = std::stod(text);
+      return true;
+    };
+    // The page cache the group holds is given back when needed: not counted as used.
+    auto cached = [](const char* path, const char* key)
+    {
+      std::ifstream in(path);
+      std::string name;
+      double value = 0;
+      while (in >> name >> value)
+      {
+        if (name == key)
+        {
+          return value;
+        }
+      }
+      return 0.0;
+    };
+    double limit = 0, used = 0;
+    bool group = false;
+    if (number("/sys/fs/cgroup/memory.max", limit) && number("/sys/fs/cgroup/memory.current", used))
+    {
+      used -= cached("/sys/fs/cgroup/memory.stat", "file");
+      group = true;
+    }
+    else if (number("/sys/fs/cgroup/memory/memory.limit_in_bytes", limit) &&
+      number("/sys/fs/cgroup/memory/memory.usage_in_bytes", used))
+    {
+      used -= cached("/sys/fs/cgroup/memory/memory.stat", "total_cache");
+      group = true;
+    }
+    if (group && limit < 1e18) // v1 reports "no limit" as a huge number
+    {
+      const double left = std::max(0.0, limit - std::max(0.0, used));
+      available = available > 0 ? std::min(available, left) : left;
+    }
+    return available;
+  }
+
   int ReadMeshes()
   {
     const std::vector<std::string>& meshes = this->O.Meshes;
@@ -1781,6 +1884,7 @@ int Animate(const Options& given)
   Drawing d(options);
   d.Style = style;
   int status = d.ReadMeshes();
+  status = status ? status : d.CheckMemory();
   status = status ? status : d.ReadSceneAndView();
   if (status)
   {
@@ -1988,6 +2092,7 @@ int Render(const Options& given)
   d.Style = style;
   int status = d.ReadMeshes();
   d.Times["read"] = Seconds(start, Clock::now());
+  status = status ? status : d.CheckMemory();
   status = status ? status : d.ReadSceneAndView();
   if (status)
   {

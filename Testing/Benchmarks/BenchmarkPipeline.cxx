@@ -4,8 +4,9 @@
 // with the time of each stage and triangles per second.
 //
 //   BenchmarkPipeline [--data DIR] [--max-triangles N] [--threads N]
-//   BenchmarkPipeline --write-large OUT.ply   (the bunny Loop-subdivided twice: 1,111,216
-//                                              triangles, binary PLY, for timing `illustrate`)
+//   BenchmarkPipeline [--levels N] --write-large OUT.ply   (the bunny Loop-subdivided N
+//     times, default 2: 1,111,216 triangles; 3: 4.4 M; 4: 17.8 M; binary PLY, for timing
+//     `illustrate`: Testing/Benchmarks/bench_scale.sh)
 // VTK 9.1's vtkLoopSubdivisionFilter refuses Suzanne (a boundary vertex it cannot
 // subdivide), so the ~1M case is the twice-subdivided bunny.
 #include "vtkCamera.h"
@@ -131,6 +132,7 @@ int main(int argc, char* argv[])
 {
   std::string data = ILLUSTRATION_DATA_DIR;
   long maxTriangles = 1200000;
+  int levels = 2; // of --write-large: 1,111,216 triangles; 3: 4.4 M; 4: 17.8 M
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -146,9 +148,18 @@ int main(int argc, char* argv[])
     {
       vtkSMPTools::Initialize(std::atoi(argv[++i]));
     }
+    else if (a == "--levels" && i + 1 < argc)
+    {
+      levels = std::atoi(argv[++i]);
+      if (levels < 1 || levels > 5)
+      {
+        std::cerr << "--levels takes 1 to 5" << std::endl;
+        return 2;
+      }
+    }
     else if (a == "--write-large" && i + 1 < argc)
     {
-      auto s = Subdivide(Read(data + "/meshes/stanford_bunny.ply"), 2);
+      auto s = Subdivide(Read(data + "/meshes/stanford_bunny.ply"), levels);
       vtkNew<vtkPLYWriter> w;
       w->SetInputData(s);
       w->SetFileName(argv[++i]);
@@ -161,7 +172,7 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: BenchmarkPipeline [--data DIR] [--max-triangles N] [--threads N] | "
-                   "--write-large OUT.ply"
+                   "[--levels N] --write-large OUT.ply"
                 << std::endl;
       return 2;
     }

@@ -1147,6 +1147,13 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error("empty mesh", ["render", empty, "-o", out], "empty.ply", out=out)
     badcam = os.path.join(tmp, "badcam.json")
     json.dump({"position": [1, 2, 3], "focal_point": [1, 2, 3]}, open(badcam, "w"))
+    # A drawing estimated to need more memory than is allowed fails before the heavy
+    # stages, saying both numbers; within the allowance it draws.
+    expect_error("more memory than allowed", ["render", EXAMPLE, "-o", out, "--max-memory", "0.01"],
+                 "needs about 0.0", out=out)
+    rc, _, stderr = run("render", EXAMPLE, "-o", out, "--max-memory", "1", "--quiet")
+    check(rc == 0 and os.path.exists(out), "a drawing within --max-memory (%s)" % stderr)
+    os.remove(out)
     expect_error("degenerate camera", ["render", EXAMPLE, "-o", out, "--camera", badcam],
                  "badcam.json", out=out)
     open(badcam, "w").write("{\"position\": [1, 2")

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# How the whole process grows with the mesh (not a test): the bunny Loop-subdivided 2, 3
+# and 4 times (1.1 M, 4.4 M and 17.8 M triangles; binary PLY, made by BenchmarkPipeline
+# once and kept in WORK_DIR), each drawn to SVG by `illustrate render` RUNS times (ortho
+# iso view, 1024 x 1024). Prints, per mesh, the wall seconds (min / median / max), the
+# median of each stage (from --stats), the peak memory, and both per million triangles:
+# flat columns mean the cost grows with the mesh and no faster. The read stage is set
+# against its floor, the file's bytes at 10 GB/s. See Docs/UserGuide.md, "Performance".
+#   Testing/Benchmarks/bench_scale.sh [BUILD_DIR] [RUNS] [WORK_DIR] [LEVELS...]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+BUILD=$(cd "${1:-build}" && pwd)
+RUNS=${2:-3}
+WORK=${3:-${TMPDIR:-/tmp}/illustrate-bench}
+shift $(($# < 3 ? $# : 3))
+LEVELS=("$@")
+[ ${#LEVELS[@]} -gt 0 ] || LEVELS=(2 3 4)
+DATA=${ILLUSTRATION_DATA_DIR:-$(pwd)/../shared/data}
+mkdir -p "$WORK"
+meshes=()
+for level in "${LEVELS[@]}"; do
+  mesh="$WORK/bunny_loop$level.ply"
+  if [ ! -s "$mesh" ]; then
+    "$BUILD/bin/BenchmarkPipeline" --data "$DATA" --levels "$level" --write-large "$mesh.part" >/dev/null
+    mv "$mesh.part" "$mesh"
+  fi
+  meshes+=("$mesh")
+done
+python3 - "$BUILD/bin/illustrate" "$RUNS" "$WORK" "${meshes[@]}" <<'PY'
+import json, os, statistics, subprocess, sys, time
+exe, runs, work, meshes = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4:]
+stages = ("read", "extract", "visibility", "style", "write")
+print("%10s %6s %6s %6s | %s | %7s %6s | %8s %8s | %s" % (
+    "triangles", "min s", "med s", "max s", " ".join("%7s" % s[:7] for s in stages), "peakMiB",
+    "MiB/Mt", "s/Mtri", "readflr", "stats"))
+for mesh in meshes:
+    walls, peaks, times, triangles = [], [], {}, 0
+    out, stats = os.path.join(work, "scale.svg"), os.path.join(work, "scale.json")
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        p = subprocess.Popen([exe, "render", mesh, "--view", "iso", "--parallel", "--size", "1024x1024",
+                              "-o", out, "--stats", stats, "-q"], stdout=subprocess.DEVNULL)
+        _, status, usage = os.wait4(p.pid, 0)
+        walls.append(time.perf_counter() - t0)
+        if status != 0:
+            sys.exit("illustrate failed on " + mesh)
+        peaks.append(usage.ru_maxrss / 1024.0)
+        s = json.load(open(stats))
+        triangles = s.get("triangles", 0)
+        for k, v in s["time"].items():
+            times.setdefault(k, []).append(v)
+    mt = triangles / 1e6
+    med = statistics.median(walls)
+    floor = os.path.getsize(mesh) / 10e9
+    print("%10d %6.3f %6.3f %6.3f | %s | %7.0f %6.0f | %8.3f %8.4f | %s" % (
+        triangles, min(walls), med, max(walls),
+        " ".join("%7.3f" % statistics.median(times.get(k, [0])) for k in stages),
+        max(peaks), max(peaks) / mt, med / mt, floor, os.path.basename(mesh)))
+PY
