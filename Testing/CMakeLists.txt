@@ -23,6 +23,24 @@ if (ILLUSTRATION_WRAP_PYTHON)
       "$<TARGET_FILE:illustrate>" "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply")
   set_tests_properties(TestPythonPipeline TestIllustrateCLI TestGoldenDrawings TestBadInputs PROPERTIES
     ENVIRONMENT "${_pyenv}" TIMEOUT 300)
+  # The mapper in a render window needs an X server: Xvfb (xvfb-run, installed by setup.sh).
+  find_program(XVFB_RUN xvfb-run)
+  if (XVFB_RUN)
+    add_test(NAME TestLineDrawingMapper
+      COMMAND "${XVFB_RUN}" -a "${Python3_EXECUTABLE}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestLineDrawingMapper.py"
+        "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/mapper")
+    # The two-view example draws its window off screen.
+    add_test(NAME ExampleShowDrawingPython
+      COMMAND "${XVFB_RUN}" -a "${Python3_EXECUTABLE}"
+        "${PROJECT_SOURCE_DIR}/Examples/Python/show_drawing.py"
+        "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply"
+        --screenshot "${CMAKE_CURRENT_BINARY_DIR}/show_drawing.png")
+    set_tests_properties(TestLineDrawingMapper ExampleShowDrawingPython PROPERTIES
+      ENVIRONMENT "${_pyenv}" TIMEOUT 300)
+  else ()
+    message(STATUS "xvfb-run not found: TestLineDrawingMapper is left out")
+  endif ()
 endif ()
 
 # The examples run, and the C++ and Python pipelines draw the same SVG, byte for byte.

@@ -1,4 +1,5 @@
 set(classes
+  vtkLineDrawingMapper
   vtkLineDrawingWriter)
 
 # The writer builds layers of strokes (vtkLineDrawingLayers) and hands them to a back

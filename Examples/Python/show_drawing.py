@@ -1,0 +1,107 @@
+#!/usr/bin/env python3
+"""A mesh's line drawing in a VTK render window: the shaded model on the left, its live
+line drawing on the right (vtkLineDrawingMapper), one camera for both. Turn the model
+with the mouse and the drawing is made again for the new view; press e to export the
+drawing as it is shown (SVG, beside the mesh's name), q to quit.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/show_drawing.py \\
+        Examples/Data/foot_bones_26.ply [--screenshot shot.png]
+
+With --screenshot the window is drawn once, off screen, into the PNG (under Xvfb too).
+"""
+import argparse
+import os
+
+import vtk
+from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationMeshReader,
+                             vtkIllustrationView, vtkLineDrawingMapper, vtkLineDrawingWriter,
+                             vtkLineStyleFilter, vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("mesh")
+parser.add_argument("--screenshot", help="draw once, off screen, into this PNG")
+args = parser.parse_args()
+
+meshes = vtkIllustrationMeshReader()
+meshes.SetFileName(args.mesh)
+meshes.Update()
+if meshes.GetLastError():
+    raise SystemExit("%s: %s" % (args.mesh, meshes.GetLastError()))
+
+# The drawing's pipeline, for a view the mapper keeps equal to the right renderer's.
+view = vtkIllustrationView()
+surface = vtkSceneSurfaceFilter()
+surface.SetInputConnection(meshes.GetOutputPort())
+lines = vtkFeatureLineExtractor()
+lines.SetInputConnection(surface.GetOutputPort())
+lines.SetView(view)
+paths = vtkFeatureLineChainer()
+paths.SetInputConnection(lines.GetOutputPort())
+visibility = vtkLineVisibilityFilter()
+visibility.SetInputConnection(paths.GetOutputPort())
+visibility.SetOccluderConnection(surface.GetOutputPort())
+visibility.SetView(view)
+strokes = vtkLineStyleFilter()
+strokes.SetInputConnection(visibility.GetOutputPort())
+strokes.SetView(view)
+strokes.SetHiddenLineMode(vtkLineStyleFilter.HIDDEN_DASHED_FAINT)
+mapper = vtkLineDrawingMapper()
+mapper.SetInputConnection(strokes.GetOutputPort())
+mapper.SetView(view)
+drawing = vtk.vtkActor2D()
+drawing.SetMapper(mapper)
+
+# The shaded model beside it.
+geometry = vtk.vtkCompositeDataGeometryFilter()
+geometry.SetInputConnection(meshes.GetOutputPort())
+shaded_mapper = vtk.vtkPolyDataMapper()
+shaded_mapper.SetInputConnection(geometry.GetOutputPort())
+shaded = vtk.vtkActor()
+shaded.SetMapper(shaded_mapper)
+
+left, right = vtk.vtkRenderer(), vtk.vtkRenderer()
+left.SetViewport(0, 0, 0.5, 1)
+right.SetViewport(0.5, 0, 1, 1)
+left.SetBackground(0.82, 0.84, 0.88)
+right.SetBackground(1, 1, 1)
+left.AddActor(shaded)
+right.AddActor2D(drawing)
+left.ResetCamera()
+right.SetActiveCamera(left.GetActiveCamera())
+window = vtk.vtkRenderWindow()
+window.SetSize(1200, 600)
+window.SetWindowName("line drawing: " + os.path.basename(args.mesh))
+window.AddRenderer(left)
+window.AddRenderer(right)
+
+if args.screenshot:
+    window.SetOffScreenRendering(1)
+    window.Render()
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    png = vtk.vtkPNGWriter()
+    png.SetFileName(args.screenshot)
+    png.SetInputConnection(grab.GetOutputPort())
+    png.Write()
+    print(args.screenshot)
+    raise SystemExit(0)
+
+interactor = vtk.vtkRenderWindowInteractor()
+interactor.SetRenderWindow(window)
+interactor.SetInteractorStyle(vtk.vtkInteractorStyleTrackballCamera())
+
+
+def key(obj, _):
+    if obj.GetKeySym() == "e":
+        writer = vtkLineDrawingWriter()
+        writer.SetInputConnection(strokes.GetOutputPort())
+        writer.SetView(view)
+        name = os.path.splitext(os.path.basename(args.mesh))[0] + "_drawing.svg"
+        writer.SetFileName(name)
+        writer.Write()
+        print(writer.GetLastError() or name)
+
+
+interactor.AddObserver("KeyPressEvent", key)
+window.Render()
+interactor.Start()

@@ -1,0 +1,379 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLineDrawingMapper.h"
+
+#include "vtkLineDrawingLayers.h"
+
+#include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationView.h"
+
+#include "vtkActor2D.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper2D.h"
+#include "vtkRenderer.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkViewport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkLineDrawingMapper);
+vtkCxxSetObjectMacro(vtkLineDrawingMapper, View, vtkIllustrationView);
+
+namespace
+{
+using vtkLineDrawing::P2;
+using vtkLineDrawing::RGBA;
+
+// A back end that turns strokes into triangles: a quad per segment, a disc at every
+// joint and at round ends, each dash on its own; y flipped to the renderer's (up).
+class TriangleCanvas : public vtkLineDrawing::Canvas
+{
+public:
+  TriangleCanvas(int height, vtkPoints* points, vtkCellArray* triangles, vtkUnsignedCharArray* rgba)
+    : Height(height)
+    , Points(points)
+    , Triangles(triangles)
+    , Colors(rgba)
+  {
+  }
+  void BeginGroup(const std::string&, const std::string&) override {}
+  void EndGroup() override {}
+  void Text(const P2&, const std::string&, const std::string&, double, const RGBA&) override {}
+
+  void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2],
+    double dashOffset, bool butt) override
+  {
+    if (pts.empty() || !(width > 0))
+    {
+      return;
+    }
+    if (!(dash[0] > 0))
+    {
+      this->Solid(pts, width, c, butt);
+      return;
+    }
+    // The dashes along the polyline, the pattern starting dashOffset into its period.
+    const double period = dash[0] + std::max(dash[1], 0.0);
+    double phase = std::fmod(std::max(dashOffset, 0.0), period);
+    bool on = phase < dash[0];
+    double left = on ? dash[0] - phase : period - phase;
+    std::vector<P2> piece;
+    if (on)
+    {
+      piece.push_back(pts[0]);
+    }
+    for (size_t i = 1; i < pts.size(); ++i)
+    {
+      P2 a = pts[i - 1];
+      const P2 b = pts[i];
+      double length = std::hypot(b.X - a.X, b.Y - a.Y);
+      while (length > left)
+      {
+        const double t = left / length;
+        const P2 cut{ a.X + t * (b.X - a.X), a.Y + t * (b.Y - a.Y) };
+        if (on)
+        {
+          piece.push_back(cut);
+          this->Solid(piece, width, c, butt);
+          piece.clear();
+        }
+        else
+        {
+          piece.assign(1, cut);
+        }
+        length -= left;
+        a = cut;
+        on = !on;
+        left = on ? dash[0] : period - dash[0];
+      }
+      left -= length;
+      if (on)
+      {
+        piece.push_back(b);
+      }
+    }
+    if (on && piece.size() > 1)
+    {
+      this->Solid(piece, width, c, butt);
+    }
+  }
+
+  void FillOutline(const vtkLineDrawing::Outline& o, const RGBA& c) override
+  {
+    for (const auto& q : o.Quads)
+    {
+      this->Quad(q[0], q[1], q[2], q[3], c);
+    }
+    for (const auto& d : o.Discs)
+    {
+      this->Disc(d.first, d.second, c);
+    }
+  }
+
+private:
+  void Solid(const std::vector<P2>& pts, double width, const RGBA& c, bool butt)
+  {
+    const double r = 0.5 * width;
+    for (size_t i = 1; i < pts.size(); ++i)
+    {
+      const P2& a = pts[i - 1];
+      const P2& b = pts[i];
+      const double dx = b.X - a.X, dy = b.Y - a.Y, l = std::hypot(dx, dy);
+      if (!(l > 0))
+      {
+        continue;
+      }
+      const double nx = -dy / l * r, ny = dx / l * r;
+      this->Quad({ a.X + nx, a.Y + ny }, { b.X + nx, b.Y + ny }, { b.X - nx, b.Y - ny },
+        { a.X - nx, a.Y - ny }, c);
+    }
+    // Round joins; round ends unless flat.
+    for (size_t i = butt ? 1 : 0; i + (butt ? 1 : 0) < pts.size(); ++i)
+    {
+      this->Disc(pts[i], r, c);
+    }
+  }
+
+  vtkIdType Point(const P2& p, const RGBA& c)
+  {
+    const vtkIdType id = this->Points->InsertNextPoint(p.X, this->Height - p.Y, 0.0);
+    const unsigned char v[4] = { Byte(c.R), Byte(c.G), Byte(c.B), Byte(c.A) };
+    this->Colors->InsertNextTypedTuple(v);
+    return id;
+  }
+  static unsigned char Byte(double v)
+  {
+    return static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, v))));
+  }
+  void Quad(const P2& a, const P2& b, const P2& c, const P2& d, const RGBA& color)
+  {
+    const vtkIdType ids[4] = { this->Point(a, color), this->Point(b, color), this->Point(c, color),
+      this->Point(d, color) };
+    const vtkIdType t1[3] = { ids[0], ids[1], ids[2] }, t2[3] = { ids[0], ids[2], ids[3] };
+    this->Triangles->InsertNextCell(3, t1);
+    this->Triangles->InsertNextCell(3, t2);
+  }
+  // A disc as a fan whose chords stay within a tenth of a pixel of the circle.
+  void Disc(const P2& center, double radius, const RGBA& color)
+  {
+    if (!(radius > 0))
+    {
+      return;
+    }
+    const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - 0.1 / radius));
+    const int n = std::max(6, std::min(64, static_cast<int>(std::ceil(2.0 * M_PI / step))));
+    const vtkIdType mid = this->Point(center, color);
+    vtkIdType first = -1, previous = -1;
+    for (int k = 0; k < n; ++k)
+    {
+      const double a = 2.0 * M_PI * k / n;
+      const vtkIdType id =
+        this->Point({ center.X + radius * std::cos(a), center.Y + radius * std::sin(a) }, color);
+      if (previous >= 0)
+      {
+        const vtkIdType t[3] = { mid, previous, id };
+        this->Triangles->InsertNextCell(3, t);
+      }
+      else
+      {
+        first = id;
+      }
+      previous = id;
+    }
+    const vtkIdType t[3] = { mid, previous, first };
+    this->Triangles->InsertNextCell(3, t);
+  }
+
+  int Height;
+  vtkPoints* Points;
+  vtkCellArray* Triangles;
+  vtkUnsignedCharArray* Colors;
+};
+
+// Equal within a millionth of `scale`: what a render window's own round trips change
+// (vtkWindowToImageFilter turns the view angle into a tangent and back) is no move.
+bool Same(const double* a, const double* b, int n, double scale)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    if (!(std::fabs(a[i] - b[i]) <= 1e-6 * scale))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkLineDrawingMapper::vtkLineDrawingMapper() = default;
+
+//------------------------------------------------------------------------------
+vtkLineDrawingMapper::~vtkLineDrawingMapper()
+{
+  this->SetView(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkLineDrawingMapper::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkLineDrawingMapper::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  return this->View ? std::max(t, this->View->GetMTime()) : t;
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingMapper::SetInputData(vtkPolyData* strokes)
+{
+  this->SetInputDataInternal(0, strokes);
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkLineDrawingMapper::GetTriangles()
+{
+  return this->Triangles;
+}
+
+//------------------------------------------------------------------------------
+bool vtkLineDrawingMapper::FollowRenderer(vtkViewport* viewport)
+{
+  auto* renderer = vtkRenderer::SafeDownCast(viewport);
+  if (!this->View || !renderer)
+  {
+    return false;
+  }
+  bool changed = false;
+  const int* size = renderer->GetSize();
+  const int* image = this->View->GetImageSize();
+  if (size[0] > 0 && size[1] > 0 && (size[0] != image[0] || size[1] != image[1]))
+  {
+    this->View->SetImageSize(size[0], size[1]);
+    changed = true;
+  }
+  vtkCamera* from = renderer->GetActiveCamera();
+  vtkCamera* to = this->View->GetCamera();
+  const double distance = from ? std::max(from->GetDistance(), 1e-300) : 1.0;
+  const double angle[2] = { from ? from->GetViewAngle() : 0, to ? to->GetViewAngle() : 0 };
+  const double scale[2] = { from ? from->GetParallelScale() : 0, to ? to->GetParallelScale() : 0 };
+  if (from && to &&
+    !(Same(from->GetPosition(), to->GetPosition(), 3, distance) &&
+      Same(from->GetFocalPoint(), to->GetFocalPoint(), 3, distance) &&
+      Same(from->GetViewUp(), to->GetViewUp(), 3, 1.0) && Same(angle, angle + 1, 1, angle[0]) &&
+      from->GetParallelProjection() == to->GetParallelProjection() &&
+      Same(scale, scale + 1, 1, std::fabs(scale[0]))))
+  {
+    to->DeepCopy(from);
+    to->Modified(); // DeepCopy does not say so
+    changed = true;
+  }
+  return changed;
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingMapper::Build(vtkPolyData* strokes, int width, int height)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  vtkNew<vtkCellArray> triangles;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(4);
+  this->NumberOfVisibleStrokes = this->NumberOfHiddenStrokes = 0;
+  if (strokes && strokes->GetNumberOfLines() > 0)
+  {
+    std::vector<std::string> names;
+    if (auto* n = vtkStringArray::SafeDownCast(
+          strokes->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))
+    {
+      for (vtkIdType i = 0; i < n->GetNumberOfValues(); ++i)
+      {
+        names.push_back(n->GetValue(i));
+      }
+    }
+    vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(strokes, width, height);
+    TriangleCanvas canvas(height, points, triangles, colors);
+    vtkLineDrawing::DrawLayers(
+      canvas, layers, names, this->NumberOfVisibleStrokes, this->NumberOfHiddenStrokes);
+  }
+  this->Triangles->Initialize();
+  this->Triangles->SetPoints(points);
+  this->Triangles->SetPolys(triangles);
+  this->Triangles->GetPointData()->SetScalars(colors);
+  ++this->NumberOfBuilds;
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingMapper::RenderOverlay(vtkViewport* viewport, vtkActor2D* actor)
+{
+  if (!viewport || this->GetNumberOfInputConnections(0) < 1)
+  {
+    return;
+  }
+  this->FollowRenderer(viewport);
+  vtkAlgorithm* producer = this->GetInputAlgorithm();
+  producer->Update(this->GetInputConnection(0, 0)->GetIndex(), nullptr);
+  auto* strokes = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
+  const int* size = viewport->GetSize();
+  const int width = this->View ? this->View->GetImageSize()[0] : size[0];
+  const int height = this->View ? this->View->GetImageSize()[1] : size[1];
+  const vtkMTimeType from = strokes ? strokes->GetMTime() : 0;
+  if (from != this->BuiltFrom || width != this->BuiltSize[0] || height != this->BuiltSize[1])
+  {
+    this->Build(strokes, width, height);
+    this->BuiltFrom = from;
+    this->BuiltSize[0] = width;
+    this->BuiltSize[1] = height;
+  }
+  if (!this->Delegate)
+  {
+    // The OpenGL mapper, from the rendering back end's object factory (loaded by now).
+    this->Delegate = vtk::TakeSmartPointer(vtkPolyDataMapper2D::New());
+    if (!this->Delegate)
+    {
+      vtkErrorMacro(<< "No 2D polygon mapper: the application has no rendering back end "
+                       "(link or import VTK's RenderingOpenGL2).");
+      return;
+    }
+    this->Delegate->SetInputData(this->Triangles);
+    this->Delegate->SetScalarModeToUsePointData();
+    this->Delegate->SetColorModeToDirectScalars();
+    this->Delegate->ScalarVisibilityOn();
+  }
+  this->Delegate->RenderOverlay(viewport, actor);
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Delegate)
+  {
+    this->Delegate->ReleaseGraphicsResources(window);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "View: " << this->View << "\n";
+  os << indent << "NumberOfVisibleStrokes: " << this->NumberOfVisibleStrokes << "\n";
+  os << indent << "NumberOfHiddenStrokes: " << this->NumberOfHiddenStrokes << "\n";
+  os << indent << "NumberOfBuilds: " << this->NumberOfBuilds << "\n";
+}

@@ -1,0 +1,182 @@
+"""vtkLineDrawingMapper in a VTK render window (run under Xvfb): the window shows what the
+writer exports for the same view (ink pixels compared within a pixel, both ways); the
+view follows the renderer's camera and size; a render that changes nothing rebuilds
+nothing, a camera move re-executes the view's stages and rebuilds the triangles once,
+a resize draws within the new size; no input or an empty drawing renders without error.
+    TestLineDrawingMapper.py FOOT_BONES.ply OUT_DIR
+"""
+import math
+import os
+import sys
+
+import vtk
+from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationView,
+                             vtkLineDrawingMapper, vtkLineDrawingWriter, vtkLineStyleFilter,
+                             vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
+
+mesh, out_dir = sys.argv[1], sys.argv[2]
+os.makedirs(out_dir, exist_ok=True)
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("CHECK failed:", what)
+
+
+reader = vtk.vtkPLYReader()
+reader.SetFileName(mesh)
+reader.Update()
+x0, x1, y0, y1, z0, z1 = reader.GetOutput().GetBounds()
+c = ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2)
+r = math.dist((x0, y0, z0), (x1, y1, z1)) / 2
+
+view = vtkIllustrationView()
+surface = vtkSceneSurfaceFilter()
+surface.SetInputConnection(reader.GetOutputPort())
+lines = vtkFeatureLineExtractor()
+lines.SetInputConnection(surface.GetOutputPort())
+lines.SetView(view)
+paths = vtkFeatureLineChainer()
+paths.SetInputConnection(lines.GetOutputPort())
+visibility = vtkLineVisibilityFilter()
+visibility.SetInputConnection(paths.GetOutputPort())
+visibility.SetOccluderConnection(surface.GetOutputPort())
+visibility.SetView(view)
+strokes = vtkLineStyleFilter()
+strokes.SetInputConnection(visibility.GetOutputPort())
+strokes.SetView(view)
+strokes.SetHiddenLineMode(vtkLineStyleFilter.HIDDEN_DASHED)
+strokes.SetLineWidth(2.0)
+
+runs = {"surface": 0, "lines": 0, "strokes": 0}
+for name, f in (("surface", surface), ("lines", lines), ("strokes", strokes)):
+    f.AddObserver("EndEvent", lambda *a, n=name: runs.__setitem__(n, runs[n] + 1))
+
+mapper = vtkLineDrawingMapper()
+mapper.SetInputConnection(strokes.GetOutputPort())
+mapper.SetView(view)
+actor = vtk.vtkActor2D()
+actor.SetMapper(mapper)
+renderer = vtk.vtkRenderer()
+renderer.SetBackground(1, 1, 1)
+renderer.AddActor2D(actor)
+window = vtk.vtkRenderWindow()
+window.AddRenderer(renderer)
+window.SetSize(480, 360)
+window.SetMultiSamples(8)  # anti-aliased, as the export is
+window.SetOffScreenRendering(1)
+camera = renderer.GetActiveCamera()
+camera.SetFocalPoint(c)
+camera.SetPosition(c[0] + 1.5 * r, c[1] + 1.5 * r, c[2] + 3.0 * r)
+camera.SetViewUp(0, 1, 0)
+window.Render()
+
+# The view follows the renderer.
+check(tuple(view.GetImageSize()) == (480, 360), "the view takes the renderer's size %r" % (view.GetImageSize(),))
+check(view.GetCamera().GetPosition() == camera.GetPosition(), "the view takes the renderer's camera")
+check(mapper.GetNumberOfVisibleStrokes() > 100 and mapper.GetNumberOfHiddenStrokes() > 100,
+      "visible and hidden strokes drawn (%d, %d)" % (mapper.GetNumberOfVisibleStrokes(),
+                                                     mapper.GetNumberOfHiddenStrokes()))
+tris = mapper.GetTriangles()
+b = tris.GetBounds()
+check(tris.GetNumberOfPolys() > 1000 and b[0] >= -5 and b[1] <= 485 and b[2] >= -5 and b[3] <= 365,
+      "triangles within the window (%d, %r)" % (tris.GetNumberOfPolys(), b))
+
+
+def ink(image):
+    """The pixels darker than mid-grey ((x, y), y from the top) and the total darkness
+    (the ink, in whole black pixels: anti-aliasing spreads it, it does not add to it)."""
+    dims = image.GetDimensions()
+    scalars = image.GetPointData().GetScalars()
+    n = scalars.GetNumberOfComponents()
+    found, darkness = set(), 0.0
+    for y in range(dims[1]):
+        for x in range(dims[0]):
+            i = y * dims[0] + x
+            v = sum(scalars.GetComponent(i, k) for k in range(min(3, n))) / min(3, n)
+            darkness += (255.0 - v) / 255.0
+            if v < 128:
+                found.add((x, dims[1] - 1 - y))  # VTK images start at the bottom row
+    return found, darkness
+
+
+grab = vtk.vtkWindowToImageFilter()
+grab.SetInput(window)
+grab.Update()
+png = vtk.vtkPNGWriter()
+png.SetFileName(os.path.join(out_dir, "mapper_window.png"))
+png.SetInputConnection(grab.GetOutputPort())
+png.Write()
+shown, shown_ink = ink(grab.GetOutput())
+
+writer = vtkLineDrawingWriter()
+writer.SetInputConnection(strokes.GetOutputPort())
+writer.SetView(view)
+writer.SetFileName(os.path.join(out_dir, "mapper_export.png"))
+writer.Write()
+check(writer.GetErrorCode() == 0, "the export is written (%s)" % writer.GetLastError())
+exported_reader = vtk.vtkPNGReader()
+exported_reader.SetFileName(os.path.join(out_dir, "mapper_export.png"))
+exported_reader.Update()
+exported, exported_ink = ink(exported_reader.GetOutput())
+
+
+def near(a, b):
+    """The share of the pixels of `a` with a pixel of `b` within one pixel."""
+    if not a:
+        return 0.0
+    hits = sum(1 for (x, y) in a if any((x + dx, y + dy) in b for dx in (-1, 0, 1) for dy in (-1, 0, 1)))
+    return hits / len(a)
+
+
+shown_near, exported_near = near(shown, exported), near(exported, shown)
+ratio = shown_ink / max(1.0, exported_ink)
+print("ink: window %.0f, export %.0f; dark pixels within a pixel of the other's: %.3f, %.3f" % (
+    shown_ink, exported_ink, shown_near, exported_near))
+check(len(exported) > 2000, "the export has ink (%d pixels)" % len(exported))
+check(0.75 < ratio < 1.33, "as much ink in the window as in the export (%.2f)" % ratio)
+check(shown_near > 0.95 and exported_near > 0.9,
+      "the window's ink lies on the export's and the export's on the window's (%.3f, %.3f)" %
+      (shown_near, exported_near))
+
+# A render that changes nothing rebuilds nothing and re-executes nothing.
+before = dict(runs)
+builds = mapper.GetNumberOfBuilds()
+window.Render()
+window.Render()
+check(mapper.GetNumberOfBuilds() == builds and runs == before,
+      "renders without a change rebuild nothing (%d -> %d builds, %r -> %r)" % (
+          builds, mapper.GetNumberOfBuilds(), before, runs))
+# A camera move: the view's stages run again, the scene stage does not; one rebuild.
+camera.Azimuth(25)
+window.Render()
+check(view.GetCamera().GetPosition() == camera.GetPosition(), "the view follows a camera move")
+check(mapper.GetNumberOfBuilds() == builds + 1, "one rebuild after a camera move (%d)" % (mapper.GetNumberOfBuilds() - builds))
+check(runs["lines"] == before["lines"] + 1 and runs["strokes"] == before["strokes"] + 1 and
+      runs["surface"] == before["surface"], "a camera move re-executes lines and strokes only (%r -> %r)" % (before, runs))
+# A resize: the view takes the new size, the drawing is made again for it (centred on
+# the focal point, the middle of the window).
+builds = mapper.GetNumberOfBuilds()
+window.SetSize(300, 500)
+window.Render()
+b = mapper.GetTriangles().GetBounds()
+check(tuple(view.GetImageSize()) == (300, 500), "the view takes a new size (%r)" % (view.GetImageSize(),))
+check(mapper.GetNumberOfBuilds() == builds + 1, "a resize rebuilds the triangles")
+check(abs((b[0] + b[1]) / 2 - 150) < 45 and abs((b[2] + b[3]) / 2 - 250) < 75,
+      "the drawing is centred in the new size (%r)" % (b,))
+# Without a view the strokes are drawn as they are; nothing to draw is no error.
+empty = vtk.vtkPolyData()
+plain = vtkLineDrawingMapper()
+plain.SetInputData(empty)
+actor2 = vtk.vtkActor2D()
+actor2.SetMapper(plain)
+renderer.AddActor2D(actor2)
+window.Render()
+check(plain.GetTriangles().GetNumberOfPolys() == 0, "an empty drawing renders nothing")
+
+if failures:
+    print("TestLineDrawingMapper: %d failure(s)" % len(failures))
+    sys.exit(1)
+print("TestLineDrawingMapper: ok")
