@@ -36,7 +36,7 @@ set(_illustration_vtk_components
   CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath
   CommonTransforms CommonSystem
   FiltersCore FiltersGeneral FiltersModeling FiltersSources
-  IOCore IOGeometry IOImage IOPLY IOXML IOLegacy
+  IOCore IOExport IOGeometry IOImage IOPLY IOXML IOLegacy
   RenderingCore RenderingOpenGL2)
 if (ILLUSTRATION_WRAP_PYTHON)
   list(APPEND _illustration_vtk_components Python WrappingPythonCore)

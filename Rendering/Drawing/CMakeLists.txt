@@ -1,4 +1,5 @@
 set(classes
+  vtkLineDrawingExporter
   vtkLineDrawingMapper
   vtkLineDrawingWriter)
 

@@ -11,8 +11,8 @@ import sys
 
 import vtk
 from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationView,
-                             vtkLineDrawingMapper, vtkLineDrawingWriter, vtkLineStyleFilter,
-                             vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
+                             vtkLineDrawingExporter, vtkLineDrawingMapper, vtkLineDrawingWriter,
+                             vtkLineStyleFilter, vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
 
 mesh, out_dir = sys.argv[1], sys.argv[2]
 os.makedirs(out_dir, exist_ok=True)
@@ -166,6 +166,52 @@ check(tuple(view.GetImageSize()) == (300, 500), "the view takes a new size (%r)"
 check(mapper.GetNumberOfBuilds() == builds + 1, "a resize rebuilds the triangles")
 check(abs((b[0] + b[1]) / 2 - 150) < 45 and abs((b[2] + b[3]) / 2 - 250) < 75,
       "the drawing is centred in the new size (%r)" % (b,))
+# The exporter: the window's drawing as a file, the same strokes the writer writes; with
+# two viewports, both on one page of the window's size, each where it is shown.
+export_svg = os.path.join(out_dir, "mapper_exported.svg")
+exporter = vtkLineDrawingExporter()
+exporter.SetRenderWindow(window)
+exporter.SetFileName(export_svg)
+exporter.Write()
+check(exporter.GetLastError() == "" and exporter.GetNumberOfDrawings() == 1,
+      "the exporter writes the window's drawing (%s)" % exporter.GetLastError())
+svg = open(export_svg).read() if os.path.exists(export_svg) else ""
+check('viewBox="0 0 300 500"' in svg, "the page is the window's size")
+direct_svg = os.path.join(out_dir, "mapper_direct.svg")
+writer.SetFileName(direct_svg)
+writer.Write()
+strip = lambda t: t[t.find("<g"):]
+check(svg and strip(svg) == strip(open(direct_svg).read()),
+      "one viewport: the exported strokes are the writer's, byte for byte")
+renderer.SetViewport(0.5, 0, 1, 1)
+other = vtk.vtkRenderer()
+other.SetViewport(0, 0, 0.5, 1)
+window.AddRenderer(other)
+other_mapper = vtkLineDrawingMapper()
+other_mapper.SetInputConnection(strokes.GetOutputPort())
+other_actor = vtk.vtkActor2D()
+other_actor.SetMapper(other_mapper)
+other.AddActor2D(other_actor)
+window.SetSize(600, 300)
+window.Render()
+exporter.Write()
+svg = open(export_svg).read()
+paths = [tuple(map(float, m)) for m in __import__("re").findall(r'd="M([-0-9.]+) ([-0-9.]+)', svg)]
+check(exporter.GetNumberOfDrawings() == 2 and 'inkscape:label="view 2/object 0"' in svg,
+      "two viewports: two drawings, their objects named by view (%d)" % exporter.GetNumberOfDrawings())
+check(any(x > 300 for x, _ in paths) and any(x < 300 for x, _ in paths),
+      "the right viewport's strokes on the right half, the left's on the left")
+empty_window = vtk.vtkRenderWindow()
+empty_window.AddRenderer(vtk.vtkRenderer())
+empty_window.SetOffScreenRendering(1)
+nothing = vtkLineDrawingExporter()
+nothing.SetRenderWindow(empty_window)
+nothing.SetFileName(os.path.join(out_dir, "nothing.svg"))
+nothing.AddObserver("ErrorEvent", lambda *a: None)
+nothing.Write()
+check("no line drawing" in nothing.GetLastError() and not os.path.exists(os.path.join(out_dir, "nothing.svg")),
+      "a window without a drawing: an error, no file (%s)" % nothing.GetLastError())
+
 # Without a view the strokes are drawn as they are; nothing to draw is no error.
 empty = vtk.vtkPolyData()
 plain = vtkLineDrawingMapper()

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkLineDrawingExporter
+ * @brief   export the line drawings a render window shows, as SVG, PDF, EPS, PNG or TIFF
+ *
+ * vtkLineDrawingExporter is the vtkExporter of the line drawings in a render window:
+ * every vtkActor2D of every renderer (or of the active renderer alone, when one is set)
+ * whose mapper is a vtkLineDrawingMapper adds its strokes, placed where its viewport lies
+ * in the window, to one page of the window's size, written by a vtkLineDrawingWriter in
+ * the format FileName's extension names. The strokes are those of the last render, so the
+ * file is what the window shows, in vector form; SVG keeps a layer per object (objects
+ * of different viewports apart). Other props (shaded geometry, text) are not exported:
+ * VTK's own exporters write those.
+ *
+ * GetWriter() gives the writer, for its background, labels and other settings; the
+ * page's resolution is the first drawing's view's DPI (96 without one). Write() reports a
+ * failure with an error event and GetLastError().
+ *
+ * @sa vtkLineDrawingMapper vtkLineDrawingWriter vtkExporter
+ */
+#ifndef vtkLineDrawingExporter_h
+#define vtkLineDrawingExporter_h
+
+#include "vtkExporter.h"
+#include "vtkIllustrationDrawingModule.h" // for export macro
+#include "vtkNew.h"                       // for vtkNew
+
+#include <string> // for std::string
+
+class vtkLineDrawingWriter;
+
+class VTKILLUSTRATIONDRAWING_EXPORT vtkLineDrawingExporter : public vtkExporter
+{
+public:
+  static vtkLineDrawingExporter* New();
+  vtkTypeMacro(vtkLineDrawingExporter, vtkExporter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file to write; its extension names the format. Default: none.
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /// The writer that writes the page (background, labels, ...).
+  vtkLineDrawingWriter* GetWriter();
+
+  /// The drawings (line-drawing actors) the last Write() exported.
+  vtkGetMacro(NumberOfDrawings, int);
+
+  /// Why the last Write() failed; empty after a success.
+  const char* GetLastError() const { return this->LastError.c_str(); }
+
+protected:
+  vtkLineDrawingExporter();
+  ~vtkLineDrawingExporter() override;
+
+  void WriteData() override;
+
+  char* FileName = nullptr;
+  vtkNew<vtkLineDrawingWriter> Writer;
+  int NumberOfDrawings = 0;
+  std::string LastError;
+
+private:
+  vtkLineDrawingExporter(const vtkLineDrawingExporter&) = delete;
+  void operator=(const vtkLineDrawingExporter&) = delete;
+};
+
+#endif
