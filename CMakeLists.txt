@@ -37,7 +37,7 @@ set(_illustration_vtk_components
   CommonTransforms CommonSystem
   FiltersCore FiltersGeneral FiltersModeling FiltersSources
   IOCore IOExport IOGeometry IOImage IOPLY IOXML IOLegacy
-  RenderingCore RenderingOpenGL2)
+  InteractionWidgets RenderingCore RenderingOpenGL2)
 if (ILLUSTRATION_WRAP_PYTHON)
   list(APPEND _illustration_vtk_components Python WrappingPythonCore)
 endif ()
@@ -74,7 +74,8 @@ find_package(TinyGLTF REQUIRED)
 #   Filters/Lines        Illustration::Lines         scene surface, feature lines, paths, visibility (Embree)
 #   Filters/Stylization  Illustration::Stylization   spatial effects, line styles
 #   IO/Scene             Illustration::SceneIO       scene documents and mesh files (nlohmann-json, tinygltf)
-#   Rendering/Drawing    Illustration::Drawing       SVG/PDF/EPS (Cairo), PNG/TIFF (libpng, libtiff), GIF (OpenImageIO plug-in)
+#   Rendering/Drawing    Illustration::Drawing       render-window mapper and exporter; SVG/PDF/EPS (Cairo), PNG/TIFF (libpng, libtiff), GIF (OpenImageIO plug-in)
+#   Rendering/Widgets    Illustration::Widgets       VTK's widgets bound to the effects
 # Each has its own Testing/Cxx (vtk_add_test_cxx).
 set(ILLUSTRATION_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder of the shared test meshes (see its SOURCES.md)")
@@ -83,7 +84,8 @@ set(illustration_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Lines/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Stylization/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/IO/Scene/vtk.module"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/Drawing/vtk.module")
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/Drawing/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/Widgets/vtk.module")
 if (BUILD_TESTING)
   enable_testing()
   include(CTest)
@@ -97,6 +99,7 @@ vtk_module_scan(
     Illustration::Stylization
     Illustration::SceneIO
     Illustration::Drawing
+    Illustration::Widgets
   PROVIDES_MODULES illustration_modules
   ENABLE_TESTS "${BUILD_TESTING}")
 

@@ -36,7 +36,11 @@ if (ILLUSTRATION_WRAP_PYTHON)
         "${PROJECT_SOURCE_DIR}/Examples/Python/show_drawing.py"
         "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply"
         --screenshot "${CMAKE_CURRENT_BINARY_DIR}/show_drawing.png")
-    set_tests_properties(TestLineDrawingMapper ExampleShowDrawingPython PROPERTIES
+    add_test(NAME TestEffectWidgets
+      COMMAND "${XVFB_RUN}" -a "${Python3_EXECUTABLE}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestEffectWidgets.py"
+        "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply")
+    set_tests_properties(TestLineDrawingMapper ExampleShowDrawingPython TestEffectWidgets PROPERTIES
       ENVIRONMENT "${_pyenv}" TIMEOUT 300)
   else ()
     message(STATUS "xvfb-run not found: TestLineDrawingMapper is left out")

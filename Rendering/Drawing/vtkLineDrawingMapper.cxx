@@ -138,10 +138,30 @@ private:
       this->Quad({ a.X + nx, a.Y + ny }, { b.X + nx, b.Y + ny }, { b.X - nx, b.Y - ny },
         { a.X - nx, a.Y - ny }, c);
     }
-    // Round joins; round ends unless flat.
-    for (size_t i = butt ? 1 : 0; i + (butt ? 1 : 0) < pts.size(); ++i)
+    // Round ends unless flat; round joins where the turn leaves a gap that shows (the
+    // outer corner's wedge more than a twentieth of a pixel deep: most joints of a
+    // sampled curve turn too little, and a disc is a dozen triangles).
+    const size_t n = pts.size();
+    for (size_t i = 0; i < n; ++i)
     {
-      this->Disc(pts[i], r, c);
+      const bool end = i == 0 || i + 1 == n;
+      if (end)
+      {
+        if (!butt)
+        {
+          this->Disc(pts[i], r, c);
+        }
+        continue;
+      }
+      const double ax = pts[i].X - pts[i - 1].X, ay = pts[i].Y - pts[i - 1].Y;
+      const double bx = pts[i + 1].X - pts[i].X, by = pts[i + 1].Y - pts[i].Y;
+      const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
+      const double cosTurn = la > 0 && lb > 0 ? (ax * bx + ay * by) / (la * lb) : -1.0;
+      const double cosHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 + cosTurn)));
+      if (r * (1.0 - cosHalf) > 0.05)
+      {
+        this->Disc(pts[i], r, c);
+      }
     }
   }
 

@@ -8,7 +8,9 @@
   vtkIllustrativeEffectFilter, vtkLineStyle, vtkLineStyleFilter
 - vtkIllustrationSceneIO: vtkIllustrationSceneReader, vtkIllustrationSceneWriter,
   vtkIllustrationMeshReader
-- vtkIllustrationDrawing: vtkLineDrawingWriter
+- vtkIllustrationDrawing: vtkLineDrawingWriter, vtkLineDrawingMapper (a render window's 2D
+  mapper), vtkLineDrawingExporter (a render window's drawings to a file)
+- vtkIllustrationWidgets: vtkEffectWidgetBinding (VTK's widgets placing the effects)
 
 Every class is also importable from the package itself:
 
@@ -22,12 +24,13 @@ import vtkmodules.vtkRenderingCore  # noqa: F401
 import vtkmodules.vtkIOCore  # noqa: F401
 
 from . import (vtkIllustrationCore, vtkIllustrationLines, vtkIllustrationStylization,  # noqa: F401
-               vtkIllustrationSceneIO, vtkIllustrationDrawing)
+               vtkIllustrationSceneIO, vtkIllustrationDrawing, vtkIllustrationWidgets)
 from .vtkIllustrationCore import *  # noqa: F401,F403
 from .vtkIllustrationLines import *  # noqa: F401,F403
 from .vtkIllustrationStylization import *  # noqa: F401,F403
 from .vtkIllustrationSceneIO import *  # noqa: F401,F403
 from .vtkIllustrationDrawing import *  # noqa: F401,F403
+from .vtkIllustrationWidgets import *  # noqa: F401,F403
 
 __all__ = sorted(
     name

@@ -1,0 +1,5 @@
+set(classes
+  vtkEffectWidgetBinding)
+
+vtk_module_add_module(Illustration::Widgets
+  CLASSES ${classes})
