@@ -207,7 +207,10 @@ struct Incidence
       const vtkIdType t = this->Incident[j];
       if (this->SameClass(s, t))
       {
-        ++count;
+        if (++count > 2)
+        {
+          return -1; // a junction: no need to count the rest (a hub of thousands)
+        }
         if (t != s)
         {
           found = t;

@@ -12,6 +12,7 @@
 #include "vtkPoints.h"
 #include "vtkPolygon.h"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -51,9 +52,12 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
     }
     return;
   }
-  poly->Initialize(static_cast<int>(n), const_cast<vtkIdType*>(ids), pts);
+  // Ear cutting takes time quadratic in the corners: a polygon of thousands (a malformed
+  // or exotic file) is fanned instead, in a moment.
+  poly->Initialize(
+    static_cast<int>(std::min<vtkIdType>(n, 2048)), const_cast<vtkIdType*>(ids), pts);
   out->Reset();
-  if (poly->Triangulate(out) && out->GetNumberOfIds() >= 3)
+  if (n <= 2048 && poly->Triangulate(out) && out->GetNumberOfIds() >= 3)
   {
     for (vtkIdType i = 0; i + 2 < out->GetNumberOfIds(); i += 3)
     {

@@ -172,6 +172,13 @@ struct WeldAndTriangulate
       lo[a] = HUGE_VAL;
       hi[a] = -HUGE_VAL;
     }
+    const vtkIdType limit = INT32_MAX / 4;
+    if (np > limit || static_cast<vtkIdType>(this->M.Points.size()) + np > limit)
+    {
+      this->Error = "The scene is too large (" + std::to_string(this->M.Points.size() + np) +
+        " points; at most " + std::to_string(limit) + ").";
+      return false;
+    }
     if (np == 0)
     {
       return true;
@@ -260,8 +267,7 @@ struct WeldAndTriangulate
         "Object " + std::to_string(object) + " (" + this->Leaves[object].Name.substr(0, 200) + ")";
       if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
       {
-        this->Error = "Object " + std::to_string(object) + " (" + this->Leaves[object].Name +
-          "): point " + std::to_string(bad) + " has a non-finite coordinate.";
+        this->Error = which + ": point " + std::to_string(bad) + " has a non-finite coordinate.";
       }
       else
       {

@@ -169,12 +169,14 @@ struct Bytes
       const ssize_t n = read(fd, this->Copy.data() + done, this->Size - done);
       if (n <= 0)
       {
-        if (n < 0 && errno == EINTR)
+        const int why = errno;
+        if (n < 0 && why == EINTR)
         {
           continue;
         }
         close(fd);
-        throw Failure(std::string("cannot read the file (") + std::strerror(errno) + ")");
+        throw Failure(n == 0 ? std::string("the file became shorter while it was read")
+                             : std::string("cannot read the file (") + std::strerror(why) + ")");
       }
       done += static_cast<size_t>(n);
     }
@@ -246,6 +248,18 @@ inline double Value(const unsigned char* p, Type t, bool swap)
   }
 }
 
+// `text` as a message can show it: bytes outside printable ASCII as '?'.
+std::string Printable(const std::string& text, size_t most = 200)
+{
+  std::string out = text.substr(0, most);
+  for (char& c : out)
+  {
+    const unsigned char u = static_cast<unsigned char>(c);
+    c = u < 0x20 || u > 0x7e ? '?' : c;
+  }
+  return out;
+}
+
 // Names VTK's reader also reads: printable, not too long.
 bool BadName(const std::string& name)
 {
@@ -308,7 +322,7 @@ Header ParseHeader(const unsigned char* data, size_t size)
     return true;
   };
   std::string line;
-  if (!nextLine(line) || line != "ply")
+  if (!nextLine(line) || line.substr(0, line.find_last_not_of(" \t") + 1) != "ply")
   {
     throw Failure("not a PLY file (no 'ply' magic line)");
   }
@@ -332,7 +346,7 @@ Header ParseHeader(const unsigned char* data, size_t size)
         words.push_back(line.substr(start, i - start));
       }
     }
-    const std::string bad = "malformed PLY header line '" + line.substr(0, 200) + "'";
+    const std::string bad = "malformed PLY header line '" + Printable(line) + "'";
     if (words.empty() || words[0] == "comment" || words[0] == "obj_info")
     {
       continue;
@@ -623,7 +637,7 @@ struct FaceArrays
           static_cast<size_t>(SizeOf(p.Scalar)) * (p.Count == NONE ? 1 : 3);
     }
     const size_t faces =
-      std::min(static_cast<size_t>(e.Count), bodyBytes / std::max<size_t>(triangleBytes, 1) + 1);
+      std::min(static_cast<size_t>(e.Count), bodyBytes / std::max<size_t>(triangleBytes, 4) + 1);
     if (ascii || e.Props.size() != 1)
     {
       this->Connectivity.reserve(3 * faces);
@@ -634,9 +648,19 @@ struct FaceArrays
   {
     if (!(id >= 0 && id < static_cast<double>(this->Vertices)) || id != std::floor(id))
     {
-      throw Failure("face " + std::to_string(face) + " refers to vertex " +
-        (std::isfinite(id) ? std::to_string(static_cast<long long>(id)) : std::string("nan")) +
-        ", which does not exist");
+      char text[64];
+      if (id == std::floor(id) && std::fabs(id) < 1e18)
+      {
+        std::snprintf(text, sizeof(text), "%lld", static_cast<long long>(id));
+      }
+      else
+      {
+        std::snprintf(text, sizeof(text), "%.17g", id); // a fraction, inf, nan, huge
+      }
+      throw Failure("face " + std::to_string(face) + " refers to vertex " + text +
+        (id == std::floor(id) ? ", which does not exist"
+                              : ", which is not a vertex number (a whole number from 0)") +
+        " (the file has " + std::to_string(this->Vertices) + " vertices)");
     }
     this->Connectivity.push_back(static_cast<int32_t>(id));
   }
@@ -901,14 +925,18 @@ struct Words
     }
     const char* first = reinterpret_cast<const char*>(this->Data) + this->Pos;
     const char* last = reinterpret_cast<const char*>(this->Data) + end;
-    const char* start = first != last && *first == '+' ? first + 1 : first;
+    // A leading '+' is allowed (from_chars takes none), but not before another sign.
+    const char* start =
+      last - first > 1 && *first == '+' && first[1] != '-' && first[1] != '+' ? first + 1 : first;
     double v = 0;
     const auto r = std::from_chars(start, last, v);
     if (r.ec != std::errc() || r.ptr != last)
     {
-      throw Failure("a value of the file is not a number ('" +
-        std::string(first, static_cast<size_t>(std::min<ptrdiff_t>(last - first, 40))) +
-        "', element '" + e.Name + "' " + std::to_string(row) + ")");
+      const std::string token(first, static_cast<size_t>(last - first));
+      throw Failure(std::string("a value of the file is ") +
+        (r.ec == std::errc::result_out_of_range && r.ptr == last ? "out of range"
+                                                                 : "not a number") +
+        " ('" + Printable(token, 40) + "', element '" + e.Name + "' " + std::to_string(row) + ")");
     }
     this->Pos = end;
     return v;
@@ -936,6 +964,10 @@ void ReadASCII(const unsigned char* data, size_t size, const Header& h, int vert
     if (isFace && indexList < 0)
     {
       throw Failure("the PLY faces have no list property vertex_indices");
+    }
+    if (e.Props.empty())
+    {
+      continue; // rows of nothing take no words, however many
     }
     std::vector<double> scalars(e.Props.size(), 0.0);
     for (long long i = 0; i < e.Count; ++i)
@@ -1025,7 +1057,7 @@ int vtkIllustrationPLYReader::RequestData(
     const bool ascii = h.Format == "ascii";
     if (!ascii && h.Format != "binary_little_endian" && h.Format != "binary_big_endian")
     {
-      throw Failure("unknown PLY format '" + h.Format.substr(0, 100) + "'");
+      throw Failure("unknown PLY format '" + Printable(h.Format, 100) + "'");
     }
     int vertexIndex = -1, faceIndex = -1;
     for (size_t i = 0; i < h.Elements.size(); ++i)

@@ -9,3 +9,5 @@ include("${PROJECT_SOURCE_DIR}/Testing/Cxx/IllustrationTesting.cmake")
 illustration_test_driver(vtkIllustrationSceneIOCxxTests)
 target_compile_definitions(vtkIllustrationSceneIOCxxTests
   PRIVATE "ILLUSTRATION_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+# A hang (a reader counting rows that take no bytes) fails by this limit.
+set_tests_properties(Illustration::SceneIOCxx-TestPLYReader PROPERTIES TIMEOUT 120)

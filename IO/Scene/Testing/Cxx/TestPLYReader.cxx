@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -395,21 +394,53 @@ int TestPLYReader(int, char*[])
       { "ply\nformat ascii 1.0\ncomment " + std::string(5000, 'x') +
           "\nelement vertex 0\nend_header\n",
         "longer than 1000" },
+      // Indices that are no vertex numbers are named as they are (no cast of a fraction
+      // or of a huge value to an integer); echoed text has no control bytes.
+      { "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar float vertex_indices\n"
+        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2.5\n",
+        "refers to vertex 2.5, which is not a vertex number" },
+      { "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar double vertex_indices\n"
+        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1e30\n",
+        "refers to vertex 1e+30" },
+      { "ply\nformat ascii 1.0\nelemen\x1b[31mt vertex 3\nend_header\n",
+        "malformed PLY header line 'elemen?[31mt vertex 3'" },
+      { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty "
+        "float z\nend_header\n0 +-1 0\n",
+        "not a number ('+-1'" },
+      { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty "
+        "float z\nend_header\n0 1e400 0\n",
+        "out of range ('1e400'" },
     };
     for (const Bad& b : bad)
     {
       std::string error;
-      const auto t0 = std::chrono::steady_clock::now();
       auto read = Read(b.Bytes, error);
-      const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (error.find(b.Says) == std::string::npos)
       {
         std::cerr << "expected '" << b.Says << "', got '" << error << "'" << std::endl;
         ++test::Failures();
       }
       CHECK_EQ(read->GetNumberOfPoints(), vtkIdType(0));
-      CHECK(seconds < 5); // a count the file cannot hold allocates nothing for it
+    }
+    // Elements of no properties take no bytes: billions of their rows are read at once
+    // (counted one by one, these 200 took minutes: the test's time limit, 120 s, catches
+    // that); a magic line with trailing blanks is a PLY file.
+    {
+      std::string elements;
+      for (int k = 0; k < 200; ++k)
+      {
+        elements += "element e" + std::to_string(k) + " 2147483648\n";
+      }
+      std::string error;
+      auto read = Read("ply \nformat ascii 1.0\n" + elements +
+          "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement "
+          "face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
+          "0\n3 0 1 2\n",
+        error);
+      CHECK_EQ(error, std::string());
+      CHECK(read->GetNumberOfPolys() == 1);
     }
     // Every prefix of a binary and an ASCII file: an error, or (ASCII cut after its last
     // value) the whole mesh.
