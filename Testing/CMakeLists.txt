@@ -40,7 +40,13 @@ if (ILLUSTRATION_WRAP_PYTHON)
       COMMAND "${XVFB_RUN}" -a "${Python3_EXECUTABLE}"
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestEffectWidgets.py"
         "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply")
-    set_tests_properties(TestLineDrawingMapper ExampleShowDrawingPython TestEffectWidgets PROPERTIES
+    add_test(NAME TestEffectAnimator
+      COMMAND "${XVFB_RUN}" -a "${Python3_EXECUTABLE}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestEffectAnimator.py"
+        "${PROJECT_SOURCE_DIR}/Examples/Python/effect_animator.py" "$<TARGET_FILE:illustrate>"
+        "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/animator")
+    set_tests_properties(TestLineDrawingMapper ExampleShowDrawingPython TestEffectWidgets
+      TestEffectAnimator PROPERTIES
       ENVIRONMENT "${_pyenv}" TIMEOUT 300)
   else ()
     message(STATUS "xvfb-run not found: TestLineDrawingMapper is left out")

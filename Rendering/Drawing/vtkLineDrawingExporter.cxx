@@ -62,7 +62,16 @@ void vtkLineDrawingExporter::WriteData()
     fail("No file name was given.");
     return;
   }
-  const int* window = this->RenderWindow->GetSize();
+  // The page: the window, or the active renderer's viewport alone.
+  int pageSize[2] = { this->RenderWindow->GetSize()[0], this->RenderWindow->GetSize()[1] };
+  int corner[2] = { 0, 0 }; // the page's lower left corner in the window
+  if (this->ActiveRenderer)
+  {
+    pageSize[0] = this->ActiveRenderer->GetSize()[0];
+    pageSize[1] = this->ActiveRenderer->GetSize()[1];
+    corner[0] = this->ActiveRenderer->GetOrigin()[0];
+    corner[1] = this->ActiveRenderer->GetOrigin()[1];
+  }
   struct Drawing
   {
     vtkPolyData* Strokes;
@@ -95,7 +104,8 @@ void vtkLineDrawingExporter::WriteData()
       const int* origin = renderer->GetOrigin();
       const int* size = renderer->GetSize();
       drawings.push_back({ strokes,
-        { static_cast<double>(origin[0]), static_cast<double>(window[1] - origin[1] - size[1]) },
+        { static_cast<double>(origin[0] - corner[0]),
+          static_cast<double>(pageSize[1] - (origin[1] - corner[1]) - size[1]) },
         mapper->GetView() ? mapper->GetView()->GetDPI() : 96.0 });
     }
   }
@@ -156,7 +166,7 @@ void vtkLineDrawingExporter::WriteData()
   page->GetFieldData()->AddArray(imageSpace);
   page->GetFieldData()->AddArray(names);
   vtkNew<vtkIllustrationView> view;
-  view->SetImageSize(window[0], window[1]);
+  view->SetImageSize(pageSize[0], pageSize[1]);
   view->SetDPI(drawings[0].DPI);
   this->Writer->SetInputData(page);
   this->Writer->SetView(view);

@@ -4,9 +4,10 @@
  * @brief   export the line drawings a render window shows, as SVG, PDF, EPS, PNG or TIFF
  *
  * vtkLineDrawingExporter is the vtkExporter of the line drawings in a render window:
- * every vtkActor2D of every renderer (or of the active renderer alone, when one is set)
- * whose mapper is a vtkLineDrawingMapper adds its strokes, placed where its viewport lies
- * in the window, to one page of the window's size, written by a vtkLineDrawingWriter in
+ * every vtkActor2D of every renderer whose mapper is a vtkLineDrawingMapper adds its
+ * strokes, placed where its viewport lies in the window, to one page of the window's size
+ * (or, when an active renderer is set, those of that renderer alone on a page of its
+ * viewport's size), written by a vtkLineDrawingWriter in
  * the format FileName's extension names. The strokes are those of the last render, so the
  * file is what the window shows, in vector form; SVG keeps a layer per object (objects
  * of different viewports apart). Other props (shaded geometry, text) are not exported:

@@ -1,0 +1,376 @@
+#!/usr/bin/env python3
+"""The effect animator (paper 000, section 5): the shaded model with the effects' widgets
+on the left, its live line drawing on the right, one camera for both.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/effect_animator.py \\
+        MESH... [--scene scene.json] [--out PREFIX] [--replay EVENTS] [--screenshot FILE.png]
+
+Keys (listed in the window):
+  1 2 3 4   add a sphere, box, plane-sweep or lit-volume effect (with its widget)
+  Tab       select the next effect           x   delete the selected effect
+  b         the group's blend function       a   the selected effect's attribute
+  h         how hidden lines are drawn       y   the line style
+  k         keyframe the selected effect at the current frame
+  [ ]       previous / next frame (also the frame slider)
+  w         save PREFIX.svg (the drawing shown) and PREFIX.json (the scene document:
+            effects, styles, view, keyframes), which `illustrate render MESH --effects
+            PREFIX.json` and `illustrate animate` draw again
+The sliders at the bottom left set the selected effect's weight and the frame.
+
+--replay plays a vtkInteractorEventRecorder log (tests record key presses and drags),
+off screen; --screenshot writes the window after it.
+"""
+import argparse
+import os
+import sys
+
+import vtk
+from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkFeatureLineChainer,
+                             vtkFeatureLineExtractor, vtkIllustrationAnimation, vtkIllustrationMeshReader,
+                             vtkIllustrationSceneReader, vtkIllustrationSceneWriter, vtkIllustrationView,
+                             vtkIllustrativeEffectFilter, vtkIllustrativeEffectGroup, vtkKeyframeTrack,
+                             vtkLineDrawingExporter, vtkLineDrawingMapper, vtkLineStyle,
+                             vtkLineStyleFilter, vtkLineVisibilityFilter, vtkLitVolumeEffect,
+                             vtkPlaneSweepEffect, vtkSceneSurfaceFilter, vtkSphereEffect)
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("meshes", nargs="+")
+parser.add_argument("--scene", help="a scene document to start from (effects, styles, view)")
+parser.add_argument("--out", default="animator", help="prefix of what w saves (default: animator)")
+parser.add_argument("--replay", help="a vtkInteractorEventRecorder log to play, off screen")
+parser.add_argument("--screenshot", help="write the window to this PNG (after --replay)")
+args = parser.parse_args()
+
+meshes = vtkIllustrationMeshReader()
+for m in args.meshes:
+    meshes.AddFileName(m)
+meshes.Update()
+if meshes.GetLastError():
+    raise SystemExit("%s: %s" % (meshes.GetErrorFileName(), meshes.GetLastError()))
+bounds = [0.0] * 6
+meshes.GetOutput().GetBounds(bounds)
+size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+middle = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2]
+
+# ---- The drawing's pipeline.
+view = vtkIllustrationView()
+surface = vtkSceneSurfaceFilter()
+surface.SetInputConnection(meshes.GetOutputPort())
+lines = vtkFeatureLineExtractor()
+lines.SetInputConnection(surface.GetOutputPort())
+lines.SetView(view)
+paths = vtkFeatureLineChainer()
+paths.SetInputConnection(lines.GetOutputPort())
+visibility = vtkLineVisibilityFilter()
+visibility.SetInputConnection(paths.GetOutputPort())
+visibility.SetOccluderConnection(surface.GetOutputPort())
+visibility.SetView(view)
+group = vtkIllustrativeEffectGroup()
+group.SetName("effects")
+effects = vtkIllustrativeEffectFilter()
+effects.SetInputConnection(visibility.GetOutputPort())
+effects.SetSurfaceConnection(surface.GetOutputPort())
+effects.SetView(view)
+effects.SetEffect(group)
+strokes = vtkLineStyleFilter()
+strokes.SetInputConnection(effects.GetOutputPort())
+strokes.SetView(view)
+strokes.SetHiddenLineMode(vtkLineStyleFilter.HIDDEN_DASHED)
+animation = vtkIllustrationAnimation()
+animation.SetFrameRate(12)
+animation.SetEndTime(2)
+
+if args.scene:
+    reader = vtkIllustrationSceneReader()
+    reader.SetFileName(args.scene)
+    reader.SetEffectFilter(effects)
+    reader.SetStyleFilter(strokes)
+    reader.SetView(view)
+    reader.SetAnimation(animation)
+    if not reader.Read():
+        raise SystemExit("%s: %s" % (args.scene, reader.GetLastError()))
+    if not isinstance(effects.GetEffect(), vtkIllustrativeEffectGroup):
+        group.AddEffect(effects.GetEffect())  # the document's one effect, in the group
+        effects.SetEffect(group)
+    else:
+        group = effects.GetEffect()
+
+mapper = vtkLineDrawingMapper()
+mapper.SetInputConnection(strokes.GetOutputPort())
+mapper.SetView(view)
+drawing = vtk.vtkActor2D()
+drawing.SetMapper(mapper)
+
+# ---- The window: shaded model and widgets on the left, the drawing on the right.
+geometry = vtk.vtkCompositeDataGeometryFilter()
+geometry.SetInputConnection(meshes.GetOutputPort())
+shaded_mapper = vtk.vtkPolyDataMapper()
+shaded_mapper.SetInputConnection(geometry.GetOutputPort())
+shaded = vtk.vtkActor()
+shaded.SetMapper(shaded_mapper)
+left, right = vtk.vtkRenderer(), vtk.vtkRenderer()
+left.SetViewport(0, 0, 0.5, 1)
+right.SetViewport(0.5, 0, 1, 1)
+left.SetBackground(0.82, 0.84, 0.88)
+right.SetBackground(1, 1, 1)
+left.AddActor(shaded)
+right.AddActor2D(drawing)
+if args.scene and reader.GetHasCamera():
+    left.GetActiveCamera().DeepCopy(view.GetCamera())
+else:
+    left.ResetCamera()
+right.SetActiveCamera(left.GetActiveCamera())
+window = vtk.vtkRenderWindow()
+window.SetSize(1200, 640)
+window.SetWindowName("effect animator")
+window.AddRenderer(left)
+window.AddRenderer(right)
+if args.replay:
+    window.SetOffScreenRendering(1)
+interactor = vtk.vtkRenderWindowInteractor()
+interactor.SetRenderWindow(window)
+interactor.SetInteractorStyle(vtk.vtkInteractorStyleTrackballCamera())
+help_text = vtk.vtkTextActor()
+help_text.GetTextProperty().SetFontSize(13)
+help_text.GetTextProperty().SetColor(0.1, 0.1, 0.15)
+help_text.SetPosition(8, 8)
+left.AddActor2D(help_text)
+
+# ---- The effects, their widgets and the state the keys change.
+ATTRIBUTES = [("Width",), ("Saturation",), ("Width", "Saturation")]
+HIDDEN = [("dashed", vtkLineStyleFilter.HIDDEN_DASHED), ("faint", vtkLineStyleFilter.HIDDEN_FAINT),
+          ("dashed, faint", vtkLineStyleFilter.HIDDEN_DASHED_FAINT), ("omitted", vtkLineStyleFilter.HIDDEN_OMIT)]
+STYLES = vtkLineStyle.GetNamedStyles().split(", ")
+state = {"selected": -1, "hidden": 0, "style": -1, "frame": 0, "saved": ""}
+entries = []  # [effect, widget, binding]
+counter = {}
+
+
+def make_widget(effect):
+    widget = (vtk.vtkSphereWidget2() if isinstance(effect, vtkSphereEffect)
+              else vtk.vtkBoxWidget2() if isinstance(effect, vtkBoxEffect)
+              else vtk.vtkImplicitPlaneWidget2() if isinstance(effect, vtkPlaneSweepEffect)
+              else vtk.vtkLightWidget() if isinstance(effect, vtkLitVolumeEffect) else None)
+    if widget is None:
+        return None, None
+    widget.SetInteractor(interactor)
+    widget.SetCurrentRenderer(left)
+    binding = vtkEffectWidgetBinding()
+    binding.Bind(widget, effect)
+    if isinstance(widget, vtk.vtkSphereWidget2):
+        widget.GetRepresentation().SetRepresentationToWireframe()
+    widget.On()
+    return widget, binding
+
+
+def add(effect, kind):
+    counter[kind] = counter.get(kind, 0) + 1
+    effect.SetName("%s%d" % (kind, counter[kind]))
+    group.AddEffect(effect)
+    widget, binding = make_widget(effect)
+    entries.append([effect, widget, binding])
+    state["selected"] = len(entries) - 1
+
+
+for i in range(group.GetNumberOfEffects()):  # a document's effects get widgets too
+    e = group.GetEffect(i)
+    w, b = make_widget(e)
+    entries.append([e, w, b])
+
+
+def new_effect(kind):
+    r = 0.25 * size
+    if kind == "sphere":
+        e = vtkSphereEffect()
+        e.SetCenter(middle)
+        e.SetRadius(r)
+    elif kind == "box":
+        e = vtkBoxEffect()
+        e.SetBounds(middle[0] - r, middle[0] + r, middle[1] - r, middle[1] + r, middle[2] - r, middle[2] + r)
+    elif kind == "plane":
+        e = vtkPlaneSweepEffect()
+        e.SetOrigin(middle)
+        e.SetDirection(1, 0, 0)
+    else:
+        e = vtkLitVolumeEffect()
+        e.GetLight().SetPosition(middle[0], middle[1] + 2 * size, middle[2])
+        e.GetLight().SetFocalPoint(middle)
+        e.GetLight().SetPositional(True)
+        e.GetLight().SetConeAngle(30)
+    add(e, kind)
+
+
+def selected():
+    return entries[state["selected"]] if 0 <= state["selected"] < len(entries) else None
+
+
+def keyframe():
+    """Keys for the selected effect's placement at the current frame's time."""
+    entry = selected()
+    if not entry:
+        return
+    e = entry[0]
+    t = animation.GetStartTime() + state["frame"] / animation.GetFrameRate()
+    values = ({"center": e.GetCenter(), "radius": (e.GetRadius(),)} if isinstance(e, vtkSphereEffect)
+              else {"bounds": e.GetBounds()} if isinstance(e, vtkBoxEffect)
+              else {"origin": e.GetOrigin(), "direction": e.GetDirection()} if isinstance(e, vtkPlaneSweepEffect)
+              else {"weight": (e.GetWeight(),)})
+    for key, value in values.items():
+        target = "effects.%s.%s" % (e.GetName(), key)
+        track = animation.FindTrack(target)
+        if track is None:
+            track = vtkKeyframeTrack()
+            track.SetTarget(target)
+            track.SetNumberOfComponents(len(value))
+            animation.AddTrack(track)
+        track.AddKey(t, list(value))
+
+
+def go_to(frame):
+    state["frame"] = max(0, min(animation.GetNumberOfFrames() - 1, frame))
+    if animation.GetNumberOfTracks():
+        animation.SetEffectFilter(effects)
+        animation.SetStyleFilter(strokes)
+        animation.SetFrame(state["frame"])
+        for entry in entries:  # the widgets where the keyed effects now are
+            if entry[2]:
+                entry[2].Bind(entry[1], entry[0])
+    frame_slider.GetRepresentation().SetValue(state["frame"])
+
+
+def save():
+    exporter = vtkLineDrawingExporter()
+    exporter.SetRenderWindow(window)
+    exporter.SetActiveRenderer(right)
+    exporter.SetFileName(args.out + ".svg")
+    exporter.Write()
+    writer = vtkIllustrationSceneWriter()
+    writer.SetEffectFilter(effects)
+    writer.SetStyleFilter(strokes)
+    writer.SetView(view)
+    if animation.GetNumberOfTracks():
+        writer.SetAnimation(animation)
+    writer.SetFileName(args.out + ".json")
+    ok = writer.Write()
+    state["saved"] = (args.out + ".svg, .json") if ok and not exporter.GetLastError() else (
+        "not saved: " + (writer.GetLastError() or exporter.GetLastError()))
+    print(state["saved"])
+
+
+def show_state():
+    entry = selected()
+    lines_ = ["1 sphere  2 box  3 plane sweep  4 lit volume   Tab select  x delete",
+              "b blend  a attribute  h hidden lines  y style  k keyframe  [ ] frame  w save",
+              "blend: %s   hidden: %s   style: %s   frame %d of %d   keyframed tracks: %d" % (
+                  vtkIllustrativeEffectGroup.GetBlendFunctionName(group.GetBlendFunction()),
+                  HIDDEN[state["hidden"]][0], STYLES[state["style"]] if state["style"] >= 0 else "plain",
+                  state["frame"], animation.GetNumberOfFrames() - 1, animation.GetNumberOfTracks()),
+              "selected: %s" % ("%s (%s, weight %.2f)" % (entry[0].GetName(), ", ".join(
+                  entry[0].GetAttributeName(i) for i in range(entry[0].GetNumberOfAttributes())),
+                  entry[0].GetWeight()) if entry else "none")]
+    if state["saved"]:
+        lines_.append(state["saved"])
+    help_text.SetInput("\n".join(lines_))
+
+
+def on_key(obj, _):
+    key = obj.GetKeySym()
+    kinds = {"1": "sphere", "2": "box", "3": "plane", "4": "light"}
+    if key in kinds:
+        new_effect(kinds[key])
+    elif key == "Tab" and entries:
+        state["selected"] = (state["selected"] + 1) % len(entries)
+    elif key == "x" and selected():
+        e, w, b = entries.pop(state["selected"])
+        if w:
+            w.Off()
+        if b:
+            b.Unbind()
+        group.RemoveAllEffects()
+        for entry in entries:
+            group.AddEffect(entry[0])
+        state["selected"] = min(state["selected"], len(entries) - 1)
+    elif key == "b":
+        group.SetBlendFunction((group.GetBlendFunction() + 1) % (vtkIllustrativeEffectGroup.REPLACE + 1))
+    elif key == "a" and selected():
+        e = selected()[0]
+        now = tuple(e.GetAttributeName(i) for i in range(e.GetNumberOfAttributes()))
+        nxt = ATTRIBUTES[(ATTRIBUTES.index(now) + 1) % len(ATTRIBUTES)] if now in ATTRIBUTES else ATTRIBUTES[0]
+        e.SetAttribute(nxt[0])
+        for name in nxt[1:]:
+            e.AddAttribute(name)
+        e.Modified()
+    elif key == "h":
+        state["hidden"] = (state["hidden"] + 1) % len(HIDDEN)
+        strokes.SetHiddenLineMode(HIDDEN[state["hidden"]][1])
+    elif key == "y":
+        state["style"] = (state["style"] + 1) % len(STYLES)
+        strokes.SetDefaultStyle(vtkLineStyle.NewNamedStyle(STYLES[state["style"]]))
+    elif key == "k":
+        keyframe()
+    elif key in ("bracketleft", "bracketright"):
+        go_to(state["frame"] + (1 if key == "bracketright" else -1))
+    elif key == "w":
+        save()
+    else:
+        return
+    show_state()
+    window.Render()
+
+
+def slider(title, lo, hi, value, x0, x1, y, renderer, callback):
+    rep = vtk.vtkSliderRepresentation2D()
+    rep.SetMinimumValue(lo)
+    rep.SetMaximumValue(hi)
+    rep.SetValue(value)
+    rep.SetTitleText(title)
+    rep.GetPoint1Coordinate().SetCoordinateSystemToNormalizedViewport()
+    rep.GetPoint1Coordinate().SetValue(x0, y)
+    rep.GetPoint2Coordinate().SetCoordinateSystemToNormalizedViewport()
+    rep.GetPoint2Coordinate().SetValue(x1, y)
+    for prop in (rep.GetSliderProperty(), rep.GetTubeProperty(), rep.GetCapProperty(),
+                 rep.GetTitleProperty(), rep.GetLabelProperty()):
+        prop.SetColor(0.15, 0.2, 0.35)  # dark: seen on the white drawing and the grey model
+    rep.SetSliderLength(0.02)
+    rep.SetTitleHeight(0.02)
+    rep.SetLabelHeight(0.02)
+    w = vtk.vtkSliderWidget()
+    w.SetInteractor(interactor)
+    w.SetDefaultRenderer(renderer)
+    w.SetCurrentRenderer(renderer)
+    w.SetRepresentation(rep)
+    w.SetAnimationModeToJump()
+    w.AddObserver("InteractionEvent", lambda o, e: callback(o.GetRepresentation().GetValue()))
+    w.On()
+    return w
+
+
+def set_weight(value):
+    if selected():
+        selected()[0].SetWeight(value)
+        show_state()
+
+
+weight_slider = slider("weight", 0, 1, 1, 0.1, 0.45, 0.19, left, set_weight)
+frame_slider = slider("frame", 0, animation.GetNumberOfFrames() - 1, 0, 0.55, 0.9, 0.19, left,
+                      lambda v: (go_to(int(round(v))), show_state()))
+interactor.AddObserver("KeyPressEvent", on_key)
+show_state()
+interactor.Initialize()
+window.Render()
+
+if args.replay:
+    recorder = vtk.vtkInteractorEventRecorder()
+    recorder.SetInteractor(interactor)
+    recorder.SetFileName(args.replay)
+    recorder.Play()
+    window.Render()
+    if args.screenshot:
+        grab = vtk.vtkWindowToImageFilter()
+        grab.SetInput(window)
+        png = vtk.vtkPNGWriter()
+        png.SetFileName(args.screenshot)
+        png.SetInputConnection(grab.GetOutputPort())
+        png.Write()
+    sys.exit(0)
+interactor.Start()
