@@ -15,7 +15,8 @@ Keys (listed in the window):
   w         save PREFIX.svg (the drawing shown) and PREFIX.json (the scene document:
             effects, styles, view, keyframes), which `illustrate render MESH --effects
             PREFIX.json` and `illustrate animate` draw again
-The sliders at the bottom left set the selected effect's weight and the frame.
+The sliders at the bottom left set the selected effect's weight, the values of its f_P at t = 0
+and t = 1, and the frame.
 
 --replay plays a vtkInteractorEventRecorder log (tests record key presses and drags),
 off screen; --screenshot writes the window after it.
@@ -257,6 +258,18 @@ def save():
     print(state["saved"])
 
 
+def fp_text(effect):
+    f = effect.GetTransferFunction()
+    if f is None:
+        return "t"
+    node = [0.0] * 4
+    values = []
+    for i in range(f.GetSize()):
+        f.GetNodeValue(i, node)
+        values.append("%.2f:%.2f" % (node[0], node[1]))
+    return " ".join(values)
+
+
 def show_state():
     entry = selected()
     lines_ = ["1 sphere  2 box  3 plane sweep  4 lit volume   Tab select  x delete",
@@ -265,9 +278,9 @@ def show_state():
                   vtkIllustrativeEffectGroup.GetBlendFunctionName(group.GetBlendFunction()),
                   HIDDEN[state["hidden"]][0], STYLES[state["style"]] if state["style"] >= 0 else "plain",
                   state["frame"], animation.GetNumberOfFrames() - 1, animation.GetNumberOfTracks()),
-              "selected: %s" % ("%s (%s, weight %.2f)" % (entry[0].GetName(), ", ".join(
+              "selected: %s" % ("%s (%s, weight %.2f, f_P %s)" % (entry[0].GetName(), ", ".join(
                   entry[0].GetAttributeName(i) for i in range(entry[0].GetNumberOfAttributes())),
-                  entry[0].GetWeight()) if entry else "none")]
+                  entry[0].GetWeight(), fp_text(entry[0])) if entry else "none")]
     if state["saved"]:
         lines_.append(state["saved"])
     help_text.SetInput("\n".join(lines_))
@@ -351,7 +364,28 @@ def set_weight(value):
         show_state()
 
 
+def set_fp(end, value):
+    """f_P's value at t = 0 (end 0) or t = 1 (end 1): the node nearest that end."""
+    if not selected():
+        return
+    f = selected()[0].GetTransferFunction()
+    if f is None or f.GetSize() == 0:  # none is the identity: made explicit to change it
+        f = vtk.vtkPiecewiseFunction()
+        f.AddPoint(0, 0)
+        f.AddPoint(1, 1)
+        selected()[0].SetTransferFunction(f)
+    node = [0.0] * 4
+    index = 0 if end == 0 else f.GetSize() - 1
+    f.GetNodeValue(index, node)
+    node[1] = value
+    f.SetNodeValue(index, node)
+    selected()[0].Modified()
+    show_state()
+
+
 weight_slider = slider("weight", 0, 1, 1, 0.1, 0.45, 0.19, left, set_weight)
+fp_sliders = [slider("f_P(%d)" % end, 0, 1, float(end), 0.1 + 0.45 * end, 0.45 + 0.45 * end, 0.33, left,
+                     lambda v, end=end: set_fp(end, v)) for end in (0, 1)]
 frame_slider = slider("frame", 0, animation.GetNumberOfFrames() - 1, 0, 0.55, 0.9, 0.19, left,
                       lambda v: (go_to(int(round(v))), show_state()))
 interactor.AddObserver("KeyPressEvent", on_key)

@@ -81,7 +81,12 @@ check(p.returncode == 0 and os.path.exists(frames % 24) and
 # The other keys: a box (2), the blend (b: max -> min), the box's attribute (a: Width ->
 # Saturation), hidden lines (h: dashed -> faint), a style (y), select the sphere (Tab)
 # and delete it (x).
+# The f_P(1) slider (left view, 0.55 to 0.9 of its width, 0.33 of its height: display y
+# from the bottom) clicked at its middle: the box's f_P ends near 0.5.
+fp_x, fp_y = int(600 * (0.55 + 0.9) / 2), int(640 * 0.33)
 events = [key("1", 49), key("2", 50), key("b", 98), key("a", 97), key("h", 104), key("y", 121),
+          "MouseMoveEvent %d %d 0 0 0 0" % (fp_x, fp_y), "LeftButtonPressEvent %d %d 0 0 0 0" % (fp_x, fp_y),
+          "LeftButtonReleaseEvent %d %d 0 0 0 0" % (fp_x, fp_y),
           key("Tab", 9), key("x", 120), key("w", 119)]
 prefix2, doc2 = run("keys", events)
 effects = doc2.get("effects", {})
@@ -90,6 +95,9 @@ check(effects.get("blend") == "min", "b: the blend is min (%r)" % effects.get("b
 check(len(kids) == 1 and kids[0].get("type") == "box" and kids[0].get("attribute") == "Saturation",
       "Tab and x deleted the sphere; a made the box drive Saturation (%r)" % kids)
 check(doc2.get("strokes", {}).get("hidden") == "faint", "h: hidden lines faint (%r)" % doc2.get("strokes"))
+fp = kids[0].get("fP", []) if kids else []
+check(len(fp) == 2 and fp[0][:2] == [0, 0] and abs(fp[1][1] - 0.5) < 0.1,
+      "the f_P(1) slider set the box's f_P at t = 1 (%r)" % fp)
 check("default" in doc2.get("styles", {}), "y: a default style (%r)" % doc2.get("styles"))
 
 # A saved document loads back: saved again at once, the same effects and keys.
