@@ -26,13 +26,12 @@ import os
 import sys
 
 import vtk
-from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkFeatureLineChainer,
-                             vtkFeatureLineExtractor, vtkIllustrationAnimation, vtkIllustrationMeshReader,
-                             vtkIllustrationSceneReader, vtkIllustrationSceneWriter, vtkIllustrationView,
-                             vtkIllustrativeEffectFilter, vtkIllustrativeEffectGroup, vtkKeyframeTrack,
-                             vtkLineDrawingExporter, vtkLineDrawingMapper, vtkLineStyle,
-                             vtkLineStyleFilter, vtkLineVisibilityFilter, vtkLitVolumeEffect,
-                             vtkPlaneSweepEffect, vtkSceneSurfaceFilter, vtkSphereEffect)
+from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkIllustrationAnimation,
+                             vtkIllustrationMeshReader, vtkIllustrationSceneReader,
+                             vtkIllustrationSceneWriter, vtkIllustrationView, vtkIllustrativeEffectGroup,
+                             vtkKeyframeTrack, vtkLineDrawingExporter, vtkLineDrawingMapper, vtkLineStyle,
+                             vtkLineStyleFilter, vtkLitVolumeEffect, vtkPlaneSweepEffect, vtkSphereEffect)
+from vtkillustration.pipeline import DrawingPipeline
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("meshes", nargs="+")
@@ -53,30 +52,12 @@ meshes.GetOutput().GetBounds(bounds)
 size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
 middle = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2]
 
-# ---- The drawing's pipeline.
+# ---- The drawing's pipeline: the effects are a group the keys add to.
 view = vtkIllustrationView()
-surface = vtkSceneSurfaceFilter()
-surface.SetInputConnection(meshes.GetOutputPort())
-lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(surface.GetOutputPort())
-lines.SetView(view)
-paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort())
-visibility = vtkLineVisibilityFilter()
-visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(surface.GetOutputPort())
-visibility.SetView(view)
 group = vtkIllustrativeEffectGroup()
 group.SetName("effects")
-effects = vtkIllustrativeEffectFilter()
-effects.SetInputConnection(visibility.GetOutputPort())
-effects.SetSurfaceConnection(surface.GetOutputPort())
-effects.SetView(view)
-effects.SetEffect(group)
-strokes = vtkLineStyleFilter()
-strokes.SetInputConnection(effects.GetOutputPort())
-strokes.SetView(view)
-strokes.SetHiddenLineMode(vtkLineStyleFilter.HIDDEN_DASHED)
+pipeline = DrawingPipeline(meshes.GetOutputPort(), view, effect=group)
+effects, strokes = pipeline.effects, pipeline.strokes
 animation = vtkIllustrationAnimation()
 animation.SetFrameRate(12)
 animation.SetEndTime(2)

@@ -13,9 +13,9 @@ import argparse
 import os
 
 import vtk
-from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationMeshReader,
-                             vtkIllustrationView, vtkLineDrawingMapper, vtkLineDrawingWriter,
-                             vtkLineStyleFilter, vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
+from vtkillustration import (vtkIllustrationMeshReader, vtkIllustrationView, vtkLineDrawingMapper,
+                             vtkLineDrawingWriter, vtkLineStyleFilter)
+from vtkillustration.pipeline import DrawingPipeline
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("mesh")
@@ -30,21 +30,8 @@ if meshes.GetLastError():
 
 # The drawing's pipeline, for a view the mapper keeps equal to the right renderer's.
 view = vtkIllustrationView()
-surface = vtkSceneSurfaceFilter()
-surface.SetInputConnection(meshes.GetOutputPort())
-lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(surface.GetOutputPort())
-lines.SetView(view)
-paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort())
-visibility = vtkLineVisibilityFilter()
-visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(surface.GetOutputPort())
-visibility.SetView(view)
-strokes = vtkLineStyleFilter()
-strokes.SetInputConnection(visibility.GetOutputPort())
-strokes.SetView(view)
-strokes.SetHiddenLineMode(vtkLineStyleFilter.HIDDEN_DASHED_FAINT)
+pipeline = DrawingPipeline(meshes.GetOutputPort(), view, hidden=vtkLineStyleFilter.HIDDEN_DASHED_FAINT)
+strokes = pipeline.strokes
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
 mapper.SetView(view)

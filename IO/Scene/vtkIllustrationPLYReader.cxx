@@ -185,6 +185,15 @@ struct Bytes
   }
 };
 
+// The value of type T in the bytes `b`.
+template <typename T>
+inline double As(const unsigned char* b)
+{
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return static_cast<double>(v);
+}
+
 // A binary value of type `t` at `p` (bytes swapped for the other endianness).
 inline double Value(const unsigned char* p, Type t, bool swap)
 {
@@ -204,45 +213,21 @@ inline double Value(const unsigned char* p, Type t, bool swap)
   switch (t)
   {
     case INT8:
-      return static_cast<int8_t>(b[0]);
+      return As<int8_t>(b);
     case UINT8:
-      return b[0];
+      return As<uint8_t>(b);
     case INT16:
-    {
-      int16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return As<int16_t>(b);
     case UINT16:
-    {
-      uint16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
+      return As<uint16_t>(b);
     case INT32:
-    {
-      int32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return As<int32_t>(b);
     case UINT32:
-    {
-      uint32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return As<uint32_t>(b);
     case FLOAT32:
-    {
-      float v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
+      return As<float>(b);
     case FLOAT64:
-    {
-      double v;
-      std::memcpy(&v, b, 8);
-      return v;
-    }
+      return As<double>(b);
     default:
       return 0.0;
   }

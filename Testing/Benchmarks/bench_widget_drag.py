@@ -12,10 +12,9 @@ import sys
 import time
 
 import vtk
-from vtkillustration import (vtkEffectWidgetBinding, vtkFeatureLineChainer, vtkFeatureLineExtractor,
-                             vtkIllustrationMeshReader, vtkIllustrationView, vtkIllustrativeEffectFilter,
-                             vtkLineDrawingMapper, vtkLineStyleFilter, vtkLineVisibilityFilter,
-                             vtkSceneSurfaceFilter, vtkSphereEffect)
+from vtkillustration import (vtkEffectWidgetBinding, vtkIllustrationMeshReader, vtkIllustrationView,
+                             vtkLineDrawingMapper, vtkSphereEffect)
+from vtkillustration.pipeline import DrawingPipeline
 
 mesh, steps = sys.argv[1], int(sys.argv[2]) if len(sys.argv) > 2 else 60
 reader = vtkIllustrationMeshReader()
@@ -27,28 +26,11 @@ x0, x1, y0, y1, z0, z1 = bounds
 c = ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2)
 r = math.dist((x0, y0, z0), (x1, y1, z1)) / 2
 view = vtkIllustrationView()
-surface = vtkSceneSurfaceFilter()
-surface.SetInputConnection(reader.GetOutputPort())
-lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(surface.GetOutputPort())
-lines.SetView(view)
-paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort())
-visibility = vtkLineVisibilityFilter()
-visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(surface.GetOutputPort())
-visibility.SetView(view)
 sphere = vtkSphereEffect()
 sphere.SetCenter(c[0] - 0.5 * r, c[1], c[2])
 sphere.SetRadius(0.3 * r)
-effects = vtkIllustrativeEffectFilter()
-effects.SetInputConnection(visibility.GetOutputPort())
-effects.SetSurfaceConnection(surface.GetOutputPort())
-effects.SetView(view)
-effects.SetEffect(sphere)
-strokes = vtkLineStyleFilter()
-strokes.SetInputConnection(effects.GetOutputPort())
-strokes.SetView(view)
+pipeline = DrawingPipeline(reader.GetOutputPort(), view, effect=sphere)
+visibility, strokes = pipeline.visibility, pipeline.strokes
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
 mapper.SetView(view)

@@ -9,11 +9,10 @@ import math
 import sys
 
 import vtk
-from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkFeatureLineChainer,
-                             vtkFeatureLineExtractor, vtkIllustrationView, vtkIllustrativeEffectFilter,
-                             vtkLineDrawingMapper, vtkLineStyleFilter, vtkLineVisibilityFilter,
-                             vtkLitVolumeEffect, vtkPlaneSweepEffect, vtkSceneSurfaceFilter,
-                             vtkSphereEffect)
+from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkIllustrationView,
+                             vtkLineDrawingMapper, vtkLineStyleFilter, vtkLitVolumeEffect,
+                             vtkPlaneSweepEffect, vtkSphereEffect)
+from vtkillustration.pipeline import DrawingPipeline
 
 failures = []
 
@@ -32,34 +31,17 @@ c = ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2)
 r = math.dist((x0, y0, z0), (x1, y1, z1)) / 2
 
 view = vtkIllustrationView()
-surface = vtkSceneSurfaceFilter()
-surface.SetInputConnection(reader.GetOutputPort())
-lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(surface.GetOutputPort())
-lines.SetView(view)
-paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort())
-visibility = vtkLineVisibilityFilter()
-visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(surface.GetOutputPort())
-visibility.SetView(view)
 sphere = vtkSphereEffect()
 sphere.SetCenter(c[0] - 0.4 * r, c[1], c[2])
 sphere.SetRadius(0.3 * r)
-effects = vtkIllustrativeEffectFilter()
-effects.SetInputConnection(visibility.GetOutputPort())
-effects.SetSurfaceConnection(surface.GetOutputPort())
-effects.SetView(view)
-effects.SetEffect(sphere)
-strokes = vtkLineStyleFilter()
-strokes.SetInputConnection(effects.GetOutputPort())
-strokes.SetView(view)
+pipeline = DrawingPipeline(reader.GetOutputPort(), view, effect=sphere,
+                           hidden=vtkLineStyleFilter.HIDDEN_OMIT)
+effects, strokes = pipeline.effects, pipeline.strokes
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
 mapper.SetView(view)
 runs = {}
-for name, f in (("surface", surface), ("lines", lines), ("visibility", visibility),
-                ("effects", effects), ("strokes", strokes)):
+for name, f in pipeline.stages:
     runs[name] = 0
     f.AddObserver("EndEvent", lambda *a, n=name: runs.__setitem__(n, runs[n] + 1))
 

@@ -10,9 +10,9 @@ import os
 import sys
 
 import vtk
-from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationView,
-                             vtkLineDrawingExporter, vtkLineDrawingMapper, vtkLineDrawingWriter,
-                             vtkLineStyleFilter, vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
+from vtkillustration import (vtkIllustrationView, vtkLineDrawingExporter, vtkLineDrawingMapper,
+                             vtkLineDrawingWriter)
+from vtkillustration.pipeline import DrawingPipeline
 
 mesh, out_dir = sys.argv[1], sys.argv[2]
 os.makedirs(out_dir, exist_ok=True)
@@ -33,21 +33,8 @@ c = ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2)
 r = math.dist((x0, y0, z0), (x1, y1, z1)) / 2
 
 view = vtkIllustrationView()
-surface = vtkSceneSurfaceFilter()
-surface.SetInputConnection(reader.GetOutputPort())
-lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(surface.GetOutputPort())
-lines.SetView(view)
-paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort())
-visibility = vtkLineVisibilityFilter()
-visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(surface.GetOutputPort())
-visibility.SetView(view)
-strokes = vtkLineStyleFilter()
-strokes.SetInputConnection(visibility.GetOutputPort())
-strokes.SetView(view)
-strokes.SetHiddenLineMode(vtkLineStyleFilter.HIDDEN_DASHED)
+pipeline = DrawingPipeline(reader.GetOutputPort(), view)
+surface, lines, strokes = pipeline.surface, pipeline.lines, pipeline.strokes
 strokes.SetLineWidth(2.0)
 
 runs = {"surface": 0, "lines": 0, "strokes": 0}

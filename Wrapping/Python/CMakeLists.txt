@@ -14,7 +14,10 @@ vtk_module_wrap_python(
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
 
-# The wrapper does not write the package's __init__.py.
-set(_init_out "${CMAKE_BINARY_DIR}/${illustration_python_destination}/vtkillustration/__init__.py")
-configure_file(vtkillustration/__init__.py "${_init_out}" COPYONLY)
-install(FILES "${_init_out}" DESTINATION "${illustration_python_destination}/vtkillustration")
+# The wrapper does not write the package's pure-Python files: __init__.py and the
+# pipeline helper.
+foreach (_py IN ITEMS __init__.py pipeline.py)
+  set(_py_out "${CMAKE_BINARY_DIR}/${illustration_python_destination}/vtkillustration/${_py}")
+  configure_file("vtkillustration/${_py}" "${_py_out}" COPYONLY)
+  install(FILES "${_py_out}" DESTINATION "${illustration_python_destination}/vtkillustration")
+endforeach ()
