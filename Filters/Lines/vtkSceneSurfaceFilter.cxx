@@ -876,7 +876,7 @@ void OrientVertexNormals(Mesh& m)
     // neighbour's winding; no memory beyond the stack unless a face turns out flipped.
     sign[seed] = 1;
     stack.assign(1, static_cast<int>(seed));
-    bool flips = false;
+    bool flips = false, contradiction = false;
     while (!stack.empty())
     {
       const int f = stack.back();
@@ -890,11 +890,38 @@ void OrientVertexNormals(Mesh& m)
             sign[nb] = want;
             stack.push_back(nb);
           }
+          else
+          {
+            contradiction |= sign[nb] != want;
+          }
         });
     }
     if (!flips)
     {
       continue; // consistently wound (the usual case)
+    }
+    if (contradiction)
+    {
+      // No orientation agrees with every edge (a Moebius band, or a seam stitched the
+      // wrong way round, as some parametric sources write theirs): the part's faces are
+      // left as they are wound, each counting with its own sign.
+      stack.assign(1, static_cast<int>(seed));
+      sign[seed] = 2; // visited in this pass
+      while (!stack.empty())
+      {
+        const int f = stack.back();
+        stack.pop_back();
+        neighbours(f,
+          [&](int nb, signed char)
+          {
+            if (sign[nb] != 2)
+            {
+              sign[nb] = 2;
+              stack.push_back(nb);
+            }
+          });
+      }
+      continue;
     }
     // Flood it again to collect its faces and their areas by sign.
     collected.resize(numTris, 0);
@@ -931,6 +958,7 @@ void OrientVertexNormals(Mesh& m)
   {
     return;
   }
+  std::replace(sign.begin(), sign.end(), static_cast<signed char>(2), static_cast<signed char>(1));
   const size_t numPoints = m.Points.size();
   std::fill(m.VertexNormals, m.VertexNormals + 3 * numPoints, 0.0);
   for (size_t f = 0; f < numTris; ++f)

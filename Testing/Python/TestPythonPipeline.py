@@ -106,5 +106,33 @@ with tempfile.TemporaryDirectory() as tmp:
     text = open(path).read()
     check(text.count("<path") == 9, "9 paths in the SVG")
 
+# A torus from vtkParametricFunctionSource: its wrap-around faces are wound against the
+# rest in a way no orientation fixes (the flood meets itself with the other sign), so
+# those parts keep their faces' own winding: every vertex normal points out of the tube
+# (half of them pointed in when the flood's signs were used).
+import math
+from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
+from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
+torus = vtkParametricTorus()
+torus.SetRingRadius(1)
+torus.SetCrossSectionRadius(0.3)
+source = vtkParametricFunctionSource()
+source.SetParametricFunction(torus)
+source.SetUResolution(60)
+source.SetVResolution(60)
+ring = vtkSceneSurfaceFilter()
+ring.SetInputConnection(source.GetOutputPort())
+ring.Update()
+out = ring.GetOutput()
+normals = out.GetPointData().GetNormals()
+inward = 0
+for i in range(out.GetNumberOfPoints()):
+    x, y, z = out.GetPoint(i)
+    r = math.hypot(x, y)
+    radial = (x - x / r, y - y / r, z)
+    inward += sum(a * b for a, b in zip(radial, normals.GetTuple3(i))) <= 0
+check(out.GetNumberOfPoints() > 3000 and inward == 0,
+      "a parametric torus's vertex normals all point out (%d of %d in)" % (inward, out.GetNumberOfPoints()))
+
 print("TestPythonPipeline: module %s, %d failure(s)" % (vtkillustration.__name__, len(failures)))
 sys.exit(1 if failures else 0)
