@@ -24,7 +24,9 @@
  *   (3 bytes of EdgeClassBits);
  * - point data Normals (area-weighted vertex normals, double; where a connected part's
  *   faces are wound inconsistently, the minority by area counts turned, so that the
- *   normals of a partly flipped mesh are those of the consistently wound one);
+ *   normals of a partly flipped mesh are those of the consistently wound one; a part that
+ *   no orientation fits, a Moebius band or a seam stitched the wrong way round, keeps its
+ *   faces' own winding);
  * - field data ObjectNames.
  *
  * Topology is per object: an edge is a manifold pair, a boundary (one face), or
