@@ -194,6 +194,19 @@ const std::vector<Spec>& Specs()
   return specs;
 }
 
+// The option named `name` (or its alias); null for none.
+const Spec* FindSpec(const std::string& name)
+{
+  for (const Spec& s : Specs())
+  {
+    if (name == s.Name || (s.Alias && name == s.Alias))
+    {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
 bool ParseNumber(const std::string& s, double& v)
 {
   char* end = nullptr;
@@ -295,14 +308,7 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       a = a.substr(0, equals);
       hasInline = true;
     }
-    const Spec* spec = nullptr;
-    for (const Spec& s : Specs())
-    {
-      if (a == s.Name || (s.Alias && a == s.Alias))
-      {
-        spec = &s;
-      }
-    }
+    const Spec* spec = FindSpec(a);
     if (!spec && hasInline)
     {
       error = "unknown option '" + a.substr(0, 200) + "'";
@@ -347,11 +353,6 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
       o.*(spec->Flag) = true;
       continue;
     }
-    auto isOptionName = [](const std::string& v)
-    {
-      return std::any_of(Specs().begin(), Specs().end(),
-        [&](const Spec& s) { return v == s.Name || (s.Alias && v == s.Alias); });
-    };
     if (spec->Type == SOME)
     {
       // The next argument is the pattern unless it is an option or a file (an input).
@@ -384,7 +385,7 @@ int ParseOptions(const std::vector<std::string>& args, Options& o, std::string& 
     }
     const std::string v = hasInline ? inlineValue : args[++i];
     // "--effects --quiet": the option's value is missing, not "--quiet".
-    const bool isOption = !hasInline && isOptionName(v);
+    const bool isOption = !hasInline && FindSpec(v) != nullptr;
     const bool text = spec->Type == TEXT || spec->Type == LIST;
     if (isOption || (text && v.empty()))
     {

@@ -346,16 +346,7 @@ struct Drawing
   // with both numbers, instead of being killed for memory halfway.
   int CheckMemory()
   {
-    double triangles = static_cast<double>(this->Meshes->GetNumberOfTriangles());
-    for (const auto& r : this->GLTFs)
-    {
-      std::vector<vtkIllustration::SceneObject> objects;
-      vtkIllustration::CollectObjects(r->GetOutput(), objects);
-      for (const auto& object : objects)
-      {
-        triangles += static_cast<double>(object.Data->GetNumberOfPolys());
-      }
-    }
+    const double triangles = static_cast<double>(this->SceneTriangles());
     double perTriangle = 230.0;
     perTriangle += this->O.SuggestiveContours ? 120.0 : 0.0;
     perTriangle += this->O.SplitParts ? 60.0 : 0.0;
@@ -375,6 +366,23 @@ struct Drawing
       triangles / 1e6, need / 1073741824.0, have / 1073741824.0,
       given ? "are allowed (--max-memory)" : "are available");
     return Fail(JoinFiles(this->O.Meshes), text);
+  }
+
+  // The triangles read: the mesh files' (n - 2 for an n-gon) and the glTF scenes' (their
+  // primitives).
+  vtkIdType SceneTriangles() const
+  {
+    vtkIdType triangles = this->Meshes->GetNumberOfTriangles();
+    for (const auto& r : this->GLTFs)
+    {
+      std::vector<vtkIllustration::SceneObject> objects;
+      vtkIllustration::CollectObjects(r->GetOutput(), objects);
+      for (const auto& object : objects)
+      {
+        triangles += object.Data->GetNumberOfPolys();
+      }
+    }
+    return triangles;
   }
 
   // What the process can still take: the system's available memory, within the limit of
@@ -1056,10 +1064,7 @@ struct Drawing
     this->Writer->SetTransparentBackground(o.Transparent);
     this->Writer->SetLabels(this->LabelsWanted());
     // The command line wins over the document's "labels" section.
-    if (o.Has("--label-size") || !this->DocumentLabels)
-    {
-      this->Writer->SetLabelFontSize(o.LabelSize);
-    }
+    this->Writer->SetLabelFontSize(this->LabelFontSize());
     if (o.Has("--label-font") || !this->DocumentLabels)
     {
       this->Writer->SetLabelFont(o.LabelFont.c_str());
@@ -1135,6 +1140,13 @@ struct Drawing
   }
   bool DocumentLabels = false; // the scene document has labels
 
+  // The labels' font size: --label-size, or the document's, or the default.
+  double LabelFontSize() const
+  {
+    return this->O.Has("--label-size") || !this->DocumentLabels ? this->O.LabelSize
+                                                                : this->Writer->GetLabelFontSize();
+  }
+
   // How much to shrink a named view so that the labels fit beside the drawing: room for
   // the longest label (its width estimated at 0.55 font sizes a character) and its gap
   // on each side, at most two thirds of the width for the drawing.
@@ -1158,7 +1170,7 @@ struct Drawing
         longest, text ? std::strlen(text) : object.Name.size() - object.Name.find_last_of('/') - 1);
     }
     const double width = this->View->GetImageSize()[0];
-    const double margin = (0.55 * longest + 1.5) * this->O.LabelSize;
+    const double margin = (0.55 * longest + 1.5) * this->LabelFontSize();
     return std::max(0.25, std::min(0.68, (width - 2 * margin) / width));
   }
   double LabelZoom = 1.0;
@@ -1248,18 +1260,14 @@ struct Drawing
       const std::string number = digits != std::string::npos && digits > 0 && last[digits] == '_'
         ? last.substr(0, digits).erase(0, std::min(last.find_first_not_of('0'), digits - 1))
         : std::string();
-      auto it = texts.find(last);
-      if (it == texts.end() && !number.empty())
+      const auto byName = texts.find(last);
+      const auto byLabel = number.empty() ? byNumber.end() : byNumber.find(number);
+      const std::string* text = byName != texts.end() ? &byName->second
+        : byLabel != byNumber.end()                   ? &byLabel->second
+                                                      : nullptr;
+      if (text)
       {
-        it = byNumber.find(number);
-        if (it == byNumber.end())
-        {
-          it = texts.end();
-        }
-      }
-      if (it != texts.end() && it != byNumber.end())
-      {
-        this->Writer->SetObjectLabelText(object.Name.c_str(), it->second.c_str());
+        this->Writer->SetObjectLabelText(object.Name.c_str(), text->c_str());
         ++named;
       }
     }
@@ -1414,21 +1422,7 @@ struct Drawing
       vtkIllustration::CollectObjects(this->Scene(), objects);
       s["objects"] = objects.size();
     }
-    vtkIdType triangles = 0;
-    if (this->UseGLTF) // triangles as the glTF scene gives them (its primitives)
-    {
-      for (const auto& r : this->GLTFs)
-      {
-        std::vector<vtkIllustration::SceneObject> objects;
-        vtkIllustration::CollectObjects(r->GetOutput(), objects);
-        for (const auto& object : objects)
-        {
-          triangles += object.Data->GetNumberOfPolys();
-        }
-      }
-    }
-    triangles += this->Meshes->GetNumberOfTriangles();
-    s["triangles"] = triangles;
+    s["triangles"] = this->SceneTriangles();
     s["surface_triangles"] = this->Surface->GetOutput()->GetNumberOfPolys();
     s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };
     s["feature_edges"] = this->Extractor->GetOutput()->GetNumberOfLines();
