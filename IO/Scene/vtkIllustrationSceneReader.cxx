@@ -700,10 +700,7 @@ int vtkIllustrationSceneReader::Read()
       CopyTable(table, doc.Labels, w, "");
       w->SetLabelFont(doc.LabelFont.empty() ? nullptr : doc.LabelFont.c_str());
     }
-    for (int i = w->GetNumberOfObjectLabelTexts() - 1; i >= 0; --i)
-    {
-      w->SetObjectLabelText(w->GetObjectLabelTextObject(i), nullptr);
-    }
+    w->RemoveAllObjectLabelTexts();
     w->RemoveAllLabelObjects();
     const bool all = doc.LabelAll >= 0 ? doc.LabelAll == 1 : doc.Labelled.empty();
     for (const auto& l : doc.Labelled)

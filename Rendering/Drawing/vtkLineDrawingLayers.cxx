@@ -7,9 +7,11 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <cctype>
@@ -254,6 +256,21 @@ struct StrokeClipper
     flush();
   }
 };
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> ObjectNames(vtkPolyData* strokes)
+{
+  std::vector<std::string> names;
+  if (auto* n = vtkStringArray::SafeDownCast(
+        strokes->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))
+  {
+    for (vtkIdType i = 0; i < n->GetNumberOfValues(); ++i)
+    {
+      names.push_back(n->GetValue(i));
+    }
+  }
+  return names;
 }
 
 //------------------------------------------------------------------------------

@@ -62,6 +62,10 @@ struct Layer
 /// those seen through a context object, then the plainly visible ones.
 using Layers = std::map<std::pair<int, int>, Layer>;
 
+/// The names of the strokes' objects (their ObjectNames field array), by ObjectId; empty
+/// without one.
+std::vector<std::string> ObjectNames(vtkPolyData* strokes);
+
 /// The strokes of `input` (image coordinates; point arrays Width, Color, Saturation,
 /// Opacity, cell arrays Visible, ObjectId, LineEnd, Dash, each used when present).
 /// Coordinates are image pixels of a `width` x `height` image: strokes are cut at

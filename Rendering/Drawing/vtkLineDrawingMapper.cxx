@@ -3,14 +3,12 @@
 
 #include "vtkLineDrawingLayers.h"
 
-#include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationView.h"
 
 #include "vtkActor2D.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
-#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
@@ -19,7 +17,6 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper2D.h"
 #include "vtkRenderer.h"
-#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkViewport.h"
 
@@ -318,15 +315,7 @@ void vtkLineDrawingMapper::Build(vtkPolyData* strokes, int width, int height)
   this->NumberOfVisibleStrokes = this->NumberOfHiddenStrokes = 0;
   if (strokes && strokes->GetNumberOfLines() > 0)
   {
-    std::vector<std::string> names;
-    if (auto* n = vtkStringArray::SafeDownCast(
-          strokes->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))
-    {
-      for (vtkIdType i = 0; i < n->GetNumberOfValues(); ++i)
-      {
-        names.push_back(n->GetValue(i));
-      }
-    }
+    const std::vector<std::string> names = vtkLineDrawing::ObjectNames(strokes);
     vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(strokes, width, height);
     TriangleCanvas canvas(height, points, triangles, colors);
     vtkLineDrawing::DrawLayers(

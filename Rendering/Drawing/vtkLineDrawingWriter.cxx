@@ -15,7 +15,6 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
-#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -194,25 +193,6 @@ int vtkLineDrawingWriter::Write()
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-// The object names of the strokes' ObjectNames field.
-std::vector<std::string> ObjectNames(vtkPolyData* input)
-{
-  std::vector<std::string> names;
-  if (auto* n = vtkStringArray::SafeDownCast(
-        input->GetFieldData()->GetAbstractArray(vtkIllustration::ObjectNamesArray)))
-  {
-    for (vtkIdType i = 0; i < n->GetNumberOfValues(); ++i)
-    {
-      names.push_back(n->GetValue(i));
-    }
-  }
-  return names;
-}
-}
-
-//------------------------------------------------------------------------------
 std::vector<vtkLineDrawing::Label> vtkLineDrawingWriter::PlaceLabels(vtkLineDrawingWriter* self,
   vtkPolyData* input, const std::vector<std::string>& names, const int size[2],
   std::map<int, std::array<double, 2>>& anchors, vtkLineDrawing::LabelOptions& options)
@@ -265,8 +245,8 @@ int vtkLineDrawingWriter::UpdateLabelHistory()
   }
   vtkPolyData* input = this->GetInput();
   vtkLineDrawing::LabelOptions options;
-  return static_cast<int>(PlaceLabels(
-    this, input, ObjectNames(input), this->View->GetImageSize(), this->LabelAnchors, options)
+  return static_cast<int>(PlaceLabels(this, input, vtkLineDrawing::ObjectNames(input),
+    this->View->GetImageSize(), this->LabelAnchors, options)
                             .size());
 }
 
@@ -308,7 +288,7 @@ void vtkLineDrawingWriter::WriteData()
 
   const int* imageSize = this->View->GetImageSize();
   vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(input, imageSize[0], imageSize[1]);
-  const std::vector<std::string> names = ObjectNames(input);
+  const std::vector<std::string> names = vtkLineDrawing::ObjectNames(input);
   const int* size = this->View->GetImageSize();
   const double dpi = this->View->GetDPI();
   vtkLineDrawing::LabelOptions labelOptions;
@@ -428,6 +408,16 @@ const char* vtkLineDrawingWriter::GetLabelObject(int i) const
     return nullptr;
   }
   return std::next(this->LabelObjects.begin(), i)->c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkLineDrawingWriter::RemoveAllObjectLabelTexts()
+{
+  if (!this->LabelTexts.empty())
+  {
+    this->LabelTexts.clear();
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -159,6 +159,7 @@ public:
   /// The objects with a label text, in name order: their number, and the i-th one's name
   /// (null out of range).
   int GetNumberOfObjectLabelTexts() const { return static_cast<int>(this->LabelTexts.size()); }
+  void RemoveAllObjectLabelTexts();
   const char* GetObjectLabelTextObject(int i) const;
   ///@}
 
