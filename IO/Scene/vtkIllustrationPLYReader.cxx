@@ -119,7 +119,45 @@ struct Element
     }
     return -1;
   }
+  // The list of vertex indices (vertex_indices or vertex_index), -1 for none.
+  int IndexList() const
+  {
+    int found = -1;
+    for (size_t k = 0; k < this->Props.size(); ++k)
+    {
+      const Property& p = this->Props[k];
+      if (p.Count != NONE && (p.Name == "vertex_indices" || p.Name == "vertex_index"))
+      {
+        found = static_cast<int>(k);
+      }
+    }
+    return found;
+  }
+  // red, green, blue and alpha: their properties (all -1 without red, green and blue),
+  // and how many there are (0, 3 or 4).
+  int Colors(int color[4]) const
+  {
+    const char* names[4] = { "red", "green", "blue", "alpha" };
+    for (int k = 0; k < 4; ++k)
+    {
+      color[k] = this->Find(names[k]);
+    }
+    if (color[0] < 0 || color[1] < 0 || color[2] < 0)
+    {
+      std::fill(color, color + 4, -1);
+      return 0;
+    }
+    return color[3] < 0 ? 3 : 4;
+  }
 };
+
+// Face rows of the common binary kind: a byte of length, then 32-bit indices in the
+// machine's order, nothing else (read in two passes straight into a cell array).
+bool PlainFaces(const Element& e, bool swap)
+{
+  return !swap && e.Props.size() == 1 && e.IndexList() == 0 && e.Props[0].Count == UINT8 &&
+    (e.Props[0].Scalar == INT32 || e.Props[0].Scalar == UINT32);
+}
 
 // The file's bytes: mapped, or read when it cannot be mapped.
 struct Bytes
@@ -443,9 +481,9 @@ struct VertexLayout
   int XYZ[3] = { -1, -1, -1 };
   int Normal[3] = { -1, -1, -1 };
   int Color[4] = { -1, -1, -1, -1 }; // red, green, blue, alpha
+  int ColorComponents = 0;
   int TCoord[2] = { -1, -1 };
   bool Double = false; // points stored as double
-  int ColorComponents() const { return this->Color[0] < 0 ? 0 : (this->Color[3] < 0 ? 3 : 4); }
 };
 
 VertexLayout LayoutOf(const Element& e)
@@ -471,15 +509,7 @@ VertexLayout LayoutOf(const Element& e)
   {
     l.Normal[0] = l.Normal[1] = l.Normal[2] = -1;
   }
-  const char* c[4] = { "red", "green", "blue", "alpha" };
-  for (int k = 0; k < 4; ++k)
-  {
-    l.Color[k] = e.Find(c[k]);
-  }
-  if (l.Color[0] < 0 || l.Color[1] < 0 || l.Color[2] < 0)
-  {
-    l.Color[0] = l.Color[1] = l.Color[2] = l.Color[3] = -1;
-  }
+  l.ColorComponents = e.Colors(l.Color);
   const char* uv[3][2] = { { "u", "v" }, { "s", "t" }, { "texture_u", "texture_v" } };
   for (const auto& names : uv)
   {
@@ -527,11 +557,11 @@ struct VertexArrays
       this->Normals->SetNumberOfComponents(3);
       this->Normals->SetNumberOfTuples(n);
     }
-    if (l.ColorComponents())
+    if (l.ColorComponents)
     {
       this->Colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-      this->Colors->SetName(l.ColorComponents() == 3 ? "RGB" : "RGBA");
-      this->Colors->SetNumberOfComponents(l.ColorComponents());
+      this->Colors->SetName(l.ColorComponents == 3 ? "RGB" : "RGBA");
+      this->Colors->SetNumberOfComponents(l.ColorComponents);
       this->Colors->SetNumberOfTuples(n);
     }
     if (l.TCoord[0] >= 0)
@@ -572,7 +602,7 @@ struct VertexArrays
     }
     if (this->Colors)
     {
-      const int nc = l.ColorComponents();
+      const int nc = l.ColorComponents;
       unsigned char* c = this->Colors->GetPointer(nc * i);
       for (int k = 0; k < nc; ++k)
       {
@@ -597,17 +627,12 @@ struct FaceArrays
   int Color[4] = { -1, -1, -1, -1 };
   int ColorComponents = 0;
   long long Vertices = 0;
-  void Prepare(const Element& e, long long vertices, size_t bodyBytes, bool ascii)
+  void Prepare(const Element& e, long long vertices, size_t bodyBytes, bool ascii, bool swap)
   {
     this->Vertices = vertices;
-    const char* c[4] = { "red", "green", "blue", "alpha" };
-    for (int k = 0; k < 4; ++k)
+    this->ColorComponents = e.Colors(this->Color);
+    if (this->ColorComponents)
     {
-      this->Color[k] = e.Find(c[k]);
-    }
-    if (this->Color[0] >= 0 && this->Color[1] >= 0 && this->Color[2] >= 0)
-    {
-      this->ColorComponents = this->Color[3] >= 0 ? 4 : 3;
       this->Colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
       this->Colors->SetName(this->ColorComponents == 3 ? "RGB" : "RGBA");
       this->Colors->SetNumberOfComponents(this->ColorComponents);
@@ -623,7 +648,7 @@ struct FaceArrays
     }
     const size_t faces =
       std::min(static_cast<size_t>(e.Count), bodyBytes / std::max<size_t>(triangleBytes, 4) + 1);
-    if (ascii || e.Props.size() != 1)
+    if (ascii || !PlainFaces(e, swap)) // plain rows go straight into the cell array
     {
       this->Connectivity.reserve(3 * faces);
       this->Offsets.reserve(faces + 1);
@@ -649,7 +674,17 @@ struct FaceArrays
     }
     this->Connectivity.push_back(static_cast<int32_t>(id));
   }
-  void EndFace() { this->Offsets.push_back(static_cast<int64_t>(this->Connectivity.size())); }
+  // Face `i` read, with its scalar properties' values.
+  void EndFace(long long i, const Element& e, const std::vector<double>& scalars)
+  {
+    this->Offsets.push_back(static_cast<int64_t>(this->Connectivity.size()));
+    for (int c = 0; c < this->ColorComponents; ++c)
+    {
+      const size_t p = static_cast<size_t>(this->Color[c]);
+      this->Colors->SetValue(
+        this->ColorComponents * i + c, ColorByte(scalars[p], e.Props[p].Scalar));
+    }
+  }
   vtkSmartPointer<vtkCellArray> Direct; // filled without the vectors
   vtkSmartPointer<vtkCellArray> Cells() const
   {
@@ -743,21 +778,8 @@ void ReadBinary(const unsigned char* data, size_t size, const Header& h, bool sw
       continue;
     }
     // Rows with lists: walked one by one.
-    int indexList = -1;
-    if (isFace)
-    {
-      for (size_t k = 0; k < e.Props.size(); ++k)
-      {
-        const Property& p = e.Props[k];
-        if (p.Count != NONE && (p.Name == "vertex_indices" || p.Name == "vertex_index"))
-        {
-          indexList = static_cast<int>(k);
-        }
-      }
-    }
-    // The common face row: a byte of length, then 32-bit indices, nothing else.
-    const bool plain = isFace && e.Props.size() == 1 && indexList == 0 && !swap &&
-      e.Props[0].Count == UINT8 && (e.Props[0].Scalar == INT32 || e.Props[0].Scalar == UINT32);
+    const int indexList = isFace ? e.IndexList() : -1;
+    const bool plain = isFace && PlainFaces(e, swap);
     if (plain)
     {
       // Two passes: the lengths (to size the arrays once), then the indices, straight
@@ -858,13 +880,7 @@ void ReadBinary(const unsigned char* data, size_t size, const Header& h, bool sw
       }
       if (isFace)
       {
-        faces.EndFace();
-        for (int c = 0; c < faces.ColorComponents; ++c)
-        {
-          faces.Colors->SetValue(faces.ColorComponents * i + c,
-            ColorByte(scalars[static_cast<size_t>(faces.Color[c])],
-              e.Props[static_cast<size_t>(faces.Color[c])].Scalar));
-        }
+        faces.EndFace(i, e, scalars);
       }
     }
     if (isFace && indexList < 0)
@@ -937,15 +953,7 @@ void ReadASCII(const unsigned char* data, size_t size, const Header& h, int vert
     const Element& e = h.Elements[ei];
     const bool isVertex = static_cast<int>(ei) == vertexIndex;
     const bool isFace = static_cast<int>(ei) == faceIndex;
-    int indexList = -1;
-    for (size_t k = 0; isFace && k < e.Props.size(); ++k)
-    {
-      const Property& p = e.Props[k];
-      if (p.Count != NONE && (p.Name == "vertex_indices" || p.Name == "vertex_index"))
-      {
-        indexList = static_cast<int>(k);
-      }
-    }
+    const int indexList = isFace ? e.IndexList() : -1;
     if (isFace && indexList < 0)
     {
       throw Failure("the PLY faces have no list property vertex_indices");
@@ -983,13 +991,7 @@ void ReadASCII(const unsigned char* data, size_t size, const Header& h, int vert
       }
       if (isFace)
       {
-        faces.EndFace();
-        for (int c = 0; c < faces.ColorComponents; ++c)
-        {
-          faces.Colors->SetValue(faces.ColorComponents * i + c,
-            ColorByte(scalars[static_cast<size_t>(faces.Color[c])],
-              e.Props[static_cast<size_t>(faces.Color[c])].Scalar));
-        }
+        faces.EndFace(i, e, scalars);
       }
     }
   }
@@ -1080,12 +1082,17 @@ int vtkIllustrationPLYReader::RequestData(
         throw Failure("the file is truncated (element '" + e.Name + "' ends early)");
       }
     }
+    const uint16_t one = 1;
+    unsigned char little = 0;
+    std::memcpy(&little, &one, 1);
+    const bool swap = !ascii && (h.Format == "binary_little_endian") != (little == 1);
     VertexArrays vertices;
     FaceArrays faces;
     vertices.Allocate(layout, static_cast<vtkIdType>(vertexElement.Count));
     if (faceIndex >= 0)
     {
-      faces.Prepare(h.Elements[static_cast<size_t>(faceIndex)], vertexElement.Count, body, ascii);
+      faces.Prepare(
+        h.Elements[static_cast<size_t>(faceIndex)], vertexElement.Count, body, ascii, swap);
     }
     if (ascii)
     {
@@ -1093,10 +1100,6 @@ int vtkIllustrationPLYReader::RequestData(
     }
     else
     {
-      const uint16_t one = 1;
-      unsigned char little = 0;
-      std::memcpy(&little, &one, 1);
-      const bool swap = (h.Format == "binary_little_endian") != (little == 1);
       ReadBinary(bytes.Data, bytes.Size, h, swap, vertexIndex, faceIndex, layout, vertices, faces);
     }
     vtkNew<vtkPoints> points;
