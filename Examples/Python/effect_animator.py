@@ -31,7 +31,7 @@ from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkIllustrati
                              vtkIllustrationSceneWriter, vtkIllustrationView, vtkIllustrativeEffectGroup,
                              vtkKeyframeTrack, vtkLineDrawingExporter, vtkLineDrawingMapper, vtkLineStyle,
                              vtkLineStyleFilter, vtkLitVolumeEffect, vtkPlaneSweepEffect, vtkSphereEffect)
-from vtkillustration.pipeline import DrawingPipeline
+from vtkillustration.pipeline import DrawingPipeline, TwoViews
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("meshes", nargs="+")
@@ -80,33 +80,12 @@ if args.scene:
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
 mapper.SetView(view)
-drawing = vtk.vtkActor2D()
-drawing.SetMapper(mapper)
 
 # ---- The window: shaded model and widgets on the left, the drawing on the right.
-geometry = vtk.vtkCompositeDataGeometryFilter()
-geometry.SetInputConnection(meshes.GetOutputPort())
-shaded_mapper = vtk.vtkPolyDataMapper()
-shaded_mapper.SetInputConnection(geometry.GetOutputPort())
-shaded = vtk.vtkActor()
-shaded.SetMapper(shaded_mapper)
-left, right = vtk.vtkRenderer(), vtk.vtkRenderer()
-left.SetViewport(0, 0, 0.5, 1)
-right.SetViewport(0.5, 0, 1, 1)
-left.SetBackground(0.82, 0.84, 0.88)
-right.SetBackground(1, 1, 1)
-left.AddActor(shaded)
-right.AddActor2D(drawing)
+views = TwoViews(meshes.GetOutputPort(), mapper, (1200, 640), "effect animator")
+left, right, window = views.left, views.right, views.window
 if args.scene and reader.GetHasCamera():
     left.GetActiveCamera().DeepCopy(view.GetCamera())
-else:
-    left.ResetCamera()
-right.SetActiveCamera(left.GetActiveCamera())
-window = vtk.vtkRenderWindow()
-window.SetSize(1200, 640)
-window.SetWindowName("effect animator")
-window.AddRenderer(left)
-window.AddRenderer(right)
 if args.replay:
     window.SetOffScreenRendering(1)
 interactor = vtk.vtkRenderWindowInteractor()
@@ -381,11 +360,6 @@ if args.replay:
     recorder.Play()
     window.Render()
     if args.screenshot:
-        grab = vtk.vtkWindowToImageFilter()
-        grab.SetInput(window)
-        png = vtk.vtkPNGWriter()
-        png.SetFileName(args.screenshot)
-        png.SetInputConnection(grab.GetOutputPort())
-        png.Write()
+        views.screenshot(args.screenshot)
     sys.exit(0)
 interactor.Start()

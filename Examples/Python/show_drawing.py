@@ -15,7 +15,7 @@ import os
 import vtk
 from vtkillustration import (vtkIllustrationMeshReader, vtkIllustrationView, vtkLineDrawingMapper,
                              vtkLineDrawingWriter, vtkLineStyleFilter)
-from vtkillustration.pipeline import DrawingPipeline
+from vtkillustration.pipeline import DrawingPipeline, TwoViews
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("mesh")
@@ -35,41 +35,14 @@ strokes = pipeline.strokes
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
 mapper.SetView(view)
-drawing = vtk.vtkActor2D()
-drawing.SetMapper(mapper)
-
-# The shaded model beside it.
-geometry = vtk.vtkCompositeDataGeometryFilter()
-geometry.SetInputConnection(meshes.GetOutputPort())
-shaded_mapper = vtk.vtkPolyDataMapper()
-shaded_mapper.SetInputConnection(geometry.GetOutputPort())
-shaded = vtk.vtkActor()
-shaded.SetMapper(shaded_mapper)
-
-left, right = vtk.vtkRenderer(), vtk.vtkRenderer()
-left.SetViewport(0, 0, 0.5, 1)
-right.SetViewport(0.5, 0, 1, 1)
-left.SetBackground(0.82, 0.84, 0.88)
-right.SetBackground(1, 1, 1)
-left.AddActor(shaded)
-right.AddActor2D(drawing)
-left.ResetCamera()
-right.SetActiveCamera(left.GetActiveCamera())
-window = vtk.vtkRenderWindow()
-window.SetSize(1200, 600)
-window.SetWindowName("line drawing: " + os.path.basename(args.mesh))
-window.AddRenderer(left)
-window.AddRenderer(right)
+views = TwoViews(meshes.GetOutputPort(), mapper, (1200, 600),
+                 "line drawing: " + os.path.basename(args.mesh))
+window = views.window
 
 if args.screenshot:
     window.SetOffScreenRendering(1)
     window.Render()
-    grab = vtk.vtkWindowToImageFilter()
-    grab.SetInput(window)
-    png = vtk.vtkPNGWriter()
-    png.SetFileName(args.screenshot)
-    png.SetInputConnection(grab.GetOutputPort())
-    png.Write()
+    views.screenshot(args.screenshot)
     print(args.screenshot)
     raise SystemExit(0)
 

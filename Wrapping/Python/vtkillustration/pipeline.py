@@ -9,6 +9,9 @@ The stages, each an attribute: surface (vtkSceneSurfaceFilter), lines
 (vtkLineVisibilityFilter), effects (vtkIllustrativeEffectFilter, only with an effect) and
 strokes (vtkLineStyleFilter), all drawing for `view`. `stages` names them in order.
 Examples/Python/draw_mesh.py builds the same stages one by one.
+
+TwoViews is the window of the interactive examples: the shaded model on the left, its
+drawing (a vtkLineDrawingMapper) on the right, one camera.
 """
 from .vtkIllustrationLines import (vtkFeatureLineChainer, vtkFeatureLineExtractor,
                                    vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
@@ -49,3 +52,47 @@ class DrawingPipeline:
         """(name, filter) of every stage, in order."""
         names = ("surface", "lines", "paths", "visibility", "effects", "strokes")
         return [(n, getattr(self, n)) for n in names if getattr(self, n) is not None]
+
+
+class TwoViews:
+    """A window of two views on one camera: `source`'s shaded model (left) and the drawing
+    of `mapper` (right); `left`, `right`, `window` and `drawing` (the mapper's actor)."""
+
+    def __init__(self, source, mapper, size, title):
+        import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the rendering back end)
+        from vtkmodules.vtkFiltersGeometry import vtkCompositeDataGeometryFilter
+        from vtkmodules.vtkRenderingCore import (vtkActor, vtkActor2D, vtkPolyDataMapper,
+                                                 vtkRenderer, vtkRenderWindow)
+        geometry = vtkCompositeDataGeometryFilter()
+        geometry.SetInputConnection(source)
+        shaded_mapper = vtkPolyDataMapper()
+        shaded_mapper.SetInputConnection(geometry.GetOutputPort())
+        shaded = vtkActor()
+        shaded.SetMapper(shaded_mapper)
+        self.drawing = vtkActor2D()
+        self.drawing.SetMapper(mapper)
+        self.left, self.right = vtkRenderer(), vtkRenderer()
+        self.left.SetViewport(0, 0, 0.5, 1)
+        self.right.SetViewport(0.5, 0, 1, 1)
+        self.left.SetBackground(0.82, 0.84, 0.88)
+        self.right.SetBackground(1, 1, 1)
+        self.left.AddActor(shaded)
+        self.right.AddActor2D(self.drawing)
+        self.left.ResetCamera()
+        self.right.SetActiveCamera(self.left.GetActiveCamera())
+        self.window = vtkRenderWindow()
+        self.window.SetSize(*size)
+        self.window.SetWindowName(title)
+        self.window.AddRenderer(self.left)
+        self.window.AddRenderer(self.right)
+
+    def screenshot(self, path):
+        """The window as it is drawn now, into a PNG file."""
+        from vtkmodules.vtkIOImage import vtkPNGWriter
+        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        png = vtkPNGWriter()
+        png.SetFileName(path)
+        png.SetInputConnection(grab.GetOutputPort())
+        png.Write()
