@@ -63,6 +63,10 @@ inline double Norm(const Vec3& a)
   return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
 }
 
+// The most points and triangles a scene may have: ids are ints, and the edge slots
+// (3 a triangle) and their neighbours must stay within one.
+constexpr vtkIdType MaximumIds = INT32_MAX / 4;
+
 // Hash of an exact position (coordinates read from floats have zero low bits, and the
 // table indexes by the low bits: a splitmix64 avalanche spreads them).
 size_t HashPosition(const double x[3])
@@ -172,7 +176,7 @@ struct WeldAndTriangulate
       lo[a] = HUGE_VAL;
       hi[a] = -HUGE_VAL;
     }
-    const vtkIdType limit = INT32_MAX / 4;
+    const vtkIdType limit = MaximumIds;
     if (np > limit || static_cast<vtkIdType>(this->M.Points.size()) + np > limit)
     {
       this->Error = "The scene is too large (" + std::to_string(this->M.Points.size() + np) +
@@ -672,7 +676,7 @@ struct WeldAndTriangulate
         return true;
       }
     }
-    const size_t limit = static_cast<size_t>(INT32_MAX / 4);
+    const size_t limit = static_cast<size_t>(MaximumIds);
     if (this->M.Points.size() > limit || this->M.Tris.size() > limit)
     {
       this->Error = "The scene is too large (" + std::to_string(this->M.Tris.size()) +
@@ -1452,7 +1456,7 @@ int vtkSceneSurfaceFilter::RequestData(
       numPoints += r.NumPoints;
       total += r.NumTris;
     }
-    const vtkIdType limit = INT32_MAX / 4;
+    const vtkIdType limit = MaximumIds;
     if (numPoints > limit || total > limit)
     {
       vtkErrorMacro(<< "The scene is too large (" << total << " triangles, " << numPoints
