@@ -38,10 +38,21 @@ set(_illustration_vtk_components
   FiltersCore FiltersGeneral FiltersModeling FiltersSources
   IOCore IOExport IOGeometry IOImage IOPLY IOXML IOLegacy
   InteractionWidgets RenderingCore RenderingOpenGL2)
-if (ILLUSTRATION_WRAP_PYTHON)
-  list(APPEND _illustration_vtk_components Python WrappingPythonCore)
+# The ParaView plug-in is a configuration of its own: ParaView 5.11 (Debian) bundles its
+# own VTK 9.2, whose binaries do not mix with Debian's VTK 9.1, so the modules are built a
+# second time against it, inside the plug-in (Wrapping/ParaView; setup.sh paraview).
+option(ILLUSTRATION_PARAVIEW_PLUGIN
+  "Build the ParaView plug-in against ParaView's VTK instead of the modules against VTK" OFF)
+if (ILLUSTRATION_PARAVIEW_PLUGIN)
+  find_package(ParaView 5.11 REQUIRED
+    COMPONENTS RemotingCore RemotingServerManager RemotingViews VTKExtensionsCore)
+  find_package(VTK REQUIRED COMPONENTS ${_illustration_vtk_components} ParallelCore)
+else ()
+  if (ILLUSTRATION_WRAP_PYTHON)
+    list(APPEND _illustration_vtk_components Python WrappingPythonCore)
+  endif ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${_illustration_vtk_components})
 endif ()
-find_package(VTK 9.1 REQUIRED COMPONENTS ${_illustration_vtk_components})
 
 # Third-party libraries, all from Debian's packages.
 find_package(embree 3 REQUIRED)
@@ -90,6 +101,10 @@ if (BUILD_TESTING)
   enable_testing()
   include(CTest)
   include(ExternalData)
+endif ()
+if (ILLUSTRATION_PARAVIEW_PLUGIN)
+  add_subdirectory(Wrapping/ParaView)
+  return ()
 endif ()
 vtk_module_scan(
   MODULE_FILES ${illustration_module_files}

@@ -3,11 +3,15 @@
 #
 #   ./setup.sh demo   install packages, build, draw the bundled foot bones to build/demo/
 #   ./setup.sh test   install packages, build, run the whole test suite (ctest), then
-#                     the C++ tests and fuzz corpora again in an ASan + UBSan build
+#                     the C++ tests and fuzz corpora again in an ASan + UBSan build, then
+#                     the ParaView plug-in's configuration and its tests
+#   ./setup.sh paraview  install ParaView, build the plug-in against ParaView's VTK
+#                     (build-paraview) and run its tests (pvbatch, serial and MPI)
 #   ./setup.sh build  install packages and build only
 #   ./setup.sh deps   install packages only
 #
-# Environment: BUILD_DIR (default build), JOBS (default: number of cores).
+# Environment: BUILD_DIR (default build), PARAVIEW_BUILD_DIR (default build-paraview),
+# JOBS (default: number of cores).
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -22,9 +26,18 @@ PACKAGES=(
   xvfb xauth
 )
 
+# ParaView 5.11 and MPI for the plug-in. paraview and paraview-dev install beside
+# libvtk9-dev; python3-paraview conflicts with python3-vtk9 and is unpacked into a
+# private root instead (Wrapping/ParaView/make-paraview-root.sh).
+PARAVIEW_PACKAGES=(paraview paraview-dev openmpi-bin)
+
 deps() {
+  install_packages "${PACKAGES[@]}"
+}
+
+install_packages() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -gt 0 ]; then
@@ -60,6 +73,27 @@ sanitize() {
     ctest --test-dir "${ASAN_BUILD_DIR:-build-asan}" --output-on-failure -j "$JOBS"
 }
 
+# The ParaView plug-in: its own configuration against ParaView's VTK 9.2, tested with
+# pvbatch (compared with the VTK configuration's illustrate command when it is built).
+paraview() {
+  install_packages "${PARAVIEW_PACKAGES[@]}"
+  local dir=${PARAVIEW_BUILD_DIR:-build-paraview}
+  mkdir -p "$dir"
+  dir=$(cd "$dir" && pwd)
+  export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+  "$ROOT/Wrapping/ParaView/make-paraview-root.sh" "$dir/paraview-root"
+  local reference=()
+  if [ -x "$BUILD_DIR/bin/illustrate" ]; then
+    reference=(-DILLUSTRATION_REFERENCE_ILLUSTRATE="$(cd "$BUILD_DIR/bin" && pwd)/illustrate")
+  fi
+  cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DILLUSTRATION_PARAVIEW_PLUGIN=ON \
+    -DParaView_DIR="$dir/paraview-root/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11" \
+    -DBUILD_TESTING=ON "${reference[@]}"
+  cmake --build "$dir" -j "$JOBS"
+  ctest --test-dir "$dir" --output-on-failure -j "$JOBS"
+  echo "setup: plug-in built: $dir/lib/paraview-5.11/plugins/Illustration/Illustration.so"
+}
+
 case "${1:-}" in
   deps) deps ;;
   build) build ;;
@@ -77,13 +111,17 @@ case "${1:-}" in
     build
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
     sanitize
+    paraview
+    ;;
+  paraview)
+    paraview
     ;;
   sanitize)
     deps
     sanitize
     ;;
   *)
-    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

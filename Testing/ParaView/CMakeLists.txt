@@ -1,0 +1,19 @@
+# Tests of the ParaView plug-in, run by pvbatch (ParaView's Python from the install root
+# of Wrapping/ParaView/make-paraview-root.sh) under Xvfb: ParaView's render views need X.
+find_program(XVFB_RUN xvfb-run)
+find_program(ILLUSTRATION_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin" NO_DEFAULT_PATH)
+find_program(ILLUSTRATION_MPIEXEC NAMES mpiexec mpirun)
+set(ILLUSTRATION_REFERENCE_ILLUSTRATE "" CACHE FILEPATH
+  "The illustrate command of the VTK configuration: the plug-in's drawings are compared to its own")
+if (NOT XVFB_RUN OR NOT ILLUSTRATION_PVBATCH)
+  message(STATUS "Illustration: no xvfb-run or pvbatch; the plug-in's tests are not added")
+  return ()
+endif ()
+set(_pv_env "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
+
+add_test(NAME TestParaViewPlugin
+  COMMAND "${XVFB_RUN}" -a "${ILLUSTRATION_PVBATCH}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py" "$<TARGET_FILE:Illustration>"
+    "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/plugin"
+    ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
+set_tests_properties(TestParaViewPlugin PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300)

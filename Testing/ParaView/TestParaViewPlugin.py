@@ -1,0 +1,175 @@
+"""The Illustration plug-in in pvbatch (run under Xvfb: ParaView's render view needs X).
+
+    pvbatch TestParaViewPlugin.py PLUGIN.so FOOT_BONES.ply OUT_DIR [ILLUSTRATE]
+
+- the chain of plug-in proxies, framed by a ParaView render view, draws the foot; with
+  the `illustrate` command of the VTK configuration given, its SVG is byte-identical to
+  the command's drawing of the same mesh, camera and size;
+- a camera move re-executes the view's stages and not the scene surface;
+- an effect parameter keyframed in ParaView's animation scene drives the drawing: the
+  sphere effect's Radius, animated from small to large, widens more lines at each frame;
+- an effect group blends two effects; a line style changes the strokes; ParaView's
+  SaveData reaches the writer (PDF, PNG);
+- a writer that cannot write says so and leaves no file behind.
+"""
+import json
+import os
+import subprocess
+import sys
+
+from paraview import servermanager
+from paraview.simple import (CompositeKeyFrame, CreateRenderView, GetAnimationScene,
+                             GetAnimationTrack, GroupDatasets, LoadPlugin, PLYReader,
+                             ResetCamera, SaveData, Show)
+
+plugin, mesh, out_dir = sys.argv[1:4]
+illustrate = sys.argv[4] if len(sys.argv) > 4 else None
+os.makedirs(out_dir, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+import illustration  # noqa: E402 (the plug-in's Python module, importable once loaded)
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("CHECK failed:", what)
+
+
+def fetch(proxy):
+    """The proxy's output on this (builtin) process."""
+    proxy.UpdatePipeline()
+    return servermanager.Fetch(proxy)
+
+
+def point_range(data, name):
+    array = data.GetPointData().GetArray(name)
+    return array.GetRange() if array is not None else None
+
+
+# The mesh, named as the illustrate command names it (after the file), and a render view
+# that frames it.
+stem = os.path.splitext(os.path.basename(mesh))[0]
+reader = PLYReader(registrationName=stem, FileNames=[mesh])
+scene = GroupDatasets(Input=[reader])
+render_view = CreateRenderView()
+render_view.ViewSize = [800, 600]
+Show(reader, render_view)
+render_view.CameraPosition = [1, 1, 1]
+render_view.CameraFocalPoint = [0, 0, 0]
+render_view.CameraViewUp = [0, 0, 1]
+ResetCamera(render_view)
+
+drawing = illustration.LineDrawing(scene, hidden="Dashed")
+illustration.FollowRenderView(drawing.view, render_view)
+check(list(drawing.view.ImageSize) == [800, 600], "the view takes the render view's size")
+for name, stage in drawing.stages[1:]:
+    if stage.GetProperty("View") is not None:
+        check(stage.View.SMProxy is drawing.view.SMProxy, "%s shares the view" % name)
+
+svg = os.path.join(out_dir, "foot.svg")
+drawing.write(svg)
+check(os.path.isfile(svg), "the writer wrote the SVG")
+text = open(svg).read() if os.path.isfile(svg) else ""
+check('inkscape:label="%s"' % stem in text, "the object is named after its block")
+check(text.count("<path") > 300, "the drawing has its strokes (%d paths)" % text.count("<path"))
+check('%s hidden"' % stem in text, "hidden lines are drawn (dashed)")
+strokes = fetch(drawing.strokes)
+check(strokes.GetNumberOfCells() > 300, "strokes: %d" % strokes.GetNumberOfCells())
+
+if illustrate:
+    camera_file = os.path.join(out_dir, "camera.json")
+    with open(camera_file, "w") as f:
+        json.dump(illustration.CameraDocument(drawing.view), f)
+    reference = os.path.join(out_dir, "foot_cli.svg")
+    subprocess.run([illustrate, "render", mesh, "--camera", camera_file, "--size", "800x600",
+                    "--hidden", "dashed", "-o", reference, "--quiet"], check=True)
+    check(open(reference).read() == text,
+          "the plug-in's SVG is byte-identical to the illustrate command's")
+
+# A camera move re-executes the stages of the view, not the scene surface.
+runs = {"surface": 0, "lines": 0, "strokes": 0}
+
+
+def counter(key):
+    def count(*_):
+        runs[key] += 1
+    return count
+
+
+drawing.surface.GetClientSideObject().AddObserver("EndEvent", counter("surface"))
+drawing.lines.GetClientSideObject().AddObserver("EndEvent", counter("lines"))
+drawing.strokes.GetClientSideObject().AddObserver("EndEvent", counter("strokes"))
+before = strokes.GetPoints().GetPoint(0)
+drawing.view.Camera.Position = [1.2 * x for x in drawing.view.Camera.Position]
+after_move = fetch(drawing.strokes)
+check(runs == {"surface": 0, "lines": 1, "strokes": 1}, "a camera move re-executes %s" % runs)
+check(after_move.GetPoints().GetPoint(0) != before, "the strokes follow the camera")
+drawing.strokes.UpdatePipeline()
+check(runs["strokes"] == 1, "an update without a change executes nothing")
+
+# A sphere effect whose Radius is keyframed in ParaView's animation scene.
+bounds = reader.GetDataInformation().GetBounds()
+center = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2]
+size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+sphere = illustration.Effect("SphereEffect", Center=center, Radius=0.05 * size)
+sphere.TransferFunction.Points = [0, 1, 0.5, 0, 1, 0, 0.5, 0]  # f_P(t) = 1 - t: wide inside
+effected = illustration.LineDrawing(scene, effect=sphere, attribute_ranges={"Width": (0.5, 4)},
+                                    view=drawing.view)
+animation = GetAnimationScene()
+animation.PlayMode = "Sequence"
+animation.StartTime, animation.EndTime, animation.NumberOfFrames = 0, 1, 3
+track = GetAnimationTrack("Radius", proxy=sphere)
+track.KeyFrames = [CompositeKeyFrame(KeyTime=0, KeyValues=[0.05 * size]),
+                   CompositeKeyFrame(KeyTime=1, KeyValues=[0.8 * size])]
+wide = []
+for frame, time in enumerate((0.0, 0.5, 1.0)):
+    animation.AnimationTime = time
+    check(abs(sphere.Radius - (0.05 + 0.75 * time) * size) < 1e-9 * size,
+          "frame %d: the keyframed Radius is %g" % (frame, sphere.Radius))
+    lines = fetch(effected.effects)
+    widths = lines.GetPointData().GetArray("Width")
+    check(widths is not None, "frame %d: the effect writes Width" % frame)
+    if widths is None:
+        break
+    lo, hi = widths.GetRange()
+    check(lo >= 0.5 - 1e-9 and hi <= 4 + 1e-9, "frame %d: Width within [0.5, 4]: %g %g" % (frame, lo, hi))
+    wide.append(sum(1 for i in range(widths.GetNumberOfTuples()) if widths.GetValue(i) > 2.0))
+check(len(wide) == 3 and wide[0] < wide[1] < wide[2],
+      "a growing sphere widens more line points: %s" % wide)
+effected.write(os.path.join(out_dir, "foot_sphere.svg"))
+
+# An effect group: the max of a sphere and a plane sweep drives Width.
+sweep = illustration.Effect("PlaneSweepEffect", Origin=[center[0], center[1], bounds[4]],
+                            Direction=[0, 0, 1])
+group = illustration.Effect("EffectGroup", BlendFunction="Max", Effects=[sphere, sweep])
+effected.effects.Effect = group
+grouped = point_range(fetch(effected.effects), "Width")
+check(grouped is not None and grouped[1] > grouped[0], "the group drives Width: %s" % (grouped,))
+
+# A line style: two strokes per line, and ParaView's SaveData reaches the writer.
+plain_cells = fetch(effected.strokes).GetNumberOfCells()
+effected.strokes.DefaultStyle = illustration.Style(NumberOfStrokes=2, Width=1.0)
+styled_cells = fetch(effected.strokes).GetNumberOfCells()
+check(styled_cells > plain_cells, "two strokes per line: %d -> %d cells" % (plain_cells, styled_cells))
+for ext in ("pdf", "png"):
+    path = os.path.join(out_dir, "foot_styled." + ext)
+    SaveData(path, proxy=effected.strokes, View=drawing.view)
+    check(os.path.isfile(path) and os.path.getsize(path) > 1000, "SaveData wrote the %s" % ext)
+check(open(os.path.join(out_dir, "foot_styled.pdf"), "rb").read(5) == b"%PDF-", "a PDF")
+
+# A writer that cannot write: an error, and no file (nor a temporary one) left behind.
+missing = os.path.join(out_dir, "no-such-folder", "foot.svg")
+try:
+    drawing.write(missing)
+except Exception as e:  # the writer reports through VTK's error output, not an exception
+    print("writer raised:", e)
+check(not os.path.exists(os.path.dirname(missing)), "nothing is written into a missing folder")
+leftovers = [f for f in os.listdir(out_dir) if ".tmp" in f or f.startswith(".")]
+check(not leftovers, "no temporary files left: %s" % leftovers)
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("TestParaViewPlugin: all checks passed")

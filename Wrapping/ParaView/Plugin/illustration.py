@@ -1,0 +1,134 @@
+"""Helpers for the Illustration plug-in in pvpython and pvbatch.
+
+    from paraview.simple import *
+    LoadDistributedPlugin("Illustration", remote=False, ns=globals())  # or LoadPlugin(path)
+    import illustration
+    drawing = illustration.LineDrawing(reader, hidden="Dashed")
+    illustration.FollowRenderView(drawing.view, GetActiveViewOrCreate("RenderView"))
+    drawing.write("drawing.svg")
+
+The stages are ordinary proxies of the plug-in (IllustrationSceneSurface,
+IllustrationFeatureLines, IllustrationLinePaths, IllustrationLineVisibility,
+IllustrativeEffects, IllustrationLineStyles and the LineDrawingWriter); these helpers
+only wire them as `illustrate` and vtkillustration.pipeline do, share one view between
+them, and make the effect and style proxies that ParaView's menus do not list.
+"""
+from paraview import servermanager
+from paraview import simple
+
+_VIEW_STAGES = ("lines", "visibility", "effects", "strokes")
+
+
+def _new_proxy(group, name, **properties):
+    """A new registered proxy of `group`/`name` with `properties` set."""
+    pxm = servermanager.ProxyManager()
+    smproxy = pxm.SMProxyManager.NewProxy(group, name)
+    if smproxy is None:
+        raise ValueError("the Illustration plug-in has no %s proxy %r" % (group, name))
+    proxy = servermanager._getPyProxy(smproxy)
+    smproxy.UnRegister(None)
+    pxm.RegisterProxy(group, "%s%d" % (name, smproxy.GetGlobalID()), proxy)
+    for key, value in properties.items():
+        setattr(proxy, key, value)
+    return proxy
+
+
+def _stage(name, *inputs, **properties):
+    """A new pipeline proxy of the plug-in, registered as paraview.simple's constructors
+    register theirs (LoadPlugin adds those constructors to the caller's namespace, not
+    to paraview.simple, which this module reads)."""
+    create = getattr(simple, name, None) or simple._create_func(name, servermanager.filters)
+    return create(*inputs, **properties)
+
+
+def Effect(kind, **properties):
+    """A new effect proxy: kind is SphereEffect, BoxEffect, PlaneSweepEffect,
+    ImplicitFunctionEffect, CameraEffect, LitVolumeEffect, DepthCueEffect or EffectGroup
+    (whose Effects property takes the children)."""
+    return _new_proxy("illustration_effects", kind, **properties)
+
+
+def Style(**properties):
+    """A new line style proxy (vtkLineStyle: ControlVertices, Interpolation, Width, ...)."""
+    return _new_proxy("illustration_styles", "LineStyle", **properties)
+
+
+def ShareView(view, *stages):
+    """Give every stage that has a View the same drawing view (a View property's value);
+    stages without one (Scene Surface, Line Paths) and None are skipped."""
+    for stage in stages:
+        if stage is not None and stage.GetProperty("View") is not None:
+            stage.View = view
+
+
+def FollowRenderView(view, render_view, image_size=None):
+    """Set the drawing view's camera and image size from a ParaView render view (its
+    active camera; image_size defaults to the render view's ViewSize)."""
+    camera = render_view.GetActiveCamera()
+    view.Camera.Position = list(camera.GetPosition())
+    view.Camera.FocalPoint = list(camera.GetFocalPoint())
+    view.Camera.ViewUp = list(camera.GetViewUp())
+    view.Camera.ViewAngle = camera.GetViewAngle()
+    view.Camera.ParallelProjection = camera.GetParallelProjection()
+    view.Camera.ParallelScale = camera.GetParallelScale()
+    view.Camera.ClippingRange = list(camera.GetClippingRange())
+    view.ImageSize = list(image_size if image_size is not None else render_view.ViewSize)
+
+
+def CameraDocument(view):
+    """The drawing view's camera as the `camera` object of a scene document (the
+    illustrate command's --camera file)."""
+    cam = view.Camera
+    return {"position": list(cam.Position), "focal_point": list(cam.FocalPoint),
+            "view_up": list(cam.ViewUp), "view_angle": cam.ViewAngle,
+            "parallel": bool(cam.ParallelProjection), "parallel_scale": cam.ParallelScale}
+
+
+class LineDrawing:
+    """The whole chain on `source` (a polygonal mesh or multiblock of meshes): attributes
+    surface, lines, paths, visibility, effects (only with `effect`), strokes, and view
+    (the one drawing view every stage shares). `hidden`: Omit, Dashed, Faint or Dashed
+    Faint; `style`: a Style() for every object; `attribute_ranges`: {name: (base,
+    maximum)} for the attributes the effect drives; `view`: a drawing view to share
+    (another LineDrawing's), by default the feature-line stage's own."""
+
+    def __init__(self, source, effect=None, hidden="Omit", style=None, attribute_ranges=None,
+                 view=None):
+        self.surface = _stage("IllustrationSceneSurface", Input=source)
+        self.lines = _stage("IllustrationFeatureLines", Input=self.surface)
+        self.view = view if view is not None else self.lines.View
+        self.paths = _stage("IllustrationLinePaths", Input=self.lines)
+        self.visibility = _stage("IllustrationLineVisibility", 
+            Input=self.paths, Occluders=self.surface)
+        last = self.visibility
+        self.effects = None
+        if effect is not None:
+            self.effects = _stage("IllustrativeEffects", Input=last, Surface=self.surface)
+            self.effects.Effect = effect
+            if attribute_ranges:
+                flat = []
+                for name, (base, maximum) in attribute_ranges.items():
+                    flat += [name, str(base), str(maximum)]
+                self.effects.AttributeRanges = flat
+            last = self.effects
+        self.strokes = _stage("IllustrationLineStyles", Input=last)
+        self.strokes.HiddenLineMode = hidden
+        if style is not None:
+            self.strokes.DefaultStyle = style
+        ShareView(self.view, *[getattr(self, n) for n in _VIEW_STAGES])
+
+    @property
+    def stages(self):
+        """(name, proxy) of every stage, in order."""
+        names = ("surface", "lines", "paths", "visibility", "effects", "strokes")
+        return [(n, getattr(self, n)) for n in names if getattr(self, n) is not None]
+
+    def write(self, filename, **properties):
+        """Write the drawing (SVG, PDF, EPS, PNG or TIFF, from the extension); returns
+        the writer proxy."""
+        writer = simple.CreateWriter(filename, self.strokes)
+        writer.View = self.view
+        for key, value in properties.items():
+            setattr(writer, key, value)
+        writer.UpdatePipeline()
+        return writer
