@@ -17,3 +17,11 @@ add_test(NAME TestParaViewPlugin
     "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/plugin"
     ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
 set_tests_properties(TestParaViewPlugin PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300)
+
+# The pvpython figure example draws what illustrate draws from the same effect file.
+add_test(NAME ExampleParaViewFigure
+  COMMAND "${XVFB_RUN}" -a "${ILLUSTRATION_PVBATCH}"
+    "${PROJECT_SOURCE_DIR}/Examples/ParaView/paper_figure_sphere.py" "$<TARGET_FILE:Illustration>"
+    "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/figure"
+    $<$<BOOL:${ILLUSTRATION_REFERENCE_ILLUSTRATE}>:--check-with> ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
+set_tests_properties(ExampleParaViewFigure PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300)
