@@ -37,7 +37,7 @@ set(_illustration_vtk_components
   CommonTransforms CommonSystem
   FiltersCore FiltersGeneral FiltersModeling FiltersSources
   IOCore IOExport IOGeometry IOImage IOPLY IOXML IOLegacy
-  InteractionWidgets RenderingCore RenderingOpenGL2)
+  InteractionWidgets ParallelCore RenderingCore RenderingOpenGL2)
 # The ParaView plug-in is a configuration of its own: ParaView 5.11 (Debian) bundles its
 # own VTK 9.2, whose binaries do not mix with Debian's VTK 9.1, so the modules are built a
 # second time against it, inside the plug-in (Wrapping/ParaView; setup.sh paraview).
@@ -46,7 +46,7 @@ option(ILLUSTRATION_PARAVIEW_PLUGIN
 if (ILLUSTRATION_PARAVIEW_PLUGIN)
   find_package(ParaView 5.11 REQUIRED
     COMPONENTS RemotingCore RemotingServerManager RemotingViews VTKExtensionsCore)
-  find_package(VTK REQUIRED COMPONENTS ${_illustration_vtk_components} ParallelCore)
+  find_package(VTK REQUIRED COMPONENTS ${_illustration_vtk_components})
 else ()
   if (ILLUSTRATION_WRAP_PYTHON)
     list(APPEND _illustration_vtk_components Python WrappingPythonCore)

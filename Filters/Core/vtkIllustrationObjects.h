@@ -13,11 +13,13 @@
 #define vtkIllustrationObjects_h
 
 #include "vtkAlgorithm.h"
+#include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiPieceDataSet.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -53,7 +55,8 @@ inline std::string BlockName(vtkCompositeDataSet* parent, unsigned int i)
   return std::string();
 }
 
-inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneObject>& out)
+inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneObject>& out,
+  bool keepEmpty = false)
 {
   if (!obj)
   {
@@ -61,7 +64,7 @@ inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneO
   }
   if (auto* pd = vtkPolyData::SafeDownCast(obj))
   {
-    if (pd->GetNumberOfPoints() > 0 || pd->GetNumberOfCells() > 0)
+    if (keepEmpty || pd->GetNumberOfPoints() > 0 || pd->GetNumberOfCells() > 0)
     {
       out.push_back({ pd, name });
     }
@@ -72,7 +75,7 @@ inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneO
     for (unsigned int i = 0; i < mb->GetNumberOfBlocks(); ++i)
     {
       const std::string own = BlockName(mb, i);
-      Walk(mb->GetBlock(i), own.empty() ? name : own, out);
+      Walk(mb->GetBlock(i), own.empty() ? name : own, out, keepEmpty);
     }
     return;
   }
@@ -81,14 +84,14 @@ inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneO
     for (unsigned int i = 0; i < mp->GetNumberOfPieces(); ++i)
     {
       const std::string own = BlockName(mp, i);
-      Walk(mp->GetPieceAsDataObject(i), own.empty() ? name : own, out);
+      Walk(mp->GetPieceAsDataObject(i), own.empty() ? name : own, out, keepEmpty);
     }
     return;
   }
   if (auto* cds = vtkCompositeDataSet::SafeDownCast(obj))
   {
     auto it = vtk::TakeSmartPointer(cds->NewIterator());
-    it->SkipEmptyNodesOn();
+    it->SetSkipEmptyNodes(!keepEmpty);
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
     {
       std::string own;
@@ -96,7 +99,7 @@ inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneO
       {
         own = it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME());
       }
-      Walk(it->GetCurrentDataObject(), own.empty() ? name : own, out);
+      Walk(it->GetCurrentDataObject(), own.empty() ? name : own, out, keepEmpty);
     }
   }
 }
@@ -114,11 +117,64 @@ inline void AcceptScene(vtkInformation* info)
 /// Every name in `out` is unique: a name already taken (by an object before it, in this
 /// call or an earlier one) gets the first free "#2", "#3", ...; generated and renamed
 /// names never take a name that an object has of its own.
+inline void NameObjects(std::vector<SceneObject>& out, size_t first);
+
 inline void CollectObjects(
   vtkDataObject* obj, std::vector<SceneObject>& out, const std::string& fallback = std::string())
 {
   const size_t first = out.size();
   detail::Walk(obj, fallback, out);
+  NameObjects(out, first);
+}
+
+/// The objects of one process's piece of a distributed scene (vtkIllustrationPieces.h):
+/// each process walks its piece of every input, empty leaves included, so that the i-th
+/// leaf is the same object on every process; a leaf that is empty on every process is
+/// dropped, as CollectObjects drops it; names are given as CollectObjects gives them, so
+/// every process has the same list of names. A collective call; on every process an
+/// empty string, or the reason when the pieces' block structures differ.
+inline std::string CollectObjectsOfPieces(const std::vector<vtkDataObject*>& inputs,
+  vtkMultiProcessController* controller, std::vector<SceneObject>& out)
+{
+  std::vector<SceneObject> leaves;
+  for (vtkDataObject* input : inputs)
+  {
+    detail::Walk(input, std::string(), leaves, true);
+  }
+  const int mine[2] = { static_cast<int>(leaves.size()), -static_cast<int>(leaves.size()) };
+  int most[2] = { 0, 0 };
+  controller->AllReduce(mine, most, 2, vtkCommunicator::MAX_OP);
+  if (most[0] != -most[1])
+  {
+    return "the pieces of the scene differ in their blocks (" + std::to_string(-most[1]) + " to " +
+      std::to_string(most[0]) + " polygonal leaves on different processes)";
+  }
+  std::vector<int> here(leaves.size()), anywhere(leaves.size());
+  for (size_t i = 0; i < leaves.size(); ++i)
+  {
+    vtkPolyData* pd = leaves[i].Data;
+    here[i] = pd->GetNumberOfPoints() > 0 || pd->GetNumberOfCells() > 0 ? 1 : 0;
+  }
+  if (!leaves.empty())
+  {
+    controller->AllReduce(
+      here.data(), anywhere.data(), static_cast<vtkIdType>(here.size()), vtkCommunicator::MAX_OP);
+  }
+  const size_t first = out.size();
+  for (size_t i = 0; i < leaves.size(); ++i)
+  {
+    if (anywhere[i])
+    {
+      out.push_back(leaves[i]);
+    }
+  }
+  NameObjects(out, first);
+  return std::string();
+}
+
+/// Give the objects from `first` on unique names (see CollectObjects).
+inline void NameObjects(std::vector<SceneObject>& out, size_t first)
+{
   std::set<std::string> own; // names the objects have of their own
   for (size_t i = first; i < out.size(); ++i)
   {

@@ -7,18 +7,66 @@
  * the paths whose PathId modulo the number of pieces is the piece number (so PathId
  * and PathParameter are those of the whole drawing); the filters after it process the
  * piece they are given, and read occluders and surfaces whole, since visibility needs
- * every surface. vtkFeatureLineExtractor always produces the whole scene. Not wrapped.
+ * every surface. vtkFeatureLineExtractor always produces the whole scene.
+ *
+ * Distributed runs (a controller of more than one process, as ParaView's pvbatch under
+ * MPI gives each filter by default): every process holds a piece of the scene, and the
+ * piece a filter is asked for is that process's. vtkSceneSurfaceFilter reads the local
+ * piece; vtkFeatureLineExtractor extracts the local edges and gathers them to process 0,
+ * which matches the edges along the seams between pieces (no false boundaries); process
+ * 0 then holds every line, and vtkLineVisibilityFilter traces them against every
+ * process's occluders; the other processes' lines are empty. Not wrapped.
  */
 #ifndef vtkIllustrationPieces_h
 #define vtkIllustrationPieces_h
 
 #include "vtkAlgorithm.h"
+#include "vtkCommunicator.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <string> // for std::string
 
 namespace vtkIllustration
 {
+/// The controller of a distributed run: `controller` when it has more than one process,
+/// else null (a serial run, in which every stage sees the whole scene).
+inline vtkMultiProcessController* Distributed(vtkMultiProcessController* controller)
+{
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
+
+/// Whether every process succeeded (each passes its own `ok`): a collective step, so
+/// that a process that fails does not leave the others waiting. True without a
+/// controller.
+inline bool AllSucceeded(vtkMultiProcessController* controller, bool ok)
+{
+  if (!Distributed(controller))
+  {
+    return ok;
+  }
+  const int mine = ok ? 1 : 0;
+  int all = 0;
+  controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+  return all == 1;
+}
+
+/// Ask an input of a distributed run for this process's piece (no ghosts).
+inline void RequestLocalPiece(vtkInformationVector* inputs, vtkMultiProcessController* controller)
+{
+  for (int i = 0; i < inputs->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* in = inputs->GetInformationObject(i);
+    in->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), controller->GetLocalProcessId());
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(),
+      controller->GetNumberOfProcesses());
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+}
+
 /// Ask an input for everything (piece 0 of 1, no ghosts).
 inline void RequestWholeInput(vtkInformationVector* inputs)
 {

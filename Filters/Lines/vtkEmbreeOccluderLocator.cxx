@@ -152,6 +152,7 @@ struct OccluderData
   vtkMTimeType TransformsFor = 0;
   int BuiltQuality = -1; // of the BVHs in Instances
   double Diagonal = 1.0;
+  double Bounds[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
   double WorldOrigin[3] = { 0, 0, 0 }; // of the rays' frame (see UpdateTransforms)
   bool AnyContext = false;             // an object that does not occlude
   std::string Error;
@@ -191,6 +192,10 @@ struct OccluderData
     this->ExactPoints = nullptr;
     this->Interleaved = false;
     this->Diagonal = 1.0;
+    for (int k = 0; k < 6; ++k)
+    {
+      this->Bounds[k] = k % 2 ? -HUGE_VAL : HUGE_VAL;
+    }
     this->AnyContext = false;
   }
 
@@ -473,6 +478,12 @@ bool vtkEmbreeOccluderLocator::HasContextObjects() const
 double vtkEmbreeOccluderLocator::GetDiagonal() const
 {
   return this->Impl->Diagonal;
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::GetWorldBounds(double bounds[6]) const
+{
+  std::copy(this->Impl->Bounds, this->Impl->Bounds + 6, bounds);
 }
 
 //------------------------------------------------------------------------------
@@ -1066,6 +1077,10 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   else if (this->DataSet)
   {
     this->DataSet->GetBounds(world); // exactly the occluders' own bounds
+  }
+  for (int k = 0; k < 6; ++k)
+  {
+    impl.Bounds[k] = impl.Buf->Indices.empty() ? (k % 2 ? -HUGE_VAL : HUGE_VAL) : world[k];
   }
   impl.Diagonal = impl.Buf->Indices.empty() || !(world[1] >= world[0])
     ? 1.0

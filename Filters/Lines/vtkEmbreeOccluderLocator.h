@@ -96,6 +96,9 @@ public:
   /// Length of the diagonal of the occluders' world bounding box (1 when empty).
   double GetDiagonal() const;
 
+  /// The occluders' world bounding box (xmin, xmax, ...); min above max when empty.
+  void GetWorldBounds(double bounds[6]) const;
+
   /// Surfaces between `p` and the viewer along the unit direction `dir`, hits in
   /// (tnear, tfar) only, ignoring the faces (cells of the data set) `ignore` (numIgnore
   /// of them, at most 4; negative ids are skipped). count false: 1 at the first hit, else 0. count

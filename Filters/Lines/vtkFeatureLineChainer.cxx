@@ -19,6 +19,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -37,6 +38,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkFeatureLineChainer);
+vtkCxxSetObjectMacro(vtkFeatureLineChainer, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -498,11 +500,15 @@ struct vtkFeatureLineChainer::HistoryData : ContourHistory
 vtkFeatureLineChainer::vtkFeatureLineChainer()
   : History(new HistoryData)
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->History->Clear();
 }
 
 //------------------------------------------------------------------------------
-vtkFeatureLineChainer::~vtkFeatureLineChainer() = default;
+vtkFeatureLineChainer::~vtkFeatureLineChainer()
+{
+  this->SetController(nullptr);
+}
 
 //------------------------------------------------------------------------------
 void vtkFeatureLineChainer::ResetContourHistory()
@@ -539,7 +545,11 @@ int vtkFeatureLineChainer::RequestData(
   // ---- Walk the paths, in the order of their first segment.
   vtkIllustration::AbortCheck abort(this);
   int piece = 0, pieces = 1;
-  if (!vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces))
+  if (vtkIllustration::Distributed(this->Controller))
+  {
+    // Process 0 holds every line (the others none): all its paths are its piece.
+  }
+  else if (!vtkIllustration::RequestedPiece(outputVector->GetInformationObject(0), piece, pieces))
   {
     vtkErrorMacro(<< "Piece "
                   << outputVector->GetInformationObject(0)->Get(
@@ -697,6 +707,7 @@ int vtkFeatureLineChainer::RequestUpdateExtent(
 void vtkFeatureLineChainer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "MergeEdgeTypes: " << this->MergeEdgeTypes << "\n";
   os << indent << "FollowPreviousContours: " << this->FollowPreviousContours << "\n";
 }

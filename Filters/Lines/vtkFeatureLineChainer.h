@@ -53,6 +53,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkMultiProcessController;
 class VTKILLUSTRATIONLINES_EXPORT vtkFeatureLineChainer : public vtkPolyDataAlgorithm
 {
 public:
@@ -78,6 +79,15 @@ public:
   /// Forget the previous executions' contours (the next one is chained as if first).
   void ResetContourHistory();
 
+  ///@{
+  /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
+  /// process, process 0 holds every line (vtkFeatureLineExtractor gathers them) and keeps
+  /// every path, whatever piece it is asked for. Default: the global controller
+  /// (vtkMultiProcessController::GetGlobalController()).
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkFeatureLineChainer();
   ~vtkFeatureLineChainer() override;
@@ -88,6 +98,8 @@ protected:
 
   bool MergeEdgeTypes = false;
   bool FollowPreviousContours = false;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkFeatureLineChainer(const vtkFeatureLineChainer&) = delete;

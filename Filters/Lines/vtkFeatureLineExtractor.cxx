@@ -23,6 +23,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -48,6 +49,7 @@
 vtkStandardNewMacro(vtkFeatureLineExtractor);
 vtkCxxSetObjectMacro(vtkFeatureLineExtractor, View, vtkIllustrationView);
 vtkCxxSetObjectMacro(vtkFeatureLineExtractor, ObjectHierarchy, vtkIllustrationObjectHierarchy);
+vtkCxxSetObjectMacro(vtkFeatureLineExtractor, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -113,6 +115,7 @@ struct FeatureEdge
   bool Flip;  // F2 is wound against F1
   unsigned char Type;
   unsigned char Flags;
+  bool Open = false; // distributed: one face here, matched across the pieces (A, B in F1's winding)
 };
 
 // Reads the surface of vtkSceneSurfaceFilter; a reason when it is not one.
@@ -348,6 +351,7 @@ struct ClassifyEdges
   const double* Labels; // per face, or null
   vtkIllustration::AbortCheck& Abort;
   vtkSMPThreadLocal<std::vector<FeatureEdge>> Local;
+  bool Distributed = false; // edges with one face are open edges, whatever is extracted
 
   // Whether the faces' objects are placed by the same world transform (and both shown).
   bool Together(int f1, int f2) const
@@ -469,7 +473,15 @@ struct ClassifyEdges
         }
         else if (nb < 0)
         {
-          if (this->Boundaries)
+          if (this->Distributed)
+          {
+            // The other face, if any, is in another piece.
+            const int a = this->W.Tris[3 * f + k], b = this->W.Tris[3 * f + (k + 1) % 3];
+            FeatureEdge e{ a, b, face, -1, false, E::BOUNDARY, 1u << E::BOUNDARY };
+            e.Open = true;
+            out.push_back(e);
+          }
+          else if (this->Boundaries)
           {
             emit(face, k, -1, false, 1u << E::BOUNDARY);
           }
@@ -610,6 +622,390 @@ void AddIntersections(const World& w,
       vtkFeatureLineExtractor::INTERSECTION, flags,
       std::min(w.Objects[s.FaceA], w.Objects[s.FaceB]), s.FaceA, s.FaceB, n);
   }
+}
+
+// ---- Distributed runs: the edges of every piece, gathered on process 0.
+
+// An edge with one face in its piece, in world coordinates, A to B as that face runs.
+struct OpenEdge
+{
+  Vec3 A, B, Normal;
+  double Label;
+  vtkIdType Face; // in the whole scene (the pieces' faces numbered one after the other)
+  int Object, Placement;
+  unsigned char Front;
+};
+
+// What the matching of open edges across the pieces needs of the extractor.
+struct SeamRules
+{
+  bool Borders, Contours, Creases, Boundaries, NonManifold;
+  double CosCrease;
+  const Projection* View; // for the normals of contours; null without contours
+};
+
+// One line of the gathered output.
+struct GatheredEdge
+{
+  Vec3 A, B; // A before B in lexicographic order
+  unsigned char Type;
+  unsigned short Flags;
+  int Object;
+  vtkIdType Faces[2];
+  Vec3 Normal;
+
+  bool operator<(const GatheredEdge& o) const
+  {
+    if (this->A != o.A)
+    {
+      return this->A < o.A;
+    }
+    if (this->B != o.B)
+    {
+      return this->B < o.B;
+    }
+    if (this->Type != o.Type)
+    {
+      return this->Type < o.Type;
+    }
+    return this->Object < o.Object;
+  }
+};
+
+GatheredEdge MakeGathered(const Vec3& a, const Vec3& b)
+{
+  GatheredEdge e{};
+  e.A = std::min(a, b);
+  e.B = std::max(a, b);
+  return e;
+}
+
+// The open edges of every piece in a vtkPolyData (for the controller's Gather): two
+// points each, A then B, with cell arrays.
+void PackOpenEdges(const std::vector<OpenEdge>& open, vtkPolyData* pd)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> normal, label;
+  normal->SetName("Normal");
+  normal->SetNumberOfComponents(3);
+  label->SetName("Label");
+  vtkNew<vtkIdTypeArray> face;
+  face->SetName("Face");
+  vtkNew<vtkIntArray> object, placement;
+  object->SetName("Object");
+  placement->SetName("Placement");
+  vtkNew<vtkUnsignedCharArray> front;
+  front->SetName("Front");
+  for (const OpenEdge& e : open)
+  {
+    const vtkIdType ids[2] = { pts->InsertNextPoint(e.A.data()), pts->InsertNextPoint(e.B.data()) };
+    lines->InsertNextCell(2, ids);
+    normal->InsertNextTuple(e.Normal.data());
+    label->InsertNextValue(e.Label);
+    face->InsertNextValue(e.Face);
+    object->InsertNextValue(e.Object);
+    placement->InsertNextValue(e.Placement);
+    front->InsertNextValue(e.Front);
+  }
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  for (vtkAbstractArray* a :
+    std::initializer_list<vtkAbstractArray*>{ normal, label, face, object, placement, front })
+  {
+    pd->GetCellData()->AddArray(a);
+  }
+}
+
+void UnpackOpenEdges(vtkDataObject* obj, std::vector<OpenEdge>& open)
+{
+  auto* pd = vtkPolyData::SafeDownCast(obj);
+  if (!pd || pd->GetNumberOfLines() == 0)
+  {
+    return;
+  }
+  vtkCellData* cd = pd->GetCellData();
+  vtkDataArray* normal = cd->GetArray("Normal");
+  vtkDataArray* label = cd->GetArray("Label");
+  vtkDataArray* face = cd->GetArray("Face");
+  vtkDataArray* object = cd->GetArray("Object");
+  vtkDataArray* placement = cd->GetArray("Placement");
+  vtkDataArray* front = cd->GetArray("Front");
+  if (!normal || !label || !face || !object || !placement || !front)
+  {
+    return;
+  }
+  auto iter = vtk::TakeSmartPointer(pd->GetLines()->NewIterator());
+  vtkIdType c = 0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(n, ids);
+    if (n != 2)
+    {
+      continue;
+    }
+    OpenEdge e;
+    pd->GetPoint(ids[0], e.A.data());
+    pd->GetPoint(ids[1], e.B.data());
+    normal->GetTuple(c, e.Normal.data());
+    e.Label = label->GetComponent(c, 0);
+    e.Face = static_cast<vtkIdType>(face->GetComponent(c, 0));
+    e.Object = static_cast<int>(object->GetComponent(c, 0));
+    e.Placement = static_cast<int>(placement->GetComponent(c, 0));
+    e.Front = static_cast<unsigned char>(front->GetComponent(c, 0));
+    open.push_back(e);
+  }
+}
+
+// The lines of one piece (the extractor's output there) as gathered edges.
+void ReadPieceLines(vtkDataObject* obj, std::vector<GatheredEdge>& out)
+{
+  auto* pd = vtkPolyData::SafeDownCast(obj);
+  if (!pd || pd->GetNumberOfLines() == 0)
+  {
+    return;
+  }
+  vtkCellData* cd = pd->GetCellData();
+  vtkDataArray* types = cd->GetArray(vtkIllustration::EdgeTypeArray);
+  vtkDataArray* flags = cd->GetArray(vtkIllustration::EdgeFlagsArray);
+  vtkDataArray* objects = cd->GetArray(vtkIllustration::ObjectIdArray);
+  vtkDataArray* faces = cd->GetArray(vtkIllustration::FaceIdsArray);
+  vtkDataArray* normals = cd->GetArray(vtkIllustration::NormalsArray);
+  if (!types || !flags || !objects || !faces || !normals)
+  {
+    return;
+  }
+  auto iter = vtk::TakeSmartPointer(pd->GetLines()->NewIterator());
+  vtkIdType c = 0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(n, ids);
+    if (n != 2)
+    {
+      continue;
+    }
+    Vec3 a, b;
+    pd->GetPoint(ids[0], a.data());
+    pd->GetPoint(ids[1], b.data());
+    GatheredEdge e = MakeGathered(a, b);
+    e.Type = static_cast<unsigned char>(types->GetComponent(c, 0));
+    e.Flags = static_cast<unsigned short>(flags->GetComponent(c, 0));
+    e.Object = static_cast<int>(objects->GetComponent(c, 0));
+    e.Faces[0] = static_cast<vtkIdType>(faces->GetComponent(c, 0));
+    e.Faces[1] = static_cast<vtkIdType>(faces->GetComponent(c, 1));
+    normals->GetTuple(c, e.Normal.data());
+    out.push_back(e);
+  }
+}
+
+// The type of an edge from its flags, as the extractor chooses it (anchored types first).
+unsigned char TypeOfFlags(unsigned short flags)
+{
+  using E = vtkFeatureLineExtractor;
+  for (unsigned char type : { E::BOUNDARY, E::NON_MANIFOLD, E::BORDER, E::CREASE, E::CONTOUR })
+  {
+    if (flags & (1u << type))
+    {
+      return type;
+    }
+  }
+  return E::BOUNDARY;
+}
+
+// Match the open edges of every piece, as the scene surface matches an object's edges
+// and the seams between objects: at one position, an object with two faces has a
+// manifold edge there (a crease, contour or label border, or nothing), with more a
+// non-manifold one; objects with one face each have open edges, and exactly two of them
+// meet along a seam (a border between the objects, when they stay together); any other
+// open edge is a boundary. The classification is the extractor's own
+// (ClassifyEdges::PairFlags, LineOutput::AddEdge) for faces held by different processes.
+void MatchOpenEdges(
+  std::vector<OpenEdge>& open, const SeamRules& rules, std::vector<GatheredEdge>& out)
+{
+  using E = vtkFeatureLineExtractor;
+  std::map<std::pair<Vec3, Vec3>, std::vector<size_t>> byEdge;
+  for (size_t i = 0; i < open.size(); ++i)
+  {
+    const Vec3& a = open[i].A;
+    const Vec3& b = open[i].B;
+    byEdge[{ std::min(a, b), std::max(a, b) }].push_back(i);
+  }
+  auto boundary = [&](const OpenEdge& e)
+  {
+    if (!rules.Boundaries)
+    {
+      return;
+    }
+    GatheredEdge g = MakeGathered(e.A, e.B);
+    g.Type = E::BOUNDARY;
+    g.Flags = 1u << E::BOUNDARY;
+    g.Object = e.Object;
+    g.Faces[0] = e.Face;
+    g.Faces[1] = -1;
+    g.Normal = e.Normal;
+    out.push_back(g);
+  };
+  // The edge between faces f and g (g runs it the same way as f when `flip`).
+  auto pair = [&](const OpenEdge& f, const OpenEdge& g, unsigned short flags)
+  {
+    const bool flip = f.A == g.A;
+    if (rules.Borders && (f.Object != g.Object || f.Label != g.Label))
+    {
+      flags |= 1u << E::BORDER;
+    }
+    if (rules.Contours && (f.Front != 0) != ((g.Front != 0) != flip))
+    {
+      flags |= 1u << E::CONTOUR;
+    }
+    if (rules.Creases)
+    {
+      const double c = (flip ? -1.0 : 1.0) * Dot(f.Normal, g.Normal);
+      if (c < rules.CosCrease)
+      {
+        flags |= 1u << E::CREASE;
+      }
+    }
+    if (!flags)
+    {
+      return;
+    }
+    GatheredEdge e = MakeGathered(f.A, f.B);
+    e.Flags = flags;
+    e.Type = TypeOfFlags(flags);
+    e.Object = std::min(f.Object, g.Object);
+    e.Faces[0] = f.Face;
+    e.Faces[1] = g.Face;
+    const double sign = flip ? -1.0 : 1.0;
+    Vec3 n{ f.Normal[0] + sign * g.Normal[0], f.Normal[1] + sign * g.Normal[1],
+      f.Normal[2] + sign * g.Normal[2] };
+    const double l = Norm(n);
+    n = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : f.Normal;
+    if (rules.View &&
+      (e.Type == E::CONTOUR || (e.Type == E::CREASE && (flags & (1u << E::CONTOUR)))))
+    {
+      const Vec3 mid{ 0.5 * (f.A[0] + f.B[0]), 0.5 * (f.A[1] + f.B[1]), 0.5 * (f.A[2] + f.B[2]) };
+      double dir[3], dist;
+      rules.View->TowardsViewer(mid.data(), dir, dist);
+      const Vec3 v{ dir[0], dir[1], dir[2] };
+      const double d = Dot(n, v);
+      n = Unit(Vec3{ n[0] - d * v[0], n[1] - d * v[1], n[2] - d * v[2] });
+    }
+    e.Normal = n;
+    out.push_back(e);
+  };
+  for (auto& kv : byEdge)
+  {
+    std::vector<size_t>& group = kv.second;
+    std::sort(group.begin(), group.end(),
+      [&](size_t x, size_t y)
+      {
+        return open[x].Object < open[y].Object ||
+          (open[x].Object == open[y].Object && open[x].Face < open[y].Face);
+      });
+    std::vector<size_t> single; // objects with one face here
+    for (size_t i = 0; i < group.size();)
+    {
+      size_t j = i + 1;
+      while (j < group.size() && open[group[j]].Object == open[group[i]].Object)
+      {
+        ++j;
+      }
+      if (j - i == 1)
+      {
+        single.push_back(group[i]);
+      }
+      else if (j - i == 2)
+      {
+        pair(open[group[i]], open[group[i + 1]], 0);
+      }
+      else if (rules.NonManifold)
+      {
+        // More than two faces of the object: non-manifold, from its first two faces.
+        const OpenEdge& f = open[group[i]];
+        const OpenEdge& g = open[group[i + 1]];
+        GatheredEdge e = MakeGathered(f.A, f.B);
+        e.Type = E::NON_MANIFOLD;
+        e.Flags = 1u << E::NON_MANIFOLD;
+        e.Object = f.Object;
+        e.Faces[0] = f.Face;
+        e.Faces[1] = g.Face;
+        const double sign = f.A == g.A ? -1.0 : 1.0;
+        Vec3 n{ f.Normal[0] + sign * g.Normal[0], f.Normal[1] + sign * g.Normal[1],
+          f.Normal[2] + sign * g.Normal[2] };
+        const double l = Norm(n);
+        e.Normal = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : f.Normal;
+        out.push_back(e);
+      }
+      i = j;
+    }
+    if (single.size() == 2 && open[single[0]].Placement == open[single[1]].Placement &&
+      rules.Borders)
+    {
+      pair(open[single[0]], open[single[1]], 0); // a seam between two objects
+    }
+    else
+    {
+      for (size_t i : single)
+      {
+        boundary(open[i]);
+      }
+    }
+  }
+}
+
+// Process 0's output: every gathered line, in the order of its end points, points shared
+// by position; the arrays of LineOutput.
+void FillGathered(std::vector<GatheredEdge>& edges, vtkPolyData* out)
+{
+  std::sort(edges.begin(), edges.end());
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetName(vtkIllustration::EdgeTypeArray);
+  vtkNew<vtkUnsignedShortArray> flags;
+  flags->SetName(vtkIllustration::EdgeFlagsArray);
+  vtkNew<vtkIntArray> objects;
+  objects->SetName(vtkIllustration::ObjectIdArray);
+  vtkNew<vtkIdTypeArray> faces;
+  faces->SetName(vtkIllustration::FaceIdsArray);
+  faces->SetNumberOfComponents(2);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName(vtkIllustration::NormalsArray);
+  normals->SetNumberOfComponents(3);
+  std::map<Vec3, vtkIdType> ids;
+  auto point = [&](const Vec3& x)
+  {
+    auto it = ids.find(x);
+    if (it == ids.end())
+    {
+      it = ids.emplace(x, pts->InsertNextPoint(x.data())).first;
+    }
+    return it->second;
+  };
+  for (const GatheredEdge& e : edges)
+  {
+    const vtkIdType cell[2] = { point(e.A), point(e.B) };
+    lines->InsertNextCell(2, cell);
+    types->InsertNextValue(e.Type);
+    flags->InsertNextValue(e.Flags);
+    objects->InsertNextValue(e.Object);
+    faces->InsertNextTypedTuple(e.Faces);
+    normals->InsertNextTuple3(e.Normal[0], e.Normal[1], e.Normal[2]);
+  }
+  out->SetPoints(pts);
+  out->SetLines(lines);
+  vtkCellData* cd = out->GetCellData();
+  cd->AddArray(types);
+  cd->AddArray(flags);
+  cd->AddArray(objects);
+  cd->AddArray(faces);
+  cd->SetNormals(normals);
 }
 
 // ---- Zero sets of a per-vertex field over the faces (smooth and suggestive contours).
@@ -842,6 +1238,7 @@ vtkFeatureLineExtractor::vtkFeatureLineExtractor()
   : Intersections(new IntersectionCache)
   , Curvatures(new CurvatureCache)
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
 }
@@ -851,6 +1248,7 @@ vtkFeatureLineExtractor::~vtkFeatureLineExtractor()
 {
   this->SetView(nullptr);
   this->SetObjectHierarchy(nullptr);
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -904,11 +1302,102 @@ int vtkFeatureLineExtractor::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+struct vtkFeatureLineExtractor::OpenEdges
+{
+  std::vector<OpenEdge> Edges;
+};
+
+//------------------------------------------------------------------------------
 int vtkFeatureLineExtractor::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller);
+  if (!distributed)
+  {
+    return this->Extract(input, output, nullptr);
+  }
+
+  // A distributed run: this piece's lines, its open edges held back.
+  OpenEdges open;
+  vtkNew<vtkPolyData> local;
+  const bool ok = this->Extract(input, local, &open) != 0;
+  if (!vtkIllustration::AllSucceeded(distributed, ok))
+  {
+    if (ok)
+    {
+      vtkErrorMacro(<< "Cannot extract feature lines: another process failed.");
+    }
+    return 0;
+  }
+  const int rank = distributed->GetLocalProcessId();
+  if (rank == 0 && this->ExtractIntersections)
+  {
+    vtkWarningMacro(<< "Intersections are found within each process's piece only.");
+  }
+  // Faces are numbered over the whole scene: the pieces' faces one after the other.
+  const int numProcs = distributed->GetNumberOfProcesses();
+  const long long mine = input->GetNumberOfPolys();
+  std::vector<long long> counts(static_cast<size_t>(numProcs), 0);
+  distributed->AllGather(&mine, counts.data(), 1);
+  vtkIdType offset = 0;
+  for (int r = 0; r < rank; ++r)
+  {
+    offset += static_cast<vtkIdType>(counts[static_cast<size_t>(r)]);
+  }
+  if (auto* faces =
+        vtkIdTypeArray::SafeDownCast(local->GetCellData()->GetArray(vtkIllustration::FaceIdsArray)))
+  {
+    for (vtkIdType i = 0; i < faces->GetNumberOfValues(); ++i)
+    {
+      if (faces->GetValue(i) >= 0)
+      {
+        faces->SetValue(i, faces->GetValue(i) + offset);
+      }
+    }
+  }
+  for (OpenEdge& e : open.Edges)
+  {
+    e.Face += offset;
+  }
+  vtkNew<vtkPolyData> openData;
+  PackOpenEdges(open.Edges, openData);
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces, openPieces;
+  distributed->Gather(local, pieces, 0);
+  distributed->Gather(openData, openPieces, 0);
+  output->GetFieldData()->PassData(input->GetFieldData());
+  if (rank != 0)
+  {
+    return 1; // process 0 holds the lines
+  }
+  std::vector<GatheredEdge> edges;
+  std::vector<OpenEdge> allOpen;
+  for (size_t r = 0; r < pieces.size(); ++r)
+  {
+    ReadPieceLines(pieces[r], edges);
+    if (r < openPieces.size())
+    {
+      UnpackOpenEdges(openPieces[r], allOpen);
+    }
+  }
+  Projection view;
+  const bool contours = this->ExtractContours && this->View;
+  if (contours)
+  {
+    view.Set(this->View->GetCamera(), 1, 1);
+  }
+  const SeamRules rules{ this->ExtractBorders, this->ExtractContours, this->ExtractCreases,
+    this->ExtractBoundaries, this->ExtractNonManifold,
+    std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)), contours ? &view : nullptr };
+  MatchOpenEdges(allOpen, rules, edges);
+  FillGathered(edges, output);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, OpenEdges* open)
+{
   vtkIllustration::AbortCheck abort(this);
   output->GetFieldData()->PassData(input->GetFieldData());
 
@@ -989,6 +1478,7 @@ int vtkFeatureLineExtractor::RequestData(
   ClassifyEdges classify{ w, front, this->ExtractBorders != 0, this->ExtractContours != 0,
     this->ExtractCreases != 0, this->ExtractBoundaries != 0, this->ExtractNonManifold != 0,
     std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)), labels, abort, {} };
+  classify.Distributed = open != nullptr;
   vtkSMPTools::For(0, w.NumTris, classify);
   if (abort())
   {
@@ -1008,7 +1498,16 @@ int vtkFeatureLineExtractor::RequestData(
   LineOutput lines(w, view);
   for (const FeatureEdge& e : edges)
   {
-    lines.AddEdge(e);
+    if (!e.Open)
+    {
+      lines.AddEdge(e);
+      continue;
+    }
+    const int o = w.Objects[e.F1];
+    const std::vector<int>& place = w.Placement;
+    open->Edges.push_back({ Get(w.Points + 3 * e.A), Get(w.Points + 3 * e.B),
+      Get(w.FaceNormals + 3 * e.F1), w.Labels ? w.Labels->GetComponent(e.F1, 0) : 0.0, e.F1, o,
+      o >= 0 && o < static_cast<int>(place.size()) ? place[o] : 0, front[e.F1] });
   }
   if (this->ExtractSmoothContours)
   {
@@ -1094,8 +1593,16 @@ int vtkFeatureLineExtractor::RequestData(
 int vtkFeatureLineExtractor::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Lines and visibility need the whole scene: every piece is the whole.
-  vtkIllustration::RequestWholeInput(inputVector[0]);
+  // Lines and visibility need the whole scene: every piece is the whole, except in a
+  // distributed run, where each process extracts its own piece.
+  if (vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller))
+  {
+    vtkIllustration::RequestLocalPiece(inputVector[0], distributed);
+  }
+  else
+  {
+    vtkIllustration::RequestWholeInput(inputVector[0]);
+  }
   return 1;
 }
 
@@ -1105,6 +1612,7 @@ void vtkFeatureLineExtractor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "View: " << this->View << "\n";
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "ExtractContours: " << this->ExtractContours << "\n";
   os << indent << "ExtractSmoothContours: " << this->ExtractSmoothContours << "\n";
   os << indent << "ExtractBoundaries: " << this->ExtractBoundaries << "\n";

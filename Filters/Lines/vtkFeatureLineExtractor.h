@@ -65,6 +65,7 @@
 
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
+class vtkMultiProcessController;
 
 class VTKILLUSTRATIONLINES_EXPORT vtkFeatureLineExtractor : public vtkPolyDataAlgorithm
 {
@@ -218,6 +219,20 @@ public:
   vtkGetMacro(CreaseAngle, double);
   ///@}
 
+  ///@{
+  /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
+  /// process, each extracts the lines of its own piece of the scene surface and process
+  /// 0 gathers them, joining the edges along the seams between pieces (two faces of one
+  /// object held by different processes: a crease, contour or border, or nothing, as in
+  /// the whole surface; no false boundary); process 0's output is then every line (in
+  /// the order of their end points' coordinates, whatever the pieces), the others' are
+  /// empty. Smooth and suggestive contours near a seam use the vertex normals of one
+  /// piece, and intersections are found within each piece only. Default: the global
+  /// controller (vtkMultiProcessController::GetGlobalController()).
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /// Includes the object hierarchy's modification time and, when contours are
   /// extracted, the view's camera's (GetCameraMTime(): an image size change does not
   /// re-extract).
@@ -233,6 +248,7 @@ protected:
 
   vtkIllustrationView* View = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
   bool ExtractContours = true;
   bool ExtractSmoothContours = false;
   bool ExtractBoundaries = true;
@@ -259,6 +275,11 @@ private:
   std::unique_ptr<IntersectionCache> Intersections;
   struct CurvatureCache;
   std::unique_ptr<CurvatureCache> Curvatures;
+
+  // The lines of `input` into `output`; with `open`, in a distributed run, the edges
+  // with one face in this piece go there instead, to be matched across the pieces.
+  struct OpenEdges;
+  int Extract(vtkPolyData* input, vtkPolyData* output, OpenEdges* open);
 
   vtkFeatureLineExtractor(const vtkFeatureLineExtractor&) = delete;
   void operator=(const vtkFeatureLineExtractor&) = delete;

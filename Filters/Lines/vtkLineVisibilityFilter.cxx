@@ -21,6 +21,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -38,6 +39,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkLineVisibilityFilter);
+vtkCxxSetObjectMacro(vtkLineVisibilityFilter, Controller, vtkMultiProcessController);
 vtkCxxSetObjectMacro(vtkLineVisibilityFilter, View, vtkIllustrationView);
 vtkCxxSetObjectMacro(vtkLineVisibilityFilter, Locator, vtkEmbreeOccluderLocator);
 vtkCxxSetObjectMacro(vtkLineVisibilityFilter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
@@ -407,6 +409,206 @@ struct TraceLines
   }
 };
 
+// ---- Distributed runs: every process traces every line against its own piece of the
+// occluders, and process 0 combines, point by point, what lies in front.
+
+// The whole scene's value at a point from the processes' values there: behind the eye
+// for all or none; the surfaces in front add up (binary: any hides); a point that
+// nothing hides is seen through context when any process saw context in front of it.
+int CombineValues(const std::vector<int>& values, bool count)
+{
+  int hits = 0;
+  bool through = false;
+  for (int v : values)
+  {
+    if (v == -1)
+    {
+      return -1;
+    }
+    if (v == ThroughContext)
+    {
+      through = true;
+    }
+    else if (v > 0)
+    {
+      hits = count ? std::min(hits + v, 64) : 1;
+    }
+  }
+  return hits > 0 ? hits : (through ? ThroughContext : 0);
+}
+
+// One process's trace of one line as a step function: the value at each vertex and the
+// changes (u, value after) along each segment, in order.
+struct Steps
+{
+  std::vector<int> Vertex;
+  std::vector<std::vector<std::pair<double, int>>> Changes;
+};
+
+// Read a trace written by TraceLines::TraceCell (without absorbing short pieces): the
+// vertex points (U = 0) and, between them, pairs of points at one U (the value before,
+// then the value after a change).
+void ReadSteps(const double* data, vtkIdType count, size_t numPoints, Steps& steps)
+{
+  steps.Vertex.assign(numPoints, 0);
+  steps.Changes.assign(numPoints > 0 ? numPoints - 1 : 0, {});
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    const double* op = data + 4 * k;
+    const size_t segment = static_cast<size_t>(op[0]);
+    const int value = static_cast<int>(op[2]);
+    if (op[1] == 0.0)
+    {
+      if (segment < numPoints)
+      {
+        steps.Vertex[segment] = value;
+      }
+    }
+    else if (op[3] != 0.0 && segment < steps.Changes.size())
+    {
+      steps.Changes[segment].emplace_back(op[1], value);
+    }
+  }
+}
+
+// The trace of one line for the whole scene, in TraceCell's form, from every process's.
+std::vector<OutPoint> MergeSteps(const std::vector<Steps>& all, size_t numPoints, bool count)
+{
+  std::vector<OutPoint> out;
+  if (numPoints < 2 || all.empty())
+  {
+    return out;
+  }
+  std::vector<int> current(all.size());
+  auto vertexValue = [&](size_t i)
+  {
+    for (size_t r = 0; r < all.size(); ++r)
+    {
+      current[r] = all[r].Vertex[i];
+    }
+    return CombineValues(current, count);
+  };
+  out.push_back({ 0, 0.0, vertexValue(0), true });
+  struct Change
+  {
+    double U;
+    size_t Process;
+    int Value;
+  };
+  std::vector<Change> changes;
+  for (size_t i = 0; i + 1 < numPoints; ++i)
+  {
+    int value = vertexValue(i); // sets `current` to every process's value at vertex i
+    changes.clear();
+    for (size_t r = 0; r < all.size(); ++r)
+    {
+      for (const auto& c : all[r].Changes[i])
+      {
+        changes.push_back({ c.first, r, c.second });
+      }
+    }
+    std::sort(changes.begin(), changes.end(),
+      [](const Change& a, const Change& b)
+      { return a.U < b.U || (a.U == b.U && a.Process < b.Process); });
+    for (size_t k = 0; k < changes.size();)
+    {
+      const double u = changes[k].U;
+      for (; k < changes.size() && changes[k].U == u; ++k)
+      {
+        current[changes[k].Process] = changes[k].Value;
+      }
+      const int next = CombineValues(current, count);
+      if (next != value)
+      {
+        out.push_back({ static_cast<vtkIdType>(i), u, value, false });
+        out.push_back({ static_cast<vtkIdType>(i), u, next, true });
+        value = next;
+      }
+    }
+    out.push_back({ static_cast<vtkIdType>(i + 1), 0.0, vertexValue(i + 1), false });
+  }
+  return out;
+}
+
+// Gather every process's traces on process 0 and combine them there, short pieces then
+// absorbed; false on the other processes.
+bool CombineTraces(vtkMultiProcessController* controller, vtkPolyData* lines,
+  const std::vector<std::vector<vtkIdType>>& cellPoints, const Projection& view,
+  std::vector<std::vector<OutPoint>>& results, bool count, double minimumPiece)
+{
+  // Each process's traces, flat: per line its number of points, then 4 numbers each.
+  std::vector<double> mine;
+  for (const auto& cell : results)
+  {
+    mine.push_back(static_cast<double>(cell.size()));
+    for (const OutPoint& op : cell)
+    {
+      mine.insert(mine.end(),
+        { static_cast<double>(op.Segment), op.U, static_cast<double>(op.Value),
+          op.StartsRun ? 1.0 : 0.0 });
+    }
+  }
+  const int numProcs = controller->GetNumberOfProcesses();
+  const int rank = controller->GetLocalProcessId();
+  const vtkIdType length = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> lengths(static_cast<size_t>(numProcs), 0), offsets(lengths.size(), 0);
+  controller->Gather(&length, lengths.data(), 1, 0);
+  std::vector<double> all;
+  if (rank == 0)
+  {
+    vtkIdType total = 0;
+    for (int r = 0; r < numProcs; ++r)
+    {
+      offsets[static_cast<size_t>(r)] = total;
+      total += lengths[static_cast<size_t>(r)];
+    }
+    all.resize(static_cast<size_t>(total));
+  }
+  controller->GatherV(mine.data(), all.data(), length, lengths.data(), offsets.data(), 0);
+  if (rank != 0)
+  {
+    return false;
+  }
+  std::vector<size_t> at(static_cast<size_t>(numProcs));
+  for (int r = 0; r < numProcs; ++r)
+  {
+    at[static_cast<size_t>(r)] = static_cast<size_t>(offsets[static_cast<size_t>(r)]);
+  }
+  std::vector<Steps> steps(static_cast<size_t>(numProcs));
+  vtkPoints* points = lines->GetPoints();
+  for (size_t c = 0; c < results.size(); ++c)
+  {
+    const std::vector<vtkIdType>& ids = cellPoints[c];
+    for (size_t r = 0; r < steps.size(); ++r)
+    {
+      const vtkIdType n = static_cast<vtkIdType>(all[at[r]]);
+      ReadSteps(all.data() + at[r] + 1, n, ids.size(), steps[r]);
+      at[r] += 1 + 4 * static_cast<size_t>(n);
+    }
+    results[c] = MergeSteps(steps, ids.size(), count);
+    if (minimumPiece > 0.0 && !results[c].empty())
+    {
+      auto screen = [&](const OutPoint& op, double& x, double& y)
+      {
+        double a[3], b[3], p[3];
+        points->GetPoint(ids[op.Segment], a);
+        if (op.U == 0.0)
+        {
+          return view.ToImage(a, x, y);
+        }
+        points->GetPoint(ids[op.Segment + 1], b);
+        for (int k = 0; k < 3; ++k)
+        {
+          p[k] = a[k] + op.U * (b[k] - a[k]);
+        }
+        return view.ToImage(p, x, y);
+      };
+      AbsorbShortPieces(results[c], minimumPiece, screen);
+    }
+  }
+  return true;
+}
+
 // ---- The pieces as polylines: point data interpolated, cell data copied, Visible
 // (and QuantitativeInvisibility) on both.
 void AssemblePieces(vtkPolyData* input, const std::vector<std::vector<vtkIdType>>& cellPoints,
@@ -512,6 +714,7 @@ void AssemblePieces(vtkPolyData* input, const std::vector<std::vector<vtkIdType>
 //------------------------------------------------------------------------------
 vtkLineVisibilityFilter::vtkLineVisibilityFilter()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(2);
   this->Locator = vtkEmbreeOccluderLocator::New();
 }
@@ -519,6 +722,7 @@ vtkLineVisibilityFilter::vtkLineVisibilityFilter()
 //------------------------------------------------------------------------------
 vtkLineVisibilityFilter::~vtkLineVisibilityFilter()
 {
+  this->SetController(nullptr);
   this->SetView(nullptr);
   this->SetLocator(nullptr);
   this->SetObjectHierarchy(nullptr);
@@ -558,15 +762,20 @@ int vtkLineVisibilityFilter::RequestData(
   this->BuildSeconds = 0.0;
   this->TraceSeconds = 0.0;
   vtkIllustration::AbortCheck abort(this);
+  vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller);
   const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
   if (!why.empty())
   {
     vtkErrorMacro(<< "Cannot compute visibility: " << why << ".");
     return 0;
   }
-  if (const std::string bad = vtkIllustration::CheckArraySizes(input); !bad.empty())
+  const std::string bad = vtkIllustration::CheckArraySizes(input);
+  if (!bad.empty())
   {
     vtkErrorMacro(<< "Cannot compute visibility: " << bad << ".");
+  }
+  if (!vtkIllustration::AllSucceeded(distributed, bad.empty()))
+  {
     return 0;
   }
   if (!this->Locator)
@@ -574,7 +783,20 @@ int vtkLineVisibilityFilter::RequestData(
     this->Locator = vtkEmbreeOccluderLocator::New();
   }
   output->GetFieldData()->PassData(input->GetFieldData());
-  if (!input->GetPoints() || input->GetNumberOfLines() == 0)
+
+  // In a distributed run process 0 holds every line: every process traces them all.
+  vtkPolyData* lines = input;
+  vtkNew<vtkPolyData> shared;
+  if (distributed)
+  {
+    if (distributed->GetLocalProcessId() == 0)
+    {
+      shared->ShallowCopy(input);
+    }
+    distributed->Broadcast(shared, 0);
+    lines = shared;
+  }
+  if (!lines->GetPoints() || lines->GetNumberOfLines() == 0)
   {
     return 1;
   }
@@ -583,9 +805,13 @@ int vtkLineVisibilityFilter::RequestData(
   this->Locator->SetDataSet(occluders);
   this->Locator->SetObjectHierarchy(this->ObjectHierarchy);
   this->Locator->Update();
-  if (*this->Locator->GetLastError())
+  const bool built = !*this->Locator->GetLastError();
+  if (!built)
   {
     vtkErrorMacro(<< "Cannot compute visibility: " << this->Locator->GetLastError() << ".");
+  }
+  if (!vtkIllustration::AllSucceeded(distributed, built))
+  {
     return 0;
   }
   this->BuildSeconds = this->Locator->GetLastBuildSeconds();
@@ -595,24 +821,60 @@ int vtkLineVisibilityFilter::RequestData(
   vtkNew<vtkTimerLog> traceTimer;
   traceTimer->StartTimer();
   const Projection view(this->View);
-  const double diagonal = this->Locator->GetDiagonal();
+  double diagonal = this->Locator->GetDiagonal();
+  bool context = this->Locator->HasContextObjects();
+  vtkIdType faceOffset = 0; // this process's first face in the whole scene
+  if (distributed)
+  {
+    // The whole scene's extent and context objects; the pieces' faces are numbered one
+    // after the other (as vtkFeatureLineExtractor numbers them).
+    double b[7];
+    this->Locator->GetWorldBounds(b);
+    const double mine[7] = { b[0], -b[1], b[2], -b[3], b[4], -b[5], context ? -1.0 : 0.0 };
+    distributed->AllReduce(mine, b, 7, vtkCommunicator::MIN_OP);
+    diagonal = b[0] <= -b[1] ? std::sqrt((b[1] + b[0]) * (b[1] + b[0]) +
+                                 (b[3] + b[2]) * (b[3] + b[2]) + (b[5] + b[4]) * (b[5] + b[4]))
+                             : 1.0;
+    context = b[6] < 0.0;
+    const long long numFaces = occluders ? occluders->GetNumberOfPolys() : 0;
+    std::vector<long long> counts(static_cast<size_t>(distributed->GetNumberOfProcesses()), 0);
+    distributed->AllGather(&numFaces, counts.data(), 1);
+    for (int r = 0; r < distributed->GetLocalProcessId(); ++r)
+    {
+      faceOffset += static_cast<vtkIdType>(counts[static_cast<size_t>(r)]);
+    }
+  }
   // The hit offset and merge distance are single precision, as Embree's rays are.
   const double tnear = static_cast<float>(std::max(this->RelativeOffset * diagonal, 0.0));
   const double merge = static_cast<float>(std::max(1e-7 * diagonal, 0.0));
   vtkIdTypeArray* faceIds = this->UseFaceIds
     ? vtkIdTypeArray::SafeDownCast(
-        input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
+        lines->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
     : nullptr;
   if (faceIds && faceIds->GetNumberOfComponents() != 2)
   {
     faceIds = nullptr;
   }
-  const vtkIdType numCells = input->GetNumberOfCells();
+  vtkNew<vtkIdTypeArray> localFaceIds;
+  if (distributed && faceIds)
+  {
+    // Faces of the whole scene as this piece's (-1: another process's face).
+    const vtkIdType numFaces = occluders ? occluders->GetNumberOfPolys() : 0;
+    localFaceIds->SetNumberOfComponents(2);
+    localFaceIds->SetNumberOfTuples(faceIds->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < faceIds->GetNumberOfValues(); ++i)
+    {
+      const vtkIdType f = faceIds->GetValue(i) - faceOffset;
+      localFaceIds->SetValue(i, f >= 0 && f < numFaces ? f : -1);
+    }
+    faceIds = localFaceIds;
+  }
+  const vtkIdType numCells = lines->GetNumberOfCells();
   std::vector<std::vector<OutPoint>> results(static_cast<size_t>(numCells));
   std::vector<std::vector<vtkIdType>> cellPoints(static_cast<size_t>(numCells));
   {
-    auto iter = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
-    vtkIdType c = input->GetNumberOfVerts();
+    auto iter = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
+    vtkIdType c = lines->GetNumberOfVerts();
     for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
     {
       vtkIdType n;
@@ -621,22 +883,24 @@ int vtkLineVisibilityFilter::RequestData(
       cellPoints[c].assign(ids, ids + n);
     }
   }
-  const std::vector<double> clearance =
-    ClearanceOfSmoothContours(input, occluders, this->SmoothContourClearance);
+  const std::vector<double> clearance = distributed
+    ? std::vector<double>() // (the faces of another piece are not known here)
+    : ClearanceOfSmoothContours(lines, occluders, this->SmoothContourClearance);
   const int* size = this->View->GetImageSize();
-  vtkDataArray* objects = input->GetCellData()->GetArray(vtkIllustration::ObjectIdArray);
+  vtkDataArray* objects = lines->GetCellData()->GetArray(vtkIllustration::ObjectIdArray);
   if (objects && (objects->GetNumberOfComponents() != 1 || objects->GetNumberOfTuples() < numCells))
   {
     objects = nullptr;
   }
   // Lines seen through a context object of another one get their own class.
   const Visibility visibility{ view, this->Locator, this->ComputeQuantitativeInvisibility, tnear,
-    merge, this->Locator->HasContextObjects() };
-  TraceLines trace{ input, cellPoints, view, visibility, faceIds, objects, clearance,
-    this->SampleSpacing, this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]),
-    abort, results };
+    merge, context };
+  // Distributed: short pieces are absorbed once the processes' traces are combined.
+  TraceLines trace{ lines, cellPoints, view, visibility, faceIds, objects, clearance,
+    this->SampleSpacing, this->Tolerance, distributed ? 0.0 : this->MinimumPieceLength,
+    0.5 * (size[0] + size[1]), abort, results };
   vtkSMPTools::For(0, numCells, trace);
-  if (abort.Aborted())
+  if (abort.Aborted() && !distributed)
   {
     output->Initialize(); // nothing half-made goes downstream
     return 1;
@@ -644,6 +908,17 @@ int vtkLineVisibilityFilter::RequestData(
   this->NumberOfRays = trace.Rays;
   this->UpdateProgress(0.8);
 
+  if (distributed &&
+    !CombineTraces(distributed, lines, cellPoints, view, results,
+      this->ComputeQuantitativeInvisibility, this->MinimumPieceLength))
+  {
+    return 1; // the other processes' output is empty: process 0 holds the lines
+  }
+  if (abort.Aborted())
+  {
+    output->Initialize();
+    return 1;
+  }
   AssemblePieces(input, cellPoints, results, this->ComputeQuantitativeInvisibility, output);
   traceTimer->StopTimer();
   this->TraceSeconds = traceTimer->GetElapsedTime();
@@ -664,7 +939,14 @@ int vtkLineVisibilityFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkIllustration::RequestSamePiece(inputVector[0], outputVector->GetInformationObject(0));
-  vtkIllustration::RequestWholeInput(inputVector[1]); // every occluder
+  if (vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller))
+  {
+    vtkIllustration::RequestLocalPiece(inputVector[1], distributed); // this piece's occluders
+  }
+  else
+  {
+    vtkIllustration::RequestWholeInput(inputVector[1]); // every occluder
+  }
   return 1;
 }
 
@@ -672,6 +954,7 @@ int vtkLineVisibilityFilter::RequestUpdateExtent(
 void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "View: " << this->View << "\n";
   os << indent << "Locator: " << this->Locator << "\n";
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";

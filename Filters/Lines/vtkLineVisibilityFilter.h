@@ -47,6 +47,7 @@ class vtkEmbreeOccluderLocator;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 
+class vtkMultiProcessController;
 class VTKILLUSTRATIONLINES_EXPORT vtkLineVisibilityFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -164,6 +165,17 @@ public:
   /// Includes the view's, the locator's and the object hierarchy's modification times.
   vtkMTimeType GetMTime() override;
 
+  ///@{
+  /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
+  /// process, process 0's lines (all of them) are traced by every process against its own
+  /// piece of the occluders, and process 0 combines what lies in front of each point
+  /// (the surfaces in front add up) and outputs the pieces; the others output nothing.
+  /// Smooth contours then get no clearance (SmoothContourClearance). Default: the global
+  /// controller (vtkMultiProcessController::GetGlobalController()).
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkLineVisibilityFilter();
   ~vtkLineVisibilityFilter() override;
@@ -186,6 +198,8 @@ protected:
   vtkIdType NumberOfRays = 0;
   double BuildSeconds = 0.0;
   double TraceSeconds = 0.0;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkLineVisibilityFilter(const vtkLineVisibilityFilter&) = delete;

@@ -19,6 +19,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -44,6 +45,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkSceneSurfaceFilter);
+vtkCxxSetObjectMacro(vtkSceneSurfaceFilter, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -1332,6 +1334,7 @@ struct vtkSceneSurfaceFilter::Internals
 vtkSceneSurfaceFilter::vtkSceneSurfaceFilter()
   : Impl(new Internals)
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
 }
@@ -1339,6 +1342,7 @@ vtkSceneSurfaceFilter::vtkSceneSurfaceFilter()
 //------------------------------------------------------------------------------
 vtkSceneSurfaceFilter::~vtkSceneSurfaceFilter()
 {
+  this->SetController(nullptr);
   this->SetLabelArrayName(nullptr);
 }
 
@@ -1357,10 +1361,29 @@ int vtkSceneSurfaceFilter::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkIllustration::AbortCheck abort(this);
   std::vector<vtkIllustration::SceneObject> leaves;
-  for (int c = 0; c < inputVector[0]->GetNumberOfInformationObjects(); ++c)
+  vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller);
+  if (distributed)
   {
-    vtkIllustration::CollectObjects(
-      inputVector[0]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT()), leaves);
+    // Every process has its piece of each object (ObjectId and names agree).
+    std::vector<vtkDataObject*> inputs;
+    for (int c = 0; c < inputVector[0]->GetNumberOfInformationObjects(); ++c)
+    {
+      inputs.push_back(inputVector[0]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT()));
+    }
+    const std::string why = vtkIllustration::CollectObjectsOfPieces(inputs, distributed, leaves);
+    if (!why.empty())
+    {
+      vtkErrorMacro(<< "Cannot make the scene surface: " << why << ".");
+      return 0;
+    }
+  }
+  else
+  {
+    for (int c = 0; c < inputVector[0]->GetNumberOfInformationObjects(); ++c)
+    {
+      vtkIllustration::CollectObjects(
+        inputVector[0]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT()), leaves);
+    }
   }
   const bool useLabels = this->LabelArrayName && *this->LabelArrayName;
   const std::string labelName = useLabels ? this->LabelArrayName : "";
@@ -1410,6 +1433,15 @@ int vtkSceneSurfaceFilter::RequestData(
   if (!ok)
   {
     vtkErrorMacro(<< weld.Error);
+  }
+  // In a distributed run every process fails when one does, so that none waits for
+  // the others' lines downstream.
+  if (!vtkIllustration::AllSucceeded(distributed, ok))
+  {
+    if (ok)
+    {
+      vtkErrorMacro(<< "Cannot make the scene surface: another process failed.");
+    }
     return 0;
   }
   if (abort())
@@ -1443,7 +1475,12 @@ int vtkSceneSurfaceFilter::RequestData(
   std::vector<Range> placed = welded;
   if (!anyReused)
   {
-    MatchSeams(mesh);
+    // A distributed run matches seams over every piece (vtkFeatureLineExtractor): an
+    // edge open here may have its other face of the same object in another piece.
+    if (!distributed)
+    {
+      MatchSeams(mesh);
+    }
   }
   else
   {
@@ -1478,8 +1515,8 @@ int vtkSceneSurfaceFilter::RequestData(
         static_cast<int>(o));
     }
     vtkDataArray* xyz = out.Points->GetData();
-    MatchSeams(static_cast<size_t>(total), leaves.size(), out.Conn, out.Objects, out.Neighbors,
-      out.Classes,
+    MatchSeams(static_cast<size_t>(distributed ? 0 : total), leaves.size(), out.Conn, out.Objects,
+      out.Neighbors, out.Classes,
       [xyz](int v)
       {
         Vec3 x;
@@ -1503,8 +1540,16 @@ int vtkSceneSurfaceFilter::RequestData(
 int vtkSceneSurfaceFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Lines and visibility need the whole scene: every piece is the whole.
-  vtkIllustration::RequestWholeInput(inputVector[0]);
+  // Lines and visibility need the whole scene: every piece is the whole, except in a
+  // distributed run, where each process holds its own piece.
+  if (vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller))
+  {
+    vtkIllustration::RequestLocalPiece(inputVector[0], distributed);
+  }
+  else
+  {
+    vtkIllustration::RequestWholeInput(inputVector[0]);
+  }
   return 1;
 }
 
@@ -1512,6 +1557,7 @@ int vtkSceneSurfaceFilter::RequestUpdateExtent(
 void vtkSceneSurfaceFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")
      << "\n";
   os << indent << "ReuseUnchangedObjects: " << this->ReuseUnchangedObjects << "\n";

@@ -59,6 +59,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkMultiProcessController;
 class VTKILLUSTRATIONLINES_EXPORT vtkSceneSurfaceFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -96,6 +97,15 @@ public:
   /// Objects welded and analysed by the last execution (the others were copied).
   vtkGetMacro(NumberOfRebuiltObjects, vtkIdType);
 
+  ///@{
+  /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
+  /// process, each reads its own piece of the inputs (ParaView's pvbatch under MPI). Default:
+  /// the global controller (vtkMultiProcessController::GetGlobalController()); without
+  /// one, or with one process, the filter reads the whole scene.
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkSceneSurfaceFilter();
   ~vtkSceneSurfaceFilter() override;
@@ -107,6 +117,8 @@ protected:
   char* LabelArrayName = nullptr;
   bool ReuseUnchangedObjects = true;
   vtkIdType NumberOfRebuiltObjects = 0;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkSceneSurfaceFilter(const vtkSceneSurfaceFilter&) = delete;

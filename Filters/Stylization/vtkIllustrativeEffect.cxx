@@ -6,6 +6,7 @@
 #include "vtkDepthCueEffect.h"
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationPieces.h"
 #include "vtkIllustrativeEffectGroup.h"
 #include "vtkImplicitFunctionEffect.h"
 #include "vtkLitVolumeEffect.h"
@@ -19,6 +20,7 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -260,10 +262,12 @@ bool vtkIllustrativeEffect::InScope(int objectId) const
 
 //------------------------------------------------------------------------------
 int vtkIllustrativeEffect::Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
-  vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view)
+  vtkIllustrationObjectHierarchy* hierarchy, vtkIllustrationView* view,
+  vtkMultiProcessController* controller)
 {
   std::set<const vtkIllustrativeEffect*> prepared;
-  PrepareContext context{ lines, surfaces, nullptr, hierarchy, view, 0, &prepared };
+  PrepareContext context{ lines, surfaces, nullptr, hierarchy, view, 0, &prepared,
+    vtkIllustration::Distributed(controller) };
   return this->PrepareInScope(context);
 }
 
@@ -377,7 +381,7 @@ int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
   }
   PrepareContext context{ parent.Lines, parent.Surfaces,
     this->HasScope ? &this->ResolvedScope : nullptr, parent.Hierarchy, parent.View, parent.Depth,
-    parent.Prepared };
+    parent.Prepared, parent.Controller };
   if (!this->PrepareEffect(context))
   {
     if (this->LastError.empty())
@@ -509,9 +513,23 @@ bool vtkIllustrativeEffect::ProjectedRange(const PrepareContext& context, const 
       scan(vtkPolyData::SafeDownCast(it->GetCurrentDataObject()), true);
     }
   }
+  // A distributed run: the range over every process's piece.
+  auto reduce = [&]()
+  {
+    if (context.Controller)
+    {
+      const double mine[2] = { lo, -hi };
+      double all[2];
+      context.Controller->AllReduce(mine, all, 2, vtkCommunicator::MIN_OP);
+      lo = all[0];
+      hi = -all[1];
+    }
+  };
+  reduce();
   if (!(hi >= lo))
   {
     scan(context.Lines, false);
+    reduce();
   }
   return hi >= lo;
 }

@@ -36,6 +36,7 @@
 class vtkDataObject;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
+class vtkMultiProcessController;
 class vtkPiecewiseFunction;
 class vtkPolyData;
 
@@ -131,8 +132,12 @@ public:
   /// sweep's active segment) or on the view (a depth cue's camera). Returns 0 with
   /// GetLastError() set when the effect cannot be evaluated, or when one effect appears
   /// twice in the hierarchy (it keeps what Prepare resolves, so it has one place only).
+  /// With the controller of a distributed run (vtkIllustrationPieces.h), each process
+  /// passes its own piece of the surfaces and what depends on the scene is computed for
+  /// the whole of it: a collective call, which every process makes.
   int Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
-    vtkIllustrationObjectHierarchy* hierarchy = nullptr, vtkIllustrationView* view = nullptr);
+    vtkIllustrationObjectHierarchy* hierarchy = nullptr, vtkIllustrationView* view = nullptr,
+    vtkMultiProcessController* controller = nullptr);
 
   /// Why the last Prepare() failed.
   const char* GetLastError() const { return this->LastError.c_str(); }
@@ -161,6 +166,7 @@ protected:
     vtkIllustrationView* View;
     int Depth; // of this effect in the hierarchy, 0 at the root
     std::set<const vtkIllustrativeEffect*>* Prepared; // effects prepared so far (or null)
+    vtkMultiProcessController* Controller;            // of a distributed run, or null
   };
 
   vtkIllustrativeEffect();

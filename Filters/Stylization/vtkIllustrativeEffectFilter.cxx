@@ -14,6 +14,7 @@
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -28,6 +29,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkIllustrativeEffectFilter);
+vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, Controller, vtkMultiProcessController);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, Effect, vtkIllustrativeEffect);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, ColorTransferFunction, vtkColorTransferFunction);
 vtkCxxSetObjectMacro(vtkIllustrativeEffectFilter, ObjectHierarchy, vtkIllustrationObjectHierarchy);
@@ -129,6 +131,7 @@ vtkSmartPointer<vtkFloatArray> vtkIllustrativeEffectFilter::MapInfluence(const s
 //------------------------------------------------------------------------------
 vtkIllustrativeEffectFilter::vtkIllustrativeEffectFilter()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(2);
 }
 
@@ -139,6 +142,7 @@ vtkIllustrativeEffectFilter::~vtkIllustrativeEffectFilter()
   this->SetColorTransferFunction(nullptr);
   this->SetObjectHierarchy(nullptr);
   this->SetView(nullptr);
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -257,9 +261,14 @@ int vtkIllustrativeEffectFilter::RequestData(
     ? vtkDataObject::GetData(inputVector[1], 0)
     : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (const std::string bad = vtkIllustration::CheckArraySizes(input); !bad.empty())
+  vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller);
+  const std::string bad = vtkIllustration::CheckArraySizes(input);
+  if (!bad.empty())
   {
     vtkErrorMacro(<< "Cannot apply effects: " << bad << ".");
+  }
+  if (!vtkIllustration::AllSucceeded(distributed, bad.empty()))
+  {
     return 0;
   }
   output->ShallowCopy(input);
@@ -267,7 +276,7 @@ int vtkIllustrativeEffectFilter::RequestData(
   std::set<std::string> attributes;
   if (this->Effect)
   {
-    if (!this->Effect->Prepare(input, surfaces, this->ObjectHierarchy, this->View))
+    if (!this->Effect->Prepare(input, surfaces, this->ObjectHierarchy, this->View, distributed))
     {
       vtkErrorMacro(<< "Effect hierarchy: " << this->Effect->GetLastError() << ".");
       return 0;
@@ -355,7 +364,14 @@ int vtkIllustrativeEffectFilter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkIllustration::RequestSamePiece(inputVector[0], outputVector->GetInformationObject(0));
-  vtkIllustration::RequestWholeInput(inputVector[1]); // the surfaces, for scope extents
+  if (vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller))
+  {
+    vtkIllustration::RequestLocalPiece(inputVector[1], distributed); // this piece's surfaces
+  }
+  else
+  {
+    vtkIllustration::RequestWholeInput(inputVector[1]); // the surfaces, for scope extents
+  }
   return 1;
 }
 
@@ -366,6 +382,7 @@ void vtkIllustrativeEffectFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Effect: " << this->Effect << "\n";
   os << indent << "View: " << this->View << "\n";
   os << indent << "ObjectHierarchy: " << this->ObjectHierarchy << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
   for (const auto& kv : this->Ranges)
   {

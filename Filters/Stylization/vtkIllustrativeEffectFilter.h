@@ -41,6 +41,7 @@ class vtkFloatArray;
 class vtkIllustrationObjectHierarchy;
 class vtkIllustrationView;
 class vtkIllustrativeEffect;
+class vtkMultiProcessController;
 
 class VTKILLUSTRATIONSTYLIZATION_EXPORT vtkIllustrativeEffectFilter : public vtkPolyDataAlgorithm
 {
@@ -95,6 +96,15 @@ public:
   vtkGetObjectMacro(View, vtkIllustrationView);
   ///@}
 
+  ///@{
+  /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
+  /// process, each reads its own piece of the surfaces (port 1) and what the effects take
+  /// from the scene (a plane sweep's segment, a depth cue's range) is computed over every
+  /// piece. Default: the global controller (vtkMultiProcessController::GetGlobalController()).
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /// Includes the effect hierarchy, the object hierarchy, the view and the colour
   /// transfer function.
   vtkMTimeType GetMTime() override;
@@ -112,6 +122,7 @@ protected:
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
   vtkIllustrationObjectHierarchy* ObjectHierarchy = nullptr;
   vtkIllustrationView* View = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
   std::map<std::string, std::pair<double, double>> Ranges;
 
 private:

@@ -12,7 +12,9 @@
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
+#include "vtkIllustrationPieces.h"
 #include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
@@ -26,14 +28,19 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkLineDrawingWriter);
+vtkCxxSetObjectMacro(vtkLineDrawingWriter, Controller, vtkMultiProcessController);
 vtkCxxSetObjectMacro(vtkLineDrawingWriter, View, vtkIllustrationView);
 
 //------------------------------------------------------------------------------
-vtkLineDrawingWriter::vtkLineDrawingWriter() = default;
+vtkLineDrawingWriter::vtkLineDrawingWriter()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
 
 //------------------------------------------------------------------------------
 vtkLineDrawingWriter::~vtkLineDrawingWriter()
 {
+  this->SetController(nullptr);
   this->SetFileName(nullptr);
   this->SetView(nullptr);
 }
@@ -256,6 +263,11 @@ void vtkLineDrawingWriter::WriteData()
   this->Reached = true;
   this->LastError.clear();
   this->NumberOfVisibleStrokes = this->NumberOfHiddenStrokes = 0;
+  vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller);
+  if (distributed && distributed->GetLocalProcessId() != 0)
+  {
+    return; // process 0 holds the drawing
+  }
   vtkPolyData* input = this->GetInput();
   const std::string fileName = this->FileName ? this->FileName : "";
   if (fileName.empty())
@@ -467,6 +479,7 @@ void vtkLineDrawingWriter::SetLabelFont(const char* family)
 void vtkLineDrawingWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "View: " << this->View << "\n";
   os << indent << "BackgroundColor: " << this->BackgroundColor[0] << " " << this->BackgroundColor[1]

@@ -51,6 +51,7 @@ struct Label;
 struct LabelOptions;
 }
 
+class vtkMultiProcessController;
 class VTKILLUSTRATIONDRAWING_EXPORT vtkLineDrawingWriter : public vtkWriter
 {
 public:
@@ -227,6 +228,14 @@ public:
 
   vtkPolyData* GetInput();
 
+  ///@{
+  /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
+  /// process, process 0 holds the drawing and writes it; the others write nothing (and
+  /// succeed). Default: the global controller (vtkMultiProcessController::GetGlobalController()).
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkLineDrawingWriter();
   ~vtkLineDrawingWriter() override;
@@ -251,6 +260,8 @@ protected:
   std::string LastError;
   vtkIdType NumberOfVisibleStrokes = 0;
   vtkIdType NumberOfHiddenStrokes = 0;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkLineDrawingWriter(const vtkLineDrawingWriter&) = delete;

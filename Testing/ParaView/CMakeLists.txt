@@ -25,3 +25,18 @@ add_test(NAME ExampleParaViewFigure
     "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/figure"
     $<$<BOOL:${ILLUSTRATION_REFERENCE_ILLUSTRATE}>:--check-with> ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
 set_tests_properties(ExampleParaViewFigure PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300)
+
+# Serial against two MPI ranks (RedistributeDataSet splits the scene): the same drawing.
+if (ILLUSTRATION_MPIEXEC)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME TestParaViewDistributed
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewDistributed.py"
+      "${ILLUSTRATION_PVBATCH}" "${ILLUSTRATION_MPIEXEC}" "$<TARGET_FILE:Illustration>"
+      "${PROJECT_SOURCE_DIR}/Examples/ParaView/pvbatch_drawing.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/distributed"
+      "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${ILLUSTRATION_DATA_DIR}")
+  set_tests_properties(TestParaViewDistributed PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 600
+    PROCESSORS 2)
+else ()
+  message(STATUS "Illustration: no mpiexec; TestParaViewDistributed is not added")
+endif ()

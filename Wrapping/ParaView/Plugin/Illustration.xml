@@ -653,7 +653,7 @@
   <!-- ========================================================================= writers -->
   <ProxyGroup name="writers">
     <WriterProxy name="LineDrawingWriter" class="vtkLineDrawingWriter"
-                 file_name_method="SetFileName" label="Line Drawing">
+                 file_name_method="SetFileName" label="Line Drawing" supports_parallel="1">
       <Documentation short_help="Write strokes as SVG, PDF, EPS, PNG or TIFF.">
         Draws the strokes of Illustration Line Styles on a page of the View's size; the
         format follows the file's extension. Written under a temporary name and renamed

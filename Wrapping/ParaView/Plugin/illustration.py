@@ -75,6 +75,31 @@ def FollowRenderView(view, render_view, image_size=None):
     view.ImageSize = list(image_size if image_size is not None else render_view.ViewSize)
 
 
+def FrameView(view, bounds, towards_eye=(1.0, 1.0, 1.0), up=(0.0, 0.0, 1.0), size=(1024, 768),
+              view_angle=30.0):
+    """Frame `bounds` (xmin, xmax, ymin, ymax, zmin, zmax; a proxy's
+    GetDataInformation().GetBounds(), which covers every process's piece) in a perspective
+    view from the direction `towards_eye`, its bounding sphere filling the smaller side of
+    an image of `size` pixels. No render view needed: pvbatch under MPI without X."""
+    import math
+    center = [(bounds[2 * k] + bounds[2 * k + 1]) / 2 for k in range(3)]
+    radius = 0.5 * math.sqrt(sum((bounds[2 * k + 1] - bounds[2 * k]) ** 2 for k in range(3)))
+    norm = math.sqrt(sum(c * c for c in towards_eye))
+    if not radius > 0 or not norm > 0:
+        raise ValueError("FrameView: empty bounds or a zero direction")
+    half = math.radians(view_angle) / 2
+    aspect = size[0] / size[1]
+    fit = half if aspect >= 1 else math.atan(math.tan(half) * aspect)
+    distance = radius / math.sin(fit)
+    view.Camera.FocalPoint = center
+    view.Camera.Position = [center[k] + distance * towards_eye[k] / norm for k in range(3)]
+    view.Camera.ViewUp = list(up)
+    view.Camera.ViewAngle = view_angle
+    view.Camera.ParallelProjection = 0
+    view.Camera.ClippingRange = [max(distance - radius, 1e-3 * radius), distance + radius]
+    view.ImageSize = list(size)
+
+
 def CameraDocument(view):
     """The drawing view's camera as the `camera` object of a scene document (the
     illustrate command's --camera file)."""

@@ -1,0 +1,133 @@
+"""The plug-in in pvbatch under MPI draws what it draws in one process.
+
+    python3 TestParaViewDistributed.py PVBATCH MPIEXEC PLUGIN EXAMPLE OUT_DIR FOOT.ply [DATA_DIR]
+
+EXAMPLE is Examples/ParaView/pvbatch_drawing.py. Each case is drawn by one pvbatch
+process and by two MPI ranks, over which RedistributeDataSet splits the triangles (the
+pieces' seams cross the objects, so a naive feature-edge filter would draw them, and
+each rank's occluders hide lines held by the other). The two runs must have
+- the same feature edges, as many of each type (a naive feature-edge filter draws the
+  seams between the pieces as boundaries);
+- the same visible line length, within 0.1 %;
+- the same drawn segments: those found in one drawing only (rounding of the last digit of
+  a visibility change; where two occluders held by different ranks both end between two
+  visibility samples, each rank locates its own change, where one process finds one of
+  them) add up to under 0.5 % of the length.
+Visible lines are compared; hidden ones are drawn in both, but a path may run the other
+way in a distributed run (process 0 orders the gathered lines by position), and dashes
+start where a path starts.
+With a plane sweep on Width, whose segment is the whole scene's extent along the sweep,
+the widths must agree too (the lines and their Width, not the SVG: strokes of varying
+width are written as outlines, whose joins and ends follow the paths). Cases: the bundled foot bones (one object, with and without
+the sweep); with DATA_DIR (../shared/data), the Stanford
+bunny (one object) and six structures of the brain atlas (a multi-object scene).
+"""
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+pvbatch, mpiexec, plugin, example, out_dir, foot = sys.argv[1:7]
+data = sys.argv[7] if len(sys.argv) > 7 else None
+os.makedirs(out_dir, exist_ok=True)
+failures = []
+
+
+def check(ok, what):
+    print(("ok: " if ok else "CHECK failed: ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def segments(svg):
+    """Every drawn segment of the SVG's visible lines (end points sorted; the layers of
+    hidden lines are left out: their dashes start where each path starts, and a path may
+    start at its other end in a distributed run), and the number of paths."""
+    text = open(svg).read()
+    out, paths, layer = [], 0, ""
+    for part in re.split(r'(<g [^>]*inkscape:label="[^"]*"[^>]*>)', text):
+        label = re.match(r'<g [^>]*inkscape:label="([^"]*)"', part)
+        if label:
+            layer = label.group(1)
+            continue
+        if layer.endswith(" hidden"):
+            continue
+        for d in re.findall(r'<path d="([^"]*)"', part):
+            paths += 1
+            pts = [(float(x), float(y))
+                   for x, y in re.findall(r"[ML]\s*(-?[\d.]+)[ ,](-?[\d.]+)", d)]
+            out += [(min(p, q), max(p, q)) for p, q in zip(pts, pts[1:]) if p != q]
+    return out, paths
+
+
+def draw(name, meshes, ranks, extra):
+    svg = os.path.join(out_dir, "%s_%d.svg" % (name, ranks))
+    stats = os.path.join(out_dir, "%s_%d.json" % (name, ranks))
+    command = [pvbatch, example, plugin] + meshes + ["-o", svg, "--stats", stats] + extra
+    if ranks > 1:
+        launch = [mpiexec, "-np", str(ranks), "--oversubscribe"]
+        if hasattr(os, "geteuid") and os.geteuid() == 0:
+            launch.append("--allow-run-as-root")
+        command = launch + command
+    run = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         timeout=600)
+    print(run.stdout.strip().splitlines()[-1] if run.stdout.strip() else "(no output)")
+    check(run.returncode == 0 and os.path.isfile(svg),
+          "%s: %d rank(s) drew %s (status %d)" % (name, ranks, svg, run.returncode))
+    return svg if run.returncode == 0 and os.path.isfile(svg) else None
+
+
+def compare(name, meshes, extra=(), strokes=True):
+    serial = draw(name, meshes, 1, list(extra))
+    parallel = draw(name, meshes, 2, list(extra))
+    if not serial or not parallel:
+        return
+    # The feature edges, type by type: a seam between the pieces drawn as a boundary (or
+    # a crease or contour along it missed) changes the counts.
+    stats = [json.load(open(svg[:-4] + ".json")) for svg in (serial, parallel)]
+    types = [st["edges_by_type"] for st in stats]
+    check(types[0] == types[1], "%s: feature edges by type: %s (1 rank), %s (2 ranks)"
+          % (name, types[0], types[1]))
+    if "width" in stats[0]:
+        # The sweep's segment spans the whole scene's extent, every rank's piece of it.
+        w = [st.get("width", [0, 0, 0]) for st in stats]
+        check(abs(w[0][2] - w[1][2]) < 5e-3 * w[0][2] and abs(w[0][0] - w[1][0]) < 1e-2 and
+              abs(w[0][1] - w[1][1]) < 1e-2,
+              "%s: the effect's Width (min, max, mean) %s (1 rank), %s (2 ranks)" % (name, w[0], w[1]))
+    if not strokes:
+        return  # variable widths are written as outlines, whose joins follow the paths
+    a, paths_a = segments(serial)
+    b, paths_b = segments(parallel)
+    length_a = sum(math.dist(p, q) for p, q in a)
+    length_b = sum(math.dist(p, q) for p, q in b)
+    check(length_a > 500, "%s: the drawing has lines (%.0f px)" % (name, length_a))
+    relative = abs(length_a - length_b) / max(length_a, 1e-9)
+    check(relative < 1e-3, "%s: visible length %.2f px (1 rank) vs %.2f px (2 ranks): %.4f %%"
+          % (name, length_a, length_b, 100 * relative))
+    set_a, set_b = set(a), set(b)
+    only = sum(math.dist(p, q) for p, q in set_a ^ set_b)
+    check(only < 5e-3 * length_a,
+          "%s: %d of %d segments the same; those in one drawing only: %.2f px (%.4f %%); "
+          "%d and %d paths" % (name, len(set_a & set_b), len(set_a | set_b), only,
+                               100 * only / max(length_a, 1e-9), paths_a, paths_b))
+
+
+compare("foot", [foot], ["--from", "1,0.6,1", "--up", "0,1,0"])
+compare("foot_sweep", [foot], ["--from", "1,0.6,1", "--up", "0,1,0", "--sweep", "1,0,0"],
+        strokes=False)
+if data and os.path.isdir(os.path.join(data, "meshes")):
+    compare("bunny", [os.path.join(data, "meshes", "stanford_bunny.ply")],
+            ["--from", "0,0,1", "--up", "0,1,0"])
+    atlas = os.path.join(data, "anatomy", "spl_brain_atlas")
+    parts = sorted(f for f in os.listdir(atlas) if f[:4] in ("0004", "0011", "0012", "0013",
+                                                              "0017", "0018"))
+    compare("brain", [os.path.join(atlas, f) for f in parts], ["--hidden", "dashed"])
+else:
+    print("no shared data: the bunny and brain cases are skipped")
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("TestParaViewDistributed: all checks passed")
