@@ -51,7 +51,9 @@ else ()
   if (ILLUSTRATION_WRAP_PYTHON)
     list(APPEND _illustration_vtk_components Python WrappingPythonCore)
   endif ()
-  find_package(VTK 9.1 REQUIRED COMPONENTS ${_illustration_vtk_components})
+  # ParallelMPI only for the test of distributed runs (TestDistributedLines).
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${_illustration_vtk_components}
+    OPTIONAL_COMPONENTS ParallelMPI)
 endif ()
 
 # Third-party libraries, all from Debian's packages.

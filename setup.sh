@@ -23,7 +23,7 @@ PACKAGES=(
   libvtk9-dev python3-vtk9 python3
   libembree-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools libcairo2-dev libpng-dev libtiff-dev ffmpeg
-  xvfb xauth
+  xvfb xauth openmpi-bin
 )
 
 # ParaView 5.11 and MPI for the plug-in. paraview and paraview-dev install beside
