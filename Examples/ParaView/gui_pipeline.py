@@ -1,7 +1,8 @@
 """The ParaView window of Docs/images/paraview_gui.png: run by the GUI
 (paraview --script=gui_pipeline.py, see screenshot_gui.sh). Loads the plug-in named by
 the ILLUSTRATION_PLUGIN environment variable, opens the foot bones, builds the chain of
-Illustration filters with a sphere effect on the ankle, and shows the visibility stage's
+Illustration filters with a sphere effect on the ankle (the mesh: ILLUSTRATION_MESH, by
+default Examples/Data/foot_bones_26.ply from the working folder), and shows the visibility stage's
 lines, coloured by Visible, over the translucent bones."""
 import os
 
@@ -11,9 +12,10 @@ from paraview.simple import (ColorBy, GetActiveViewOrCreate, LoadPlugin, PLYRead
 LoadPlugin(os.environ["ILLUSTRATION_PLUGIN"], remote=False, ns=globals())
 import illustration  # noqa: E402
 
-here = os.path.dirname(os.path.abspath(__file__))
-reader = PLYReader(registrationName="foot_bones_26.ply",
-                   FileNames=[os.path.join(here, "..", "Data", "foot_bones_26.ply")])
+# (the GUI runs the script without __file__: the mesh from the environment, or from the
+# source tree's root, where screenshot_gui.sh runs it)
+mesh = os.environ.get("ILLUSTRATION_MESH", os.path.join("Examples", "Data", "foot_bones_26.ply"))
+reader = PLYReader(registrationName="foot_bones_26.ply", FileNames=[os.path.abspath(mesh)])
 view = GetActiveViewOrCreate("RenderView")
 ankle = illustration.Effect("SphereEffect", EffectName="ankle", Center=[-2.6, 0.6, -0.6],
                             Radius=3.0)

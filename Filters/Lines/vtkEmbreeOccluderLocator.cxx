@@ -30,6 +30,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <string>
@@ -41,6 +42,18 @@ vtkCxxSetObjectMacro(vtkEmbreeOccluderLocator, ObjectHierarchy, vtkIllustrationO
 namespace
 {
 const double Identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+// Whether the process is exiting (exit() runs the handlers registered after the first
+// device was made, then the static destructors). A locator destroyed then, by a static
+// object of the application (pvbatch ended by sys.exit() tears ParaView's proxies down
+// that way), leaves its Embree objects to the operating system: releasing a device then
+// joins a thread pool that the thread library may already have torn down, which aborts.
+std::atomic<bool> Exiting{ false };
+void WatchExit()
+{
+  static const bool registered = std::atexit([]() { Exiting = true; }) == 0;
+  (void)registered;
+}
 
 // The float points and the triangles a build traces (its BVHs are built from them).
 // The points are stored relative to Origin, so that single precision resolves a scene
@@ -159,6 +172,14 @@ struct OccluderData
 
   static void Release(Instance& inst)
   {
+    if (Exiting)
+    {
+      // The process is exiting: left to the operating system.
+      inst.Geometry = nullptr;
+      inst.Scene = nullptr;
+      inst.Built = nullptr;
+      return;
+    }
     if (inst.Geometry)
     {
       rtcReleaseGeometry(inst.Geometry);
@@ -182,7 +203,10 @@ struct OccluderData
     this->Instances.clear();
     if (this->Top)
     {
-      rtcReleaseScene(this->Top);
+      if (!Exiting)
+      {
+        rtcReleaseScene(this->Top);
+      }
       this->Top = nullptr;
     }
     this->Buf = std::make_shared<Buffers>(); // earlier ones live on while a BVH reads them
@@ -204,7 +228,10 @@ struct OccluderData
     this->ReleaseScenes();
     if (this->Device)
     {
-      rtcReleaseDevice(this->Device);
+      if (!Exiting)
+      {
+        rtcReleaseDevice(this->Device);
+      }
       this->Device = nullptr;
       this->DeviceThreads = 0;
     }
@@ -676,6 +703,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       OccluderData::Release(inst); // made by another device
     }
     const std::string config = "threads=" + std::to_string(threads);
+    WatchExit();
     impl.Device = rtcNewDevice(config.c_str());
     impl.DeviceThreads = threads;
   }

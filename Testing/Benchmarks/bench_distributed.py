@@ -10,6 +10,7 @@ points after visibility, the wall seconds of the drawing, and the bytes each mes
 carries, from those counts and the sizes of what is sent (see Docs/UserGuide.md, "In
 ParaView"). Run it at 1 and 2 ranks (Testing/Benchmarks/bench_distributed.sh).
 """
+import builtins
 import os
 import sys
 import time
@@ -23,29 +24,18 @@ out_dir = sys.argv[3] if len(sys.argv) > 3 else "/tmp"
 LoadPlugin(plugin, remote=False, ns=globals())
 import illustration  # noqa: E402
 
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-scene = GroupDatasets(Input=[OpenDataFile(mesh, registrationName="mesh")])
-if ranks > 1:
-    scene = ExtractSurface(Input=RedistributeDataSet(Input=scene))
-scene.UpdatePipeline()
-start = time.perf_counter()
-drawing = illustration.LineDrawing(scene)
-illustration.FrameView(drawing.view, scene.GetDataInformation().GetBounds(),
-                       towards_eye=(0, 0, 1), up=(0, 1, 0), size=(1024, 1024))
-drawing.write(os.path.join(out_dir, "bench_distributed_%d.svg" % ranks))
-seconds = time.perf_counter() - start
-
 # On every rank: its piece of the scene surface, its open edges, its peak memory.
-probe = ProgrammableFilter(Input=drawing.surface)
-probe.OutputDataSetType = "vtkPolyData"
-probe.Script = """
-import numpy
+PROBE = """
 from paraview import servermanager
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray, vtkDoubleArray
-from vtkmodules.util.numpy_support import vtk_to_numpy
-surface = self.GetPolyDataInput()
-nb = surface.GetCellData().GetArray("EdgeNeighbors")
-open_edges = int((vtk_to_numpy(nb) < 0).sum()) if nb is not None else 0
+from vtkmodules.vtkCommonCore import vtkPoints, vtkDoubleArray
+surface = self.GetInputDataObject(0, 0)
+if not surface.IsA("vtkPolyData"):
+    surface = None  # a multiblock: the scene before the illustration stages
+nb = surface.GetCellData().GetArray("EdgeNeighbors") if surface else None
+open_edges = 0
+if nb is not None:
+    for i in range(nb.GetNumberOfValues()):
+        open_edges += nb.GetValue(i) < 0
 hwm = 0
 for line in open("/proc/self/status"):
     if line.startswith("VmHWM:"):
@@ -55,26 +45,47 @@ pts = vtkPoints()
 pts.InsertNextPoint(0, 0, 0)
 out.SetPoints(pts)
 rank = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId()
-for name, value in (("rank", rank), ("triangles", surface.GetNumberOfPolys()),
+for name, value in (("rank", rank), ("triangles", surface.GetNumberOfPolys() if surface else 0),
                     ("open_edges", open_edges), ("hwm_kib", hwm)):
     a = vtkDoubleArray()
     a.SetName(name)
     a.InsertNextValue(value)
     out.GetPointData().AddArray(a)
 """
-probed = servermanager.Fetch(probe)
-pd = probed.GetPointData()
-rows = sorted((int(pd.GetArray("rank").GetValue(i)), int(pd.GetArray("triangles").GetValue(i)),
-               int(pd.GetArray("open_edges").GetValue(i)), int(pd.GetArray("hwm_kib").GetValue(i)))
-              for i in range(probed.GetNumberOfPoints()))
+
+
+def probe(source):
+    """(rank, triangles, open edges, peak KiB) of every rank, for `source`'s output there."""
+    p = ProgrammableFilter(Input=source, OutputDataSetType="vtkPolyData", Script=PROBE)
+    data = servermanager.Fetch(p)
+    pd = data.GetPointData()
+    return sorted(tuple(int(pd.GetArray(n).GetValue(i)) for n in ("rank", "triangles",
+                                                                  "open_edges", "hwm_kib"))
+                  for i in range(data.GetNumberOfPoints()))
+
+
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+scene = GroupDatasets(Input=[OpenDataFile(mesh, registrationName="mesh")])
+if ranks > 1:
+    scene = ExtractSurface(Input=RedistributeDataSet(Input=scene))
+scene.UpdatePipeline()
+before = probe(scene)  # read and redistributed: the peak before any illustration stage
+start = time.perf_counter()
+drawing = illustration.LineDrawing(scene)
+illustration.FrameView(drawing.view, scene.GetDataInformation().GetBounds(),
+                       towards_eye=(0, 0, 1), up=(0, 1, 0), size=(1024, 1024))
+drawing.write(os.path.join(out_dir, "bench_distributed_%d.svg" % ranks))
+seconds = time.perf_counter() - start
+rows = probe(drawing.surface)
+
 edges = servermanager.Fetch(drawing.lines).GetNumberOfCells()
 paths = servermanager.Fetch(drawing.paths).GetNumberOfPoints()
 pieces = servermanager.Fetch(drawing.visibility).GetNumberOfPoints()
 print("ranks %d, drawing %.2f s; rank 0: %d feature edges, %d path points, %d piece points"
       % (ranks, seconds, edges, paths, pieces))
-for rank, tris, open_edges, hwm in rows:
-    print("  rank %d: %d triangles, %d open edges, peak %.0f MiB" % (rank, tris, open_edges,
-                                                                      hwm / 1024))
+for (rank, tris, open_edges, hwm), first in zip(rows, before):
+    print("  rank %d: %d triangles, %d open edges, peak %.0f MiB (%.0f MiB after reading and "
+          "redistributing)" % (rank, tris, open_edges, hwm / 1024, first[3] / 1024))
 # Bytes per message: the marshalled size of what travels (VTK's own encoding for data
 # objects), and 4 doubles per trace point.
 from vtkmodules.vtkCommonCore import vtkCharArray  # noqa: E402
@@ -90,7 +101,8 @@ def marshalled(data):
 lines_bytes = marshalled(servermanager.Fetch(drawing.lines))
 paths_bytes = marshalled(servermanager.Fetch(drawing.paths))
 open_bytes = 2 * 24 + 24 + 8 + 8 + 4 + 4 + 1  # per open edge, before VTK's encoding
-print("  messages: every rank's feature edges to rank 0, %.1f kB in all, and its open edges "
-      "(%.1f kB in all); the paths from rank 0 to each other rank, %.1f kB; each rank's traces "
-      "to rank 0, about %.1f kB" % (lines_bytes / 1e3, sum(r[2] for r in rows) * open_bytes / 1e3,
-                                    paths_bytes / 1e3, 32 * pieces / 1e3))
+if ranks > 1:  # one process sends nothing
+    print("  messages: every rank's feature edges to rank 0, %.1f kB in all, and its open edges "
+          "(%.1f kB in all); the paths from rank 0 to each other rank, %.1f kB; each rank's traces "
+          "to rank 0, about %.1f kB" % (lines_bytes / 1e3, builtins.sum(r[2] for r in rows) * open_bytes / 1e3,
+                                        paths_bytes / 1e3, 32 * pieces / 1e3))

@@ -40,3 +40,9 @@ if (ILLUSTRATION_MPIEXEC)
 else ()
   message(STATUS "Illustration: no mpiexec; TestParaViewDistributed is not added")
 endif ()
+
+# A pvbatch script ended by sys.exit() after a drawing exits cleanly (no abort at exit).
+add_test(NAME TestExitAfterDrawing
+  COMMAND "${ILLUSTRATION_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExitAfterDrawing.py"
+    "$<TARGET_FILE:Illustration>" "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply")
+set_tests_properties(TestExitAfterDrawing PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 120)
