@@ -19,7 +19,8 @@ start where a path starts.
 With a plane sweep on Width, whose segment is the whole scene's extent along the sweep,
 the widths must agree too (the lines and their Width, not the SVG: strokes of varying
 width are written as outlines, whose joins and ends follow the paths). Cases: the bundled foot bones (one object, with and without
-the sweep); with DATA_DIR (../shared/data), the Stanford
+the sweep), and the foot with a ball in front of its ankle (two objects, the ball's
+triangles split too); with DATA_DIR (../shared/data), the Stanford
 bunny (one object) and six structures of the brain atlas (a multi-object scene).
 """
 import json
@@ -114,7 +115,37 @@ def compare(name, meshes, extra=(), strokes=True):
                                100 * only / max(length_a, 1e-9), paths_a, paths_b))
 
 
+def write_ball(path, center=(-1.5, 1.5, 1.0), radius=1.4, rings=24, sectors=48):
+    """A UV sphere as an ASCII PLY: a second object in front of the foot's ankle."""
+    points = [(center[0], center[1], center[2] + radius)]
+    for i in range(1, rings):
+        theta = math.pi * i / rings
+        for j in range(sectors):
+            phi = 2 * math.pi * j / sectors
+            points.append((center[0] + radius * math.sin(theta) * math.cos(phi),
+                           center[1] + radius * math.sin(theta) * math.sin(phi),
+                           center[2] + radius * math.cos(theta)))
+    points.append((center[0], center[1], center[2] - radius))
+    ring = lambda i, j: 1 + (i - 1) * sectors + j % sectors  # noqa: E731
+    faces = [(0, ring(1, j), ring(1, j + 1)) for j in range(sectors)]
+    for i in range(1, rings - 1):
+        for j in range(sectors):
+            faces.append((ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)))
+            faces.append((ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)))
+    last = len(points) - 1
+    faces += [(ring(rings - 1, j + 1), ring(rings - 1, j), last) for j in range(sectors)]
+    with open(path, "w") as f:
+        f.write("ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+                "property float z\nelement face %d\nproperty list uchar int vertex_indices\n"
+                "end_header\n" % (len(points), len(faces)))
+        f.writelines("%.6f %.6f %.6f\n" % p for p in points)
+        f.writelines("3 %d %d %d\n" % t for t in faces)
+
+
 compare("foot", [foot], ["--from", "1,0.6,1", "--up", "0,1,0"])
+ball = os.path.join(out_dir, "ball.ply")
+write_ball(ball)
+compare("foot_and_ball", [foot, ball], ["--from", "1,0.6,1", "--up", "0,1,0", "--hidden", "dashed"])
 compare("foot_sweep", [foot], ["--from", "1,0.6,1", "--up", "0,1,0", "--sweep", "1,0,0"],
         strokes=False)
 if data and os.path.isdir(os.path.join(data, "meshes")):
