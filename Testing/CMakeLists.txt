@@ -45,9 +45,10 @@ if (ILLUSTRATION_WRAP_PYTHON)
         "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestEffectAnimator.py"
         "${PROJECT_SOURCE_DIR}/Examples/Python/effect_animator.py" "$<TARGET_FILE:illustrate>"
         "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/animator")
+    # One X server at a time: two `xvfb-run -a` started together may pick one display.
     set_tests_properties(TestLineDrawingMapper ExampleShowDrawingPython TestEffectWidgets
       TestEffectAnimator PROPERTIES
-      ENVIRONMENT "${_pyenv}" TIMEOUT 300)
+      ENVIRONMENT "${_pyenv}" TIMEOUT 300 RESOURCE_LOCK xvfb)
   else ()
     message(STATUS "xvfb-run not found: TestLineDrawingMapper is left out")
   endif ()

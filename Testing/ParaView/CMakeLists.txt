@@ -16,7 +16,9 @@ add_test(NAME TestParaViewPlugin
     "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py" "$<TARGET_FILE:Illustration>"
     "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/plugin"
     ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
-set_tests_properties(TestParaViewPlugin PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300)
+# One X server at a time: two `xvfb-run -a` started together may pick one display.
+set_tests_properties(TestParaViewPlugin PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300
+  RESOURCE_LOCK xvfb)
 
 # The pvpython figure example draws what illustrate draws from the same effect file.
 add_test(NAME ExampleParaViewFigure
@@ -24,7 +26,8 @@ add_test(NAME ExampleParaViewFigure
     "${PROJECT_SOURCE_DIR}/Examples/ParaView/paper_figure_sphere.py" "$<TARGET_FILE:Illustration>"
     "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/figure"
     $<$<BOOL:${ILLUSTRATION_REFERENCE_ILLUSTRATE}>:--check-with> ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
-set_tests_properties(ExampleParaViewFigure PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300)
+set_tests_properties(ExampleParaViewFigure PROPERTIES ENVIRONMENT "${_pv_env}" TIMEOUT 300
+  RESOURCE_LOCK xvfb)
 
 # Serial against two MPI ranks (RedistributeDataSet splits the scene): the same drawing.
 if (ILLUSTRATION_MPIEXEC)

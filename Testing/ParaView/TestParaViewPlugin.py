@@ -109,6 +109,17 @@ check(after_move.GetPoints().GetPoint(0) != before, "the strokes follow the came
 drawing.strokes.UpdatePipeline()
 check(runs["strokes"] == 1, "an update without a change executes nothing")
 
+# LinkRenderView: the drawing view follows every move of the render view's camera.
+tag = illustration.LinkRenderView(drawing.view, render_view)
+render_view.CameraPosition = [2 * x for x in render_view.CameraPosition]
+check(list(drawing.view.Camera.Position) == list(render_view.GetActiveCamera().GetPosition()),
+      "a linked drawing view follows the render view's camera")
+illustration.UnlinkRenderView(render_view, tag)
+render_view.CameraPosition = [0.5 * x for x in render_view.CameraPosition]
+check(list(drawing.view.Camera.Position) != list(render_view.GetActiveCamera().GetPosition()),
+      "an unlinked one does not")
+illustration.FollowRenderView(drawing.view, render_view)
+
 # A sphere effect whose Radius is keyframed in ParaView's animation scene.
 bounds = reader.GetDataInformation().GetBounds()
 center = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2]

@@ -100,6 +100,25 @@ def FrameView(view, bounds, towards_eye=(1.0, 1.0, 1.0), up=(0.0, 0.0, 1.0), siz
     view.ImageSize = list(size)
 
 
+def LinkRenderView(view, render_view, image_size=None):
+    """Keep the drawing view on a render view's camera: FollowRenderView now and after
+    every change of that camera (an observer of the render view's active camera, so the
+    drawing follows the user's rotations in the GUI and the camera keyframes of ParaView's
+    animation). Returns the observer's tag, for UnlinkRenderView."""
+    FollowRenderView(view, render_view, image_size)
+    camera = render_view.GetActiveCamera()
+
+    def follow(*_):
+        FollowRenderView(view, render_view, image_size)
+
+    return camera.AddObserver("ModifiedEvent", follow)
+
+
+def UnlinkRenderView(render_view, tag):
+    """Stop what LinkRenderView(..., render_view) returned `tag` for."""
+    render_view.GetActiveCamera().RemoveObserver(tag)
+
+
 def CameraDocument(view):
     """The drawing view's camera as the `camera` object of a scene document (the
     illustrate command's --camera file)."""
