@@ -5,8 +5,9 @@ same figure). Run with ParaView's Python (see Docs/UserGuide.md, "In ParaView"):
     pvbatch paper_figure_sphere.py PLUGIN.so FOOT.ply OUT_DIR [--check-with ILLUSTRATE]
 
 writes OUT_DIR/figure_3a.svg and .png, and camera.json (the view, as illustrate reads it).
-With --check-with, the illustrate command draws the same mesh, camera and effect file and
-the two SVGs must be byte-identical (exit status 1 otherwise).
+With --check-with (in one process: a distributed run may run paths the other way), the
+illustrate command draws the same mesh, camera and effect file and the two SVGs must be
+byte-identical (exit status 1 otherwise).
 """
 import json
 import os

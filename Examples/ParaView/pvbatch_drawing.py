@@ -6,8 +6,8 @@
     mpiexec -np 4 pvbatch pvbatch_drawing.py PLUGIN.so MESH ... -o OUT.svg
 
 Each mesh (any format ParaView opens) is an object named after its file. With more than
-one process, RedistributeDataSet splits the scene over the ranks: each holds its piece of
-the triangles; the plug-in's stages join the feature lines along the seams between the
+one process, RedistributeDataSet splits each object over the ranks: each holds its piece
+of the triangles; the plug-in's stages join the feature lines along the seams between the
 pieces, trace visibility against every rank's piece, and rank 0 writes the drawing (see
 Docs/UserGuide.md, "In ParaView"). The view frames the whole scene from --from (default
 1,1,1) with --up (default 0,0,1); OUT may be .svg, .pdf, .eps, .png or .tif. With
@@ -37,19 +37,22 @@ args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 import illustration  # noqa: E402 (importable once the plug-in is loaded)
 
-readers = []
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+objects = []
 for mesh in args.meshes:
+    if not os.path.isfile(mesh):
+        raise SystemExit("pvbatch_drawing: no file %s" % mesh)
     stem = os.path.splitext(os.path.basename(mesh))[0]
     reader = OpenDataFile(mesh, registrationName=stem)
     if reader is None:
         raise SystemExit("pvbatch_drawing: ParaView cannot open %s" % mesh)
-    readers.append(reader)
-scene = GroupDatasets(Input=readers)
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-if ranks > 1:
-    # Each rank gets a piece of every object (a polygonal surface again).
-    scene = ExtractSurface(Input=RedistributeDataSet(Input=scene))
-
+    if ranks > 1:
+        # Each rank gets a piece of the object, a polygonal surface again (redistributed
+        # one object at a time: RedistributeDataSet on a multiblock can give a rank two
+        # partitions of a block, of which ExtractSurface keeps the first only).
+        reader = ExtractSurface(Input=RedistributeDataSet(Input=reader))
+    objects.append(reader)
+scene = GroupDatasets(Input=objects)
 scene.UpdatePipeline()
 effect = None
 if args.sweep:

@@ -36,9 +36,9 @@ public:
     {
       return true;
     }
-    if (std::this_thread::get_id() != this->Main)
+    if (!this->Algorithm || std::this_thread::get_id() != this->Main)
     {
-      return false;
+      return false; // (no algorithm: an execution that is not to be stopped midway)
     }
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
     const bool abort = this->Algorithm->CheckAbort();

@@ -23,6 +23,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -60,6 +61,10 @@ inline void Walk(vtkDataObject* obj, const std::string& name, std::vector<SceneO
 {
   if (!obj)
   {
+    if (keepEmpty)
+    {
+      out.push_back({ nullptr, name }); // a leaf that another process may hold
+    }
     return;
   }
   if (auto* pd = vtkPolyData::SafeDownCast(obj))
@@ -113,12 +118,12 @@ inline void AcceptScene(vtkInformation* info)
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
 }
 
+inline void NameObjects(std::vector<SceneObject>& out, size_t first);
+
 /// Append the objects of `obj` to `out`; unnamed ones get `fallback` (or "object N").
 /// Every name in `out` is unique: a name already taken (by an object before it, in this
 /// call or an earlier one) gets the first free "#2", "#3", ...; generated and renamed
 /// names never take a name that an object has of its own.
-inline void NameObjects(std::vector<SceneObject>& out, size_t first);
-
 inline void CollectObjects(
   vtkDataObject* obj, std::vector<SceneObject>& out, const std::string& fallback = std::string())
 {
@@ -128,18 +133,22 @@ inline void CollectObjects(
 }
 
 /// The objects of one process's piece of a distributed scene (vtkIllustrationPieces.h):
-/// each process walks its piece of every input, empty leaves included, so that the i-th
-/// leaf is the same object on every process; a leaf that is empty on every process is
-/// dropped, as CollectObjects drops it; names are given as CollectObjects gives them, so
-/// every process has the same list of names. A collective call; on every process an
-/// empty string, or the reason when the pieces' block structures differ.
+/// each process walks its piece of every input, empty and missing (null) leaves
+/// included, so that the i-th leaf is the same object on every process; a leaf that is
+/// empty on every process is dropped, as CollectObjects drops it; the others are named
+/// input by input as CollectObjects names them. A leaf missing here but held elsewhere
+/// is an empty vtkPolyData of `placeholders` here. A collective call; on every process
+/// an empty string, or the reason when the pieces' block structures or names differ.
 inline std::string CollectObjectsOfPieces(const std::vector<vtkDataObject*>& inputs,
-  vtkMultiProcessController* controller, std::vector<SceneObject>& out)
+  vtkMultiProcessController* controller, std::vector<SceneObject>& out,
+  std::vector<vtkSmartPointer<vtkPolyData>>& placeholders)
 {
   std::vector<SceneObject> leaves;
-  for (vtkDataObject* input : inputs)
+  std::vector<size_t> inputOf; // per leaf, its input
+  for (size_t i = 0; i < inputs.size(); ++i)
   {
-    detail::Walk(input, std::string(), leaves, true);
+    detail::Walk(inputs[i], std::string(), leaves, true);
+    inputOf.resize(leaves.size(), i);
   }
   const int mine[2] = { static_cast<int>(leaves.size()), -static_cast<int>(leaves.size()) };
   int most[2] = { 0, 0 };
@@ -153,22 +162,46 @@ inline std::string CollectObjectsOfPieces(const std::vector<vtkDataObject*>& inp
   for (size_t i = 0; i < leaves.size(); ++i)
   {
     vtkPolyData* pd = leaves[i].Data;
-    here[i] = pd->GetNumberOfPoints() > 0 || pd->GetNumberOfCells() > 0 ? 1 : 0;
+    here[i] = pd && (pd->GetNumberOfPoints() > 0 || pd->GetNumberOfCells() > 0) ? 1 : 0;
   }
   if (!leaves.empty())
   {
     controller->AllReduce(
       here.data(), anywhere.data(), static_cast<vtkIdType>(here.size()), vtkCommunicator::MAX_OP);
   }
-  const size_t first = out.size();
-  for (size_t i = 0; i < leaves.size(); ++i)
+  for (size_t input = 0; input < inputs.size(); ++input)
   {
-    if (anywhere[i])
+    const size_t first = out.size();
+    for (size_t i = 0; i < leaves.size(); ++i)
     {
+      if (inputOf[i] != input || !anywhere[i])
+      {
+        continue;
+      }
+      if (!leaves[i].Data)
+      {
+        placeholders.push_back(vtkSmartPointer<vtkPolyData>::New());
+        leaves[i].Data = placeholders.back();
+      }
       out.push_back(leaves[i]);
     }
+    NameObjects(out, first);
   }
-  NameObjects(out, first);
+  // The names must agree too (a block named differently on two processes is two objects).
+  std::string all;
+  for (const SceneObject& o : out)
+  {
+    all += o.Name;
+    all += '\n';
+  }
+  const long long hash = static_cast<long long>(std::hash<std::string>()(all) >> 1);
+  const long long bounds[2] = { hash, -hash };
+  long long agreed[2] = { 0, 0 };
+  controller->AllReduce(bounds, agreed, 2, vtkCommunicator::MAX_OP);
+  if (agreed[0] != -agreed[1])
+  {
+    return "the pieces of the scene name their blocks differently on different processes";
+  }
   return std::string();
 }
 

@@ -15,7 +15,12 @@
  * piece; vtkFeatureLineExtractor extracts the local edges and gathers them to process 0,
  * which matches the edges along the seams between pieces (no false boundaries); process
  * 0 then holds every line, and vtkLineVisibilityFilter traces them against every
- * process's occluders; the other processes' lines are empty. Not wrapped.
+ * process's occluders; the other processes' lines are empty. The stages' executions are
+ * collective (every process runs them, in the same order; a failure on one fails all);
+ * a distributed scene surface is not stopped midway by AbortExecute. An MPI program
+ * that draws a whole scene on each process gives its filters SetController(nullptr).
+ * Statistics such as vtkLineVisibilityFilter::GetNumberOfRays are each process's own.
+ * Not wrapped.
  */
 #ifndef vtkIllustrationPieces_h
 #define vtkIllustrationPieces_h
@@ -26,8 +31,6 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-
-#include <string> // for std::string
 
 namespace vtkIllustration
 {

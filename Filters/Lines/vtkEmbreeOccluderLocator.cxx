@@ -43,11 +43,14 @@ namespace
 {
 const double Identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
 
-// Whether the process is exiting (exit() runs the handlers registered after the first
-// device was made, then the static destructors). A locator destroyed then, by a static
-// object of the application (pvbatch ended by sys.exit() tears ParaView's proxies down
-// that way), leaves its Embree objects to the operating system: releasing a device then
-// joins a thread pool that the thread library may already have torn down, which aborts.
+// Whether the process is exiting: exit() runs its handlers and the destructors of
+// static objects in the reverse order of their registration, so this flag is set (by a
+// handler registered when the first device is made) before the destructors of statics
+// made earlier run. A locator destroyed by one of those (pvbatch ended by sys.exit()
+// tears ParaView's proxies down that way) leaves its Embree objects to the operating
+// system: releasing a device then joins a thread pool that the thread library may
+// already have torn down, which aborts. Any program's locators destroyed during exit
+// leave them so.
 std::atomic<bool> Exiting{ false };
 void WatchExit()
 {

@@ -523,21 +523,29 @@ int vtkFeatureLineChainer::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (const std::string bad = vtkIllustration::CheckArraySizes(input); !bad.empty())
+  const std::string bad = vtkIllustration::CheckArraySizes(input);
+  if (!bad.empty())
   {
     vtkErrorMacro(<< "Cannot chain the lines: " << bad << ".");
+  }
+  const bool any = input->GetLines() && input->GetNumberOfLines() > 0 && input->GetPoints();
+  Segments in;
+  bool read = true;
+  if (bad.empty() && any && !(read = in.Read(input)))
+  {
+    vtkErrorMacro(<< in.Error);
+  }
+  // In a distributed run process 0 alone has lines: every process fails with it, so that
+  // none waits for it downstream.
+  if (!vtkIllustration::AllSucceeded(
+        vtkIllustration::Distributed(this->Controller), bad.empty() && read))
+  {
     return 0;
   }
   output->GetFieldData()->PassData(input->GetFieldData());
-  if (!input->GetLines() || input->GetNumberOfLines() == 0 || !input->GetPoints())
+  if (!any)
   {
     return 1;
-  }
-  Segments in;
-  if (!in.Read(input))
-  {
-    vtkErrorMacro(<< in.Error);
-    return 0;
   }
   const Incidence graph(in, this->MergeEdgeTypes);
   const vtkIdType numSegs = static_cast<vtkIdType>(in.Segs.size());
@@ -670,7 +678,8 @@ int vtkFeatureLineChainer::RequestData(
   }
   if (abort.Aborted())
   {
-    output->Initialize(); // nothing half-made goes downstream
+    output->Initialize(); // nothing half-made goes downstream (the object names do)
+    output->GetFieldData()->PassData(input->GetFieldData());
     return 1;
   }
   if (follow)

@@ -668,7 +668,15 @@ struct GatheredEdge
     {
       return this->Type < o.Type;
     }
-    return this->Object < o.Object;
+    if (this->Object != o.Object)
+    {
+      return this->Object < o.Object;
+    }
+    if (this->Flags != o.Flags)
+    {
+      return this->Flags < o.Flags;
+    }
+    return this->Normal < o.Normal;
   }
 };
 
@@ -1330,6 +1338,12 @@ int vtkFeatureLineExtractor::RequestData(
       vtkErrorMacro(<< "Cannot extract feature lines: another process failed.");
     }
     return 0;
+  }
+  if (!vtkIllustration::AllSucceeded(distributed, !this->GetAbortExecute()))
+  {
+    // Stopped on some process: nothing half-made goes downstream, on any process.
+    output->GetFieldData()->PassData(input->GetFieldData());
+    return 1;
   }
   const int rank = distributed->GetLocalProcessId();
   if (rank == 0 && this->ExtractIntersections)

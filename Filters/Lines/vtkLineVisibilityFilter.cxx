@@ -764,18 +764,17 @@ int vtkLineVisibilityFilter::RequestData(
   vtkIllustration::AbortCheck abort(this);
   vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller);
   const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
-  if (!why.empty())
-  {
-    vtkErrorMacro(<< "Cannot compute visibility: " << why << ".");
-    return 0;
-  }
-  const std::string bad = vtkIllustration::CheckArraySizes(input);
+  const std::string bad = why.empty() ? vtkIllustration::CheckArraySizes(input) : why;
   if (!bad.empty())
   {
     vtkErrorMacro(<< "Cannot compute visibility: " << bad << ".");
   }
   if (!vtkIllustration::AllSucceeded(distributed, bad.empty()))
   {
+    if (bad.empty())
+    {
+      vtkErrorMacro(<< "Cannot compute visibility: another process failed.");
+    }
     return 0;
   }
   if (!this->Locator)
@@ -791,7 +790,20 @@ int vtkLineVisibilityFilter::RequestData(
   {
     if (distributed->GetLocalProcessId() == 0)
     {
-      shared->ShallowCopy(input);
+      // What the trace reads: the points, the cells, the faces beside each segment and
+      // each line's object.
+      shared->SetPoints(input->GetPoints());
+      shared->SetVerts(input->GetVerts());
+      shared->SetLines(input->GetLines());
+      if (vtkDataArray* faces =
+            input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
+      {
+        shared->GetPointData()->AddArray(faces);
+      }
+      if (vtkDataArray* objects = input->GetCellData()->GetArray(vtkIllustration::ObjectIdArray))
+      {
+        shared->GetCellData()->AddArray(objects);
+      }
     }
     distributed->Broadcast(shared, 0);
     lines = shared;
@@ -812,6 +824,10 @@ int vtkLineVisibilityFilter::RequestData(
   }
   if (!vtkIllustration::AllSucceeded(distributed, built))
   {
+    if (built)
+    {
+      vtkErrorMacro(<< "Cannot compute visibility: another process failed.");
+    }
     return 0;
   }
   this->BuildSeconds = this->Locator->GetLastBuildSeconds();
@@ -900,9 +916,11 @@ int vtkLineVisibilityFilter::RequestData(
     this->SampleSpacing, this->Tolerance, distributed ? 0.0 : this->MinimumPieceLength,
     0.5 * (size[0] + size[1]), abort, results };
   vtkSMPTools::For(0, numCells, trace);
-  if (abort.Aborted() && !distributed)
+  // Stopped (on any process, in a distributed run): nothing half-made goes downstream.
+  if (!vtkIllustration::AllSucceeded(distributed, !abort.Aborted()))
   {
-    output->Initialize(); // nothing half-made goes downstream
+    output->Initialize();
+    output->GetFieldData()->PassData(input->GetFieldData());
     return 1;
   }
   this->NumberOfRays = trace.Rays;
@@ -913,11 +931,6 @@ int vtkLineVisibilityFilter::RequestData(
       this->ComputeQuantitativeInvisibility, this->MinimumPieceLength))
   {
     return 1; // the other processes' output is empty: process 0 holds the lines
-  }
-  if (abort.Aborted())
-  {
-    output->Initialize();
-    return 1;
   }
   AssemblePieces(input, cellPoints, results, this->ComputeQuantitativeInvisibility, output);
   traceTimer->StopTimer();

@@ -1359,9 +1359,11 @@ int vtkSceneSurfaceFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkIllustration::AbortCheck abort(this);
-  std::vector<vtkIllustration::SceneObject> leaves;
   vtkMultiProcessController* distributed = vtkIllustration::Distributed(this->Controller);
+  // A distributed run is not stopped midway: every process must reach the same steps.
+  vtkIllustration::AbortCheck abort(distributed ? nullptr : this);
+  std::vector<vtkIllustration::SceneObject> leaves;
+  std::vector<vtkSmartPointer<vtkPolyData>> placeholders; // leaves other processes hold
   if (distributed)
   {
     // Every process has its piece of each object (ObjectId and names agree).
@@ -1370,7 +1372,8 @@ int vtkSceneSurfaceFilter::RequestData(
     {
       inputs.push_back(inputVector[0]->GetInformationObject(c)->Get(vtkDataObject::DATA_OBJECT()));
     }
-    const std::string why = vtkIllustration::CollectObjectsOfPieces(inputs, distributed, leaves);
+    const std::string why =
+      vtkIllustration::CollectObjectsOfPieces(inputs, distributed, leaves, placeholders);
     if (!why.empty())
     {
       vtkErrorMacro(<< "Cannot make the scene surface: " << why << ".");
@@ -1473,6 +1476,29 @@ int vtkSceneSurfaceFilter::RequestData(
   this->NumberOfRebuiltObjects =
     static_cast<vtkIdType>(std::count(reused.begin(), reused.end(), 0));
   std::vector<Range> placed = welded;
+  // With reused objects: lay the objects out in order (each is copied from where it is).
+  vtkIdType numPoints = 0, total = 0;
+  if (anyReused)
+  {
+    for (size_t o = 0; o < leaves.size(); ++o)
+    {
+      const Range& r = reused[o] ? from[o] : welded[o];
+      placed[o] = { numPoints, r.NumPoints, total, r.NumTris };
+      numPoints += r.NumPoints;
+      total += r.NumTris;
+    }
+  }
+  const vtkIdType limit = MaximumIds;
+  const bool fits = numPoints <= limit && total <= limit;
+  if (!fits)
+  {
+    vtkErrorMacro(<< "The scene is too large (" << total << " triangles, " << numPoints
+                  << " points; at most " << limit << " each).");
+  }
+  if (!vtkIllustration::AllSucceeded(distributed, fits)) // every process, reused or not
+  {
+    return 0;
+  }
   if (!anyReused)
   {
     // A distributed run matches seams over every piece (vtkFeatureLineExtractor): an
@@ -1484,22 +1510,7 @@ int vtkSceneSurfaceFilter::RequestData(
   }
   else
   {
-    // Lay the objects out in order, copy each from where it is, match the seams again.
-    vtkIdType numPoints = 0, total = 0;
-    for (size_t o = 0; o < leaves.size(); ++o)
-    {
-      const Range& r = reused[o] ? from[o] : welded[o];
-      placed[o] = { numPoints, r.NumPoints, total, r.NumTris };
-      numPoints += r.NumPoints;
-      total += r.NumTris;
-    }
-    const vtkIdType limit = MaximumIds;
-    if (numPoints > limit || total > limit)
-    {
-      vtkErrorMacro(<< "The scene is too large (" << total << " triangles, " << numPoints
-                    << " points; at most " << limit << " each).");
-      return 0;
-    }
+    // Copy each object from where it is, match the seams again.
     OutputArrays made;
     made.Get(fresh, useLabels);
     std::vector<std::string> names;

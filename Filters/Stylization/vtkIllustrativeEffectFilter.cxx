@@ -269,9 +269,19 @@ int vtkIllustrativeEffectFilter::RequestData(
   }
   if (!vtkIllustration::AllSucceeded(distributed, bad.empty()))
   {
+    if (bad.empty())
+    {
+      vtkErrorMacro(<< "Cannot apply effects: another process failed.");
+    }
     return 0;
   }
   output->ShallowCopy(input);
+  // A failed stage passes nothing on: a drawing without its effects is not written.
+  auto fail = [output]()
+  {
+    output->Initialize();
+    return 0;
+  };
 
   std::set<std::string> attributes;
   if (this->Effect)
@@ -279,7 +289,7 @@ int vtkIllustrativeEffectFilter::RequestData(
     if (!this->Effect->Prepare(input, surfaces, this->ObjectHierarchy, this->View, distributed))
     {
       vtkErrorMacro(<< "Effect hierarchy: " << this->Effect->GetLastError() << ".");
-      return 0;
+      return fail();
     }
     this->Effect->GetDrivenAttributes(attributes);
   }
@@ -290,7 +300,7 @@ int vtkIllustrativeEffectFilter::RequestData(
     if (!why.empty())
     {
       vtkErrorMacro(<< "Attribute " << kv.first << ": " << why << ".");
-      return 0;
+      return fail();
     }
     attributes.insert(kv.first);
   }
@@ -302,13 +312,13 @@ int vtkIllustrativeEffectFilter::RequestData(
                     << "' is the name of an array the pipeline itself writes; effects drive "
                        "other attributes (Width, Saturation, Opacity, Color, Randomness, "
                        "StyleMorph or a name of your own).");
-      return 0;
+      return fail();
     }
   }
   if (attributes.count(vtkIllustration::ColorArray) && !this->ColorTransferFunction)
   {
     vtkErrorMacro(<< "An effect drives Color, but no ColorTransferFunction is set.");
-    return 0;
+    return fail();
   }
   const vtkIdType n = input->GetNumberOfPoints();
   if (n == 0 || attributes.empty())

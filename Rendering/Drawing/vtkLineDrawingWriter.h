@@ -231,7 +231,10 @@ public:
   ///@{
   /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
   /// process, process 0 holds the drawing and writes it; the others write nothing (and
-  /// succeed). Default: the global controller (vtkMultiProcessController::GetGlobalController()).
+  /// succeed). Write() updates the stages before it, which are collective: call it on
+  /// every process. Default: the global controller
+  /// (vtkMultiProcessController::GetGlobalController()); SetController(nullptr) makes
+  /// each process of an MPI program write its own drawing.
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}

@@ -65,9 +65,10 @@ def probe(source):
 
 
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-scene = GroupDatasets(Input=[OpenDataFile(mesh, registrationName="mesh")])
-if ranks > 1:
-    scene = ExtractSurface(Input=RedistributeDataSet(Input=scene))
+reader = OpenDataFile(mesh, registrationName="mesh")
+if ranks > 1:  # as pvbatch_drawing.py: each object redistributed, then grouped
+    reader = ExtractSurface(Input=RedistributeDataSet(Input=reader))
+scene = GroupDatasets(Input=[reader])
 scene.UpdatePipeline()
 before = probe(scene)  # read and redistributed: the peak before any illustration stage
 start = time.perf_counter()

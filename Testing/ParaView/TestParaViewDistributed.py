@@ -3,7 +3,7 @@
     python3 TestParaViewDistributed.py PVBATCH MPIEXEC PLUGIN EXAMPLE OUT_DIR FOOT.ply [DATA_DIR]
 
 EXAMPLE is Examples/ParaView/pvbatch_drawing.py. Each case is drawn by one pvbatch
-process and by two MPI ranks, over which RedistributeDataSet splits the triangles (the
+process and by two MPI ranks (the foot and ball by three too), over which RedistributeDataSet splits the triangles (the
 pieces' seams cross the objects, so a naive feature-edge filter would draw them, and
 each rank's occluders hide lines held by the other). The two runs must have
 - the same feature edges, as many of each type (a naive feature-edge filter draws the
@@ -80,23 +80,29 @@ def draw(name, meshes, ranks, extra):
     return svg if run.returncode == 0 and os.path.isfile(svg) else None
 
 
-def compare(name, meshes, extra=(), strokes=True):
+def compare(name, meshes, extra=(), strokes=True, ranks=(2,)):
+    for n in ranks:
+        compare_ranks(name, meshes, extra, strokes, n)
+
+
+def compare_ranks(name, meshes, extra, strokes, n):
     serial = draw(name, meshes, 1, list(extra))
-    parallel = draw(name, meshes, 2, list(extra))
+    parallel = draw(name, meshes, n, list(extra))
     if not serial or not parallel:
         return
+    name = "%s (%d ranks)" % (name, n)
     # The feature edges, type by type: a seam between the pieces drawn as a boundary (or
     # a crease or contour along it missed) changes the counts.
     stats = [json.load(open(svg[:-4] + ".json")) for svg in (serial, parallel)]
     types = [st["edges_by_type"] for st in stats]
-    check(types[0] == types[1], "%s: feature edges by type: %s (1 rank), %s (2 ranks)"
+    check(types[0] == types[1], "%s: feature edges by type: %s (1 rank), %s (distributed)"
           % (name, types[0], types[1]))
     if "width" in stats[0]:
         # The sweep's segment spans the whole scene's extent, every rank's piece of it.
         w = [st.get("width", [0, 0, 0]) for st in stats]
         check(abs(w[0][2] - w[1][2]) < 5e-3 * w[0][2] and abs(w[0][0] - w[1][0]) < 1e-2 and
               abs(w[0][1] - w[1][1]) < 1e-2,
-              "%s: the effect's Width (min, max, mean) %s (1 rank), %s (2 ranks)" % (name, w[0], w[1]))
+              "%s: the effect's Width (min, max, mean) %s (1 rank), %s (n ranks)" % (name, w[0], w[1]))
     if not strokes:
         return  # variable widths are written as outlines, whose joins follow the paths
     a, paths_a = segments(serial)
@@ -105,7 +111,7 @@ def compare(name, meshes, extra=(), strokes=True):
     length_b = sum(math.dist(p, q) for p, q in b)
     check(length_a > 500, "%s: the drawing has lines (%.0f px)" % (name, length_a))
     relative = abs(length_a - length_b) / max(length_a, 1e-9)
-    check(relative < 1e-3, "%s: visible length %.2f px (1 rank) vs %.2f px (2 ranks): %.4f %%"
+    check(relative < 1e-3, "%s: visible length %.2f px (1 rank) vs %.2f px (n ranks): %.4f %%"
           % (name, length_a, length_b, 100 * relative))
     set_a, set_b = set(a), set(b)
     only = sum(math.dist(p, q) for p, q in set_a ^ set_b)
@@ -145,7 +151,8 @@ def write_ball(path, center=(-1.5, 1.5, 1.0), radius=1.4, rings=24, sectors=48):
 compare("foot", [foot], ["--from", "1,0.6,1", "--up", "0,1,0"])
 ball = os.path.join(out_dir, "ball.ply")
 write_ball(ball)
-compare("foot_and_ball", [foot, ball], ["--from", "1,0.6,1", "--up", "0,1,0", "--hidden", "dashed"])
+compare("foot_and_ball", [foot, ball], ["--from", "1,0.6,1", "--up", "0,1,0", "--hidden", "dashed"],
+        ranks=(2, 3))
 compare("foot_sweep", [foot], ["--from", "1,0.6,1", "--up", "0,1,0", "--sweep", "1,0,0"],
         strokes=False)
 if data and os.path.isdir(os.path.join(data, "meshes")):

@@ -172,11 +172,33 @@ check(open(os.path.join(out_dir, "foot_styled.pdf"), "rb").read(5) == b"%PDF-", 
 
 # A writer that cannot write: an error, and no file (nor a temporary one) left behind.
 missing = os.path.join(out_dir, "no-such-folder", "foot.svg")
+raised = None
 try:
     drawing.write(missing)
-except Exception as e:  # the writer reports through VTK's error output, not an exception
-    print("writer raised:", e)
+except RuntimeError as e:
+    raised = str(e)
+check(raised is not None and "nothing was written" in raised,
+      "LineDrawing.write says when nothing was written: %s" % raised)
 check(not os.path.exists(os.path.dirname(missing)), "nothing is written into a missing folder")
+try:
+    drawing.write(os.path.join(out_dir, "foot.jpg"))
+    check(False, "a .jpg drawing is refused")
+except ValueError as e:
+    check("a drawing is .svg" in str(e), "a .jpg drawing is refused: %s" % e)
+
+# A failing effect stage passes nothing on: no lines drawn without their effect.
+bad = illustration.Effect("SphereEffect", Center=center, Radius=-1.0)
+failing = illustration.LineDrawing(scene, effect=bad, attribute_ranges={"Width": (0.5, 4)},
+                                   view=drawing.view)
+failed_svg = os.path.join(out_dir, "foot_bad_effect.svg")
+try:
+    failing.write(failed_svg)
+except RuntimeError as e:
+    print("as expected:", e)
+# (ParaView runs the stages after a failed one: the page is written empty, with the
+# error above, rather than as a drawing without the effect.)
+check(not os.path.exists(failed_svg) or "<path" not in open(failed_svg).read(),
+      "an effect that cannot be evaluated draws no lines without it")
 leftovers = [f for f in os.listdir(out_dir) if ".tmp" in f or f.startswith(".")]
 check(not leftovers, "no temporary files left: %s" % leftovers)
 

@@ -148,12 +148,15 @@
                             default_values="0 0 0" animateable="1" />
       <DoubleVectorProperty name="Direction" command="SetDirection" number_of_elements="3"
                             default_values="0 0 1" animateable="1" />
+      <!-- Segment before UseManualSegment: ParaView pushes properties in this order, and
+           SetSegment turns the manual segment on; UseManualSegment then says whether. -->
+      <DoubleVectorProperty name="Segment" command="SetSegment" number_of_elements="2"
+                            default_values="0 1" animateable="1" />
       <IntVectorProperty name="UseManualSegment" command="SetUseManualSegment"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
+        <Documentation>Off: the segment is the scene's extent along the ray.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Segment" command="SetSegment" number_of_elements="2"
-                            default_values="0 1" animateable="1" />
       <PropertyGroup label="Sweep Plane" panel_widget="InteractivePlane">
         <Property function="Origin" name="Origin" />
         <Property function="Normal" name="Direction" />
@@ -219,12 +222,14 @@
     <Proxy name="DepthCueEffect" class="vtkDepthCueEffect" label="Depth Cue Effect"
            base_proxygroup="illustration_internal" base_proxyname="EffectBase">
       <Documentation>Distance from the drawing's camera.</Documentation>
+      <!-- Range before UseManualRange (see Segment above). -->
+      <DoubleVectorProperty name="Range" command="SetRange" number_of_elements="2"
+                            default_values="0 1" animateable="1" />
       <IntVectorProperty name="UseManualRange" command="SetUseManualRange"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
+        <Documentation>Off: the range is the scene's depth range from the camera.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Range" command="SetRange" number_of_elements="2"
-                            default_values="0 1" animateable="1" />
     </Proxy>
 
     <Proxy name="EffectGroup" class="vtkIllustrativeEffectGroup" label="Effect Group"

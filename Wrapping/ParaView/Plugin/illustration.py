@@ -1,10 +1,12 @@
 """Helpers for the Illustration plug-in in pvpython and pvbatch.
 
     from paraview.simple import *
-    LoadDistributedPlugin("Illustration", remote=False, ns=globals())  # or LoadPlugin(path)
+    LoadPlugin(".../Illustration.so", remote=False, ns=globals())
     import illustration
-    drawing = illustration.LineDrawing(reader, hidden="Dashed")
-    illustration.FollowRenderView(drawing.view, GetActiveViewOrCreate("RenderView"))
+    scene = GroupDatasets(Input=[PLYReader(FileNames=["mesh.ply"])])
+    scene.UpdatePipeline()
+    drawing = illustration.LineDrawing(scene, hidden="Dashed")
+    illustration.FrameView(drawing.view, scene.GetDataInformation().GetBounds())
     drawing.write("drawing.svg")
 
 The stages are ordinary proxies of the plug-in (IllustrationSceneSurface,
@@ -82,6 +84,11 @@ def FrameView(view, bounds, towards_eye=(1.0, 1.0, 1.0), up=(0.0, 0.0, 1.0), siz
     view from the direction `towards_eye`, its bounding sphere filling the smaller side of
     an image of `size` pixels. No render view needed: pvbatch under MPI without X."""
     import math
+    bounds = [float(b) for b in bounds]
+    if len(bounds) != 6 or not all(math.isfinite(b) and abs(b) < 1e30 for b in bounds) or \
+            any(bounds[2 * k] > bounds[2 * k + 1] for k in range(3)):
+        raise ValueError("FrameView: no bounds to frame (%s): an empty scene, or a proxy not "
+                         "updated yet (call UpdatePipeline() first)" % (bounds,))
     center = [(bounds[2 * k] + bounds[2 * k + 1]) / 2 for k in range(3)]
     radius = 0.5 * math.sqrt(sum((bounds[2 * k + 1] - bounds[2 * k]) ** 2 for k in range(3)))
     norm = math.sqrt(sum(c * c for c in towards_eye))
@@ -169,10 +176,20 @@ class LineDrawing:
 
     def write(self, filename, **properties):
         """Write the drawing (SVG, PDF, EPS, PNG or TIFF, from the extension); returns
-        the writer proxy."""
+        the writer proxy. Raises RuntimeError when nothing was written (the errors
+        printed before say why)."""
+        import os
+        extension = os.path.splitext(filename)[1].lower()
+        if extension not in (".svg", ".pdf", ".eps", ".png", ".tif", ".tiff"):
+            raise ValueError("%s: a drawing is .svg, .pdf, .eps, .png, .tif or .tiff" % filename)
+        before = os.stat(filename).st_mtime_ns if os.path.exists(filename) else None
         writer = simple.CreateWriter(filename, self.strokes)
+        if writer is None or writer.GetXMLName() != "LineDrawingWriter":
+            raise RuntimeError("%s: no line-drawing writer (is the plug-in loaded?)" % filename)
         writer.View = self.view
         for key, value in properties.items():
             setattr(writer, key, value)
         writer.UpdatePipeline()
+        if not os.path.exists(filename) or os.stat(filename).st_mtime_ns == before:
+            raise RuntimeError("%s: nothing was written (see the errors above)" % filename)
         return writer
