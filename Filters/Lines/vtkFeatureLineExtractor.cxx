@@ -688,6 +688,27 @@ GatheredEdge MakeGathered(const Vec3& a, const Vec3& b)
   return e;
 }
 
+// fn(cell, a, b) for every two-point line cell of `pd` (a and b its end points).
+template <typename Fn>
+void ForTwoPointLines(vtkPolyData* pd, Fn&& fn)
+{
+  auto iter = vtk::TakeSmartPointer(pd->GetLines()->NewIterator());
+  vtkIdType c = pd->GetNumberOfVerts();
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(n, ids);
+    if (n == 2)
+    {
+      Vec3 a, b;
+      pd->GetPoint(ids[0], a.data());
+      pd->GetPoint(ids[1], b.data());
+      fn(c, a, b);
+    }
+  }
+}
+
 // The open edges of every piece in a vtkPolyData (for the controller's Gather): two
 // points each, A then B, with cell arrays.
 void PackOpenEdges(const std::vector<OpenEdge>& open, vtkPolyData* pd)
@@ -744,28 +765,20 @@ void UnpackOpenEdges(vtkDataObject* obj, std::vector<OpenEdge>& open)
   {
     return;
   }
-  auto iter = vtk::TakeSmartPointer(pd->GetLines()->NewIterator());
-  vtkIdType c = 0;
-  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    iter->GetCurrentCell(n, ids);
-    if (n != 2)
+  ForTwoPointLines(pd,
+    [&](vtkIdType c, const Vec3& a, const Vec3& b)
     {
-      continue;
-    }
-    OpenEdge e;
-    pd->GetPoint(ids[0], e.A.data());
-    pd->GetPoint(ids[1], e.B.data());
-    normal->GetTuple(c, e.Normal.data());
-    e.Label = label->GetComponent(c, 0);
-    e.Face = static_cast<vtkIdType>(face->GetComponent(c, 0));
-    e.Object = static_cast<int>(object->GetComponent(c, 0));
-    e.Placement = static_cast<int>(placement->GetComponent(c, 0));
-    e.Front = static_cast<unsigned char>(front->GetComponent(c, 0));
-    open.push_back(e);
-  }
+      OpenEdge e;
+      e.A = a;
+      e.B = b;
+      normal->GetTuple(c, e.Normal.data());
+      e.Label = label->GetComponent(c, 0);
+      e.Face = static_cast<vtkIdType>(face->GetComponent(c, 0));
+      e.Object = static_cast<int>(object->GetComponent(c, 0));
+      e.Placement = static_cast<int>(placement->GetComponent(c, 0));
+      e.Front = static_cast<unsigned char>(front->GetComponent(c, 0));
+      open.push_back(e);
+    });
 }
 
 // The lines of one piece (the extractor's output there) as gathered edges.
@@ -786,29 +799,18 @@ void ReadPieceLines(vtkDataObject* obj, std::vector<GatheredEdge>& out)
   {
     return;
   }
-  auto iter = vtk::TakeSmartPointer(pd->GetLines()->NewIterator());
-  vtkIdType c = 0;
-  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    iter->GetCurrentCell(n, ids);
-    if (n != 2)
+  ForTwoPointLines(pd,
+    [&](vtkIdType c, const Vec3& a, const Vec3& b)
     {
-      continue;
-    }
-    Vec3 a, b;
-    pd->GetPoint(ids[0], a.data());
-    pd->GetPoint(ids[1], b.data());
-    GatheredEdge e = MakeGathered(a, b);
-    e.Type = static_cast<unsigned char>(types->GetComponent(c, 0));
-    e.Flags = static_cast<unsigned short>(flags->GetComponent(c, 0));
-    e.Object = static_cast<int>(objects->GetComponent(c, 0));
-    e.Faces[0] = static_cast<vtkIdType>(faces->GetComponent(c, 0));
-    e.Faces[1] = static_cast<vtkIdType>(faces->GetComponent(c, 1));
-    normals->GetTuple(c, e.Normal.data());
-    out.push_back(e);
-  }
+      GatheredEdge e = MakeGathered(a, b);
+      e.Type = static_cast<unsigned char>(types->GetComponent(c, 0));
+      e.Flags = static_cast<unsigned short>(flags->GetComponent(c, 0));
+      e.Object = static_cast<int>(objects->GetComponent(c, 0));
+      e.Faces[0] = static_cast<vtkIdType>(faces->GetComponent(c, 0));
+      e.Faces[1] = static_cast<vtkIdType>(faces->GetComponent(c, 1));
+      normals->GetTuple(c, e.Normal.data());
+      out.push_back(e);
+    });
 }
 
 // The type of an edge from its flags, as the extractor chooses it (anchored types first).
