@@ -90,6 +90,10 @@ constexpr const char* StrokeIndexArray = "StrokeIndex";
 constexpr const char* LineEndArray = "LineEnd";
 constexpr const char* DashArray = "Dash";
 constexpr const char* ImageSpaceArray = "ImageSpace";
+// The page the strokes were made for (field arrays of vtkLineStyleFilter's output): the
+// view's image size in pixels (2 values) and its resolution in dots per inch.
+constexpr const char* ImageSizeArray = "ImageSize";
+constexpr const char* DPIArray = "DPI";
 
 /// Whether `name` is an array the pipeline writes for itself (an effect that drove it
 /// would overwrite it): every name above but the attributes effects drive (Width,
@@ -104,7 +108,7 @@ inline bool IsReservedArrayName(const char* name)
     { EdgeTypeArray, EdgeFlagsArray, ObjectIdArray, FaceIdsArray, SegmentFaceIdsArray, PathIdArray,
       PathParameterArray, PathLengthArray, ClosedArray, VisibleArray, QuantitativeInvisibilityArray,
       NormalsArray, LabelArray, EdgeNeighborsArray, EdgeClassesArray, ObjectNamesArray,
-      StrokeIndexArray, LineEndArray, DashArray, ImageSpaceArray })
+      StrokeIndexArray, LineEndArray, DashArray, ImageSpaceArray, ImageSizeArray, DPIArray })
   {
     if (std::strcmp(name, reserved) == 0)
     {

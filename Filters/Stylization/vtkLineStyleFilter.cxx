@@ -1511,6 +1511,15 @@ int vtkLineStyleFilter::RequestData(
   imageSpace->SetName(vtkIllustration::ImageSpaceArray);
   imageSpace->InsertNextValue(1);
   output->GetFieldData()->AddArray(imageSpace);
+  // The page the strokes are for, for a writer without a view of its own.
+  vtkNew<vtkDoubleArray> imageSize, dpi;
+  imageSize->SetName(vtkIllustration::ImageSizeArray);
+  imageSize->SetNumberOfComponents(2);
+  imageSize->InsertNextTuple2(this->View->GetImageSize()[0], this->View->GetImageSize()[1]);
+  dpi->SetName(vtkIllustration::DPIArray);
+  dpi->InsertNextValue(this->View->GetDPI());
+  output->GetFieldData()->AddArray(imageSize);
+  output->GetFieldData()->AddArray(dpi);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -43,6 +43,10 @@ vtkLineDrawingWriter::~vtkLineDrawingWriter()
   this->SetController(nullptr);
   this->SetFileName(nullptr);
   this->SetView(nullptr);
+  if (this->PageView)
+  {
+    this->PageView->Delete();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -238,10 +242,9 @@ int vtkLineDrawingWriter::UpdateLabelHistory()
   {
     return 0;
   }
-  const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
-  if (this->GetNumberOfInputConnections(0) < 1 || !why.empty())
+  if (this->GetNumberOfInputConnections(0) < 1)
   {
-    this->LastError = this->GetNumberOfInputConnections(0) < 1 ? "no input" : why;
+    this->LastError = "no input";
     return -1;
   }
   vtkAlgorithmOutput* port = this->GetInputConnection(0, 0);
@@ -251,10 +254,48 @@ int vtkLineDrawingWriter::UpdateLabelHistory()
     return -1;
   }
   vtkPolyData* input = this->GetInput();
+  vtkIllustrationView* view = this->DrawingView(input);
+  const std::string why = view ? view->Validate() : std::string("no view (SetView)");
+  if (!why.empty())
+  {
+    this->LastError = why;
+    return -1;
+  }
   vtkLineDrawing::LabelOptions options;
   return static_cast<int>(PlaceLabels(this, input, vtkLineDrawing::ObjectNames(input),
-    this->View->GetImageSize(), this->LabelAnchors, options)
+    view->GetImageSize(), this->LabelAnchors, options)
                             .size());
+}
+
+//------------------------------------------------------------------------------
+vtkIllustrationView* vtkLineDrawingWriter::DrawingView(vtkPolyData* input)
+{
+  if (this->View || !input)
+  {
+    return this->View;
+  }
+  vtkDataArray* size = input->GetFieldData()->GetArray(vtkIllustration::ImageSizeArray);
+  vtkDataArray* dpi = input->GetFieldData()->GetArray(vtkIllustration::DPIArray);
+  if (!size || size->GetNumberOfComponents() != 2 || size->GetNumberOfTuples() < 1 || !dpi ||
+    dpi->GetNumberOfTuples() < 1)
+  {
+    return nullptr;
+  }
+  if (!this->PageView)
+  {
+    this->PageView = vtkIllustrationView::New();
+  }
+  const double w = size->GetComponent(0, 0), h = size->GetComponent(0, 1);
+  const double d = dpi->GetComponent(0, 0);
+  // Out-of-range values are left for Validate() to refuse, as a view of its own would be.
+  auto pixels = [](double v)
+  { return std::isfinite(v) && v >= 0 && v < 1e9 ? static_cast<int>(v) : 0; };
+  this->PageView->SetImageSize(pixels(w), pixels(h));
+  if (std::isfinite(d))
+  {
+    this->PageView->SetDPI(d);
+  }
+  return this->PageView;
 }
 
 //------------------------------------------------------------------------------
@@ -282,7 +323,8 @@ void vtkLineDrawingWriter::WriteData()
       vtkErrorCode::UnrecognizedFileTypeError);
     return;
   }
-  const std::string why = this->View ? this->View->Validate() : std::string("no view (SetView)");
+  vtkIllustrationView* view = input ? this->DrawingView(input) : this->View;
+  const std::string why = view ? view->Validate() : std::string("no view (SetView)");
   if (!why.empty())
   {
     this->Fail(fileName + ": " + why + ".", vtkErrorCode::UserError);
@@ -298,11 +340,11 @@ void vtkLineDrawingWriter::WriteData()
     return;
   }
 
-  const int* imageSize = this->View->GetImageSize();
+  const int* imageSize = view->GetImageSize();
   vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(input, imageSize[0], imageSize[1]);
   const std::vector<std::string> names = vtkLineDrawing::ObjectNames(input);
-  const int* size = this->View->GetImageSize();
-  const double dpi = this->View->GetDPI();
+  const int* size = view->GetImageSize();
+  const double dpi = view->GetDPI();
   vtkLineDrawing::LabelOptions labelOptions;
   const std::vector<vtkLineDrawing::Label> labels =
     PlaceLabels(this, input, names, size, this->LabelAnchors, labelOptions);

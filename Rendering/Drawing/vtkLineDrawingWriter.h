@@ -93,7 +93,9 @@ public:
   ///@}
 
   ///@{
-  /// The view (required): the page is its ImageSize pixels at its DPI.
+  /// The view: the page is its ImageSize pixels at its DPI. Default: none, and then the
+  /// page the strokes were made for (the field arrays ImageSize and DPI that
+  /// vtkLineStyleFilter writes; without them, an error).
   virtual void SetView(vtkIllustrationView* view);
   vtkGetObjectMacro(View, vtkIllustrationView);
   ///@}
@@ -249,6 +251,7 @@ protected:
 
   char* FileName = nullptr;
   vtkIllustrationView* View = nullptr;
+  vtkIllustrationView* PageView = nullptr; // of the strokes' page, when View is not set
   double BackgroundColor[3] = { 1.0, 1.0, 1.0 };
   bool TransparentBackground = false;
   bool Labels = false;
@@ -270,6 +273,8 @@ private:
   vtkLineDrawingWriter(const vtkLineDrawingWriter&) = delete;
   void operator=(const vtkLineDrawingWriter&) = delete;
   void Fail(const std::string& reason, unsigned long code);
+  // View, or without one the page of `input`'s field arrays (null when it has none).
+  vtkIllustrationView* DrawingView(vtkPolyData* input);
   // The labels of `input` as the settings of `self` place them after `anchors` (the last
   // frame's, replaced by this one's); `options` as the back ends draw them.
   static std::vector<vtkLineDrawing::Label> PlaceLabels(vtkLineDrawingWriter* self,

@@ -168,6 +168,12 @@ for ext in ("pdf", "png"):
     path = os.path.join(out_dir, "foot_styled." + ext)
     SaveData(path, proxy=effected.strokes, View=drawing.view)
     check(os.path.isfile(path) and os.path.getsize(path) > 1000, "SaveData wrote the %s" % ext)
+# Save Data without a view (as the GUI's menu makes it): the strokes' own page.
+page = os.path.join(out_dir, "foot_saved.svg")
+SaveData(page, proxy=effected.strokes)
+head = open(page).read(2000) if os.path.isfile(page) else ""
+check('viewBox="0 0 800 600"' in head,
+      "SaveData without a view draws on the strokes' 800 x 600 page")
 check(open(os.path.join(out_dir, "foot_styled.pdf"), "rb").read(5) == b"%PDF-", "a PDF")
 
 # A writer that cannot write: an error, and no file (nor a temporary one) left behind.

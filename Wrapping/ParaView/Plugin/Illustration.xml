@@ -673,9 +673,10 @@
         <FileListDomain name="files" />
       </StringVectorProperty>
       <ProxyProperty name="View" command="SetView">
-        <ProxyListDomain name="proxy_list">
-          <Proxy group="illustration_views" name="View" />
-        </ProxyListDomain>
+        <ProxyGroupDomain name="groups">
+          <Group name="illustration_views" />
+        </ProxyGroupDomain>
+        <Documentation>None (the default): the page the strokes were made for.</Documentation>
       </ProxyProperty>
       <DoubleVectorProperty name="BackgroundColor" command="SetBackgroundColor"
                             number_of_elements="3" default_values="1 1 1">
