@@ -47,7 +47,8 @@
  * Width, Color, Saturation and Opacity (Saturation and Opacity when they vary) and cell
  * arrays PathId, StrokeIndex, ObjectId, Visible, LineEnd (the style's
  * vtkLineStyle::LineEnds value) and Dash (dash and gap in output units, 0 0 for solid);
- * field data ImageSpace (1) and ObjectNames. vtkLineDrawingWriter draws them as they
+ * field data ImageSpace (1), ImageSize and DPI (the view's page, which a writer without
+ * a view of its own draws on) and ObjectNames. vtkLineDrawingWriter draws them as they
  * are. Attributes keep float precision.
  */
 #ifndef vtkLineStyleFilter_h
