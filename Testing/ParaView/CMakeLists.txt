@@ -12,7 +12,7 @@ endif ()
 set(_pv_env "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
 
 add_test(NAME TestParaViewPlugin
-  COMMAND "${XVFB_RUN}" -a "${ILLUSTRATION_PVBATCH}"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/xvfb_retry.sh" "${XVFB_RUN}" "${ILLUSTRATION_PVBATCH}"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py" "$<TARGET_FILE:Illustration>"
     "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/plugin"
     ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
@@ -22,7 +22,7 @@ set_tests_properties(TestParaViewPlugin PROPERTIES ENVIRONMENT "${_pv_env}" TIME
 
 # The pvpython figure example draws what illustrate draws from the same effect file.
 add_test(NAME ExampleParaViewFigure
-  COMMAND "${XVFB_RUN}" -a "${ILLUSTRATION_PVBATCH}"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/xvfb_retry.sh" "${XVFB_RUN}" "${ILLUSTRATION_PVBATCH}"
     "${PROJECT_SOURCE_DIR}/Examples/ParaView/paper_figure_sphere.py" "$<TARGET_FILE:Illustration>"
     "${PROJECT_SOURCE_DIR}/Examples/Data/foot_bones_26.ply" "${CMAKE_CURRENT_BINARY_DIR}/figure"
     $<$<BOOL:${ILLUSTRATION_REFERENCE_ILLUSTRATE}>:--check-with> ${ILLUSTRATION_REFERENCE_ILLUSTRATE})
