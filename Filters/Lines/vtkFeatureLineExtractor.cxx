@@ -495,6 +495,27 @@ struct ClassifyEdges
   }
 };
 
+// The mean normal of two faces beside an edge (the second turned when `flip`: wound
+// against the first); the first face's where they cancel.
+Vec3 MeanNormal(const Vec3& n1, const Vec3& n2, bool flip)
+{
+  const double s = flip ? -1.0 : 1.0;
+  const Vec3 n{ n1[0] + s * n2[0], n1[1] + s * n2[1], n1[2] + s * n2[2] };
+  const double l = Norm(n);
+  return l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : n1;
+}
+
+// A contour's normal: the part of `n` perpendicular to the view at the middle of a-b.
+Vec3 OffView(const Vec3& n, const Vec3& a, const Vec3& b, const Projection& view)
+{
+  const Vec3 mid{ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+  double dir[3], dist;
+  view.TowardsViewer(mid.data(), dir, dist);
+  const Vec3 v{ dir[0], dir[1], dir[2] };
+  const double d = Dot(n, v);
+  return Unit(Vec3{ n[0] - d * v[0], n[1] - d * v[1], n[2] - d * v[2] });
+}
+
 // ---- The output lines.
 class LineOutput
 {
@@ -541,30 +562,18 @@ public:
   // perpendicular to the view).
   void AddEdge(const FeatureEdge& e)
   {
-    const Vec3 n1 = Get(this->W.FaceNormals + 3 * e.F1);
-    Vec3 n = n1;
+    Vec3 n = Get(this->W.FaceNormals + 3 * e.F1);
     int object = this->W.Objects[e.F1];
     if (e.F2 >= 0)
     {
-      const Vec3 n2 = Get(this->W.FaceNormals + 3 * e.F2);
-      const double s = e.Flip ? -1.0 : 1.0;
-      n = { n[0] + s * n2[0], n[1] + s * n2[1], n[2] + s * n2[2] };
-      const double l = Norm(n);
-      n = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : n1;
+      n = MeanNormal(n, Get(this->W.FaceNormals + 3 * e.F2), e.Flip);
       object = std::min(object, this->W.Objects[e.F2]);
     }
     if (e.Type == vtkFeatureLineExtractor::CONTOUR ||
       (e.Type == vtkFeatureLineExtractor::CREASE &&
         (e.Flags & (1u << vtkFeatureLineExtractor::CONTOUR))))
     {
-      const Vec3 a = Get(this->W.Points + 3 * e.A);
-      const Vec3 b = Get(this->W.Points + 3 * e.B);
-      const Vec3 mid{ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
-      double dir[3], dist;
-      this->View.TowardsViewer(mid.data(), dir, dist);
-      const Vec3 v{ dir[0], dir[1], dir[2] };
-      const double d = Dot(n, v);
-      n = Unit(Vec3{ n[0] - d * v[0], n[1] - d * v[1], n[2] - d * v[2] });
+      n = OffView(n, Get(this->W.Points + 3 * e.A), Get(this->W.Points + 3 * e.B), this->View);
     }
     this->Add(this->PointFor(e.A), this->PointFor(e.B), e.Type, e.Flags, object, e.F1, e.F2, n);
   }
@@ -890,22 +899,12 @@ void MatchOpenEdges(
     e.Object = std::min(f.Object, g.Object);
     e.Faces[0] = f.Face;
     e.Faces[1] = g.Face;
-    const double sign = flip ? -1.0 : 1.0;
-    Vec3 n{ f.Normal[0] + sign * g.Normal[0], f.Normal[1] + sign * g.Normal[1],
-      f.Normal[2] + sign * g.Normal[2] };
-    const double l = Norm(n);
-    n = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : f.Normal;
+    e.Normal = MeanNormal(f.Normal, g.Normal, flip);
     if (rules.View &&
       (e.Type == E::CONTOUR || (e.Type == E::CREASE && (flags & (1u << E::CONTOUR)))))
     {
-      const Vec3 mid{ 0.5 * (f.A[0] + f.B[0]), 0.5 * (f.A[1] + f.B[1]), 0.5 * (f.A[2] + f.B[2]) };
-      double dir[3], dist;
-      rules.View->TowardsViewer(mid.data(), dir, dist);
-      const Vec3 v{ dir[0], dir[1], dir[2] };
-      const double d = Dot(n, v);
-      n = Unit(Vec3{ n[0] - d * v[0], n[1] - d * v[1], n[2] - d * v[2] });
+      e.Normal = OffView(e.Normal, f.A, f.B, *rules.View);
     }
-    e.Normal = n;
     out.push_back(e);
   };
   for (auto& kv : byEdge)
@@ -944,11 +943,7 @@ void MatchOpenEdges(
         e.Object = f.Object;
         e.Faces[0] = f.Face;
         e.Faces[1] = g.Face;
-        const double sign = f.A == g.A ? -1.0 : 1.0;
-        Vec3 n{ f.Normal[0] + sign * g.Normal[0], f.Normal[1] + sign * g.Normal[1],
-          f.Normal[2] + sign * g.Normal[2] };
-        const double l = Norm(n);
-        e.Normal = l > 0 ? Vec3{ n[0] / l, n[1] / l, n[2] / l } : f.Normal;
+        e.Normal = MeanNormal(f.Normal, g.Normal, f.A == g.A);
         out.push_back(e);
       }
       i = j;
