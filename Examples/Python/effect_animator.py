@@ -10,13 +10,16 @@ Keys (listed in the window):
   Tab       select the next effect           x   delete the selected effect
   b         the group's blend function       a   the selected effect's attribute
   h         how hidden lines are drawn       y   the line style
-  k         keyframe the selected effect at the current frame
+  n         select the next node of the selected effect's f_P
+  p         add a node to f_P after the selected one    m   remove the selected node
+  k         keyframe the selected effect (placement, weight, f_P) at the current frame
   [ ]       previous / next frame (also the frame slider)
+  l         labels on / off (the drawing's, as saved)
   w         save PREFIX.svg (the drawing shown) and PREFIX.json (the scene document:
             effects, styles, view, keyframes), which `illustrate render MESH --effects
             PREFIX.json` and `illustrate animate` draw again
-The sliders at the bottom left set the selected effect's weight, the values of its f_P at t = 0
-and t = 1, and the frame.
+The sliders at the bottom left set the selected effect's weight, the selected f_P node's t
+(between its neighbours; the end nodes stay at 0 and 1) and value, and the frame.
 
 --replay plays a vtkInteractorEventRecorder log (tests record key presses and drags),
 off screen; --screenshot writes the window after it.
@@ -62,6 +65,10 @@ animation = vtkIllustrationAnimation()
 animation.SetFrameRate(12)
 animation.SetEndTime(2)
 
+# The drawing's file writer: its label settings are those the window shows (l), the
+# exporter writes and the scene document keeps.
+exporter = vtkLineDrawingExporter()
+labels = exporter.GetWriter()
 if args.scene:
     reader = vtkIllustrationSceneReader()
     reader.SetFileName(args.scene)
@@ -69,6 +76,7 @@ if args.scene:
     reader.SetStyleFilter(strokes)
     reader.SetView(view)
     reader.SetAnimation(animation)
+    reader.SetDrawingWriter(labels)
     if not reader.Read():
         raise SystemExit("%s: %s" % (args.scene, reader.GetLastError()))
     if not isinstance(effects.GetEffect(), vtkIllustrativeEffectGroup):
@@ -80,6 +88,7 @@ if args.scene:
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
 mapper.SetView(view)
+mapper.SetLabelSettings(labels)
 
 # ---- The window: shaded model and widgets on the left, the drawing on the right.
 views = TwoViews(meshes.GetOutputPort(), mapper, (1200, 640), "effect animator")
@@ -102,7 +111,7 @@ ATTRIBUTES = [("Width",), ("Saturation",), ("Width", "Saturation")]
 HIDDEN = [("dashed", vtkLineStyleFilter.HIDDEN_DASHED), ("faint", vtkLineStyleFilter.HIDDEN_FAINT),
           ("dashed, faint", vtkLineStyleFilter.HIDDEN_DASHED_FAINT), ("omitted", vtkLineStyleFilter.HIDDEN_OMIT)]
 STYLES = vtkLineStyle.GetNamedStyles().split(", ")
-state = {"selected": -1, "hidden": 0, "style": -1, "frame": 0, "saved": ""}
+state = {"selected": -1, "node": -1, "hidden": 0, "style": -1, "frame": 0, "saved": ""}
 entries = []  # [effect, widget, binding]
 counter = {}
 
@@ -131,6 +140,7 @@ def add(effect, kind):
     widget, binding = make_widget(effect)
     entries.append([effect, widget, binding])
     state["selected"] = len(entries) - 1
+    state["node"] = -1
 
 
 for i in range(group.GetNumberOfEffects()):  # a document's effects get widgets too
@@ -176,6 +186,11 @@ def keyframe():
               else {"bounds": e.GetBounds()} if isinstance(e, vtkBoxEffect)
               else {"origin": e.GetOrigin(), "direction": e.GetDirection()} if isinstance(e, vtkPlaneSweepEffect)
               else {"weight": (e.GetWeight(),)})
+    f = e.GetTransferFunction()
+    node = [0.0] * 4
+    for i in range(f.GetSize() if f is not None else 0):  # f_P's nodes, each [t, value]
+        f.GetNodeValue(i, node)
+        values["fP[%d]" % i] = (node[0], node[1])
     for key, value in values.items():
         target = "effects.%s.%s" % (e.GetName(), key)
         track = animation.FindTrack(target)
@@ -185,6 +200,25 @@ def keyframe():
             track.SetNumberOfComponents(len(value))
             animation.AddTrack(track)
         track.AddKey(t, list(value))
+
+
+def fp_nodes_changed(e, at, inserted):
+    """Node `at` of e's f_P was inserted (or removed): its fP tracks follow their nodes."""
+    prefix = "effects.%s.fP[" % e.GetName()
+    kept = []
+    for i in range(animation.GetNumberOfTracks()):
+        track = animation.GetTrack(i)
+        target = track.GetTarget()
+        if target.startswith(prefix):
+            index = int(target[len(prefix):-1])
+            if not inserted and index == at:
+                continue  # the removed node's keys go with it
+            if index >= at:
+                track.SetTarget("%s%d]" % (prefix, index + (1 if inserted else -1)))
+        kept.append(track)
+    animation.RemoveAllTracks()
+    for track in kept:
+        animation.AddTrack(track)
 
 
 def go_to(frame):
@@ -200,7 +234,6 @@ def go_to(frame):
 
 
 def save():
-    exporter = vtkLineDrawingExporter()
     exporter.SetRenderWindow(window)
     exporter.SetActiveRenderer(right)
     exporter.SetFileName(args.out + ".svg")
@@ -209,6 +242,7 @@ def save():
     writer.SetEffectFilter(effects)
     writer.SetStyleFilter(strokes)
     writer.SetView(view)
+    writer.SetDrawingWriter(labels)
     if animation.GetNumberOfTracks():
         writer.SetAnimation(animation)
     writer.SetFileName(args.out + ".json")
@@ -220,23 +254,26 @@ def save():
 
 def fp_text(effect):
     f = effect.GetTransferFunction()
-    if f is None:
+    if f is None or f.GetSize() == 0:
         return "t"
     node = [0.0] * 4
     values = []
+    chosen = selected_node(f)
     for i in range(f.GetSize()):
         f.GetNodeValue(i, node)
-        values.append("%.2f:%.2f" % (node[0], node[1]))
+        values.append(("[%.2f:%.2f]" if i == chosen else "%.2f:%.2f") % (node[0], node[1]))
     return " ".join(values)
 
 
 def show_state():
     entry = selected()
     lines_ = ["1 sphere  2 box  3 plane sweep  4 lit volume   Tab select  x delete",
-              "b blend  a attribute  h hidden lines  y style  k keyframe  [ ] frame  w save",
-              "blend: %s   hidden: %s   style: %s   frame %d of %d   keyframed tracks: %d" % (
+              "b blend  a attribute  h hidden lines  y style  l labels  k keyframe  [ ] frame  w save",
+              "f_P: n next node  p add a node  m remove the node (sliders: its t and value)",
+              "blend: %s   hidden: %s   style: %s   labels: %s   frame %d of %d   keyframed tracks: %d" % (
                   vtkIllustrativeEffectGroup.GetBlendFunctionName(group.GetBlendFunction()),
                   HIDDEN[state["hidden"]][0], STYLES[state["style"]] if state["style"] >= 0 else "plain",
+                  "on" if labels.GetLabels() else "off",
                   state["frame"], animation.GetNumberOfFrames() - 1, animation.GetNumberOfTracks()),
               "selected: %s" % ("%s (%s, weight %.2f, f_P %s)" % (entry[0].GetName(), ", ".join(
                   entry[0].GetAttributeName(i) for i in range(entry[0].GetNumberOfAttributes())),
@@ -253,6 +290,32 @@ def on_key(obj, _):
         new_effect(kinds[key])
     elif key == "Tab" and entries:
         state["selected"] = (state["selected"] + 1) % len(entries)
+        state["node"] = -1
+    elif key == "n" and selected():
+        f = explicit_fp()
+        state["node"] = (selected_node(f) + 1) % f.GetSize()
+    elif key == "p" and selected():
+        f = explicit_fp()
+        i = selected_node(f)
+        i = min(i, f.GetSize() - 2)  # after the last node: before it instead
+        a, b = [0.0] * 4, [0.0] * 4
+        f.GetNodeValue(i, a)
+        f.GetNodeValue(i + 1, b)
+        t = 0.5 * (a[0] + b[0])
+        f.AddPoint(t, f.GetValue(t))
+        fp_nodes_changed(selected()[0], i + 1, True)
+        state["node"] = i + 1
+        selected()[0].Modified()
+    elif key == "m" and selected():
+        f = explicit_fp()
+        i = selected_node(f)
+        if 0 < i < f.GetSize() - 1:  # the end nodes stay
+            f.RemovePointByIndex(i)
+            fp_nodes_changed(selected()[0], i, False)
+            state["node"] = i - 1
+            selected()[0].Modified()
+    elif key == "l":
+        labels.SetLabels(not labels.GetLabels())
     elif key == "x" and selected():
         e, w, b = entries.pop(state["selected"])
         if w:
@@ -287,6 +350,7 @@ def on_key(obj, _):
         save()
     else:
         return
+    show_fp_sliders()
     show_state()
     window.Render()
 
@@ -324,28 +388,63 @@ def set_weight(value):
         show_state()
 
 
-def set_fp(end, value):
-    """f_P's value at t = 0 (end 0) or t = 1 (end 1): the node nearest that end."""
-    if not selected():
-        return
-    f = selected()[0].GetTransferFunction()
-    if f is None or f.GetSize() == 0:  # none is the identity: made explicit to change it
+def explicit_fp():
+    """The selected effect's f_P, made explicit (none is the identity) to change it."""
+    e = selected()[0]
+    f = e.GetTransferFunction()
+    if f is None or f.GetSize() < 2:
         f = vtk.vtkPiecewiseFunction()
         f.AddPoint(0, 0)
         f.AddPoint(1, 1)
-        selected()[0].SetTransferFunction(f)
+        e.SetTransferFunction(f)
+    return f
+
+
+def selected_node(f):
+    """The selected node of f (the last one until another is chosen)."""
+    n = f.GetSize() if f is not None else 0
+    return n - 1 if not 0 <= state["node"] < n else state["node"]
+
+
+def set_fp(what, value):
+    """The selected f_P node's t (what 0; kept between its neighbours, the end nodes at 0
+    and 1) or value (what 1)."""
+    if not selected():
+        return
+    f = explicit_fp()
+    i = selected_node(f)
     node = [0.0] * 4
-    index = 0 if end == 0 else f.GetSize() - 1
-    f.GetNodeValue(index, node)
-    node[1] = value
-    f.SetNodeValue(index, node)
+    f.GetNodeValue(i, node)
+    if what == 1:
+        node[1] = value
+    elif 0 < i < f.GetSize() - 1:
+        lo, hi = [0.0] * 4, [0.0] * 4
+        f.GetNodeValue(i - 1, lo)
+        f.GetNodeValue(i + 1, hi)
+        gap = 1e-3 * (hi[0] - lo[0])
+        node[0] = min(max(value, lo[0] + gap), hi[0] - gap)
+    f.SetNodeValue(i, node)
     selected()[0].Modified()
     show_state()
 
 
+def show_fp_sliders():
+    """The f_P sliders at the selected node."""
+    if not selected():
+        return
+    f = selected()[0].GetTransferFunction()
+    node = [0.0, 0.0, 0.5, 0.0]
+    if f is not None and f.GetSize():
+        f.GetNodeValue(selected_node(f), node)
+    else:
+        node[:2] = [1.0, 1.0]  # the identity's last node
+    for k in (0, 1):
+        fp_sliders[k].GetRepresentation().SetValue(node[k])
+
+
 weight_slider = slider("weight", 0, 1, 1, 0.1, 0.45, 0.19, left, set_weight)
-fp_sliders = [slider("f_P(%d)" % end, 0, 1, float(end), 0.1 + 0.45 * end, 0.45 + 0.45 * end, 0.33, left,
-                     lambda v, end=end: set_fp(end, v)) for end in (0, 1)]
+fp_sliders = [slider("f_P node " + ("t", "value")[k], 0, 1, 1.0, 0.1 + 0.45 * k, 0.45 + 0.45 * k, 0.33, left,
+                     lambda v, k=k: set_fp(k, v)) for k in (0, 1)]
 frame_slider = slider("frame", 0, animation.GetNumberOfFrames() - 1, 0, 0.55, 0.9, 0.19, left,
                       lambda v: (go_to(int(round(v))), show_state()))
 interactor.AddObserver("KeyPressEvent", on_key)

@@ -227,6 +227,113 @@ std::vector<unsigned char> Pixels(cairo_surface_t* surface, int width, int heigh
 }
 
 //------------------------------------------------------------------------------
+bool RasterizeTexts(const std::vector<TextItem>& texts, int width, int height,
+  std::vector<std::array<int, 4>>& tiles, int imageSize[2], std::vector<unsigned char>& image,
+  std::string& error)
+{
+  tiles.assign(texts.size(), { 0, 0, 0, 0 });
+  imageSize[0] = imageSize[1] = 0;
+  image.clear();
+  // Each text's ink box, in whole pixels with one to spare for anti-aliasing, on the page.
+  cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+  cairo_t* measure = cairo_create(scratch);
+  for (size_t i = 0; i < texts.size(); ++i)
+  {
+    const TextItem& t = texts[i];
+    cairo_select_font_face(
+      measure, t.Font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(measure, t.Size);
+    cairo_text_extents_t e;
+    cairo_text_extents(measure, t.Text.c_str(), &e);
+    if (!(e.width > 0 && e.height > 0 && std::isfinite(t.At.X) && std::isfinite(t.At.Y)))
+    {
+      continue;
+    }
+    const double x0 = std::max(0.0, std::floor(t.At.X + e.x_bearing) - 1.0);
+    const double y0 = std::max(0.0, std::floor(t.At.Y + e.y_bearing) - 1.0);
+    const double x1 = std::min<double>(width, std::ceil(t.At.X + e.x_bearing + e.width) + 1.0);
+    const double y1 = std::min<double>(height, std::ceil(t.At.Y + e.y_bearing + e.height) + 1.0);
+    if (x1 > x0 && y1 > y0)
+    {
+      tiles[i] = { static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0),
+        static_cast<int>(y1 - y0) };
+      imageSize[0] = std::max(imageSize[0], tiles[i][2]);
+      imageSize[1] += tiles[i][3];
+    }
+  }
+  const cairo_status_t measured = cairo_status(measure);
+  cairo_destroy(measure);
+  cairo_surface_destroy(scratch);
+  if (measured != CAIRO_STATUS_SUCCESS)
+  {
+    error = std::string("text failed: ") + cairo_status_to_string(measured);
+    return false;
+  }
+  if (imageSize[0] == 0 || imageSize[1] == 0)
+  {
+    return true;
+  }
+  // Coverage drawn once, each text at its offset in its tile; colour added after.
+  cairo_surface_t* surface =
+    cairo_image_surface_create(CAIRO_FORMAT_A8, imageSize[0], imageSize[1]);
+  cairo_t* cr = cairo_create(surface);
+  std::vector<int> rows(texts.size(), 0);
+  int row = 0;
+  for (size_t i = 0; i < texts.size(); ++i)
+  {
+    const TextItem& t = texts[i];
+    const auto& tile = tiles[i];
+    rows[i] = row;
+    if (tile[2] == 0)
+    {
+      continue;
+    }
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, row, tile[2], tile[3]);
+    cairo_clip(cr);
+    cairo_select_font_face(cr, t.Font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, t.Size);
+    cairo_set_source_rgba(cr, 0, 0, 0, 1);
+    cairo_move_to(cr, t.At.X - tile[0], row + t.At.Y - tile[1]);
+    cairo_show_text(cr, t.Text.c_str());
+    cairo_restore(cr);
+    row += tile[3];
+  }
+  const cairo_status_t drawn = cairo_status(cr);
+  cairo_destroy(cr);
+  if (drawn != CAIRO_STATUS_SUCCESS)
+  {
+    error = std::string("text failed: ") + cairo_status_to_string(drawn);
+    cairo_surface_destroy(surface);
+    return false;
+  }
+  cairo_surface_flush(surface);
+  const unsigned char* a = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  image.assign(static_cast<size_t>(imageSize[0]) * imageSize[1] * 4, 0);
+  auto byte = [](double v)
+  { return static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, v)))); };
+  for (size_t i = 0; i < texts.size(); ++i)
+  {
+    const auto& tile = tiles[i];
+    const RGBA& c = texts[i].Color;
+    const unsigned char rgb[3] = { byte(c.R), byte(c.G), byte(c.B) };
+    for (int y = rows[i]; y < rows[i] + tile[3]; ++y)
+    {
+      for (int x = 0; x < tile[2]; ++x)
+      {
+        unsigned char* p = &image[(static_cast<size_t>(y) * imageSize[0] + x) * 4];
+        std::copy(rgb, rgb + 3, p);
+        p[3] = static_cast<unsigned char>(
+          std::lround(a[y * stride + x] * std::min(1.0, std::max(0.0, c.A))));
+      }
+    }
+  }
+  cairo_surface_destroy(surface);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool WriteCairo(const std::string& path, int format, Layers& layers,
   const std::vector<std::string>& names, const std::vector<Label>& labels,
   const LabelOptions& labelOptions, int width, int height, double dpi, const double background[3],

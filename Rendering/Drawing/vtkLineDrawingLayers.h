@@ -148,6 +148,25 @@ std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::stri
 /// The label layer (a group named "labels"): leaders, anchor dots, texts.
 void DrawLabels(Canvas& canvas, const std::vector<Label>& labels, const LabelOptions& options);
 
+/// A text as Canvas::Text draws it.
+struct TextItem
+{
+  P2 At; // its baseline's left end
+  std::string Text, Font;
+  double Size;
+  RGBA Color;
+};
+/// Texts as the Cairo back end draws them on a `width` x `height` page, for a window:
+/// each in a tile of whole page pixels (x and y of its top left corner, y down, width,
+/// height; clipped to the page, empty for a text that shows nowhere), and all the tiles
+/// stacked from the top of one `image` (RGBA, straight alpha, rows top to bottom,
+/// `imageSize` pixels; its width the widest tile's): a tile's pixels drawn at its
+/// rectangle show the text where the page has it. Returns false with `error` when
+/// Cairo fails.
+bool RasterizeTexts(const std::vector<TextItem>& texts, int width, int height,
+  std::vector<std::array<int, 4>>& tiles, int imageSize[2], std::vector<unsigned char>& image,
+  std::string& error);
+
 /// Draw every layer in order, one group per object holding one group per visibility
 /// class, in output pixels (a page back end scales pixels to its own unit, so a width
 /// has one physical size, width / DPI inches, in every format). Returns the strokes

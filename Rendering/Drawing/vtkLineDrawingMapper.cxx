@@ -4,12 +4,14 @@
 #include "vtkLineDrawingLayers.h"
 
 #include "vtkIllustrationView.h"
+#include "vtkLineDrawingWriter.h"
 
 #include "vtkActor2D.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -17,6 +19,8 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper2D.h"
 #include "vtkRenderer.h"
+#include "vtkTexture.h"
+#include "vtkTexturedActor2D.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkViewport.h"
 
@@ -26,6 +30,7 @@
 
 vtkStandardNewMacro(vtkLineDrawingMapper);
 vtkCxxSetObjectMacro(vtkLineDrawingMapper, View, vtkIllustrationView);
+vtkCxxSetObjectMacro(vtkLineDrawingMapper, LabelSettings, vtkLineDrawingWriter);
 
 namespace
 {
@@ -33,7 +38,8 @@ using vtkLineDrawing::P2;
 using vtkLineDrawing::RGBA;
 
 // A back end that turns strokes into triangles: a quad per segment, a disc at every
-// joint and at round ends, each dash on its own; y flipped to the renderer's (up).
+// joint and at round ends, each dash on its own; y flipped to the renderer's (up). Texts
+// are kept, for Cairo to rasterize.
 class TriangleCanvas : public vtkLineDrawing::Canvas
 {
 public:
@@ -46,7 +52,12 @@ public:
   }
   void BeginGroup(const std::string&, const std::string&) override {}
   void EndGroup() override {}
-  void Text(const P2&, const std::string&, const std::string&, double, const RGBA&) override {}
+  void Text(const P2& at, const std::string& text, const std::string& font, double size,
+    const RGBA& c) override
+  {
+    this->Texts.push_back({ at, text, font, size, c });
+  }
+  std::vector<vtkLineDrawing::TextItem> Texts;
 
   void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c, const double dash[2],
     double dashOffset, bool butt) override
@@ -240,6 +251,7 @@ vtkLineDrawingMapper::vtkLineDrawingMapper() = default;
 vtkLineDrawingMapper::~vtkLineDrawingMapper()
 {
   this->SetView(nullptr);
+  this->SetLabelSettings(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -253,7 +265,8 @@ int vtkLineDrawingMapper::FillInputPortInformation(int, vtkInformation* info)
 vtkMTimeType vtkLineDrawingMapper::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
-  return this->View ? std::max(t, this->View->GetMTime()) : t;
+  t = this->View ? std::max(t, this->View->GetMTime()) : t;
+  return this->LabelSettings ? std::max(t, this->LabelSettings->GetMTime()) : t;
 }
 
 //------------------------------------------------------------------------------
@@ -266,6 +279,18 @@ void vtkLineDrawingMapper::SetInputData(vtkPolyData* strokes)
 vtkPolyData* vtkLineDrawingMapper::GetTriangles()
 {
   return this->Triangles;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkLineDrawingMapper::GetTextImage()
+{
+  return this->TextImage;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkLineDrawingMapper::GetTextQuads()
+{
+  return this->TextQuads;
 }
 
 //------------------------------------------------------------------------------
@@ -304,7 +329,8 @@ bool vtkLineDrawingMapper::FollowRenderer(vtkViewport* viewport)
 }
 
 //------------------------------------------------------------------------------
-void vtkLineDrawingMapper::Build(vtkPolyData* strokes, int width, int height)
+void vtkLineDrawingMapper::Build(
+  vtkPolyData* strokes, int width, int height, const double background[3])
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
@@ -313,18 +339,93 @@ void vtkLineDrawingMapper::Build(vtkPolyData* strokes, int width, int height)
   colors->SetName("Colors");
   colors->SetNumberOfComponents(4);
   this->NumberOfVisibleStrokes = this->NumberOfHiddenStrokes = 0;
+  this->NumberOfLabels = 0;
+  TriangleCanvas canvas(height, points, triangles, colors);
   if (strokes && strokes->GetNumberOfLines() > 0)
   {
     const std::vector<std::string> names = vtkLineDrawing::ObjectNames(strokes);
     vtkLineDrawing::Layers layers = vtkLineDrawing::BuildLayers(strokes, width, height);
-    TriangleCanvas canvas(height, points, triangles, colors);
     vtkLineDrawing::DrawLayers(
       canvas, layers, names, this->NumberOfVisibleStrokes, this->NumberOfHiddenStrokes);
+    if (this->LabelSettings)
+    {
+      vtkLineDrawing::LabelOptions options;
+      const int size[2] = { width, height };
+      const std::vector<vtkLineDrawing::Label> labels = this->LabelSettings->PlaceLabels(
+        strokes, names, size, this->LabelAnchors, options, background);
+      vtkLineDrawing::DrawLabels(canvas, labels, options);
+      this->NumberOfLabels = static_cast<int>(labels.size());
+    }
   }
   this->Triangles->Initialize();
   this->Triangles->SetPoints(points);
   this->Triangles->SetPolys(triangles);
   this->Triangles->GetPointData()->SetScalars(colors);
+
+  // The texts: one tile each in an image, a quad each at its place in the window.
+  std::vector<std::array<int, 4>> tiles;
+  int imageSize[2] = { 0, 0 };
+  std::vector<unsigned char> pixels;
+  std::string error;
+  if (!vtkLineDrawing::RasterizeTexts(canvas.Texts, width, height, tiles, imageSize, pixels, error))
+  {
+    vtkErrorMacro(<< "Labels not drawn: " << error);
+    tiles.clear();
+    imageSize[0] = imageSize[1] = 0;
+  }
+  this->TextImage->Initialize();
+  this->TextQuads->Initialize();
+  if (imageSize[0] > 0 && imageSize[1] > 0)
+  {
+    this->TextImage->SetDimensions(imageSize[0], imageSize[1], 1);
+    this->TextImage->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+    auto* out = static_cast<unsigned char*>(this->TextImage->GetScalarPointer()); // rows bottom up
+    const size_t row = static_cast<size_t>(imageSize[0]) * 4;
+    for (int y = 0; y < imageSize[1]; ++y)
+    {
+      std::copy(pixels.begin() + y * row, pixels.begin() + (y + 1) * row,
+        out + (imageSize[1] - 1 - y) * row);
+    }
+    vtkNew<vtkPoints> corners;
+    corners->SetDataTypeToFloat();
+    vtkNew<vtkFloatArray> tcoords;
+    tcoords->SetName("TCoords");
+    tcoords->SetNumberOfComponents(2);
+    vtkNew<vtkUnsignedCharArray> white;
+    white->SetName("Colors");
+    white->SetNumberOfComponents(4);
+    vtkNew<vtkCellArray> quads;
+    const double w = imageSize[0], h = imageSize[1];
+    int top = 0; // the tile's first row in the image, from the top
+    for (const auto& tile : tiles)
+    {
+      if (tile[2] == 0)
+      {
+        continue;
+      }
+      const double x0 = tile[0], x1 = tile[0] + tile[2];
+      const double y0 = height - tile[1] - tile[3], y1 = height - tile[1]; // y up
+      const double s1 = tile[2] / w, t0 = 1.0 - (top + tile[3]) / h, t1 = 1.0 - top / h;
+      const double xy[4][2] = { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } };
+      const double st[4][2] = { { 0, t0 }, { s1, t0 }, { s1, t1 }, { 0, t1 } };
+      vtkIdType ids[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        ids[k] = corners->InsertNextPoint(xy[k][0], xy[k][1], 0.0);
+        tcoords->InsertNextTuple(st[k]);
+        const unsigned char opaque[4] = { 255, 255, 255, 255 };
+        white->InsertNextTypedTuple(opaque);
+      }
+      const vtkIdType a[3] = { ids[0], ids[1], ids[2] }, b[3] = { ids[0], ids[2], ids[3] };
+      quads->InsertNextCell(3, a);
+      quads->InsertNextCell(3, b);
+      top += tile[3];
+    }
+    this->TextQuads->SetPoints(corners);
+    this->TextQuads->SetPolys(quads);
+    this->TextQuads->GetPointData()->SetTCoords(tcoords);
+    this->TextQuads->GetPointData()->SetScalars(white);
+  }
   ++this->NumberOfBuilds;
 }
 
@@ -343,12 +444,18 @@ void vtkLineDrawingMapper::RenderOverlay(vtkViewport* viewport, vtkActor2D* acto
   const int width = this->View ? this->View->GetImageSize()[0] : size[0];
   const int height = this->View ? this->View->GetImageSize()[1] : size[1];
   const vtkMTimeType from = strokes ? strokes->GetMTime() : 0;
-  if (from != this->BuiltFrom || width != this->BuiltSize[0] || height != this->BuiltSize[1])
+  const vtkMTimeType labels = this->LabelSettings ? this->LabelSettings->GetMTime() : 0;
+  double background[3] = { 1.0, 1.0, 1.0 };
+  viewport->GetBackground(background);
+  if (from != this->BuiltFrom || labels != this->BuiltLabels || width != this->BuiltSize[0] ||
+    height != this->BuiltSize[1] || !std::equal(background, background + 3, this->BuiltBackground))
   {
-    this->Build(strokes, width, height);
+    this->Build(strokes, width, height, background);
     this->BuiltFrom = from;
+    this->BuiltLabels = labels;
     this->BuiltSize[0] = width;
     this->BuiltSize[1] = height;
+    std::copy(background, background + 3, this->BuiltBackground);
   }
   if (!this->Delegate)
   {
@@ -366,6 +473,25 @@ void vtkLineDrawingMapper::RenderOverlay(vtkViewport* viewport, vtkActor2D* acto
     this->Delegate->ScalarVisibilityOn();
   }
   this->Delegate->RenderOverlay(viewport, actor);
+  if (this->TextQuads->GetNumberOfPolys() > 0)
+  {
+    if (!this->TextActor)
+    {
+      auto texture = vtk::TakeSmartPointer(vtkTexture::New());
+      texture->SetInputData(this->TextImage);
+      texture->InterpolateOff(); // tiles lie on whole pixels: one texel per pixel
+      texture->SetColorModeToDirectScalars();
+      auto quads = vtk::TakeSmartPointer(vtkPolyDataMapper2D::New());
+      quads->SetInputData(this->TextQuads);
+      quads->SetScalarModeToUsePointData();
+      quads->SetColorModeToDirectScalars();
+      quads->ScalarVisibilityOn();
+      this->TextActor = vtk::TakeSmartPointer(vtkTexturedActor2D::New());
+      this->TextActor->SetMapper(quads);
+      this->TextActor->SetTexture(texture);
+    }
+    this->TextActor->RenderOverlay(viewport);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -374,6 +500,10 @@ void vtkLineDrawingMapper::ReleaseGraphicsResources(vtkWindow* window)
   if (this->Delegate)
   {
     this->Delegate->ReleaseGraphicsResources(window);
+  }
+  if (this->TextActor)
+  {
+    this->TextActor->ReleaseGraphicsResources(window);
   }
 }
 
@@ -385,4 +515,6 @@ void vtkLineDrawingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfVisibleStrokes: " << this->NumberOfVisibleStrokes << "\n";
   os << indent << "NumberOfHiddenStrokes: " << this->NumberOfHiddenStrokes << "\n";
   os << indent << "NumberOfBuilds: " << this->NumberOfBuilds << "\n";
+  os << indent << "LabelSettings: " << this->LabelSettings << "\n";
+  os << indent << "NumberOfLabels: " << this->NumberOfLabels << "\n";
 }

@@ -9,7 +9,14 @@
  * its dashes, in its colour (Color blended towards white by Saturation) and Opacity,
  * hidden strokes before those seen through context objects and those before the visible
  * ones, object by object: the layers, pieces and outlines of vtkLineDrawingWriter itself,
- * so the window shows what an export of the same view writes (labels are not drawn).
+ * so the window shows what an export of the same view writes.
+ *
+ * With SetLabelSettings (a vtkLineDrawingWriter) the window also shows the labels that
+ * writer writes, placed as it places them (leaders, anchor dots and texts, the texts
+ * rasterized by the writer's own Cairo text at the window's pixels); an unset label
+ * colour follows the renderer's background. Anchors follow their objects from render to
+ * render as they do from frame to frame in an animation. Give a vtkLineDrawingExporter's
+ * writer (GetWriter()) to show what the exporter writes.
  *
  * With SetView (the vtkIllustrationView the pipeline upstream draws for) the mapper makes
  * that view follow the renderer before each render: its image size becomes the
@@ -21,7 +28,7 @@
  *
  * Input: vtkPolyData (strokes, field array ImageSpace = 1). GetTriangles() returns the
  * triangles of the last render (points in the renderer's pixels, y up; point array
- * Colors, RGBA).
+ * Colors, RGBA); GetTextImage() the label texts' pixels (RGBA), drawn as textured quads.
  *
  * @sa vtkLineDrawingWriter vtkLineStyleFilter vtkIllustrationView
  */
@@ -33,9 +40,15 @@
 #include "vtkNew.h"          // for vtkNew
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <array> // for std::array
+#include <map>   // for std::map
+
 class vtkIllustrationView;
+class vtkImageData;
+class vtkLineDrawingWriter;
 class vtkPolyData;
 class vtkPolyDataMapper2D;
+class vtkTexturedActor2D;
 
 class VTKILLUSTRATIONDRAWING_EXPORT vtkLineDrawingMapper : public vtkMapper2D
 {
@@ -51,6 +64,16 @@ public:
   vtkGetObjectMacro(View, vtkIllustrationView);
   ///@}
 
+  ///@{
+  /// The writer whose labels the window shows (its Labels switch, label objects and
+  /// texts, font, size, side and colour). Default: none, no labels.
+  virtual void SetLabelSettings(vtkLineDrawingWriter* writer);
+  vtkGetObjectMacro(LabelSettings, vtkLineDrawingWriter);
+  ///@}
+
+  /// Labels drawn by the last render.
+  vtkGetMacro(NumberOfLabels, int);
+
   /// The strokes, without a pipeline.
   void SetInputData(vtkPolyData* strokes);
 
@@ -62,6 +85,11 @@ public:
 
   /// The triangles of the last render.
   vtkPolyData* GetTriangles();
+
+  /// The label texts of the last render: their pixels (RGBA, one tile per text) and the
+  /// quads that show them (points in the renderer's pixels, y up).
+  vtkImageData* GetTextImage();
+  vtkPolyData* GetTextQuads();
 
   /// Strokes drawn by the last render, visible (seen through context included) and hidden.
   vtkGetMacro(NumberOfVisibleStrokes, vtkIdType);
@@ -79,13 +107,21 @@ protected:
 
   // The view's size and camera made the renderer's; true when anything changed.
   bool FollowRenderer(vtkViewport* viewport);
-  void Build(vtkPolyData* strokes, int width, int height);
+  void Build(vtkPolyData* strokes, int width, int height, const double background[3]);
 
   vtkIllustrationView* View = nullptr;
+  vtkLineDrawingWriter* LabelSettings = nullptr;
   vtkSmartPointer<vtkPolyDataMapper2D> Delegate; // made at the first render
+  vtkSmartPointer<vtkTexturedActor2D> TextActor; // made at the first render with labels
   vtkNew<vtkPolyData> Triangles;
+  vtkNew<vtkPolyData> TextQuads;
+  vtkNew<vtkImageData> TextImage;
+  std::map<int, std::array<double, 2>> LabelAnchors; // by ObjectId, from the last build
   vtkMTimeType BuiltFrom = 0;
+  vtkMTimeType BuiltLabels = 0;
   int BuiltSize[2] = { 0, 0 };
+  double BuiltBackground[3] = { -1, -1, -1 };
+  int NumberOfLabels = 0;
   vtkIdType NumberOfVisibleStrokes = 0;
   vtkIdType NumberOfHiddenStrokes = 0;
   vtkIdType NumberOfBuilds = 0;

@@ -134,6 +134,12 @@ char AnimatedKind(const std::string& path)
   return endsWith(".gif") ? 'g' : endsWith(".mp4") ? 'm' : endsWith(".webm") ? 'w' : 0;
 }
 const char* const NotAnimated = "animated output is a .gif, .mp4 or .webm file";
+
+// Whether labels on `rgb` are written white (a light or transparent one takes black).
+bool DarkBackground(const double rgb[3], bool transparent)
+{
+  return !transparent && 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2] < 0.5;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -204,18 +210,26 @@ int vtkLineDrawingWriter::Write()
 }
 
 //------------------------------------------------------------------------------
-std::vector<vtkLineDrawing::Label> vtkLineDrawingWriter::PlaceLabels(vtkLineDrawingWriter* self,
-  vtkPolyData* input, const std::vector<std::string>& names, const int size[2],
-  std::map<int, std::array<double, 2>>& anchors, vtkLineDrawing::LabelOptions& options)
+std::vector<vtkLineDrawing::Label> vtkLineDrawingWriter::PlaceLabels(vtkPolyData* strokes,
+  const std::vector<std::string>& names, const int size[2],
+  std::map<int, std::array<double, 2>>& anchors, vtkLineDrawing::LabelOptions& options,
+  const double* background)
 {
-  options.Enabled = self->Labels;
-  options.Objects = self->LabelObjects;
-  options.Texts = self->LabelTexts;
-  options.FontSize = self->LabelFontSize;
-  options.Font = self->LabelFont;
-  options.Side = self->LabelSide;
-  self->GetLabelColor(options.Color);
-  if (!self->Labels)
+  options.Enabled = this->Labels;
+  options.Objects = this->LabelObjects;
+  options.Texts = this->LabelTexts;
+  options.FontSize = this->LabelFontSize;
+  options.Font = this->LabelFont;
+  options.Side = this->LabelSide;
+  if (background && !this->GetLabelColorIsSet())
+  {
+    std::fill(options.Color, options.Color + 3, DarkBackground(background, false) ? 1.0 : 0.0);
+  }
+  else
+  {
+    this->GetLabelColor(options.Color);
+  }
+  if (!this->Labels)
   {
     return {};
   }
@@ -225,7 +239,7 @@ std::vector<vtkLineDrawing::Label> vtkLineDrawingWriter::PlaceLabels(vtkLineDraw
     previous[kv.first] = { kv.second[0], kv.second[1] };
   }
   std::vector<vtkLineDrawing::Label> labels =
-    vtkLineDrawing::PlaceLabels(input, names, options, size[0], size[1], previous);
+    vtkLineDrawing::PlaceLabels(strokes, names, options, size[0], size[1], previous);
   anchors.clear();
   for (const auto& l : labels)
   {
@@ -262,8 +276,9 @@ int vtkLineDrawingWriter::UpdateLabelHistory()
     return -1;
   }
   vtkLineDrawing::LabelOptions options;
-  return static_cast<int>(PlaceLabels(this, input, vtkLineDrawing::ObjectNames(input),
-    view->GetImageSize(), this->LabelAnchors, options)
+  return static_cast<int>(this
+                            ->PlaceLabels(input, vtkLineDrawing::ObjectNames(input),
+                              view->GetImageSize(), this->LabelAnchors, options)
                             .size());
 }
 
@@ -347,7 +362,7 @@ void vtkLineDrawingWriter::WriteData()
   const double dpi = view->GetDPI();
   vtkLineDrawing::LabelOptions labelOptions;
   const std::vector<vtkLineDrawing::Label> labels =
-    PlaceLabels(this, input, names, size, this->LabelAnchors, labelOptions);
+    this->PlaceLabels(input, names, size, this->LabelAnchors, labelOptions);
   this->NumberOfLabels = static_cast<int>(labels.size());
   const std::string temp = vtkIllustration::TemporaryFileName(fileName);
   std::string failure;
@@ -449,9 +464,8 @@ void vtkLineDrawingWriter::GetLabelColor(double rgb[3]) const
     return;
   }
   // Black on a light background, white on a dark one.
-  const double* bg = this->BackgroundColor;
-  const double luminance = 0.2126 * bg[0] + 0.7152 * bg[1] + 0.0722 * bg[2];
-  std::fill(rgb, rgb + 3, this->TransparentBackground || luminance >= 0.5 ? 0.0 : 1.0);
+  std::fill(
+    rgb, rgb + 3, DarkBackground(this->BackgroundColor, this->TransparentBackground) ? 1.0 : 0.0);
 }
 
 //------------------------------------------------------------------------------

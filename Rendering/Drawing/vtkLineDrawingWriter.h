@@ -218,6 +218,17 @@ public:
   /// labels (0 with labels off), or -1 with GetLastError() when the strokes cannot be had.
   int UpdateLabelHistory();
 
+  /// The labels of `strokes` on a page of `size` pixels as these settings place them,
+  /// after `anchors` (the last frame's, by ObjectId; replaced by these labels'), and in
+  /// `options` how the back ends draw them; `background` (RGB), when given, picks the
+  /// default label colour in place of BackgroundColor. None with labels off. What a
+  /// write does, for vtkLineDrawingMapper, which shows a window's labels by a writer's
+  /// settings. C++ only.
+  VTK_WRAPEXCLUDE std::vector<vtkLineDrawing::Label> PlaceLabels(vtkPolyData* strokes,
+    const std::vector<std::string>& names, const int size[2],
+    std::map<int, std::array<double, 2>>& anchors, vtkLineDrawing::LabelOptions& options,
+    const double* background = nullptr);
+
   /// Reason for the last failure, empty after a successful write.
   const char* GetLastError() const { return this->LastError.c_str(); }
 
@@ -275,11 +286,6 @@ private:
   void Fail(const std::string& reason, unsigned long code);
   // View, or without one the page of `input`'s field arrays (null when it has none).
   vtkIllustrationView* DrawingView(vtkPolyData* input);
-  // The labels of `input` as the settings of `self` place them after `anchors` (the last
-  // frame's, replaced by this one's); `options` as the back ends draw them.
-  static std::vector<vtkLineDrawing::Label> PlaceLabels(vtkLineDrawingWriter* self,
-    vtkPolyData* input, const std::vector<std::string>& names, const int size[2],
-    std::map<int, std::array<double, 2>>& anchors, vtkLineDrawing::LabelOptions& options);
 };
 
 #endif

@@ -100,6 +100,44 @@ check(len(fp) == 2 and fp[0][:2] == [0, 0] and abs(fp[1][1] - 0.5) < 0.1,
       "the f_P(1) slider set the box's f_P at t = 1 (%r)" % fp)
 check("default" in doc2.get("styles", {}), "y: a default style (%r)" % doc2.get("styles"))
 
+# f_P's nodes: a box (2), a node added after the first (p: t = 0.5), its value set by the
+# value slider to about 0.75 and keyframed (k), three frames on, set to about 0.25 and
+# keyframed again; a node added and removed again (p, m) leaves the keys as they were;
+# labels on (l), save.
+def at_value(v):
+    return int(600 * (0.55 + 0.35 * v))
+
+
+def click(x, y):
+    return ["MouseMoveEvent %d %d 0 0 0 0" % (x, y), "LeftButtonPressEvent %d %d 0 0 0 0" % (x, y),
+            "LeftButtonReleaseEvent %d %d 0 0 0 0" % (x, y)]
+
+
+events = [key("2", 50), key("n", 110), key("p", 112)] + click(at_value(0.75), fp_y) + [key("k", 107)] + \
+    [key("bracketright", 93)] * 3 + click(at_value(0.25), fp_y) + \
+    [key("k", 107), key("p", 112), key("m", 109), key("l", 108), key("w", 119)]
+prefix4, doc4 = run("nodes", events)
+kids = doc4.get("effects", {}).get("children", [])
+fp = kids[0].get("fP", []) if kids else []
+check(len(fp) == 3 and fp[0][:2] == [0, 0] and fp[2][:2] == [1, 1] and abs(fp[1][0] - 0.5) < 1e-9 and
+      abs(fp[1][1] - 0.25) < 0.1, "p added a node at t = 0.5, the value slider set it (%r)" % fp)
+tracks = {t["target"]: t["keys"] for t in doc4.get("animation", {}).get("tracks", [])}
+middle_keys = tracks.get("effects.box1.fP[1]", [])
+check(sorted(k for k in tracks if ".fP[" in k) == ["effects.box1.fP[%d]" % i for i in range(3)],
+      "k keyed each node of f_P, and p then m left those keys (%r)" % sorted(tracks))
+check(len(middle_keys) == 2 and abs(middle_keys[0]["value"][1] - 0.75) < 0.1 and
+      abs(middle_keys[1]["value"][1] - 0.25) < 0.1 and middle_keys[0]["value"][0] == 0.5,
+      "the middle node's keys hold its values at frames 0 and 3 (%r)" % middle_keys)
+check(doc4.get("labels", {}).get("all") is True and "labels" not in doc2,
+      "l: labels on (every object), kept in the document (%r)" % doc4.get("labels"))
+svg4 = open(prefix4 + ".svg").read() if os.path.exists(prefix4 + ".svg") else ""
+check('inkscape:label="labels"' in svg4, "the saved drawing has its label layer")
+redraw4 = os.path.join(out, "redraw_nodes.svg")
+p = subprocess.run([illustrate, "render", mesh, "--effects", prefix4 + ".json", "-o", redraw4, "-q"],
+                   capture_output=True, text=True)
+check(p.returncode == 0 and svg4 and open(redraw4).read() == svg4,
+      "illustrate draws the saved document's frame, labels and f_P included, byte for byte (%s)" % p.stderr)
+
 # A saved document loads back: saved again at once, the same effects and keys.
 prefix3, doc3 = run("reload", [key("w", 119)], "--scene", prefix + ".json")
 check(doc3.get("effects") == doc.get("effects") and doc3.get("animation") == doc.get("animation"),

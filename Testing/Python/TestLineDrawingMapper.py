@@ -128,6 +128,52 @@ check(shown_near > 0.95 and exported_near > 0.9,
       "the window's ink lies on the export's and the export's on the window's (%.3f, %.3f)" %
       (shown_near, exported_near))
 
+# Labels: with a writer's label settings the window shows the labels that writer writes,
+# each text's pixels where the export has them; an unset label colour follows the
+# renderer's background (white on black).
+writer.LabelsOn()
+writer.SetLabelFontSize(16)
+mapper.SetLabelSettings(writer)
+window.Render()
+check(mapper.GetNumberOfLabels() == 1 and mapper.GetTextQuads().GetNumberOfPolys() == 2,
+      "the window shows the object's label (%d labels)" % mapper.GetNumberOfLabels())
+quads = mapper.GetTextQuads()
+qb = quads.GetBounds()
+grab.Modified()
+grab.Update()
+png.SetFileName(os.path.join(out_dir, "mapper_window_labels.png"))
+png.Write()
+shown_l, _ = ink(grab.GetOutput())
+writer.SetFileName(os.path.join(out_dir, "mapper_export_labels.png"))
+writer.Write()
+check(writer.GetNumberOfLabels() == 1, "the export has the label")
+exported_reader.SetFileName(os.path.join(out_dir, "mapper_export_labels.png"))
+exported_reader.Modified()
+exported_reader.Update()
+exported_l, _ = ink(exported_reader.GetOutput())
+# The text's rectangle (y from the top, as ink() gives them).
+in_text = lambda pts: {(x, y) for (x, y) in pts if qb[0] <= x < qb[1] and 360 - qb[3] <= y < 360 - qb[2]}
+text_shown, text_exported = in_text(shown_l), in_text(exported_l)
+print("label text: %d dark pixels in the window, %d in the export" % (len(text_shown), len(text_exported)))
+check(len(text_exported) > 30 and near(text_shown, text_exported) > 0.95 and near(text_exported, text_shown) > 0.95,
+      "the label's text is drawn where the export draws it (%d, %d pixels; %.3f, %.3f)" % (
+          len(text_shown), len(text_exported), near(text_shown, text_exported), near(text_exported, text_shown)))
+check(len(shown_l) > len(shown), "the label adds ink to the window")
+image = mapper.GetTextImage()
+alpha = image.GetPointData().GetScalars()
+rgb = lambda: max(alpha.GetComponent(i, 0) for i in range(alpha.GetNumberOfTuples()) if alpha.GetComponent(i, 3) > 0)
+check(rgb() == 0, "black text on a white background")
+renderer.SetBackground(0, 0, 0)
+window.Render()
+alpha = mapper.GetTextImage().GetPointData().GetScalars()
+check(min(alpha.GetComponent(i, 0) for i in range(alpha.GetNumberOfTuples()) if alpha.GetComponent(i, 3) > 0) == 255,
+      "white text on a black background")
+renderer.SetBackground(1, 1, 1)
+mapper.SetLabelSettings(None)
+window.Render()
+check(mapper.GetNumberOfLabels() == 0 and mapper.GetTextQuads().GetNumberOfPolys() == 0, "no label settings: no labels")
+writer.LabelsOff()
+
 # A render that changes nothing rebuilds nothing and re-executes nothing.
 before = dict(runs)
 builds = mapper.GetNumberOfBuilds()
