@@ -6,7 +6,8 @@ on the left, its live line drawing on the right, one camera for both.
         MESH... [--scene scene.json] [--out PREFIX] [--replay EVENTS] [--screenshot FILE.png]
 
 Keys (listed in the window):
-  1 2 3 4   add a sphere, box, plane-sweep or lit-volume effect (with its widget)
+  1 2 3 4 5 add a sphere, box, plane-sweep, lit-volume or camera effect (with its widget: a
+            line from the effect camera to its focal point, and its view frustum)
   Tab       select the next effect           x   delete the selected effect
   b         the group's blend function       a   the selected effect's attribute
   h         how hidden lines are drawn       y   the line style
@@ -29,7 +30,7 @@ import os
 import sys
 
 import vtk
-from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkIllustrationAnimation,
+from vtkillustration import (vtkBoxEffect, vtkCameraEffect, vtkEffectWidgetBinding, vtkIllustrationAnimation,
                              vtkIllustrationMeshReader, vtkIllustrationSceneReader,
                              vtkIllustrationSceneWriter, vtkIllustrationView, vtkIllustrativeEffectGroup,
                              vtkKeyframeTrack, vtkLineDrawingExporter, vtkLineDrawingMapper, vtkLineStyle,
@@ -120,7 +121,8 @@ def make_widget(effect):
     widget = (vtk.vtkSphereWidget2() if isinstance(effect, vtkSphereEffect)
               else vtk.vtkBoxWidget2() if isinstance(effect, vtkBoxEffect)
               else vtk.vtkImplicitPlaneWidget2() if isinstance(effect, vtkPlaneSweepEffect)
-              else vtk.vtkLightWidget() if isinstance(effect, vtkLitVolumeEffect) else None)
+              else vtk.vtkLightWidget() if isinstance(effect, vtkLitVolumeEffect)
+              else vtk.vtkLineWidget2() if isinstance(effect, vtkCameraEffect) else None)
     if widget is None:
         return None, None
     widget.SetInteractor(interactor)
@@ -129,6 +131,8 @@ def make_widget(effect):
     binding.Bind(widget, effect)
     if isinstance(widget, vtk.vtkSphereWidget2):
         widget.GetRepresentation().SetRepresentationToWireframe()
+    if isinstance(effect, vtkCameraEffect):
+        left.AddActor(binding.GetFrustumActor())  # what the effect camera sees
     widget.On()
     return widget, binding
 
@@ -162,6 +166,13 @@ def new_effect(kind):
         e = vtkPlaneSweepEffect()
         e.SetOrigin(middle)
         e.SetDirection(1, 0, 0)
+    elif kind == "camera":
+        e = vtkCameraEffect()
+        eye = e.GetEffectCamera()
+        eye.SetFocalPoint(middle)
+        eye.SetPosition(middle[0] + 0.6 * size, middle[1] + 0.4 * size, middle[2] + 1.6 * size)
+        eye.SetViewUp(0, 1, 0)
+        eye.SetViewAngle(20)
     else:
         e = vtkLitVolumeEffect()
         e.GetLight().SetPosition(middle[0], middle[1] + 2 * size, middle[2])
@@ -185,6 +196,8 @@ def keyframe():
     values = ({"center": e.GetCenter(), "radius": (e.GetRadius(),)} if isinstance(e, vtkSphereEffect)
               else {"bounds": e.GetBounds()} if isinstance(e, vtkBoxEffect)
               else {"origin": e.GetOrigin(), "direction": e.GetDirection()} if isinstance(e, vtkPlaneSweepEffect)
+              else {"position": e.GetEffectCamera().GetPosition(), "focal_point": e.GetEffectCamera().GetFocalPoint(),
+                    "view_up": e.GetEffectCamera().GetViewUp()} if isinstance(e, vtkCameraEffect)
               else {"weight": (e.GetWeight(),)})
     f = e.GetTransferFunction()
     node = [0.0] * 4
@@ -267,7 +280,7 @@ def fp_text(effect):
 
 def show_state():
     entry = selected()
-    lines_ = ["1 sphere  2 box  3 plane sweep  4 lit volume   Tab select  x delete",
+    lines_ = ["1 sphere  2 box  3 plane sweep  4 lit volume  5 camera   Tab select  x delete",
               "b blend  a attribute  h hidden lines  y style  l labels  k keyframe  [ ] frame  w save",
               "f_P: n next node  p add a node  m remove the node (sliders: its t and value)",
               "blend: %s   hidden: %s   style: %s   labels: %s   frame %d of %d   keyframed tracks: %d" % (
@@ -285,7 +298,7 @@ def show_state():
 
 def on_key(obj, _):
     key = obj.GetKeySym()
-    kinds = {"1": "sphere", "2": "box", "3": "plane", "4": "light"}
+    kinds = {"1": "sphere", "2": "box", "3": "plane", "4": "light", "5": "camera"}
     if key in kinds:
         new_effect(kinds[key])
     elif key == "Tab" and entries:
@@ -321,6 +334,7 @@ def on_key(obj, _):
         if w:
             w.Off()
         if b:
+            left.RemoveActor(b.GetFrustumActor())
             b.Unbind()
         group.RemoveAllEffects()
         for entry in entries:

@@ -2,26 +2,39 @@
 #include "vtkEffectWidgetBinding.h"
 
 #include "vtkBoxEffect.h"
+#include "vtkCameraEffect.h"
 #include "vtkLitVolumeEffect.h"
 #include "vtkPlaneSweepEffect.h"
 #include "vtkSphereEffect.h"
 
+#include "vtkActor.h"
 #include "vtkBoxRepresentation.h"
 #include "vtkBoxWidget2.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkImplicitPlaneRepresentation.h"
 #include "vtkImplicitPlaneWidget2.h"
 #include "vtkLight.h"
 #include "vtkLightRepresentation.h"
 #include "vtkLightWidget.h"
+#include "vtkLineRepresentation.h"
+#include "vtkLineWidget2.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkSphereRepresentation.h"
 #include "vtkSphereWidget2.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkEffectWidgetBinding);
 
@@ -34,7 +47,8 @@ enum Pair
   SPHERE,
   BOX,
   PLANE,
-  LIGHT
+  LIGHT,
+  CAMERA
 };
 
 Pair PairOf(vtkAbstractWidget* w, vtkIllustrativeEffect* e)
@@ -55,12 +69,69 @@ Pair PairOf(vtkAbstractWidget* w, vtkIllustrativeEffect* e)
   {
     return LIGHT;
   }
+  if (vtkLineWidget2::SafeDownCast(w) && vtkCameraEffect::SafeDownCast(e))
+  {
+    return CAMERA;
+  }
   return NONE;
 }
 
 bool Differ(const double* a, const double* b, int n)
 {
   return !std::equal(a, a + n, b);
+}
+
+// The wireframe of a camera's view volume with `aspect` (width / height): the border of
+// its view at each of `depths` (distances along its direction of projection), joined to
+// one another and, for a perspective camera, to its position.
+void FrustumLines(vtkCamera* camera, double aspect, const std::vector<double>& depths,
+  vtkPoints* points, vtkCellArray* lines)
+{
+  double p[3], d[3], up[3], right[3];
+  camera->GetPosition(p);
+  camera->GetDirectionOfProjection(d);
+  camera->GetViewUp(up);
+  vtkMath::Cross(d, up, right);
+  if (!(vtkMath::Normalize(right) > 0))
+  {
+    return;
+  }
+  vtkMath::Cross(right, d, up); // orthogonal to the direction, as the projection has it
+  const bool parallel = camera->GetParallelProjection() != 0;
+  const double slope = std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()));
+  const vtkIdType apex = parallel ? -1 : points->InsertNextPoint(p);
+  std::vector<std::array<vtkIdType, 4>> rings;
+  for (double depth : depths)
+  {
+    const double h = parallel ? camera->GetParallelScale() : depth * slope, w = aspect * h;
+    std::array<vtkIdType, 4> ring;
+    const double corner[4][2] = { { -1, -1 }, { 1, -1 }, { 1, 1 }, { -1, 1 } };
+    for (int k = 0; k < 4; ++k)
+    {
+      double x[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        x[i] = p[i] + depth * d[i] + corner[k][0] * w * right[i] + corner[k][1] * h * up[i];
+      }
+      ring[k] = points->InsertNextPoint(x);
+    }
+    const vtkIdType loop[5] = { ring[0], ring[1], ring[2], ring[3], ring[0] };
+    lines->InsertNextCell(5, loop);
+    rings.push_back(ring);
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    if (apex >= 0)
+    {
+      const vtkIdType edge[2] = { apex, rings.back()[k] };
+      lines->InsertNextCell(2, edge);
+    }
+    else if (rings.size() > 1)
+    {
+      const vtkIdType edge[2] = { rings.front()[k], rings.back()[k] };
+      lines->InsertNextCell(2, edge);
+    }
+  }
 }
 }
 
@@ -70,6 +141,9 @@ vtkEffectWidgetBinding::vtkEffectWidgetBinding()
   this->Callback = vtkCallbackCommand::New();
   this->Callback->SetCallback(&vtkEffectWidgetBinding::OnInteraction);
   this->Callback->SetClientData(this);
+  this->EffectCallback = vtkCallbackCommand::New();
+  this->EffectCallback->SetCallback(&vtkEffectWidgetBinding::OnEffectChange);
+  this->EffectCallback->SetClientData(this);
 }
 
 //------------------------------------------------------------------------------
@@ -77,6 +151,11 @@ vtkEffectWidgetBinding::~vtkEffectWidgetBinding()
 {
   this->Unbind();
   this->Callback->Delete();
+  this->EffectCallback->Delete();
+  if (this->Frustum)
+  {
+    this->Frustum->Delete();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -94,7 +173,8 @@ bool vtkEffectWidgetBinding::Bind(vtkAbstractWidget* widget, vtkIllustrativeEffe
     this->LastError = std::string("a ") + widget->GetClassName() + " cannot place a " +
       effect->GetClassName() +
       " (the pairs: vtkSphereWidget2 and vtkSphereEffect, vtkBoxWidget2 and vtkBoxEffect, "
-      "vtkImplicitPlaneWidget2 and vtkPlaneSweepEffect, vtkLightWidget and vtkLitVolumeEffect)";
+      "vtkImplicitPlaneWidget2 and vtkPlaneSweepEffect, vtkLightWidget and vtkLitVolumeEffect, "
+      "vtkLineWidget2 and vtkCameraEffect)";
     return false;
   }
   if (!widget->GetRepresentation())
@@ -110,6 +190,12 @@ bool vtkEffectWidgetBinding::Bind(vtkAbstractWidget* widget, vtkIllustrativeEffe
     box->RotationEnabledOff(); // the effect's box is axis aligned
   }
   this->PlaceWidget();
+  if (vtkCameraEffect::SafeDownCast(effect))
+  {
+    this->EffectObservers[0] = effect->AddObserver(vtkCommand::ModifiedEvent, this->EffectCallback);
+    this->ObserveCamera();
+  }
+  this->UpdateFrustum();
   this->Observers[0] = widget->AddObserver(vtkCommand::InteractionEvent, this->Callback);
   this->Observers[1] = widget->AddObserver(vtkCommand::EndInteractionEvent, this->Callback);
   this->Modified();
@@ -129,8 +215,42 @@ void vtkEffectWidgetBinding::Unbind()
   }
   if (this->Effect)
   {
+    if (this->EffectObservers[0])
+    {
+      this->Effect->RemoveObserver(this->EffectObservers[0]);
+      this->EffectObservers[0] = 0;
+    }
+    if (this->ObservedCamera)
+    {
+      this->ObservedCamera->RemoveObserver(this->EffectObservers[1]);
+      this->ObservedCamera->UnRegister(this);
+      this->ObservedCamera = nullptr;
+    }
     this->Effect->UnRegister(this);
     this->Effect = nullptr;
+    this->UpdateFrustum();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkEffectWidgetBinding::ObserveCamera()
+{
+  auto* e = vtkCameraEffect::SafeDownCast(this->Effect);
+  vtkObject* camera = e ? e->GetEffectCamera() : nullptr;
+  if (camera == this->ObservedCamera)
+  {
+    return;
+  }
+  if (this->ObservedCamera)
+  {
+    this->ObservedCamera->RemoveObserver(this->EffectObservers[1]);
+    this->ObservedCamera->UnRegister(this);
+  }
+  this->ObservedCamera = camera;
+  if (camera)
+  {
+    camera->Register(this);
+    this->EffectObservers[1] = camera->AddObserver(vtkCommand::ModifiedEvent, this->EffectCallback);
   }
 }
 
@@ -195,9 +315,79 @@ void vtkEffectWidgetBinding::PlaceWidget()
       }
       break;
     }
+    case CAMERA:
+    {
+      vtkCamera* camera = vtkCameraEffect::SafeDownCast(this->Effect)->GetEffectCamera();
+      auto* r = vtkLineRepresentation::SafeDownCast(rep);
+      double p[3], f[3];
+      camera->GetPosition(p);
+      camera->GetFocalPoint(f);
+      double bounds[6];
+      for (int i = 0; i < 3; ++i)
+      {
+        bounds[2 * i] = std::min(p[i], f[i]);
+        bounds[2 * i + 1] = std::max(p[i], f[i]);
+      }
+      r->SetPlaceFactor(1.0);
+      r->PlaceWidget(bounds); // the handles' size follows the line's
+      r->SetPoint1WorldPosition(p);
+      r->SetPoint2WorldPosition(f);
+      break;
+    }
     case NONE:
       break;
   }
+}
+
+//------------------------------------------------------------------------------
+vtkActor* vtkEffectWidgetBinding::GetFrustumActor()
+{
+  if (!this->Frustum)
+  {
+    this->Frustum = vtkActor::New();
+    vtkNew<vtkPolyDataMapper> mapper;
+    vtkNew<vtkPolyData> lines;
+    mapper->SetInputData(lines);
+    this->Frustum->SetMapper(mapper);
+    this->Frustum->GetProperty()->SetColor(1.0, 0.55, 0.1);
+    this->Frustum->GetProperty()->SetLineWidth(2.0);
+    this->Frustum->GetProperty()->LightingOff();
+    this->Frustum->PickableOff();
+    this->UpdateFrustum();
+  }
+  return this->Frustum;
+}
+
+//------------------------------------------------------------------------------
+void vtkEffectWidgetBinding::UpdateFrustum()
+{
+  if (!this->Frustum)
+  {
+    return;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble(); // world coordinates, as the camera has them
+  vtkNew<vtkCellArray> lines;
+  if (auto* e = vtkCameraEffect::SafeDownCast(this->Effect))
+  {
+    vtkCamera* camera = e->GetEffectCamera();
+    std::vector<double> depths;
+    if (e->GetUseClippingRange())
+    {
+      const double* range = camera->GetClippingRange();
+      depths = { range[0], range[1] };
+    }
+    else
+    {
+      depths = { camera->GetDistance() };
+    }
+    FrustumLines(camera, e->GetAspect(), depths, points, lines);
+  }
+  auto* polys = vtkPolyData::SafeDownCast(this->Frustum->GetMapper()->GetInputDataObject(0, 0));
+  polys->Initialize();
+  polys->SetPoints(points);
+  polys->SetLines(lines);
+  polys->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -276,6 +466,24 @@ bool vtkEffectWidgetBinding::UpdateEffect()
       }
       break;
     }
+    case CAMERA:
+    {
+      vtkCamera* camera = vtkCameraEffect::SafeDownCast(this->Effect)->GetEffectCamera();
+      auto* r = vtkLineRepresentation::SafeDownCast(rep);
+      double p[3], f[3];
+      r->GetPoint1WorldPosition(p);
+      r->GetPoint2WorldPosition(f);
+      changed = (Differ(p, camera->GetPosition(), 3) || Differ(f, camera->GetFocalPoint(), 3)) &&
+        Differ(p, f, 3); // a camera looks somewhere
+      if (changed)
+      {
+        camera->SetPosition(p);
+        camera->SetFocalPoint(f);
+        camera->OrthogonalizeViewUp();
+        this->Effect->Modified(); // the effect's time covers its camera
+      }
+      break;
+    }
     case NONE:
       break;
   }
@@ -290,6 +498,14 @@ bool vtkEffectWidgetBinding::UpdateEffect()
 void vtkEffectWidgetBinding::OnInteraction(vtkObject*, unsigned long, void* self, void*)
 {
   static_cast<vtkEffectWidgetBinding*>(self)->UpdateEffect();
+}
+
+//------------------------------------------------------------------------------
+void vtkEffectWidgetBinding::OnEffectChange(vtkObject*, unsigned long, void* self, void*)
+{
+  auto* binding = static_cast<vtkEffectWidgetBinding*>(self);
+  binding->ObserveCamera(); // SetEffectCamera may have given it another
+  binding->UpdateFrustum();
 }
 
 //------------------------------------------------------------------------------

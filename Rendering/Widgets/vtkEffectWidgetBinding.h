@@ -17,6 +17,16 @@
  * | vtkImplicitPlaneWidget2 | vtkPlaneSweepEffect  | origin, direction (the normal)     |
  * | vtkLightWidget          | vtkLitVolumeEffect   | light position, focal point, cone  |
  * |                         |                      | angle, positional                  |
+ * | vtkLineWidget2          | vtkCameraEffect      | effect camera position (point 1),  |
+ * |                         |                      | focal point (point 2)              |
+ *
+ * A line widget shows where the effect camera stands and looks, not what it sees:
+ * GetFrustumActor() is a wireframe of the effect camera's view volume (its apex at the
+ * camera, the border of its view, where t = 1, at the focal point's distance or, with
+ * UseClippingRange, the near and far clipping planes; a box for a parallel camera),
+ * which follows every change of the effect and its camera (a drag, an animation, a
+ * script). Add it to the widget's renderer. The effect camera keeps its view angle, aspect and
+ * roll: a drag moves its position and focal point (its view up made orthogonal again).
  *
  * Bind() returns false (with GetLastError()) for any other pair. UpdateEffect() sets the
  * effect from the widget at any time; GetNumberOfUpdates() counts the times the effect
@@ -33,6 +43,7 @@
 #include <string> // for std::string
 
 class vtkAbstractWidget;
+class vtkActor;
 class vtkCallbackCommand;
 class vtkIllustrativeEffect;
 
@@ -57,6 +68,9 @@ public:
   /// The effect set from the widget's representation now; true when it changed.
   bool UpdateEffect();
 
+  /// The view frustum of a bound camera effect (see above); an empty one otherwise.
+  vtkActor* GetFrustumActor();
+
   /// Times an interaction (or UpdateEffect) changed the effect.
   vtkGetMacro(NumberOfUpdates, vtkIdType);
 
@@ -67,11 +81,18 @@ protected:
   ~vtkEffectWidgetBinding() override;
 
   void PlaceWidget();
+  void UpdateFrustum();
   static void OnInteraction(vtkObject*, unsigned long, void* self, void*);
+  static void OnEffectChange(vtkObject*, unsigned long, void* self, void*);
+  void ObserveCamera(); // the bound camera effect's camera, whichever it is now
 
   vtkAbstractWidget* Widget = nullptr;
   vtkIllustrativeEffect* Effect = nullptr;
   vtkCallbackCommand* Callback = nullptr;
+  vtkActor* Frustum = nullptr;
+  vtkCallbackCommand* EffectCallback = nullptr;
+  vtkObject* ObservedCamera = nullptr;
+  unsigned long EffectObservers[2] = { 0, 0 }; // on the effect, on its camera
   unsigned long Observers[2] = { 0, 0 };
   vtkIdType NumberOfUpdates = 0;
   std::string LastError;

@@ -138,6 +138,22 @@ p = subprocess.run([illustrate, "render", mesh, "--effects", prefix4 + ".json", 
 check(p.returncode == 0 and svg4 and open(redraw4).read() == svg4,
       "illustrate draws the saved document's frame, labels and f_P included, byte for byte (%s)" % p.stderr)
 
+# A camera effect (5): its line widget and frustum in the left view, keyed (k) where it
+# stands; illustrate draws the saved document as the animator did.
+prefix5, doc5 = run("camera", [key("5", 53), key("k", 107), key("w", 119)],
+                    "--screenshot", os.path.join(out, "animator_camera.png"))
+kids = doc5.get("effects", {}).get("children", [])
+tracks = {t["target"] for t in doc5.get("animation", {}).get("tracks", [])}
+check(len(kids) == 1 and kids[0].get("type") == "camera" and
+      {"effects.camera1.position", "effects.camera1.focal_point"} <= tracks,
+      "5: a camera effect, keyed where its camera stands and looks (%r, %r)" % (kids, sorted(tracks)))
+redraw5 = os.path.join(out, "redraw_camera.svg")
+p = subprocess.run([illustrate, "render", mesh, "--effects", prefix5 + ".json", "-o", redraw5, "-q"],
+                   capture_output=True, text=True)
+check(p.returncode == 0 and os.path.exists(prefix5 + ".svg") and
+      open(redraw5, "rb").read() == open(prefix5 + ".svg", "rb").read(),
+      "illustrate draws the camera effect's document as the animator did (%s)" % p.stderr)
+
 # A saved document loads back: saved again at once, the same effects and keys.
 prefix3, doc3 = run("reload", [key("w", 119)], "--scene", prefix + ".json")
 check(doc3.get("effects") == doc.get("effects") and doc3.get("animation") == doc.get("animation"),

@@ -1,7 +1,8 @@
 """VTK's widgets placing the spatial effects (run under Xvfb): a recorded drag of a
 vtkSphereWidget2 (vtkInteractorEventRecorder) moves the sphere effect's centre, the
 Width array changes where the sphere went and where it left, and only the effect filter, the style stage and
-the mapper run again; a box, a plane and a light widget set their effects; a pair that
+the mapper run again; a box, a plane, a light and a line widget (the camera effect, with
+its frustum) set their effects; a pair that
 does not fit is refused with a message.
     TestEffectWidgets.py FOOT_BONES.ply
 """
@@ -9,7 +10,7 @@ import math
 import sys
 
 import vtk
-from vtkillustration import (vtkBoxEffect, vtkEffectWidgetBinding, vtkIllustrationView,
+from vtkillustration import (vtkBoxEffect, vtkCameraEffect, vtkEffectWidgetBinding, vtkIllustrationView,
                              vtkLineDrawingMapper, vtkLineStyleFilter, vtkLitVolumeEffect,
                              vtkPlaneSweepEffect, vtkSphereEffect)
 from vtkillustration.pipeline import DrawingPipeline
@@ -170,6 +171,71 @@ light_widget.GetRepresentation().SetConeAngle(20)
 light_widget.InvokeEvent("InteractionEvent")
 check(lit.GetLight().GetPosition() == (4.0, 5.0, 6.0) and lit.GetLight().GetConeAngle() == 20,
       "the lit volume's light follows its widget")
+
+# The camera effect: a line widget from the effect camera's position (point 1) to its
+# focal point (point 2), and a wireframe of its view volume that follows the camera.
+cam_effect, line_widget = vtkCameraEffect(), vtk.vtkLineWidget2()
+eye = cam_effect.GetEffectCamera()
+eye.SetPosition(c[0], c[1], c[2] + 3 * r)
+eye.SetFocalPoint(c)
+eye.SetViewUp(0, 1, 0)
+eye.SetViewAngle(30)
+cam_effect.SetAspect(2.0)
+line_widget.SetInteractor(interactor)
+camera_binding = vtkEffectWidgetBinding()
+check(camera_binding.Bind(line_widget, cam_effect), "a line widget binds to a camera effect (%s)" %
+      camera_binding.GetLastError())
+line_rep = line_widget.GetRepresentation()
+check(math.dist(line_rep.GetPoint1WorldPosition(), eye.GetPosition()) < 1e-9 and
+      math.dist(line_rep.GetPoint2WorldPosition(), eye.GetFocalPoint()) < 1e-9,
+      "the line runs from the effect camera to its focal point")
+frustum = camera_binding.GetFrustumActor()
+renderer.AddActor(frustum)
+frustum_lines = frustum.GetMapper().GetInput()
+
+
+def frustum_far_corners():
+    """The frustum's points other than its apex (the border of the view at the focal plane)."""
+    pts = [frustum_lines.GetPoint(i) for i in range(frustum_lines.GetNumberOfPoints())]
+    return [p for p in pts if math.dist(p, eye.GetPosition()) > 1e-3 * r]
+
+
+corners = frustum_far_corners()
+half_h = 3 * r * math.tan(math.radians(15))
+check(frustum_lines.GetNumberOfPoints() == 5 and frustum_lines.GetNumberOfLines() == 5 and
+      all(abs(abs(p[1] - c[1]) - half_h) < 1e-6 * r and abs(abs(p[0] - c[0]) - 2 * half_h) < 1e-6 * r and
+          abs(p[2] - c[2]) < 1e-6 * r for p in corners),
+      "the frustum: apex at the camera, the view's border (aspect 2, 30 degrees) at the focal plane (%r)" % corners)
+def t_at(point):
+    """The camera effect's t at a point, prepared as the effect filter prepares it."""
+    check(cam_effect.Prepare(vtk.vtkPolyData(), None) == 1, "the camera effect prepares")
+    return cam_effect.ComputeT(point, (0.0, 0.0, 0.0))
+
+
+# A point the effect camera sees near its border, then (after the drag) on its axis.
+edge_point = (c[0] + 0.9 * 2 * half_h, c[1], c[2])
+check(abs(t_at(edge_point) - 0.9) < 1e-6, "t = 0.9 near the view's border (%.4f)" %
+      t_at(edge_point))
+line_rep.SetPoint2WorldPosition(edge_point)
+line_rep.SetPoint1WorldPosition((edge_point[0], c[1], c[2] + 3 * r))
+line_widget.InvokeEvent("InteractionEvent")
+check(math.dist(eye.GetFocalPoint(), edge_point) < 1e-9 and abs(eye.GetPosition()[0] - edge_point[0]) < 1e-9,
+      "the effect camera follows the widget (%r, %r)" % (eye.GetPosition(), eye.GetFocalPoint()))
+check(t_at(edge_point) < 1e-6 and abs(eye.GetViewAngle() - 30) < 1e-12,
+      "that point is now on the camera's axis (t %.4f), the view angle kept" % t_at(edge_point))
+check(all(abs(p[2] - c[2]) < 1e-6 * r for p in frustum_far_corners()) and
+      abs(sum(p[0] for p in frustum_far_corners()) / 4 - edge_point[0]) < 1e-6 * r,
+      "the frustum moved with the camera")
+eye.SetPosition(edge_point[0], c[1], c[2] + 6 * r)  # a script (or an animation) moves the camera
+check(abs(max(p[1] for p in frustum_far_corners()) - c[1] - 6 * r * math.tan(math.radians(15))) < 1e-6 * r,
+      "the frustum follows the camera however it moves")
+cam_effect.UseClippingRangeOn()
+eye.SetClippingRange(r, 2 * r)
+check(frustum_lines.GetNumberOfPoints() == 9 and frustum_lines.GetNumberOfLines() == 6,
+      "with the clipping range: the near and far borders and the apex's four edges")
+window.Render()
+camera_binding.Unbind()
+check(frustum_lines.GetNumberOfPoints() == 0, "unbound: no frustum")
 
 wrong = vtkEffectWidgetBinding()
 check(not wrong.Bind(vtk.vtkSphereWidget2(), box) and "cannot place" in wrong.GetLastError(),
