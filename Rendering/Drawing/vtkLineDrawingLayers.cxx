@@ -447,7 +447,7 @@ void DrawLayers(Canvas& canvas, Layers& layers, const std::vector<std::string>& 
       const bool dashed = piece.Dash[0] > 0;
       if (piece.Varying && !dashed)
       {
-        canvas.FillOutline(MakeOutline(piece), piece.Color);
+        canvas.FillVaryingPiece(piece);
         continue;
       }
       double mean = 0;

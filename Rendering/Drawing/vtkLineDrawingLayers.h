@@ -96,6 +96,13 @@ public:
   virtual void StrokePolyline(const std::vector<P2>& pts, double width, const RGBA& c,
     const double dash[2], double dashOffset, bool butt) = 0;
   virtual void FillOutline(const Outline& o, const RGBA& c) = 0;
+  /// A solid polyline whose width varies (a piece with Varying set): by default the
+  /// filled union of its outline (MakeOutline), which a back end that draws triangles
+  /// may draw otherwise.
+  virtual void FillVaryingPiece(const Piece& piece)
+  {
+    this->FillOutline(MakeOutline(piece), piece.Color);
+  }
   /// Text with its baseline's left end at `at`, `size` output units high.
   virtual void Text(
     const P2& at, const std::string& text, const std::string& font, double size, const RGBA& c) = 0;

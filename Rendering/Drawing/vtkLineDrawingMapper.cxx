@@ -129,48 +129,177 @@ public:
     }
   }
 
+  void FillVaryingPiece(const vtkLineDrawing::Piece& piece) override
+  {
+    std::vector<double> radii(piece.Widths.size());
+    std::transform(piece.Widths.begin(), piece.Widths.end(), radii.begin(),
+      [](double w) { return 0.5 * std::max(0.0, w); });
+    if (!this->Ribbon(piece.Points, radii, piece.Color, piece.Butt))
+    {
+      this->FillOutline(vtkLineDrawing::MakeOutline(piece), piece.Color);
+    }
+  }
+
 private:
   void Solid(const std::vector<P2>& pts, double width, const RGBA& c, bool butt)
   {
-    const double r = 0.5 * width;
-    for (size_t i = 1; i < pts.size(); ++i)
+    this->Ribbon(pts, std::vector<double>(pts.size(), 0.5 * width), c, butt);
+  }
+
+  // A stroke as triangles that do not overlap, so that a translucent stroke is blended
+  // once, as the writer's back ends blend it: each segment is cut along its centre line
+  // into two halves, each reaching to the segment's tangent on its side (the line
+  // touching the discs of its two ends: an offset line for a constant width). At a joint
+  // the outer side's gap is filled by a fan on the joint's disc and the inner side's two
+  // halves meet where their tangents cross; a round end is a fan over the end disc's
+  // back half. Where the tangents cross outside their segments (a short segment in a
+  // sharp turn) the two halves keep their own corners and overlap a little. False, with
+  // nothing drawn, when a disc holds the next one (no tangents): the caller draws the
+  // outline instead.
+  bool Ribbon(
+    const std::vector<P2>& in, const std::vector<double>& inRadii, const RGBA& c, bool butt)
+  {
+    std::vector<P2> p;
+    std::vector<double> r;
+    for (size_t i = 0; i < in.size(); ++i)
     {
-      const P2& a = pts[i - 1];
-      const P2& b = pts[i];
-      const double dx = b.X - a.X, dy = b.Y - a.Y, l = std::hypot(dx, dy);
-      if (!(l > 0))
+      if (!p.empty() && std::hypot(in[i].X - p.back().X, in[i].Y - p.back().Y) < 1e-9)
       {
+        r.back() = std::max(r.back(), inRadii[i]);
         continue;
       }
-      const double nx = -dy / l * r, ny = dx / l * r;
-      this->Quad({ a.X + nx, a.Y + ny }, { b.X + nx, b.Y + ny }, { b.X - nx, b.Y - ny },
-        { a.X - nx, a.Y - ny }, c);
+      p.push_back(in[i]);
+      r.push_back(inRadii[i]);
     }
-    // Round ends unless flat; round joins where the turn leaves a gap that shows (the
-    // outer corner's wedge more than a twentieth of a pixel deep: most joints of a
-    // sampled curve turn too little, and a disc is a dozen triangles).
-    const size_t n = pts.size();
-    for (size_t i = 0; i < n; ++i)
+    const size_t n = p.size();
+    if (n == 0)
     {
-      const bool end = i == 0 || i + 1 == n;
-      if (end)
+      return true;
+    }
+    if (n == 1)
+    {
+      if (!butt)
       {
-        if (!butt)
+        this->Disc(p[0], r[0], c);
+      }
+      return true;
+    }
+    // Each segment's direction and its two tangents' normals (sides 0 and 1).
+    struct Segment
+    {
+      P2 U, N[2];
+      P2 Start[2], End[2]; // the halves' outer corners
+      double StartAt[2];   // where Start lies on the tangent (0: its own touching point)
+    };
+    std::vector<Segment> seg(n - 1);
+    for (size_t i = 0; i + 1 < n; ++i)
+    {
+      const double dx = p[i + 1].X - p[i].X, dy = p[i + 1].Y - p[i].Y, d = std::hypot(dx, dy);
+      if (!(d > std::fabs(r[i] - r[i + 1])))
+      {
+        return false;
+      }
+      Segment& s = seg[i];
+      s.U = { dx / d, dy / d };
+      const double cs = (r[i] - r[i + 1]) / d, sn = std::sqrt(std::max(0.0, 1.0 - cs * cs));
+      s.N[0] = { cs * s.U.X - sn * s.U.Y, cs * s.U.Y + sn * s.U.X };
+      s.N[1] = { cs * s.U.X + sn * s.U.Y, cs * s.U.Y - sn * s.U.X };
+      for (int k = 0; k < 2; ++k)
+      {
+        s.Start[k] = { p[i].X + r[i] * s.N[k].X, p[i].Y + r[i] * s.N[k].Y };
+        s.End[k] = { p[i + 1].X + r[i + 1] * s.N[k].X, p[i + 1].Y + r[i + 1] * s.N[k].Y };
+        s.StartAt[k] = 0.0;
+      }
+    }
+    // Joints: the side away from the turn gets a fan, the other side a shared corner.
+    for (size_t j = 1; j + 1 < n; ++j)
+    {
+      Segment& a = seg[j - 1];
+      Segment& b = seg[j];
+      const P2 away{ a.U.X - b.U.X, a.U.Y - b.U.Y };
+      auto awayness = [&](int k)
+      { return (a.N[k].X + b.N[k].X) * away.X + (a.N[k].Y + b.N[k].Y) * away.Y; };
+      const int outer = awayness(0) >= awayness(1) ? 0 : 1, inner = 1 - outer;
+      const bool hairpin = a.U.X * b.U.X + a.U.Y * b.U.Y < -0.999;
+      this->Fan(p[j], r[j], a.End[outer], b.Start[outer], hairpin ? a.U : away, c);
+      // Where the inner tangents cross: a.Start + t1 (a.End - a.Start) = b.Start + t2 (...).
+      const P2 e1{ a.End[inner].X - a.Start[inner].X, a.End[inner].Y - a.Start[inner].Y };
+      const P2 e2{ b.End[inner].X - b.Start[inner].X, b.End[inner].Y - b.Start[inner].Y };
+      const double denom = e1.X * e2.Y - e1.Y * e2.X;
+      const double len = std::hypot(e1.X, e1.Y) * std::hypot(e2.X, e2.Y);
+      if (std::fabs(denom) > 1e-12 * len)
+      {
+        const double wx = b.Start[inner].X - a.Start[inner].X;
+        const double wy = b.Start[inner].Y - a.Start[inner].Y;
+        const double t1 = (wx * e2.Y - wy * e2.X) / denom, t2 = (wx * e1.Y - wy * e1.X) / denom;
+        if (t1 >= a.StartAt[inner] && t1 <= 1.0 && t2 >= 0.0 && t2 <= 1.0)
         {
-          this->Disc(pts[i], r, c);
+          const P2 x{ a.Start[inner].X + t1 * e1.X, a.Start[inner].Y + t1 * e1.Y };
+          a.End[inner] = x;
+          b.Start[inner] = x;
+          b.StartAt[inner] = t2;
         }
-        continue;
-      }
-      const double ax = pts[i].X - pts[i - 1].X, ay = pts[i].Y - pts[i - 1].Y;
-      const double bx = pts[i + 1].X - pts[i].X, by = pts[i + 1].Y - pts[i].Y;
-      const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
-      const double cosTurn = la > 0 && lb > 0 ? (ax * bx + ay * by) / (la * lb) : -1.0;
-      const double cosHalf = std::sqrt(std::max(0.0, 0.5 * (1.0 + cosTurn)));
-      if (r * (1.0 - cosHalf) > 0.05)
-      {
-        this->Disc(pts[i], r, c);
       }
     }
+    for (size_t i = 0; i + 1 < n; ++i)
+    {
+      for (int k = 0; k < 2; ++k)
+      {
+        this->Triangle(p[i], p[i + 1], seg[i].End[k], c);
+        this->Triangle(p[i], seg[i].End[k], seg[i].Start[k], c);
+      }
+    }
+    if (!butt)
+    {
+      const Segment& first = seg.front();
+      const Segment& last = seg.back();
+      this->Fan(p[0], r[0], first.Start[0], first.Start[1], { -first.U.X, -first.U.Y }, c);
+      this->Fan(p[n - 1], r[n - 1], last.End[0], last.End[1], last.U, c);
+    }
+    return true;
+  }
+
+  // The sector of the disc (center, radius) from `from` to `to` (points on its circle)
+  // the way that passes direction `via`, as a fan whose chords stay within a tenth of a
+  // pixel of the circle.
+  void Fan(
+    const P2& center, double radius, const P2& from, const P2& to, const P2& via, const RGBA& c)
+  {
+    if (!(radius > 0))
+    {
+      return;
+    }
+    const double a0 = std::atan2(from.Y - center.Y, from.X - center.X);
+    const double a1 = std::atan2(to.Y - center.Y, to.X - center.X);
+    auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); }; // to [-pi, pi]
+    double sweep = wrap(a1 - a0);
+    const double toVia = wrap(std::atan2(via.Y, via.X) - a0);
+    if (sweep >= 0 ? (toVia < 0 || toVia > sweep) : (toVia > 0 || toVia < sweep))
+    {
+      sweep += sweep >= 0 ? -2.0 * M_PI : 2.0 * M_PI; // the other way round
+    }
+    if (!(std::fabs(sweep) > 1e-9))
+    {
+      return;
+    }
+    const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - 0.1 / radius));
+    const int steps =
+      std::max(1, std::min(64, static_cast<int>(std::ceil(std::fabs(sweep) / step))));
+    P2 previous = from;
+    for (int k = 1; k <= steps; ++k)
+    {
+      const double a = a0 + sweep * k / steps;
+      const P2 next =
+        k == steps ? to : P2{ center.X + radius * std::cos(a), center.Y + radius * std::sin(a) };
+      this->Triangle(center, previous, next, c);
+      previous = next;
+    }
+  }
+
+  void Triangle(const P2& a, const P2& b, const P2& d, const RGBA& color)
+  {
+    const vtkIdType t[3] = { this->Point(a, color), this->Point(b, color), this->Point(d, color) };
+    this->Triangles->InsertNextCell(3, t);
   }
 
   vtkIdType Point(const P2& p, const RGBA& c)

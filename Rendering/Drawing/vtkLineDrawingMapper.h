@@ -5,8 +5,10 @@
  *
  * vtkLineDrawingMapper is the 2D mapper of a vtkActor2D that shows the output of
  * vtkLineStyleFilter (strokes in image coordinates) in a renderer: each stroke becomes
- * screen-space triangles of its width in pixels, with round joins, round or flat ends and
- * its dashes, in its colour (Color blended towards white by Saturation) and Opacity,
+ * screen-space triangles of its width in pixels (varying along it where its Width
+ * does), with round joins, round or flat ends and its dashes, in its colour (Color
+ * blended towards white by Saturation) and Opacity; the triangles of one stroke do not
+ * overlap, so a translucent stroke is blended once, as the writer blends it,
  * hidden strokes before those seen through context objects and those before the visible
  * ones, object by object: the layers, pieces and outlines of vtkLineDrawingWriter itself,
  * so the window shows what an export of the same view writes.

@@ -174,6 +174,90 @@ window.Render()
 check(mapper.GetNumberOfLabels() == 0 and mapper.GetTextQuads().GetNumberOfPolys() == 0, "no label settings: no labels")
 writer.LabelsOff()
 
+# A translucent stroke is blended once, as the writer blends it: black strokes at opacity
+# 0.5 that turn sharply (their joints and ends overlap when drawn as quads and discs) give
+# mid-grey wherever they cover, nowhere darker, in the window as in the export; one of
+# constant width, one whose width varies from 6 to 18 pixels.
+def translucent_strokes():
+    pts, polys = vtk.vtkPoints(), vtk.vtkCellArray()
+    width = vtk.vtkDoubleArray()
+    width.SetName("Width")
+    opacity = vtk.vtkDoubleArray()
+    opacity.SetName("Opacity")
+    zigzag = [(20, 30), (80, 90), (140, 35), (150, 100), (100, 150), (60, 120)]
+    for stroke, (dx, varying) in enumerate(((0, False), (150, True))):
+        polys.InsertNextCell(len(zigzag))
+        for k, (x, y) in enumerate(zigzag):
+            polys.InsertCellPoint(pts.InsertNextPoint(x + dx, y + 20, 0))
+            width.InsertNextValue(6 + 12 * k / (len(zigzag) - 1) if varying else 12.0)
+            opacity.InsertNextValue(0.5)
+    data = vtk.vtkPolyData()
+    data.SetPoints(pts)
+    data.SetLines(polys)
+    data.GetPointData().AddArray(width)
+    data.GetPointData().AddArray(opacity)
+    flag = vtk.vtkIntArray()
+    flag.SetName("ImageSpace")
+    flag.InsertNextValue(1)
+    data.GetFieldData().AddArray(flag)
+    return data
+
+
+def greys(image):
+    """The pixels' mean of RGB, by (x, y) with y from the top."""
+    dims = image.GetDimensions()
+    scalars = image.GetPointData().GetScalars()
+    n = min(3, scalars.GetNumberOfComponents())
+    return {(x, dims[1] - 1 - y): sum(scalars.GetComponent(y * dims[0] + x, k) for k in range(n)) / n
+            for y in range(dims[1]) for x in range(dims[0])}
+
+
+glass = translucent_strokes()
+glass_mapper = vtkLineDrawingMapper()
+glass_mapper.SetInputData(glass)
+glass_actor = vtk.vtkActor2D()
+glass_actor.SetMapper(glass_mapper)
+glass_renderer = vtk.vtkRenderer()
+glass_renderer.SetBackground(1, 1, 1)
+glass_renderer.AddActor2D(glass_actor)
+glass_window = vtk.vtkRenderWindow()
+glass_window.AddRenderer(glass_renderer)
+glass_window.SetSize(330, 200)
+glass_window.SetMultiSamples(0)  # whole pixels: each covered once or not at all
+glass_window.SetOffScreenRendering(1)
+glass_window.Render()
+glass_grab = vtk.vtkWindowToImageFilter()
+glass_grab.SetInput(glass_window)
+glass_grab.Update()
+png.SetInputConnection(glass_grab.GetOutputPort())
+png.SetFileName(os.path.join(out_dir, "mapper_translucent.png"))
+png.Write()
+png.SetInputConnection(grab.GetOutputPort())
+shown_g = greys(glass_grab.GetOutput())
+covered = [v for v in shown_g.values() if v < 250]
+print("translucent strokes: %d pixels covered, darkest %.0f" % (len(covered), min(covered or [255])))
+check(len(covered) > 3000 and min(covered) > 120 and
+      sum(1 for v in covered if abs(v - 127.5) < 3) > 0.97 * len(covered),
+      "translucent strokes are blended once: mid-grey where they cover, nowhere darker (%d pixels, darkest %.0f)" % (
+          len(covered), min(covered or [255])))
+glass_view = vtkIllustrationView()
+glass_view.SetImageSize(330, 200)
+glass_writer = vtkLineDrawingWriter()
+glass_writer.SetInputData(glass)
+glass_writer.SetView(glass_view)
+glass_writer.SetFileName(os.path.join(out_dir, "mapper_translucent_export.png"))
+glass_writer.Write()
+exported_reader.SetFileName(os.path.join(out_dir, "mapper_translucent_export.png"))
+exported_reader.Modified()
+exported_reader.Update()
+exported_g = greys(exported_reader.GetOutput())
+inside = lambda g: {xy for xy, v in g.items() if v < 200}
+grey_shown, grey_exported = inside(shown_g), inside(exported_g)
+darkest_export = min(exported_g.values())
+check(near(grey_shown, grey_exported) > 0.97 and near(grey_exported, grey_shown) > 0.97 and darkest_export > 120,
+      "the window's grey covers what the export's does (%.3f, %.3f; the export's darkest %.0f)" % (
+          near(grey_shown, grey_exported), near(grey_exported, grey_shown), darkest_export))
+
 # A render that changes nothing rebuilds nothing and re-executes nothing.
 before = dict(runs)
 builds = mapper.GetNumberOfBuilds()
