@@ -212,6 +212,14 @@ private:
       }
     }
     // Joints: the side away from the turn gets a fan, the other side a shared corner.
+    struct Joint
+    {
+      size_t At;
+      int Outer;
+      P2 Via;
+    };
+    std::vector<Joint> joints;
+    std::vector<std::array<bool, 2>> shared(n - 1, { { false, false } }); // Start is the last End
     for (size_t j = 1; j + 1 < n; ++j)
     {
       Segment& a = seg[j - 1];
@@ -221,7 +229,7 @@ private:
       { return (a.N[k].X + b.N[k].X) * away.X + (a.N[k].Y + b.N[k].Y) * away.Y; };
       const int outer = awayness(0) >= awayness(1) ? 0 : 1, inner = 1 - outer;
       const bool hairpin = a.U.X * b.U.X + a.U.Y * b.U.Y < -0.999;
-      this->Fan(p[j], r[j], a.End[outer], b.Start[outer], hairpin ? a.U : away, c);
+      joints.push_back({ j, outer, hairpin ? a.U : away });
       // Where the inner tangents cross: a.Start + t1 (a.End - a.Start) = b.Start + t2 (...).
       const P2 e1{ a.End[inner].X - a.Start[inner].X, a.End[inner].Y - a.Start[inner].Y };
       const P2 e2{ b.End[inner].X - b.Start[inner].X, b.End[inner].Y - b.Start[inner].Y };
@@ -232,38 +240,81 @@ private:
         const double wx = b.Start[inner].X - a.Start[inner].X;
         const double wy = b.Start[inner].Y - a.Start[inner].Y;
         const double t1 = (wx * e2.Y - wy * e2.X) / denom, t2 = (wx * e1.Y - wy * e1.X) / denom;
-        if (t1 >= a.StartAt[inner] && t1 <= 1.0 && t2 >= 0.0 && t2 <= 1.0)
+        // Where the halves would overlap by less than a twentieth of a pixel (most joints
+        // of a sampled curve turn that little) they keep their corners: the overlap does
+        // not show, and a half of constant width needs no centre point.
+        const double shift =
+          std::max((1.0 - t1) * std::hypot(e1.X, e1.Y), t2 * std::hypot(e2.X, e2.Y));
+        if (t1 >= a.StartAt[inner] && t1 <= 1.0 && t2 >= 0.0 && t2 <= 1.0 && shift > 0.05)
         {
           const P2 x{ a.Start[inner].X + t1 * e1.X, a.Start[inner].Y + t1 * e1.Y };
           a.End[inner] = x;
           b.Start[inner] = x;
           b.StartAt[inner] = t2;
+          shared[j][inner] = true;
         }
       }
     }
+    // Each point once (a shared corner too), then each segment's two halves as one
+    // polygon (its start's centre, side 0's start and end, its end's centre, side 1's end
+    // and start) fanned from its first point, the centres left out where they lie on the
+    // line between the corners (a constant width and the tangents' own corners), then the
+    // joints' fans and the ends.
+    std::vector<vtkIdType> centre(n, -1);
+    auto centreId = [&](size_t i)
+    { return centre[i] >= 0 ? centre[i] : (centre[i] = this->Point(p[i], c)); };
+    std::vector<std::array<vtkIdType, 4>> corner(n - 1); // Start[0], Start[1], End[0], End[1]
     for (size_t i = 0; i + 1 < n; ++i)
     {
       for (int k = 0; k < 2; ++k)
       {
-        this->Triangle(p[i], p[i + 1], seg[i].End[k], c);
-        this->Triangle(p[i], seg[i].End[k], seg[i].Start[k], c);
+        corner[i][k] = shared[i][k] ? corner[i - 1][2 + k] : this->Point(seg[i].Start[k], c);
+        corner[i][2 + k] = this->Point(seg[i].End[k], c);
       }
+      const bool constant = r[i] == r[i + 1];
+      const bool plainStart = constant && !shared[i][0] && !shared[i][1];
+      const bool plainEnd = constant && (i + 2 == n || (!shared[i + 1][0] && !shared[i + 1][1]));
+      vtkIdType polygon[6];
+      int m = 0;
+      if (!plainStart)
+      {
+        polygon[m++] = centreId(i);
+      }
+      polygon[m++] = corner[i][0];
+      polygon[m++] = corner[i][2];
+      if (!plainEnd)
+      {
+        polygon[m++] = centreId(i + 1);
+      }
+      polygon[m++] = corner[i][3];
+      polygon[m++] = corner[i][1];
+      for (int k = 1; k + 1 < m; ++k)
+      {
+        this->Triangle(polygon[0], polygon[k], polygon[k + 1]);
+      }
+    }
+    for (const Joint& j : joints)
+    {
+      this->Fan(p[j.At], centreId(j.At), r[j.At], seg[j.At - 1].End[j.Outer],
+        corner[j.At - 1][2 + j.Outer], seg[j.At].Start[j.Outer], corner[j.At][j.Outer], j.Via, c);
     }
     if (!butt)
     {
       const Segment& first = seg.front();
       const Segment& last = seg.back();
-      this->Fan(p[0], r[0], first.Start[0], first.Start[1], { -first.U.X, -first.U.Y }, c);
-      this->Fan(p[n - 1], r[n - 1], last.End[0], last.End[1], last.U, c);
+      this->Fan(p[0], centreId(0), r[0], first.Start[0], corner[0][0], first.Start[1], corner[0][1],
+        { -first.U.X, -first.U.Y }, c);
+      this->Fan(p[n - 1], centreId(n - 1), r[n - 1], last.End[0], corner[n - 2][2], last.End[1],
+        corner[n - 2][3], last.U, c);
     }
     return true;
   }
 
   // The sector of the disc (center, radius) from `from` to `to` (points on its circle)
-  // the way that passes direction `via`, as a fan whose chords stay within a tenth of a
+  // the way that passes direction `via`, as a fan whose chords stay within a quarter of a
   // pixel of the circle.
-  void Fan(
-    const P2& center, double radius, const P2& from, const P2& to, const P2& via, const RGBA& c)
+  void Fan(const P2& center, vtkIdType centerId, double radius, const P2& from, vtkIdType fromId,
+    const P2& to, vtkIdType toId, const P2& via, const RGBA& c)
   {
     if (!(radius > 0))
     {
@@ -282,23 +333,24 @@ private:
     {
       return;
     }
-    const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - 0.1 / radius));
+    const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - 0.25 / radius));
     const int steps =
       std::max(1, std::min(64, static_cast<int>(std::ceil(std::fabs(sweep) / step))));
-    P2 previous = from;
+    vtkIdType previous = fromId;
     for (int k = 1; k <= steps; ++k)
     {
       const double a = a0 + sweep * k / steps;
-      const P2 next =
-        k == steps ? to : P2{ center.X + radius * std::cos(a), center.Y + radius * std::sin(a) };
-      this->Triangle(center, previous, next, c);
+      const vtkIdType next = k == steps
+        ? toId
+        : this->Point({ center.X + radius * std::cos(a), center.Y + radius * std::sin(a) }, c);
+      this->Triangle(centerId, previous, next);
       previous = next;
     }
   }
 
-  void Triangle(const P2& a, const P2& b, const P2& d, const RGBA& color)
+  void Triangle(vtkIdType a, vtkIdType b, vtkIdType d)
   {
-    const vtkIdType t[3] = { this->Point(a, color), this->Point(b, color), this->Point(d, color) };
+    const vtkIdType t[3] = { a, b, d };
     this->Triangles->InsertNextCell(3, t);
   }
 
