@@ -37,9 +37,9 @@ namespace
 using vtkLineDrawing::P2;
 using vtkLineDrawing::RGBA;
 
-// A back end that turns strokes into triangles: a quad per segment, a disc at every
-// joint and at round ends, each dash on its own; y flipped to the renderer's (up). Texts
-// are kept, for Cairo to rasterize.
+// A back end that turns strokes into triangles that do not overlap within a stroke
+// (Ribbon), each dash on its own; y flipped to the renderer's (up). Texts are kept, for
+// Cairo to rasterize.
 class TriangleCanvas : public vtkLineDrawing::Canvas
 {
 public:
@@ -152,10 +152,13 @@ private:
   // touching the discs of its two ends: an offset line for a constant width). At a joint
   // the outer side's gap is filled by a fan on the joint's disc and the inner side's two
   // halves meet where their tangents cross; a round end is a fan over the end disc's
-  // back half. Where the tangents cross outside their segments (a short segment in a
-  // sharp turn) the two halves keep their own corners and overlap a little. False, with
-  // nothing drawn, when a disc holds the next one (no tangents): the caller draws the
-  // outline instead.
+  // back half. What still overlaps (and a translucent stroke blends twice there, where
+  // Cairo fills the union once): where the tangents cross outside their segments (a
+  // segment shorter than the width in a sharp turn, a curve bending tighter than half
+  // its width) the two halves keep their own corners; a stroke that runs over itself (a
+  // turn back on itself, a spiral's touching loops) overlaps itself. False, with nothing
+  // drawn, when a disc holds the next one (no tangents): the caller draws the outline
+  // instead, which overlaps itself.
   bool Ribbon(
     const std::vector<P2>& in, const std::vector<double>& inRadii, const RGBA& c, bool butt)
   {
@@ -211,12 +214,15 @@ private:
         s.StartAt[k] = 0.0;
       }
     }
-    // Joints: the side away from the turn gets a fan, the other side a shared corner.
+    // Joints, each side on its own: where the two halves leave a gap between them (the
+    // side away from a turn, both sides where the width peaks) a fan on the joint's disc
+    // fills it; where they overlap (the side towards a turn, both sides where the width
+    // dips) they end at a shared corner, where their tangents cross.
     struct Joint
     {
       size_t At;
-      int Outer;
-      P2 Via;
+      int Side;
+      P2 Via; // the fan's middle direction
     };
     std::vector<Joint> joints;
     std::vector<std::array<bool, 2>> shared(n - 1, { { false, false } }); // Start is the last End
@@ -224,34 +230,54 @@ private:
     {
       Segment& a = seg[j - 1];
       Segment& b = seg[j];
-      const P2 away{ a.U.X - b.U.X, a.U.Y - b.U.Y };
-      auto awayness = [&](int k)
-      { return (a.N[k].X + b.N[k].X) * away.X + (a.N[k].Y + b.N[k].Y) * away.Y; };
-      const int outer = awayness(0) >= awayness(1) ? 0 : 1, inner = 1 - outer;
+      // A turn back on itself: one fan round it; the other side's halves overlap.
       const bool hairpin = a.U.X * b.U.X + a.U.Y * b.U.Y < -0.999;
-      joints.push_back({ j, outer, hairpin ? a.U : away });
-      // Where the inner tangents cross: a.Start + t1 (a.End - a.Start) = b.Start + t2 (...).
-      const P2 e1{ a.End[inner].X - a.Start[inner].X, a.End[inner].Y - a.Start[inner].Y };
-      const P2 e2{ b.End[inner].X - b.Start[inner].X, b.End[inner].Y - b.Start[inner].Y };
-      const double denom = e1.X * e2.Y - e1.Y * e2.X;
-      const double len = std::hypot(e1.X, e1.Y) * std::hypot(e2.X, e2.Y);
-      if (std::fabs(denom) > 1e-12 * len)
+      for (int k = 0; k < 2; ++k)
       {
-        const double wx = b.Start[inner].X - a.Start[inner].X;
-        const double wy = b.Start[inner].Y - a.Start[inner].Y;
-        const double t1 = (wx * e2.Y - wy * e2.X) / denom, t2 = (wx * e1.Y - wy * e1.X) / denom;
-        // Where the halves would overlap by less than a twentieth of a pixel (most joints
-        // of a sampled curve turn that little) they keep their corners: the overlap does
-        // not show, and a half of constant width needs no centre point.
-        const double shift =
-          std::max((1.0 - t1) * std::hypot(e1.X, e1.Y), t2 * std::hypot(e2.X, e2.Y));
-        if (t1 >= a.StartAt[inner] && t1 <= 1.0 && t2 >= 0.0 && t2 <= 1.0 && shift > 0.05)
+        const P2 e{ a.End[k].X - p[j].X, a.End[k].Y - p[j].Y };
+        const P2 f{ b.Start[k].X - p[j].X, b.Start[k].Y - p[j].Y };
+        if (std::hypot(e.X - f.X, e.Y - f.Y) <= 1e-9 * std::max(1.0, r[j]))
         {
-          const P2 x{ a.Start[inner].X + t1 * e1.X, a.Start[inner].Y + t1 * e1.Y };
-          a.End[inner] = x;
-          b.Start[inner] = x;
-          b.StartAt[inner] = t2;
-          shared[j][inner] = true;
+          continue; // the halves meet edge to edge
+        }
+        if (hairpin)
+        {
+          if (k == 0)
+          {
+            joints.push_back({ j, k, a.U });
+          }
+          continue;
+        }
+        // Where the tangents cross: a.Start + t1 (a.End - a.Start) = b.Start + t2 (...).
+        // Before a's corner and after b's, the halves overlap; beyond both, a gap is
+        // left between them.
+        const P2 e1{ a.End[k].X - a.Start[k].X, a.End[k].Y - a.Start[k].Y };
+        const P2 e2{ b.End[k].X - b.Start[k].X, b.End[k].Y - b.Start[k].Y };
+        const double l1 = std::hypot(e1.X, e1.Y), l2 = std::hypot(e2.X, e2.Y);
+        const double denom = e1.X * e2.Y - e1.Y * e2.X;
+        if (!(std::fabs(denom) > 1e-12 * l1 * l2))
+        {
+          continue;
+        }
+        const double wx = b.Start[k].X - a.Start[k].X, wy = b.Start[k].Y - a.Start[k].Y;
+        const double t1 = (wx * e2.Y - wy * e2.X) / denom, t2 = (wx * e1.Y - wy * e1.X) / denom;
+        if (t1 >= 1.0 && t2 <= 0.0)
+        {
+          joints.push_back({ j, k, { e.X + f.X, e.Y + f.Y } });
+          continue;
+        }
+        // Halves that would overlap by a sliver (under 1/20 pixel, and under 1/50 of the
+        // shorter segment, so that slivers do not add up along a finely sampled curve)
+        // keep their corners: a half of constant width then needs no centre point.
+        const double shift = std::max((1.0 - t1) * l1, t2 * l2);
+        const bool sliver = shift <= 0.05 && shift <= 0.02 * std::min(l1, l2);
+        if (t1 >= a.StartAt[k] && t1 <= 1.0 && t2 >= 0.0 && t2 <= 1.0 && !sliver)
+        {
+          const P2 x{ a.Start[k].X + t1 * e1.X, a.Start[k].Y + t1 * e1.Y };
+          a.End[k] = x;
+          b.Start[k] = x;
+          b.StartAt[k] = t2;
+          shared[j][k] = true;
         }
       }
     }
@@ -295,8 +321,8 @@ private:
     }
     for (const Joint& j : joints)
     {
-      this->Fan(p[j.At], centreId(j.At), r[j.At], seg[j.At - 1].End[j.Outer],
-        corner[j.At - 1][2 + j.Outer], seg[j.At].Start[j.Outer], corner[j.At][j.Outer], j.Via, c);
+      this->Fan(p[j.At], centreId(j.At), r[j.At], seg[j.At - 1].End[j.Side],
+        corner[j.At - 1][2 + j.Side], seg[j.At].Start[j.Side], corner[j.At][j.Side], j.Via, c);
     }
     if (!butt)
     {
@@ -324,14 +350,14 @@ private:
     const double a1 = std::atan2(to.Y - center.Y, to.X - center.X);
     auto wrap = [](double a) { return std::remainder(a, 2.0 * M_PI); }; // to [-pi, pi]
     double sweep = wrap(a1 - a0);
+    if (!(std::fabs(sweep) > 1e-9))
+    {
+      return; // one point (a fan of a whole turn is never asked for)
+    }
     const double toVia = wrap(std::atan2(via.Y, via.X) - a0);
     if (sweep >= 0 ? (toVia < 0 || toVia > sweep) : (toVia > 0 || toVia < sweep))
     {
       sweep += sweep >= 0 ? -2.0 * M_PI : 2.0 * M_PI; // the other way round
-    }
-    if (!(std::fabs(sweep) > 1e-9))
-    {
-      return;
     }
     const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - 0.25 / radius));
     const int steps =

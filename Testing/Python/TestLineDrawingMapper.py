@@ -176,20 +176,28 @@ writer.LabelsOff()
 
 # A translucent stroke is blended once, as the writer blends it: black strokes at opacity
 # 0.5 that turn sharply (their joints and ends overlap when drawn as quads and discs) give
-# mid-grey wherever they cover, nowhere darker, in the window as in the export; one of
-# constant width, one whose width varies from 6 to 18 pixels.
+# mid-grey wherever they cover, nowhere darker, in the window as in the export: one of
+# constant width, one whose width varies from 6 to 18 pixels at each point, a straight
+# one whose width swells from 10 to 30 and back, a straight one with a point in its
+# middle, and a half circle sampled every 0.1 pixel.
 def translucent_strokes():
     pts, polys = vtk.vtkPoints(), vtk.vtkCellArray()
     width = vtk.vtkDoubleArray()
     width.SetName("Width")
     opacity = vtk.vtkDoubleArray()
     opacity.SetName("Opacity")
-    zigzag = [(20, 30), (80, 90), (140, 35), (150, 100), (100, 150), (60, 120)]
-    for stroke, (dx, varying) in enumerate(((0, False), (150, True))):
-        polys.InsertNextCell(len(zigzag))
-        for k, (x, y) in enumerate(zigzag):
-            polys.InsertCellPoint(pts.InsertNextPoint(x + dx, y + 20, 0))
-            width.InsertNextValue(6 + 12 * k / (len(zigzag) - 1) if varying else 12.0)
+    zigzag = [(20, 50), (80, 110), (140, 55), (150, 120), (100, 170), (60, 140)]
+    arc = [(165 + 40 * math.cos(math.pi * k / 1250), 270 + 40 * math.sin(math.pi * k / 1250)) for k in range(1251)]
+    shapes = [([(x, y) for x, y in zigzag], lambda k: 12.0),
+              ([(x + 150, y) for x, y in zigzag], lambda k: 6 + 12 * k / 5),
+              ([(20, 230), (85, 230), (150, 230)], lambda k: (10, 30, 10)[k]),
+              ([(180, 230), (245, 230), (310, 230)], lambda k: 20.0),
+              (arc, lambda k: 12.0)]
+    for line, widths in shapes:
+        polys.InsertNextCell(len(line))
+        for k, (x, y) in enumerate(line):
+            polys.InsertCellPoint(pts.InsertNextPoint(x, y, 0))
+            width.InsertNextValue(widths(k))
             opacity.InsertNextValue(0.5)
     data = vtk.vtkPolyData()
     data.SetPoints(pts)
@@ -222,7 +230,7 @@ glass_renderer.SetBackground(1, 1, 1)
 glass_renderer.AddActor2D(glass_actor)
 glass_window = vtk.vtkRenderWindow()
 glass_window.AddRenderer(glass_renderer)
-glass_window.SetSize(330, 200)
+glass_window.SetSize(330, 330)
 glass_window.SetMultiSamples(0)  # whole pixels: each covered once or not at all
 glass_window.SetOffScreenRendering(1)
 glass_window.Render()
@@ -236,12 +244,12 @@ png.SetInputConnection(grab.GetOutputPort())
 shown_g = greys(glass_grab.GetOutput())
 covered = [v for v in shown_g.values() if v < 250]
 print("translucent strokes: %d pixels covered, darkest %.0f" % (len(covered), min(covered or [255])))
-check(len(covered) > 3000 and min(covered) > 120 and
+check(len(covered) > 12000 and min(covered) > 120 and
       sum(1 for v in covered if abs(v - 127.5) < 3) > 0.97 * len(covered),
       "translucent strokes are blended once: mid-grey where they cover, nowhere darker (%d pixels, darkest %.0f)" % (
           len(covered), min(covered or [255])))
 glass_view = vtkIllustrationView()
-glass_view.SetImageSize(330, 200)
+glass_view.SetImageSize(330, 330)
 glass_writer = vtkLineDrawingWriter()
 glass_writer.SetInputData(glass)
 glass_writer.SetView(glass_view)
