@@ -239,10 +239,7 @@ def go_to(frame):
     if animation.GetNumberOfTracks():
         animation.SetEffectFilter(effects)
         animation.SetStyleFilter(strokes)
-        animation.SetFrame(state["frame"])
-        for entry in entries:  # the widgets where the keyed effects now are
-            if entry[2]:
-                entry[2].Bind(entry[1], entry[0])
+        animation.SetFrame(state["frame"])  # the widgets follow their effects
     frame_slider.GetRepresentation().SetValue(state["frame"])
 
 

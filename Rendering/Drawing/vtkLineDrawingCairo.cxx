@@ -228,10 +228,11 @@ std::vector<unsigned char> Pixels(cairo_surface_t* surface, int width, int heigh
 
 //------------------------------------------------------------------------------
 bool RasterizeTexts(const std::vector<TextItem>& texts, int width, int height,
-  std::vector<std::array<int, 4>>& tiles, int imageSize[2], std::vector<unsigned char>& image,
-  std::string& error)
+  std::vector<std::array<int, 4>>& tiles, std::vector<std::array<int, 2>>& places, int imageSize[2],
+  std::vector<unsigned char>& image, std::string& error)
 {
   tiles.assign(texts.size(), { 0, 0, 0, 0 });
+  places.assign(texts.size(), { 0, 0 });
   imageSize[0] = imageSize[1] = 0;
   image.clear();
   // Each text's ink box, in whole pixels with one to spare for anti-aliasing, on the page.
@@ -257,9 +258,28 @@ bool RasterizeTexts(const std::vector<TextItem>& texts, int width, int height,
     {
       tiles[i] = { static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0),
         static_cast<int>(y1 - y0) };
-      imageSize[0] = std::max(imageSize[0], tiles[i][2]);
-      imageSize[1] += tiles[i][3];
     }
+  }
+  // Columns of tiles, top to bottom, a new column where one would pass 4096 pixels.
+  const int tallest = 4096;
+  int column = 0, columnWidth = 0, row = 0;
+  for (size_t i = 0; i < texts.size(); ++i)
+  {
+    const auto& tile = tiles[i];
+    if (tile[2] == 0)
+    {
+      continue;
+    }
+    if (row > 0 && row + tile[3] > tallest)
+    {
+      column += columnWidth;
+      columnWidth = row = 0;
+    }
+    places[i] = { column, row };
+    row += tile[3];
+    columnWidth = std::max(columnWidth, tile[2]);
+    imageSize[0] = std::max(imageSize[0], column + columnWidth);
+    imageSize[1] = std::max(imageSize[1], row);
   }
   const cairo_status_t measured = cairo_status(measure);
   cairo_destroy(measure);
@@ -277,27 +297,24 @@ bool RasterizeTexts(const std::vector<TextItem>& texts, int width, int height,
   cairo_surface_t* surface =
     cairo_image_surface_create(CAIRO_FORMAT_A8, imageSize[0], imageSize[1]);
   cairo_t* cr = cairo_create(surface);
-  std::vector<int> rows(texts.size(), 0);
-  int row = 0;
   for (size_t i = 0; i < texts.size(); ++i)
   {
     const TextItem& t = texts[i];
     const auto& tile = tiles[i];
-    rows[i] = row;
     if (tile[2] == 0)
     {
       continue;
     }
+    const int x = places[i][0], y = places[i][1];
     cairo_save(cr);
-    cairo_rectangle(cr, 0, row, tile[2], tile[3]);
+    cairo_rectangle(cr, x, y, tile[2], tile[3]);
     cairo_clip(cr);
     cairo_select_font_face(cr, t.Font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, t.Size);
     cairo_set_source_rgba(cr, 0, 0, 0, 1);
-    cairo_move_to(cr, t.At.X - tile[0], row + t.At.Y - tile[1]);
+    cairo_move_to(cr, x + t.At.X - tile[0], y + t.At.Y - tile[1]);
     cairo_show_text(cr, t.Text.c_str());
     cairo_restore(cr);
-    row += tile[3];
   }
   const cairo_status_t drawn = cairo_status(cr);
   cairo_destroy(cr);
@@ -318,9 +335,9 @@ bool RasterizeTexts(const std::vector<TextItem>& texts, int width, int height,
     const auto& tile = tiles[i];
     const RGBA& c = texts[i].Color;
     const unsigned char rgb[3] = { byte(c.R), byte(c.G), byte(c.B) };
-    for (int y = rows[i]; y < rows[i] + tile[3]; ++y)
+    for (int y = places[i][1]; y < places[i][1] + tile[3]; ++y)
     {
-      for (int x = 0; x < tile[2]; ++x)
+      for (int x = places[i][0]; x < places[i][0] + tile[2]; ++x)
       {
         unsigned char* p = &image[(static_cast<size_t>(y) * imageSize[0] + x) * 4];
         std::copy(rgb, rgb + 3, p);

@@ -166,13 +166,13 @@ struct TextItem
 /// Texts as the Cairo back end draws them on a `width` x `height` page, for a window:
 /// each in a tile of whole page pixels (x and y of its top left corner, y down, width,
 /// height; clipped to the page, empty for a text that shows nowhere), and all the tiles
-/// stacked from the top of one `image` (RGBA, straight alpha, rows top to bottom,
-/// `imageSize` pixels; its width the widest tile's): a tile's pixels drawn at its
-/// rectangle show the text where the page has it. Returns false with `error` when
-/// Cairo fails.
+/// in one `image` (RGBA, straight alpha, rows top to bottom, `imageSize` pixels), tile i
+/// with its top left corner at places[i], in columns at most 4096 pixels high (a texture
+/// any OpenGL takes): a tile's pixels drawn at its rectangle show the text where the
+/// page has it. Returns false with `error` when Cairo fails.
 bool RasterizeTexts(const std::vector<TextItem>& texts, int width, int height,
-  std::vector<std::array<int, 4>>& tiles, int imageSize[2], std::vector<unsigned char>& image,
-  std::string& error);
+  std::vector<std::array<int, 4>>& tiles, std::vector<std::array<int, 2>>& places, int imageSize[2],
+  std::vector<unsigned char>& image, std::string& error);
 
 /// Draw every layer in order, one group per object holding one group per visibility
 /// class, in output pixels (a page back end scales pixels to its own unit, so a width

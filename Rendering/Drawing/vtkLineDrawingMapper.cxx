@@ -10,6 +10,7 @@
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCoordinate.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -18,6 +19,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper2D.h"
+#include "vtkProperty2D.h"
 #include "vtkRenderer.h"
 #include "vtkTexture.h"
 #include "vtkTexturedActor2D.h"
@@ -571,10 +573,12 @@ void vtkLineDrawingMapper::Build(
 
   // The texts: one tile each in an image, a quad each at its place in the window.
   std::vector<std::array<int, 4>> tiles;
+  std::vector<std::array<int, 2>> places;
   int imageSize[2] = { 0, 0 };
   std::vector<unsigned char> pixels;
   std::string error;
-  if (!vtkLineDrawing::RasterizeTexts(canvas.Texts, width, height, tiles, imageSize, pixels, error))
+  if (!vtkLineDrawing::RasterizeTexts(
+        canvas.Texts, width, height, tiles, places, imageSize, pixels, error))
   {
     vtkErrorMacro(<< "Labels not drawn: " << error);
     tiles.clear();
@@ -603,18 +607,20 @@ void vtkLineDrawingMapper::Build(
     white->SetNumberOfComponents(4);
     vtkNew<vtkCellArray> quads;
     const double w = imageSize[0], h = imageSize[1];
-    int top = 0; // the tile's first row in the image, from the top
-    for (const auto& tile : tiles)
+    for (size_t i = 0; i < tiles.size(); ++i)
     {
+      const auto& tile = tiles[i];
+      const int left = places[i][0], top = places[i][1]; // in the image, from its top left
       if (tile[2] == 0)
       {
         continue;
       }
       const double x0 = tile[0], x1 = tile[0] + tile[2];
       const double y0 = height - tile[1] - tile[3], y1 = height - tile[1]; // y up
-      const double s1 = tile[2] / w, t0 = 1.0 - (top + tile[3]) / h, t1 = 1.0 - top / h;
+      const double s0 = left / w, s1 = (left + tile[2]) / w;
+      const double t0 = 1.0 - (top + tile[3]) / h, t1 = 1.0 - top / h;
       const double xy[4][2] = { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } };
-      const double st[4][2] = { { 0, t0 }, { s1, t0 }, { s1, t1 }, { 0, t1 } };
+      const double st[4][2] = { { s0, t0 }, { s1, t0 }, { s1, t1 }, { s0, t1 } };
       vtkIdType ids[4];
       for (int k = 0; k < 4; ++k)
       {
@@ -626,7 +632,6 @@ void vtkLineDrawingMapper::Build(
       const vtkIdType a[3] = { ids[0], ids[1], ids[2] }, b[3] = { ids[0], ids[2], ids[3] };
       quads->InsertNextCell(3, a);
       quads->InsertNextCell(3, b);
-      top += tile[3];
     }
     this->TextQuads->SetPoints(corners);
     this->TextQuads->SetPolys(quads);
@@ -653,7 +658,10 @@ void vtkLineDrawingMapper::RenderOverlay(vtkViewport* viewport, vtkActor2D* acto
   const vtkMTimeType from = strokes ? strokes->GetMTime() : 0;
   const vtkMTimeType labels = this->LabelSettings ? this->LabelSettings->GetMTime() : 0;
   double background[3] = { 1.0, 1.0, 1.0 };
-  viewport->GetBackground(background);
+  if (this->LabelSettings) // the labels' default colour follows it
+  {
+    viewport->GetBackground(background);
+  }
   if (from != this->BuiltFrom || labels != this->BuiltLabels || width != this->BuiltSize[0] ||
     height != this->BuiltSize[1] || !std::equal(background, background + 3, this->BuiltBackground))
   {
@@ -697,6 +705,13 @@ void vtkLineDrawingMapper::RenderOverlay(vtkViewport* viewport, vtkActor2D* acto
       this->TextActor->SetMapper(quads);
       this->TextActor->SetTexture(texture);
     }
+    // Where the user's actor puts the strokes, as translucent as it makes them.
+    vtkCoordinate* at = actor->GetPositionCoordinate();
+    this->TextActor->GetPositionCoordinate()->SetCoordinateSystem(at->GetCoordinateSystem());
+    this->TextActor->GetPositionCoordinate()->SetReferenceCoordinate(at->GetReferenceCoordinate());
+    this->TextActor->GetPositionCoordinate()->SetViewport(at->GetViewport());
+    this->TextActor->GetPositionCoordinate()->SetValue(at->GetValue());
+    this->TextActor->GetProperty()->SetOpacity(actor->GetProperty()->GetOpacity());
     this->TextActor->RenderOverlay(viewport);
   }
 }

@@ -16,16 +16,20 @@
 #include "vtkCommand.h"
 #include "vtkImplicitPlaneRepresentation.h"
 #include "vtkImplicitPlaneWidget2.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkLight.h"
 #include "vtkLightRepresentation.h"
 #include "vtkLightWidget.h"
 #include "vtkLineRepresentation.h"
 #include "vtkLineWidget2.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkSphereRepresentation.h"
@@ -87,31 +91,52 @@ bool Differ(const double* a, const double* b, int n)
 void FrustumLines(vtkCamera* camera, double aspect, const std::vector<double>& depths,
   vtkPoints* points, vtkCellArray* lines)
 {
-  double p[3], d[3], up[3], right[3];
-  camera->GetPosition(p);
-  camera->GetDirectionOfProjection(d);
-  camera->GetViewUp(up);
-  vtkMath::Cross(d, up, right);
-  if (!(vtkMath::Normalize(right) > 0))
+  // The corners of the camera's normalised view (as the effect projects: its window
+  // centre, horizontal or vertical view angle and all) taken back to the world, each on
+  // its line of sight, at each depth along the direction of projection.
+  vtkNew<vtkMatrix4x4> back;
+  back->DeepCopy(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  if (back->Determinant() == 0.0)
   {
     return;
   }
-  vtkMath::Cross(right, d, up); // orthogonal to the direction, as the projection has it
-  const bool parallel = camera->GetParallelProjection() != 0;
-  const double slope = std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()));
-  const vtkIdType apex = parallel ? -1 : points->InsertNextPoint(p);
+  back->Invert();
+  auto world = [&](double u, double v, double z, double x[3])
+  {
+    const double in[4] = { u, v, z, 1.0 };
+    double h[4];
+    back->MultiplyPoint(in, h);
+    for (int i = 0; i < 3; ++i)
+    {
+      x[i] = h[i] / h[3];
+    }
+  };
+  double eye[3], d[3];
+  camera->GetPosition(eye);
+  camera->GetDirectionOfProjection(d);
+  const vtkIdType apex = camera->GetParallelProjection() ? -1 : points->InsertNextPoint(eye);
   std::vector<std::array<vtkIdType, 4>> rings;
+  const double corner[4][2] = { { -1, -1 }, { 1, -1 }, { 1, 1 }, { -1, 1 } };
   for (double depth : depths)
   {
-    const double h = parallel ? camera->GetParallelScale() : depth * slope, w = aspect * h;
     std::array<vtkIdType, 4> ring;
-    const double corner[4][2] = { { -1, -1 }, { 1, -1 }, { 1, 1 }, { -1, 1 } };
     for (int k = 0; k < 4; ++k)
     {
-      double x[3];
+      double nearer[3], further[3], x[3];
+      world(corner[k][0], corner[k][1], -1.0, nearer);
+      world(corner[k][0], corner[k][1], 1.0, further);
+      double along[3], from[3];
+      vtkMath::Subtract(further, nearer, along);
+      vtkMath::Subtract(nearer, eye, from);
+      const double rate = vtkMath::Dot(along, d);
+      if (!(std::fabs(rate) > 0))
+      {
+        return;
+      }
+      const double t = (depth - vtkMath::Dot(from, d)) / rate;
       for (int i = 0; i < 3; ++i)
       {
-        x[i] = p[i] + depth * d[i] + corner[k][0] * w * right[i] + corner[k][1] * h * up[i];
+        x[i] = nearer[i] + t * along[i];
       }
       ring[k] = points->InsertNextPoint(x);
     }
@@ -119,7 +144,7 @@ void FrustumLines(vtkCamera* camera, double aspect, const std::vector<double>& d
     lines->InsertNextCell(5, loop);
     rings.push_back(ring);
   }
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < 4 && !rings.empty(); ++k)
   {
     if (apex >= 0)
     {
@@ -133,6 +158,76 @@ void FrustumLines(vtkCamera* camera, double aspect, const std::vector<double>& d
     }
   }
 }
+
+// The part of an effect that moves it without its own modification time changing: a
+// camera effect's camera, a lit volume's light.
+vtkObject* PartOf(vtkIllustrativeEffect* effect)
+{
+  if (auto* e = vtkCameraEffect::SafeDownCast(effect))
+  {
+    return e->GetEffectCamera();
+  }
+  if (auto* e = vtkLitVolumeEffect::SafeDownCast(effect))
+  {
+    return e->GetLight();
+  }
+  return nullptr;
+}
+
+// The wireframe of a camera effect's view volume, made again whenever the effect or its
+// camera changed (a pipeline source: what a setter of vtkCamera changes after saying
+// so is seen too).
+class FrustumSource : public vtkPolyDataAlgorithm
+{
+public:
+  static FrustumSource* New();
+  vtkTypeMacro(FrustumSource, vtkPolyDataAlgorithm);
+  void SetEffect(vtkCameraEffect* effect) // not held: the binding holds it while bound
+  {
+    if (effect != this->Effect)
+    {
+      this->Effect = effect;
+      this->Modified();
+    }
+  }
+  vtkMTimeType GetMTime() override
+  {
+    const vtkMTimeType t = this->Superclass::GetMTime();
+    return this->Effect ? std::max(t, this->Effect->GetMTime()) : t; // its camera's included
+  }
+
+protected:
+  FrustumSource() { this->SetNumberOfInputPorts(0); }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    vtkPolyData* output = vtkPolyData::GetData(out);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble(); // world coordinates, as the camera has them
+    vtkNew<vtkCellArray> lines;
+    if (vtkCameraEffect* e = this->Effect)
+    {
+      vtkCamera* camera = e->GetEffectCamera();
+      std::vector<double> depths;
+      if (e->GetUseClippingRange())
+      {
+        const double* range = camera->GetClippingRange();
+        depths = { range[0], range[1] };
+      }
+      else
+      {
+        depths = { camera->GetDistance() };
+      }
+      FrustumLines(camera, e->GetAspect(), depths, points, lines);
+    }
+    output->SetPoints(points);
+    output->SetLines(lines);
+    return 1;
+  }
+
+private:
+  vtkCameraEffect* Effect = nullptr;
+};
+vtkStandardNewMacro(FrustumSource);
 }
 
 //------------------------------------------------------------------------------
@@ -190,11 +285,8 @@ bool vtkEffectWidgetBinding::Bind(vtkAbstractWidget* widget, vtkIllustrativeEffe
     box->RotationEnabledOff(); // the effect's box is axis aligned
   }
   this->PlaceWidget();
-  if (vtkCameraEffect::SafeDownCast(effect))
-  {
-    this->EffectObservers[0] = effect->AddObserver(vtkCommand::ModifiedEvent, this->EffectCallback);
-    this->ObserveCamera();
-  }
+  this->EffectObservers[0] = effect->AddObserver(vtkCommand::ModifiedEvent, this->EffectCallback);
+  this->ObservePart();
   this->UpdateFrustum();
   this->Observers[0] = widget->AddObserver(vtkCommand::InteractionEvent, this->Callback);
   this->Observers[1] = widget->AddObserver(vtkCommand::EndInteractionEvent, this->Callback);
@@ -220,11 +312,12 @@ void vtkEffectWidgetBinding::Unbind()
       this->Effect->RemoveObserver(this->EffectObservers[0]);
       this->EffectObservers[0] = 0;
     }
-    if (this->ObservedCamera)
+    if (this->ObservedPart)
     {
-      this->ObservedCamera->RemoveObserver(this->EffectObservers[1]);
-      this->ObservedCamera->UnRegister(this);
-      this->ObservedCamera = nullptr;
+      this->ObservedPart->RemoveObserver(this->EffectObservers[1]);
+      this->ObservedPart->UnRegister(this);
+      this->ObservedPart = nullptr;
+      this->EffectObservers[1] = 0;
     }
     this->Effect->UnRegister(this);
     this->Effect = nullptr;
@@ -233,24 +326,24 @@ void vtkEffectWidgetBinding::Unbind()
 }
 
 //------------------------------------------------------------------------------
-void vtkEffectWidgetBinding::ObserveCamera()
+void vtkEffectWidgetBinding::ObservePart()
 {
-  auto* e = vtkCameraEffect::SafeDownCast(this->Effect);
-  vtkObject* camera = e ? e->GetEffectCamera() : nullptr;
-  if (camera == this->ObservedCamera)
+  vtkObject* part = PartOf(this->Effect);
+  if (part == this->ObservedPart)
   {
     return;
   }
-  if (this->ObservedCamera)
+  if (this->ObservedPart)
   {
-    this->ObservedCamera->RemoveObserver(this->EffectObservers[1]);
-    this->ObservedCamera->UnRegister(this);
+    this->ObservedPart->RemoveObserver(this->EffectObservers[1]);
+    this->ObservedPart->UnRegister(this);
+    this->EffectObservers[1] = 0;
   }
-  this->ObservedCamera = camera;
-  if (camera)
+  this->ObservedPart = part;
+  if (part)
   {
-    camera->Register(this);
-    this->EffectObservers[1] = camera->AddObserver(vtkCommand::ModifiedEvent, this->EffectCallback);
+    part->Register(this);
+    this->EffectObservers[1] = part->AddObserver(vtkCommand::ModifiedEvent, this->EffectCallback);
   }
 }
 
@@ -345,9 +438,9 @@ vtkActor* vtkEffectWidgetBinding::GetFrustumActor()
   if (!this->Frustum)
   {
     this->Frustum = vtkActor::New();
+    vtkNew<FrustumSource> source;
     vtkNew<vtkPolyDataMapper> mapper;
-    vtkNew<vtkPolyData> lines;
-    mapper->SetInputData(lines);
+    mapper->SetInputConnection(source->GetOutputPort());
     this->Frustum->SetMapper(mapper);
     this->Frustum->GetProperty()->SetColor(1.0, 0.55, 0.1);
     this->Frustum->GetProperty()->SetLineWidth(2.0);
@@ -361,33 +454,11 @@ vtkActor* vtkEffectWidgetBinding::GetFrustumActor()
 //------------------------------------------------------------------------------
 void vtkEffectWidgetBinding::UpdateFrustum()
 {
-  if (!this->Frustum)
+  if (this->Frustum)
   {
-    return;
+    static_cast<FrustumSource*>(this->Frustum->GetMapper()->GetInputAlgorithm())
+      ->SetEffect(vtkCameraEffect::SafeDownCast(this->Effect));
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble(); // world coordinates, as the camera has them
-  vtkNew<vtkCellArray> lines;
-  if (auto* e = vtkCameraEffect::SafeDownCast(this->Effect))
-  {
-    vtkCamera* camera = e->GetEffectCamera();
-    std::vector<double> depths;
-    if (e->GetUseClippingRange())
-    {
-      const double* range = camera->GetClippingRange();
-      depths = { range[0], range[1] };
-    }
-    else
-    {
-      depths = { camera->GetDistance() };
-    }
-    FrustumLines(camera, e->GetAspect(), depths, points, lines);
-  }
-  auto* polys = vtkPolyData::SafeDownCast(this->Frustum->GetMapper()->GetInputDataObject(0, 0));
-  polys->Initialize();
-  polys->SetPoints(points);
-  polys->SetLines(lines);
-  polys->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -397,6 +468,20 @@ bool vtkEffectWidgetBinding::UpdateEffect()
   {
     return false;
   }
+  // The effect's changes come from the widget: it is not placed again.
+  this->Updating = true;
+  const bool changed = this->UpdateFromWidget();
+  this->Updating = false;
+  if (changed)
+  {
+    ++this->NumberOfUpdates;
+  }
+  return changed;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEffectWidgetBinding::UpdateFromWidget()
+{
   vtkWidgetRepresentation* rep = this->Widget->GetRepresentation();
   bool changed = false;
   switch (PairOf(this->Widget, this->Effect))
@@ -477,6 +562,29 @@ bool vtkEffectWidgetBinding::UpdateEffect()
         Differ(p, f, 3); // a camera looks somewhere
       if (changed)
       {
+        // A line dragged along the view up would leave the camera no up: the old line of
+        // sight becomes it (the camera pitches over), or any direction across the new one.
+        double up[3], sight[3], old[3], side[3];
+        camera->GetViewUp(up);
+        camera->GetDirectionOfProjection(old);
+        vtkMath::Subtract(f, p, sight);
+        vtkMath::Normalize(sight);
+        vtkMath::Cross(sight, up, side);
+        if (!(vtkMath::Norm(side) > 1e-6 * vtkMath::Norm(up)))
+        {
+          vtkMath::Cross(sight, old, side);
+          if (vtkMath::Norm(side) > 1e-6)
+          {
+            std::copy(old, old + 3, up);
+          }
+          else
+          {
+            double any[3];
+            vtkMath::Perpendiculars(sight, any, side, 0.0);
+            std::copy(any, any + 3, up);
+          }
+          camera->SetViewUp(up);
+        }
         camera->SetPosition(p);
         camera->SetFocalPoint(f);
         camera->OrthogonalizeViewUp();
@@ -486,10 +594,6 @@ bool vtkEffectWidgetBinding::UpdateEffect()
     }
     case NONE:
       break;
-  }
-  if (changed)
-  {
-    ++this->NumberOfUpdates;
   }
   return changed;
 }
@@ -504,8 +608,12 @@ void vtkEffectWidgetBinding::OnInteraction(vtkObject*, unsigned long, void* self
 void vtkEffectWidgetBinding::OnEffectChange(vtkObject*, unsigned long, void* self, void*)
 {
   auto* binding = static_cast<vtkEffectWidgetBinding*>(self);
-  binding->ObserveCamera(); // SetEffectCamera may have given it another
-  binding->UpdateFrustum();
+  if (binding->Updating || !binding->Effect)
+  {
+    return;
+  }
+  binding->ObservePart(); // SetEffectCamera may have given it another
+  binding->PlaceWidget(); // moved by a script, an animation, a document: the widget follows
 }
 
 //------------------------------------------------------------------------------
@@ -515,4 +623,6 @@ void vtkEffectWidgetBinding::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Widget: " << this->Widget << "\n";
   os << indent << "Effect: " << this->Effect << "\n";
   os << indent << "NumberOfUpdates: " << this->NumberOfUpdates << "\n";
+  os << indent << "FrustumActor: " << this->Frustum << "\n";
+  os << indent << "ObservedPart: " << this->ObservedPart << "\n";
 }

@@ -28,6 +28,8 @@
  * script). Add it to the widget's renderer. The effect camera keeps its view angle, aspect and
  * roll: a drag moves its position and focal point (its view up made orthogonal again).
  *
+ * The effect moved otherwise (a script, an animation, a scene document: its own
+ * parameters, a camera effect's camera, a lit volume's light) moves the widget with it.
  * Bind() returns false (with GetLastError()) for any other pair. UpdateEffect() sets the
  * effect from the widget at any time; GetNumberOfUpdates() counts the times the effect
  * changed.
@@ -84,15 +86,17 @@ protected:
   void UpdateFrustum();
   static void OnInteraction(vtkObject*, unsigned long, void* self, void*);
   static void OnEffectChange(vtkObject*, unsigned long, void* self, void*);
-  void ObserveCamera(); // the bound camera effect's camera, whichever it is now
+  void ObservePart();      // the bound effect's camera or light, whichever it is now
+  bool UpdateFromWidget(); // UpdateEffect's work
 
   vtkAbstractWidget* Widget = nullptr;
   vtkIllustrativeEffect* Effect = nullptr;
   vtkCallbackCommand* Callback = nullptr;
   vtkActor* Frustum = nullptr;
   vtkCallbackCommand* EffectCallback = nullptr;
-  vtkObject* ObservedCamera = nullptr;
-  unsigned long EffectObservers[2] = { 0, 0 }; // on the effect, on its camera
+  vtkObject* ObservedPart = nullptr;
+  unsigned long EffectObservers[2] = { 0, 0 }; // on the effect, on its camera or light
+  bool Updating = false;                       // in UpdateEffect
   unsigned long Observers[2] = { 0, 0 };
   vtkIdType NumberOfUpdates = 0;
   std::string LastError;

@@ -138,6 +138,16 @@ check(runs["effects"] > before["effects"] and runs["strokes"] > before["strokes"
       mapper.GetNumberOfBuilds() > builds,
       "dragging re-executes the effect filter, the styles and the mapper (%r -> %r)" % (before, runs))
 
+# The effect moved otherwise (a script, an animation): the widget follows it.
+sphere.SetCenter(c[0], c[1] + 0.1 * r, c[2])
+sphere.SetRadius(0.2 * r)
+check(math.dist(rep.GetCenter(), sphere.GetCenter()) < 1e-9 and abs(rep.GetRadius() - 0.2 * r) < 1e-9,
+      "the sphere widget follows its effect moved by a script (%r)" % (rep.GetCenter(),))
+updates = binding.GetNumberOfUpdates()
+widget.InvokeEvent("EndInteractionEvent")  # a click that moves nothing changes nothing
+check(binding.GetNumberOfUpdates() == updates and math.dist(sphere.GetCenter(), (c[0], c[1] + 0.1 * r, c[2])) < 1e-9,
+      "an interaction without a move leaves the effect where the script put it")
+
 # The other pairs set their effects from their representations.
 box, box_widget = vtkBoxEffect(), vtk.vtkBoxWidget2()
 box.SetBounds(-1, 1, -2, 2, -3, 3)
@@ -191,17 +201,20 @@ check(math.dist(line_rep.GetPoint1WorldPosition(), eye.GetPosition()) < 1e-9 and
       "the line runs from the effect camera to its focal point")
 frustum = camera_binding.GetFrustumActor()
 renderer.AddActor(frustum)
-frustum_lines = frustum.GetMapper().GetInput()
+frustum_source = frustum.GetMapper().GetInputAlgorithm()
+frustum_lines = frustum_source.GetOutput()
 
 
 def frustum_far_corners():
     """The frustum's points other than its apex (the border of the view at the focal plane)."""
+    frustum_source.Update()
     pts = [frustum_lines.GetPoint(i) for i in range(frustum_lines.GetNumberOfPoints())]
     return [p for p in pts if math.dist(p, eye.GetPosition()) > 1e-3 * r]
 
 
 corners = frustum_far_corners()
 half_h = 3 * r * math.tan(math.radians(15))
+frustum_source.Update()
 check(frustum_lines.GetNumberOfPoints() == 5 and frustum_lines.GetNumberOfLines() == 5 and
       all(abs(abs(p[1] - c[1]) - half_h) < 1e-6 * r and abs(abs(p[0] - c[0]) - 2 * half_h) < 1e-6 * r and
           abs(p[2] - c[2]) < 1e-6 * r for p in corners),
@@ -229,12 +242,47 @@ check(all(abs(p[2] - c[2]) < 1e-6 * r for p in frustum_far_corners()) and
 eye.SetPosition(edge_point[0], c[1], c[2] + 6 * r)  # a script (or an animation) moves the camera
 check(abs(max(p[1] for p in frustum_far_corners()) - c[1] - 6 * r * math.tan(math.radians(15))) < 1e-6 * r,
       "the frustum follows the camera however it moves")
+check(math.dist(line_rep.GetPoint1WorldPosition(), eye.GetPosition()) < 1e-9,
+      "the line widget follows the camera moved by a script")
+# The frustum's corners are where the effect's t reaches 1, however the camera frames its
+# view (a horizontal view angle, an off-centre window).
+eye.SetUseHorizontalViewAngle(True)
+eye.SetWindowCenter(0.3, -0.2)
+corners = frustum_far_corners()
+check(len(corners) == 4 and all(abs(t_at(p) - 1.0) < 1e-6 for p in corners),
+      "t = 1 at each corner of the frustum, horizontal view angle and off-centre window (%r)" %
+      [round(t_at(p), 6) for p in corners])
+eye.SetUseHorizontalViewAngle(False)
+eye.SetWindowCenter(0, 0)
+# Another camera given to the effect: the frustum and the widget follow it.
+other_eye = vtk.vtkCamera()
+other_eye.SetPosition(c[0] + 4 * r, c[1], c[2])
+other_eye.SetFocalPoint(c)
+other_eye.SetViewUp(0, 1, 0)
+cam_effect.SetEffectCamera(other_eye)
+eye = other_eye
+check(math.dist(line_rep.GetPoint1WorldPosition(), other_eye.GetPosition()) < 1e-9 and
+      all(abs(p[0] - c[0]) < 1e-6 * r for p in frustum_far_corners()),
+      "a new effect camera: the widget and the frustum follow it")
+# A line dragged along the view up leaves the camera an up (its old line of sight).
+line_rep.SetPoint1WorldPosition((c[0], c[1] + 4 * r, c[2]))
+line_rep.SetPoint2WorldPosition(c)
+line_widget.InvokeEvent("InteractionEvent")
+up = other_eye.GetViewUp()
+check(math.dist(other_eye.GetPosition(), (c[0], c[1] + 4 * r, c[2])) < 1e-9 and abs(math.hypot(*up) - 1) < 1e-9 and
+      abs(sum(a * b for a, b in zip(up, other_eye.GetDirectionOfProjection()))) < 1e-9,
+      "a camera dragged to look along its view up keeps a valid up (%r)" % (up,))
+frustum_source.Update()
+check(cam_effect.Prepare(vtk.vtkPolyData(), None) == 1 and frustum_lines.GetNumberOfLines() == 5,
+      "and the effect still prepares, its frustum drawn")
 cam_effect.UseClippingRangeOn()
 eye.SetClippingRange(r, 2 * r)
+frustum_source.Update()
 check(frustum_lines.GetNumberOfPoints() == 9 and frustum_lines.GetNumberOfLines() == 6,
       "with the clipping range: the near and far borders and the apex's four edges")
 window.Render()
 camera_binding.Unbind()
+frustum_source.Update()
 check(frustum_lines.GetNumberOfPoints() == 0, "unbound: no frustum")
 
 wrong = vtkEffectWidgetBinding()
