@@ -23,7 +23,9 @@ The sliders at the bottom left set the selected effect's weight, the selected f_
 (between its neighbours; the end nodes stay at 0 and 1) and value, and the frame.
 
 --replay plays a vtkInteractorEventRecorder log (tests record key presses and drags),
-off screen; --screenshot writes the window after it.
+off screen; --screenshot writes the window after it (without --replay: the window as it
+opens, drawn once off screen). In a log, keys are named by their X key symbols:
+"KeyPressEvent 300 320 0 93 1 bracketright" presses ].
 """
 import argparse
 import os
@@ -44,6 +46,8 @@ parser.add_argument("--out", default="animator", help="prefix of what w saves (d
 parser.add_argument("--replay", help="a vtkInteractorEventRecorder log to play, off screen")
 parser.add_argument("--screenshot", help="write the window to this PNG (after --replay)")
 args = parser.parse_args()
+if args.replay and not os.path.isfile(args.replay):
+    raise SystemExit("%s: no such event log" % args.replay)
 
 meshes = vtkIllustrationMeshReader()
 for m in args.meshes:
@@ -96,7 +100,7 @@ views = TwoViews(meshes.GetOutputPort(), mapper, (1200, 640), "effect animator")
 left, right, window = views.left, views.right, views.window
 if args.scene and reader.GetHasCamera():
     left.GetActiveCamera().DeepCopy(view.GetCamera())
-if args.replay:
+if args.replay or args.screenshot:
     window.SetOffScreenRendering(1)
 interactor = vtk.vtkRenderWindowInteractor()
 interactor.SetRenderWindow(window)
@@ -133,6 +137,7 @@ def make_widget(effect):
         widget.GetRepresentation().SetRepresentationToWireframe()
     if isinstance(effect, vtkCameraEffect):
         left.AddActor(binding.GetFrustumActor())  # what the effect camera sees
+        left.ResetCameraClippingRange()  # the frustum and the effect camera's handle too
     widget.On()
     return widget, binding
 
@@ -151,6 +156,7 @@ for i in range(group.GetNumberOfEffects()):  # a document's effects get widgets 
     e = group.GetEffect(i)
     w, b = make_widget(e)
     entries.append([e, w, b])
+state["selected"] = 0 if entries else -1  # a document's first effect, ready for the keys
 
 
 def new_effect(kind):
@@ -170,9 +176,9 @@ def new_effect(kind):
         e = vtkCameraEffect()
         eye = e.GetEffectCamera()
         eye.SetFocalPoint(middle)
-        eye.SetPosition(middle[0] + 0.6 * size, middle[1] + 0.4 * size, middle[2] + 1.6 * size)
+        eye.SetPosition(middle[0] + 0.35 * size, middle[1] + 0.25 * size, middle[2] + 0.9 * size)
         eye.SetViewUp(0, 1, 0)
-        eye.SetViewAngle(20)
+        eye.SetViewAngle(30)
     else:
         e = vtkLitVolumeEffect()
         e.GetLight().SetPosition(middle[0], middle[1] + 2 * size, middle[2])
@@ -271,14 +277,14 @@ def fp_text(effect):
     chosen = selected_node(f)
     for i in range(f.GetSize()):
         f.GetNodeValue(i, node)
-        values.append(("[%.2f:%.2f]" if i == chosen else "%.2f:%.2f") % (node[0], node[1]))
+        values.append(("*%.2f:%.2f" if i == chosen else "%.2f:%.2f") % (node[0], node[1]))
     return " ".join(values)
 
 
 def show_state():
     entry = selected()
     lines_ = ["1 sphere  2 box  3 plane sweep  4 lit volume  5 camera   Tab select  x delete",
-              "b blend  a attribute  h hidden lines  y style  l labels  k keyframe  [ ] frame  w save",
+              "b blend  a attribute  h hidden lines  y style  l labels  k keyframe  brackets: frame  w save",
               "f_P: n next node  p add a node  m remove the node (sliders: its t and value)",
               "blend: %s   hidden: %s   style: %s   labels: %s   frame %d of %d   keyframed tracks: %d" % (
                   vtkIllustrativeEffectGroup.GetBlendFunctionName(group.GetBlendFunction()),
@@ -463,12 +469,13 @@ show_state()
 interactor.Initialize()
 window.Render()
 
-if args.replay:
-    recorder = vtk.vtkInteractorEventRecorder()
-    recorder.SetInteractor(interactor)
-    recorder.SetFileName(args.replay)
-    recorder.Play()
-    window.Render()
+if args.replay or args.screenshot:
+    if args.replay:
+        recorder = vtk.vtkInteractorEventRecorder()
+        recorder.SetInteractor(interactor)
+        recorder.SetFileName(args.replay)
+        recorder.Play()
+        window.Render()
     if args.screenshot:
         views.screenshot(args.screenshot)
     sys.exit(0)

@@ -77,6 +77,7 @@ void vtkLineDrawingExporter::WriteData()
     vtkPolyData* Strokes;
     double Offset[2];
     double DPI;
+    double Background[3]; // its renderer's
   };
   std::vector<Drawing> drawings;
   vtkRendererCollection* renderers = this->RenderWindow->GetRenderers();
@@ -106,7 +107,9 @@ void vtkLineDrawingExporter::WriteData()
       drawings.push_back({ strokes,
         { static_cast<double>(origin[0] - corner[0]),
           static_cast<double>(pageSize[1] - (origin[1] - corner[1]) - size[1]) },
-        mapper->GetView() ? mapper->GetView()->GetDPI() : 96.0 });
+        mapper->GetView() ? mapper->GetView()->GetDPI() : 96.0,
+        { renderer->GetBackground()[0], renderer->GetBackground()[1],
+          renderer->GetBackground()[2] } });
     }
   }
   if (drawings.empty())
@@ -171,7 +174,14 @@ void vtkLineDrawingExporter::WriteData()
   this->Writer->SetInputData(page);
   this->Writer->SetView(view);
   this->Writer->SetFileName(this->FileName);
+  double background[3];
+  this->Writer->GetBackgroundColor(background);
+  if (this->BackgroundFromRenderer)
+  {
+    this->Writer->SetBackgroundColor(drawings[0].Background);
+  }
   this->Writer->Write();
+  this->Writer->SetBackgroundColor(background); // the writer's own again
   this->Writer->SetInputData(nullptr);
   this->Writer->SetView(nullptr);
   if (this->Writer->GetErrorCode() != 0 || *this->Writer->GetLastError())
@@ -188,4 +198,5 @@ void vtkLineDrawingExporter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "NumberOfDrawings: " << this->NumberOfDrawings << "\n";
+  os << indent << "BackgroundFromRenderer: " << this->BackgroundFromRenderer << "\n";
 }

@@ -13,9 +13,12 @@
  * of different viewports apart). Other props (shaded geometry, text) are not exported:
  * VTK's own exporters write those.
  *
- * GetWriter() gives the writer, for its background, labels and other settings; the
- * page's resolution is the first drawing's view's DPI (96 without one). Write() reports a
- * failure with an error event and GetLastError().
+ * GetWriter() gives the writer, for its labels and other settings; the page's
+ * background is the first drawing's renderer's (BackgroundFromRenderer; off: the
+ * writer's BackgroundColor), its resolution the first drawing's view's DPI (96 without
+ * one). The window shows the labels the writer writes when its mappers are given this
+ * writer (vtkLineDrawingMapper::SetLabelSettings(exporter->GetWriter())). Write() reports
+ * a failure with an error event and GetLastError().
  *
  * @sa vtkLineDrawingMapper vtkLineDrawingWriter vtkExporter
  */
@@ -43,8 +46,16 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
-  /// The writer that writes the page (background, labels, ...).
+  /// The writer that writes the page (labels, transparency, ...).
   vtkLineDrawingWriter* GetWriter();
+
+  ///@{
+  /// The page's background is the renderer's, as the window shows it; off: the writer's
+  /// BackgroundColor. Default: on.
+  vtkSetMacro(BackgroundFromRenderer, bool);
+  vtkGetMacro(BackgroundFromRenderer, bool);
+  vtkBooleanMacro(BackgroundFromRenderer, bool);
+  ///@}
 
   /// The drawings (line-drawing actors) the last Write() exported.
   vtkGetMacro(NumberOfDrawings, int);
@@ -61,6 +72,7 @@ protected:
   char* FileName = nullptr;
   vtkNew<vtkLineDrawingWriter> Writer;
   int NumberOfDrawings = 0;
+  bool BackgroundFromRenderer = true;
   std::string LastError;
 
 private:

@@ -143,9 +143,19 @@ public:
   }
 
 private:
+  // A line thinner than a pixel is drawn a pixel wide, as transparent as it is thin
+  // (the ink a pixel row gets is the same): rasterised without multisampling, a triangle
+  // narrower than a pixel covers some pixel centres and misses others, and the line
+  // breaks into dashes.
   void Solid(const std::vector<P2>& pts, double width, const RGBA& c, bool butt)
   {
-    this->Ribbon(pts, std::vector<double>(pts.size(), 0.5 * width), c, butt);
+    RGBA color = c;
+    if (width < 1.0)
+    {
+      color.A *= width;
+      width = 1.0;
+    }
+    this->Ribbon(pts, std::vector<double>(pts.size(), 0.5 * width), color, butt);
   }
 
   // A stroke as triangles that do not overlap, so that a translucent stroke is blended

@@ -308,6 +308,28 @@ writer.Write()
 strip = lambda t: t[t.find("<g"):]
 check(svg and strip(svg) == strip(open(direct_svg).read()),
       "one viewport: the exported strokes are the writer's, byte for byte")
+# The page's background is the renderer's, as the window shows it (or, asked, the
+# writer's own).
+def corner_grey(path):
+    r = vtk.vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutput().GetPointData().GetScalars().GetComponent(0, 0)
+
+
+renderer.SetBackground(0.2, 0.2, 0.2)
+window.Render()
+exporter.SetFileName(os.path.join(out_dir, "mapper_exported_dark.png"))
+exporter.Write()
+dark = corner_grey(os.path.join(out_dir, "mapper_exported_dark.png"))
+exporter.BackgroundFromRendererOff()
+exporter.Write()
+own = corner_grey(os.path.join(out_dir, "mapper_exported_dark.png"))
+check(abs(dark - 51) <= 1 and own == 255 and exporter.GetWriter().GetBackgroundColor() == (1.0, 1.0, 1.0),
+      "the exported page takes the renderer's background (%d), or the writer's (%d), which stays its own" % (dark, own))
+exporter.BackgroundFromRendererOn()
+exporter.SetFileName(export_svg)
+renderer.SetBackground(1, 1, 1)
 renderer.SetViewport(0.5, 0, 1, 1)
 other = vtk.vtkRenderer()
 other.SetViewport(0, 0, 0.5, 1)
