@@ -59,11 +59,8 @@ void Usage(std::ostream& os)
 // returned to the system and faulted in again at the next allocation), and for large
 // inputs the heap is grown once, ahead, by about what the drawing will take, and marked
 // for transparent huge pages: 512 times fewer faults.
-static void PrepareHeap(const std::vector<std::string>& args)
+static size_t InputBytes(const std::vector<std::string>& args)
 {
-#ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   size_t input = 0;
   for (const std::string& a : args)
   {
@@ -73,6 +70,41 @@ static void PrepareHeap(const std::vector<std::string>& args)
       input += static_cast<size_t>(st.st_size);
     }
   }
+  return input;
+}
+
+// Beyond what the grown heap covers (inputs of 64 MiB and more, whose drawings take
+// gigabytes, and whose arrays of over 32 MiB glibc maps on their own), glibc itself is
+// asked to mark all it allocates for huge pages: its tunable glibc.malloc.hugetlb, read
+// only when a process starts, so the program starts itself again with it once (17.8 M
+// triangles: 11.6 s -> 6.7 s). Returns only when it does not.
+static void RestartWithHugePages(char* argv[], size_t input)
+{
+#ifdef __GLIBC__
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (input < (size_t(64) << 20) ||
+    (tunables && std::string(tunables).find("glibc.malloc.hugetlb") != std::string::npos))
+  {
+    return;
+  }
+  const std::string value = std::string(tunables && *tunables ? tunables : "") +
+    (tunables && *tunables ? ":" : "") + "glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) == 0)
+  {
+    execv("/proc/self/exe", argv); // on failure, on as it is
+  }
+#else
+  (void)argv;
+  (void)input;
+#endif
+}
+
+static void PrepareHeap(const std::vector<std::string>& args)
+{
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  const size_t input = InputBytes(args);
   const size_t page = size_t(2) << 20;
   if (input < (size_t(4) << 20))
   {
@@ -107,6 +139,7 @@ static void PrepareHeap(const std::vector<std::string>& args)
 int main(int argc, char* argv[])
 {
   const std::vector<std::string> args(argv + 1, argv + argc);
+  RestartWithHugePages(argv, InputBytes(args));
   PrepareHeap(args);
   if (args.empty())
   {
