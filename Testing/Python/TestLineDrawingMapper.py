@@ -41,19 +41,25 @@ runs = {"surface": 0, "lines": 0, "strokes": 0}
 for name, f in (("surface", surface), ("lines", lines), ("strokes", strokes)):
     f.AddObserver("EndEvent", lambda *a, n=name: runs.__setitem__(n, runs[n] + 1))
 
+def show(mapper, size, samples):
+    """The mapper's drawing in a window of its own, off screen, on white."""
+    actor = vtk.vtkActor2D()
+    actor.SetMapper(mapper)
+    renderer = vtk.vtkRenderer()
+    renderer.SetBackground(1, 1, 1)
+    renderer.AddActor2D(actor)
+    window = vtk.vtkRenderWindow()
+    window.AddRenderer(renderer)
+    window.SetSize(*size)
+    window.SetMultiSamples(samples)
+    window.SetOffScreenRendering(1)
+    return actor, renderer, window
+
+
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
 mapper.SetView(view)
-actor = vtk.vtkActor2D()
-actor.SetMapper(mapper)
-renderer = vtk.vtkRenderer()
-renderer.SetBackground(1, 1, 1)
-renderer.AddActor2D(actor)
-window = vtk.vtkRenderWindow()
-window.AddRenderer(renderer)
-window.SetSize(480, 360)
-window.SetMultiSamples(8)  # anti-aliased, as the export is
-window.SetOffScreenRendering(1)
+actor, renderer, window = show(mapper, (480, 360), 8)  # anti-aliased, as the export is
 camera = renderer.GetActiveCamera()
 camera.SetFocalPoint(c)
 camera.SetPosition(c[0] + 1.5 * r, c[1] + 1.5 * r, c[2] + 3.0 * r)
@@ -223,16 +229,7 @@ def greys(image):
 glass = translucent_strokes()
 glass_mapper = vtkLineDrawingMapper()
 glass_mapper.SetInputData(glass)
-glass_actor = vtk.vtkActor2D()
-glass_actor.SetMapper(glass_mapper)
-glass_renderer = vtk.vtkRenderer()
-glass_renderer.SetBackground(1, 1, 1)
-glass_renderer.AddActor2D(glass_actor)
-glass_window = vtk.vtkRenderWindow()
-glass_window.AddRenderer(glass_renderer)
-glass_window.SetSize(330, 330)
-glass_window.SetMultiSamples(0)  # whole pixels: each covered once or not at all
-glass_window.SetOffScreenRendering(1)
+_, _, glass_window = show(glass_mapper, (330, 330), 0)  # whole pixels: each covered once or not
 glass_window.Render()
 glass_grab = vtk.vtkWindowToImageFilter()
 glass_grab.SetInput(glass_window)
