@@ -285,24 +285,64 @@ std::vector<Label> PlaceLabels(vtkPolyData* strokes, const std::vector<std::stri
     auto attach = [&](size_t i) {
       return P2{ side == 0 ? edge + 0.3 * size : edge - 0.3 * size, rows[i] - 0.35 * size * fit };
     };
-    // Uncross: swap the rows of crossing leaders (each swap shortens them).
-    for (size_t pass = 0; pass < column.size() * column.size(); ++pass)
+    // Uncross: swap the rows of crossing leaders (each swap shortens them), always the
+    // first crossing pair (i, j) in order, at most n * n times. After a swap the pairs
+    // before (i, j) that hold neither i nor j still do not cross, so the next first pair
+    // is one of those before it that hold i or j, or else the first from (i, j) on: the
+    // same swaps as scanning every pair again each time, at a fraction of the cost (a
+    // window places its labels at every camera move).
+    const size_t n = column.size();
+    auto crosses = [&](size_t a, size_t b)
+    { return Cross(attach(a), column[a]->Anchor, attach(b), column[b]->Anchor); };
+    auto scanFrom = [&](size_t& i, size_t& j)
     {
-      bool swapped = false;
-      for (size_t i = 0; i < column.size() && !swapped; ++i)
+      for (; i < n; ++i, j = i + 1)
       {
-        for (size_t j = i + 1; j < column.size() && !swapped; ++j)
+        for (; j < n; ++j)
         {
-          if (Cross(attach(i), column[i]->Anchor, attach(j), column[j]->Anchor))
+          if (crosses(i, j))
           {
-            std::swap(column[i], column[j]);
-            swapped = true;
+            return true;
           }
         }
       }
-      if (!swapped)
+      return false;
+    };
+    size_t i = 0, j = 1;
+    bool found = n > 1 && scanFrom(i, j);
+    for (size_t swaps = 0; found && swaps < n * n; ++swaps)
+    {
+      std::swap(column[i], column[j]);
+      size_t ni = n, nj = n;
+      for (size_t a = 0; a < i && ni == n; ++a)
       {
-        break;
+        if (crosses(a, i))
+        {
+          ni = a;
+          nj = i;
+        }
+        else if (crosses(a, j))
+        {
+          ni = a;
+          nj = j;
+        }
+      }
+      for (size_t b = i + 1; b < j && ni == n; ++b)
+      {
+        if (crosses(i, b))
+        {
+          ni = i;
+          nj = b;
+        }
+      }
+      if (ni < n)
+      {
+        i = ni;
+        j = nj;
+      }
+      else
+      {
+        found = scanFrom(i, j);
       }
     }
     for (size_t i = 0; i < column.size(); ++i)
