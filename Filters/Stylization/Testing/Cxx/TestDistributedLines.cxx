@@ -91,28 +91,22 @@ vtkSmartPointer<vtkMultiBlockDataSet> Scene(
   return scene;
 }
 
-struct Run
+// The camera every run draws from.
+vtkSmartPointer<vtkCamera> Camera()
 {
-  vtkNew<vtkIllustrationView> View;
-  vtkNew<vtkSceneSurfaceFilter> Surface;
-  vtkNew<vtkFeatureLineExtractor> Extractor;
-  vtkNew<vtkFeatureLineChainer> Chainer;
-  vtkNew<vtkLineVisibilityFilter> Visibility;
+  const double eye[3] = { 14, 9, 15 }, focal[3] = { 0, 0, 0 };
+  return test::MakeCamera(eye, focal);
+}
+
+// The line stages and a plane sweep on Width, every stage on `controller`.
+struct Run : test::Pipeline
+{
   vtkNew<vtkPlaneSweepEffect> Sweep;
   vtkNew<vtkIllustrativeEffectFilter> Effects;
 
   Run(vtkDataObject* scene, vtkMultiProcessController* controller)
+    : test::Pipeline(scene, Camera(), 900, 700)
   {
-    const double eye[3] = { 14, 9, 15 }, focal[3] = { 0, 0, 0 };
-    this->View->SetCamera(test::MakeCamera(eye, focal));
-    this->View->SetImageSize(900, 700);
-    this->Surface->SetInputData(scene);
-    this->Extractor->SetInputConnection(this->Surface->GetOutputPort());
-    this->Extractor->SetView(this->View);
-    this->Chainer->SetInputConnection(this->Extractor->GetOutputPort());
-    this->Visibility->SetInputConnection(this->Chainer->GetOutputPort());
-    this->Visibility->SetOccluderConnection(this->Surface->GetOutputPort());
-    this->Visibility->SetView(this->View);
     this->Sweep->SetDirection(1, 0.2, 0);
     this->Effects->SetInputConnection(this->Visibility->GetOutputPort());
     this->Effects->SetSurfaceConnection(this->Surface->GetOutputPort());
