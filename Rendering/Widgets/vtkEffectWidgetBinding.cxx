@@ -114,29 +114,33 @@ void FrustumLines(vtkCamera* camera, double aspect, const std::vector<double>& d
   double eye[3], d[3];
   camera->GetPosition(eye);
   camera->GetDirectionOfProjection(d);
+  // Each corner's line of sight: a point on it (on the near plane) and its direction.
+  const double corner[4][2] = { { -1, -1 }, { 1, -1 }, { 1, 1 }, { -1, 1 } };
+  double nearer[4][3], along[4][3];
+  for (int k = 0; k < 4; ++k)
+  {
+    double further[3];
+    world(corner[k][0], corner[k][1], -1.0, nearer[k]);
+    world(corner[k][0], corner[k][1], 1.0, further);
+    vtkMath::Subtract(further, nearer[k], along[k]);
+    if (!(std::fabs(vtkMath::Dot(along[k], d)) > 0))
+    {
+      return;
+    }
+  }
   const vtkIdType apex = camera->GetParallelProjection() ? -1 : points->InsertNextPoint(eye);
   std::vector<std::array<vtkIdType, 4>> rings;
-  const double corner[4][2] = { { -1, -1 }, { 1, -1 }, { 1, 1 }, { -1, 1 } };
   for (double depth : depths)
   {
     std::array<vtkIdType, 4> ring;
     for (int k = 0; k < 4; ++k)
     {
-      double nearer[3], further[3], x[3];
-      world(corner[k][0], corner[k][1], -1.0, nearer);
-      world(corner[k][0], corner[k][1], 1.0, further);
-      double along[3], from[3];
-      vtkMath::Subtract(further, nearer, along);
-      vtkMath::Subtract(nearer, eye, from);
-      const double rate = vtkMath::Dot(along, d);
-      if (!(std::fabs(rate) > 0))
-      {
-        return;
-      }
-      const double t = (depth - vtkMath::Dot(from, d)) / rate;
+      double from[3], x[3];
+      vtkMath::Subtract(nearer[k], eye, from);
+      const double t = (depth - vtkMath::Dot(from, d)) / vtkMath::Dot(along[k], d);
       for (int i = 0; i < 3; ++i)
       {
-        x[i] = nearer[i] + t * along[i];
+        x[i] = nearer[k][i] + t * along[k][i];
       }
       ring[k] = points->InsertNextPoint(x);
     }
