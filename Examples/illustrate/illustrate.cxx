@@ -53,12 +53,7 @@ void Usage(std::ostream& os)
 }
 }
 
-// The stages allocate arrays of tens of megabytes one after another, and on a virtual
-// machine every page the first touch of one faults in costs microseconds: a third of a
-// million-triangle drawing went to the kernel. Freed arrays stay in the heap (not
-// returned to the system and faulted in again at the next allocation), and for large
-// inputs the heap is grown once, ahead, by about what the drawing will take, and marked
-// for transparent huge pages: 512 times fewer faults.
+// The bytes of the files among the arguments (the meshes and documents to read).
 static size_t InputBytes(const std::vector<std::string>& args)
 {
   size_t input = 0;
@@ -99,12 +94,17 @@ static void RestartWithHugePages(char* argv[], size_t input)
 #endif
 }
 
-static void PrepareHeap(const std::vector<std::string>& args)
+// The stages allocate arrays of tens of megabytes one after another, and on a virtual
+// machine every page the first touch of one faults in costs microseconds: a third of a
+// million-triangle drawing went to the kernel. Freed arrays stay in the heap (not
+// returned to the system and faulted in again at the next allocation), and for large
+// inputs the heap is grown once, ahead, by about what the drawing will take, and marked
+// for transparent huge pages: 512 times fewer faults.
+static void PrepareHeap(size_t input)
 {
 #ifdef __GLIBC__
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  const size_t input = InputBytes(args);
   const size_t page = size_t(2) << 20;
   if (input < (size_t(4) << 20))
   {
@@ -132,15 +132,16 @@ static void PrepareHeap(const std::vector<std::string>& args)
     madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE); // advice: failure is harmless
   }
 #else
-  (void)args;
+  (void)input;
 #endif
 }
 
 int main(int argc, char* argv[])
 {
   const std::vector<std::string> args(argv + 1, argv + argc);
-  RestartWithHugePages(argv, InputBytes(args));
-  PrepareHeap(args);
+  const size_t input = InputBytes(args);
+  RestartWithHugePages(argv, input);
+  PrepareHeap(input);
   if (args.empty())
   {
     Usage(std::cerr);
