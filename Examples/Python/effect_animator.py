@@ -337,7 +337,8 @@ def on_key(obj, _):
         if w:
             w.Off()
         if b:
-            left.RemoveActor(b.GetFrustumActor())
+            if isinstance(e, vtkCameraEffect):  # only a camera effect's was made and shown
+                left.RemoveActor(b.GetFrustumActor())
             b.Unbind()
         group.RemoveAllEffects()
         for entry in entries:
