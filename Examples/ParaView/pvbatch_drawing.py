@@ -2,7 +2,7 @@
 
     pvbatch pvbatch_drawing.py PLUGIN.so MESH [MESH ...] -o OUT.svg [--size WxH]
             [--hidden omit|dashed|faint] [--from X,Y,Z] [--up X,Y,Z] [--sweep X,Y,Z]
-            [--stats OUT.json]
+            [--stats OUT.json] [--no-global-ids]
     mpiexec -np 4 pvbatch pvbatch_drawing.py PLUGIN.so MESH ... -o OUT.svg
 
 Each mesh (any format ParaView opens) is an object named after its file. With more than
@@ -12,14 +12,17 @@ pieces, trace visibility against every rank's piece, and rank 0 writes the drawi
 Docs/UserGuide.md, "In ParaView"). The view frames the whole scene from --from (default
 1,1,1) with --up (default 0,0,1); OUT may be .svg, .pdf, .eps, .png or .tif. With
 --sweep, a plane sweep effect (paper 000, figure 2) widens the lines along that direction
-over the scene's extent, which every rank's piece contributes to.
+over the scene's extent, which every rank's piece contributes to. Before the split each
+object gets ParaView's GenerateGlobalIds (numbered in the file's order, on rank 0, which
+reads the file), so that the distributed drawing is the one-process drawing byte for byte;
+--no-global-ids leaves them out (paths may then run the other way).
 """
 import argparse
 import os
 
 from paraview import servermanager
-from paraview.simple import (ExtractSurface, GroupDatasets, LoadPlugin, OpenDataFile,
-                             RedistributeDataSet)
+from paraview.simple import (ExtractSurface, GenerateGlobalIds, GroupDatasets, LoadPlugin,
+                             OpenDataFile, RedistributeDataSet)
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("plugin")
@@ -32,6 +35,8 @@ parser.add_argument("--up", default="0,0,1")
 parser.add_argument("--sweep", metavar="X,Y,Z",
                     help="a plane sweeping along this direction over the scene drives Width")
 parser.add_argument("--stats", help="write the feature edges' count by type to this JSON file")
+parser.add_argument("--no-global-ids", action="store_true",
+                    help="split the objects without numbering their points and cells first")
 args = parser.parse_args()
 
 LoadPlugin(args.plugin, remote=False, ns=globals())
@@ -43,14 +48,18 @@ for mesh in args.meshes:
     if not os.path.isfile(mesh):
         raise SystemExit("pvbatch_drawing: no file %s" % mesh)
     stem = os.path.splitext(os.path.basename(mesh))[0]
-    reader = OpenDataFile(mesh, registrationName=stem)
+    reader = OpenDataFile(mesh, registrationName=stem if ranks == 1 else stem + " (file)")
     if reader is None:
         raise SystemExit("pvbatch_drawing: ParaView cannot open %s" % mesh)
     if ranks > 1:
         # Each rank gets a piece of the object, a polygonal surface again (redistributed
         # one object at a time: RedistributeDataSet on a multiblock can give a rank two
-        # partitions of a block, of which ExtractSurface keeps the first only).
-        reader = ExtractSurface(Input=RedistributeDataSet(Input=reader))
+        # partitions of a block, of which ExtractSurface keeps the first only). Global
+        # ids numbered before the split (the reader gives rank 0 the whole file) let
+        # rank 0 order the lines as one process does, so that the drawing is the same.
+        if not args.no_global_ids:
+            reader = GenerateGlobalIds(Input=reader)
+        reader = ExtractSurface(Input=RedistributeDataSet(Input=reader), registrationName=stem)
     objects.append(reader)
 scene = GroupDatasets(Input=objects)
 scene.UpdatePipeline()

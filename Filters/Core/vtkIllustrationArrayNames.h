@@ -25,6 +25,8 @@
  * | EdgeNeighbors     | cell         | int x 3         | face across each edge of a scene face (-1)   |
  * | EdgeClasses       | cell         | unsigned char x 3 | vtkSceneSurfaceFilter::EdgeClassBits       |
  * | ObjectNames       | field        | string          | name of each object, indexed by ObjectId     |
+ * | SourcePointIds    | point        | vtkIdType       | distributed runs: smallest input GlobalIds of the points welded here (-1: none) |
+ * | SourceCellIds     | cell         | vtkIdType (x 2) | distributed runs: input GlobalIds of the face's cell (lines: of FaceIds) |
  * | Width, Saturation, Opacity, Color | point | float | drawing attributes read by the exporters     |
  * | Randomness        | point        | float           | style randomness e0 (output units), by effect |
  * | StyleMorph        | point        | float           | style morph weight in [0,1], by effect       |
@@ -80,6 +82,10 @@ constexpr const char* LabelArray = "Label";
 constexpr const char* EdgeNeighborsArray = "EdgeNeighbors";
 constexpr const char* EdgeClassesArray = "EdgeClasses";
 constexpr const char* ObjectNamesArray = "ObjectNames";
+/// Distributed runs only (vtkIllustrationPieces.h): the input's global ids, per object,
+/// carried so that process 0 orders the gathered lines as one process orders them.
+constexpr const char* SourcePointIdsArray = "SourcePointIds";
+constexpr const char* SourceCellIdsArray = "SourceCellIds";
 constexpr const char* WidthArray = "Width";
 constexpr const char* SaturationArray = "Saturation";
 constexpr const char* OpacityArray = "Opacity";
@@ -104,11 +110,11 @@ inline bool IsReservedArrayName(const char* name)
   {
     return false;
   }
-  for (const char* reserved :
-    { EdgeTypeArray, EdgeFlagsArray, ObjectIdArray, FaceIdsArray, SegmentFaceIdsArray, PathIdArray,
-      PathParameterArray, PathLengthArray, ClosedArray, VisibleArray, QuantitativeInvisibilityArray,
-      NormalsArray, LabelArray, EdgeNeighborsArray, EdgeClassesArray, ObjectNamesArray,
-      StrokeIndexArray, LineEndArray, DashArray, ImageSpaceArray, ImageSizeArray, DPIArray })
+  for (const char* reserved : { EdgeTypeArray, EdgeFlagsArray, ObjectIdArray, FaceIdsArray,
+         SegmentFaceIdsArray, PathIdArray, PathParameterArray, PathLengthArray, ClosedArray,
+         VisibleArray, QuantitativeInvisibilityArray, NormalsArray, LabelArray, EdgeNeighborsArray,
+         EdgeClassesArray, ObjectNamesArray, SourcePointIdsArray, SourceCellIdsArray,
+         StrokeIndexArray, LineEndArray, DashArray, ImageSpaceArray, ImageSizeArray, DPIArray })
   {
     if (std::strcmp(name, reserved) == 0)
     {

@@ -15,7 +15,9 @@
  * piece; vtkFeatureLineExtractor extracts the local edges and gathers them to process 0,
  * which matches the edges along the seams between pieces (no false boundaries); process
  * 0 then holds every line, and vtkLineVisibilityFilter traces them against every
- * process's occluders; the other processes' lines are empty. The stages' executions are
+ * process's occluders, in step; the other processes' lines are empty. With point and
+ * cell GlobalIds on the pieces, numbered as in the whole input, the lines are those of
+ * one process drawing the whole input. The stages' executions are
  * collective (every process runs them, in the same order; a failure on one fails all);
  * a distributed scene surface is not stopped midway by AbortExecute. An MPI program
  * that draws a whole scene on each process gives its filters SetController(nullptr).

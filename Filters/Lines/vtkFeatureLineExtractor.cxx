@@ -540,10 +540,15 @@ public:
     if (this->OutId[v] < 0)
     {
       this->OutId[v] = this->Points->InsertNextPoint(this->W.Points + 3 * v);
+      this->Source.push_back(v);
     }
     return this->OutId[v];
   }
-  vtkIdType NewPoint(const Vec3& p) { return this->Points->InsertNextPoint(p.data()); }
+  vtkIdType NewPoint(const Vec3& p)
+  {
+    this->Source.push_back(-1);
+    return this->Points->InsertNextPoint(p.data());
+  }
 
   void Add(vtkIdType p0, vtkIdType p1, unsigned char type, unsigned short flags, int object,
     vtkIdType f1, vtkIdType f2, const Vec3& normal)
@@ -590,10 +595,36 @@ public:
     cd->SetNormals(this->Normals);
   }
 
+  // Distributed runs: the scene's SourcePointIds of each output point (-1 for a point
+  // made on a face) and SourceCellIds of each line's faces, added to `out`.
+  void FillKeys(const vtkIdType* pointKeys, const vtkIdType* faceKeys, vtkPolyData* out) const
+  {
+    vtkNew<vtkIdTypeArray> points;
+    points->SetName(vtkIllustration::SourcePointIdsArray);
+    points->SetNumberOfValues(static_cast<vtkIdType>(this->Source.size()));
+    for (size_t i = 0; i < this->Source.size(); ++i)
+    {
+      points->SetValue(
+        static_cast<vtkIdType>(i), this->Source[i] >= 0 ? pointKeys[this->Source[i]] : -1);
+    }
+    vtkNew<vtkIdTypeArray> faces;
+    faces->SetName(vtkIllustration::SourceCellIdsArray);
+    faces->SetNumberOfComponents(2);
+    faces->SetNumberOfTuples(this->Faces->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < this->Faces->GetNumberOfValues(); ++i)
+    {
+      const vtkIdType f = this->Faces->GetValue(i);
+      faces->SetValue(i, f >= 0 && f < this->W.NumTris ? faceKeys[f] : -1);
+    }
+    out->GetPointData()->AddArray(points);
+    out->GetCellData()->AddArray(faces);
+  }
+
 private:
   const World& W;
   const Projection& View;
   std::vector<vtkIdType> OutId;
+  std::vector<int> Source; // per output point: its scene point, or -1
   vtkNew<vtkPoints> Points;
   vtkNew<vtkCellArray> Lines;
   vtkNew<vtkUnsignedCharArray> Types;
@@ -643,6 +674,7 @@ struct OpenEdge
   vtkIdType Face; // in the whole scene (the pieces' faces numbered one after the other)
   int Object, Placement;
   unsigned char Front;
+  vtkIdType KeyA = -1, KeyB = -1, FaceKey = -1; // SourcePointIds of A and B, SourceCellIds
 };
 
 // What the matching of open edges across the pieces needs of the extractor.
@@ -662,6 +694,7 @@ struct GatheredEdge
   int Object;
   vtkIdType Faces[2];
   Vec3 Normal;
+  vtkIdType KeyA, KeyB, FaceKey; // SourcePointIds of A and B, SourceCellIds of Faces[0]
 
   bool operator<(const GatheredEdge& o) const
   {
@@ -689,15 +722,20 @@ struct GatheredEdge
   }
 };
 
-GatheredEdge MakeGathered(const Vec3& a, const Vec3& b)
+GatheredEdge MakeGathered(const Vec3& a, const Vec3& b, vtkIdType keyA = -1, vtkIdType keyB = -1)
 {
   GatheredEdge e{};
-  e.A = std::min(a, b);
-  e.B = std::max(a, b);
+  const bool swap = b < a;
+  e.A = swap ? b : a;
+  e.B = swap ? a : b;
+  e.KeyA = swap ? keyB : keyA;
+  e.KeyB = swap ? keyA : keyB;
+  e.FaceKey = -1;
   return e;
 }
 
-// fn(cell, a, b) for every two-point line cell of `pd` (a and b its end points).
+// fn(cell, a, b, ia, ib) for every two-point line cell of `pd` (a and b its end points,
+// ia and ib their point ids).
 template <typename Fn>
 void ForTwoPointLines(vtkPolyData* pd, Fn&& fn)
 {
@@ -713,7 +751,7 @@ void ForTwoPointLines(vtkPolyData* pd, Fn&& fn)
       Vec3 a, b;
       pd->GetPoint(ids[0], a.data());
       pd->GetPoint(ids[1], b.data());
-      fn(c, a, b);
+      fn(c, a, b, ids[0], ids[1]);
     }
   }
 }
@@ -736,6 +774,9 @@ void PackOpenEdges(const std::vector<OpenEdge>& open, vtkPolyData* pd)
   placement->SetName("Placement");
   vtkNew<vtkUnsignedCharArray> front;
   front->SetName("Front");
+  vtkNew<vtkIdTypeArray> keys;
+  keys->SetName("Keys");
+  keys->SetNumberOfComponents(3);
   for (const OpenEdge& e : open)
   {
     const vtkIdType ids[2] = { pts->InsertNextPoint(e.A.data()), pts->InsertNextPoint(e.B.data()) };
@@ -746,11 +787,13 @@ void PackOpenEdges(const std::vector<OpenEdge>& open, vtkPolyData* pd)
     object->InsertNextValue(e.Object);
     placement->InsertNextValue(e.Placement);
     front->InsertNextValue(e.Front);
+    const vtkIdType k[3] = { e.KeyA, e.KeyB, e.FaceKey };
+    keys->InsertNextTypedTuple(k);
   }
   pd->SetPoints(pts);
   pd->SetLines(lines);
   for (vtkAbstractArray* a :
-    std::initializer_list<vtkAbstractArray*>{ normal, label, face, object, placement, front })
+    std::initializer_list<vtkAbstractArray*>{ normal, label, face, object, placement, front, keys })
   {
     pd->GetCellData()->AddArray(a);
   }
@@ -770,12 +813,14 @@ void UnpackOpenEdges(vtkDataObject* obj, std::vector<OpenEdge>& open)
   vtkDataArray* object = cd->GetArray("Object");
   vtkDataArray* placement = cd->GetArray("Placement");
   vtkDataArray* front = cd->GetArray("Front");
-  if (!normal || !label || !face || !object || !placement || !front)
+  vtkDataArray* keys = cd->GetArray("Keys");
+  if (!normal || !label || !face || !object || !placement || !front || !keys ||
+    keys->GetNumberOfComponents() != 3)
   {
     return;
   }
   ForTwoPointLines(pd,
-    [&](vtkIdType c, const Vec3& a, const Vec3& b)
+    [&](vtkIdType c, const Vec3& a, const Vec3& b, vtkIdType, vtkIdType)
     {
       OpenEdge e;
       e.A = a;
@@ -786,6 +831,9 @@ void UnpackOpenEdges(vtkDataObject* obj, std::vector<OpenEdge>& open)
       e.Object = static_cast<int>(object->GetComponent(c, 0));
       e.Placement = static_cast<int>(placement->GetComponent(c, 0));
       e.Front = static_cast<unsigned char>(front->GetComponent(c, 0));
+      e.KeyA = static_cast<vtkIdType>(keys->GetComponent(c, 0));
+      e.KeyB = static_cast<vtkIdType>(keys->GetComponent(c, 1));
+      e.FaceKey = static_cast<vtkIdType>(keys->GetComponent(c, 2));
       open.push_back(e);
     });
 }
@@ -808,10 +856,22 @@ void ReadPieceLines(vtkDataObject* obj, std::vector<GatheredEdge>& out)
   {
     return;
   }
+  auto* pointKeys = vtkIdTypeArray::SafeDownCast(
+    pd->GetPointData()->GetArray(vtkIllustration::SourcePointIdsArray));
+  auto* faceKeys = vtkIdTypeArray::SafeDownCast(cd->GetArray(vtkIllustration::SourceCellIdsArray));
+  if (pointKeys && pointKeys->GetNumberOfValues() != pd->GetNumberOfPoints())
+  {
+    pointKeys = nullptr;
+  }
   ForTwoPointLines(pd,
-    [&](vtkIdType c, const Vec3& a, const Vec3& b)
+    [&](vtkIdType c, const Vec3& a, const Vec3& b, vtkIdType ia, vtkIdType ib)
     {
-      GatheredEdge e = MakeGathered(a, b);
+      GatheredEdge e = MakeGathered(
+        a, b, pointKeys ? pointKeys->GetValue(ia) : -1, pointKeys ? pointKeys->GetValue(ib) : -1);
+      e.FaceKey =
+        faceKeys && faceKeys->GetNumberOfComponents() == 2 && c < faceKeys->GetNumberOfTuples()
+        ? faceKeys->GetValue(2 * c)
+        : -1;
       e.Type = static_cast<unsigned char>(types->GetComponent(c, 0));
       e.Flags = static_cast<unsigned short>(flags->GetComponent(c, 0));
       e.Object = static_cast<int>(objects->GetComponent(c, 0));
@@ -860,7 +920,8 @@ void MatchOpenEdges(
     {
       return;
     }
-    GatheredEdge g = MakeGathered(e.A, e.B);
+    GatheredEdge g = MakeGathered(e.A, e.B, e.KeyA, e.KeyB);
+    g.FaceKey = e.FaceKey;
     g.Type = E::BOUNDARY;
     g.Flags = 1u << E::BOUNDARY;
     g.Object = e.Object;
@@ -893,7 +954,8 @@ void MatchOpenEdges(
     {
       return;
     }
-    GatheredEdge e = MakeGathered(f.A, f.B);
+    GatheredEdge e = MakeGathered(f.A, f.B, f.KeyA, f.KeyB);
+    e.FaceKey = f.FaceKey;
     e.Flags = flags;
     e.Type = TypeOfFlags(flags);
     e.Object = std::min(f.Object, g.Object);
@@ -937,7 +999,8 @@ void MatchOpenEdges(
         // More than two faces of the object: non-manifold, from its first two faces.
         const OpenEdge& f = open[group[i]];
         const OpenEdge& g = open[group[i + 1]];
-        GatheredEdge e = MakeGathered(f.A, f.B);
+        GatheredEdge e = MakeGathered(f.A, f.B, f.KeyA, f.KeyB);
+        e.FaceKey = f.FaceKey;
         e.Type = E::NON_MANIFOLD;
         e.Flags = 1u << E::NON_MANIFOLD;
         e.Object = f.Object;
@@ -963,11 +1026,96 @@ void MatchOpenEdges(
   }
 }
 
-// Process 0's output: every gathered line, in the order of its end points, points shared
-// by position; the arrays of LineOutput.
+// The part of the extractor's output an edge of this type comes from, in its order: the
+// feature edges, then smooth contours, suggestive contours and intersections.
+int SectionOf(unsigned char type)
+{
+  using E = vtkFeatureLineExtractor;
+  return type == E::SMOOTH_CONTOUR  ? 1
+    : type == E::SUGGESTIVE_CONTOUR ? 2
+    : type == E::INTERSECTION       ? 3
+                                    : 0;
+}
+
+// Orders the gathered feature edges as one process orders them, when every end point
+// has a key (SourcePointIds): one process numbers each object's points in the order of
+// their first occurrence and sorts the edges by their end points' ids, the lower first
+// (an edge between two objects by the lower object's, where its lowest face is), then
+// by face. The keys of one position in one object are made the smallest any piece has
+// (duplicate points held by different processes), the edges turned so that A has the
+// lower key, and sorted by object, keys and face key; false (nothing changed) when some
+// end point of a feature edge has no key.
+bool OrderByKeys(std::vector<GatheredEdge>& edges)
+{
+  std::map<std::pair<int, Vec3>, vtkIdType> smallest;
+  for (const GatheredEdge& e : edges)
+  {
+    if (SectionOf(e.Type) != 0)
+    {
+      continue;
+    }
+    if (e.KeyA < 0 || e.KeyB < 0)
+    {
+      return false;
+    }
+    for (const auto& end : { std::make_pair(e.A, e.KeyA), std::make_pair(e.B, e.KeyB) })
+    {
+      auto it = smallest.emplace(std::make_pair(e.Object, end.first), end.second).first;
+      it->second = std::min(it->second, end.second);
+    }
+  }
+  for (GatheredEdge& e : edges)
+  {
+    if (SectionOf(e.Type) != 0)
+    {
+      continue;
+    }
+    e.KeyA = smallest[{ e.Object, e.A }];
+    e.KeyB = smallest[{ e.Object, e.B }];
+    if (e.KeyB < e.KeyA)
+    {
+      std::swap(e.A, e.B);
+      std::swap(e.KeyA, e.KeyB);
+    }
+  }
+  std::stable_sort(edges.begin(), edges.end(),
+    [](const GatheredEdge& x, const GatheredEdge& y)
+    {
+      const int sx = SectionOf(x.Type), sy = SectionOf(y.Type);
+      if (sx != sy || sx != 0)
+      {
+        return sx < sy;
+      }
+      if (x.Object != y.Object)
+      {
+        return x.Object < y.Object;
+      }
+      if (x.KeyA != y.KeyA)
+      {
+        return x.KeyA < y.KeyA;
+      }
+      if (x.KeyB != y.KeyB)
+      {
+        return x.KeyB < y.KeyB;
+      }
+      return x.FaceKey < y.FaceKey;
+    });
+  return true;
+}
+
+// Process 0's output: every gathered line, points shared by position; the arrays of
+// LineOutput. The lines are in the order one process gives them where the pieces have
+// SourcePointIds (OrderByKeys), else in the order of their end points' positions (the
+// same for any decomposition); each part (SectionOf) after the one before.
 void FillGathered(std::vector<GatheredEdge>& edges, vtkPolyData* out)
 {
-  std::sort(edges.begin(), edges.end());
+  std::sort(edges.begin(), edges.end(),
+    [](const GatheredEdge& x, const GatheredEdge& y)
+    {
+      const int sx = SectionOf(x.Type), sy = SectionOf(y.Type);
+      return sx != sy ? sx < sy : x < y;
+    });
+  OrderByKeys(edges);
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -1507,6 +1655,21 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
   this->UpdateProgress(0.7);
 
   LineOutput lines(w, view);
+  // Distributed runs: the input's global ids of the scene's points and faces, if it has them.
+  const vtkIdType* pointKeys = nullptr;
+  const vtkIdType* faceKeys = nullptr;
+  if (open)
+  {
+    auto* pk = vtkIdTypeArray::SafeDownCast(
+      input->GetPointData()->GetArray(vtkIllustration::SourcePointIdsArray));
+    auto* fk = vtkIdTypeArray::SafeDownCast(
+      input->GetCellData()->GetArray(vtkIllustration::SourceCellIdsArray));
+    if (pk && fk && pk->GetNumberOfValues() == w.NumPoints && fk->GetNumberOfValues() == w.NumTris)
+    {
+      pointKeys = pk->GetPointer(0);
+      faceKeys = fk->GetPointer(0);
+    }
+  }
   for (const FeatureEdge& e : edges)
   {
     if (!e.Open)
@@ -1516,9 +1679,16 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
     }
     const int o = w.Objects[e.F1];
     const std::vector<int>& place = w.Placement;
-    open->Edges.push_back({ Get(w.Points + 3 * e.A), Get(w.Points + 3 * e.B),
-      Get(w.FaceNormals + 3 * e.F1), w.Labels ? w.Labels->GetComponent(e.F1, 0) : 0.0, e.F1, o,
-      o >= 0 && o < static_cast<int>(place.size()) ? place[o] : 0, front[e.F1] });
+    OpenEdge edge{ Get(w.Points + 3 * e.A), Get(w.Points + 3 * e.B), Get(w.FaceNormals + 3 * e.F1),
+      w.Labels ? w.Labels->GetComponent(e.F1, 0) : 0.0, e.F1, o,
+      o >= 0 && o < static_cast<int>(place.size()) ? place[o] : 0, front[e.F1] };
+    if (pointKeys)
+    {
+      edge.KeyA = pointKeys[e.A];
+      edge.KeyB = pointKeys[e.B];
+      edge.FaceKey = faceKeys[e.F1];
+    }
+    open->Edges.push_back(edge);
   }
   if (this->ExtractSmoothContours)
   {
@@ -1596,6 +1766,10 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
     AddIntersections(w, cache.Segments, lines);
   }
   lines.Fill(output);
+  if (pointKeys)
+  {
+    lines.FillKeys(pointKeys, faceKeys, output);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

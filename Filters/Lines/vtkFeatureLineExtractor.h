@@ -224,11 +224,14 @@ public:
   /// process, each extracts the lines of its own piece of the scene surface and process
   /// 0 gathers them, joining the edges along the seams between pieces (two faces of one
   /// object held by different processes: a crease, contour or border, or nothing, as in
-  /// the whole surface; no false boundary); process 0's output is then every line (in
-  /// the order of their end points' coordinates, whatever the pieces), the others' are
-  /// empty. Smooth and suggestive contours near a seam use the vertex normals of one
-  /// piece, and intersections are found within each piece only. Default: the global
-  /// controller (vtkMultiProcessController::GetGlobalController()).
+  /// the whole surface; no false boundary); process 0's output is then every line, the
+  /// others' are empty. Where the scene surface has SourcePointIds for every end point
+  /// (the input pieces' point GlobalIds, vtkSceneSurfaceFilter), the feature edges are
+  /// in the order and direction one process gives them from the whole input numbered
+  /// that way; otherwise in the order of their end points' coordinates (whatever the
+  /// pieces). Smooth and suggestive contours come after them, by position; near a seam
+  /// they use the vertex normals of one piece; intersections are found within each piece
+  /// only. Default: the global controller (vtkMultiProcessController::GetGlobalController()).
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}

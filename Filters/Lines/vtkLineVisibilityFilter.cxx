@@ -34,8 +34,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkLineVisibilityFilter);
@@ -167,47 +172,66 @@ void AbsorbShortPieces(std::vector<OutPoint>& out, double minLength, ScreenFn&& 
 
 // Per input point, the distance within which a smooth-contour point ignores hits: `factor`
 // times the longest edge of the face it lies on (its SegmentFaceIds). Empty when the
-// lines have no smooth contours.
-std::vector<double> ClearanceOfSmoothContours(
-  vtkPolyData* lines, vtkPolyData* occluders, double factor)
+// lines have no smooth contours. Distributed runs: the faces are numbered over the whole
+// scene, this process's from `faceOffset`; each process measures the faces it holds and
+// the largest value over the processes is kept (every process then has them all).
+std::vector<double> ClearanceOfSmoothContours(vtkPolyData* lines, vtkPolyData* occluders,
+  double factor, vtkMultiProcessController* distributed, vtkIdType faceOffset)
 {
   std::vector<double> clearance;
   vtkDataArray* type = lines->GetPointData()->GetArray(vtkIllustration::EdgeTypeArray);
   auto* faces = vtkIdTypeArray::SafeDownCast(
     lines->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray));
-  vtkCellArray* polys = occluders ? occluders->GetPolys() : nullptr;
-  if (!(factor > 0) || !type || !faces || faces->GetNumberOfComponents() != 2 || !polys ||
-    !occluders->GetPoints() || occluders->GetNumberOfVerts() + occluders->GetNumberOfLines() > 0)
+  const vtkIdType numPoints = lines->GetNumberOfPoints();
+  if (!(factor > 0) || !type || !faces || faces->GetNumberOfComponents() != 2 ||
+    type->GetNumberOfTuples() < numPoints || faces->GetNumberOfTuples() < numPoints)
+  {
+    return clearance; // (decided by the lines alone: the same on every process)
+  }
+  auto smooth = [&](vtkIdType i)
+  { return static_cast<int>(type->GetComponent(i, 0)) == vtkFeatureLineExtractor::SMOOTH_CONTOUR; };
+  vtkIdType first = 0;
+  while (first < numPoints && !smooth(first))
+  {
+    ++first;
+  }
+  if (first == numPoints)
   {
     return clearance;
   }
-  const vtkIdType numPoints = lines->GetNumberOfPoints();
-  const vtkIdType numFaces = polys->GetNumberOfCells();
-  vtkPoints* pts = occluders->GetPoints();
-  vtkNew<vtkIdList> corners;
-  for (vtkIdType i = 0; i < numPoints; ++i)
+  clearance.assign(static_cast<size_t>(numPoints), 0.0);
+  vtkCellArray* polys = occluders ? occluders->GetPolys() : nullptr;
+  if (polys && occluders->GetPoints() &&
+    occluders->GetNumberOfVerts() + occluders->GetNumberOfLines() == 0)
   {
-    if (static_cast<int>(type->GetComponent(i, 0)) != vtkFeatureLineExtractor::SMOOTH_CONTOUR)
+    const vtkIdType numFaces = polys->GetNumberOfCells();
+    vtkPoints* pts = occluders->GetPoints();
+    vtkNew<vtkIdList> corners;
+    for (vtkIdType i = first; i < numPoints; ++i)
     {
-      continue;
+      vtkIdType f[2];
+      faces->GetTypedTuple(i, f);
+      const vtkIdType local = f[0] - faceOffset;
+      if (!smooth(i) || f[0] < 0 || local < 0 || local >= numFaces)
+      {
+        continue;
+      }
+      polys->GetCellAtId(local, corners);
+      double longest = 0.0;
+      for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
+      {
+        double a[3], b[3];
+        pts->GetPoint(corners->GetId(k), a);
+        pts->GetPoint(corners->GetId((k + 1) % corners->GetNumberOfIds()), b);
+        longest = std::max(longest, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
+      }
+      clearance[static_cast<size_t>(i)] = factor * longest;
     }
-    vtkIdType f[2];
-    faces->GetTypedTuple(i, f);
-    if (f[0] < 0 || f[0] >= numFaces)
-    {
-      continue;
-    }
-    clearance.resize(static_cast<size_t>(numPoints), 0.0);
-    polys->GetCellAtId(f[0], corners);
-    double longest = 0.0;
-    for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
-    {
-      double a[3], b[3];
-      pts->GetPoint(corners->GetId(k), a);
-      pts->GetPoint(corners->GetId((k + 1) % corners->GetNumberOfIds()), b);
-      longest = std::max(longest, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
-    }
-    clearance[static_cast<size_t>(i)] = factor * longest;
+  }
+  if (distributed)
+  {
+    std::vector<double> mine(clearance);
+    distributed->AllReduce(mine.data(), clearance.data(), numPoints, vtkCommunicator::MAX_OP);
   }
   return clearance;
 }
@@ -248,8 +272,14 @@ struct Visibility
   }
 };
 
+// A value not known yet: a distributed run asks every process for it first.
+constexpr int Unknown = std::numeric_limits<int>::min();
+
 // ---- Trace every line: sample each segment every Spacing pixels, bisect each change of
-// visibility to Tolerance pixels, absorb slivers.
+// visibility to Tolerance pixels, absorb slivers. TraceCell asks `value(i, u, p, ignore,
+// numIgnore, clearance)` for the value at point p, on segment i at u (u = -1: vertex i);
+// one process evaluates it there, a distributed run looks it up among the values already
+// combined over the processes (TraceTogether).
 struct TraceLines
 {
   vtkPolyData* Input;
@@ -264,29 +294,45 @@ struct TraceLines
   std::vector<std::vector<OutPoint>>& Results;
   std::atomic<vtkIdType> Rays{ 0 };
 
+  // The line's object: context objects hide only their own lines.
+  int ObjectOf(vtkIdType c) const
+  {
+    return this->Objects ? static_cast<int>(this->Objects->GetComponent(c, 0)) : -1;
+  }
+
   void operator()(vtkIdType begin, vtkIdType end)
   {
     vtkIdType rays = 0;
     for (vtkIdType c = begin; c < end && !this->Abort(); ++c)
     {
-      rays += this->TraceCell(c);
+      const int object = this->ObjectOf(c);
+      this->TraceCell(c,
+        [&](vtkIdType, double, const double* p, const vtkIdType* ignore, int numIgnore,
+          double clearance)
+        {
+          ++rays;
+          return this->Visible(p, ignore, numIgnore, clearance, object);
+        });
     }
     this->Rays += rays;
   }
 
-  vtkIdType TraceCell(vtkIdType c)
+  // Results[c] from the values `value` gives; false, with Results[c] empty, when some
+  // were Unknown (each asked for once: the vertices, the samples, and in each interval
+  // whose ends differ the first bisection point not known yet).
+  template <typename ValueFn>
+  bool TraceCell(vtkIdType c, ValueFn&& value) const
   {
     const std::vector<vtkIdType>& ids = this->CellPoints[c];
     const size_t n = ids.size();
+    std::vector<OutPoint>& out = this->Results[c];
+    out.clear();
     if (n < 2)
     {
-      return 0;
+      return true;
     }
     vtkPoints* inPoints = this->Input->GetPoints();
-    vtkIdType rays = 0;
-    // The line's object: context objects hide only their own lines.
-    const int object = this->Objects ? static_cast<int>(this->Objects->GetComponent(c, 0)) : -1;
-    std::vector<OutPoint>& out = this->Results[c];
+    bool complete = true;
     std::vector<double> px(n), py(n);
     std::vector<char> onScreen(n);
     std::vector<int> vertexValue(n);
@@ -320,9 +366,9 @@ struct TraceLines
       {
         ignore[2] = ignore[3] = -1;
       }
-      vertexValue[i] =
-        this->Visible(p, ignore, 4, std::max(clearance(i), i > 0 ? clearance(i - 1) : 0.0), object);
-      ++rays;
+      vertexValue[i] = value(static_cast<vtkIdType>(i), -1.0, p, ignore, 4,
+        std::max(clearance(i), i > 0 ? clearance(i - 1) : 0.0));
+      complete &= vertexValue[i] != Unknown;
     }
     out.push_back({ 0, 0.0, vertexValue[0], true });
     for (size_t i = 0; i + 1 < n; ++i)
@@ -333,15 +379,14 @@ struct TraceLines
       vtkIdType ignore[2];
       faces(i, ignore);
       const double near = std::max(clearance(i), clearance(i + 1));
-      auto value = [&](double u)
+      auto at = [&](double u)
       {
         double p[3];
         for (int k = 0; k < 3; ++k)
         {
           p[k] = a[k] + u * (b[k] - a[k]);
         }
-        ++rays;
-        return this->Visible(p, ignore, 2, near, object);
+        return value(static_cast<vtkIdType>(i), u, p, ignore, 2, near);
       };
       const double lengthPx = onScreen[i] && onScreen[i + 1]
         ? std::hypot(px[i + 1] - px[i], py[i + 1] - py[i])
@@ -353,10 +398,12 @@ struct TraceLines
       for (int k = 1; k <= samples; ++k)
       {
         const double uNext = static_cast<double>(k) / samples;
-        const int vNext = k == samples ? vertexValue[i + 1] : value(uNext);
+        const int vNext = k == samples ? vertexValue[i + 1] : at(uNext);
         double lo = uPrev, hi = uNext;
         int vLo = vPrev;
-        while (vLo != vNext)
+        bool known = vLo != Unknown && vNext != Unknown;
+        complete &= known;
+        while (known && vLo != vNext)
         {
           // Bisect for the first change after lo.
           int vHi = vNext;
@@ -364,7 +411,12 @@ struct TraceLines
           while ((h - lo) * std::max(lengthPx, 1e-9) > this->Tolerance && (h - lo) > 1e-12)
           {
             const double mid = 0.5 * (lo + h);
-            const int vm = value(mid);
+            const int vm = at(mid);
+            if (vm == Unknown)
+            {
+              known = complete = false;
+              break;
+            }
             if (vm == vLo)
             {
               lo = mid;
@@ -374,6 +426,10 @@ struct TraceLines
               h = mid;
               vHi = vm;
             }
+          }
+          if (!known)
+          {
+            break;
           }
           const double u = 0.5 * (lo + h);
           out.push_back({ static_cast<vtkIdType>(i), u, vLo, false });
@@ -385,6 +441,11 @@ struct TraceLines
         vPrev = vNext;
       }
       out.push_back({ static_cast<vtkIdType>(i + 1), 0.0, vertexValue[i + 1], false });
+    }
+    if (!complete)
+    {
+      out.clear();
+      return false;
     }
     if (this->MinimumPiece > 0.0)
     {
@@ -405,207 +466,172 @@ struct TraceLines
       };
       AbsorbShortPieces(out, this->MinimumPiece, screen);
     }
-    return rays;
+    return true;
   }
 };
 
-// ---- Distributed runs: every process traces every line against its own piece of the
-// occluders, and process 0 combines, point by point, what lies in front.
+// ---- Distributed runs: every process holds every line and runs the same trace, in
+// step. In each round every line still waiting asks for the values it needs next (the
+// same points, in the same order, on every process); each process evaluates them against
+// its own piece of the occluders, and the values are summed over the processes, so that
+// the trace sees what one process holding every occluder would see: behind the eye for
+// all or none, the surfaces in front added up (binary: any hides), seen through context
+// where nothing hides and any process saw context. The next round's points follow from
+// those values; the trace ends when no line waits. Rounds are one per bisection step
+// (about log2 of a segment's length over Tolerance, times the changes in one sample
+// interval).
 
-// The whole scene's value at a point from the processes' values there: behind the eye
-// for all or none; the surfaces in front add up (binary: any hides); a point that
-// nothing hides is seen through context when any process saw context in front of it.
-int CombineValues(const std::vector<int>& values, bool count)
+// A process's value, for summing over the processes, and the sum back as a value.
+constexpr long long BehindEye = 1LL << 40, SeenContext = 1LL << 20;
+long long EncodeValue(int v)
 {
-  int hits = 0;
-  bool through = false;
-  for (int v : values)
+  return v == -1 ? BehindEye : (v == ThroughContext ? SeenContext : static_cast<long long>(v));
+}
+int DecodeValue(long long sum, bool count)
+{
+  if (sum >= BehindEye)
   {
-    if (v == -1)
-    {
-      return -1;
-    }
-    if (v == ThroughContext)
-    {
-      through = true;
-    }
-    else if (v > 0)
-    {
-      hits = count ? std::min(hits + v, 64) : 1;
-    }
+    return -1;
   }
-  return hits > 0 ? hits : (through ? ThroughContext : 0);
+  const long long hits = sum % SeenContext;
+  if (hits > 0)
+  {
+    return count ? static_cast<int>(std::min(hits, 64LL)) : 1;
+  }
+  return sum >= SeenContext ? ThroughContext : 0;
 }
 
-// One process's trace of one line as a step function: the value at each vertex and the
-// changes (u, value after) along each segment, in order.
-struct Steps
+// Where a point's value is kept between rounds: its segment and u (-1 for a vertex).
+struct TraceKey
 {
-  std::vector<int> Vertex;
-  std::vector<std::vector<std::pair<double, int>>> Changes;
+  vtkIdType Segment;
+  double U;
+  bool operator==(const TraceKey& o) const { return this->Segment == o.Segment && this->U == o.U; }
+};
+struct TraceKeyHash
+{
+  size_t operator()(const TraceKey& k) const
+  {
+    uint64_t bits;
+    std::memcpy(&bits, &k.U, sizeof bits);
+    return std::hash<uint64_t>()(bits ^ (static_cast<uint64_t>(k.Segment) * 0x9E3779B97F4A7C15ull));
+  }
 };
 
-// Read a trace written by TraceLines::TraceCell (without absorbing short pieces): the
-// vertex points (U = 0) and, between them, pairs of points at one U (the value before,
-// then the value after a change).
-void ReadSteps(const double* data, vtkIdType count, size_t numPoints, Steps& steps)
+// A point a line waits for: where it is kept, and what this process traces there.
+struct TraceQuery
 {
-  steps.Vertex.assign(numPoints, 0);
-  steps.Changes.assign(numPoints > 0 ? numPoints - 1 : 0, {});
-  for (vtkIdType k = 0; k < count; ++k)
-  {
-    const double* op = data + 4 * k;
-    const size_t segment = static_cast<size_t>(op[0]);
-    const int value = static_cast<int>(op[2]);
-    if (op[1] == 0.0)
-    {
-      if (segment < numPoints)
-      {
-        steps.Vertex[segment] = value;
-      }
-    }
-    else if (op[3] != 0.0 && segment < steps.Changes.size())
-    {
-      steps.Changes[segment].emplace_back(op[1], value);
-    }
-  }
-}
+  TraceKey Key;
+  double P[3];
+  vtkIdType Ignore[4];
+  int NumIgnore;
+  double Clearance;
+};
 
-// The trace of one line for the whole scene, in TraceCell's form, from every process's.
-std::vector<OutPoint> MergeSteps(const std::vector<Steps>& all, size_t numPoints, bool count)
+// The whole trace of a distributed run, on every process (results on all of them);
+// false when this or another process was stopped, or the processes disagree.
+bool TraceTogether(vtkMultiProcessController* controller, TraceLines& trace, vtkIdType numCells,
+  bool count, int& rounds, std::string& error)
 {
-  std::vector<OutPoint> out;
-  if (numPoints < 2 || all.empty())
+  rounds = 0;
+  const size_t cells = static_cast<size_t>(numCells);
+  std::vector<std::unordered_map<TraceKey, int, TraceKeyHash>> known(cells);
+  std::vector<std::vector<TraceQuery>> waiting(cells);
+  std::vector<vtkIdType> active(cells);
+  for (size_t c = 0; c < cells; ++c)
   {
-    return out;
+    active[c] = static_cast<vtkIdType>(c);
   }
-  std::vector<int> current(all.size());
-  auto vertexValue = [&](size_t i)
+  vtkIdType rays = 0;
+  std::vector<long long> mine, all;
+  std::vector<size_t> offsets;
+  while (!active.empty())
   {
-    for (size_t r = 0; r < all.size(); ++r)
-    {
-      current[r] = all[r].Vertex[i];
-    }
-    return CombineValues(current, count);
-  };
-  out.push_back({ 0, 0.0, vertexValue(0), true });
-  struct Change
-  {
-    double U;
-    size_t Process;
-    int Value;
-  };
-  std::vector<Change> changes;
-  for (size_t i = 0; i + 1 < numPoints; ++i)
-  {
-    int value = vertexValue(i); // sets `current` to every process's value at vertex i
-    changes.clear();
-    for (size_t r = 0; r < all.size(); ++r)
-    {
-      for (const auto& c : all[r].Changes[i])
+    vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        changes.push_back({ c.first, r, c.second });
-      }
-    }
-    std::sort(changes.begin(), changes.end(),
-      [](const Change& a, const Change& b)
-      { return a.U < b.U || (a.U == b.U && a.Process < b.Process); });
-    for (size_t k = 0; k < changes.size();)
-    {
-      const double u = changes[k].U;
-      for (; k < changes.size() && changes[k].U == u; ++k)
-      {
-        current[changes[k].Process] = changes[k].Value;
-      }
-      const int next = CombineValues(current, count);
-      if (next != value)
-      {
-        out.push_back({ static_cast<vtkIdType>(i), u, value, false });
-        out.push_back({ static_cast<vtkIdType>(i), u, next, true });
-        value = next;
-      }
-    }
-    out.push_back({ static_cast<vtkIdType>(i + 1), 0.0, vertexValue(i + 1), false });
-  }
-  return out;
-}
-
-// Gather every process's traces on process 0 and combine them there, short pieces then
-// absorbed; false on the other processes.
-bool CombineTraces(vtkMultiProcessController* controller, vtkPolyData* lines,
-  const std::vector<std::vector<vtkIdType>>& cellPoints, const Projection& view,
-  std::vector<std::vector<OutPoint>>& results, bool count, double minimumPiece)
-{
-  // Each process's traces, flat: per line its number of points, then 4 numbers each.
-  std::vector<double> mine;
-  for (const auto& cell : results)
-  {
-    mine.push_back(static_cast<double>(cell.size()));
-    for (const OutPoint& op : cell)
-    {
-      mine.insert(mine.end(),
-        { static_cast<double>(op.Segment), op.U, static_cast<double>(op.Value),
-          op.StartsRun ? 1.0 : 0.0 });
-    }
-  }
-  const int numProcs = controller->GetNumberOfProcesses();
-  const int rank = controller->GetLocalProcessId();
-  const vtkIdType length = static_cast<vtkIdType>(mine.size());
-  std::vector<vtkIdType> lengths(static_cast<size_t>(numProcs), 0), offsets(lengths.size(), 0);
-  controller->Gather(&length, lengths.data(), 1, 0);
-  std::vector<double> all;
-  if (rank == 0)
-  {
-    vtkIdType total = 0;
-    for (int r = 0; r < numProcs; ++r)
-    {
-      offsets[static_cast<size_t>(r)] = total;
-      total += lengths[static_cast<size_t>(r)];
-    }
-    all.resize(static_cast<size_t>(total));
-  }
-  controller->GatherV(mine.data(), all.data(), length, lengths.data(), offsets.data(), 0);
-  if (rank != 0)
-  {
-    return false;
-  }
-  std::vector<size_t> at(static_cast<size_t>(numProcs));
-  for (int r = 0; r < numProcs; ++r)
-  {
-    at[static_cast<size_t>(r)] = static_cast<size_t>(offsets[static_cast<size_t>(r)]);
-  }
-  std::vector<Steps> steps(static_cast<size_t>(numProcs));
-  vtkPoints* points = lines->GetPoints();
-  for (size_t c = 0; c < results.size(); ++c)
-  {
-    const std::vector<vtkIdType>& ids = cellPoints[c];
-    for (size_t r = 0; r < steps.size(); ++r)
-    {
-      const vtkIdType n = static_cast<vtkIdType>(all[at[r]]);
-      ReadSteps(all.data() + at[r] + 1, n, ids.size(), steps[r]);
-      at[r] += 1 + 4 * static_cast<size_t>(n);
-    }
-    results[c] = MergeSteps(steps, ids.size(), count);
-    if (minimumPiece > 0.0 && !results[c].empty())
-    {
-      auto screen = [&](const OutPoint& op, double& x, double& y)
-      {
-        double a[3], b[3], p[3];
-        points->GetPoint(ids[op.Segment], a);
-        if (op.U == 0.0)
+        for (vtkIdType a = begin; a < end; ++a)
         {
-          return view.ToImage(a, x, y);
+          const size_t c = static_cast<size_t>(active[static_cast<size_t>(a)]);
+          std::vector<TraceQuery>& asked = waiting[c];
+          const auto& values = known[c];
+          asked.clear();
+          trace.TraceCell(static_cast<vtkIdType>(c),
+            [&](vtkIdType i, double u, const double* p, const vtkIdType* ignore, int numIgnore,
+              double clearance)
+            {
+              const auto it = values.find({ i, u });
+              if (it != values.end())
+              {
+                return it->second;
+              }
+              TraceQuery q{ { i, u }, { p[0], p[1], p[2] }, { -1, -1, -1, -1 }, numIgnore,
+                clearance };
+              std::copy(ignore, ignore + numIgnore, q.Ignore);
+              asked.push_back(q);
+              return Unknown;
+            });
         }
-        points->GetPoint(ids[op.Segment + 1], b);
-        for (int k = 0; k < 3; ++k)
-        {
-          p[k] = a[k] + op.U * (b[k] - a[k]);
-        }
-        return view.ToImage(p, x, y);
-      };
-      AbsorbShortPieces(results[c], minimumPiece, screen);
+      });
+    // Every process must ask for the same number of points (else the sums mix values).
+    offsets.assign(active.size() + 1, 0);
+    for (size_t a = 0; a < active.size(); ++a)
+    {
+      offsets[a + 1] = offsets[a] + waiting[static_cast<size_t>(active[a])].size();
     }
+    const long long total = static_cast<long long>(offsets.back());
+    long long range[2] = { total, -total }, agreed[2] = { 0, 0 };
+    controller->AllReduce(range, agreed, 2, vtkCommunicator::MIN_OP);
+    if (agreed[0] != total || -agreed[1] != total)
+    {
+      error = "the processes' lines differ (they asked for " + std::to_string(agreed[0]) + " to " +
+        std::to_string(-agreed[1]) + " values in one round)";
+      return false;
+    }
+    if (!vtkIllustration::AllSucceeded(controller, !trace.Abort()))
+    {
+      return false;
+    }
+    if (total == 0)
+    {
+      break;
+    }
+    mine.assign(static_cast<size_t>(total), 0);
+    all.assign(static_cast<size_t>(total), 0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType a = begin; a < end; ++a)
+        {
+          const vtkIdType c = active[static_cast<size_t>(a)];
+          const int object = trace.ObjectOf(c);
+          size_t k = offsets[static_cast<size_t>(a)];
+          for (const TraceQuery& q : waiting[static_cast<size_t>(c)])
+          {
+            mine[k++] = EncodeValue(trace.Visible(q.P, q.Ignore, q.NumIgnore, q.Clearance, object));
+          }
+        }
+      });
+    rays += total;
+    ++rounds;
+    controller->AllReduce(mine.data(), all.data(), total, vtkCommunicator::SUM_OP);
+    std::vector<vtkIdType> still;
+    for (size_t a = 0; a < active.size(); ++a)
+    {
+      const size_t c = static_cast<size_t>(active[a]);
+      size_t k = offsets[a];
+      for (const TraceQuery& q : waiting[c])
+      {
+        known[c][q.Key] = DecodeValue(all[k++], count);
+      }
+      if (!waiting[c].empty())
+      {
+        still.push_back(active[a]);
+      }
+    }
+    active.swap(still);
   }
+  trace.Rays += rays;
   return true;
 }
 
@@ -759,6 +785,7 @@ int vtkLineVisibilityFilter::RequestData(
   vtkPolyData* occluders = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->NumberOfRays = 0;
+  this->NumberOfRounds = 0;
   this->BuildSeconds = 0.0;
   this->TraceSeconds = 0.0;
   vtkIllustration::AbortCheck abort(this);
@@ -799,6 +826,10 @@ int vtkLineVisibilityFilter::RequestData(
             input->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray))
       {
         shared->GetPointData()->AddArray(faces);
+      }
+      if (vtkDataArray* types = input->GetPointData()->GetArray(vtkIllustration::EdgeTypeArray))
+      {
+        shared->GetPointData()->AddArray(types); // for the smooth contours' clearance
       }
       if (vtkDataArray* objects = input->GetCellData()->GetArray(vtkIllustration::ObjectIdArray))
       {
@@ -899,9 +930,8 @@ int vtkLineVisibilityFilter::RequestData(
       cellPoints[c].assign(ids, ids + n);
     }
   }
-  const std::vector<double> clearance = distributed
-    ? std::vector<double>() // (the faces of another piece are not known here)
-    : ClearanceOfSmoothContours(lines, occluders, this->SmoothContourClearance);
+  const std::vector<double> clearance = ClearanceOfSmoothContours(
+    lines, occluders, this->SmoothContourClearance, distributed, faceOffset);
   const int* size = this->View->GetImageSize();
   vtkDataArray* objects = lines->GetCellData()->GetArray(vtkIllustration::ObjectIdArray);
   if (objects && (objects->GetNumberOfComponents() != 1 || objects->GetNumberOfTuples() < numCells))
@@ -911,13 +941,31 @@ int vtkLineVisibilityFilter::RequestData(
   // Lines seen through a context object of another one get their own class.
   const Visibility visibility{ view, this->Locator, this->ComputeQuantitativeInvisibility, tnear,
     merge, context };
-  // Distributed: short pieces are absorbed once the processes' traces are combined.
   TraceLines trace{ lines, cellPoints, view, visibility, faceIds, objects, clearance,
-    this->SampleSpacing, this->Tolerance, distributed ? 0.0 : this->MinimumPieceLength,
-    0.5 * (size[0] + size[1]), abort, results };
-  vtkSMPTools::For(0, numCells, trace);
-  // Stopped (on any process, in a distributed run): nothing half-made goes downstream.
-  if (!vtkIllustration::AllSucceeded(distributed, !abort.Aborted()))
+    this->SampleSpacing, this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]),
+    abort, results };
+  std::string failed;
+  if (distributed)
+  {
+    if (!TraceTogether(distributed, trace, numCells, this->ComputeQuantitativeInvisibility,
+          this->NumberOfRounds, failed))
+    {
+      output->Initialize();
+      output->GetFieldData()->PassData(input->GetFieldData());
+      if (failed.empty())
+      {
+        return 1; // stopped (on some process): nothing half-made goes downstream
+      }
+      vtkErrorMacro(<< "Cannot compute visibility: " << failed << ".");
+      return 0;
+    }
+  }
+  else
+  {
+    vtkSMPTools::For(0, numCells, trace);
+  }
+  // Stopped: nothing half-made goes downstream.
+  if (abort.Aborted())
   {
     output->Initialize();
     output->GetFieldData()->PassData(input->GetFieldData());
@@ -925,10 +973,7 @@ int vtkLineVisibilityFilter::RequestData(
   }
   this->NumberOfRays = trace.Rays;
   this->UpdateProgress(0.8);
-
-  if (distributed &&
-    !CombineTraces(distributed, lines, cellPoints, view, results,
-      this->ComputeQuantitativeInvisibility, this->MinimumPieceLength))
+  if (distributed && distributed->GetLocalProcessId() != 0)
   {
     return 1; // the other processes' output is empty: process 0 holds the lines
   }
@@ -980,6 +1025,7 @@ void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "UseFaceIds: " << this->UseFaceIds << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
+  os << indent << "NumberOfRounds: " << this->NumberOfRounds << "\n";
   os << indent << "BuildSeconds: " << this->BuildSeconds << "\n";
   os << indent << "TraceSeconds: " << this->TraceSeconds << "\n";
 }

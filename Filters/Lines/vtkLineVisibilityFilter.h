@@ -156,8 +156,10 @@ public:
 
   ///@{
   /// Statistics of the last execution: rays traced, seconds spent building BVHs (0 when
-  /// the locator was up to date) and tracing.
+  /// the locator was up to date) and tracing, and the rounds of a distributed trace (the
+  /// values summed over the processes in each; 0 in one process).
   vtkGetMacro(NumberOfRays, vtkIdType);
+  vtkGetMacro(NumberOfRounds, int);
   vtkGetMacro(BuildSeconds, double);
   vtkGetMacro(TraceSeconds, double);
   ///@}
@@ -167,10 +169,11 @@ public:
 
   ///@{
   /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
-  /// process, process 0's lines (all of them) are traced by every process against its own
-  /// piece of the occluders, and process 0 combines what lies in front of each point
-  /// (the surfaces in front add up) and outputs the pieces; the others output nothing.
-  /// Smooth contours then get no clearance (SmoothContourClearance). Default: the global
+  /// process, process 0's lines (all of them) are traced by every process in step: each
+  /// point the trace asks about is evaluated by every process against its own piece of
+  /// the occluders and the answers are summed (the surfaces in front add up), so the
+  /// samples, bisections and pieces are those of one process holding every occluder.
+  /// Process 0 outputs the pieces; the others output nothing. Default: the global
   /// controller (vtkMultiProcessController::GetGlobalController()).
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
@@ -196,6 +199,7 @@ protected:
   bool ComputeQuantitativeInvisibility = false;
   bool UseFaceIds = true;
   vtkIdType NumberOfRays = 0;
+  int NumberOfRounds = 0;
   double BuildSeconds = 0.0;
   double TraceSeconds = 0.0;
 

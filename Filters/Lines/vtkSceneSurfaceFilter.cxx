@@ -15,6 +15,7 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -101,6 +102,10 @@ struct Mesh
   std::vector<Tri> Tris;
   std::vector<int> TriObject;
   std::vector<double> TriLabel; // empty without a label array
+  // Distributed runs (Keyed): per point the smallest input global id welded into it, per
+  // face its input cell (TriCell, while welding) and that cell's global id (-1: none).
+  bool Keyed = false;
+  std::vector<vtkIdType> PointKeys, TriCell, TriKeys;
   std::vector<std::string> Names;
   bool AllFloat = true;
   std::vector<int> RowStart, VertexFaces; // vertex -> faces (compressed rows)
@@ -467,6 +472,10 @@ struct WeldAndTriangulate
     const bool useLabels = this->LabelArrayName && *this->LabelArrayName;
     this->M.Tris.resize(first + at.back());
     this->M.TriObject.resize(first + at.back(), static_cast<int>(object));
+    if (this->M.Keyed)
+    {
+      this->M.TriCell.resize(first + at.back());
+    }
     if (useLabels)
     {
       this->M.TriLabel.resize(first + at.back());
@@ -483,6 +492,10 @@ struct WeldAndTriangulate
             if (kept(k, t))
             {
               this->M.Tris[out] = t;
+              if (this->M.Keyed)
+              {
+                this->M.TriCell[out] = polyOffset + k;
+              }
               if (useLabels)
               {
                 this->M.TriLabel[out] = labels ? labels->GetComponent(polyOffset + k, 0) : 0.0;
@@ -493,6 +506,45 @@ struct WeldAndTriangulate
         }
       });
     return 1;
+  }
+
+  // Keyed: the points of one object just welded (from `first`) get the smallest of the
+  // input's point GlobalIds welded into each (-1 without them).
+  void KeyPoints(vtkPolyData* pd, vtkIdType np, const std::vector<int>& welded, vtkIdType first)
+  {
+    std::vector<vtkIdType>& keys = this->M.PointKeys;
+    keys.resize(this->M.Points.size(), -1);
+    vtkDataArray* ids = pd->GetPointData()->GetGlobalIds();
+    if (!ids || ids->GetNumberOfComponents() != 1 || ids->GetNumberOfTuples() < np)
+    {
+      return;
+    }
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      const double id = ids->GetComponent(i, 0);
+      vtkIdType& key = keys[static_cast<size_t>(welded[static_cast<size_t>(i)])];
+      if (id >= 0 && welded[static_cast<size_t>(i)] >= first && (key < 0 || id < key))
+      {
+        key = static_cast<vtkIdType>(id);
+      }
+    }
+  }
+
+  // Keyed: the faces of one object just made (from `first`) get their cell's global id.
+  void KeyTriangles(vtkPolyData* pd, vtkIdType first)
+  {
+    vtkDataArray* ids = pd->GetCellData()->GetGlobalIds();
+    const vtkIdType numCells = pd->GetNumberOfCells();
+    if (ids && (ids->GetNumberOfComponents() != 1 || ids->GetNumberOfTuples() < numCells))
+    {
+      ids = nullptr;
+    }
+    this->M.TriKeys.resize(this->M.Tris.size(), -1);
+    for (size_t f = static_cast<size_t>(first); f < this->M.Tris.size(); ++f)
+    {
+      const double id = ids ? ids->GetComponent(this->M.TriCell[f], 0) : -1.0;
+      this->M.TriKeys[f] = id >= 0 ? static_cast<vtkIdType>(id) : -1;
+    }
   }
 
   bool operator()(vtkIllustration::AbortCheck& abort)
@@ -542,6 +594,10 @@ struct WeldAndTriangulate
       if (np > 1 && pts->GetDataType() == VTK_FLOAT)
       {
         this->CheckSinglePrecision(object, lo, hi);
+      }
+      if (this->M.Keyed)
+      {
+        this->KeyPoints(pd, np, welded, range.FirstPoint);
       }
       vtkDataArray* labels = nullptr;
       if (useLabels)
@@ -597,6 +653,10 @@ struct WeldAndTriangulate
         }
         this->M.Tris.push_back({ ga, gb, gc });
         this->M.TriObject.push_back(static_cast<int>(object));
+        if (this->M.Keyed)
+        {
+          this->M.TriCell.push_back(cellId);
+        }
         if (useLabels)
         {
           this->M.TriLabel.push_back(labels ? labels->GetComponent(cellId, 0) : 0.0);
@@ -672,6 +732,10 @@ struct WeldAndTriangulate
       }
       range.NumPoints = static_cast<vtkIdType>(this->M.Points.size()) - range.FirstPoint;
       range.NumTris = static_cast<vtkIdType>(this->M.Tris.size()) - range.FirstTri;
+      if (this->M.Keyed)
+      {
+        this->KeyTriangles(pd, range.FirstTri);
+      }
       this->Filter->UpdateProgress(0.3 * (object + 1) / this->Leaves.size());
       if (abort())
       {
@@ -1069,12 +1133,14 @@ struct OutputArrays
   double* FaceNormals = nullptr; // 3 per face
   int* Neighbors = nullptr;      // 3 per face
   unsigned char* Classes = nullptr;
-  double* Labels = nullptr; // null without a label array
+  double* Labels = nullptr;       // null without a label array
+  vtkIdType* PointKeys = nullptr; // SourcePointIds and SourceCellIds: null unless keyed
+  vtkIdType* TriKeys = nullptr;
   vtkIdType NumPoints = 0, NumTris = 0;
 
   // The arrays of `pd` when it is an output of this filter (as AllocateArrays makes
   // them); false otherwise.
-  bool Get(vtkPolyData* pd, bool labels)
+  bool Get(vtkPolyData* pd, bool labels, bool keyed)
   {
     namespace N = vtkIllustration;
     this->Points = pd->GetPoints();
@@ -1088,6 +1154,9 @@ struct OutputArrays
     auto* neighbors = vtkIntArray::SafeDownCast(cd->GetArray(N::EdgeNeighborsArray));
     auto* classes = vtkUnsignedCharArray::SafeDownCast(cd->GetArray(N::EdgeClassesArray));
     auto* lab = vtkDoubleArray::SafeDownCast(cd->GetArray(N::LabelArray));
+    auto* pointKeys =
+      vtkIdTypeArray::SafeDownCast(pd->GetPointData()->GetArray(N::SourcePointIdsArray));
+    auto* triKeys = vtkIdTypeArray::SafeDownCast(cd->GetArray(N::SourceCellIdsArray));
     const vtkIdType nt = this->NumTris;
     if (!this->Points || !polys || polys->IsStorage64Bit() ||
       polys->GetNumberOfConnectivityIds() != 3 * nt || pd->GetNumberOfCells() != nt || !vn ||
@@ -1095,10 +1164,15 @@ struct OutputArrays
       !objects || objects->GetNumberOfValues() != nt || !neighbors ||
       neighbors->GetNumberOfValues() != 3 * nt || !classes ||
       classes->GetNumberOfValues() != 3 * nt ||
-      (labels && (!lab || lab->GetNumberOfValues() != nt)))
+      (labels && (!lab || lab->GetNumberOfValues() != nt)) ||
+      (keyed &&
+        (!pointKeys || pointKeys->GetNumberOfValues() != this->NumPoints || !triKeys ||
+          triKeys->GetNumberOfValues() != nt)))
     {
       return false;
     }
+    this->PointKeys = keyed ? pointKeys->GetPointer(0) : nullptr;
+    this->TriKeys = keyed ? triKeys->GetPointer(0) : nullptr;
     this->VertexNormals = vn->GetPointer(0);
     this->Conn = polys->GetConnectivityArray32()->GetPointer(0);
     this->Objects = objects->GetPointer(0);
@@ -1113,7 +1187,7 @@ struct OutputArrays
 // Allocate the output's arrays for the sizes given (normals, neighbours and classes
 // left for the stages to fill) and name the objects.
 OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloat, bool labels,
-  const std::vector<std::string>& objectNames, vtkPolyData* out)
+  bool keyed, const std::vector<std::string>& objectNames, vtkPolyData* out)
 {
   OutputArrays a;
   a.NumPoints = numPoints;
@@ -1184,6 +1258,19 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
     a.Labels = labelArray->GetPointer(0);
     cd->AddArray(labelArray);
   }
+  if (keyed)
+  {
+    vtkNew<vtkIdTypeArray> pointKeys;
+    pointKeys->SetName(vtkIllustration::SourcePointIdsArray);
+    pointKeys->SetNumberOfValues(numPoints);
+    a.PointKeys = pointKeys->GetPointer(0);
+    out->GetPointData()->AddArray(pointKeys);
+    vtkNew<vtkIdTypeArray> triKeys;
+    triKeys->SetName(vtkIllustration::SourceCellIdsArray);
+    triKeys->SetNumberOfValues(numTris);
+    a.TriKeys = triKeys->GetPointer(0);
+    cd->AddArray(triKeys);
+  }
   vtkNew<vtkStringArray> names;
   names->SetName(vtkIllustration::ObjectNamesArray);
   for (const std::string& n : objectNames)
@@ -1200,7 +1287,12 @@ void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
 {
   const vtkIdType numPoints = static_cast<vtkIdType>(m.Points.size());
   const vtkIdType numTris = static_cast<vtkIdType>(m.Tris.size());
-  OutputArrays a = AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Names, out);
+  OutputArrays a = AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Names, out);
+  if (m.Keyed)
+  {
+    std::copy(m.PointKeys.begin(), m.PointKeys.end(), a.PointKeys);
+    std::copy(m.TriKeys.begin(), m.TriKeys.end(), a.TriKeys);
+  }
   if (m.AllFloat)
   {
     float* xyz = static_cast<float*>(a.Points->GetVoidPointer(0));
@@ -1278,6 +1370,13 @@ void CopyObject(
   {
     std::copy(
       src.Labels + from.FirstTri, src.Labels + from.FirstTri + nt, dst.Labels + to.FirstTri);
+  }
+  if (dst.PointKeys && src.PointKeys)
+  {
+    std::copy(src.PointKeys + from.FirstPoint, src.PointKeys + from.FirstPoint + np,
+      dst.PointKeys + to.FirstPoint);
+    std::copy(
+      src.TriKeys + from.FirstTri, src.TriKeys + from.FirstTri + nt, dst.TriKeys + to.FirstTri);
   }
   const int pointShift = static_cast<int>(to.FirstPoint - from.FirstPoint);
   const int faceShift = static_cast<int>(to.FirstTri - from.FirstTri);
@@ -1397,7 +1496,7 @@ int vtkSceneSurfaceFilter::RequestData(
   std::vector<char> reused(leaves.size(), 0);
   std::vector<Range> from(leaves.size());
   if (this->ReuseUnchangedObjects && impl.Previous && impl.LabelArrayName == labelName &&
-    previous.Get(impl.Previous, useLabels))
+    previous.Get(impl.Previous, useLabels, distributed != nullptr))
   {
     for (size_t o = 0; o < leaves.size(); ++o)
     {
@@ -1421,6 +1520,7 @@ int vtkSceneSurfaceFilter::RequestData(
   this->NumberOfRebuiltObjects = 0;
 
   Mesh mesh;
+  mesh.Keyed = distributed != nullptr;
   for (const auto& leaf : leaves)
   {
     vtkPoints* pts = leaf.Data->GetPoints();
@@ -1429,6 +1529,7 @@ int vtkSceneSurfaceFilter::RequestData(
   std::vector<Range> welded(leaves.size());
   WeldAndTriangulate weld{ leaves, this->LabelArrayName, this, mesh, reused, welded, {}, {} };
   const bool ok = weld(abort);
+  std::vector<vtkIdType>().swap(mesh.TriCell);
   for (const std::string& w : weld.Warnings)
   {
     vtkWarningMacro(<< w);
@@ -1512,14 +1613,15 @@ int vtkSceneSurfaceFilter::RequestData(
   {
     // Copy each object from where it is, match the seams again.
     OutputArrays made;
-    made.Get(fresh, useLabels);
+    made.Get(fresh, useLabels, mesh.Keyed);
     std::vector<std::string> names;
     for (const auto& leaf : leaves)
     {
       names.push_back(leaf.Name);
     }
     vtkNew<vtkPolyData> assembled;
-    OutputArrays out = AllocateArrays(numPoints, total, mesh.AllFloat, useLabels, names, assembled);
+    OutputArrays out =
+      AllocateArrays(numPoints, total, mesh.AllFloat, useLabels, mesh.Keyed, names, assembled);
     for (size_t o = 0; o < leaves.size(); ++o)
     {
       CopyObject(reused[o] ? previous : made, reused[o] ? from[o] : welded[o], out, placed[o],

@@ -101,7 +101,12 @@ public:
   /// The controller of a distributed run (vtkIllustrationPieces.h): with more than one
   /// process, each reads its own piece of the inputs (ParaView's pvbatch under MPI). Default:
   /// the global controller (vtkMultiProcessController::GetGlobalController()); without
-  /// one, or with one process, the filter reads the whole scene.
+  /// one, or with one process, the filter reads the whole scene. A distributed output
+  /// also has the point array SourcePointIds (the smallest of the input's point GlobalIds
+  /// welded into each point) and the cell array SourceCellIds (each face's input cell's
+  /// GlobalIds), -1 where the input has none: with ids numbered in the order of the whole
+  /// input (ParaView's GenerateGlobalIds before the data is split), process 0 orders the
+  /// gathered lines as one process orders them (vtkFeatureLineExtractor).
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}

@@ -8,7 +8,7 @@ in its piece: the seams it sends to rank 0 besides its feature edges) and its pe
 resident memory (VmHWM); for rank 0: the feature edges, the path points and the pieces'
 points after visibility, the wall seconds of the drawing, and the bytes each message
 carries, from those counts and the sizes of what is sent (see Docs/UserGuide.md, "In
-ParaView"). Run it at 1 and 2 ranks (Testing/Benchmarks/bench_distributed.sh).
+ParaView"), and the visibility trace's rays, seconds and rounds. Run it at 1 and 2 ranks (Testing/Benchmarks/bench_distributed.sh).
 """
 import builtins
 import os
@@ -16,8 +16,8 @@ import sys
 import time
 
 from paraview import servermanager
-from paraview.simple import (ExtractSurface, GroupDatasets, LoadPlugin, OpenDataFile,
-                             ProgrammableFilter, RedistributeDataSet)
+from paraview.simple import (ExtractSurface, GenerateGlobalIds, GroupDatasets, LoadPlugin,
+                             OpenDataFile, ProgrammableFilter, RedistributeDataSet)
 
 plugin, mesh = sys.argv[1:3]
 out_dir = sys.argv[3] if len(sys.argv) > 3 else "/tmp"
@@ -66,8 +66,8 @@ def probe(source):
 
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 reader = OpenDataFile(mesh, registrationName="mesh")
-if ranks > 1:  # as pvbatch_drawing.py: each object redistributed, then grouped
-    reader = ExtractSurface(Input=RedistributeDataSet(Input=reader))
+if ranks > 1:  # as pvbatch_drawing.py: each object numbered, redistributed, then grouped
+    reader = ExtractSurface(Input=RedistributeDataSet(Input=GenerateGlobalIds(Input=reader)))
 scene = GroupDatasets(Input=[reader])
 scene.UpdatePipeline()
 before = probe(scene)  # read and redistributed: the peak before any illustration stage
@@ -102,8 +102,14 @@ def marshalled(data):
 lines_bytes = marshalled(servermanager.Fetch(drawing.lines))
 paths_bytes = marshalled(servermanager.Fetch(drawing.paths))
 open_bytes = 2 * 24 + 24 + 8 + 8 + 4 + 4 + 1  # per open edge, before VTK's encoding
+drawing.visibility.UpdatePropertyInformation()  # rank 0's statistics
+rounds = drawing.visibility.GetProperty("NumberOfRounds").GetElement(0)
+values = drawing.visibility.GetProperty("NumberOfRays").GetElement(0)
+print("  visibility: %d rays on rank 0, trace %.2f s"
+      % (values, drawing.visibility.GetProperty("TraceSeconds").GetElement(0)))
 if ranks > 1:  # one process sends nothing
     print("  messages: every rank's feature edges to rank 0, %.1f kB in all, and its open edges "
-          "(%.1f kB in all); the paths from rank 0 to each other rank, %.1f kB; each rank's traces "
-          "to rank 0, about %.1f kB" % (lines_bytes / 1e3, builtins.sum(r[2] for r in rows) * open_bytes / 1e3,
-                                        paths_bytes / 1e3, 32 * pieces / 1e3))
+          "(%.1f kB in all); the paths from rank 0 to each other rank, %.1f kB; the trace's "
+          "values, summed over the ranks in %d rounds (all-reduce), %.1f kB from each rank"
+          % (lines_bytes / 1e3, builtins.sum(r[2] for r in rows) * open_bytes / 1e3,
+             paths_bytes / 1e3, rounds, 8 * values / 1e3))

@@ -5,20 +5,18 @@
 EXAMPLE is Examples/ParaView/pvbatch_drawing.py. Each case is drawn by one pvbatch
 process and by two MPI ranks (the foot and ball by three too), over which RedistributeDataSet splits the triangles (the
 pieces' seams cross the objects, so a naive feature-edge filter would draw them, and
-each rank's occluders hide lines held by the other). The two runs must have
+each rank's occluders hide lines held by the other). The example numbers each object's
+points and cells before the split (GenerateGlobalIds), and the two runs must write the
+same SVG, byte for byte. The checks a user would make of drawings that differ are made
+too, and are the only ones for a split without global ids (the foot and ball with
+--no-global-ids, where paths may run the other way and dashes start at the other end):
 - the same feature edges, as many of each type (a naive feature-edge filter draws the
   seams between the pieces as boundaries);
 - the same visible line length, within 0.1 %;
-- the same drawn segments: those found in one drawing only (rounding of the last digit of
-  a visibility change; where two occluders held by different ranks both end between two
-  visibility samples, each rank locates its own change, where one process finds one of
-  them) add up to under 0.5 % of the length.
-Visible lines are compared; hidden ones are drawn in both, but a path may run the other
-way in a distributed run (process 0 orders the gathered lines by position), and dashes
-start where a path starts.
+- the same drawn segments of the visible lines: those found in one drawing only add up
+  to under 0.5 % of the length (a visibility change bisected from the other end).
 With a plane sweep on Width, whose segment is the whole scene's extent along the sweep,
-the widths must agree too (the lines and their Width, not the SVG: strokes of varying
-width are written as outlines, whose joins and ends follow the paths). Cases: the bundled foot bones (one object, with and without
+the widths must agree too. Cases: the bundled foot bones (one object, with and without
 the sweep), and the foot with a ball in front of its ankle (two objects, the ball's
 triangles split too); with DATA_DIR (../shared/data), the Stanford
 bunny (one object) and six structures of the brain atlas (a multi-object scene).
@@ -80,17 +78,20 @@ def draw(name, meshes, ranks, extra):
     return svg if run.returncode == 0 and os.path.isfile(svg) else None
 
 
-def compare(name, meshes, extra=(), strokes=True, ranks=(2,)):
+def compare(name, meshes, extra=(), strokes=True, ranks=(2,), identical=True):
     for n in ranks:
-        compare_ranks(name, meshes, extra, strokes, n)
+        compare_ranks(name, meshes, extra, strokes, n, identical)
 
 
-def compare_ranks(name, meshes, extra, strokes, n):
+def compare_ranks(name, meshes, extra, strokes, n, identical):
     serial = draw(name, meshes, 1, list(extra))
     parallel = draw(name, meshes, n, list(extra))
     if not serial or not parallel:
         return
     name = "%s (%d ranks)" % (name, n)
+    if identical:
+        with open(serial, "rb") as a, open(parallel, "rb") as b:
+            check(a.read() == b.read(), "%s: the SVG is the one-process SVG, byte for byte" % name)
     # The feature edges, type by type: a seam between the pieces drawn as a boundary (or
     # a crease or contour along it missed) changes the counts.
     stats = [json.load(open(svg[:-4] + ".json")) for svg in (serial, parallel)]
@@ -104,7 +105,7 @@ def compare_ranks(name, meshes, extra, strokes, n):
               abs(w[0][1] - w[1][1]) < 1e-2,
               "%s: the effect's Width (min, max, mean) %s (1 rank), %s (n ranks)" % (name, w[0], w[1]))
     if not strokes:
-        return  # variable widths are written as outlines, whose joins follow the paths
+        return  # (variable widths are written as outlines, whose joins follow the paths)
     a, paths_a = segments(serial)
     b, paths_b = segments(parallel)
     length_a = sum(math.dist(p, q) for p, q in a)
@@ -153,6 +154,9 @@ ball = os.path.join(out_dir, "ball.ply")
 write_ball(ball)
 compare("foot_and_ball", [foot, ball], ["--from", "1,0.6,1", "--up", "0,1,0", "--hidden", "dashed"],
         ranks=(2, 3))
+compare("foot_and_ball_no_ids", [foot, ball],
+        ["--from", "1,0.6,1", "--up", "0,1,0", "--hidden", "dashed", "--no-global-ids"],
+        identical=False)
 compare("foot_sweep", [foot], ["--from", "1,0.6,1", "--up", "0,1,0", "--sweep", "1,0,0"],
         strokes=False)
 if data and os.path.isdir(os.path.join(data, "meshes")):

@@ -531,6 +531,13 @@
                          default_values="0">
         <BooleanDomain name="bool" />
       </IntVectorProperty>
+      <!-- Statistics of the last execution (rank 0's under MPI). -->
+      <IdTypeVectorProperty name="NumberOfRays" command="GetNumberOfRays"
+                            information_only="1" number_of_elements="1" default_values="0" />
+      <IntVectorProperty name="NumberOfRounds" command="GetNumberOfRounds"
+                         information_only="1" number_of_elements="1" default_values="0" />
+      <DoubleVectorProperty name="TraceSeconds" command="GetTraceSeconds"
+                            information_only="1" number_of_elements="1" default_values="0" />
       <Hints>
         <ShowInMenu category="Illustration" />
       </Hints>

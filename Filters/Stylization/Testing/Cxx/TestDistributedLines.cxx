@@ -7,7 +7,9 @@
 // seam, no crease or contour lost there); the visible and hidden line lengths (within
 // 0.1 %: every process's occluders hide the lines); a plane sweep's widths (its segment
 // spans the whole scene); object names; and that a bad piece on one process makes every
-// process fail with a message instead of leaving the others waiting.
+// process fail with a message instead of leaving the others waiting. With point and cell
+// GlobalIds numbered as in the whole meshes, the distributed lines are those of one
+// process exactly: the same points in the same order, paths, visibility and widths.
 #include "IllustrationTestUtilities.h"
 
 #include "vtkIllustrativeEffectFilter.h"
@@ -18,6 +20,8 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkMPIController.h"
 #include "vtkMultiBlockDataSet.h"
@@ -38,8 +42,9 @@
 namespace
 {
 // The triangles of `mesh` whose centre's x falls in piece `piece` of `pieces` (quantiles
-// of the centres' x), with all of the mesh's points.
-vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* mesh, int piece, int pieces)
+// of the centres' x), with all of the mesh's points; with `keyed`, point and cell
+// GlobalIds numbered as in `mesh`.
+vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* mesh, int piece, int pieces, bool keyed = false)
 {
   std::vector<double> xs;
   std::vector<std::vector<vtkIdType>> cells;
@@ -66,26 +71,77 @@ vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* mesh, int piece, int pieces)
                     : sorted[sorted.size() * static_cast<size_t>(p) / static_cast<size_t>(pieces)];
   };
   vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdTypeArray> cellIds;
   for (size_t c = 0; c < cells.size(); ++c)
   {
     if (xs[c] >= cut(piece) && xs[c] < cut(piece + 1))
     {
       polys->InsertNextCell(static_cast<vtkIdType>(cells[c].size()), cells[c].data());
+      cellIds->InsertNextValue(static_cast<vtkIdType>(c));
     }
   }
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->SetPoints(mesh->GetPoints());
   out->SetPolys(polys);
+  if (keyed)
+  {
+    vtkNew<vtkIdTypeArray> pointIds;
+    pointIds->SetNumberOfValues(mesh->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      pointIds->SetValue(i, i);
+    }
+    out->GetPointData()->SetGlobalIds(pointIds);
+    out->GetCellData()->SetGlobalIds(cellIds);
+  }
   return out;
 }
 
+// Whether two line outputs are the same: points, cells, and the point arrays named.
+bool SameLines(vtkPolyData* a, vtkPolyData* b)
+{
+  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() &&
+    a->GetNumberOfCells() == b->GetNumberOfCells() && a->GetNumberOfPoints() > 0;
+  for (vtkIdType i = 0; same && i < a->GetNumberOfPoints(); ++i)
+  {
+    double x[3], y[3];
+    a->GetPoint(i, x);
+    b->GetPoint(i, y);
+    same = x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
+  }
+  vtkNew<vtkIdList> ca, cb;
+  for (vtkIdType c = 0; same && c < a->GetNumberOfCells(); ++c)
+  {
+    a->GetCellPoints(c, ca);
+    b->GetCellPoints(c, cb);
+    same = ca->GetNumberOfIds() == cb->GetNumberOfIds() &&
+      std::equal(ca->begin(), ca->end(), cb->begin());
+  }
+  for (const char* name : { "Visible", "PathId", "PathParameter", "EdgeType", "Width" })
+  {
+    vtkDataArray* x = a->GetPointData()->GetArray(name);
+    vtkDataArray* y = b->GetPointData()->GetArray(name);
+    same = same && x && y && x->GetNumberOfTuples() == y->GetNumberOfTuples();
+    for (vtkIdType i = 0; same && i < x->GetNumberOfTuples(); ++i)
+    {
+      same = x->GetComponent(i, 0) == y->GetComponent(i, 0);
+    }
+    if (!same)
+    {
+      std::cout << "the lines differ (points, cells or " << name << ")" << std::endl;
+      return false;
+    }
+  }
+  return same;
+}
+
 vtkSmartPointer<vtkMultiBlockDataSet> Scene(
-  vtkPolyData* foot, vtkPolyData* ball, int piece, int pieces)
+  vtkPolyData* foot, vtkPolyData* ball, int piece, int pieces, bool keyed = false)
 {
   auto scene = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   scene->SetNumberOfBlocks(2);
-  scene->SetBlock(0, pieces > 1 ? Piece(foot, piece, pieces).GetPointer() : foot);
-  scene->SetBlock(1, pieces > 1 ? Piece(ball, piece, pieces).GetPointer() : ball);
+  scene->SetBlock(0, pieces > 1 ? Piece(foot, piece, pieces, keyed).GetPointer() : foot);
+  scene->SetBlock(1, pieces > 1 ? Piece(ball, piece, pieces, keyed).GetPointer() : ball);
   scene->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "foot");
   scene->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "ball");
   return scene;
@@ -215,6 +271,17 @@ int main(int argc, char* argv[])
   else
   {
     CHECK(lines->GetNumberOfPoints() == 0); // process 0 holds the lines
+  }
+
+  // With global ids, process 0 orders the lines as one process does: the same lines.
+  auto keyedPiece = Scene(foot, ball, rank, ranks, true);
+  Run keyed(keyedPiece, mpi);
+  CHECK(keyed.Update());
+  if (rank == 0)
+  {
+    CHECK(SameLines(serialLines, keyed.Effects->GetOutput()));
+    std::cout << "with global ids: " << keyed.Effects->GetOutput()->GetNumberOfPoints()
+              << " line points, the same as one process's" << std::endl;
   }
 
   // A non-finite coordinate in one process's piece: every process fails, none hangs.
