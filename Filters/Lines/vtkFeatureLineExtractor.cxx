@@ -813,7 +813,7 @@ void UnpackOpenEdges(vtkDataObject* obj, std::vector<OpenEdge>& open)
   vtkDataArray* object = cd->GetArray("Object");
   vtkDataArray* placement = cd->GetArray("Placement");
   vtkDataArray* front = cd->GetArray("Front");
-  vtkDataArray* keys = cd->GetArray("Keys");
+  auto* keys = vtkIdTypeArray::SafeDownCast(cd->GetArray("Keys"));
   if (!normal || !label || !face || !object || !placement || !front || !keys ||
     keys->GetNumberOfComponents() != 3)
   {
@@ -831,9 +831,9 @@ void UnpackOpenEdges(vtkDataObject* obj, std::vector<OpenEdge>& open)
       e.Object = static_cast<int>(object->GetComponent(c, 0));
       e.Placement = static_cast<int>(placement->GetComponent(c, 0));
       e.Front = static_cast<unsigned char>(front->GetComponent(c, 0));
-      e.KeyA = static_cast<vtkIdType>(keys->GetComponent(c, 0));
-      e.KeyB = static_cast<vtkIdType>(keys->GetComponent(c, 1));
-      e.FaceKey = static_cast<vtkIdType>(keys->GetComponent(c, 2));
+      e.KeyA = keys->GetTypedComponent(c, 0);
+      e.KeyB = keys->GetTypedComponent(c, 1);
+      e.FaceKey = keys->GetTypedComponent(c, 2);
       open.push_back(e);
     });
 }
@@ -1044,10 +1044,25 @@ int SectionOf(unsigned char type)
 // by face. The keys of one position in one object are made the smallest any piece has
 // (duplicate points held by different processes), the edges turned so that A has the
 // lower key, and sorted by object, keys and face key; false (nothing changed) when some
-// end point of a feature edge has no key.
-bool OrderByKeys(std::vector<GatheredEdge>& edges)
+// end point of a feature edge has no key. Every open edge of the pieces (`open`) takes
+// part in the smallest keys, those that make no line too (a duplicate of a point may be
+// held by a piece only through them).
+bool OrderByKeys(std::vector<GatheredEdge>& edges, const std::vector<OpenEdge>& open)
 {
   std::map<std::pair<int, Vec3>, vtkIdType> smallest;
+  auto note = [&smallest](int object, const Vec3& x, vtkIdType key)
+  {
+    if (key >= 0)
+    {
+      auto it = smallest.emplace(std::make_pair(object, x), key).first;
+      it->second = std::min(it->second, key);
+    }
+  };
+  for (const OpenEdge& e : open)
+  {
+    note(e.Object, e.A, e.KeyA);
+    note(e.Object, e.B, e.KeyB);
+  }
   for (const GatheredEdge& e : edges)
   {
     if (SectionOf(e.Type) != 0)
@@ -1058,11 +1073,8 @@ bool OrderByKeys(std::vector<GatheredEdge>& edges)
     {
       return false;
     }
-    for (const auto& end : { std::make_pair(e.A, e.KeyA), std::make_pair(e.B, e.KeyB) })
-    {
-      auto it = smallest.emplace(std::make_pair(e.Object, end.first), end.second).first;
-      it->second = std::min(it->second, end.second);
-    }
+    note(e.Object, e.A, e.KeyA);
+    note(e.Object, e.B, e.KeyB);
   }
   for (GatheredEdge& e : edges)
   {
@@ -1107,7 +1119,8 @@ bool OrderByKeys(std::vector<GatheredEdge>& edges)
 // LineOutput. The lines are in the order one process gives them where the pieces have
 // SourcePointIds (OrderByKeys), else in the order of their end points' positions (the
 // same for any decomposition); each part (SectionOf) after the one before.
-void FillGathered(std::vector<GatheredEdge>& edges, vtkPolyData* out)
+void FillGathered(
+  std::vector<GatheredEdge>& edges, const std::vector<OpenEdge>& open, vtkPolyData* out)
 {
   std::sort(edges.begin(), edges.end(),
     [](const GatheredEdge& x, const GatheredEdge& y)
@@ -1115,7 +1128,7 @@ void FillGathered(std::vector<GatheredEdge>& edges, vtkPolyData* out)
       const int sx = SectionOf(x.Type), sy = SectionOf(y.Type);
       return sx != sy ? sx < sy : x < y;
     });
-  OrderByKeys(edges);
+  OrderByKeys(edges, open);
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -1550,7 +1563,7 @@ int vtkFeatureLineExtractor::RequestData(
     this->ExtractBoundaries, this->ExtractNonManifold,
     std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)), contours ? &view : nullptr };
   MatchOpenEdges(allOpen, rules, edges);
-  FillGathered(edges, output);
+  FillGathered(edges, allOpen, output);
   return 1;
 }
 

@@ -183,19 +183,25 @@ std::vector<double> ClearanceOfSmoothContours(vtkPolyData* lines, vtkPolyData* o
   auto* faces = vtkIdTypeArray::SafeDownCast(
     lines->GetPointData()->GetArray(vtkIllustration::SegmentFaceIdsArray));
   const vtkIdType numPoints = lines->GetNumberOfPoints();
-  if (!(factor > 0) || !type || !faces || faces->GetNumberOfComponents() != 2 ||
-    type->GetNumberOfTuples() < numPoints || faces->GetNumberOfTuples() < numPoints)
-  {
-    return clearance; // (decided by the lines alone: the same on every process)
-  }
+  const bool usable = factor > 0 && type && faces && faces->GetNumberOfComponents() == 2 &&
+    type->GetNumberOfTuples() >= numPoints && faces->GetNumberOfTuples() >= numPoints;
   auto smooth = [&](vtkIdType i)
   { return static_cast<int>(type->GetComponent(i, 0)) == vtkFeatureLineExtractor::SMOOTH_CONTOUR; };
   vtkIdType first = 0;
-  while (first < numPoints && !smooth(first))
+  while (usable && first < numPoints && !smooth(first))
   {
     ++first;
   }
-  if (first == numPoints)
+  int wanted = usable && first < numPoints ? 1 : 0; // decided by the lines alone
+  if (distributed)
+  {
+    // Every process holds the same lines; should one decide otherwise, none gets any.
+    const int mine[2] = { wanted, -wanted };
+    int agreed[2] = { 0, 0 };
+    distributed->AllReduce(mine, agreed, 2, vtkCommunicator::MIN_OP);
+    wanted = agreed[0] == 1 && agreed[1] == -1 ? 1 : 0;
+  }
+  if (!wanted)
   {
     return clearance;
   }
@@ -211,12 +217,11 @@ std::vector<double> ClearanceOfSmoothContours(vtkPolyData* lines, vtkPolyData* o
     {
       vtkIdType f[2];
       faces->GetTypedTuple(i, f);
-      const vtkIdType local = f[0] - faceOffset;
-      if (!smooth(i) || f[0] < 0 || local < 0 || local >= numFaces)
+      if (!smooth(i) || f[0] < faceOffset || f[0] - faceOffset >= numFaces)
       {
         continue;
       }
-      polys->GetCellAtId(local, corners);
+      polys->GetCellAtId(f[0] - faceOffset, corners);
       double longest = 0.0;
       for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
       {
@@ -481,15 +486,18 @@ struct TraceLines
 // (about log2 of a segment's length over Tolerance, times the changes in one sample
 // interval).
 
-// A process's value, for summing over the processes, and the sum back as a value.
-constexpr long long BehindEye = 1LL << 40, SeenContext = 1LL << 20;
+// A process's value, for summing over the processes, and the sum back as a value: the
+// surfaces in front (at most 64 a process) in the low 32 bits, the processes that saw
+// context above them (fewer than 2^31). Behind the eye depends on the view alone, the
+// same on every process: it is not summed but read from the process's own value.
+constexpr long long SeenContext = 1LL << 32;
 long long EncodeValue(int v)
 {
-  return v == -1 ? BehindEye : (v == ThroughContext ? SeenContext : static_cast<long long>(v));
+  return v == ThroughContext ? SeenContext : (v > 0 ? static_cast<long long>(v) : 0LL);
 }
-int DecodeValue(long long sum, bool count)
+int DecodeValue(long long sum, int own, bool count)
 {
-  if (sum >= BehindEye)
+  if (own == -1)
   {
     return -1;
   }
@@ -544,7 +552,9 @@ bool TraceTogether(vtkMultiProcessController* controller, TraceLines& trace, vtk
   }
   vtkIdType rays = 0;
   std::vector<long long> mine, all;
+  std::vector<int> own;
   std::vector<size_t> offsets;
+  const TraceKeyHash hash;
   while (!active.empty())
   {
     vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()),
@@ -573,19 +583,28 @@ bool TraceTogether(vtkMultiProcessController* controller, TraceLines& trace, vtk
             });
         }
       });
-    // Every process must ask for the same number of points (else the sums mix values).
+    // Every process must ask for the same points (else the sums mix values): their number
+    // and a checksum of where they are, the same on every process.
     offsets.assign(active.size() + 1, 0);
+    uint64_t checksum = 0;
     for (size_t a = 0; a < active.size(); ++a)
     {
-      offsets[a + 1] = offsets[a] + waiting[static_cast<size_t>(active[a])].size();
+      const std::vector<TraceQuery>& asked = waiting[static_cast<size_t>(active[a])];
+      offsets[a + 1] = offsets[a] + asked.size();
+      for (const TraceQuery& q : asked)
+      {
+        checksum += hash(q.Key) + static_cast<uint64_t>(active[a]);
+      }
     }
     const long long total = static_cast<long long>(offsets.back());
-    long long range[2] = { total, -total }, agreed[2] = { 0, 0 };
-    controller->AllReduce(range, agreed, 2, vtkCommunicator::MIN_OP);
-    if (agreed[0] != total || -agreed[1] != total)
+    const long long check = static_cast<long long>(checksum >> 2); // (so that -check fits)
+    long long range[4] = { total, -total, check, -check }, agreed[4] = { 0, 0, 0, 0 };
+    controller->AllReduce(range, agreed, 4, vtkCommunicator::MIN_OP);
+    if (agreed[0] != total || -agreed[1] != total || agreed[2] != check || -agreed[3] != check)
     {
-      error = "the processes' lines differ (they asked for " + std::to_string(agreed[0]) + " to " +
-        std::to_string(-agreed[1]) + " values in one round)";
+      error = "the processes' lines or settings differ (they asked for " +
+        std::to_string(agreed[0]) + " to " + std::to_string(-agreed[1]) +
+        " values, or other points, in one round)";
       return false;
     }
     if (!vtkIllustration::AllSucceeded(controller, !trace.Abort()))
@@ -598,6 +617,7 @@ bool TraceTogether(vtkMultiProcessController* controller, TraceLines& trace, vtk
     }
     mine.assign(static_cast<size_t>(total), 0);
     all.assign(static_cast<size_t>(total), 0);
+    own.assign(static_cast<size_t>(total), 0);
     vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -608,7 +628,9 @@ bool TraceTogether(vtkMultiProcessController* controller, TraceLines& trace, vtk
           size_t k = offsets[static_cast<size_t>(a)];
           for (const TraceQuery& q : waiting[static_cast<size_t>(c)])
           {
-            mine[k++] = EncodeValue(trace.Visible(q.P, q.Ignore, q.NumIgnore, q.Clearance, object));
+            own[k] = trace.Visible(q.P, q.Ignore, q.NumIgnore, q.Clearance, object);
+            mine[k] = EncodeValue(own[k]);
+            ++k;
           }
         }
       });
@@ -622,7 +644,8 @@ bool TraceTogether(vtkMultiProcessController* controller, TraceLines& trace, vtk
       size_t k = offsets[a];
       for (const TraceQuery& q : waiting[c])
       {
-        known[c][q.Key] = DecodeValue(all[k++], count);
+        known[c][q.Key] = DecodeValue(all[k], own[k], count);
+        ++k;
       }
       if (!waiting[c].empty())
       {
@@ -911,8 +934,8 @@ int vtkLineVisibilityFilter::RequestData(
     localFaceIds->SetNumberOfTuples(faceIds->GetNumberOfTuples());
     for (vtkIdType i = 0; i < faceIds->GetNumberOfValues(); ++i)
     {
-      const vtkIdType f = faceIds->GetValue(i) - faceOffset;
-      localFaceIds->SetValue(i, f >= 0 && f < numFaces ? f : -1);
+      const vtkIdType f = faceIds->GetValue(i);
+      localFaceIds->SetValue(i, f >= faceOffset && f - faceOffset < numFaces ? f - faceOffset : -1);
     }
     faceIds = localFaceIds;
   }

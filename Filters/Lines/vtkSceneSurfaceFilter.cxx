@@ -508,6 +508,12 @@ struct WeldAndTriangulate
     return 1;
   }
 
+  // A global id read as a double: -1 unless it is a whole number that a vtkIdType holds.
+  static vtkIdType KeyOf(double id)
+  {
+    return id >= 0 && id < 9.2e18 && id == std::floor(id) ? static_cast<vtkIdType>(id) : -1;
+  }
+
   // Keyed: the points of one object just welded (from `first`) get the smallest of the
   // input's point GlobalIds welded into each (-1 without them).
   void KeyPoints(vtkPolyData* pd, vtkIdType np, const std::vector<int>& welded, vtkIdType first)
@@ -521,11 +527,11 @@ struct WeldAndTriangulate
     }
     for (vtkIdType i = 0; i < np; ++i)
     {
-      const double id = ids->GetComponent(i, 0);
+      const vtkIdType id = KeyOf(ids->GetComponent(i, 0));
       vtkIdType& key = keys[static_cast<size_t>(welded[static_cast<size_t>(i)])];
       if (id >= 0 && welded[static_cast<size_t>(i)] >= first && (key < 0 || id < key))
       {
-        key = static_cast<vtkIdType>(id);
+        key = id;
       }
     }
   }
@@ -542,8 +548,7 @@ struct WeldAndTriangulate
     this->M.TriKeys.resize(this->M.Tris.size(), -1);
     for (size_t f = static_cast<size_t>(first); f < this->M.Tris.size(); ++f)
     {
-      const double id = ids ? ids->GetComponent(this->M.TriCell[f], 0) : -1.0;
-      this->M.TriKeys[f] = id >= 0 ? static_cast<vtkIdType>(id) : -1;
+      this->M.TriKeys[f] = ids ? KeyOf(ids->GetComponent(this->M.TriCell[f], 0)) : -1;
     }
   }
 

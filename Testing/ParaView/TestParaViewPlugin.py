@@ -159,6 +159,23 @@ effected.effects.Effect = group
 grouped = point_range(fetch(effected.effects), "Width")
 check(grouped is not None and grouped[1] > grouped[0], "the group drives Width: %s" % (grouped,))
 
+# A group cannot hold itself, directly or through another group: refused with a message
+# (ParaView's proxy layer recursed until it crashed), the rest of the hierarchy kept.
+inner = illustration.Effect("EffectGroup", Effects=[sweep])
+outer = illustration.Effect("EffectGroup", Effects=[inner, sphere])
+for what, change in (("itself", lambda: outer.Effects.append(outer)),
+                     ("a cycle through two groups", lambda: setattr(inner, "Effects", [outer]))):
+    try:
+        change()
+        check(False, "a group holding %s is refused" % what)
+    except illustration.EffectCycleError as e:
+        check("cycle" in str(e), "a group holding %s is refused: %s" % (what, e))
+check([p.GetXMLName() for p in outer.Effects] == ["EffectGroup", "SphereEffect"],
+      "the refused group keeps its other effects")
+effected.effects.Effect = outer
+check(point_range(fetch(effected.effects), "Width") is not None, "the group still draws")
+effected.effects.Effect = group
+
 # A line style: two strokes per line, and ParaView's SaveData reaches the writer.
 plain_cells = fetch(effected.strokes).GetNumberOfCells()
 effected.strokes.DefaultStyle = illustration.Style(NumberOfStrokes=2, Width=1.0)

@@ -21,6 +21,67 @@ from paraview import simple
 _VIEW_STAGES = ("lines", "visibility", "effects", "strokes")
 
 
+def _group_cycle(group):
+    """The effect groups (SM proxies) below `group` through their Effects, up to and
+    including `group` itself when the hierarchy returns to it; None without a cycle."""
+    def children(proxy):
+        prop = proxy.GetProperty("Effects") if proxy.GetXMLName() == "EffectGroup" else None
+        return [prop.GetProxy(i) for i in range(prop.GetNumberOfProxies())] if prop else []
+    path, seen = [], set()
+
+    def visit(proxy):
+        for child in children(proxy):
+            if child is None:
+                continue
+            if child == group:
+                return path + [child]
+            if child.GetGlobalID() in seen:
+                continue
+            seen.add(child.GetGlobalID())
+            path.append(child)
+            found = visit(child)
+            if found:
+                return found
+            path.pop()
+        return None
+    return visit(group)
+
+
+class EffectCycleError(RuntimeError):
+    """An effect group's Effects would make the effect hierarchy a cycle (a RuntimeError:
+    paraview.servermanager replaces a ValueError's message by a generic one)."""
+
+
+def _refuse_group_cycles(update):
+    """Wrap ProxyProperty._UpdateProperty so that an effect group's Effects that would make
+    the hierarchy a cycle are refused (EffectCycleError) before ParaView pushes them:
+    ParaView's proxy layer writes the proxies a property names, and their properties'
+    proxies in turn, so a cycle recursed until the process crashed."""
+    def checked(self):
+        proxy = self.Proxy.SMProxy if self.Proxy is not None else None
+        if (proxy is not None and proxy.GetXMLGroup() == "illustration_effects" and
+                proxy.GetXMLName() == "EffectGroup" and
+                self.SMProperty == proxy.GetProperty("Effects")):
+            cycle = _group_cycle(proxy)
+            if cycle:
+                # Drop the children through which the hierarchy returns to this group.
+                first = cycle[0]
+                while self.SMProperty.IsProxyAdded(first):
+                    self.SMProperty.RemoveProxy(first)
+                update(self)
+                raise EffectCycleError("an effect group cannot contain itself: its Effects would "
+                                 "make the effect hierarchy a cycle (through %d group(s)); "
+                                 "that effect was left out" % len(cycle))
+        return update(self)
+    checked._illustration_checked = True
+    return checked
+
+
+if not getattr(servermanager.ProxyProperty._UpdateProperty, "_illustration_checked", False):
+    servermanager.ProxyProperty._UpdateProperty = _refuse_group_cycles(
+        servermanager.ProxyProperty._UpdateProperty)
+
+
 def _new_proxy(group, name, **properties):
     """A new registered proxy of `group`/`name` with `properties` set."""
     pxm = servermanager.ProxyManager()

@@ -97,6 +97,31 @@ vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* mesh, int piece, int pieces, boo
   return out;
 }
 
+// `mesh` as a triangle soup: every triangle with its own three points (duplicates of the
+// mesh's points, so that a position's first occurrence may lie in another piece).
+vtkSmartPointer<vtkPolyData> Soup(vtkPolyData* mesh)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    std::vector<vtkIdType> own;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      own.push_back(points->InsertNextPoint(mesh->GetPoint(ids[k])));
+    }
+    polys->InsertNextCell(n, own.data());
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  return out;
+}
+
 // Whether two line outputs are the same: points, cells, and the point arrays named.
 bool SameLines(vtkPolyData* a, vtkPolyData* b)
 {
@@ -274,14 +299,30 @@ int main(int argc, char* argv[])
   }
 
   // With global ids, process 0 orders the lines as one process does: the same lines.
-  auto keyedPiece = Scene(foot, ball, rank, ranks, true);
-  Run keyed(keyedPiece, mpi);
-  CHECK(keyed.Update());
-  if (rank == 0)
+  // Also with the ball as a triangle soup, whose global ids are the soup's point indices
+  // (each position's duplicates have ids of their own, held by either process).
+  auto soup = Soup(ball);
+  for (vtkPolyData* second : { ball, soup.GetPointer() })
   {
-    CHECK(SameLines(serialLines, keyed.Effects->GetOutput()));
-    std::cout << "with global ids: " << keyed.Effects->GetOutput()->GetNumberOfPoints()
-              << " line points, the same as one process's" << std::endl;
+    vtkSmartPointer<vtkPolyData> reference = serialLines;
+    if (rank == 0 && second != ball)
+    {
+      auto whole = Scene(foot, second, 0, 1);
+      Run serial(whole, nullptr);
+      CHECK(serial.Update());
+      reference = vtkSmartPointer<vtkPolyData>::New();
+      reference->DeepCopy(serial.Effects->GetOutput());
+    }
+    auto keyedPiece = Scene(foot, second, rank, ranks, true);
+    Run keyed(keyedPiece, mpi);
+    CHECK(keyed.Update());
+    if (rank == 0)
+    {
+      CHECK(SameLines(reference, keyed.Effects->GetOutput()));
+      std::cout << "with global ids" << (second == ball ? "" : ", the ball a triangle soup") << ": "
+                << keyed.Effects->GetOutput()->GetNumberOfPoints()
+                << " line points, the same as one process's" << std::endl;
+    }
   }
 
   // A non-finite coordinate in one process's piece: every process fails, none hangs.
