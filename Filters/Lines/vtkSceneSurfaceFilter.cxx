@@ -109,6 +109,21 @@ struct Mesh
   std::vector<std::string> Names;
   bool AllFloat = true;
   std::vector<int> RowStart, VertexFaces; // vertex -> faces (compressed rows)
+  // Once the output is allocated (AllocateOutput) the points, faces and their objects
+  // are read from its arrays, and Points, Tris and TriObject are released (the peak
+  // memory of the stages after welding).
+  const float* FloatXYZ = nullptr;   // 3 per point, when the output's points are floats
+  const double* DoubleXYZ = nullptr; // otherwise
+  const Tri* Faces = nullptr;        // the output's connectivity (the same layout)
+  const int* FaceObjects = nullptr;
+  int NumPoints = 0, NumFaces = 0;
+  Vec3 P(int v) const
+  {
+    const size_t i = 3 * static_cast<size_t>(v);
+    return this->FloatXYZ
+      ? Vec3{ this->FloatXYZ[i], this->FloatXYZ[i + 1], this->FloatXYZ[i + 2] }
+      : Vec3{ this->DoubleXYZ[i], this->DoubleXYZ[i + 1], this->DoubleXYZ[i + 2] };
+  }
   // Written in place into the output's arrays (AllocateOutput).
   double* FaceNormals = nullptr;    // 3 per face
   double* VertexNormals = nullptr;  // 3 per point
@@ -767,9 +782,9 @@ struct FaceNormals
   {
     for (vtkIdType f = begin; f < end; ++f)
     {
-      const Tri& t = this->M.Tris[f];
-      const Vec3 n = Cross(Sub(this->M.Points[t[1]], this->M.Points[t[0]]),
-        Sub(this->M.Points[t[2]], this->M.Points[t[0]]));
+      const Tri& t = this->M.Faces[f];
+      const Vec3 a = this->M.P(t[0]);
+      const Vec3 n = Cross(Sub(this->M.P(t[1]), a), Sub(this->M.P(t[2]), a));
       const double l = Norm(n);
       double* out = this->M.FaceNormals + 3 * f;
       out[0] = n[0] / l;
@@ -783,11 +798,12 @@ struct FaceNormals
 // normals (a serial scatter, so that the sums are deterministic).
 void VertexFacesAndNormals(Mesh& m)
 {
-  const int numPoints = static_cast<int>(m.Points.size());
-  const int numTris = static_cast<int>(m.Tris.size());
+  const int numPoints = m.NumPoints;
+  const int numTris = m.NumFaces;
   m.RowStart.assign(static_cast<size_t>(numPoints) + 1, 0);
-  for (const Tri& t : m.Tris)
+  for (int f = 0; f < numTris; ++f)
   {
+    const Tri& t = m.Faces[f];
     ++m.RowStart[t[0] + 1];
     ++m.RowStart[t[1] + 1];
     ++m.RowStart[t[2] + 1];
@@ -802,13 +818,15 @@ void VertexFacesAndNormals(Mesh& m)
   {
     for (int k = 0; k < 3; ++k)
     {
-      m.VertexFaces[fill[m.Tris[f][k]]++] = f;
+      m.VertexFaces[fill[m.Faces[f][k]]++] = f;
     }
   }
   std::fill(m.VertexNormals, m.VertexNormals + 3 * static_cast<size_t>(numPoints), 0.0);
-  for (const Tri& t : m.Tris)
+  for (int f = 0; f < numTris; ++f)
   {
-    const Vec3 n = Cross(Sub(m.Points[t[1]], m.Points[t[0]]), Sub(m.Points[t[2]], m.Points[t[0]]));
+    const Tri& t = m.Faces[f];
+    const Vec3 a = m.P(t[0]);
+    const Vec3 n = Cross(Sub(m.P(t[1]), a), Sub(m.P(t[2]), a));
     for (int k = 0; k < 3; ++k)
     {
       double* v = m.VertexNormals + 3 * static_cast<size_t>(t[k]);
@@ -860,7 +878,7 @@ struct EdgeTopology
       for (int j = this->M.RowStart[a]; j < this->M.RowStart[a + 1]; ++j)
       {
         const int f = this->M.VertexFaces[j];
-        const Tri& t = this->M.Tris[f];
+        const Tri& t = this->M.Faces[f];
         const int k = t[0] == a ? 0 : (t[1] == a ? 1 : 2);
         const int next = t[(k + 1) % 3], prev = t[(k + 2) % 3];
         if (next > a)
@@ -923,7 +941,7 @@ struct EdgeTopology
 void OrientVertexNormals(Mesh& m)
 {
   using S = vtkSceneSurfaceFilter;
-  const size_t numTris = m.Tris.size();
+  const size_t numTris = static_cast<size_t>(m.NumFaces);
   std::vector<signed char> sign(numTris, 0);
   std::vector<int> stack, part;
   std::vector<char> collected; // made only when some part is wound inconsistently
@@ -1009,9 +1027,9 @@ void OrientVertexNormals(Mesh& m)
       const int f = stack.back();
       stack.pop_back();
       part.push_back(f);
-      const Tri& t = m.Tris[f];
-      (sign[f] > 0 ? kept : turned) +=
-        Norm(Cross(Sub(m.Points[t[1]], m.Points[t[0]]), Sub(m.Points[t[2]], m.Points[t[0]])));
+      const Tri& t = m.Faces[f];
+      const Vec3 a = m.P(t[0]);
+      (sign[f] > 0 ? kept : turned) += Norm(Cross(Sub(m.P(t[1]), a), Sub(m.P(t[2]), a)));
       neighbours(f,
         [&](int nb, signed char)
         {
@@ -1034,12 +1052,13 @@ void OrientVertexNormals(Mesh& m)
     return;
   }
   std::replace(sign.begin(), sign.end(), static_cast<signed char>(2), static_cast<signed char>(1));
-  const size_t numPoints = m.Points.size();
+  const size_t numPoints = static_cast<size_t>(m.NumPoints);
   std::fill(m.VertexNormals, m.VertexNormals + 3 * numPoints, 0.0);
   for (size_t f = 0; f < numTris; ++f)
   {
-    const Tri& t = m.Tris[f];
-    const Vec3 n = Cross(Sub(m.Points[t[1]], m.Points[t[0]]), Sub(m.Points[t[2]], m.Points[t[0]]));
+    const Tri& t = m.Faces[f];
+    const Vec3 a = m.P(t[0]);
+    const Vec3 n = Cross(Sub(m.P(t[1]), a), Sub(m.P(t[2]), a));
     for (int k = 0; k < 3; ++k)
     {
       double* v = m.VertexNormals + 3 * static_cast<size_t>(t[k]);
@@ -1119,12 +1138,12 @@ void MatchSeams(size_t numTris, size_t numObjects, const int* conn, const int* o
 void MatchSeams(Mesh& m)
 {
   static_assert(sizeof(Tri) == 3 * sizeof(int), "faces are packed");
-  if (m.Tris.empty())
+  if (m.NumFaces == 0)
   {
     return;
   }
-  MatchSeams(m.Tris.size(), m.Names.size(), m.Tris.front().data(), m.TriObject.data(), m.Neighbors,
-    m.Classes, [&m](int v) { return m.Points[v]; });
+  MatchSeams(static_cast<size_t>(m.NumFaces), m.Names.size(), m.Faces[0].data(), m.FaceObjects,
+    m.Neighbors, m.Classes, [&m](int v) { return m.P(v); });
 }
 
 // ---- The output: points, triangles and cell arrays, allocated once the sizes are
@@ -1340,6 +1359,17 @@ void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
   m.FaceNormals = a.FaceNormals;
   m.Neighbors = a.Neighbors;
   m.Classes = a.Classes;
+  // The stages after welding read the output's arrays; the mesh's copies go.
+  static_assert(sizeof(Tri) == 3 * sizeof(int), "faces are packed");
+  m.NumPoints = static_cast<int>(numPoints);
+  m.NumFaces = static_cast<int>(numTris);
+  m.FloatXYZ = m.AllFloat ? static_cast<const float*>(a.Points->GetVoidPointer(0)) : nullptr;
+  m.DoubleXYZ = m.AllFloat ? nullptr : static_cast<const double*>(a.Points->GetVoidPointer(0));
+  m.Faces = reinterpret_cast<const Tri*>(a.Conn);
+  m.FaceObjects = a.Objects;
+  std::vector<Vec3>().swap(m.Points);
+  std::vector<Tri>().swap(m.Tris);
+  std::vector<int>().swap(m.TriObject);
 }
 
 // Copy object `object`, at `from` in `src`, to `to` in `dst`: every array, with point
@@ -1570,7 +1600,7 @@ int vtkSceneSurfaceFilter::RequestData(
   this->UpdateProgress(0.5);
 
   EdgeTopology topology{ mesh, abort, {} };
-  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Points.size()), topology);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.NumPoints), topology);
   if (abort())
   {
     output->Initialize(); // nothing half-made goes downstream
