@@ -64,8 +64,27 @@ void WatchExit()
 struct Buffers
 {
   std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
-  std::vector<unsigned int> Indices; // 3 per triangle
-  double Origin[3] = { 0, 0, 0 };    // of the vertices, in the data set's coordinates
+  std::vector<unsigned int> Indices; // 3 per triangle, when made here
+  // Or, when the data set's cells are all triangles with 32-bit ids (a scene surface):
+  // its connectivity array itself, held (a BVH built from it keeps it), and that array's
+  // modification time when it was read.
+  vtkSmartPointer<vtkDataArray> Shared;
+  vtkMTimeType SharedTime = 0;
+  const unsigned int* Index = nullptr; // the triangles in use: Indices' or Shared's
+  size_t NumIndices = 0;
+  double Origin[3] = { 0, 0, 0 }; // of the vertices, in the data set's coordinates
+
+  void UseOwnIndices()
+  {
+    this->Shared = nullptr;
+    this->Index = this->Indices.data();
+    this->NumIndices = this->Indices.size();
+  }
+  // Whether Shared was changed in place since it was read.
+  bool SharedChanged() const
+  {
+    return this->Shared && this->Shared->GetMTime() != this->SharedTime;
+  }
 };
 
 // The origin of the float vertices for points within `b`: 0 for a scene near the origin
@@ -258,7 +277,7 @@ struct OccluderData
         const double* m = this->M;
         for (vtkIdType i = 3 * begin; i < 3 * end; ++i)
         {
-          const size_t v = this->D.Buf->Indices[static_cast<size_t>(i)];
+          const size_t v = this->D.Buf->Index[static_cast<size_t>(i)];
           double x[3];
           this->D.Point(v, x);
           for (int k = 0; k < 3; ++k)
@@ -349,8 +368,7 @@ namespace
 bool ExactHit(const RayContext* rc, const Instance& inst, unsigned int prim, double& t)
 {
   const auto& impl = *rc->Impl;
-  const unsigned int* tri =
-    impl.Buf->Indices.data() + 3 * (static_cast<size_t>(inst.FirstTri) + prim);
+  const unsigned int* tri = impl.Buf->Index + 3 * (static_cast<size_t>(inst.FirstTri) + prim);
   double v[3][3];
   for (int c = 0; c < 3; ++c)
   {
@@ -495,7 +513,7 @@ const char* vtkEmbreeOccluderLocator::GetLastError() const
 //------------------------------------------------------------------------------
 vtkIdType vtkEmbreeOccluderLocator::GetNumberOfTriangles() const
 {
-  return static_cast<vtkIdType>(this->Impl->Buf->Indices.size() / 3);
+  return static_cast<vtkIdType>(this->Impl->Buf->NumIndices / 3);
 }
 
 //------------------------------------------------------------------------------
@@ -602,7 +620,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     impl.ReleaseScenes();
     return;
   }
-  const vtkIdType numTris = static_cast<vtkIdType>(impl.Buf->Indices.size() / 3);
+  const vtkIdType numTris = static_cast<vtkIdType>(impl.Buf->NumIndices / 3);
 
   // Vertices, shared by every object's geometry.
   impl.Buf->Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
@@ -733,12 +751,13 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   auto unchanged = [&current](const Instance& old, const Instance& inst)
   {
     if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
-      !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin))
+      !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin) ||
+      old.Built->SharedChanged())
     {
-      return false;
+      return false; // (an array changed in place no longer says what the BVH was built from)
     }
-    const unsigned int* a = old.Built->Indices.data() + 3 * old.BuiltFirstTri;
-    const unsigned int* b = current->Indices.data() + 3 * inst.FirstTri;
+    const unsigned int* a = old.Built->Index + 3 * old.BuiltFirstTri;
+    const unsigned int* b = current->Index + 3 * inst.FirstTri;
     const float* va = old.Built->Vertices.data();
     const float* vb = current->Vertices.data();
     std::atomic<bool> same(true);
@@ -770,7 +789,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     for (size_t k = 3 * static_cast<size_t>(inst.FirstTri);
          k < 3 * static_cast<size_t>(inst.FirstTri + inst.NumTris); ++k)
     {
-      const float* v = impl.Buf->Vertices.data() + 3 * static_cast<size_t>(impl.Buf->Indices[k]);
+      const float* v = impl.Buf->Vertices.data() + 3 * static_cast<size_t>(impl.Buf->Index[k]);
       for (int c = 0; c < 3; ++c)
       {
         b[2 * c] = std::min(b[2 * c], static_cast<double>(v[c]));
@@ -804,9 +823,9 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
       rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
         impl.Buf->Vertices.data(), 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
-      rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-        impl.Buf->Indices.data(), 3 * sizeof(unsigned int) * static_cast<size_t>(inst.FirstTri),
-        3 * sizeof(unsigned int), static_cast<size_t>(inst.NumTris));
+      rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, impl.Buf->Index,
+        3 * sizeof(unsigned int) * static_cast<size_t>(inst.FirstTri), 3 * sizeof(unsigned int),
+        static_cast<size_t>(inst.NumTris));
       rtcSetGeometryBuildQuality(geom, quality);
       rtcCommitGeometry(geom);
       rtcAttachGeometry(inst.Scene, geom);
@@ -863,11 +882,13 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
     pd->GetNumberOfLines() == 0 && (pd->GetNumberOfPolys() == 0 || polys->IsHomogeneous() == 3);
   if (triangles)
   {
-    // Only triangles: the connectivity is the index buffer, once its ids are checked.
+    // Only triangles: the connectivity is the index buffer, once its ids are checked:
+    // 32-bit ids are used where they are (no copy), 64-bit ones copied.
     const vtkIdType numIds = polys->GetNumberOfConnectivityIds();
-    impl.Buf->Indices.resize(static_cast<size_t>(numIds));
+    const bool wide = polys->IsStorage64Bit();
+    impl.Buf->Indices.resize(wide ? static_cast<size_t>(numIds) : 0);
     std::atomic<bool> bad(false);
-    auto copy = [&](const auto* ids)
+    auto check = [&](const auto* ids)
     {
       vtkSMPTools::For(0, numIds,
         [&](vtkIdType begin, vtkIdType end)
@@ -877,7 +898,10 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
           {
             const auto v = ids[i];
             outside |= v < 0 || v >= numPoints;
-            impl.Buf->Indices[static_cast<size_t>(i)] = static_cast<unsigned int>(v);
+            if (wide)
+            {
+              impl.Buf->Indices[static_cast<size_t>(i)] = static_cast<unsigned int>(v);
+            }
           }
           if (outside)
           {
@@ -885,15 +909,23 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
           }
         });
     };
+    impl.Buf->UseOwnIndices();
     if (numIds > 0)
     {
-      if (polys->IsStorage64Bit())
+      if (wide)
       {
-        copy(polys->GetConnectivityArray64()->GetPointer(0));
+        check(polys->GetConnectivityArray64()->GetPointer(0));
+        impl.Buf->UseOwnIndices();
       }
       else
       {
-        copy(polys->GetConnectivityArray32()->GetPointer(0));
+        vtkTypeInt32Array* conn = polys->GetConnectivityArray32();
+        check(conn->GetPointer(0));
+        static_assert(sizeof(unsigned int) == sizeof(vtkTypeInt32), "32-bit ids");
+        impl.Buf->Shared = conn;
+        impl.Buf->SharedTime = conn->GetMTime();
+        impl.Buf->Index = reinterpret_cast<const unsigned int*>(conn->GetPointer(0));
+        impl.Buf->NumIndices = static_cast<size_t>(numIds);
       }
     }
     if (bad)
@@ -971,7 +1003,8 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
       }
     }
   }
-  if (impl.Buf->Indices.size() / 3 > static_cast<size_t>(limit))
+  impl.Buf->UseOwnIndices();
+  if (impl.Buf->NumIndices / 3 > static_cast<size_t>(limit))
   {
     impl.Error = "too many occluders for 32-bit indices";
     return false;
@@ -1113,9 +1146,9 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   }
   for (int k = 0; k < 6; ++k)
   {
-    impl.Bounds[k] = impl.Buf->Indices.empty() ? (k % 2 ? -HUGE_VAL : HUGE_VAL) : world[k];
+    impl.Bounds[k] = impl.Buf->NumIndices == 0 ? (k % 2 ? -HUGE_VAL : HUGE_VAL) : world[k];
   }
-  impl.Diagonal = impl.Buf->Indices.empty() || !(world[1] >= world[0])
+  impl.Diagonal = impl.Buf->NumIndices == 0 || !(world[1] >= world[0])
     ? 1.0
     : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
         (world[3] - world[2]) * (world[3] - world[2]) +

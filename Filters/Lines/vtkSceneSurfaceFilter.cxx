@@ -1209,9 +1209,13 @@ struct OutputArrays
 };
 
 // Allocate the output's arrays for the sizes given (normals, neighbours and classes
-// left for the stages to fill) and name the objects.
+// left for the stages to fill) and name the objects. `filled(a)` runs once the points,
+// connectivity, objects, labels and keys are allocated and before the stages' arrays
+// are: it fills them and frees what they were made from, whose memory the stages'
+// arrays then reuse (the peak of the whole filter).
+template <typename FilledFn>
 OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloat, bool labels,
-  bool keyed, const std::vector<std::string>& objectNames, vtkPolyData* out)
+  bool keyed, const std::vector<std::string>& objectNames, vtkPolyData* out, FilledFn&& filled)
 {
   OutputArrays a;
   a.NumPoints = numPoints;
@@ -1220,11 +1224,6 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   points->SetDataType(allFloat ? VTK_FLOAT : VTK_DOUBLE);
   points->SetNumberOfPoints(numPoints);
   a.Points = points;
-  vtkNew<vtkDoubleArray> pointNormals;
-  pointNormals->SetName(vtkIllustration::NormalsArray);
-  pointNormals->SetNumberOfComponents(3);
-  pointNormals->SetNumberOfTuples(numPoints);
-  a.VertexNormals = pointNormals->GetPointer(0);
 
   vtkNew<vtkTypeInt32Array> offsets;
   offsets->SetNumberOfValues(numTris + 1);
@@ -1246,6 +1245,30 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   objects->SetName(vtkIllustration::ObjectIdArray);
   objects->SetNumberOfValues(numTris);
   a.Objects = objects->GetPointer(0);
+  vtkNew<vtkDoubleArray> labelArray;
+  if (labels)
+  {
+    labelArray->SetName(vtkIllustration::LabelArray);
+    labelArray->SetNumberOfValues(numTris);
+    a.Labels = labelArray->GetPointer(0);
+  }
+  vtkNew<vtkIdTypeArray> pointKeys, triKeys;
+  if (keyed)
+  {
+    pointKeys->SetName(vtkIllustration::SourcePointIdsArray);
+    pointKeys->SetNumberOfValues(numPoints);
+    a.PointKeys = pointKeys->GetPointer(0);
+    triKeys->SetName(vtkIllustration::SourceCellIdsArray);
+    triKeys->SetNumberOfValues(numTris);
+    a.TriKeys = triKeys->GetPointer(0);
+  }
+  filled(a);
+
+  vtkNew<vtkDoubleArray> pointNormals;
+  pointNormals->SetName(vtkIllustration::NormalsArray);
+  pointNormals->SetNumberOfComponents(3);
+  pointNormals->SetNumberOfTuples(numPoints);
+  a.VertexNormals = pointNormals->GetPointer(0);
   vtkNew<vtkDoubleArray> faceNormals;
   faceNormals->SetName(vtkIllustration::NormalsArray);
   faceNormals->SetNumberOfComponents(3);
@@ -1276,23 +1299,11 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   cd->AddArray(classes);
   if (labels)
   {
-    vtkNew<vtkDoubleArray> labelArray;
-    labelArray->SetName(vtkIllustration::LabelArray);
-    labelArray->SetNumberOfValues(numTris);
-    a.Labels = labelArray->GetPointer(0);
     cd->AddArray(labelArray);
   }
   if (keyed)
   {
-    vtkNew<vtkIdTypeArray> pointKeys;
-    pointKeys->SetName(vtkIllustration::SourcePointIdsArray);
-    pointKeys->SetNumberOfValues(numPoints);
-    a.PointKeys = pointKeys->GetPointer(0);
     out->GetPointData()->AddArray(pointKeys);
-    vtkNew<vtkIdTypeArray> triKeys;
-    triKeys->SetName(vtkIllustration::SourceCellIdsArray);
-    triKeys->SetNumberOfValues(numTris);
-    a.TriKeys = triKeys->GetPointer(0);
     cd->AddArray(triKeys);
   }
   vtkNew<vtkStringArray> names;
@@ -1305,71 +1316,86 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   return a;
 }
 
-// The output of the welded mesh `m`: its points, faces and labels copied, the arrays
-// of the later stages pointed to by `m`.
+OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloat, bool labels,
+  bool keyed, const std::vector<std::string>& objectNames, vtkPolyData* out)
+{
+  return AllocateArrays(
+    numPoints, numTris, allFloat, labels, keyed, objectNames, out, [](OutputArrays&) {});
+}
+
+// The output of the welded mesh `m`: its points, faces, objects, labels and keys copied
+// (and the mesh's copies released before the stages' arrays are made), the arrays of the
+// later stages pointed to by `m`, which reads the output's points and faces from then on.
 void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
 {
   const vtkIdType numPoints = static_cast<vtkIdType>(m.Points.size());
   const vtkIdType numTris = static_cast<vtkIdType>(m.Tris.size());
-  OutputArrays a = AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Names, out);
-  if (m.Keyed)
+  auto fill = [&](OutputArrays& a)
   {
-    std::copy(m.PointKeys.begin(), m.PointKeys.end(), a.PointKeys);
-    std::copy(m.TriKeys.begin(), m.TriKeys.end(), a.TriKeys);
-  }
-  if (m.AllFloat)
-  {
-    float* xyz = static_cast<float*>(a.Points->GetVoidPointer(0));
-    vtkSMPTools::For(0, numPoints,
+    if (m.Keyed)
+    {
+      std::copy(m.PointKeys.begin(), m.PointKeys.end(), a.PointKeys);
+      std::copy(m.TriKeys.begin(), m.TriKeys.end(), a.TriKeys);
+      std::vector<vtkIdType>().swap(m.PointKeys);
+      std::vector<vtkIdType>().swap(m.TriKeys);
+    }
+    if (m.AllFloat)
+    {
+      float* xyz = static_cast<float*>(a.Points->GetVoidPointer(0));
+      vtkSMPTools::For(0, numPoints,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType v = begin; v < end; ++v)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              xyz[3 * v + k] = static_cast<float>(m.Points[v][k]);
+            }
+          }
+        });
+    }
+    else
+    {
+      double* xyz = static_cast<double*>(a.Points->GetVoidPointer(0));
+      for (vtkIdType i = 0; i < numPoints; ++i)
+      {
+        std::copy(m.Points[i].begin(), m.Points[i].end(), xyz + 3 * i);
+      }
+    }
+    vtkSMPTools::For(0, numTris,
       [&](vtkIdType begin, vtkIdType end)
       {
-        for (vtkIdType v = begin; v < end; ++v)
+        for (vtkIdType f = begin; f < end; ++f)
         {
-          for (int k = 0; k < 3; ++k)
-          {
-            xyz[3 * v + k] = static_cast<float>(m.Points[v][k]);
-          }
+          a.Conn[3 * f] = m.Tris[f][0];
+          a.Conn[3 * f + 1] = m.Tris[f][1];
+          a.Conn[3 * f + 2] = m.Tris[f][2];
+          a.Objects[f] = m.TriObject[f];
         }
       });
-  }
-  else
-  {
-    double* xyz = static_cast<double*>(a.Points->GetVoidPointer(0));
-    for (vtkIdType i = 0; i < numPoints; ++i)
+    if (labels)
     {
-      std::copy(m.Points[i].begin(), m.Points[i].end(), xyz + 3 * i);
+      std::copy(m.TriLabel.begin(), m.TriLabel.end(), a.Labels);
+      std::vector<double>().swap(m.TriLabel);
     }
-  }
-  vtkSMPTools::For(0, numTris,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType f = begin; f < end; ++f)
-      {
-        a.Conn[3 * f] = m.Tris[f][0];
-        a.Conn[3 * f + 1] = m.Tris[f][1];
-        a.Conn[3 * f + 2] = m.Tris[f][2];
-        a.Objects[f] = m.TriObject[f];
-      }
-    });
-  if (labels)
-  {
-    std::copy(m.TriLabel.begin(), m.TriLabel.end(), a.Labels);
-  }
+    // The stages after welding read the output's arrays; the mesh's copies go.
+    static_assert(sizeof(Tri) == 3 * sizeof(int), "faces are packed");
+    m.NumPoints = static_cast<int>(numPoints);
+    m.NumFaces = static_cast<int>(numTris);
+    m.FloatXYZ = m.AllFloat ? static_cast<const float*>(a.Points->GetVoidPointer(0)) : nullptr;
+    m.DoubleXYZ = m.AllFloat ? nullptr : static_cast<const double*>(a.Points->GetVoidPointer(0));
+    m.Faces = reinterpret_cast<const Tri*>(a.Conn);
+    m.FaceObjects = a.Objects;
+    std::vector<Vec3>().swap(m.Points);
+    std::vector<Tri>().swap(m.Tris);
+    std::vector<int>().swap(m.TriObject);
+  };
+  OutputArrays a =
+    AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Names, out, fill);
   m.VertexNormals = a.VertexNormals;
   m.FaceNormals = a.FaceNormals;
   m.Neighbors = a.Neighbors;
   m.Classes = a.Classes;
-  // The stages after welding read the output's arrays; the mesh's copies go.
-  static_assert(sizeof(Tri) == 3 * sizeof(int), "faces are packed");
-  m.NumPoints = static_cast<int>(numPoints);
-  m.NumFaces = static_cast<int>(numTris);
-  m.FloatXYZ = m.AllFloat ? static_cast<const float*>(a.Points->GetVoidPointer(0)) : nullptr;
-  m.DoubleXYZ = m.AllFloat ? nullptr : static_cast<const double*>(a.Points->GetVoidPointer(0));
-  m.Faces = reinterpret_cast<const Tri*>(a.Conn);
-  m.FaceObjects = a.Objects;
-  std::vector<Vec3>().swap(m.Points);
-  std::vector<Tri>().swap(m.Tris);
-  std::vector<int>().swap(m.TriObject);
 }
 
 // Copy object `object`, at `from` in `src`, to `to` in `dst`: every array, with point

@@ -17,9 +17,11 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 #include "vtkStringArray.h"
 
+#include <cmath>
 #include <string>
 
 namespace
@@ -256,5 +258,47 @@ int TestSceneIncremental(int, char*[])
   CHECK_EQ(p.Surface->GetNumberOfRebuiltObjects(), 4);
   CHECK(SameSurface(p.Surface->GetOutput(), Fresh(scene, nullptr)));
   CheckDrawing(p, scene, camera);
+
+  // The locator traces a data set's own 32-bit connectivity (no copy): changed in place,
+  // the BVH is built again from the new triangles, not kept as if nothing had changed.
+  {
+    vtkNew<vtkPoints> pts;
+    for (double x : { -1.0, 1.0 })
+    {
+      for (double y : { -1.0, 1.0 })
+      {
+        pts->InsertNextPoint(x, y, 0.0); // 0 (-1,-1), 1 (-1,1), 2 (1,-1), 3 (1,1)
+      }
+    }
+    vtkNew<vtkCellArray> tris;
+    tris->Use32BitStorage(); // (as a scene surface's)
+    const vtkIdType left[3] = { 0, 1, 3 }, other[3] = { 0, 2, 3 };
+    tris->InsertNextCell(3, left);
+    vtkNew<vtkPolyData> sheet;
+    sheet->SetPoints(pts);
+    sheet->SetPolys(tris);
+    vtkNew<vtkEmbreeOccluderLocator> own;
+    own->SetDataSet(sheet);
+    own->Update();
+    const double dir[3] = { 0, 0, 1 }, inLeft[3] = { -0.5, 0.5, -1 },
+                 inRight[3] = { 0.5, -0.5, -1 };
+    auto hits = [&](const double* p0)
+    { return own->Occluders(p0, dir, 0.0, HUGE_VAL, nullptr, 0, false, 0.0, -1, nullptr); };
+    CHECK_EQ(hits(inLeft), 1);
+    CHECK_EQ(hits(inRight), 0);
+    const vtkIdType builds = own->GetNumberOfObjectBuilds();
+    vtkDataArray* conn = tris->GetConnectivityArray();
+    CHECK(conn->GetDataType() == VTK_TYPE_INT32);
+    for (int k = 0; k < 3; ++k)
+    {
+      conn->SetComponent(k, 0, static_cast<double>(other[k]));
+    }
+    conn->Modified();
+    sheet->Modified();
+    own->Update();
+    CHECK_EQ(own->GetNumberOfObjectBuilds(), builds + 1);
+    CHECK_EQ(hits(inLeft), 0);
+    CHECK_EQ(hits(inRight), 1);
+  }
   return test::Result("TestSceneIncremental");
 }
