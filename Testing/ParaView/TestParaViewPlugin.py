@@ -14,6 +14,7 @@
 """
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -158,6 +159,33 @@ group = illustration.Effect("EffectGroup", BlendFunction="Max", Effects=[sphere,
 effected.effects.Effect = group
 grouped = point_range(fetch(effected.effects), "Width")
 check(grouped is not None and grouped[1] > grouped[0], "the group drives Width: %s" % (grouped,))
+
+# A sphere on Color through a colour map from blue (influence 0) to red (1): the lines
+# run between the two (red beyond the sphere, where f_P(t) = t is 1).
+colored = illustration.LineDrawing(
+    scene, effect=illustration.Effect("SphereEffect", Center=center, Radius=0.4 * size,
+                                      Attribute="Color"),
+    colors=[0, 0, 0, 1, 1, 1, 0, 0], view=drawing.view)
+rgb = fetch(colored.effects).GetPointData().GetArray("Color")
+check(rgb is not None and rgb.GetNumberOfComponents() == 3, "the colour map writes Color")
+if rgb is not None:
+    reds = [rgb.GetComponent(i, 0) for i in range(rgb.GetNumberOfTuples())]
+    blues = [rgb.GetComponent(i, 2) for i in range(rgb.GetNumberOfTuples())]
+    greens = [rgb.GetComponent(i, 1) for i in range(rgb.GetNumberOfTuples())]
+    check(min(reds) < 0.2 and max(reds) > 0.99 and max(blues) > 0.8 and max(greens) < 1e-6 and
+          all(abs(r + b - 1) < 1e-3 for r, b in zip(reds, blues)),
+          "Color runs from blue to red on the map's line: red %.2f-%.2f, blue up to %.2f"
+          % (min(reds), max(reds), max(blues)))
+colored_svg = os.path.join(out_dir, "foot_colored.svg")
+colored.write(colored_svg)
+strokes_rgb = set(re.findall(r'stroke="(#[0-9a-f]{6})"', open(colored_svg).read()))
+check("#ff0000" in strokes_rgb and len(strokes_rgb) > 10,
+      "the SVG's strokes take the map's colours: %d of them, red among them" % len(strokes_rgb))
+try:
+    illustration.ColorMap([0, 1, 0])
+    check(False, "a colour map of three numbers is refused")
+except ValueError as e:
+    check("at least two points" in str(e), "a colour map of three numbers is refused: %s" % e)
 
 # A group cannot hold itself, directly or through another group: refused with a message
 # (ParaView's proxy layer recursed until it crashed), the rest of the hierarchy kept.

@@ -594,6 +594,16 @@
                             number_of_elements="0" default_values="">
         <Documentation>(name, base, maximum) triples, e.g. Width 0.5 4.</Documentation>
       </StringVectorProperty>
+      <ProxyProperty name="ColorTransferFunction" command="SetColorTransferFunction">
+        <Documentation>
+          The colours of the Color attribute: the influence of the effects that drive
+          Color, 0 to 1, through this colour map (a ParaView colour map, e.g.
+          GetColorTransferFunction('IllustrationColor'), its range 0 to 1).
+        </Documentation>
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables" />
+        </ProxyGroupDomain>
+      </ProxyProperty>
       <Hints>
         <ShowInMenu category="Illustration" />
       </Hints>

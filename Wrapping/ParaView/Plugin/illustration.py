@@ -196,16 +196,36 @@ def CameraDocument(view):
             "parallel": bool(cam.ParallelProjection), "parallel_scale": cam.ParallelScale}
 
 
+def ColorMap(colors):
+    """A colour map for the Color attribute: `colors` itself when it is a proxy, else a
+    ParaView colour map (PVLookupTable) through the [t, r, g, b, ...] points given, t
+    from 0 to 1 (the influence), r, g, b from 0 to 1."""
+    if hasattr(colors, "SMProxy"):
+        return colors
+    points = [float(v) for v in colors]
+    if len(points) < 8 or len(points) % 4:
+        raise ValueError("colors: [t, r, g, b, ...] for at least two points, got %d numbers"
+                         % len(points))
+    lut = servermanager.rendering.PVLookupTable()
+    lut.ColorSpace = "RGB"
+    lut.Discretize = 0
+    lut.RGBPoints = points
+    return lut
+
+
 class LineDrawing:
     """The whole chain on `source` (a polygonal mesh or multiblock of meshes): attributes
     surface, lines, paths, visibility, effects (only with `effect`), strokes, and view
     (the one drawing view every stage shares). `hidden`: Omit, Dashed, Faint or Dashed
     Faint; `style`: a Style() for every object; `attribute_ranges`: {name: (base,
     maximum)} for the attributes the effect drives; `view`: a drawing view to share
-    (another LineDrawing's), by default the feature-line stage's own."""
+    (another LineDrawing's), by default the feature-line stage's own; `colors`: for an
+    effect that drives Color, a ParaView colour map (a lookup_tables proxy such as
+    GetColorTransferFunction(...)) or [t, r, g, b, ...] points over t in [0, 1], from
+    which one is made."""
 
     def __init__(self, source, effect=None, hidden="Omit", style=None, attribute_ranges=None,
-                 view=None):
+                 view=None, colors=None):
         self.surface = _stage("IllustrationSceneSurface", Input=source)
         self.lines = _stage("IllustrationFeatureLines", Input=self.surface)
         self.view = view if view is not None else self.lines.View
@@ -222,6 +242,8 @@ class LineDrawing:
                 for name, (base, maximum) in attribute_ranges.items():
                     flat += [name, str(base), str(maximum)]
                 self.effects.AttributeRanges = flat
+            if colors is not None:
+                self.effects.ColorTransferFunction = ColorMap(colors)
             last = self.effects
         self.strokes = _stage("IllustrationLineStyles", Input=last)
         self.strokes.HiddenLineMode = hidden
