@@ -275,7 +275,9 @@ int vtkIllustrativeEffect::Prepare(vtkPolyData* lines, vtkDataObject* surfaces,
 int vtkIllustrativeEffect::PrepareInScope(const PrepareContext& parent)
 {
   this->LastError.clear();
-  const std::string who = this->Name ? std::string(this->Name) : std::string(this->GetClassName());
+  // (ParaView sets an unnamed effect's name to "": the class names it then.)
+  const std::string who =
+    this->Name && *this->Name ? std::string(this->Name) : std::string(this->GetClassName());
   // An effect keeps what Prepare resolves (its scope, its ranges): it can have one
   // place in a hierarchy only.
   if (parent.Prepared && !parent.Prepared->insert(this).second)

@@ -21,7 +21,7 @@ import sys
 from paraview import servermanager
 from paraview.simple import (CompositeKeyFrame, CreateRenderView, GetAnimationScene,
                              GetAnimationTrack, GroupDatasets, LoadPlugin, PLYReader,
-                             ResetCamera, SaveData, Show)
+                             ResetCamera, SaveData, Show, Sphere)
 
 plugin, mesh, out_dir = sys.argv[1:4]
 illustrate = sys.argv[4] if len(sys.argv) > 4 else None
@@ -186,6 +186,34 @@ try:
     check(False, "a colour map of three numbers is refused")
 except ValueError as e:
     check("at least two points" in str(e), "a colour map of three numbers is refused: %s" % e)
+
+# An effect's Scope: a sphere over both objects of a foot + ball scene, scoped to the
+# ball, widens the ball's lines only; a scope naming no object of the scene is an error.
+ball = Sphere(registrationName="ball", Center=center, Radius=0.3 * size,
+              ThetaResolution=24, PhiResolution=12)
+pair = GroupDatasets(Input=[reader, ball])
+pair.UpdatePipeline()
+scoped = illustration.LineDrawing(
+    pair, effect=illustration.Effect("SphereEffect", Center=center, Radius=0.5 * size,
+                                     Scope=["ball"]),
+    attribute_ranges={"Width": (0.5, 4)}, view=drawing.view)
+lines = fetch(scoped.effects)
+widths, objects = (lines.GetPointData().GetArray(n) for n in ("Width", "ObjectId"))
+names = lines.GetFieldData().GetAbstractArray("ObjectNames")
+if widths is not None and objects is not None and names is not None:
+    by_object = {}
+    for i in range(widths.GetNumberOfTuples()):
+        name = names.GetValue(int(objects.GetValue(i)))
+        by_object.setdefault(name, []).append(widths.GetValue(i))
+    check(set(by_object) == {stem, "ball"} and max(by_object[stem]) == 0.5 and
+          max(by_object["ball"]) > 2.0,
+          "a scope on the ball widens its lines only: %s" %
+          {k: (min(v), max(v)) for k, v in by_object.items()})
+else:
+    check(False, "the scoped effect writes Width, with ObjectId and ObjectNames")
+scoped.effects.Effect.Scope = ["no such object"]
+check(fetch(scoped.effects).GetNumberOfPoints() == 0,
+      "a scope naming no object of the scene draws nothing (with an error)")
 
 # A group cannot hold itself, directly or through another group: refused with a message
 # (ParaView's proxy layer recursed until it crashed), the rest of the hierarchy kept.

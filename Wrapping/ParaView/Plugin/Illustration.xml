@@ -105,6 +105,16 @@
         </ProxyListDomain>
         <Documentation>f_P: t in [0,1] to the influence (Points: t, f, 0.5, 0 each).</Documentation>
       </ProxyProperty>
+      <StringVectorProperty name="Scope" command="AddScopeObject"
+                            clean_command="RemoveAllScopeObjects" repeat_command="1"
+                            number_of_elements_per_command="1" number_of_elements="0"
+                            default_values="">
+        <Documentation>
+          The objects the effect applies to, by name (a block's name, or a node of the
+          object hierarchy); empty: every object. A group's scope narrows its children's;
+          a name the scene does not have is an error.
+        </Documentation>
+      </StringVectorProperty>
     </Proxy>
   </ProxyGroup>
 
