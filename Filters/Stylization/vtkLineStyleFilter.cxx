@@ -1246,6 +1246,34 @@ void vtkLineStyleFilter::RemoveAllObjectSettings()
   }
 }
 
+void vtkLineStyleFilter::RemoveAllObjectWidths()
+{
+  for (auto& kv : this->Objects)
+  {
+    this->AssignObjectSetting(kv.second.Width, -1.0);
+  }
+}
+
+void vtkLineStyleFilter::RemoveAllObjectSaturations()
+{
+  for (auto& kv : this->Objects)
+  {
+    this->AssignObjectSetting(kv.second.Saturation, -1.0);
+  }
+}
+
+void vtkLineStyleFilter::RemoveAllObjectColors()
+{
+  for (auto& kv : this->Objects)
+  {
+    if (kv.second.Color[0] >= 0)
+    {
+      std::fill(kv.second.Color, kv.second.Color + 3, -1.0);
+      this->Modified();
+    }
+  }
+}
+
 //------------------------------------------------------------------------------
 vtkMTimeType vtkLineStyleFilter::GetMTime()
 {

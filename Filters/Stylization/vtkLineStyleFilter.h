@@ -133,6 +133,11 @@ public:
   /// place of HiddenLineMode; -1 removes the setting.
   void SetObjectHiddenLineMode(const char* object, int mode);
   void RemoveAllObjectSettings();
+  /// Remove one kind of setting from every object (the others are kept): for callers
+  /// that set each kind as a list of its own, as ParaView's properties do.
+  void RemoveAllObjectWidths();
+  void RemoveAllObjectSaturations();
+  void RemoveAllObjectColors();
   ///@}
 
   ///@{

@@ -211,6 +211,22 @@ if widths is not None and objects is not None and names is not None:
           {k: (min(v), max(v)) for k, v in by_object.items()})
 else:
     check(False, "the scoped effect writes Width, with ObjectId and ObjectNames")
+# Per-object widths and colours on the strokes: the ball's strokes red and twice as wide.
+scoped.strokes.ObjectWidths = ["ball", "2"]
+scoped.strokes.ObjectColors = ["ball", "1", "0", "0"]
+strokes = fetch(scoped.strokes)
+sw, so = (strokes.GetPointData().GetArray(n) for n in ("Width", "ObjectId"))
+sc = strokes.GetPointData().GetArray("Color") or strokes.GetCellData().GetArray("Color")
+ball_id = [names.GetValue(i) for i in range(names.GetNumberOfValues())].index("ball")
+check(sw is not None and so is not None and sc is not None, "the strokes have Width, ObjectId, Color")
+if sw is not None and so is not None and sc is not None and sc.GetNumberOfTuples() == sw.GetNumberOfTuples():
+    ball_red = all(sc.GetComponent(i, 0) > 0.99 and sc.GetComponent(i, 1) < 0.01
+                   for i in range(sc.GetNumberOfTuples()) if int(so.GetValue(i)) == ball_id)
+    foot_black = all(sc.GetComponent(i, 0) < 0.01
+                     for i in range(sc.GetNumberOfTuples()) if int(so.GetValue(i)) != ball_id)
+    check(ball_red and foot_black, "ObjectColors: the ball's strokes red, the foot's black")
+scoped.strokes.ObjectWidths = []
+check(scoped.strokes.ObjectColors[0] == "ball", "clearing ObjectWidths keeps ObjectColors")
 scoped.effects.Effect.Scope = ["no such object"]
 check(fetch(scoped.effects).GetNumberOfPoints() == 0,
       "a scope naming no object of the scene draws nothing (with an error)")

@@ -676,6 +676,26 @@
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1e6" />
       </DoubleVectorProperty>
+      <StringVectorProperty name="ObjectWidths" command="SetObjectWidth"
+                            clean_command="RemoveAllObjectWidths" repeat_command="1"
+                            number_of_elements_per_command="2" element_types="2 1"
+                            number_of_elements="0" default_values="">
+        <Documentation>(object, factor) pairs: that object's lines (and its children's in
+          the object hierarchy) this many times as wide.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ObjectSaturations" command="SetObjectSaturation"
+                            clean_command="RemoveAllObjectSaturations" repeat_command="1"
+                            number_of_elements_per_command="2" element_types="2 1"
+                            number_of_elements="0" default_values="">
+        <Documentation>(object, factor) pairs: that object's saturation times this.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ObjectColors" command="SetObjectColor"
+                            clean_command="RemoveAllObjectColors" repeat_command="1"
+                            number_of_elements_per_command="4" element_types="2 1 1 1"
+                            number_of_elements="0" default_values="">
+        <Documentation>(object, r, g, b) quadruples, each in [0, 1]: that object's line
+          colour in place of the style's or LineColor (a Color effect still wins).</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Illustration" />
       </Hints>

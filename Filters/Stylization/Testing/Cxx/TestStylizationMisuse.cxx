@@ -226,6 +226,26 @@ int TestStylizationMisuse(int, char*[])
     t = strokes->GetMTime();
     strokes->SetObjectRandomness("bone", 0.0); // ... no change
     CHECK_EQ(strokes->GetMTime(), t);
+
+    // One kind of setting removed from every object, the others kept.
+    strokes->SetObjectColor("bone", 1, 0, 0);
+    strokes->SetObjectWidth("skin", 0.5);
+    t = strokes->GetMTime();
+    strokes->RemoveAllObjectWidths();
+    CHECK(strokes->GetMTime() > t);
+    CHECK_EQ(strokes->GetObjectWidth("bone"), -1.0);
+    CHECK_EQ(strokes->GetObjectWidth("skin"), -1.0);
+    double rgb[3] = { 0, 0, 0 };
+    CHECK(strokes->GetObjectColor("bone", rgb) && rgb[0] == 1.0);
+    CHECK(strokes->GetObjectStyle("bone") == style);
+    t = strokes->GetMTime();
+    strokes->RemoveAllObjectWidths(); // nothing left to remove: no change
+    CHECK_EQ(strokes->GetMTime(), t);
+    strokes->RemoveAllObjectColors();
+    CHECK(!strokes->GetObjectColor("bone", rgb));
+    CHECK_EQ(strokes->GetObjectSaturation("bone"), 1.0);
+    strokes->RemoveAllObjectSaturations();
+    CHECK_EQ(strokes->GetObjectSaturation("bone"), -1.0);
   }
 
   // ---- NaN (and, for settings without a range, infinity) is refused by every numeric
