@@ -225,6 +225,16 @@ if sw is not None and so is not None and sc is not None and sc.GetNumberOfTuples
     foot_black = all(sc.GetComponent(i, 0) < 0.01
                      for i in range(sc.GetNumberOfTuples()) if int(so.GetValue(i)) != ball_id)
     check(ball_red and foot_black, "ObjectColors: the ball's strokes red, the foot's black")
+# Labels from the writer's properties: only the ball, with a text of its own, on the left.
+labelled = os.path.join(out_dir, "foot_ball_labels.svg")
+scoped.write(labelled, Labels=1, LabelObjects=["ball"], ObjectLabelTexts=["ball", "A red ball"],
+             LabelFontSize=15, LabelSide="Left")
+texts = re.findall(r"<text[^>]*>([^<]*)</text>", open(labelled).read())
+sizes = re.findall(r'<text[^>]*font-size="([\d.]+)', open(labelled).read())
+xs = [float(x) for x in re.findall(r'<text[^>]*\bx="([-\d.]+)"', open(labelled).read())]
+check(texts == ["A red ball"] and sizes == ["15"] and xs and xs[0] < 400,
+      "the writer labels the ball alone, with its text, 15 px, on the left: %s %s %s"
+      % (texts, sizes, xs))
 scoped.strokes.ObjectWidths = []
 check(scoped.strokes.ObjectColors[0] == "ball", "clearing ObjectWidths keeps ObjectColors")
 scoped.effects.Effect.Scope = ["no such object"]

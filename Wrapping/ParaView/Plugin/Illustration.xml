@@ -737,6 +737,33 @@
                          default_values="0">
         <BooleanDomain name="bool" />
       </IntVectorProperty>
+      <StringVectorProperty name="LabelObjects" command="AddLabelObject"
+                            clean_command="RemoveAllLabelObjects" repeat_command="1"
+                            number_of_elements_per_command="1" number_of_elements="0"
+                            default_values="">
+        <Documentation>The objects to label, by name; empty: every object.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ObjectLabelTexts" command="SetObjectLabelText"
+                            clean_command="RemoveAllObjectLabelTexts" repeat_command="1"
+                            number_of_elements_per_command="2" number_of_elements="0"
+                            default_values="">
+        <Documentation>(object, text) pairs: the label's text in place of the object's
+          name (without its leading number, underscores as spaces).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="LabelFontSize" command="SetLabelFontSize"
+                            number_of_elements="1" default_values="12">
+        <DoubleRangeDomain name="range" min="1" max="1000" />
+      </DoubleVectorProperty>
+      <StringVectorProperty name="LabelFont" command="SetLabelFont" number_of_elements="1"
+                            default_values="sans-serif" />
+      <IntVectorProperty name="LabelSide" command="SetLabelSide" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Left" />
+          <Entry value="2" text="Right" />
+        </EnumerationDomain>
+      </IntVectorProperty>
       <Hints>
         <WriterFactory extensions="svg pdf eps png tif tiff" file_description="Line Drawing" />
       </Hints>
