@@ -1262,6 +1262,14 @@ void vtkLineStyleFilter::RemoveAllObjectSaturations()
   }
 }
 
+void vtkLineStyleFilter::RemoveAllObjectHiddenLineModes()
+{
+  for (auto& kv : this->Objects)
+  {
+    this->AssignObjectSetting(kv.second.HiddenMode, -1);
+  }
+}
+
 void vtkLineStyleFilter::RemoveAllObjectColors()
 {
   for (auto& kv : this->Objects)

@@ -138,6 +138,7 @@ public:
   void RemoveAllObjectWidths();
   void RemoveAllObjectSaturations();
   void RemoveAllObjectColors();
+  void RemoveAllObjectHiddenLineModes();
   ///@}
 
   ///@{

@@ -235,6 +235,14 @@ xs = [float(x) for x in re.findall(r'<text[^>]*\bx="([-\d.]+)"', open(labelled).
 check(texts == ["A red ball"] and sizes == ["15"] and xs and xs[0] < 400,
       "the writer labels the ball alone, with its text, 15 px, on the left: %s %s %s"
       % (texts, sizes, xs))
+# Hidden lines of the ball alone drawn dashed (the stage omits hidden lines).
+scoped.strokes.ObjectHiddenLineModes = ["ball", "1"]
+hidden_svg = os.path.join(out_dir, "foot_ball_hidden.svg")
+scoped.write(hidden_svg)
+layers = re.findall(r'inkscape:label="([^"]*)"', open(hidden_svg).read())
+check("ball hidden" in layers and (stem + " hidden") not in layers,
+      "ObjectHiddenLineModes: the ball's hidden lines drawn, the foot's omitted: %s" % layers)
+scoped.strokes.ObjectHiddenLineModes = []
 scoped.strokes.ObjectWidths = []
 check(scoped.strokes.ObjectColors[0] == "ball", "clearing ObjectWidths keeps ObjectColors")
 scoped.effects.Effect.Scope = ["no such object"]

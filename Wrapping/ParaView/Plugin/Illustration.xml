@@ -696,6 +696,13 @@
         <Documentation>(object, r, g, b) quadruples, each in [0, 1]: that object's line
           colour in place of the style's or LineColor (a Color effect still wins).</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="ObjectHiddenLineModes" command="SetObjectHiddenLineMode"
+                            clean_command="RemoveAllObjectHiddenLineModes" repeat_command="1"
+                            number_of_elements_per_command="2" element_types="2 0"
+                            number_of_elements="0" default_values="">
+        <Documentation>(object, mode) pairs: how that object's hidden lines are drawn in
+          place of HiddenLineMode: 0 omitted, 1 dashed, 2 faint, 3 dashed and faint.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Illustration" />
       </Hints>

@@ -246,6 +246,10 @@ int TestStylizationMisuse(int, char*[])
     CHECK_EQ(strokes->GetObjectSaturation("bone"), 1.0);
     strokes->RemoveAllObjectSaturations();
     CHECK_EQ(strokes->GetObjectSaturation("bone"), -1.0);
+    strokes->SetObjectHiddenLineMode("bone", vtkLineStyleFilter::HIDDEN_DASHED);
+    strokes->RemoveAllObjectHiddenLineModes();
+    CHECK_EQ(strokes->GetObjectHiddenLineMode("bone"), -1);
+    CHECK(strokes->GetObjectStyle("bone") == style);
   }
 
   // ---- NaN (and, for settings without a range, infinity) is refused by every numeric
