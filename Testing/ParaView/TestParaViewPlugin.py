@@ -246,8 +246,15 @@ scoped.strokes.ObjectHiddenLineModes = []
 scoped.strokes.ObjectWidths = []
 check(scoped.strokes.ObjectColors[0] == "ball", "clearing ObjectWidths keeps ObjectColors")
 scoped.effects.Effect.Scope = ["no such object"]
+try:
+    scoped.write(os.path.join(out_dir, "foot_ball_bad_scope.svg"))
+    check(False, "writing with a scope naming no object raises")
+except RuntimeError as e:
+    check("no such object" in str(e), "writing with a scope naming no object raises: %s" % e)
+check(not os.path.exists(os.path.join(out_dir, "foot_ball_bad_scope.svg")),
+      "and leaves no (empty) drawing behind")
 check(fetch(scoped.effects).GetNumberOfPoints() == 0,
-      "a scope naming no object of the scene draws nothing (with an error)")
+      "a scope naming no object of the scene passes no lines on")
 
 # A group cannot hold itself, directly or through another group: refused with a message
 # (ParaView's proxy layer recursed until it crashed), the rest of the hierarchy kept.
@@ -304,14 +311,16 @@ bad = illustration.Effect("SphereEffect", Center=center, Radius=-1.0)
 failing = illustration.LineDrawing(scene, effect=bad, attribute_ranges={"Width": (0.5, 4)},
                                    view=drawing.view)
 failed_svg = os.path.join(out_dir, "foot_bad_effect.svg")
+raised = None
 try:
     failing.write(failed_svg)
 except RuntimeError as e:
-    print("as expected:", e)
-# (ParaView runs the stages after a failed one: the page is written empty, with the
-# error above, rather than as a drawing without the effect.)
-check(not os.path.exists(failed_svg) or "<path" not in open(failed_svg).read(),
-      "an effect that cannot be evaluated draws no lines without it")
+    raised = str(e)
+# (ParaView runs the stages after a failed one, which write an empty page: write removes
+# it and raises with the failed stage's error.)
+check(raised is not None and "a stage failed" in raised and "radius" in raised,
+      "a drawing whose effect cannot be evaluated raises with its error: %s" % raised)
+check(not os.path.exists(failed_svg), "and leaves no (empty) drawing behind")
 leftovers = [f for f in os.listdir(out_dir) if ".tmp" in f or f.startswith(".")]
 check(not leftovers, "no temporary files left: %s" % leftovers)
 

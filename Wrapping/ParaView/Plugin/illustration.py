@@ -260,19 +260,46 @@ class LineDrawing:
     def write(self, filename, **properties):
         """Write the drawing (SVG, PDF, EPS, PNG or TIFF, from the extension); returns
         the writer proxy. Raises RuntimeError when nothing was written (the errors
-        printed before say why)."""
+        printed before say why), and when a stage fails while it draws (ParaView runs the
+        stages after a failed one, which then write an empty page: that file is removed
+        and the stage's error is the exception's message). A stage that failed in an
+        earlier update and has not changed since does not run again: its error was
+        printed then, and the page is written empty."""
         import os
         extension = os.path.splitext(filename)[1].lower()
         if extension not in (".svg", ".pdf", ".eps", ".png", ".tif", ".tiff"):
             raise ValueError("%s: a drawing is .svg, .pdf, .eps, .png, .tif or .tiff" % filename)
         before = os.stat(filename).st_mtime_ns if os.path.exists(filename) else None
-        writer = simple.CreateWriter(filename, self.strokes)
-        if writer is None or writer.GetXMLName() != "LineDrawingWriter":
-            raise RuntimeError("%s: no line-drawing writer (is the plug-in loaded?)" % filename)
-        writer.View = self.view
-        for key, value in properties.items():
-            setattr(writer, key, value)
-        writer.UpdatePipeline()
-        if not os.path.exists(filename) or os.stat(filename).st_mtime_ns == before:
+        # The stages' errors (this process's: rank 0's under MPI) are collected from here
+        # on: making the writer already runs the pipeline (for its data information).
+        from vtkmodules.util.misc import calldata_type
+        from vtkmodules.util.vtkConstants import VTK_STRING
+        errors, watched = [], []
+
+        @calldata_type(VTK_STRING)
+        def noted(obj, event, message):
+            errors.append(str(message).strip())
+        for _, stage in self.stages:
+            algorithm = stage.GetClientSideObject()
+            if algorithm is not None:
+                watched.append((algorithm, algorithm.AddObserver("ErrorEvent", noted)))
+        try:
+            writer = simple.CreateWriter(filename, self.strokes)
+            if writer is None or writer.GetXMLName() != "LineDrawingWriter":
+                raise RuntimeError(
+                    "%s: no line-drawing writer (is the plug-in loaded?)" % filename)
+            writer.View = self.view
+            for key, value in properties.items():
+                setattr(writer, key, value)
+            writer.UpdatePipeline()
+        finally:
+            for algorithm, tag in watched:
+                algorithm.RemoveObserver(tag)
+        written = os.path.exists(filename) and os.stat(filename).st_mtime_ns != before
+        if errors:
+            if written:
+                os.remove(filename)
+            raise RuntimeError("%s: not written, a stage failed: %s" % (filename, errors[0]))
+        if not written:
             raise RuntimeError("%s: nothing was written (see the errors above)" % filename)
         return writer
