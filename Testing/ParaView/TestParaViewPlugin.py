@@ -245,6 +245,21 @@ check("ball hidden" in layers and (stem + " hidden") not in layers,
 scoped.strokes.ObjectHiddenLineModes = []
 scoped.strokes.ObjectWidths = []
 check(scoped.strokes.ObjectColors[0] == "ball", "clearing ObjectWidths keeps ObjectColors")
+# A list that is not whole entries of the right kinds is refused, not dropped silently.
+for bad, why in ((["ball", "1", "0"], "not whole entries"), (["ball", "red", "0", "0"],
+                                                               "not a number")):
+    try:
+        scoped.strokes.ObjectColors = bad
+        check(False, "ObjectColors %s is refused" % bad)
+    except illustration.ListError as e:
+        check(why in str(e) and len(scoped.strokes.ObjectColors) == 0,
+              "ObjectColors %s is refused and cleared: %s" % (bad, e))
+try:
+    scoped.strokes.ObjectHiddenLineModes = ["ball", "7"]
+    check(False, "a hidden-line mode of 7 is refused")
+except illustration.ListError as e:
+    check("mode" in str(e), "a hidden-line mode of 7 is refused: %s" % e)
+scoped.strokes.ObjectColors = ["ball", "1", "0", "0"]
 scoped.effects.Effect.Scope = ["no such object"]
 try:
     scoped.write(os.path.join(out_dir, "foot_ball_bad_scope.svg"))

@@ -77,6 +77,70 @@ def _refuse_group_cycles(update):
     return checked
 
 
+class ListError(RuntimeError):
+    """A list property of the plug-in (per-object settings, label texts, attribute
+    ranges) that does not hold whole entries of the right kinds (a RuntimeError, as
+    EffectCycleError is, so that paraview.servermanager keeps its message)."""
+
+
+# The plug-in's list properties: (XML name) -> the kinds of one entry: "name", "number"
+# (a finite number), "mode" (0 to 3).
+_LISTS = {
+    "ObjectWidths": ("name", "number"),
+    "ObjectSaturations": ("name", "number"),
+    "ObjectColors": ("name", "number", "number", "number"),
+    "ObjectHiddenLineModes": ("name", "mode"),
+    "ObjectLabelTexts": ("name", "name"),
+    "AttributeRanges": ("name", "number", "number"),
+}
+
+
+def _list_problem(values, kinds):
+    """Why `values` (strings) are not whole entries of `kinds`, or None."""
+    import math
+    if len(values) % len(kinds):
+        return "%d values are not whole entries of %d (%s)" % (
+            len(values), len(kinds), ", ".join(kinds))
+    for i, value in enumerate(values):
+        kind = kinds[i % len(kinds)]
+        if kind == "name":
+            continue
+        try:
+            number = float(value)
+        except ValueError:
+            return "entry %d: %r is not a number" % (i // len(kinds) + 1, value)
+        if not math.isfinite(number) or (kind == "mode" and number not in (0, 1, 2, 3)):
+            return "entry %d: %r is not %s" % (
+                i // len(kinds) + 1, value, "a mode 0-3" if kind == "mode" else "finite")
+    return None
+
+
+def _refuse_bad_lists(update):
+    """Wrap VectorProperty._UpdateProperty so that the plug-in's list properties are
+    checked before ParaView pushes them (which drops a partial entry, or one that is not a
+    number, without a message): a bad list is cleared and ListError raised."""
+    def checked(self):
+        proxy = self.Proxy.SMProxy if self.Proxy is not None else None
+        name = self.SMProperty.GetXMLName() if self.SMProperty is not None else None
+        if (proxy is not None and name in _LISTS and
+                proxy.GetXMLName() in ("IllustrationLineStyles", "IllustrativeEffects",
+                                       "LineDrawingWriter")):
+            values = [self.SMProperty.GetElement(i)
+                      for i in range(self.SMProperty.GetNumberOfElements())]
+            problem = _list_problem(values, _LISTS[name])
+            if problem:
+                self.SMProperty.SetNumberOfElements(0)
+                update(self)
+                raise ListError("%s: %s; the list was cleared" % (name, problem))
+        return update(self)
+    checked._illustration_checked = True
+    return checked
+
+
+if not getattr(servermanager.VectorProperty._UpdateProperty, "_illustration_checked", False):
+    servermanager.VectorProperty._UpdateProperty = _refuse_bad_lists(
+        servermanager.VectorProperty._UpdateProperty)
+
 if not getattr(servermanager.ProxyProperty._UpdateProperty, "_illustration_checked", False):
     servermanager.ProxyProperty._UpdateProperty = _refuse_group_cycles(
         servermanager.ProxyProperty._UpdateProperty)
