@@ -80,6 +80,14 @@ struct Buffers
     this->Index = this->Indices.data();
     this->NumIndices = this->Indices.size();
   }
+  void UseShared(vtkTypeInt32Array* conn)
+  {
+    static_assert(sizeof(unsigned int) == sizeof(vtkTypeInt32), "32-bit ids");
+    this->Shared = conn;
+    this->SharedTime = conn->GetMTime();
+    this->Index = reinterpret_cast<const unsigned int*>(conn->GetPointer(0));
+    this->NumIndices = static_cast<size_t>(conn->GetNumberOfValues());
+  }
   // Whether Shared was changed in place since it was read.
   bool SharedChanged() const
   {
@@ -910,23 +918,15 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
         });
     };
     impl.Buf->UseOwnIndices();
-    if (numIds > 0)
+    if (numIds > 0 && wide)
     {
-      if (wide)
-      {
-        check(polys->GetConnectivityArray64()->GetPointer(0));
-        impl.Buf->UseOwnIndices();
-      }
-      else
-      {
-        vtkTypeInt32Array* conn = polys->GetConnectivityArray32();
-        check(conn->GetPointer(0));
-        static_assert(sizeof(unsigned int) == sizeof(vtkTypeInt32), "32-bit ids");
-        impl.Buf->Shared = conn;
-        impl.Buf->SharedTime = conn->GetMTime();
-        impl.Buf->Index = reinterpret_cast<const unsigned int*>(conn->GetPointer(0));
-        impl.Buf->NumIndices = static_cast<size_t>(numIds);
-      }
+      check(polys->GetConnectivityArray64()->GetPointer(0));
+    }
+    else if (numIds > 0)
+    {
+      vtkTypeInt32Array* conn = polys->GetConnectivityArray32();
+      check(conn->GetPointer(0));
+      impl.Buf->UseShared(conn);
     }
     if (bad)
     {

@@ -734,6 +734,14 @@ GatheredEdge MakeGathered(const Vec3& a, const Vec3& b, vtkIdType keyA = -1, vtk
   return e;
 }
 
+// The gathered edge of an open edge (f's end points, keys and face key).
+GatheredEdge GatheredFrom(const OpenEdge& f)
+{
+  GatheredEdge e = MakeGathered(f.A, f.B, f.KeyA, f.KeyB);
+  e.FaceKey = f.FaceKey;
+  return e;
+}
+
 // fn(cell, a, b, ia, ib) for every two-point line cell of `pd` (a and b its end points,
 // ia and ib their point ids).
 template <typename Fn>
@@ -920,8 +928,7 @@ void MatchOpenEdges(
     {
       return;
     }
-    GatheredEdge g = MakeGathered(e.A, e.B, e.KeyA, e.KeyB);
-    g.FaceKey = e.FaceKey;
+    GatheredEdge g = GatheredFrom(e);
     g.Type = E::BOUNDARY;
     g.Flags = 1u << E::BOUNDARY;
     g.Object = e.Object;
@@ -954,8 +961,7 @@ void MatchOpenEdges(
     {
       return;
     }
-    GatheredEdge e = MakeGathered(f.A, f.B, f.KeyA, f.KeyB);
-    e.FaceKey = f.FaceKey;
+    GatheredEdge e = GatheredFrom(f);
     e.Flags = flags;
     e.Type = TypeOfFlags(flags);
     e.Object = std::min(f.Object, g.Object);
@@ -999,8 +1005,7 @@ void MatchOpenEdges(
         // More than two faces of the object: non-manifold, from its first two faces.
         const OpenEdge& f = open[group[i]];
         const OpenEdge& g = open[group[i + 1]];
-        GatheredEdge e = MakeGathered(f.A, f.B, f.KeyA, f.KeyB);
-        e.FaceKey = f.FaceKey;
+        GatheredEdge e = GatheredFrom(f);
         e.Type = E::NON_MANIFOLD;
         e.Flags = 1u << E::NON_MANIFOLD;
         e.Object = f.Object;

@@ -34,7 +34,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -968,30 +967,26 @@ int vtkLineVisibilityFilter::RequestData(
     this->SampleSpacing, this->Tolerance, this->MinimumPieceLength, 0.5 * (size[0] + size[1]),
     abort, results };
   std::string failed;
+  bool traced = true;
   if (distributed)
   {
-    if (!TraceTogether(distributed, trace, numCells, this->ComputeQuantitativeInvisibility,
-          this->NumberOfRounds, failed))
-    {
-      output->Initialize();
-      output->GetFieldData()->PassData(input->GetFieldData());
-      if (failed.empty())
-      {
-        return 1; // stopped (on some process): nothing half-made goes downstream
-      }
-      vtkErrorMacro(<< "Cannot compute visibility: " << failed << ".");
-      return 0;
-    }
+    traced = TraceTogether(distributed, trace, numCells, this->ComputeQuantitativeInvisibility,
+      this->NumberOfRounds, failed);
   }
   else
   {
     vtkSMPTools::For(0, numCells, trace);
   }
-  // Stopped: nothing half-made goes downstream.
-  if (abort.Aborted())
+  // Stopped (on any process) or failed: nothing half-made goes downstream.
+  if (!traced || abort.Aborted())
   {
     output->Initialize();
     output->GetFieldData()->PassData(input->GetFieldData());
+    if (!failed.empty())
+    {
+      vtkErrorMacro(<< "Cannot compute visibility: " << failed << ".");
+      return 0;
+    }
     return 1;
   }
   this->NumberOfRays = trace.Rays;

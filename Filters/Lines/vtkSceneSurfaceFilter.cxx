@@ -124,6 +124,12 @@ struct Mesh
       ? Vec3{ this->FloatXYZ[i], this->FloatXYZ[i + 1], this->FloatXYZ[i + 2] }
       : Vec3{ this->DoubleXYZ[i], this->DoubleXYZ[i + 1], this->DoubleXYZ[i + 2] };
   }
+  // Twice the area vector of face t (its unnormalised normal), from the output's points.
+  Vec3 AreaVector(const Tri& t) const
+  {
+    const Vec3 a = this->P(t[0]);
+    return Cross(Sub(this->P(t[1]), a), Sub(this->P(t[2]), a));
+  }
   // Written in place into the output's arrays (AllocateOutput).
   double* FaceNormals = nullptr;    // 3 per face
   double* VertexNormals = nullptr;  // 3 per point
@@ -529,9 +535,9 @@ struct WeldAndTriangulate
     return id >= 0 && id < 9.2e18 && id == std::floor(id) ? static_cast<vtkIdType>(id) : -1;
   }
 
-  // Keyed: the points of one object just welded (from `first`) get the smallest of the
-  // input's point GlobalIds welded into each (-1 without them).
-  void KeyPoints(vtkPolyData* pd, vtkIdType np, const std::vector<int>& welded, vtkIdType first)
+  // Keyed: the points of one object just welded get the smallest of the input's point
+  // GlobalIds welded into each (-1 without them).
+  void KeyPoints(vtkPolyData* pd, vtkIdType np, const std::vector<int>& welded)
   {
     std::vector<vtkIdType>& keys = this->M.PointKeys;
     keys.resize(this->M.Points.size(), -1);
@@ -544,7 +550,7 @@ struct WeldAndTriangulate
     {
       const vtkIdType id = KeyOf(ids->GetComponent(i, 0));
       vtkIdType& key = keys[static_cast<size_t>(welded[static_cast<size_t>(i)])];
-      if (id >= 0 && welded[static_cast<size_t>(i)] >= first && (key < 0 || id < key))
+      if (id >= 0 && (key < 0 || id < key))
       {
         key = id;
       }
@@ -617,7 +623,7 @@ struct WeldAndTriangulate
       }
       if (this->M.Keyed)
       {
-        this->KeyPoints(pd, np, welded, range.FirstPoint);
+        this->KeyPoints(pd, np, welded);
       }
       vtkDataArray* labels = nullptr;
       if (useLabels)
@@ -783,8 +789,7 @@ struct FaceNormals
     for (vtkIdType f = begin; f < end; ++f)
     {
       const Tri& t = this->M.Faces[f];
-      const Vec3 a = this->M.P(t[0]);
-      const Vec3 n = Cross(Sub(this->M.P(t[1]), a), Sub(this->M.P(t[2]), a));
+      const Vec3 n = this->M.AreaVector(t);
       const double l = Norm(n);
       double* out = this->M.FaceNormals + 3 * f;
       out[0] = n[0] / l;
@@ -825,8 +830,7 @@ void VertexFacesAndNormals(Mesh& m)
   for (int f = 0; f < numTris; ++f)
   {
     const Tri& t = m.Faces[f];
-    const Vec3 a = m.P(t[0]);
-    const Vec3 n = Cross(Sub(m.P(t[1]), a), Sub(m.P(t[2]), a));
+    const Vec3 n = m.AreaVector(t);
     for (int k = 0; k < 3; ++k)
     {
       double* v = m.VertexNormals + 3 * static_cast<size_t>(t[k]);
@@ -1028,8 +1032,7 @@ void OrientVertexNormals(Mesh& m)
       stack.pop_back();
       part.push_back(f);
       const Tri& t = m.Faces[f];
-      const Vec3 a = m.P(t[0]);
-      (sign[f] > 0 ? kept : turned) += Norm(Cross(Sub(m.P(t[1]), a), Sub(m.P(t[2]), a)));
+      (sign[f] > 0 ? kept : turned) += Norm(m.AreaVector(t));
       neighbours(f,
         [&](int nb, signed char)
         {
@@ -1057,8 +1060,7 @@ void OrientVertexNormals(Mesh& m)
   for (size_t f = 0; f < numTris; ++f)
   {
     const Tri& t = m.Faces[f];
-    const Vec3 a = m.P(t[0]);
-    const Vec3 n = Cross(Sub(m.P(t[1]), a), Sub(m.P(t[2]), a));
+    const Vec3 n = m.AreaVector(t);
     for (int k = 0; k < 3; ++k)
     {
       double* v = m.VertexNormals + 3 * static_cast<size_t>(t[k]);

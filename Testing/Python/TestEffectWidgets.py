@@ -15,6 +15,8 @@ from vtkillustration import (vtkBoxEffect, vtkCameraEffect, vtkEffectWidgetBindi
                              vtkPlaneSweepEffect, vtkSphereEffect)
 from vtkillustration.pipeline import DrawingPipeline
 
+from drawing_window import show
+
 failures = []
 
 
@@ -46,15 +48,7 @@ for name, f in pipeline.stages:
     runs[name] = 0
     f.AddObserver("EndEvent", lambda *a, n=name: runs.__setitem__(n, runs[n] + 1))
 
-actor = vtk.vtkActor2D()
-actor.SetMapper(mapper)
-renderer = vtk.vtkRenderer()
-renderer.SetBackground(1, 1, 1)
-renderer.AddActor2D(actor)
-window = vtk.vtkRenderWindow()
-window.AddRenderer(renderer)
-window.SetSize(500, 400)
-window.SetOffScreenRendering(1)
+actor, renderer, window = show(mapper, (500, 400))
 camera = renderer.GetActiveCamera()
 camera.SetFocalPoint(c)
 camera.SetPosition(c[0], c[1], c[2] + 3.2 * r)

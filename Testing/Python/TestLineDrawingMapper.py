@@ -14,6 +14,8 @@ from vtkillustration import (vtkIllustrationView, vtkLineDrawingExporter, vtkLin
                              vtkLineDrawingWriter)
 from vtkillustration.pipeline import DrawingPipeline
 
+from drawing_window import show
+
 mesh, out_dir = sys.argv[1], sys.argv[2]
 os.makedirs(out_dir, exist_ok=True)
 failures = []
@@ -40,21 +42,6 @@ strokes.SetLineWidth(2.0)
 runs = {"surface": 0, "lines": 0, "strokes": 0}
 for name, f in (("surface", surface), ("lines", lines), ("strokes", strokes)):
     f.AddObserver("EndEvent", lambda *a, n=name: runs.__setitem__(n, runs[n] + 1))
-
-def show(mapper, size, samples):
-    """The mapper's drawing in a window of its own, off screen, on white."""
-    actor = vtk.vtkActor2D()
-    actor.SetMapper(mapper)
-    renderer = vtk.vtkRenderer()
-    renderer.SetBackground(1, 1, 1)
-    renderer.AddActor2D(actor)
-    window = vtk.vtkRenderWindow()
-    window.AddRenderer(renderer)
-    window.SetSize(*size)
-    window.SetMultiSamples(samples)
-    window.SetOffScreenRendering(1)
-    return actor, renderer, window
-
 
 mapper = vtkLineDrawingMapper()
 mapper.SetInputConnection(strokes.GetOutputPort())
