@@ -47,6 +47,9 @@
 #include <fnmatch.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h> // malloc_trim
+#endif
 
 #include <cerrno>
 #include <chrono>
@@ -70,6 +73,17 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
+}
+
+// Give the pages a stage freed back to the system. glibc keeps freed blocks of the
+// sizes a large mesh's arrays have in its heap, resident, and Embree's BVH and the later
+// stages allocate elsewhere: without this, the meshes as read and the scene surface's
+// scratch arrays would still count in the peak memory of the visibility stage.
+void ReturnFreedMemory()
+{
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
 }
 
 // Keeps the first error an algorithm reports (its last line).
@@ -370,8 +384,12 @@ struct Drawing
 
   // The triangles read: the mesh files' (n - 2 for an n-gon) and the glTF scenes' (their
   // primitives).
-  vtkIdType SceneTriangles() const
+  vtkIdType SceneTriangles()
   {
+    if (this->ReadTriangles >= 0)
+    {
+      return this->ReadTriangles; // (the readers' outputs may be released since)
+    }
     vtkIdType triangles = this->Meshes->GetNumberOfTriangles();
     for (const auto& r : this->GLTFs)
     {
@@ -382,8 +400,10 @@ struct Drawing
         triangles += object.Data->GetNumberOfPolys();
       }
     }
-    return triangles;
+    return this->ReadTriangles = triangles;
   }
+  vtkIdType ReadTriangles = -1; // SceneTriangles(), once counted
+  size_t ReadObjects = 0;       // the scene's objects, from ReadSceneAndView
 
   // What the process can still take: the system's available memory, within the limit of
   // its control group (cgroup v2 or v1) when it has one; 0 when none can be read.
@@ -824,6 +844,7 @@ struct Drawing
   {
     std::vector<vtkIllustration::SceneObject> objects; // the scene's, by name
     vtkIllustration::CollectObjects(this->Scene(), objects);
+    this->ReadObjects = objects.size();
     if (!this->O.LabelArray.empty()) // an object without it gets label 0 (a warning)
     {
       bool found = false;
@@ -1114,6 +1135,24 @@ struct Drawing
     {
       steps.push_back({ this->Strokes, "style", "style", "" });
     }
+    // One drawing: the meshes as read are not needed once the scene surface is made
+    // (about a fifth of the peak memory of a large mesh), so VTK releases them after the
+    // surface's execution; the framing is done and the counts are kept. An animation
+    // keeps them: the surface re-executes for the objects that move or deform, and
+    // copies the others, which must still be the objects it read.
+    if (!this->O.Animate)
+    {
+      this->SceneTriangles();
+      this->WorldScene = nullptr; // glTF: the scene in world coordinates framed the view
+      for (int i = 0; i < this->Surface->GetNumberOfInputConnections(0); ++i)
+      {
+        this->Surface->GetInputAlgorithm(0, i)->ReleaseDataFlagOn();
+      }
+      if (this->O.SplitParts) // the parts were made from the meshes already
+      {
+        this->Meshes->GetOutputDataObject(0)->ReleaseData();
+      }
+    }
     for (const Step& s : steps)
     {
       std::string error;
@@ -1125,6 +1164,7 @@ struct Drawing
         return Fail(s.Where, at != std::string::npos ? error.substr(at + prefix.size()) : error);
       }
       this->Times[s.Timer] += Seconds(t, Clock::now());
+      ReturnFreedMemory();
     }
     this->Times["bvh_build"] = this->Visibility->GetBuildSeconds();
     return 0;
@@ -1417,11 +1457,7 @@ struct Drawing
     nlohmann::ordered_json s;
     s["version"] = Version;
     s["meshes"] = this->O.Meshes;
-    {
-      std::vector<vtkIllustration::SceneObject> objects;
-      vtkIllustration::CollectObjects(this->Scene(), objects);
-      s["objects"] = objects.size();
-    }
+    s["objects"] = this->ReadObjects;
     s["triangles"] = this->SceneTriangles();
     s["surface_triangles"] = this->Surface->GetOutput()->GetNumberOfPolys();
     s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };

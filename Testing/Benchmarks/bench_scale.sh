@@ -21,8 +21,9 @@ meshes=()
 for level in "${LEVELS[@]}"; do
   mesh="$WORK/bunny_loop$level.ply"
   if [ ! -s "$mesh" ]; then
-    "$BUILD/bin/BenchmarkPipeline" --data "$DATA" --levels "$level" --write-large "$mesh.part" >/dev/null
-    mv "$mesh.part" "$mesh"
+    # (vtkPLYWriter names a file without the .ply extension NAME.ply)
+    "$BUILD/bin/BenchmarkPipeline" --data "$DATA" --levels "$level" --write-large "$mesh.part.ply" >/dev/null
+    mv "$mesh.part.ply" "$mesh"
   fi
   meshes+=("$mesh")
 done
