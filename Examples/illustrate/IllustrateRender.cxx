@@ -1111,6 +1111,55 @@ struct Drawing
     }
   }
 
+  // One drawing keeps less than an animation, for its peak memory (bench_scale.sh):
+  // - the meshes as read are not needed once the scene surface is made, so VTK releases
+  //   them after the surface's execution (the framing is done and the counts are kept);
+  // - the surface holds no face normals (the extractor computes them, once) and vertex
+  //   normals only for the contours that need them.
+  // An animation keeps everything: the surface re-executes for the objects that move or
+  // deform and copies the others, which must still be the objects it read, and the
+  // extractor runs for every frame.
+  void LeanOneDrawing()
+  {
+    this->Surface->ComputeCellNormalsOff();
+    this->Surface->ReuseUnchangedObjectsOff(); // (it would hold the surface's arrays)
+    this->Surface->SetComputePointNormals(this->O.SmoothContours || this->O.SuggestiveContours);
+    this->SceneTriangles();
+    this->WorldScene = nullptr; // glTF: the scene in world coordinates framed the view
+    for (int i = 0; i < this->Surface->GetNumberOfInputConnections(0); ++i)
+    {
+      this->Surface->GetInputAlgorithm(0, i)->ReleaseDataFlagOn();
+    }
+    if (this->O.SplitParts) // the parts were made from the meshes already
+    {
+      this->Meshes->GetOutputDataObject(0)->ReleaseData();
+    }
+  }
+
+  // One drawing, once the lines are extracted: visibility and the effects' scopes read
+  // the surface's triangles and objects only, so they get a copy of it without the edge
+  // topology (a third of it) and the surface's output is released. Should anything
+  // need the lines again, the pipeline makes the surface again.
+  void KeepOccludersOnly()
+  {
+    vtkPolyData* surface = this->Surface->GetOutput();
+    this->SurfaceTriangles = surface->GetNumberOfPolys();
+    vtkNew<vtkPolyData> occluders;
+    occluders->ShallowCopy(surface);
+    occluders->GetCellData()->RemoveArray(vtkIllustration::EdgeNeighborsArray);
+    occluders->GetCellData()->RemoveArray(vtkIllustration::EdgeClassesArray);
+    this->Visibility->SetOccluderData(occluders);
+    this->Effects->SetSurfaceData(occluders);
+    surface->ReleaseData();
+  }
+  vtkIdType SurfaceTriangles = -1; // the scene surface's, once it is released
+
+  vtkIdType SurfaceTriangleCount()
+  {
+    return this->SurfaceTriangles >= 0 ? this->SurfaceTriangles
+                                       : this->Surface->GetOutput()->GetNumberOfPolys();
+  }
+
   // ---- Stage: run the stages in order, timing each.
   int Execute()
   {
@@ -1135,23 +1184,10 @@ struct Drawing
     {
       steps.push_back({ this->Strokes, "style", "style", "" });
     }
-    // One drawing: the meshes as read are not needed once the scene surface is made
-    // (about a fifth of the peak memory of a large mesh), so VTK releases them after the
-    // surface's execution; the framing is done and the counts are kept. An animation
-    // keeps them: the surface re-executes for the objects that move or deform, and
-    // copies the others, which must still be the objects it read.
-    if (!this->O.Animate)
+    const bool oneDrawing = !this->O.Animate;
+    if (oneDrawing)
     {
-      this->SceneTriangles();
-      this->WorldScene = nullptr; // glTF: the scene in world coordinates framed the view
-      for (int i = 0; i < this->Surface->GetNumberOfInputConnections(0); ++i)
-      {
-        this->Surface->GetInputAlgorithm(0, i)->ReleaseDataFlagOn();
-      }
-      if (this->O.SplitParts) // the parts were made from the meshes already
-      {
-        this->Meshes->GetOutputDataObject(0)->ReleaseData();
-      }
+      this->LeanOneDrawing();
     }
     for (const Step& s : steps)
     {
@@ -1164,6 +1200,10 @@ struct Drawing
         return Fail(s.Where, at != std::string::npos ? error.substr(at + prefix.size()) : error);
       }
       this->Times[s.Timer] += Seconds(t, Clock::now());
+      if (oneDrawing && s.Algorithm == this->Chainer.Get())
+      {
+        this->KeepOccludersOnly();
+      }
       ReturnFreedMemory();
     }
     this->Times["bvh_build"] = this->Visibility->GetBuildSeconds();
@@ -1459,7 +1499,7 @@ struct Drawing
     s["meshes"] = this->O.Meshes;
     s["objects"] = this->ReadObjects;
     s["triangles"] = this->SceneTriangles();
-    s["surface_triangles"] = this->Surface->GetOutput()->GetNumberOfPolys();
+    s["surface_triangles"] = this->SurfaceTriangleCount();
     s["image_size"] = { this->View->GetImageSize()[0], this->View->GetImageSize()[1] };
     s["feature_edges"] = this->Extractor->GetOutput()->GetNumberOfLines();
     {
@@ -2130,7 +2170,7 @@ int Render(const Options& given)
   }
   d.Connect();
   status = d.Execute();
-  if (!status && d.Surface->GetOutput()->GetNumberOfPolys() == 0)
+  if (!status && d.SurfaceTriangleCount() == 0)
   {
     // Every face collapsed (zero area, or points that single precision cannot tell apart):
     // an empty drawing would look like success.

@@ -65,6 +65,12 @@ struct Buffers
 {
   std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
   std::vector<unsigned int> Indices; // 3 per triangle, when made here
+  // The vertices in use: Vertices', or the data set's float points themselves when they
+  // need no origin and their array has room for the spare (vtkSceneSurfaceFilter's do),
+  // held, with their modification time when read.
+  const float* Vertex = nullptr;
+  vtkSmartPointer<vtkDataArray> SharedPoints;
+  vtkMTimeType SharedPointsTime = 0;
   // Or, when the data set's cells are all triangles with 32-bit ids (a scene surface):
   // its connectivity array itself, held (a BVH built from it keeps it), and that array's
   // modification time when it was read.
@@ -88,10 +94,11 @@ struct Buffers
     this->Index = reinterpret_cast<const unsigned int*>(conn->GetPointer(0));
     this->NumIndices = static_cast<size_t>(conn->GetNumberOfValues());
   }
-  // Whether Shared was changed in place since it was read.
+  // Whether Shared or SharedPoints was changed in place since it was read.
   bool SharedChanged() const
   {
-    return this->Shared && this->Shared->GetMTime() != this->SharedTime;
+    return (this->Shared && this->Shared->GetMTime() != this->SharedTime) ||
+      (this->SharedPoints && this->SharedPoints->GetMTime() != this->SharedPointsTime);
   }
 };
 
@@ -328,7 +335,7 @@ struct OccluderData
     }
     else
     {
-      const float* p = this->Buf->Vertices.data() + 3 * v;
+      const float* p = this->Buf->Vertex + 3 * v;
       const double* o = this->Buf->Origin;
       x[0] = p[0] + o[0];
       x[1] = p[1] + o[1];
@@ -631,7 +638,6 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   const vtkIdType numTris = static_cast<vtkIdType>(impl.Buf->NumIndices / 3);
 
   // Vertices, shared by every object's geometry.
-  impl.Buf->Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
   if (numPoints > 0)
   {
     vtkDataArray* data = pd->GetPoints()->GetData();
@@ -640,39 +646,51 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     LocalOrigin(bounds, impl.Buf->Origin);
     const double o[3] = { impl.Buf->Origin[0], impl.Buf->Origin[1], impl.Buf->Origin[2] };
     const bool atZero = o[0] == 0.0 && o[1] == 0.0 && o[2] == 0.0;
-    float* out = impl.Buf->Vertices.data();
-    if (auto* d = vtkDoubleArray::FastDownCast(data))
+    auto* f = vtkFloatArray::FastDownCast(data);
+    if (f && atZero && f->GetSize() > 3 * numPoints)
     {
-      impl.PointArray = d;
-      impl.ExactPoints = d->GetPointer(0);
-      const double* in = impl.ExactPoints;
-      vtkSMPTools::For(0, 3 * numPoints,
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType i = begin; i < end; ++i)
-          {
-            out[i] = static_cast<float>(in[i] - o[i % 3]);
-          }
-        });
-    }
-    else if (auto* f = vtkFloatArray::FastDownCast(data); f && atZero)
-    {
-      std::copy(f->GetPointer(0), f->GetPointer(0) + 3 * numPoints, out);
+      impl.Buf->SharedPoints = f; // Embree reads the spare value past the last point
+      impl.Buf->SharedPointsTime = f->GetMTime();
+      impl.Buf->Vertex = f->GetPointer(0);
     }
     else
     {
-      const auto tuples = vtk::DataArrayTupleRange<3>(data);
-      vtkSMPTools::For(0, numPoints,
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType i = begin; i < end; ++i)
+      impl.Buf->Vertices.assign(3 * static_cast<size_t>(numPoints) + 1, 0.f);
+      float* out = impl.Buf->Vertices.data();
+      impl.Buf->Vertex = out;
+      if (auto* d = vtkDoubleArray::FastDownCast(data))
+      {
+        impl.PointArray = d;
+        impl.ExactPoints = d->GetPointer(0);
+        const double* in = impl.ExactPoints;
+        vtkSMPTools::For(0, 3 * numPoints,
+          [&](vtkIdType begin, vtkIdType end)
           {
-            for (int k = 0; k < 3; ++k)
+            for (vtkIdType i = begin; i < end; ++i)
             {
-              out[3 * i + k] = static_cast<float>(static_cast<double>(tuples[i][k]) - o[k]);
+              out[i] = static_cast<float>(in[i] - o[i % 3]);
             }
-          }
-        });
+          });
+      }
+      else if (f && atZero)
+      {
+        std::copy(f->GetPointer(0), f->GetPointer(0) + 3 * numPoints, out);
+      }
+      else
+      {
+        const auto tuples = vtk::DataArrayTupleRange<3>(data);
+        vtkSMPTools::For(0, numPoints,
+          [&](vtkIdType begin, vtkIdType end)
+          {
+            for (vtkIdType i = begin; i < end; ++i)
+            {
+              for (int k = 0; k < 3; ++k)
+              {
+                out[3 * i + k] = static_cast<float>(static_cast<double>(tuples[i][k]) - o[k]);
+              }
+            }
+          });
+      }
     }
   }
 
@@ -766,8 +784,8 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     }
     const unsigned int* a = old.Built->Index + 3 * old.BuiltFirstTri;
     const unsigned int* b = current->Index + 3 * inst.FirstTri;
-    const float* va = old.Built->Vertices.data();
-    const float* vb = current->Vertices.data();
+    const float* va = old.Built->Vertex;
+    const float* vb = current->Vertex;
     std::atomic<bool> same(true);
     vtkSMPTools::For(0, 3 * inst.NumTris,
       [&](vtkIdType begin, vtkIdType end)
@@ -797,7 +815,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     for (size_t k = 3 * static_cast<size_t>(inst.FirstTri);
          k < 3 * static_cast<size_t>(inst.FirstTri + inst.NumTris); ++k)
     {
-      const float* v = impl.Buf->Vertices.data() + 3 * static_cast<size_t>(impl.Buf->Index[k]);
+      const float* v = impl.Buf->Vertex + 3 * static_cast<size_t>(impl.Buf->Index[k]);
       for (int c = 0; c < 3; ++c)
       {
         b[2 * c] = std::min(b[2 * c], static_cast<double>(v[c]));
@@ -830,7 +848,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       rtcSetSceneBuildQuality(inst.Scene, quality);
       RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
       rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-        impl.Buf->Vertices.data(), 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
+        impl.Buf->Vertex, 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
       rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, impl.Buf->Index,
         3 * sizeof(unsigned int) * static_cast<size_t>(inst.FirstTri), 3 * sizeof(unsigned int),
         static_cast<size_t>(inst.NumTris));

@@ -5,6 +5,7 @@
 
 #include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationFaceNormal.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
@@ -81,7 +82,7 @@ struct World
 {
   vtkIdType NumPoints = 0, NumTris = 0;
   const double* Points = nullptr;        // 3 per point
-  const double* FaceNormals = nullptr;   // 3 per face, unit
+  const double* FaceNormals = nullptr;   // 3 per face, unit (computed without the scene's)
   const double* VertexNormals = nullptr; // 3 per point, unit (smooth contours only)
   std::vector<double> PointStore, FaceNormalStore, VertexNormalStore;
   const int* Tris = nullptr;      // 3 per face
@@ -127,17 +128,24 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
   objects = vtkIntArray::SafeDownCast(cd->GetArray(vtkIllustration::ObjectIdArray));
   neighbors = vtkIntArray::SafeDownCast(cd->GetArray(vtkIllustration::EdgeNeighborsArray));
   classes = vtkUnsignedCharArray::SafeDownCast(cd->GetArray(vtkIllustration::EdgeClassesArray));
-  faceNormals = vtkDoubleArray::SafeDownCast(cd->GetArray(vtkIllustration::NormalsArray));
-  vertexNormals =
-    vtkDoubleArray::SafeDownCast(in->GetPointData()->GetArray(vtkIllustration::NormalsArray));
+  // The normals are optional (vtkSceneSurfaceFilter::ComputeCellNormals and
+  // ComputePointNormals), but must be right when there.
+  vtkDataArray* anyFaceNormals = cd->GetArray(vtkIllustration::NormalsArray);
+  faceNormals = vtkDoubleArray::SafeDownCast(anyFaceNormals);
+  vtkDataArray* anyVertexNormals = in->GetPointData()->GetArray(vtkIllustration::NormalsArray);
+  vertexNormals = vtkDoubleArray::SafeDownCast(anyVertexNormals);
   const vtkIdType n = in->GetNumberOfPolys();
   if (in->GetNumberOfCells() != n || (n > 0 && in->GetPolys()->IsHomogeneous() != 3) || !objects ||
-    !neighbors || !classes || !faceNormals || !vertexNormals || objects->GetNumberOfTuples() != n ||
+    !neighbors || !classes || (anyFaceNormals && !faceNormals) ||
+    (anyVertexNormals && !vertexNormals) || objects->GetNumberOfTuples() != n ||
     neighbors->GetNumberOfTuples() != n || neighbors->GetNumberOfComponents() != 3 ||
     classes->GetNumberOfTuples() != n || classes->GetNumberOfComponents() != 3 ||
-    faceNormals->GetNumberOfTuples() != n || faceNormals->GetNumberOfComponents() != 3 ||
-    vertexNormals->GetNumberOfTuples() != in->GetNumberOfPoints() ||
-    vertexNormals->GetNumberOfComponents() != 3 || in->GetPolys()->IsStorage64Bit())
+    (faceNormals &&
+      (faceNormals->GetNumberOfTuples() != n || faceNormals->GetNumberOfComponents() != 3)) ||
+    (vertexNormals &&
+      (vertexNormals->GetNumberOfTuples() != in->GetNumberOfPoints() ||
+        vertexNormals->GetNumberOfComponents() != 3)) ||
+    in->GetPolys()->IsStorage64Bit())
   {
     return "the input is not a scene surface (run vtkSceneSurfaceFilter on the meshes first)";
   }
@@ -180,8 +188,44 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
   return std::string();
 }
 
+// The unit face normals of a scene surface made without them, as vtkSceneSurfaceFilter
+// computes them (from the points in the objects' own coordinates).
+void ComputeFaceNormals(vtkPolyData* in, const int* tris, vtkIdType numTris, double* out)
+{
+  vtkDataArray* points = in->GetPoints()->GetData();
+  std::vector<double> converted; // points neither float nor double
+  auto* floats = vtkFloatArray::FastDownCast(points);
+  auto* doubles = vtkDoubleArray::FastDownCast(points);
+  if (!floats && !doubles)
+  {
+    converted.resize(3 * static_cast<size_t>(points->GetNumberOfTuples()));
+    for (vtkIdType v = 0; v < points->GetNumberOfTuples(); ++v)
+    {
+      points->GetTuple(v, converted.data() + 3 * v);
+    }
+  }
+  const float* xf = floats ? floats->GetPointer(0) : nullptr;
+  const double* xd = doubles ? doubles->GetPointer(0) : converted.data();
+  vtkSMPTools::For(0, numTris,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        if (xf)
+        {
+          vtkIllustration::UnitFaceNormal(xf, tris + 3 * f, out + 3 * f);
+        }
+        else
+        {
+          vtkIllustration::UnitFaceNormal(xd, tris + 3 * f, out + 3 * f);
+        }
+      }
+    });
+}
+
 // World positions and normals: the scene's own when no object moves; otherwise each
-// object's points by its world transform, its normals by the inverse transpose.
+// object's points by its world transform, its normals by the inverse transpose. Face
+// normals are computed where the scene has none.
 void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool vertexNormals,
   vtkDoubleArray* faceNormalsIn, vtkDoubleArray* vertexNormalsIn, World& w)
 {
@@ -226,8 +270,14 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
     }
   }
   auto* doublePoints = vtkDoubleArray::FastDownCast(in->GetPoints()->GetData());
-  w.FaceNormals = faceNormalsIn->GetPointer(0);
-  w.VertexNormals = vertexNormalsIn->GetPointer(0);
+  const bool computed = faceNormalsIn == nullptr;
+  if (computed)
+  {
+    w.FaceNormalStore.resize(3 * static_cast<size_t>(w.NumTris));
+    ComputeFaceNormals(in, w.Tris, w.NumTris, w.FaceNormalStore.data());
+  }
+  w.FaceNormals = computed ? w.FaceNormalStore.data() : faceNormalsIn->GetPointer(0);
+  w.VertexNormals = vertexNormalsIn ? vertexNormalsIn->GetPointer(0) : nullptr;
   if (!anyMoves && doublePoints)
   {
     w.Points = doublePoints->GetPointer(0);
@@ -259,7 +309,7 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
   };
   vtkDataArray* points = in->GetPoints()->GetData();
   w.PointStore.resize(3 * static_cast<size_t>(w.NumPoints));
-  if (anyMoves && vertexNormals)
+  if (anyMoves && vertexNormals && w.VertexNormals)
   {
     w.VertexNormalStore.resize(3 * static_cast<size_t>(w.NumPoints));
   }
@@ -309,7 +359,7 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
         {
           transformNormal(w.Objects[f], w.FaceNormals + 3 * f, out);
         }
-        else
+        else if (!computed) // (computed ones are in place)
         {
           std::copy(w.FaceNormals + 3 * f, w.FaceNormals + 3 * f + 3, out);
         }
@@ -1593,6 +1643,13 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
   }
   this->CheckedInput = input;
   this->CheckedInputTime = input->GetMTime();
+  if (!vertexNormals && (this->ExtractSmoothContours || this->ExtractSuggestiveContours))
+  {
+    vtkErrorMacro(<< "Cannot extract " << (this->ExtractSmoothContours ? "smooth" : "suggestive")
+                  << " contours: the scene surface has no vertex normals (turn "
+                     "vtkSceneSurfaceFilter's ComputePointNormals on).");
+    return 0;
+  }
   const bool wantContours =
     this->ExtractContours || this->ExtractSmoothContours || this->ExtractSuggestiveContours;
   Projection view;

@@ -3,6 +3,7 @@
 
 #include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationFaceNormal.h"
 #include "vtkIllustrationObjects.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationTriangulate.h"
@@ -52,6 +53,13 @@ namespace
 {
 using Vec3 = std::array<double, 3>;
 using Tri = std::array<int, 3>;
+
+// The normals an output holds (ComputeCellNormals, ComputePointNormals).
+struct NormalArrays
+{
+  bool Faces = true;
+  bool Vertices = true;
+};
 
 inline Vec3 Sub(const Vec3& a, const Vec3& b)
 {
@@ -108,6 +116,7 @@ struct Mesh
   std::vector<vtkIdType> PointKeys, TriCell, TriKeys;
   std::vector<std::string> Names;
   bool AllFloat = true;
+  NormalArrays Normals;                   // which normals the output holds
   std::vector<int> RowStart, VertexFaces; // vertex -> faces (compressed rows)
   // Once the output is allocated (AllocateOutput) the points, faces and their objects
   // are read from its arrays, and Points, Tris and TriObject are released (the peak
@@ -131,8 +140,8 @@ struct Mesh
     return Cross(Sub(this->P(t[1]), a), Sub(this->P(t[2]), a));
   }
   // Written in place into the output's arrays (AllocateOutput).
-  double* FaceNormals = nullptr;    // 3 per face
-  double* VertexNormals = nullptr;  // 3 per point
+  double* FaceNormals = nullptr;    // 3 per face; null without ComputeCellNormals
+  double* VertexNormals = nullptr;  // 3 per point; null without ComputePointNormals
   int* Neighbors = nullptr;         // 3 per face
   unsigned char* Classes = nullptr; // 3 per face
 };
@@ -786,21 +795,25 @@ struct FaceNormals
   Mesh& M;
   void operator()(vtkIdType begin, vtkIdType end) const
   {
+    const int* tris = reinterpret_cast<const int*>(this->M.Faces);
     for (vtkIdType f = begin; f < end; ++f)
     {
-      const Tri& t = this->M.Faces[f];
-      const Vec3 n = this->M.AreaVector(t);
-      const double l = Norm(n);
       double* out = this->M.FaceNormals + 3 * f;
-      out[0] = n[0] / l;
-      out[1] = n[1] / l;
-      out[2] = n[2] / l;
+      if (this->M.FloatXYZ)
+      {
+        vtkIllustration::UnitFaceNormal(this->M.FloatXYZ, tris + 3 * f, out);
+      }
+      else
+      {
+        vtkIllustration::UnitFaceNormal(this->M.DoubleXYZ, tris + 3 * f, out);
+      }
     }
   }
 };
 
 // ---- Stage 3: vertex-to-face adjacency (compressed rows) and area-weighted vertex
-// normals (a serial scatter, so that the sums are deterministic).
+// normals (a serial scatter, so that the sums are deterministic; only when the output
+// holds them).
 void VertexFacesAndNormals(Mesh& m)
 {
   const int numPoints = m.NumPoints;
@@ -825,6 +838,10 @@ void VertexFacesAndNormals(Mesh& m)
     {
       m.VertexFaces[fill[m.Faces[f][k]]++] = f;
     }
+  }
+  if (!m.VertexNormals)
+  {
+    return;
   }
   std::fill(m.VertexNormals, m.VertexNormals + 3 * static_cast<size_t>(numPoints), 0.0);
   for (int f = 0; f < numTris; ++f)
@@ -1153,10 +1170,10 @@ void MatchSeams(Mesh& m)
 struct OutputArrays
 {
   vtkPoints* Points = nullptr;
-  double* VertexNormals = nullptr; // 3 per point
+  double* VertexNormals = nullptr; // 3 per point; null without the Normals point array
   int* Conn = nullptr;             // 3 per face
   int* Objects = nullptr;
-  double* FaceNormals = nullptr; // 3 per face
+  double* FaceNormals = nullptr; // 3 per face; null without the Normals cell array
   int* Neighbors = nullptr;      // 3 per face
   unsigned char* Classes = nullptr;
   double* Labels = nullptr;       // null without a label array
@@ -1166,7 +1183,7 @@ struct OutputArrays
 
   // The arrays of `pd` when it is an output of this filter (as AllocateArrays makes
   // them); false otherwise.
-  bool Get(vtkPolyData* pd, bool labels, bool keyed)
+  bool Get(vtkPolyData* pd, bool labels, bool keyed, NormalArrays normals)
   {
     namespace N = vtkIllustration;
     this->Points = pd->GetPoints();
@@ -1185,10 +1202,11 @@ struct OutputArrays
     auto* triKeys = vtkIdTypeArray::SafeDownCast(cd->GetArray(N::SourceCellIdsArray));
     const vtkIdType nt = this->NumTris;
     if (!this->Points || !polys || polys->IsStorage64Bit() ||
-      polys->GetNumberOfConnectivityIds() != 3 * nt || pd->GetNumberOfCells() != nt || !vn ||
-      vn->GetNumberOfValues() != 3 * this->NumPoints || !fn || fn->GetNumberOfValues() != 3 * nt ||
-      !objects || objects->GetNumberOfValues() != nt || !neighbors ||
-      neighbors->GetNumberOfValues() != 3 * nt || !classes ||
+      polys->GetNumberOfConnectivityIds() != 3 * nt || pd->GetNumberOfCells() != nt ||
+      normals.Vertices != (vn != nullptr) ||
+      (vn && vn->GetNumberOfValues() != 3 * this->NumPoints) || normals.Faces != (fn != nullptr) ||
+      (fn && fn->GetNumberOfValues() != 3 * nt) || !objects || objects->GetNumberOfValues() != nt ||
+      !neighbors || neighbors->GetNumberOfValues() != 3 * nt || !classes ||
       classes->GetNumberOfValues() != 3 * nt ||
       (labels && (!lab || lab->GetNumberOfValues() != nt)) ||
       (keyed &&
@@ -1199,10 +1217,10 @@ struct OutputArrays
     }
     this->PointKeys = keyed ? pointKeys->GetPointer(0) : nullptr;
     this->TriKeys = keyed ? triKeys->GetPointer(0) : nullptr;
-    this->VertexNormals = vn->GetPointer(0);
+    this->VertexNormals = vn ? vn->GetPointer(0) : nullptr;
     this->Conn = polys->GetConnectivityArray32()->GetPointer(0);
     this->Objects = objects->GetPointer(0);
-    this->FaceNormals = fn->GetPointer(0);
+    this->FaceNormals = fn ? fn->GetPointer(0) : nullptr;
     this->Neighbors = neighbors->GetPointer(0);
     this->Classes = classes->GetPointer(0);
     this->Labels = labels ? lab->GetPointer(0) : nullptr;
@@ -1211,19 +1229,23 @@ struct OutputArrays
 };
 
 // Allocate the output's arrays for the sizes given (normals, neighbours and classes
-// left for the stages to fill) and name the objects. `filled(a)` runs once the points,
-// connectivity, objects, labels and keys are allocated and before the stages' arrays
-// are: it fills them and frees what they were made from, whose memory the stages'
-// arrays then reuse (the peak of the whole filter).
+// left for the stages to fill; only the `normals` asked for) and name the objects. `filled(a)` runs
+// once the points, connectivity, objects, labels and keys are allocated and before the stages'
+// arrays are: it fills them and frees what they were made from, whose memory the stages' arrays
+// then reuse (the peak of the whole filter).
 template <typename FilledFn>
 OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloat, bool labels,
-  bool keyed, const std::vector<std::string>& objectNames, vtkPolyData* out, FilledFn&& filled)
+  bool keyed, NormalArrays normals, const std::vector<std::string>& objectNames, vtkPolyData* out,
+  FilledFn&& filled)
 {
   OutputArrays a;
   a.NumPoints = numPoints;
   a.NumTris = numTris;
   vtkNew<vtkPoints> points;
   points->SetDataType(allFloat ? VTK_FLOAT : VTK_DOUBLE);
+  // One point's room to spare: vtkEmbreeOccluderLocator then traces against the float
+  // points in place (Embree reads 16 bytes at the last one) instead of copying them.
+  points->GetData()->Allocate(3 * (numPoints + 1));
   points->SetNumberOfPoints(numPoints);
   a.Points = points;
 
@@ -1267,15 +1289,21 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   filled(a);
 
   vtkNew<vtkDoubleArray> pointNormals;
-  pointNormals->SetName(vtkIllustration::NormalsArray);
-  pointNormals->SetNumberOfComponents(3);
-  pointNormals->SetNumberOfTuples(numPoints);
-  a.VertexNormals = pointNormals->GetPointer(0);
+  if (normals.Vertices)
+  {
+    pointNormals->SetName(vtkIllustration::NormalsArray);
+    pointNormals->SetNumberOfComponents(3);
+    pointNormals->SetNumberOfTuples(numPoints);
+    a.VertexNormals = pointNormals->GetPointer(0);
+  }
   vtkNew<vtkDoubleArray> faceNormals;
-  faceNormals->SetName(vtkIllustration::NormalsArray);
-  faceNormals->SetNumberOfComponents(3);
-  faceNormals->SetNumberOfTuples(numTris);
-  a.FaceNormals = faceNormals->GetPointer(0);
+  if (normals.Faces)
+  {
+    faceNormals->SetName(vtkIllustration::NormalsArray);
+    faceNormals->SetNumberOfComponents(3);
+    faceNormals->SetNumberOfTuples(numTris);
+    a.FaceNormals = faceNormals->GetPointer(0);
+  }
   vtkNew<vtkIntArray> neighbors;
   neighbors->SetName(vtkIllustration::EdgeNeighborsArray);
   neighbors->SetNumberOfComponents(3);
@@ -1293,10 +1321,16 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   polys->SetData(offsets, conn);
   out->SetPoints(points);
   out->SetPolys(polys);
-  out->GetPointData()->SetNormals(pointNormals);
+  if (normals.Vertices)
+  {
+    out->GetPointData()->SetNormals(pointNormals);
+  }
   vtkCellData* cd = out->GetCellData();
   cd->AddArray(objects);
-  cd->SetNormals(faceNormals);
+  if (normals.Faces)
+  {
+    cd->SetNormals(faceNormals);
+  }
   cd->AddArray(neighbors);
   cd->AddArray(classes);
   if (labels)
@@ -1319,10 +1353,10 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
 }
 
 OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloat, bool labels,
-  bool keyed, const std::vector<std::string>& objectNames, vtkPolyData* out)
+  bool keyed, NormalArrays normals, const std::vector<std::string>& objectNames, vtkPolyData* out)
 {
   return AllocateArrays(
-    numPoints, numTris, allFloat, labels, keyed, objectNames, out, [](OutputArrays&) {});
+    numPoints, numTris, allFloat, labels, keyed, normals, objectNames, out, [](OutputArrays&) {});
 }
 
 // The output of the welded mesh `m`: its points, faces, objects, labels and keys copied
@@ -1393,7 +1427,7 @@ void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
     std::vector<int>().swap(m.TriObject);
   };
   OutputArrays a =
-    AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Names, out, fill);
+    AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Normals, m.Names, out, fill);
   m.VertexNormals = a.VertexNormals;
   m.FaceNormals = a.FaceNormals;
   m.Neighbors = a.Neighbors;
@@ -1425,10 +1459,16 @@ void CopyObject(
       dp->SetTuple(to.FirstPoint + v, x);
     }
   }
-  std::copy(src.VertexNormals + 3 * from.FirstPoint, src.VertexNormals + 3 * (from.FirstPoint + np),
-    dst.VertexNormals + 3 * to.FirstPoint);
-  std::copy(src.FaceNormals + 3 * from.FirstTri, src.FaceNormals + 3 * (from.FirstTri + nt),
-    dst.FaceNormals + 3 * to.FirstTri);
+  if (dst.VertexNormals && src.VertexNormals)
+  {
+    std::copy(src.VertexNormals + 3 * from.FirstPoint,
+      src.VertexNormals + 3 * (from.FirstPoint + np), dst.VertexNormals + 3 * to.FirstPoint);
+  }
+  if (dst.FaceNormals && src.FaceNormals)
+  {
+    std::copy(src.FaceNormals + 3 * from.FirstTri, src.FaceNormals + 3 * (from.FirstTri + nt),
+      dst.FaceNormals + 3 * to.FirstTri);
+  }
   if (dst.Labels)
   {
     std::copy(
@@ -1559,7 +1599,8 @@ int vtkSceneSurfaceFilter::RequestData(
   std::vector<char> reused(leaves.size(), 0);
   std::vector<Range> from(leaves.size());
   if (this->ReuseUnchangedObjects && impl.Previous && impl.LabelArrayName == labelName &&
-    previous.Get(impl.Previous, useLabels, distributed != nullptr))
+    previous.Get(impl.Previous, useLabels, distributed != nullptr,
+      NormalArrays{ this->ComputeCellNormals, this->ComputePointNormals }))
   {
     for (size_t o = 0; o < leaves.size(); ++o)
     {
@@ -1583,6 +1624,7 @@ int vtkSceneSurfaceFilter::RequestData(
   this->NumberOfRebuiltObjects = 0;
 
   Mesh mesh;
+  mesh.Normals = NormalArrays{ this->ComputeCellNormals, this->ComputePointNormals };
   mesh.Keyed = distributed != nullptr;
   for (const auto& leaf : leaves)
   {
@@ -1622,8 +1664,11 @@ int vtkSceneSurfaceFilter::RequestData(
   vtkPolyData* fresh = anyReused ? scratch.Get() : output;
   const vtkIdType numTris = static_cast<vtkIdType>(mesh.Tris.size());
   AllocateOutput(mesh, useLabels, fresh);
-  FaceNormals faceNormals{ mesh };
-  vtkSMPTools::For(0, numTris, faceNormals);
+  if (mesh.FaceNormals)
+  {
+    FaceNormals faceNormals{ mesh };
+    vtkSMPTools::For(0, numTris, faceNormals);
+  }
   VertexFacesAndNormals(mesh);
   this->UpdateProgress(0.5);
 
@@ -1634,7 +1679,10 @@ int vtkSceneSurfaceFilter::RequestData(
     output->Initialize(); // nothing half-made goes downstream
     return 1;
   }
-  OrientVertexNormals(mesh);
+  if (mesh.VertexNormals)
+  {
+    OrientVertexNormals(mesh);
+  }
   std::vector<int>().swap(mesh.VertexFaces);
   std::vector<int>().swap(mesh.RowStart);
   this->NumberOfRebuiltObjects =
@@ -1676,15 +1724,15 @@ int vtkSceneSurfaceFilter::RequestData(
   {
     // Copy each object from where it is, match the seams again.
     OutputArrays made;
-    made.Get(fresh, useLabels, mesh.Keyed);
+    made.Get(fresh, useLabels, mesh.Keyed, mesh.Normals);
     std::vector<std::string> names;
     for (const auto& leaf : leaves)
     {
       names.push_back(leaf.Name);
     }
     vtkNew<vtkPolyData> assembled;
-    OutputArrays out =
-      AllocateArrays(numPoints, total, mesh.AllFloat, useLabels, mesh.Keyed, names, assembled);
+    OutputArrays out = AllocateArrays(
+      numPoints, total, mesh.AllFloat, useLabels, mesh.Keyed, mesh.Normals, names, assembled);
     for (size_t o = 0; o < leaves.size(); ++o)
     {
       CopyObject(reused[o] ? previous : made, reused[o] ? from[o] : welded[o], out, placed[o],
@@ -1701,12 +1749,16 @@ int vtkSceneSurfaceFilter::RequestData(
       });
     output->ShallowCopy(assembled);
   }
-  // Remember what was made, for the next execution.
-  impl.Previous = vtkSmartPointer<vtkPolyData>::New();
-  impl.Previous->ShallowCopy(output);
-  for (size_t o = 0; o < leaves.size(); ++o)
+  // Remember what was made, for the next execution (without reuse, nothing is kept: the
+  // output's arrays are freed with the output).
+  if (this->ReuseUnchangedObjects)
   {
-    impl.Objects.push_back({ leaves[o].Data, leaves[o].Data->GetMTime(), placed[o] });
+    impl.Previous = vtkSmartPointer<vtkPolyData>::New();
+    impl.Previous->ShallowCopy(output);
+    for (size_t o = 0; o < leaves.size(); ++o)
+    {
+      impl.Objects.push_back({ leaves[o].Data, leaves[o].Data->GetMTime(), placed[o] });
+    }
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -1737,5 +1789,7 @@ void vtkSceneSurfaceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")
      << "\n";
   os << indent << "ReuseUnchangedObjects: " << this->ReuseUnchangedObjects << "\n";
+  os << indent << "ComputeCellNormals: " << this->ComputeCellNormals << "\n";
+  os << indent << "ComputePointNormals: " << this->ComputePointNormals << "\n";
   os << indent << "NumberOfRebuiltObjects: " << this->NumberOfRebuiltObjects << "\n";
 }

@@ -18,15 +18,15 @@
  * - points: the welded points of every object (an object's points are its own, so each
  *   object can be moved by a transform of the object hierarchy); float when every input
  *   is float, double otherwise;
- * - cell data ObjectId, Normals (unit face normals, double), Label (the part label from
- *   the input cell array LabelArrayName, when set), EdgeNeighbors (3 ints: the face
- *   across each edge, from corner k to corner k+1; -1 for none) and EdgeClasses
- *   (3 bytes of EdgeClassBits);
- * - point data Normals (area-weighted vertex normals, double; where a connected part's
- *   faces are wound inconsistently, the minority by area counts turned, so that the
- *   normals of a partly flipped mesh are those of the consistently wound one; a part that
- *   no orientation fits, a Moebius band or a seam stitched the wrong way round, keeps its
- *   faces' own winding);
+ * - cell data ObjectId, Normals (unit face normals, double; with ComputeCellNormals),
+ *   Label (the part label from the input cell array LabelArrayName, when set),
+ *   EdgeNeighbors (3 ints: the face across each edge, from corner k to corner k+1; -1
+ *   for none) and EdgeClasses (3 bytes of EdgeClassBits);
+ * - point data Normals (with ComputePointNormals: area-weighted vertex normals, double;
+ *   where a connected part's faces are wound inconsistently, the minority by area counts
+ *   turned, so that the normals of a partly flipped mesh are those of the consistently
+ *   wound one; a part that no orientation fits, a Moebius band or a seam stitched the
+ *   wrong way round, keeps its faces' own winding);
  * - field data ObjectNames.
  *
  * Topology is per object: an edge is a manifold pair, a boundary (one face), or
@@ -88,10 +88,32 @@ public:
 
   ///@{
   /// Copy the objects that did not change since the last execution from its output
-  /// (see above) instead of analysing them again. Default: on.
+  /// (see above) instead of analysing them again. The filter then holds its output's
+  /// arrays between executions; off, it holds nothing. Default: on.
   vtkSetMacro(ReuseUnchangedObjects, bool);
   vtkGetMacro(ReuseUnchangedObjects, bool);
   vtkBooleanMacro(ReuseUnchangedObjects, bool);
+  ///@}
+
+  ///@{
+  /// Whether the output holds the unit face normals (cell data Normals). They take 24 bytes
+  /// a face, over a quarter of the output; without them vtkFeatureLineExtractor computes
+  /// the same normals, bit for bit, from the points for each execution (a few
+  /// milliseconds a million faces). Turn it off where memory counts more than the
+  /// extractor's time for each view: `illustrate render` does for one drawing. Default: on.
+  vtkSetMacro(ComputeCellNormals, bool);
+  vtkGetMacro(ComputeCellNormals, bool);
+  vtkBooleanMacro(ComputeCellNormals, bool);
+  ///@}
+
+  ///@{
+  /// Whether the output holds the vertex normals (point data Normals). Only
+  /// vtkFeatureLineExtractor's smooth and suggestive contours use them, and refuse to run
+  /// without them; leaving them out saves 24 bytes a point and the time to orient them.
+  /// Default: on.
+  vtkSetMacro(ComputePointNormals, bool);
+  vtkGetMacro(ComputePointNormals, bool);
+  vtkBooleanMacro(ComputePointNormals, bool);
   ///@}
 
   /// Objects welded and analysed by the last execution (the others were copied).
@@ -121,6 +143,8 @@ protected:
 
   char* LabelArrayName = nullptr;
   bool ReuseUnchangedObjects = true;
+  bool ComputeCellNormals = true;
+  bool ComputePointNormals = true;
   vtkIdType NumberOfRebuiltObjects = 0;
 
   vtkMultiProcessController* Controller = nullptr;

@@ -4,6 +4,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestLinesMisuse.cxx
   TestCubeFeatureLines.cxx
   TestFrameCoherence.cxx
+  TestLeanSurface.cxx
   TestRealMeshes.cxx
   TestSceneIncremental.cxx
   TestSmoothContourOutline.cxx
