@@ -354,17 +354,19 @@ struct Drawing
   // ---- Stage: the meshes as named objects (one per part with --split-parts). A single
   // glTF scene keeps its node tree as the object hierarchy and its own time.
   // The memory a drawing of the scene read will take at its peak, estimated from its
-  // triangles (230 bytes each and 40 MiB, from bench_scale.sh: 257 to 214 MiB a million
-  // triangles measured; more for the options that keep more per triangle), against what
-  // the system has available (or --max-memory): a drawing that cannot fit fails here,
-  // with both numbers, instead of being killed for memory halfway.
+  // triangles (40 MiB and, from bench_scale.sh, 100 bytes a triangle for one drawing,
+  // 87 to 83 measured; 230 for an animation, which keeps every stage's arrays; more for
+  // the options that keep more per triangle), against what the system has available (or
+  // --max-memory): a drawing that cannot fit fails here, with both numbers, instead of
+  // being killed for memory halfway.
   int CheckMemory()
   {
     const double triangles = static_cast<double>(this->SceneTriangles());
-    double perTriangle = 230.0;
+    double perTriangle = this->O.Animate ? 230.0 : 100.0;
+    perTriangle += this->O.SmoothContours || this->O.SuggestiveContours ? 20.0 : 0.0;
     perTriangle += this->O.SuggestiveContours ? 120.0 : 0.0;
     perTriangle += this->O.SplitParts ? 60.0 : 0.0;
-    perTriangle += this->O.Intersections || this->O.SelfIntersections ? 30.0 : 0.0;
+    perTriangle += this->O.Intersections || this->O.SelfIntersections ? 50.0 : 0.0;
     const double need = (40.0 * 1048576.0 + perTriangle * triangles) *
       (this->O.Animate ? 1.25 : 1.0); // an animation keeps the previous frame's paths
     const bool given = this->O.Has("--max-memory");
