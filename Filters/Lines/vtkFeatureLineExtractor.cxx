@@ -135,8 +135,8 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
   vtkDataArray* anyVertexNormals = in->GetPointData()->GetArray(vtkIllustration::NormalsArray);
   vertexNormals = vtkDoubleArray::SafeDownCast(anyVertexNormals);
   const vtkIdType n = in->GetNumberOfPolys();
-  if (in->GetNumberOfCells() != n || (n > 0 && in->GetPolys()->IsHomogeneous() != 3) || !objects ||
-    !neighbors || !classes || (anyFaceNormals && !faceNormals) ||
+  if (in->GetNumberOfCells() != n || in->GetPolys()->GetNumberOfConnectivityIds() != 3 * n ||
+    !objects || !neighbors || !classes || (anyFaceNormals && !faceNormals) ||
     (anyVertexNormals && !vertexNormals) || objects->GetNumberOfTuples() != n ||
     neighbors->GetNumberOfTuples() != n || neighbors->GetNumberOfComponents() != 3 ||
     classes->GetNumberOfTuples() != n || classes->GetNumberOfComponents() != 3 ||
@@ -152,6 +152,10 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
   if (!checkIds)
   {
     return std::string();
+  }
+  if (n > 0 && in->GetPolys()->IsHomogeneous() != 3) // (a pass over the cells: once)
+  {
+    return "the input is not a scene surface (run vtkSceneSurfaceFilter on the meshes first)";
   }
   // The ids the stages index with: points of the triangles, faces across the edges,
   // objects (all checked once, so that a hand-edited surface is refused, not read past).
@@ -309,6 +313,22 @@ void MakeWorld(vtkPolyData* in, vtkIllustrationObjectHierarchy* hierarchy, bool 
   };
   vtkDataArray* points = in->GetPoints()->GetData();
   w.PointStore.resize(3 * static_cast<size_t>(w.NumPoints));
+  auto* floatPoints = vtkFloatArray::FastDownCast(points);
+  if (!anyMoves && floatPoints)
+  {
+    const float* from = floatPoints->GetPointer(0);
+    double* to = w.PointStore.data();
+    vtkSMPTools::For(0, 3 * w.NumPoints,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          to[i] = from[i];
+        }
+      });
+    w.Points = w.PointStore.data();
+    return;
+  }
   if (anyMoves && vertexNormals && w.VertexNormals)
   {
     w.VertexNormalStore.resize(3 * static_cast<size_t>(w.NumPoints));
@@ -390,18 +410,24 @@ struct Facing
   }
 };
 
-// ---- Every edge of every face, classified; each edge is emitted from its
-// representative face (a boundary from each face that has it).
-struct ClassifyEdges
+// ---- The view-independent part of every edge's classification, one byte per face
+// slot (3 a face): the EdgeFlags bits of what the model makes it (all but CONTOUR's),
+// PAIR_SLOT where two faces meet and a contour may run between them, OPEN_SLOT for the
+// open edges of a distributed run. Kept while the scene, the hierarchy and the settings
+// are the same (StaticEdgeCache), so that for a camera move ClassifyEdges only compares
+// the faces' facing. Each edge belongs to its representative face (a boundary to each
+// face that has it).
+constexpr unsigned char OPEN_SLOT = 0x01; // (EdgeFlags of the types below use bits 1-6)
+constexpr unsigned char PAIR_SLOT = 0x80;
+
+struct ClassifyStatic
 {
   const World& W;
-  const std::vector<unsigned char>& Front;
-  bool Borders, Contours, Creases, Boundaries, NonManifold; // what to extract
+  bool Borders, Creases, Boundaries, NonManifold, Distributed; // what to extract
   double CosCrease;
   const double* Labels; // per face, or null
   vtkIllustration::AbortCheck& Abort;
-  vtkSMPThreadLocal<std::vector<FeatureEdge>> Local;
-  bool Distributed = false; // edges with one face are open edges, whatever is extracted
+  unsigned char* Out; // 3 per face
 
   // Whether the faces' objects are placed by the same world transform (and both shown).
   bool Together(int f1, int f2) const
@@ -421,19 +447,16 @@ struct ClassifyEdges
     return p1 == p2;
   }
 
-  unsigned char PairFlags(int f1, int f2, bool flip) const
+  // Two faces beside an edge: a contour may run there; a border, a crease.
+  unsigned char Pair(int f1, int f2, bool flip) const
   {
     using E = vtkFeatureLineExtractor;
-    unsigned char flags = 0;
+    unsigned char flags = PAIR_SLOT;
     if (this->Borders &&
       (this->W.Objects[f1] != this->W.Objects[f2] ||
         (this->Labels && this->Labels[f1] != this->Labels[f2])))
     {
       flags |= 1u << E::BORDER;
-    }
-    if (this->Contours && (this->Front[f1] != 0) != ((this->Front[f2] != 0) != flip))
-    {
-      flags |= 1u << E::CONTOUR;
     }
     if (this->Creases)
     {
@@ -448,98 +471,122 @@ struct ClassifyEdges
     return flags;
   }
 
-  void operator()(vtkIdType begin, vtkIdType end)
+  unsigned char Slot(int f, int k) const
   {
     using S = vtkSceneSurfaceFilter;
     using E = vtkFeatureLineExtractor;
-    std::vector<FeatureEdge>& out = this->Local.Local();
-    auto emit = [&](int f, int k, int f2, bool flip, unsigned char flags)
+    const unsigned char c = this->W.Classes[3 * f + k];
+    const int nb = this->W.Neighbors[3 * f + k];
+    const bool representative = (c & S::REPRESENTATIVE) != 0;
+    const bool flip = (c & S::FLIP) != 0;
+    const unsigned char boundary = this->Boundaries ? 1u << E::BOUNDARY : 0;
+    if (c & S::NON_MANIFOLD)
     {
-      if (!flags)
+      return representative && this->NonManifold ? 1u << E::NON_MANIFOLD : 0;
+    }
+    if (c & S::SEAM)
+    {
+      // Two objects meet along their open edges: a border between them, or else a
+      // boundary of each; objects placed by different transforms have moved apart, and
+      // each keeps its edge as a boundary.
+      if (!this->Together(f, nb) || !this->Borders)
       {
-        return;
+        return boundary;
       }
-      const int a = this->W.Tris[3 * f + k], b = this->W.Tris[3 * f + (k + 1) % 3];
-      FeatureEdge e{ std::min(a, b), std::max(a, b), f, f2, flip, 0, flags };
-      // Types anchored on the model win over the view's contours, so an edge keeps its
-      // type (and its path) from frame to frame; CONTOUR stays in its flags.
-      for (unsigned char type : { E::BOUNDARY, E::NON_MANIFOLD, E::BORDER, E::CREASE, E::CONTOUR })
-      {
-        if (flags & (1u << type))
-        {
-          e.Type = type;
-          break;
-        }
-      }
-      out.push_back(e);
-    };
+      return representative ? this->Pair(f, nb, flip) : 0;
+    }
+    if (nb < 0)
+    {
+      return this->Distributed ? OPEN_SLOT : boundary; // (the other face in another piece)
+    }
+    return representative ? this->Pair(f, nb, flip) : 0;
+  }
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
     for (vtkIdType f = begin; f < end; ++f)
     {
       if ((f - begin) % 65536 == 0 && this->Abort())
       {
         return;
       }
-      if (this->W.HiddenFace(f))
+      const bool hidden = this->W.HiddenFace(f);
+      for (int k = 0; k < 3; ++k)
       {
-        continue;
+        this->Out[3 * f + k] = hidden ? 0 : this->Slot(static_cast<int>(f), k);
+      }
+    }
+  }
+};
+
+// ---- The edges of this view: the static classification, and contours where the faces
+// beside a pair face different ways.
+struct ClassifyEdges
+{
+  const World& W;
+  const std::vector<unsigned char>& Front;
+  const unsigned char* Static; // ClassifyStatic's
+  bool Contours;
+  vtkIllustration::AbortCheck& Abort;
+  vtkSMPThreadLocal<std::vector<FeatureEdge>> Local;
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    using S = vtkSceneSurfaceFilter;
+    using E = vtkFeatureLineExtractor;
+    std::vector<FeatureEdge>& out = this->Local.Local();
+    for (vtkIdType f = begin; f < end; ++f)
+    {
+      if ((f - begin) % 65536 == 0 && this->Abort())
+      {
+        return;
       }
       for (int k = 0; k < 3; ++k)
       {
-        const unsigned char c = this->W.Classes[3 * f + k];
-        const int nb = this->W.Neighbors[3 * f + k];
-        const bool representative = (c & S::REPRESENTATIVE) != 0;
-        const bool flip = (c & S::FLIP) != 0;
+        const unsigned char s = this->Static[3 * f + k];
+        if (!s)
+        {
+          continue;
+        }
         const int face = static_cast<int>(f);
-        if (c & S::NON_MANIFOLD)
+        const int a = this->W.Tris[3 * f + k], b = this->W.Tris[3 * f + (k + 1) % 3];
+        if (s & OPEN_SLOT)
         {
-          if (representative && this->NonManifold)
+          FeatureEdge e{ a, b, face, -1, false, E::BOUNDARY, 1u << E::BOUNDARY };
+          e.Open = true;
+          out.push_back(e);
+          continue;
+        }
+        unsigned char flags = s & static_cast<unsigned char>(~PAIR_SLOT);
+        int nb = -1;
+        bool flip = false;
+        if (!(flags & (1u << E::BOUNDARY)))
+        {
+          nb = this->W.Neighbors[3 * f + k];
+          flip = (this->W.Classes[3 * f + k] & S::FLIP) != 0;
+        }
+        if ((s & PAIR_SLOT) && this->Contours &&
+          (this->Front[f] != 0) != ((this->Front[nb] != 0) != flip))
+        {
+          flags |= 1u << E::CONTOUR;
+        }
+        if (!flags)
+        {
+          continue;
+        }
+        FeatureEdge e{ std::min(a, b), std::max(a, b), face, nb, flip, 0, flags };
+        // Types anchored on the model win over the view's contours, so an edge keeps its
+        // type (and its path) from frame to frame; CONTOUR stays in its flags.
+        for (unsigned char type :
+          { E::BOUNDARY, E::NON_MANIFOLD, E::BORDER, E::CREASE, E::CONTOUR })
+        {
+          if (flags & (1u << type))
           {
-            emit(face, k, nb, flip, 1u << E::NON_MANIFOLD);
+            e.Type = type;
+            break;
           }
         }
-        else if (c & S::SEAM)
-        {
-          // Two objects meet along their open edges: a border between them, or else
-          // a boundary of each; objects placed by different transforms have moved
-          // apart, and each keeps its edge as a boundary.
-          if (!this->Together(face, nb))
-          {
-            if (this->Boundaries)
-            {
-              emit(face, k, -1, false, 1u << E::BOUNDARY);
-            }
-          }
-          else if (this->Borders)
-          {
-            if (representative)
-            {
-              emit(face, k, nb, flip, this->PairFlags(face, nb, flip));
-            }
-          }
-          else if (this->Boundaries)
-          {
-            emit(face, k, -1, false, 1u << E::BOUNDARY);
-          }
-        }
-        else if (nb < 0)
-        {
-          if (this->Distributed)
-          {
-            // The other face, if any, is in another piece.
-            const int a = this->W.Tris[3 * f + k], b = this->W.Tris[3 * f + (k + 1) % 3];
-            FeatureEdge e{ a, b, face, -1, false, E::BOUNDARY, 1u << E::BOUNDARY };
-            e.Open = true;
-            out.push_back(e);
-          }
-          else if (this->Boundaries)
-          {
-            emit(face, k, -1, false, 1u << E::BOUNDARY);
-          }
-        }
-        else if (representative)
-        {
-          emit(face, k, nb, flip, this->PairFlags(face, nb, flip));
-        }
+        out.push_back(e);
       }
     }
   }
@@ -1455,9 +1502,30 @@ struct vtkFeatureLineExtractor::CurvatureCache
 };
 
 //------------------------------------------------------------------------------
+struct vtkFeatureLineExtractor::StaticEdgeCache
+{
+  struct Settings
+  {
+    bool Borders = false, Creases = false, Boundaries = false, NonManifold = false,
+         Distributed = false;
+    double CosCrease = 2.0;
+    bool operator==(const Settings& o) const
+    {
+      return this->Borders == o.Borders && this->Creases == o.Creases &&
+        this->Boundaries == o.Boundaries && this->NonManifold == o.NonManifold &&
+        this->Distributed == o.Distributed && this->CosCrease == o.CosCrease;
+    }
+  };
+  SceneKey Key;
+  Settings For;
+  std::vector<unsigned char> Slots; // ClassifyStatic's, 3 a face
+};
+
+//------------------------------------------------------------------------------
 vtkFeatureLineExtractor::vtkFeatureLineExtractor()
   : Intersections(new IntersectionCache)
   , Curvatures(new CurvatureCache)
+  , StaticEdges(new StaticEdgeCache)
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(1);
@@ -1709,10 +1777,30 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
       labels = labelCopy.data();
     }
   }
-  ClassifyEdges classify{ w, front, this->ExtractBorders != 0, this->ExtractContours != 0,
-    this->ExtractCreases != 0, this->ExtractBoundaries != 0, this->ExtractNonManifold != 0,
-    std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)), labels, abort, {} };
-  classify.Distributed = open != nullptr;
+  // The view-independent classification, once for the scene, hierarchy and settings.
+  StaticEdgeCache& fixed = *this->StaticEdges;
+  const StaticEdgeCache::Settings settings{ this->ExtractBorders, this->ExtractCreases,
+    this->ExtractBoundaries, this->ExtractNonManifold, open != nullptr,
+    std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)) };
+  const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy);
+  if (!(fixed.Key == key) || !(fixed.For == settings) ||
+    fixed.Slots.size() != 3 * static_cast<size_t>(w.NumTris))
+  {
+    fixed.Key = SceneKey();
+    fixed.For = settings;
+    fixed.Slots.resize(3 * static_cast<size_t>(w.NumTris));
+    const ClassifyStatic classifyStatic{ w, settings.Borders, settings.Creases, settings.Boundaries,
+      settings.NonManifold, settings.Distributed, settings.CosCrease, labels, abort,
+      fixed.Slots.data() };
+    vtkSMPTools::For(0, w.NumTris, classifyStatic);
+    if (abort())
+    {
+      output->Initialize(); // nothing half-made goes downstream
+      return 1;
+    }
+    fixed.Key = key;
+  }
+  ClassifyEdges classify{ w, front, fixed.Slots.data(), this->ExtractContours, abort, {} };
   vtkSMPTools::For(0, w.NumTris, classify);
   if (abort())
   {

@@ -278,6 +278,10 @@ private:
   std::unique_ptr<IntersectionCache> Intersections;
   struct CurvatureCache;
   std::unique_ptr<CurvatureCache> Curvatures;
+  // The view-independent classification of every edge (creases, borders, boundaries),
+  // and what it was made for: a camera move classifies only the contours.
+  struct StaticEdgeCache;
+  std::unique_ptr<StaticEdgeCache> StaticEdges;
 
   // The lines of `input` into `output`; with `open`, in a distributed run, the edges
   // with one face in this piece go there instead, to be matched across the pieces.

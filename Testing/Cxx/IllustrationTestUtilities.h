@@ -4,15 +4,20 @@
 #ifndef IllustrationTestUtilities_h
 #define IllustrationTestUtilities_h
 
+#include "vtkAbstractArray.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkVariant.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -179,6 +184,55 @@ inline vtkSmartPointer<vtkCamera> MakeCamera(
   cam->SetViewAngle(30);
   cam->OrthogonalizeViewUp();
   return cam;
+}
+
+/// Whether two arrays hold the same values (type, components and every value).
+inline bool SameArray(vtkAbstractArray* a, vtkAbstractArray* b)
+{
+  if (!a || !b || a->GetNumberOfValues() != b->GetNumberOfValues() ||
+    a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
+    a->GetDataType() != b->GetDataType())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    if (!(a->GetVariantValue(i) == b->GetVariantValue(i)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Whether two polydata of lines are the same, value for value: points, lines and every
+/// point and cell array (a differing array is named on the error stream).
+inline bool SameLines(vtkPolyData* a, vtkPolyData* b)
+{
+  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() &&
+    a->GetNumberOfLines() == b->GetNumberOfLines() &&
+    (a->GetNumberOfPoints() == 0 ||
+      SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData())) &&
+    SameArray(a->GetLines()->GetConnectivityArray(), b->GetLines()->GetConnectivityArray()) &&
+    SameArray(a->GetLines()->GetOffsetsArray(), b->GetLines()->GetOffsetsArray());
+  for (vtkFieldData* fa :
+    { static_cast<vtkFieldData*>(a->GetPointData()), static_cast<vtkFieldData*>(a->GetCellData()) })
+  {
+    vtkFieldData* fb = fa == a->GetPointData() ? static_cast<vtkFieldData*>(b->GetPointData())
+                                               : static_cast<vtkFieldData*>(b->GetCellData());
+    same &= fa->GetNumberOfArrays() == fb->GetNumberOfArrays();
+    for (int i = 0; i < fa->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* x = fa->GetAbstractArray(i);
+      if (!SameArray(x, fb->GetAbstractArray(x->GetName())))
+      {
+        std::cerr << "array " << (x->GetName() ? x->GetName() : "(unnamed)") << " differs"
+                  << std::endl;
+        same = false;
+      }
+    }
+  }
+  return same;
 }
 
 #if __has_include("vtkFeatureLineExtractor.h") // tests of modules that see Illustration::Lines

@@ -3,6 +3,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestChainer.cxx
   TestLinesMisuse.cxx
   TestCubeFeatureLines.cxx
+  TestExtractorCache.cxx
   TestFrameCoherence.cxx
   TestLeanSurface.cxx
   TestRealMeshes.cxx

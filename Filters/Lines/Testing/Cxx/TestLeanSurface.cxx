@@ -59,51 +59,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> Scene(bool doubles)
   return scene;
 }
 
-bool SameArray(vtkAbstractArray* a, vtkAbstractArray* b)
-{
-  if (!a || !b || a->GetNumberOfValues() != b->GetNumberOfValues() ||
-    a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
-    a->GetDataType() != b->GetDataType())
-  {
-    return false;
-  }
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    if (!(a->GetVariantValue(i) == b->GetVariantValue(i)))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-// The same lines: points, cells and every point and cell array, value for value.
-bool SameLines(vtkPolyData* a, vtkPolyData* b)
-{
-  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() && a->GetNumberOfPoints() > 0 &&
-    SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()) &&
-    SameArray(a->GetLines()->GetConnectivityArray(), b->GetLines()->GetConnectivityArray()) &&
-    SameArray(a->GetLines()->GetOffsetsArray(), b->GetLines()->GetOffsetsArray());
-  for (vtkFieldData* fa :
-    { static_cast<vtkFieldData*>(a->GetPointData()), static_cast<vtkFieldData*>(a->GetCellData()) })
-  {
-    vtkFieldData* fb = fa == a->GetPointData() ? static_cast<vtkFieldData*>(b->GetPointData())
-                                               : static_cast<vtkFieldData*>(b->GetCellData());
-    same &= fa->GetNumberOfArrays() == fb->GetNumberOfArrays();
-    for (int i = 0; i < fa->GetNumberOfArrays(); ++i)
-    {
-      vtkAbstractArray* x = fa->GetAbstractArray(i);
-      const bool equal = SameArray(x, fb->GetAbstractArray(x->GetName()));
-      if (!equal)
-      {
-        std::cerr << "array " << x->GetName() << " differs" << std::endl;
-      }
-      same &= equal;
-    }
-  }
-  return same;
-}
-
 // Lines of the scene by a pipeline whose surface has the normals asked for.
 struct Drawing
 {
@@ -140,9 +95,9 @@ void CheckScene(bool doubles)
   CHECK(ls->GetPointData()->GetArray("Normals") == nullptr);
   CHECK_EQ(ls->GetNumberOfPolys(), fs->GetNumberOfPolys());
   CHECK_EQ(ls->GetPoints()->GetDataType(), doubles ? VTK_DOUBLE : VTK_FLOAT);
-  CHECK(SameArray(
+  CHECK(test::SameArray(
     ls->GetCellData()->GetArray("EdgeNeighbors"), fs->GetCellData()->GetArray("EdgeNeighbors")));
-  CHECK(SameArray(
+  CHECK(test::SameArray(
     ls->GetCellData()->GetArray("EdgeClasses"), fs->GetCellData()->GetArray("EdgeClasses")));
 
   // Without reuse the filter holds nothing of its output: the output alone refers to its
@@ -154,8 +109,8 @@ void CheckScene(bool doubles)
   // The face normals the extractor computes are the surface's, bit for bit: the same
   // feature lines, pieces and visibility.
   CHECK(full.P.Extractor->GetOutput()->GetNumberOfLines() > 50); // (creases and both silhouettes)
-  CHECK(SameLines(lean.P.Extractor->GetOutput(), full.P.Extractor->GetOutput()));
-  CHECK(SameLines(lean.P.Visibility->GetOutput(), full.P.Visibility->GetOutput()));
+  CHECK(test::SameLines(lean.P.Extractor->GetOutput(), full.P.Extractor->GetOutput()));
+  CHECK(test::SameLines(lean.P.Visibility->GetOutput(), full.P.Visibility->GetOutput()));
 
   // A moved object: its computed normals are turned as the stored ones are.
   const double turn[16] = { 0.8, -0.6, 0, 0.2, 0.6, 0.8, 0, -0.1, 0, 0, 1, 0.3, 0, 0, 0, 1 };
@@ -163,8 +118,8 @@ void CheckScene(bool doubles)
   CHECK_EQ(lean.Hierarchy->SetTransform("small", turn), 1);
   full.P.Run();
   lean.P.Run();
-  CHECK(SameLines(lean.P.Extractor->GetOutput(), full.P.Extractor->GetOutput()));
-  CHECK(SameLines(lean.P.Visibility->GetOutput(), full.P.Visibility->GetOutput()));
+  CHECK(test::SameLines(lean.P.Extractor->GetOutput(), full.P.Extractor->GetOutput()));
+  CHECK(test::SameLines(lean.P.Visibility->GetOutput(), full.P.Visibility->GetOutput()));
 
   // Smooth contours need the vertex normals: refused with a message, no lines.
   {
@@ -183,7 +138,7 @@ void CheckScene(bool doubles)
     lean.P.Run();
     full.P.Run();
     CHECK(errors->Messages.empty());
-    CHECK(SameLines(lean.P.Extractor->GetOutput(), full.P.Extractor->GetOutput()));
+    CHECK(test::SameLines(lean.P.Extractor->GetOutput(), full.P.Extractor->GetOutput()));
   }
 }
 }

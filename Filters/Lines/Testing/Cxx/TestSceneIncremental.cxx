@@ -89,32 +89,14 @@ void Deform(vtkMultiBlockDataSet* scene, unsigned int block, double scale, const
   scene->Modified();
 }
 
-bool SameArray(vtkAbstractArray* a, vtkAbstractArray* b)
-{
-  if (!a || !b || a->GetNumberOfValues() != b->GetNumberOfValues() ||
-    a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
-    a->GetDataType() != b->GetDataType())
-  {
-    return false;
-  }
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    if (!(a->GetVariantValue(i) == b->GetVariantValue(i)))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 // Whether two scene-stage outputs are the same, array for array.
 bool SameSurface(vtkPolyData* a, vtkPolyData* b)
 {
   bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() &&
     a->GetNumberOfPolys() == b->GetNumberOfPolys() &&
-    SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()) &&
-    SameArray(a->GetPolys()->GetConnectivityArray(), b->GetPolys()->GetConnectivityArray()) &&
-    SameArray(a->GetPolys()->GetOffsetsArray(), b->GetPolys()->GetOffsetsArray());
+    test::SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()) &&
+    test::SameArray(a->GetPolys()->GetConnectivityArray(), b->GetPolys()->GetConnectivityArray()) &&
+    test::SameArray(a->GetPolys()->GetOffsetsArray(), b->GetPolys()->GetOffsetsArray());
   for (vtkFieldData* fa : { static_cast<vtkFieldData*>(a->GetPointData()),
          static_cast<vtkFieldData*>(a->GetCellData()), a->GetFieldData() })
   {
@@ -125,7 +107,7 @@ bool SameSurface(vtkPolyData* a, vtkPolyData* b)
     for (int i = 0; i < fa->GetNumberOfArrays(); ++i)
     {
       vtkAbstractArray* x = fa->GetAbstractArray(i);
-      same &= SameArray(x, fb->GetAbstractArray(x->GetName()));
+      same &= test::SameArray(x, fb->GetAbstractArray(x->GetName()));
     }
   }
   return same;

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkFeatureLineExtractor keeps the view-independent classification of the edges between
+// executions: after every change (camera, settings, hierarchy, input), a long-lived
+// extractor gives exactly what a fresh one gives.
+#include "IllustrationTestUtilities.h"
+
+#include "vtkCompositeDataSet.h"
+#include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkIllustrationObjectHierarchy.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkPlaneSource.h"
+#include "vtkSphereSource.h"
+
+#include <functional>
+#include <string>
+
+namespace
+{
+// A box, a ball and two plates that meet along an open edge (a seam), with part labels.
+vtkSmartPointer<vtkMultiBlockDataSet> Scene()
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0.3, 0.2, -1.5);
+  sphere->SetRadius(0.8);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(12);
+  vtkNew<vtkPlaneSource> left, right;
+  left->SetOrigin(-1, -1, -3);
+  left->SetPoint1(0, -1, -3);
+  left->SetPoint2(-1, 1, -3);
+  left->SetResolution(4, 8);
+  right->SetOrigin(0, -1, -3);
+  right->SetPoint1(1, -1, -3);
+  right->SetPoint2(0, 1, -3);
+  right->SetResolution(3, 8);
+  vtkPolyDataAlgorithm* sources[4] = { cube, sphere, left, right };
+  const char* names[4] = { "box", "ball", "left", "right" };
+  auto scene = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  for (unsigned int i = 0; i < 4; ++i)
+  {
+    sources[i]->Update();
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->DeepCopy(sources[i]->GetOutput());
+    vtkNew<vtkDoubleArray> part; // the ball's halves are two parts: a border between them
+    part->SetName("part");
+    for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    {
+      part->InsertNextValue(i == 1 ? static_cast<double>(c % 2) : 0.0);
+    }
+    pd->GetCellData()->AddArray(part);
+    scene->SetBlock(i, pd);
+    scene->GetMetaData(i)->Set(vtkCompositeDataSet::NAME(), names[i]);
+  }
+  return scene;
+}
+
+struct Extraction
+{
+  test::Extract E;
+  vtkNew<vtkIllustrationObjectHierarchy> Hierarchy;
+  Extraction(vtkDataObject* scene, vtkCamera* camera)
+  {
+    this->E.SetInputData(scene);
+    this->E.SetCamera(camera);
+    this->E.SetLabelArrayName("part");
+    this->E->SetObjectHierarchy(this->Hierarchy);
+  }
+  vtkPolyData* Run()
+  {
+    this->E->Update();
+    return this->E->GetOutput();
+  }
+};
+}
+
+int TestExtractorCache(int, char*[])
+{
+  const double eye[3] = { 2, 3, 8 }, focal[3] = { 0, 0, -1 };
+  auto camera = test::MakeCamera(eye, focal);
+  auto scene = Scene();
+  Extraction kept(scene, camera);
+  kept.Run();
+
+  // Each change, then the kept extractor against a fresh one with the same settings.
+  const std::vector<std::pair<std::string, std::function<void(Extraction&)>>> changes = {
+    { "a camera move", [&](Extraction&) { camera->Azimuth(25); } },
+    { "another crease angle", [](Extraction& x) { x.E->SetCreaseAngle(20); } },
+    { "no borders", [](Extraction& x) { x.E->ExtractBordersOff(); } },
+    { "no creases", [](Extraction& x) { x.E->ExtractCreasesOff(); } },
+    { "no boundaries", [](Extraction& x) { x.E->ExtractBoundariesOff(); } },
+    { "everything again",
+      [](Extraction& x)
+      {
+        x.E->ExtractBordersOn();
+        x.E->ExtractCreasesOn();
+        x.E->ExtractBoundariesOn();
+      } },
+    { "no contours", [](Extraction& x) { x.E->ExtractContoursOff(); } },
+    { "contours again, a camera move",
+      [&](Extraction& x)
+      {
+        x.E->ExtractContoursOn();
+        camera->Elevation(15);
+        camera->OrthogonalizeViewUp();
+      } },
+    { "the ball hidden", [](Extraction& x) { x.Hierarchy->SetVisibility("ball", false); } },
+    { "the ball shown, a plate moved off its seam",
+      [](Extraction& x)
+      {
+        x.Hierarchy->SetVisibility("ball", true);
+        const double m[16] = { 1, 0, 0, 0.2, 0, 1, 0, 0, 0, 0, 1, 0.1, 0, 0, 0, 1 };
+        x.Hierarchy->SetTransform("right", m);
+      } },
+    { "another label array", [](Extraction& x) { x.E.SetLabelArrayName(nullptr); } },
+    { "the input changed",
+      [&](Extraction&)
+      {
+        auto* box = vtkPolyData::SafeDownCast(scene->GetBlock(0));
+        double p[3];
+        box->GetPoint(0, p);
+        box->GetPoints()->SetPoint(0, p[0] - 0.3, p[1], p[2]);
+        box->GetPoints()->Modified();
+        box->Modified();
+        scene->Modified();
+      } },
+  };
+  for (const auto& change : changes)
+  {
+    change.second(kept);
+    vtkPolyData* got = kept.Run();
+    Extraction fresh(scene, camera);
+    fresh.E.SetLabelArrayName(kept.E.Surface->GetLabelArrayName());
+    fresh.Hierarchy->DeepCopy(kept.Hierarchy);
+    fresh.E->SetCreaseAngle(kept.E->GetCreaseAngle());
+    fresh.E->SetExtractBorders(kept.E->GetExtractBorders());
+    fresh.E->SetExtractCreases(kept.E->GetExtractCreases());
+    fresh.E->SetExtractBoundaries(kept.E->GetExtractBoundaries());
+    fresh.E->SetExtractContours(kept.E->GetExtractContours());
+    vtkPolyData* expected = fresh.Run();
+    const bool same = expected->GetNumberOfLines() > 0 && test::SameLines(got, expected);
+    if (!same)
+    {
+      std::cerr << "after " << change.first << ": " << got->GetNumberOfLines() << " lines, "
+                << expected->GetNumberOfLines() << " expected" << std::endl;
+    }
+    CHECK(same);
+  }
+  return test::Result("TestExtractorCache");
+}
