@@ -963,6 +963,27 @@ void OrientVertexNormals(Mesh& m)
 {
   using S = vtkSceneSurfaceFilter;
   const size_t numTris = static_cast<size_t>(m.NumFaces);
+  // Most meshes are wound consistently: no manifold edge is FLIP, and nothing turns.
+  std::atomic<bool> anyFlip(false);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(3 * numTris),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      bool found = false;
+      for (vtkIdType i = begin; i < end && !found; ++i)
+      {
+        const unsigned char c = m.Classes[i];
+        found =
+          m.Neighbors[i] >= 0 && (c & S::FLIP) && !(c & (S::NON_MANIFOLD | S::BOUNDARY | S::SEAM));
+      }
+      if (found)
+      {
+        anyFlip = true;
+      }
+    });
+  if (!anyFlip)
+  {
+    return;
+  }
   std::vector<signed char> sign(numTris, 0);
   std::vector<int> stack, part;
   std::vector<char> collected; // made only when some part is wound inconsistently
