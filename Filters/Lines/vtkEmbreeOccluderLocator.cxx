@@ -58,6 +58,34 @@ void WatchExit()
   (void)registered;
 }
 
+// An array of the data set that a build uses in place (its BVHs are built from it, so it
+// is held), with what tells that it changed since: its own and its owner's (the
+// vtkPoints or vtkCellArray) modification times, and its buffer and size, which a
+// reallocation changes.
+struct HeldArray
+{
+  vtkSmartPointer<vtkDataArray> Array;
+  vtkSmartPointer<vtkObject> Owner;
+  vtkMTimeType Time = 0;
+  const void* Data = nullptr;
+  vtkIdType Size = 0;
+
+  void Hold(vtkDataArray* array, vtkObject* owner)
+  {
+    this->Array = array;
+    this->Owner = owner;
+    this->Time = std::max(array->GetMTime(), owner->GetMTime());
+    this->Data = array->GetVoidPointer(0);
+    this->Size = array->GetSize();
+  }
+  bool Changed() const
+  {
+    return this->Array &&
+      (std::max(this->Array->GetMTime(), this->Owner->GetMTime()) != this->Time ||
+        this->Array->GetVoidPointer(0) != this->Data || this->Array->GetSize() != this->Size);
+  }
+};
+
 // The float points and the triangles a build traces (its BVHs are built from them).
 // The points are stored relative to Origin, so that single precision resolves a scene
 // by its own size wherever it lies (a model 1 unit across at 1e9 traces as at 0).
@@ -66,39 +94,37 @@ struct Buffers
   std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
   std::vector<unsigned int> Indices; // 3 per triangle, when made here
   // The vertices in use: Vertices', or the data set's float points themselves when they
-  // need no origin and their array has room for the spare (vtkSceneSurfaceFilter's do),
-  // held, with their modification time when read.
+  // need no origin and their array has room for the spare (vtkSceneSurfaceFilter's do).
   const float* Vertex = nullptr;
-  vtkSmartPointer<vtkDataArray> SharedPoints;
-  vtkMTimeType SharedPointsTime = 0;
+  HeldArray SharedPoints;
   // Or, when the data set's cells are all triangles with 32-bit ids (a scene surface):
-  // its connectivity array itself, held (a BVH built from it keeps it), and that array's
-  // modification time when it was read.
-  vtkSmartPointer<vtkDataArray> Shared;
-  vtkMTimeType SharedTime = 0;
+  // its connectivity array itself.
+  HeldArray Shared;
   const unsigned int* Index = nullptr; // the triangles in use: Indices' or Shared's
   size_t NumIndices = 0;
   double Origin[3] = { 0, 0, 0 }; // of the vertices, in the data set's coordinates
 
   void UseOwnIndices()
   {
-    this->Shared = nullptr;
+    this->Shared = HeldArray();
     this->Index = this->Indices.data();
     this->NumIndices = this->Indices.size();
   }
-  void UseShared(vtkTypeInt32Array* conn)
+  void UseShared(vtkTypeInt32Array* conn, vtkCellArray* cells)
   {
     static_assert(sizeof(unsigned int) == sizeof(vtkTypeInt32), "32-bit ids");
-    this->Shared = conn;
-    this->SharedTime = conn->GetMTime();
+    this->Shared.Hold(conn, cells);
     this->Index = reinterpret_cast<const unsigned int*>(conn->GetPointer(0));
     this->NumIndices = static_cast<size_t>(conn->GetNumberOfValues());
   }
-  // Whether Shared or SharedPoints was changed in place since it was read.
-  bool SharedChanged() const
+  // Whether an array used in place changed since it was read.
+  bool SharedChanged() const { return this->Shared.Changed() || this->SharedPoints.Changed(); }
+  // Whether this build and `other` use one of the data set's arrays in place, the same
+  // one: what it held then cannot be told from what it holds now.
+  bool SharesWith(const Buffers& other) const
   {
-    return (this->Shared && this->Shared->GetMTime() != this->SharedTime) ||
-      (this->SharedPoints && this->SharedPoints->GetMTime() != this->SharedPointsTime);
+    return (this->Shared.Array && this->Shared.Array == other.Shared.Array) ||
+      (this->SharedPoints.Array && this->SharedPoints.Array == other.SharedPoints.Array);
   }
 };
 
@@ -649,8 +675,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     auto* f = vtkFloatArray::FastDownCast(data);
     if (f && atZero && f->GetSize() > 3 * numPoints)
     {
-      impl.Buf->SharedPoints = f; // Embree reads the spare value past the last point
-      impl.Buf->SharedPointsTime = f->GetMTime();
+      impl.Buf->SharedPoints.Hold(f, pd->GetPoints()); // Embree reads the spare value
       impl.Buf->Vertex = f->GetPointer(0);
     }
     else
@@ -778,7 +803,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   {
     if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
       !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin) ||
-      old.Built->SharedChanged())
+      old.Built->SharedChanged() || old.Built->SharesWith(*current))
     {
       return false; // (an array changed in place no longer says what the BVH was built from)
     }
@@ -944,7 +969,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
     {
       vtkTypeInt32Array* conn = polys->GetConnectivityArray32();
       check(conn->GetPointer(0));
-      impl.Buf->UseShared(conn);
+      impl.Buf->UseShared(conn, polys);
     }
     if (bad)
     {

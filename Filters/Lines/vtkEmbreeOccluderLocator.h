@@ -19,6 +19,12 @@
  * precision, in the same order) as in the last build keeps its BVH: only the objects
  * that deform or are replaced by other geometry are built again.
  *
+ * The data set's 32-bit triangle connectivity, and its float points when their array has
+ * room for one spare point (vtkSceneSurfaceFilter allocates it so), are traced in place,
+ * without a copy: the locator holds them. Changed in place (their arrays' or owners'
+ * modification times, buffers or sizes), they make every BVH built from them be built
+ * again, as does any change of a data set whose arrays are the ones already in use.
+ *
  * Every hit Embree finds in single precision is confirmed in double precision against
  * the triangle (rays that graze a silhouette otherwise report hits that are not there).
  * Queries are thread-safe.

@@ -1799,6 +1799,7 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
       return 1;
     }
     fixed.Key = key;
+    ++this->NumberOfEdgeClassifications;
   }
   ClassifyEdges classify{ w, front, fixed.Slots.data(), this->ExtractContours, abort, {} };
   vtkSMPTools::For(0, w.NumTris, classify);
@@ -1974,6 +1975,7 @@ void vtkFeatureLineExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExtractIntersections: " << this->ExtractIntersections << "\n";
   os << indent << "IntersectionsWithinObjects: " << this->IntersectionsWithinObjects << "\n";
   os << indent << "NumberOfIntersectionUpdates: " << this->NumberOfIntersectionUpdates << "\n";
+  os << indent << "NumberOfEdgeClassifications: " << this->NumberOfEdgeClassifications << "\n";
   os << indent << "NumberOfIntersectionPairs: " << this->NumberOfIntersectionPairs << "\n";
   os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
 }

@@ -32,11 +32,15 @@
  * faces face the viewer, contours, smooth contours; world positions when the object
  * hierarchy moves objects); welding, triangulation, normals and adjacency come from the
  * scene stage, which the pipeline does not re-execute for a new camera. Boundaries,
- * borders and creases do not depend on the view and keep their place on the model.
+ * borders and creases do not depend on the view and keep their place on the model: their
+ * classification is kept between executions while the input, the hierarchy and the
+ * settings stay the same (GetNumberOfEdgeClassifications), so that a camera move only
+ * compares the faces' facing.
  *
- * Input: the output of vtkSceneSurfaceFilter (cell arrays ObjectId, Normals,
- * EdgeNeighbors, EdgeClasses, optionally Label; point array Normals; field array
- * ObjectNames).
+ * Input: the output of vtkSceneSurfaceFilter (cell arrays ObjectId, EdgeNeighbors,
+ * EdgeClasses, optionally Normals, computed here, bit for bit the same, when absent, and
+ * Label; point array Normals, needed only for smooth and suggestive contours; field
+ * array ObjectNames).
  * Output: the feature edges as two-point line cells in world coordinates with the cell
  * arrays EdgeType (the first of BOUNDARY, NON_MANIFOLD, BORDER, CREASE, CONTOUR,
  * SMOOTH_CONTOUR that applies: the types anchored on the model come first, so an edge
@@ -112,7 +116,9 @@ public:
   ///@}
 
   ///@{
-  /// Extract smooth contours (interpolated n.v = 0). Default: off.
+  /// Extract smooth contours (interpolated n.v = 0). They need the scene surface's
+  /// vertex normals (vtkSceneSurfaceFilter::ComputePointNormals, on by default): without
+  /// them the filter fails with a message. Default: off.
   vtkSetMacro(ExtractSmoothContours, bool);
   vtkGetMacro(ExtractSmoothContours, bool);
   vtkBooleanMacro(ExtractSmoothContours, bool);
@@ -147,7 +153,8 @@ public:
   ///@}
 
   ///@{
-  /// Extract suggestive contours. Default: off.
+  /// Extract suggestive contours. Like smooth contours, they need the scene surface's
+  /// vertex normals. Default: off.
   vtkSetMacro(ExtractSuggestiveContours, bool);
   vtkGetMacro(ExtractSuggestiveContours, bool);
   vtkBooleanMacro(ExtractSuggestiveContours, bool);
@@ -204,6 +211,11 @@ public:
   /// How many times the intersection curves were computed (they are kept while the
   /// scene and the objects' transforms stay the same).
   vtkGetMacro(NumberOfIntersectionUpdates, vtkIdType);
+
+  /// How many times the view-independent classification of the edges (creases, borders,
+  /// boundaries, seams) has been made: once per input, hierarchy state and settings; a
+  /// camera move makes none.
+  vtkGetMacro(NumberOfEdgeClassifications, vtkIdType);
 
   /// The candidate pairs of triangles the last computation of the intersection curves
   /// looked at: near linear in the triangles, however unevenly sized and crowded.
@@ -265,6 +277,7 @@ protected:
   int CurvatureSmoothing = 6;
   bool IntersectionsWithinObjects = false;
   vtkIdType NumberOfIntersectionUpdates = 0;
+  vtkIdType NumberOfEdgeClassifications = 0;
   long long NumberOfIntersectionPairs = 0;
   double CreaseAngle = 60.0;
   // The input whose ids were last checked, and its modification time: a frame that

@@ -1264,9 +1264,14 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   a.NumTris = numTris;
   vtkNew<vtkPoints> points;
   points->SetDataType(allFloat ? VTK_FLOAT : VTK_DOUBLE);
-  // One point's room to spare: vtkEmbreeOccluderLocator then traces against the float
-  // points in place (Embree reads 16 bytes at the last one) instead of copying them.
-  points->GetData()->Allocate(3 * (numPoints + 1));
+  if (allFloat)
+  {
+    // One point's room to spare (zero): vtkEmbreeOccluderLocator then traces against the
+    // float points in place (Embree reads 16 bytes at the last one) instead of copying.
+    auto* xyz = vtkFloatArray::SafeDownCast(points->GetData());
+    xyz->Allocate(3 * (numPoints + 1));
+    std::fill_n(xyz->GetPointer(0) + 3 * numPoints, 3, 0.0f);
+  }
   points->SetNumberOfPoints(numPoints);
   a.Points = points;
 

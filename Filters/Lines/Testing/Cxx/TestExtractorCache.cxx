@@ -4,6 +4,7 @@
 // extractor gives exactly what a fresh one gives.
 #include "IllustrationTestUtilities.h"
 
+#include "vtkCellArray.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
@@ -15,10 +16,12 @@
 
 #include <functional>
 #include <string>
+#include <tuple>
 
 namespace
 {
-// A box, a ball and two plates that meet along an open edge (a seam), with part labels.
+// A box, a ball, two plates that meet along an open edge (a seam) and a fin of three
+// triangles on one edge (non-manifold), with part labels.
 vtkSmartPointer<vtkMultiBlockDataSet> Scene()
 {
   vtkNew<vtkCubeSource> cube;
@@ -38,13 +41,34 @@ vtkSmartPointer<vtkMultiBlockDataSet> Scene()
   right->SetPoint2(0, 1, -3);
   right->SetResolution(3, 8);
   vtkPolyDataAlgorithm* sources[4] = { cube, sphere, left, right };
-  const char* names[4] = { "box", "ball", "left", "right" };
+  const char* names[5] = { "box", "ball", "left", "right", "fin" };
   auto scene = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-  for (unsigned int i = 0; i < 4; ++i)
+  for (unsigned int i = 0; i < 5; ++i)
   {
-    sources[i]->Update();
     auto pd = vtkSmartPointer<vtkPolyData>::New();
-    pd->DeepCopy(sources[i]->GetOutput());
+    if (i < 4)
+    {
+      sources[i]->Update();
+      pd->DeepCopy(sources[i]->GetOutput());
+    }
+    else
+    {
+      const double corners[5][3] = { { 1.5, -0.5, 0 }, { 1.5, 0.5, 0 }, { 2.2, 0, 0.3 },
+        { 2.0, 0, -0.6 }, { 1.1, 0.1, -0.5 } };
+      vtkNew<vtkPoints> pts;
+      for (const auto& p : corners)
+      {
+        pts->InsertNextPoint(p);
+      }
+      vtkNew<vtkCellArray> tris;
+      for (vtkIdType apex : { 2, 3, 4 })
+      {
+        const vtkIdType t[3] = { 0, 1, apex };
+        tris->InsertNextCell(3, t);
+      }
+      pd->SetPoints(pts);
+      pd->SetPolys(tris);
+    }
     vtkNew<vtkDoubleArray> part; // the ball's halves are two parts: a border between them
     part->SetName("part");
     for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
@@ -86,37 +110,40 @@ int TestExtractorCache(int, char*[])
   kept.Run();
 
   // Each change, then the kept extractor against a fresh one with the same settings.
-  const std::vector<std::pair<std::string, std::function<void(Extraction&)>>> changes = {
-    { "a camera move", [&](Extraction&) { camera->Azimuth(25); } },
-    { "another crease angle", [](Extraction& x) { x.E->SetCreaseAngle(20); } },
-    { "no borders", [](Extraction& x) { x.E->ExtractBordersOff(); } },
-    { "no creases", [](Extraction& x) { x.E->ExtractCreasesOff(); } },
-    { "no boundaries", [](Extraction& x) { x.E->ExtractBoundariesOff(); } },
-    { "everything again",
+  // The number says whether the edges are classified again (1) or kept (0).
+  const std::vector<std::tuple<std::string, int, std::function<void(Extraction&)>>> changes = {
+    { "a camera move", 0, [&](Extraction&) { camera->Azimuth(25); } },
+    { "another crease angle", 1, [](Extraction& x) { x.E->SetCreaseAngle(20); } },
+    { "no borders", 1, [](Extraction& x) { x.E->ExtractBordersOff(); } },
+    { "no creases", 1, [](Extraction& x) { x.E->ExtractCreasesOff(); } },
+    { "no boundaries", 1, [](Extraction& x) { x.E->ExtractBoundariesOff(); } },
+    { "everything again", 1,
       [](Extraction& x)
       {
         x.E->ExtractBordersOn();
         x.E->ExtractCreasesOn();
         x.E->ExtractBoundariesOn();
       } },
-    { "no contours", [](Extraction& x) { x.E->ExtractContoursOff(); } },
-    { "contours again, a camera move",
+    { "no non-manifold edges", 1, [](Extraction& x) { x.E->ExtractNonManifoldOff(); } },
+    { "non-manifold edges again", 1, [](Extraction& x) { x.E->ExtractNonManifoldOn(); } },
+    { "no contours", 0, [](Extraction& x) { x.E->ExtractContoursOff(); } },
+    { "contours again, a camera move", 0,
       [&](Extraction& x)
       {
         x.E->ExtractContoursOn();
         camera->Elevation(15);
         camera->OrthogonalizeViewUp();
       } },
-    { "the ball hidden", [](Extraction& x) { x.Hierarchy->SetVisibility("ball", false); } },
-    { "the ball shown, a plate moved off its seam",
+    { "the ball hidden", 1, [](Extraction& x) { x.Hierarchy->SetVisibility("ball", false); } },
+    { "the ball shown, a plate moved off its seam", 1,
       [](Extraction& x)
       {
         x.Hierarchy->SetVisibility("ball", true);
         const double m[16] = { 1, 0, 0, 0.2, 0, 1, 0, 0, 0, 0, 1, 0.1, 0, 0, 0, 1 };
         x.Hierarchy->SetTransform("right", m);
       } },
-    { "another label array", [](Extraction& x) { x.E.SetLabelArrayName(nullptr); } },
-    { "the input changed",
+    { "another label array", 1, [](Extraction& x) { x.E.SetLabelArrayName(nullptr); } },
+    { "the input changed", 1,
       [&](Extraction&)
       {
         auto* box = vtkPolyData::SafeDownCast(scene->GetBlock(0));
@@ -130,8 +157,10 @@ int TestExtractorCache(int, char*[])
   };
   for (const auto& change : changes)
   {
-    change.second(kept);
+    const vtkIdType before = kept.E->GetNumberOfEdgeClassifications();
+    std::get<2>(change)(kept);
     vtkPolyData* got = kept.Run();
+    CHECK_EQ(kept.E->GetNumberOfEdgeClassifications() - before, std::get<1>(change));
     Extraction fresh(scene, camera);
     fresh.E.SetLabelArrayName(kept.E.Surface->GetLabelArrayName());
     fresh.Hierarchy->DeepCopy(kept.Hierarchy);
@@ -140,11 +169,12 @@ int TestExtractorCache(int, char*[])
     fresh.E->SetExtractCreases(kept.E->GetExtractCreases());
     fresh.E->SetExtractBoundaries(kept.E->GetExtractBoundaries());
     fresh.E->SetExtractContours(kept.E->GetExtractContours());
+    fresh.E->SetExtractNonManifold(kept.E->GetExtractNonManifold());
     vtkPolyData* expected = fresh.Run();
     const bool same = expected->GetNumberOfLines() > 0 && test::SameLines(got, expected);
     if (!same)
     {
-      std::cerr << "after " << change.first << ": " << got->GetNumberOfLines() << " lines, "
+      std::cerr << "after " << std::get<0>(change) << ": " << got->GetNumberOfLines() << " lines, "
                 << expected->GetNumberOfLines() << " expected" << std::endl;
     }
     CHECK(same);

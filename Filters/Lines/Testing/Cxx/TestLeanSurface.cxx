@@ -148,8 +148,10 @@ int TestLeanSurface(int, char*[])
   CheckScene(true);
   CheckScene(false);
 
-  // The locator traces float points with a spare value in place (as a scene surface's);
-  // changed in place, the BVH is built again from the new positions.
+  // The locator traces float points with a spare value in place (as a scene surface's).
+  // Whatever way they change, the BVH is built again from the new positions: the VTK
+  // idiom (vtkPoints::SetPoint, then the points' Modified), the data set alone modified,
+  // or the array grown (and so moved) by a new point.
   {
     vtkNew<vtkFloatArray> xyz;
     xyz->SetNumberOfComponents(3);
@@ -173,20 +175,43 @@ int TestLeanSurface(int, char*[])
     vtkNew<vtkEmbreeOccluderLocator> own;
     own->SetDataSet(sheet);
     own->Update();
-    const double dir[3] = { 0, 0, 1 }, below[3] = { -0.5, -0.5, -1 }, beyond[3] = { 0.5, 0.5, -1 };
+    const double dir[3] = { 0, 0, 1 }, below[3] = { -0.5, -0.5, -1 }, beyond[3] = { 0.5, 0.5, -1 },
+                 far[3] = { 3.5, 0.2, -1 };
     auto hits = [&](const double* p0)
     { return own->Occluders(p0, dir, 0.0, HUGE_VAL, nullptr, 0, false, 0.0, -1, nullptr); };
     CHECK_EQ(hits(below), 1);
     CHECK_EQ(hits(beyond), 0);
-    const vtkIdType builds = own->GetNumberOfObjectBuilds();
-    xyz->SetValue(0, 1.0f); // corner 0 to (1, 1, 0): the triangle covers the other half
-    xyz->SetValue(1, 1.0f);
-    xyz->Modified();
+    vtkIdType builds = own->GetNumberOfObjectBuilds();
+    pts->SetPoint(0, 1, 1, 0); // the triangle now covers the other half
+    pts->Modified();
     sheet->Modified();
     own->Update();
-    CHECK_EQ(own->GetNumberOfObjectBuilds(), builds + 1);
+    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
     CHECK_EQ(hits(below), 0);
     CHECK_EQ(hits(beyond), 1);
+
+    xyz->SetValue(0, -1.0f); // back, in place, only the data set told
+    xyz->SetValue(1, -1.0f);
+    sheet->Modified();
+    own->Update();
+    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
+    CHECK_EQ(hits(below), 1);
+    CHECK_EQ(hits(beyond), 0);
+
+    const float* before = xyz->GetPointer(0);
+    const double more[3][3] = { { 3, 0, 0 }, { 4, 0, 0 }, { 3.5, 1, 0 } };
+    for (const auto& p : more)
+    {
+      pts->InsertNextPoint(p);
+    }
+    const vtkIdType second[3] = { 3, 4, 5 };
+    tris->InsertNextCell(3, second);
+    sheet->Modified();
+    own->Update();
+    CHECK(xyz->GetPointer(0) != before || xyz->GetSize() != 12); // (grown: moved or resized)
+    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
+    CHECK_EQ(hits(below), 1);
+    CHECK_EQ(hits(far), 1);
   }
   return test::Result("TestLeanSurface");
 }
