@@ -30,10 +30,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <iterator>
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkLineStyleFilter);
@@ -1422,6 +1424,47 @@ vtkLineStyle* MorphedStyle(const ResolvedObject& ro, const std::vector<Piece>& p
 }
 
 //------------------------------------------------------------------------------
+void vtkLineStyleFilter::WarnUnmatchedObjectSettings(vtkStringArray* names)
+{
+  if (!names || this->Objects.empty())
+  {
+    return; // (lines without object names: settings are by number)
+  }
+  std::set<std::string> known;
+  for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+  {
+    known.insert(names->GetValue(i));
+  }
+  std::string unmatched;
+  int count = 0;
+  for (const auto& kv : this->Objects)
+  {
+    const std::string& name = kv.first;
+    char* end = nullptr;
+    const long number = std::strtol(name.c_str(), &end, 10);
+    const bool isNumber =
+      !name.empty() && end && *end == '\0' && number >= 0 && number < names->GetNumberOfValues();
+    if (known.count(name) || isNumber ||
+      (this->ObjectHierarchy && this->ObjectHierarchy->HasNode(name.c_str())) ||
+      !this->UnmatchedWarned.insert(name).second)
+    {
+      continue;
+    }
+    if (count++ < 5)
+    {
+      unmatched += std::string(unmatched.empty() ? "'" : ", '") + name.substr(0, 80) + "'";
+    }
+  }
+  if (count > 0)
+  {
+    vtkWarningMacro(<< "Per-object settings for " << unmatched << (count > 5 ? ", ..." : "")
+                    << ": no object of the scene and no node of the object hierarchy has "
+                    << (count > 1 ? "these names" : "that name") << ", so "
+                    << (count > 1 ? "they apply" : "it applies") << " to nothing.");
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkLineStyleFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -1454,6 +1497,7 @@ int vtkLineStyleFilter::RequestData(
   {
     paths.Collect(input, in);
   }
+  this->WarnUnmatchedObjectSettings(in.Names);
   std::map<int, ResolvedObject> resolved;
   for (int object : in.Objects(input))
   {

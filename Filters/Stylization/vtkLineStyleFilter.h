@@ -62,6 +62,7 @@
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <map>    // for std::map
+#include <set>    // for std::set
 #include <string> // for std::string
 
 class vtkIllustrationObjectHierarchy;
@@ -294,6 +295,12 @@ private:
   void ResolveObject(int object, vtkStringArray* names, vtkLineStyle*& style, double& width,
     double& saturation, double& randomness, vtkLineStyle*& morphTarget, double& morphWeight,
     double color[3], int& hiddenMode) const;
+
+  // Warns, once a name, of the per-object settings whose name is neither an object of
+  // the scene (`names`), an object's number, nor a node of the hierarchy: they apply to
+  // nothing (a misspelling, an object that is not in the scene).
+  void WarnUnmatchedObjectSettings(vtkStringArray* names);
+  std::set<std::string> UnmatchedWarned;
 
   vtkLineStyleFilter(const vtkLineStyleFilter&) = delete;
   void operator=(const vtkLineStyleFilter&) = delete;

@@ -233,6 +233,30 @@ std::vector<vtkLineDrawing::Label> vtkLineDrawingWriter::PlaceLabels(vtkPolyData
   {
     return {};
   }
+  // Objects to label, or label texts, for names the drawing has no object of: said once.
+  {
+    const std::set<std::string> known(names.begin(), names.end());
+    std::set<std::string> asked = this->LabelObjects;
+    for (const auto& kv : this->LabelTexts)
+    {
+      asked.insert(kv.first);
+    }
+    std::string unmatched;
+    int count = 0;
+    for (const std::string& name : asked)
+    {
+      if (!known.count(name) && this->UnmatchedLabelsWarned.insert(name).second && count++ < 5)
+      {
+        unmatched += std::string(unmatched.empty() ? "'" : ", '") + name.substr(0, 80) + "'";
+      }
+    }
+    if (count > 0)
+    {
+      vtkWarningMacro(<< "Labels asked for " << unmatched << (count > 5 ? ", ..." : "")
+                      << ": the drawing has no object of "
+                      << (count > 1 ? "these names" : "that name") << ".");
+    }
+  }
   std::map<int, vtkLineDrawing::P2> previous;
   for (const auto& kv : anchors)
   {

@@ -268,6 +268,7 @@ protected:
   bool Labels = false;
   std::set<std::string> LabelObjects;
   std::map<std::string, std::string> LabelTexts;
+  std::set<std::string> UnmatchedLabelsWarned; // names warned of, once each
   double LabelFontSize = 12.0;
   std::string LabelFont = "sans-serif";
   int LabelSide = LABELS_AUTO;

@@ -9,6 +9,8 @@
 #include "vtkCellArray.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
+#include "vtkFieldData.h"
+#include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationView.h"
 #include "vtkIllustrativeEffectFilter.h"
 #include "vtkIllustrativeEffectGroup.h"
@@ -20,6 +22,7 @@
 #include "vtkLitVolumeEffect.h"
 #include "vtkPoints.h"
 #include "vtkSphereEffect.h"
+#include "vtkStringArray.h"
 
 #include <cmath>
 #include <functional>
@@ -198,6 +201,48 @@ int TestStylizationMisuse(int, char*[])
     const vtkIdType n = strokes->GetOutput()->GetNumberOfPoints();
     CHECK(n > 0);
     CHECK(n < 2000000);
+  }
+
+  // ---- A per-object setting whose name is no object of the scene, no object number and
+  // no node of the hierarchy applies to nothing: a warning names it, once.
+  {
+    vtkNew<vtkFeatureLineChainer> chainer;
+    chainer->SetInputData(Line(10));
+    chainer->Update();
+    vtkNew<vtkPolyData> lines;
+    lines->ShallowCopy(chainer->GetOutput());
+    vtkNew<vtkStringArray> names;
+    names->SetName("ObjectNames");
+    names->InsertNextValue("bone");
+    names->InsertNextValue("skin");
+    lines->GetFieldData()->AddArray(names);
+    vtkNew<vtkIllustrationView> view;
+    const double eye[3] = { 0, 0, 30 }, focal[3] = { 0, 0, 0 };
+    view->SetCamera(test::MakeCamera(eye, focal));
+    view->SetImageSize(400, 400);
+    vtkNew<vtkIllustrationObjectHierarchy> hierarchy;
+    hierarchy->SetParent("bone", "skeleton");
+    vtkNew<vtkLineStyleFilter> strokes;
+    strokes->SetInputData(lines);
+    strokes->SetView(view);
+    strokes->SetObjectHierarchy(hierarchy);
+    strokes->SetObjectWidth("skin", 2.0);         // an object
+    strokes->SetObjectWidth("1", 2.0);            // an object's number
+    strokes->SetObjectColor("skeleton", 1, 0, 0); // a node of the hierarchy
+    errors->Clear();
+    errors->Watch(strokes);
+    strokes->Update();
+    CHECK(errors->Messages.empty());
+    strokes->SetObjectWidth("bnoe", 2.0);
+    strokes->Update();
+    CHECK_EQ(errors->Messages.size(), static_cast<size_t>(1));
+    CHECK(errors->Saw("'bnoe'"));
+    CHECK(errors->Saw("applies to nothing"));
+    CHECK(!errors->Saw("skin") && !errors->Saw("skeleton"));
+    CHECK(strokes->GetOutput()->GetNumberOfPoints() > 0); // (a warning: the strokes are drawn)
+    strokes->Modified();
+    strokes->Update();
+    CHECK_EQ(errors->Messages.size(), static_cast<size_t>(1)); // once
   }
 
   // ---- Per-object settings modify the filter only when they change.

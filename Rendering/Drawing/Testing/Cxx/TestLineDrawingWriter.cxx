@@ -446,5 +446,29 @@ int TestLineDrawingWriter(int, char*[])
     std::remove((dir + "/" + f).c_str());
   }
   rmdir(dir.c_str());
+  // Labels asked for an object the drawing lacks: a warning names it, once; the others
+  // are labelled.
+  {
+    vtkNew<test::ErrorCatcher> warnings;
+    vtkNew<vtkLineDrawingWriter> labelled;
+    labelled->SetInputConnection(strokes->GetOutputPort());
+    labelled->SetView(p.View);
+    labelled->LabelsOn();
+    labelled->AddLabelObject("cube");
+    labelled->AddLabelObject("cubee");
+    labelled->SetObjectLabelText("spere", "Sphere");
+    warnings->Watch(labelled);
+    const std::string svg = dir + "/labelled.svg";
+    labelled->SetFileName(svg.c_str());
+    labelled->Write();
+    CHECK_EQ(labelled->GetErrorCode(), 0ul);
+    CHECK_EQ(warnings->Messages.size(), static_cast<size_t>(1));
+    CHECK(warnings->Saw("'cubee'") && warnings->Saw("'spere'"));
+    CHECK(!warnings->Saw("'cube'"));
+    CHECK(Slurp(svg).find(">cube<") != std::string::npos);
+    labelled->Modified();
+    labelled->Write();
+    CHECK_EQ(warnings->Messages.size(), static_cast<size_t>(1));
+  }
   return test::Result("TestLineDrawingWriter");
 }
