@@ -480,6 +480,7 @@ struct WeldAndTriangulate
     const vtkIdType block = 65536;
     const vtkIdType numBlocks = (numCells + block - 1) / block;
     std::vector<size_t> at(static_cast<size_t>(numBlocks) + 1, 0);
+    std::vector<unsigned char> keep(static_cast<size_t>(numCells)); // (decided once)
     vtkSMPTools::For(0, numBlocks,
       [&](vtkIdType b0, vtkIdType b1)
       {
@@ -489,7 +490,8 @@ struct WeldAndTriangulate
           Tri t;
           for (vtkIdType k = b * block; k < std::min(numCells, (b + 1) * block); ++k)
           {
-            n += kept(k, t) ? 1 : 0;
+            keep[k] = kept(k, t) ? 1 : 0;
+            n += keep[k];
           }
           at[static_cast<size_t>(b) + 1] = n;
         }
@@ -516,12 +518,12 @@ struct WeldAndTriangulate
         for (vtkIdType b = b0; b < b1; ++b)
         {
           size_t out = first + at[static_cast<size_t>(b)];
-          Tri t;
           for (vtkIdType k = b * block; k < std::min(numCells, (b + 1) * block); ++k)
           {
-            if (kept(k, t))
+            if (keep[k])
             {
-              this->M.Tris[out] = t;
+              this->M.Tris[out] = { welded[id(3 * k)], welded[id(3 * k + 1)],
+                welded[id(3 * k + 2)] };
               if (this->M.Keyed)
               {
                 this->M.TriCell[out] = polyOffset + k;
@@ -911,9 +913,27 @@ struct EdgeTopology
           inc.push_back({ prev, f, (k + 2) % 3, false });
         }
       }
-      std::sort(inc.begin(), inc.end(),
-        [](const Incident& x, const Incident& y)
-        { return x.Other < y.Other || (x.Other == y.Other && x.Face < y.Face); });
+      // By (Other, Face), unique: an insertion sort for the usual short rows (about six),
+      // std::sort for a vertex of many faces (a fan's centre).
+      auto before = [](const Incident& x, const Incident& y)
+      { return x.Other < y.Other || (x.Other == y.Other && x.Face < y.Face); };
+      if (inc.size() > 24)
+      {
+        std::sort(inc.begin(), inc.end(), before);
+      }
+      else
+      {
+        for (size_t i = 1; i < inc.size(); ++i)
+        {
+          const Incident x = inc[i];
+          size_t j = i;
+          for (; j > 0 && before(x, inc[j - 1]); --j)
+          {
+            inc[j] = inc[j - 1];
+          }
+          inc[j] = x;
+        }
+      }
       for (size_t i = 0; i < inc.size();)
       {
         size_t j = i + 1;
