@@ -30,6 +30,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <memory>
@@ -88,7 +89,9 @@ struct HeldArray
 
 // The float points and the triangles a build traces (its BVHs are built from them).
 // The points are stored relative to Origin, so that single precision resolves a scene
-// by its own size wherever it lies (a model 1 unit across at 1e9 traces as at 0).
+// by its own size wherever it lies (a model 1 unit across at 1e9 traces as at 0), and
+// divided by Scale, so that Embree's single-precision tests (products of three
+// coordinates) neither overflow nor vanish for a scene of 1e15 or 1e-20 units.
 struct Buffers
 {
   std::vector<float> Vertices;       // 3 per point and one spare (Embree reads 16 bytes)
@@ -103,6 +106,7 @@ struct Buffers
   const unsigned int* Index = nullptr; // the triangles in use: Indices' or Shared's
   size_t NumIndices = 0;
   double Origin[3] = { 0, 0, 0 }; // of the vertices, in the data set's coordinates
+  double Scale = 1.0;             // a power of two: a vertex is (x - Origin) / Scale
 
   void UseOwnIndices()
   {
@@ -127,6 +131,37 @@ struct Buffers
       (this->SharedPoints.Array && this->SharedPoints.Array == other.SharedPoints.Array);
   }
 };
+
+// Why the points cannot be traced, or nothing: a coordinate that is not a finite number
+// (which would make every bound and offset of the scene infinite, and hide nothing).
+std::string CheckTraceable(vtkDataArray* points)
+{
+  const vtkIdType n = points->GetNumberOfTuples();
+  std::atomic<vtkIdType> firstBad(n);
+  const auto tuples = vtk::DataArrayTupleRange<3>(points);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end && begin < firstBad.load(); ++i)
+      {
+        const double x = tuples[i][0], y = tuples[i][1], z = tuples[i][2];
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+        {
+          vtkIdType seen = firstBad.load();
+          while (i < seen && !firstBad.compare_exchange_weak(seen, i))
+          {
+          }
+          return;
+        }
+      }
+    });
+  if (firstBad.load() < n)
+  {
+    return "occluder point " + std::to_string(static_cast<long long>(firstBad.load())) +
+      " has a coordinate that is not a finite number";
+  }
+  return std::string();
+}
 
 // The origin of the float vertices for points within `b`: 0 for a scene near the origin
 // (within a few times its size: nothing changes), else its centre snapped to a grid as
@@ -154,6 +189,20 @@ void LocalOrigin(const double b[6], double origin[3])
   {
     origin[k] = grid * std::round(0.5 * (b[2 * k] + b[2 * k + 1]) / grid);
   }
+}
+
+// The scale of the float vertices for points within `b`: 1 for a scene from 1e-6 to 1e6
+// units across (nothing changes), else the power of two nearest its size, so that its
+// vertices are about 1 across. A power of two scales floats exactly.
+double LocalScale(const double b[6])
+{
+  const double size = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  if (!(size > 0) || !std::isfinite(size) || (size >= 1e-6 && size <= 1e6))
+  {
+    return 1.0;
+  }
+  return std::ldexp(1.0, std::ilogb(size));
 }
 
 // Grow `box` by the corners of `bounds` moved by `shift`, then placed by `m` (row-major).
@@ -218,9 +267,9 @@ struct OccluderData
   int DeviceThreads = 0;
   bool Interleaved = false; // objects not in runs: one BVH, which cannot move
   std::shared_ptr<Buffers> Buf = std::make_shared<Buffers>(); // of the current build
-  // The points in double precision when the data set stores them so (held here), for
-  // confirming hits exactly; otherwise hits are confirmed on the float vertices.
-  vtkSmartPointer<vtkDataArray> PointArray;
+  // The points in double precision when the data set stores them so (held here, read in
+  // place), for confirming hits exactly; otherwise hits are confirmed on the float vertices.
+  HeldArray PointArray;
   const double* ExactPoints = nullptr;
   std::vector<vtkIdType> TriCell; // the data set's cell of each triangle (empty: same)
   std::vector<Instance> Instances;
@@ -275,7 +324,7 @@ struct OccluderData
     this->Buf = std::make_shared<Buffers>(); // earlier ones live on while a BVH reads them
     this->TriCell.clear();
     this->Names.clear();
-    this->PointArray = nullptr;
+    this->PointArray = HeldArray();
     this->ExactPoints = nullptr;
     this->Interleaved = false;
     this->Diagonal = 1.0;
@@ -363,9 +412,10 @@ struct OccluderData
     {
       const float* p = this->Buf->Vertex + 3 * v;
       const double* o = this->Buf->Origin;
-      x[0] = p[0] + o[0];
-      x[1] = p[1] + o[1];
-      x[2] = p[2] + o[2];
+      const double s = this->Buf->Scale;
+      x[0] = p[0] * s + o[0];
+      x[1] = p[1] * s + o[1];
+      x[2] = p[2] * s + o[2];
     }
   }
 };
@@ -591,9 +641,13 @@ void vtkEmbreeOccluderLocator::Update()
     vtkErrorMacro(<< "No data set to locate occluders in.");
     return;
   }
-  // A failed build is retried when anything it depends on changes, the hierarchy too.
+  // A failed build is retried when anything it depends on changes, the hierarchy too;
+  // the arrays read in place are looked at as well: one reallocated (grown, squeezed)
+  // without a Modified() would otherwise be read where it was.
+  const Internals& impl = *this->Impl;
   if (this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime ||
-    (!this->Impl->Top && this->GetMTime() > this->BuildTime))
+    (!impl.Top && this->GetMTime() > this->BuildTime) ||
+    (impl.Top && (impl.Buf->SharedChanged() || impl.PointArray.Changed())))
   {
     this->BuildLocator();
   }
@@ -667,11 +721,21 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   if (numPoints > 0)
   {
     vtkDataArray* data = pd->GetPoints()->GetData();
+    const std::string bad = CheckTraceable(data);
+    if (!bad.empty())
+    {
+      impl.Error = bad;
+      vtkErrorMacro(<< impl.Error << ".");
+      impl.ReleaseScenes();
+      return;
+    }
     double bounds[6];
     pd->GetPoints()->GetBounds(bounds);
     LocalOrigin(bounds, impl.Buf->Origin);
+    impl.Buf->Scale = LocalScale(bounds);
     const double o[3] = { impl.Buf->Origin[0], impl.Buf->Origin[1], impl.Buf->Origin[2] };
-    const bool atZero = o[0] == 0.0 && o[1] == 0.0 && o[2] == 0.0;
+    const double inv = 1.0 / impl.Buf->Scale; // (exact: a power of two)
+    const bool atZero = o[0] == 0.0 && o[1] == 0.0 && o[2] == 0.0 && impl.Buf->Scale == 1.0;
     auto* f = vtkFloatArray::FastDownCast(data);
     if (f && atZero && f->GetSize() > 3 * numPoints)
     {
@@ -685,7 +749,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       impl.Buf->Vertex = out;
       if (auto* d = vtkDoubleArray::FastDownCast(data))
       {
-        impl.PointArray = d;
+        impl.PointArray.Hold(d, pd->GetPoints());
         impl.ExactPoints = d->GetPointer(0);
         const double* in = impl.ExactPoints;
         vtkSMPTools::For(0, 3 * numPoints,
@@ -693,7 +757,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
           {
             for (vtkIdType i = begin; i < end; ++i)
             {
-              out[i] = static_cast<float>(in[i] - o[i % 3]);
+              out[i] = static_cast<float>((in[i] - o[i % 3]) * inv);
             }
           });
       }
@@ -711,7 +775,8 @@ void vtkEmbreeOccluderLocator::BuildLocator()
             {
               for (int k = 0; k < 3; ++k)
               {
-                out[3 * i + k] = static_cast<float>(static_cast<double>(tuples[i][k]) - o[k]);
+                out[3 * i + k] =
+                  static_cast<float>((static_cast<double>(tuples[i][k]) - o[k]) * inv);
               }
             }
           });
@@ -803,7 +868,8 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   {
     if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
       !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin) ||
-      old.Built->SharedChanged() || old.Built->SharesWith(*current))
+      old.Built->Scale != current->Scale || old.Built->SharedChanged() ||
+      old.Built->SharesWith(*current))
     {
       return false; // (an array changed in place no longer says what the BVH was built from)
     }
@@ -1068,6 +1134,7 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   // First the world transforms, hidden objects and (roughly, by the corners of the objects'
   // boxes) where the placed scene lies: the origin rays are traced from.
   const double* o = impl.Buf->Origin; // of the vertices
+  const double scale = impl.Buf->Scale;
   bool anyMoved = false;
   double corners[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
   for (Instance& inst : impl.Instances)
@@ -1098,7 +1165,12 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
     anyMoved |= !inst.IsIdentity;
     if (!hidden)
     {
-      GrowByPlacedBox(inst.Bounds, o, m, corners);
+      double box[6]; // the vertices' box, in the data set's units
+      for (int k = 0; k < 6; ++k)
+      {
+        box[k] = inst.Bounds[k] * scale;
+      }
+      GrowByPlacedBox(box, o, m, corners);
     }
   }
   if (anyMoved)
@@ -1117,13 +1189,16 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
       rtcCommitGeometry(inst.Geometry);
       continue;
     }
-    // From the vertices' frame to the rays': x -> m (x + o) - w.
+    // From the vertices' frame to the rays' (both divided by the scale):
+    // x -> (m (s x + o) - w) / s = R x + (R o + t - w) / s.
     const double* m = inst.Transform;
     double local[16];
     std::copy(m, m + 16, local);
     for (int r = 0; r < 3; ++r)
     {
-      local[4 * r + 3] += m[4 * r] * o[0] + m[4 * r + 1] * o[1] + m[4 * r + 2] * o[2] - w[r];
+      local[4 * r + 3] =
+        (local[4 * r + 3] + m[4 * r] * o[0] + m[4 * r + 1] * o[1] + m[4 * r + 2] * o[2] - w[r]) /
+        scale;
     }
     double box[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
     const double none[3] = { 0, 0, 0 };
@@ -1252,15 +1327,16 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
   rc.TFar = std::isfinite(tfar) ? tfar : HUGE_VAL;
   RTCRayHit rh;
   const double* o = impl.WorldOrigin;
-  rh.ray.org_x = static_cast<float>(p[0] - o[0]);
-  rh.ray.org_y = static_cast<float>(p[1] - o[1]);
-  rh.ray.org_z = static_cast<float>(p[2] - o[2]);
+  const double scale = impl.Buf->Scale; // (the rays' frame is the vertices', divided alike)
+  rh.ray.org_x = static_cast<float>((p[0] - o[0]) / scale);
+  rh.ray.org_y = static_cast<float>((p[1] - o[1]) / scale);
+  rh.ray.org_z = static_cast<float>((p[2] - o[2]) / scale);
   rh.ray.dir_x = static_cast<float>(dir[0]);
   rh.ray.dir_y = static_cast<float>(dir[1]);
   rh.ray.dir_z = static_cast<float>(dir[2]);
-  rh.ray.tnear = static_cast<float>(tnear);
+  rh.ray.tnear = static_cast<float>(tnear / scale);
   rh.ray.tfar =
-    std::isfinite(tfar) ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
+    std::isfinite(tfar) ? static_cast<float>(tfar / scale) : std::numeric_limits<float>::infinity();
   rh.ray.time = 0.f;
   rh.ray.mask = 0xFFFFFFFFu;
   rh.ray.id = 0;

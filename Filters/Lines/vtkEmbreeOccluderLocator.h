@@ -25,6 +25,12 @@
  * modification times, buffers or sizes), they make every BVH built from them be built
  * again, as does any change of a data set whose arrays are the ones already in use.
  *
+ * Embree traces in single precision: the vertices are stored relative to an origin near
+ * the scene, and a scene less than 1e-6 or more than 1e6 units across is divided by the
+ * power of two nearest its size (exactly), so that a model of 1e-20 or 1e17 units is
+ * traced as one of 1 (Embree's products of three coordinates would vanish or overflow).
+ * Error (GetLastError, no occluders): a coordinate that is not a finite number.
+ *
  * Every hit Embree finds in single precision is confirmed in double precision against
  * the triangle (rays that graze a silhouette otherwise report hits that are not there).
  * Queries are thread-safe.

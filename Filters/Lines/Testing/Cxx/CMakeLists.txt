@@ -2,6 +2,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestChainer.cxx
   TestLinesMisuse.cxx
+  TestOccluderScale.cxx
   TestCubeFeatureLines.cxx
   TestExtractorCache.cxx
   TestFrameCoherence.cxx
