@@ -377,7 +377,7 @@ struct Drawing
     }
     char text[400];
     std::snprintf(text, sizeof(text),
-      "the drawing of %.3g million triangles needs about %.1f GiB of memory, and %.1f GiB %s "
+      "the drawing of %.3g million triangles needs about %.3g GiB of memory, and %.3g GiB %s "
       "(draw fewer objects with --only, or use a machine with more memory)",
       triangles / 1e6, need / 1073741824.0, have / 1073741824.0,
       given ? "are allowed (--max-memory)" : "are available");
