@@ -264,6 +264,51 @@ struct Extract
   vtkPolyData* GetSurfaceOutput() { return this->Surface->GetOutput(); }
 };
 
+#if __has_include("vtkPlaneSource.h") && __has_include("vtkSphereSource.h")
+} // namespace test
+#include "vtkCompositeDataSet.h"
+#include "vtkCubeSource.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkPlaneSource.h"
+#include "vtkSphereSource.h"
+namespace test
+{
+/// Four named objects: a box ("box"), a ball ("ball", `theta` x `phi` facets) and two
+/// plates ("left", "right") that meet along an open edge of 8 segments (a seam).
+inline vtkSmartPointer<vtkMultiBlockDataSet> BoxBallPlates(int theta, int phi)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0.3, 0.2, -1.5);
+  sphere->SetRadius(0.8);
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(phi);
+  vtkNew<vtkPlaneSource> left, right;
+  left->SetOrigin(-1, -1, -3);
+  left->SetPoint1(0, -1, -3);
+  left->SetPoint2(-1, 1, -3);
+  left->SetResolution(4, 8);
+  right->SetOrigin(0, -1, -3);
+  right->SetPoint1(1, -1, -3);
+  right->SetPoint2(0, 1, -3);
+  right->SetResolution(3, 8);
+  vtkPolyDataAlgorithm* sources[4] = { cube, sphere, left, right };
+  const char* names[4] = { "box", "ball", "left", "right" };
+  auto scene = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  for (unsigned int i = 0; i < 4; ++i)
+  {
+    sources[i]->Update();
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->DeepCopy(sources[i]->GetOutput());
+    scene->SetBlock(i, pd);
+    scene->GetMetaData(i)->Set(vtkCompositeDataSet::NAME(), names[i]);
+  }
+  return scene;
+}
+#endif
+
 /// The line stages run on one input: scene surface -> extract -> chain -> visibility,
 /// all with one view (camera, image size).
 struct Pipeline

@@ -6,13 +6,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkPlaneSource.h"
-#include "vtkSphereSource.h"
 
 #include <functional>
 #include <string>
@@ -24,51 +21,28 @@ namespace
 // triangles on one edge (non-manifold), with part labels.
 vtkSmartPointer<vtkMultiBlockDataSet> Scene()
 {
-  vtkNew<vtkCubeSource> cube;
-  cube->SetBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(0.3, 0.2, -1.5);
-  sphere->SetRadius(0.8);
-  sphere->SetThetaResolution(24);
-  sphere->SetPhiResolution(12);
-  vtkNew<vtkPlaneSource> left, right;
-  left->SetOrigin(-1, -1, -3);
-  left->SetPoint1(0, -1, -3);
-  left->SetPoint2(-1, 1, -3);
-  left->SetResolution(4, 8);
-  right->SetOrigin(0, -1, -3);
-  right->SetPoint1(1, -1, -3);
-  right->SetPoint2(0, 1, -3);
-  right->SetResolution(3, 8);
-  vtkPolyDataAlgorithm* sources[4] = { cube, sphere, left, right };
-  const char* names[5] = { "box", "ball", "left", "right", "fin" };
-  auto scene = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  auto scene = test::BoxBallPlates(24, 12);
+  const double corners[5][3] = { { 1.5, -0.5, 0 }, { 1.5, 0.5, 0 }, { 2.2, 0, 0.3 },
+    { 2.0, 0, -0.6 }, { 1.1, 0.1, -0.5 } };
+  vtkNew<vtkPoints> pts;
+  for (const auto& p : corners)
+  {
+    pts->InsertNextPoint(p);
+  }
+  vtkNew<vtkCellArray> tris;
+  for (vtkIdType apex : { 2, 3, 4 })
+  {
+    const vtkIdType t[3] = { 0, 1, apex };
+    tris->InsertNextCell(3, t);
+  }
+  vtkNew<vtkPolyData> fin;
+  fin->SetPoints(pts);
+  fin->SetPolys(tris);
+  scene->SetBlock(4, fin);
+  scene->GetMetaData(4u)->Set(vtkCompositeDataSet::NAME(), "fin");
   for (unsigned int i = 0; i < 5; ++i)
   {
-    auto pd = vtkSmartPointer<vtkPolyData>::New();
-    if (i < 4)
-    {
-      sources[i]->Update();
-      pd->DeepCopy(sources[i]->GetOutput());
-    }
-    else
-    {
-      const double corners[5][3] = { { 1.5, -0.5, 0 }, { 1.5, 0.5, 0 }, { 2.2, 0, 0.3 },
-        { 2.0, 0, -0.6 }, { 1.1, 0.1, -0.5 } };
-      vtkNew<vtkPoints> pts;
-      for (const auto& p : corners)
-      {
-        pts->InsertNextPoint(p);
-      }
-      vtkNew<vtkCellArray> tris;
-      for (vtkIdType apex : { 2, 3, 4 })
-      {
-        const vtkIdType t[3] = { 0, 1, apex };
-        tris->InsertNextCell(3, t);
-      }
-      pd->SetPoints(pts);
-      pd->SetPolys(tris);
-    }
+    auto* pd = vtkPolyData::SafeDownCast(scene->GetBlock(i));
     vtkNew<vtkDoubleArray> part; // the ball's halves are two parts: a border between them
     part->SetName("part");
     for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
@@ -76,8 +50,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> Scene()
       part->InsertNextValue(i == 1 ? static_cast<double>(c % 2) : 0.0);
     }
     pd->GetCellData()->AddArray(part);
-    scene->SetBlock(i, pd);
-    scene->GetMetaData(i)->Set(vtkCompositeDataSet::NAME(), names[i]);
   }
   return scene;
 }

@@ -8,7 +8,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
 #include "vtkEmbreeOccluderLocator.h"
 #include "vtkFloatArray.h"
@@ -18,43 +17,25 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSphereSource.h"
-#include "vtkTriangleFilter.h"
 
 #include <cmath>
 #include <string>
 
 namespace
 {
-// A box and two balls, named; with `doubles` one ball has double points (and so the
-// surface), otherwise every point is a float.
+// A box, a ball and two plates with a seam between them (test::BoxBallPlates); with
+// `doubles` the ball has double points (and so the surface), otherwise every point is a
+// float.
 vtkSmartPointer<vtkMultiBlockDataSet> Scene(bool doubles)
 {
-  vtkNew<vtkCubeSource> cube;
-  cube->SetBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
-  vtkNew<vtkTriangleFilter> cubeTris; // (quads, triangulated along another diagonal)
-  cubeTris->SetInputConnection(cube->GetOutputPort());
-  vtkNew<vtkSphereSource> sphere, small;
-  sphere->SetCenter(0.3, 0.2, -1.5);
-  sphere->SetRadius(0.8);
-  sphere->SetThetaResolution(40);
-  sphere->SetPhiResolution(20);
-  sphere->SetOutputPointsPrecision(
-    doubles ? vtkAlgorithm::DOUBLE_PRECISION : vtkAlgorithm::SINGLE_PRECISION);
-  small->SetCenter(-0.9, 0.4, 0.6);
-  small->SetRadius(0.3);
-  small->SetThetaResolution(24);
-  small->SetPhiResolution(12);
-  vtkPolyDataAlgorithm* sources[3] = { cubeTris, sphere, small };
-  const char* names[3] = { "box", "ball", "small" };
-  auto scene = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-  for (unsigned int i = 0; i < 3; ++i)
+  auto scene = test::BoxBallPlates(40, 20);
+  if (doubles)
   {
-    sources[i]->Update();
-    auto pd = vtkSmartPointer<vtkPolyData>::New();
-    pd->DeepCopy(sources[i]->GetOutput());
-    scene->SetBlock(i, pd);
-    scene->GetMetaData(i)->Set(vtkCompositeDataSet::NAME(), names[i]);
+    auto* ball = vtkPolyData::SafeDownCast(scene->GetBlock(1));
+    vtkNew<vtkPoints> exact;
+    exact->SetDataTypeToDouble();
+    exact->DeepCopy(ball->GetPoints());
+    ball->SetPoints(exact);
   }
   return scene;
 }
@@ -114,8 +95,8 @@ void CheckScene(bool doubles)
 
   // A moved object: its computed normals are turned as the stored ones are.
   const double turn[16] = { 0.8, -0.6, 0, 0.2, 0.6, 0.8, 0, -0.1, 0, 0, 1, 0.3, 0, 0, 0, 1 };
-  CHECK_EQ(full.Hierarchy->SetTransform("small", turn), 1);
-  CHECK_EQ(lean.Hierarchy->SetTransform("small", turn), 1);
+  CHECK_EQ(full.Hierarchy->SetTransform("right", turn), 1);
+  CHECK_EQ(lean.Hierarchy->SetTransform("right", turn), 1);
   full.P.Run();
   lean.P.Run();
   CHECK(test::SameLines(lean.P.Extractor->GetOutput(), full.P.Extractor->GetOutput()));

@@ -7,18 +7,15 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkEmbreeOccluderLocator.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSphereSource.h"
 #include "vtkStringArray.h"
 
 #include <cmath>
@@ -38,33 +35,14 @@ vtkSmartPointer<vtkPolyData> Labelled(vtkPolyData* pd, double label)
   return out;
 }
 
-// Four objects: a box, a ball, and two plates that meet along an open edge (a seam).
+// Four objects: a box, a ball, and two plates that meet along an open edge (a seam),
+// each with its own part label.
 vtkSmartPointer<vtkMultiBlockDataSet> Scene()
 {
-  vtkNew<vtkCubeSource> cube;
-  cube->SetBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(0.3, 0.2, -1.5);
-  sphere->SetRadius(0.8);
-  sphere->SetThetaResolution(32);
-  sphere->SetPhiResolution(16);
-  vtkNew<vtkPlaneSource> left, right;
-  left->SetOrigin(-1, -1, -3);
-  left->SetPoint1(0, -1, -3);
-  left->SetPoint2(-1, 1, -3);
-  left->SetResolution(4, 8);
-  right->SetOrigin(0, -1, -3);
-  right->SetPoint1(1, -1, -3);
-  right->SetPoint2(0, 1, -3);
-  right->SetResolution(3, 8);
-  vtkPolyDataAlgorithm* sources[4] = { cube, sphere, left, right };
-  const char* names[4] = { "box", "ball", "left", "right" };
-  auto scene = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  auto scene = test::BoxBallPlates(32, 16);
   for (unsigned int i = 0; i < 4; ++i)
   {
-    sources[i]->Update();
-    scene->SetBlock(i, Labelled(sources[i]->GetOutput(), i));
-    scene->GetMetaData(i)->Set(vtkCompositeDataSet::NAME(), names[i]);
+    scene->SetBlock(i, Labelled(vtkPolyData::SafeDownCast(scene->GetBlock(i)), i));
   }
   return scene;
 }
