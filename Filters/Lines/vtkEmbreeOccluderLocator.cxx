@@ -100,6 +100,10 @@ struct Buffers
   // need no origin and their array has room for the spare (vtkSceneSurfaceFilter's do).
   const float* Vertex = nullptr;
   HeldArray SharedPoints;
+  // The points in double precision when the data set stores them so, read in place for
+  // confirming hits exactly (null: hits are confirmed on the float vertices).
+  const double* ExactPoints = nullptr;
+  HeldArray DoublePoints;
   // Or, when the data set's cells are all triangles with 32-bit ids (a scene surface):
   // its connectivity array itself.
   HeldArray Shared;
@@ -121,8 +125,11 @@ struct Buffers
     this->Index = reinterpret_cast<const unsigned int*>(conn->GetPointer(0));
     this->NumIndices = static_cast<size_t>(conn->GetNumberOfValues());
   }
-  // Whether an array used in place changed since it was read.
+  // Whether an array a BVH was built from in place changed since it was read.
   bool SharedChanged() const { return this->Shared.Changed() || this->SharedPoints.Changed(); }
+  // Whether any array read in place did (the double points too: they are read in place
+  // for every hit, not built from).
+  bool AnyInPlaceChanged() const { return this->SharedChanged() || this->DoublePoints.Changed(); }
   // Whether this build and `other` use one of the data set's arrays in place, the same
   // one: what it held then cannot be told from what it holds now.
   bool SharesWith(const Buffers& other) const
@@ -191,13 +198,19 @@ void LocalOrigin(const double b[6], double origin[3])
   }
 }
 
+// The length of the diagonal of the box `b`.
+double BoxDiagonal(const double b[6])
+{
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
+
 // The scale of the float vertices for points within `b`: 1 for a scene from 1e-6 to 1e6
 // units across (nothing changes), else the power of two nearest its size, so that its
 // vertices are about 1 across. A power of two scales floats exactly.
 double LocalScale(const double b[6])
 {
-  const double size = std::sqrt(
-    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  const double size = BoxDiagonal(b);
   if (!(size > 0) || !std::isfinite(size) || (size >= 1e-6 && size <= 1e6))
   {
     return 1.0;
@@ -267,10 +280,6 @@ struct OccluderData
   int DeviceThreads = 0;
   bool Interleaved = false; // objects not in runs: one BVH, which cannot move
   std::shared_ptr<Buffers> Buf = std::make_shared<Buffers>(); // of the current build
-  // The points in double precision when the data set stores them so (held here, read in
-  // place), for confirming hits exactly; otherwise hits are confirmed on the float vertices.
-  HeldArray PointArray;
-  const double* ExactPoints = nullptr;
   std::vector<vtkIdType> TriCell; // the data set's cell of each triangle (empty: same)
   std::vector<Instance> Instances;
   std::vector<std::string> Names;
@@ -324,8 +333,6 @@ struct OccluderData
     this->Buf = std::make_shared<Buffers>(); // earlier ones live on while a BVH reads them
     this->TriCell.clear();
     this->Names.clear();
-    this->PointArray = HeldArray();
-    this->ExactPoints = nullptr;
     this->Interleaved = false;
     this->Diagonal = 1.0;
     for (int k = 0; k < 6; ++k)
@@ -401,9 +408,9 @@ struct OccluderData
   // Point `v` in the data set's own precision (and coordinates).
   void Point(size_t v, double x[3]) const
   {
-    if (this->ExactPoints)
+    if (this->Buf->ExactPoints)
     {
-      const double* p = this->ExactPoints + 3 * v;
+      const double* p = this->Buf->ExactPoints + 3 * v;
       x[0] = p[0];
       x[1] = p[1];
       x[2] = p[2];
@@ -647,7 +654,7 @@ void vtkEmbreeOccluderLocator::Update()
   const Internals& impl = *this->Impl;
   if (this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime ||
     (!impl.Top && this->GetMTime() > this->BuildTime) ||
-    (impl.Top && (impl.Buf->SharedChanged() || impl.PointArray.Changed())))
+    (impl.Top && impl.Buf->AnyInPlaceChanged()))
   {
     this->BuildLocator();
   }
@@ -749,9 +756,9 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       impl.Buf->Vertex = out;
       if (auto* d = vtkDoubleArray::FastDownCast(data))
       {
-        impl.PointArray.Hold(d, pd->GetPoints());
-        impl.ExactPoints = d->GetPointer(0);
-        const double* in = impl.ExactPoints;
+        impl.Buf->DoublePoints.Hold(d, pd->GetPoints());
+        impl.Buf->ExactPoints = d->GetPointer(0);
+        const double* in = d->GetPointer(0);
         vtkSMPTools::For(0, 3 * numPoints,
           [&](vtkIdType begin, vtkIdType end)
           {
@@ -1266,11 +1273,7 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   {
     impl.Bounds[k] = impl.Buf->NumIndices == 0 ? (k % 2 ? -HUGE_VAL : HUGE_VAL) : world[k];
   }
-  impl.Diagonal = impl.Buf->NumIndices == 0 || !(world[1] >= world[0])
-    ? 1.0
-    : std::sqrt((world[1] - world[0]) * (world[1] - world[0]) +
-        (world[3] - world[2]) * (world[3] - world[2]) +
-        (world[5] - world[4]) * (world[5] - world[4]));
+  impl.Diagonal = impl.Buf->NumIndices == 0 || !(world[1] >= world[0]) ? 1.0 : BoxDiagonal(world);
   impl.TransformsFor = this->ObjectHierarchy ? this->ObjectHierarchy->GetMTime() : 0;
   return true;
 }
