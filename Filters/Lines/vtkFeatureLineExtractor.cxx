@@ -420,12 +420,25 @@ struct Facing
 constexpr unsigned char OPEN_SLOT = 0x01; // (EdgeFlags of the types below use bits 1-6)
 constexpr unsigned char PAIR_SLOT = 0x80;
 
+// What the view-independent classification depends on besides the scene and hierarchy.
+struct StaticEdgeSettings
+{
+  bool Borders = false, Creases = false, Boundaries = false, NonManifold = false,
+       Distributed = false; // (edges with one face are open edges, matched across pieces)
+  double CosCrease = 2.0;
+  bool operator==(const StaticEdgeSettings& o) const
+  {
+    return this->Borders == o.Borders && this->Creases == o.Creases &&
+      this->Boundaries == o.Boundaries && this->NonManifold == o.NonManifold &&
+      this->Distributed == o.Distributed && this->CosCrease == o.CosCrease;
+  }
+};
+
 struct ClassifyStatic
 {
   const World& W;
-  bool Borders, Creases, Boundaries, NonManifold, Distributed; // what to extract
-  double CosCrease;
-  const double* Labels; // per face, or null
+  const StaticEdgeSettings& Set; // what to extract
+  const double* Labels;          // per face, or null
   vtkIllustration::AbortCheck& Abort;
   unsigned char* Out; // 3 per face
 
@@ -452,18 +465,18 @@ struct ClassifyStatic
   {
     using E = vtkFeatureLineExtractor;
     unsigned char flags = PAIR_SLOT;
-    if (this->Borders &&
+    if (this->Set.Borders &&
       (this->W.Objects[f1] != this->W.Objects[f2] ||
         (this->Labels && this->Labels[f1] != this->Labels[f2])))
     {
       flags |= 1u << E::BORDER;
     }
-    if (this->Creases)
+    if (this->Set.Creases)
     {
       const double* a = this->W.FaceNormals + 3 * f1;
       const double* b = this->W.FaceNormals + 3 * f2;
       const double c = (flip ? -1.0 : 1.0) * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-      if (c < this->CosCrease)
+      if (c < this->Set.CosCrease)
       {
         flags |= 1u << E::CREASE;
       }
@@ -479,17 +492,17 @@ struct ClassifyStatic
     const int nb = this->W.Neighbors[3 * f + k];
     const bool representative = (c & S::REPRESENTATIVE) != 0;
     const bool flip = (c & S::FLIP) != 0;
-    const unsigned char boundary = this->Boundaries ? 1u << E::BOUNDARY : 0;
+    const unsigned char boundary = this->Set.Boundaries ? 1u << E::BOUNDARY : 0;
     if (c & S::NON_MANIFOLD)
     {
-      return representative && this->NonManifold ? 1u << E::NON_MANIFOLD : 0;
+      return representative && this->Set.NonManifold ? 1u << E::NON_MANIFOLD : 0;
     }
     if (c & S::SEAM)
     {
       // Two objects meet along their open edges: a border between them, or else a
       // boundary of each; objects placed by different transforms have moved apart, and
       // each keeps its edge as a boundary.
-      if (!this->Together(f, nb) || !this->Borders)
+      if (!this->Together(f, nb) || !this->Set.Borders)
       {
         return boundary;
       }
@@ -497,7 +510,7 @@ struct ClassifyStatic
     }
     if (nb < 0)
     {
-      return this->Distributed ? OPEN_SLOT : boundary; // (the other face in another piece)
+      return this->Set.Distributed ? OPEN_SLOT : boundary; // (the other face in another piece)
     }
     return representative ? this->Pair(f, nb, flip) : 0;
   }
@@ -1504,20 +1517,8 @@ struct vtkFeatureLineExtractor::CurvatureCache
 //------------------------------------------------------------------------------
 struct vtkFeatureLineExtractor::StaticEdgeCache
 {
-  struct Settings
-  {
-    bool Borders = false, Creases = false, Boundaries = false, NonManifold = false,
-         Distributed = false;
-    double CosCrease = 2.0;
-    bool operator==(const Settings& o) const
-    {
-      return this->Borders == o.Borders && this->Creases == o.Creases &&
-        this->Boundaries == o.Boundaries && this->NonManifold == o.NonManifold &&
-        this->Distributed == o.Distributed && this->CosCrease == o.CosCrease;
-    }
-  };
   SceneKey Key;
-  Settings For;
+  StaticEdgeSettings For;
   std::vector<unsigned char> Slots; // ClassifyStatic's, 3 a face
 };
 
@@ -1779,7 +1780,7 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
   }
   // The view-independent classification, once for the scene, hierarchy and settings.
   StaticEdgeCache& fixed = *this->StaticEdges;
-  const StaticEdgeCache::Settings settings{ this->ExtractBorders, this->ExtractCreases,
+  const StaticEdgeSettings settings{ this->ExtractBorders, this->ExtractCreases,
     this->ExtractBoundaries, this->ExtractNonManifold, open != nullptr,
     std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)) };
   const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy);
@@ -1789,9 +1790,7 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
     fixed.Key = SceneKey();
     fixed.For = settings;
     fixed.Slots.resize(3 * static_cast<size_t>(w.NumTris));
-    const ClassifyStatic classifyStatic{ w, settings.Borders, settings.Creases, settings.Boundaries,
-      settings.NonManifold, settings.Distributed, settings.CosCrease, labels, abort,
-      fixed.Slots.data() };
+    const ClassifyStatic classifyStatic{ w, settings, labels, abort, fixed.Slots.data() };
     vtkSMPTools::For(0, w.NumTris, classifyStatic);
     if (abort())
     {
