@@ -6,13 +6,15 @@
  * vtkErrorMacro and vtkWarningMacro format a message as "ERROR: In FILE, line N\n
  * CLASS (0xADDRESS): TEXT\n\n". MessageText() keeps TEXT: the last non-empty line, without
  * the "CLASS (0xADDRESS): " prefixes (a message passed on by another object has several),
- * at most `limit` characters. Not wrapped: an internal helper of the modules.
+ * at most `limit` characters. QuotedNames() lists names in a message. Not wrapped: an
+ * internal helper of the modules.
  */
 #ifndef vtkIllustrationMessages_h
 #define vtkIllustrationMessages_h
 
 #include <cctype>
 #include <string>
+#include <vector>
 
 namespace vtkIllustration
 {
@@ -53,6 +55,18 @@ inline std::string MessageText(const char* message, size_t limit = 200)
     text = text.substr(0, limit) + "...";
   }
   return text;
+}
+
+/// 'a', 'b', 'c': the first `most` names, quoted and each cut at 80 characters, then
+/// ", ..." when there are more.
+inline std::string QuotedNames(const std::vector<std::string>& names, size_t most = 5)
+{
+  std::string list;
+  for (size_t i = 0; i < names.size() && i < most; ++i)
+  {
+    list += (i ? ", '" : "'") + names[i].substr(0, 80) + "'";
+  }
+  return names.size() > most ? list + ", ..." : list;
 }
 }
 

@@ -5,6 +5,7 @@
 
 #include "vtkIllustrationAbort.h"
 #include "vtkIllustrationArrayNames.h"
+#include "vtkIllustrationMessages.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
@@ -1435,32 +1436,29 @@ void vtkLineStyleFilter::WarnUnmatchedObjectSettings(vtkStringArray* names)
   {
     known.insert(names->GetValue(i));
   }
-  std::string unmatched;
-  int count = 0;
+  std::vector<std::string> unmatched;
   for (const auto& kv : this->Objects)
   {
     const std::string& name = kv.first;
+    // A number names an object by its id, as ResolveObject looks it up.
     char* end = nullptr;
     const long number = std::strtol(name.c_str(), &end, 10);
-    const bool isNumber =
-      !name.empty() && end && *end == '\0' && number >= 0 && number < names->GetNumberOfValues();
-    if (known.count(name) || isNumber ||
-      (this->ObjectHierarchy && this->ObjectHierarchy->HasNode(name.c_str())) ||
-      !this->UnmatchedWarned.insert(name).second)
+    const bool isNumber = !name.empty() && end && *end == '\0' && number >= 0 &&
+      number < names->GetNumberOfValues() && std::to_string(number) == name;
+    if (!known.count(name) && !isNumber &&
+      !(this->ObjectHierarchy && this->ObjectHierarchy->HasNode(name.c_str())) &&
+      this->UnmatchedWarned.insert(name).second)
     {
-      continue;
-    }
-    if (count++ < 5)
-    {
-      unmatched += std::string(unmatched.empty() ? "'" : ", '") + name.substr(0, 80) + "'";
+      unmatched.push_back(name);
     }
   }
-  if (count > 0)
+  if (!unmatched.empty())
   {
-    vtkWarningMacro(<< "Per-object settings for " << unmatched << (count > 5 ? ", ..." : "")
+    const bool several = unmatched.size() > 1;
+    vtkWarningMacro(<< "Per-object settings for " << vtkIllustration::QuotedNames(unmatched)
                     << ": no object of the scene and no node of the object hierarchy has "
-                    << (count > 1 ? "these names" : "that name") << ", so "
-                    << (count > 1 ? "they apply" : "it applies") << " to nothing.");
+                    << (several ? "these names" : "that name") << ", so "
+                    << (several ? "they apply" : "it applies") << " to nothing.");
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFiles.h"
+#include "vtkIllustrationMessages.h"
 #include "vtkIllustrationView.h"
 #include "vtkLineDrawingLayers.h"
 
@@ -241,20 +242,19 @@ std::vector<vtkLineDrawing::Label> vtkLineDrawingWriter::PlaceLabels(vtkPolyData
     {
       asked.insert(kv.first);
     }
-    std::string unmatched;
-    int count = 0;
+    std::vector<std::string> unmatched;
     for (const std::string& name : asked)
     {
-      if (!known.count(name) && this->UnmatchedLabelsWarned.insert(name).second && count++ < 5)
+      if (!known.count(name) && this->UnmatchedLabelsWarned.insert(name).second)
       {
-        unmatched += std::string(unmatched.empty() ? "'" : ", '") + name.substr(0, 80) + "'";
+        unmatched.push_back(name);
       }
     }
-    if (count > 0)
+    if (!unmatched.empty())
     {
-      vtkWarningMacro(<< "Labels asked for " << unmatched << (count > 5 ? ", ..." : "")
+      vtkWarningMacro(<< "Labels asked for " << vtkIllustration::QuotedNames(unmatched)
                       << ": the drawing has no object of "
-                      << (count > 1 ? "these names" : "that name") << ".");
+                      << (unmatched.size() > 1 ? "these names" : "that name") << ".");
     }
   }
   std::map<int, vtkLineDrawing::P2> previous;
