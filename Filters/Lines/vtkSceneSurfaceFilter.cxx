@@ -30,6 +30,7 @@
 #include "vtkPolygon.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkUnsignedCharArray.h"
@@ -1334,22 +1335,22 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   }
   filled(a);
 
-  vtkNew<vtkDoubleArray> pointNormals;
-  if (normals.Vertices)
+  // A Normals array of `n` tuples when `wanted` (its values at `at`), else none.
+  auto newNormals = [](bool wanted, vtkIdType n, double*& at)
   {
-    pointNormals->SetName(vtkIllustration::NormalsArray);
-    pointNormals->SetNumberOfComponents(3);
-    pointNormals->SetNumberOfTuples(numPoints);
-    a.VertexNormals = pointNormals->GetPointer(0);
-  }
-  vtkNew<vtkDoubleArray> faceNormals;
-  if (normals.Faces)
-  {
-    faceNormals->SetName(vtkIllustration::NormalsArray);
-    faceNormals->SetNumberOfComponents(3);
-    faceNormals->SetNumberOfTuples(numTris);
-    a.FaceNormals = faceNormals->GetPointer(0);
-  }
+    vtkSmartPointer<vtkDoubleArray> array;
+    if (wanted)
+    {
+      array = vtkSmartPointer<vtkDoubleArray>::New();
+      array->SetName(vtkIllustration::NormalsArray);
+      array->SetNumberOfComponents(3);
+      array->SetNumberOfTuples(n);
+      at = array->GetPointer(0);
+    }
+    return array;
+  };
+  const auto pointNormals = newNormals(normals.Vertices, numPoints, a.VertexNormals);
+  const auto faceNormals = newNormals(normals.Faces, numTris, a.FaceNormals);
   vtkNew<vtkIntArray> neighbors;
   neighbors->SetName(vtkIllustration::EdgeNeighborsArray);
   neighbors->SetNumberOfComponents(3);
@@ -1367,16 +1368,10 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   polys->SetData(offsets, conn);
   out->SetPoints(points);
   out->SetPolys(polys);
-  if (normals.Vertices)
-  {
-    out->GetPointData()->SetNormals(pointNormals);
-  }
+  out->GetPointData()->SetNormals(pointNormals); // (null when not asked for: none)
   vtkCellData* cd = out->GetCellData();
   cd->AddArray(objects);
-  if (normals.Faces)
-  {
-    cd->SetNormals(faceNormals);
-  }
+  cd->SetNormals(faceNormals);
   cd->AddArray(neighbors);
   cd->AddArray(classes);
   if (labels)
