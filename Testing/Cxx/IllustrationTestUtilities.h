@@ -237,6 +237,7 @@ inline bool SameLines(vtkPolyData* a, vtkPolyData* b)
 
 #if __has_include("vtkFeatureLineExtractor.h") // tests of modules that see Illustration::Lines
 } // namespace test
+#include "vtkEmbreeOccluderLocator.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
 #include "vtkIllustrationView.h"
@@ -263,6 +264,13 @@ struct Extract
   void SetLabelArrayName(const char* name) { this->Surface->SetLabelArrayName(name); }
   vtkPolyData* GetSurfaceOutput() { return this->Surface->GetOutput(); }
 };
+
+/// Whether `locator` finds an occluder on the ray from `p` along +z (1) or none (0).
+inline int OccludedAlongZ(vtkEmbreeOccluderLocator* locator, const double p[3])
+{
+  const double up[3] = { 0, 0, 1 };
+  return locator->Occluders(p, up, 0.0, HUGE_VAL, nullptr, 0, false, 0.0, -1, nullptr);
+}
 
 #if __has_include("vtkPlaneSource.h") && __has_include("vtkSphereSource.h")
 } // namespace test

@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A scene surface made lean (no face normals, no vertex normals, no reuse) draws the same
 // lines as a full one, array for array, also with a moved object; the extractor refuses
-// smooth contours without vertex normals; the locator traces float points with room to
-// spare in place and builds again when they change.
+// smooth contours without vertex normals.
 #include "IllustrationTestUtilities.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
-#include "vtkEmbreeOccluderLocator.h"
-#include "vtkFloatArray.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
@@ -129,70 +126,5 @@ int TestLeanSurface(int, char*[])
   CheckScene(true);
   CheckScene(false);
 
-  // The locator traces float points with a spare value in place (as a scene surface's).
-  // Whatever way they change, the BVH is built again from the new positions: the VTK
-  // idiom (vtkPoints::SetPoint, then the points' Modified), the data set alone modified,
-  // or the array grown (and so moved) by a new point.
-  {
-    vtkNew<vtkFloatArray> xyz;
-    xyz->SetNumberOfComponents(3);
-    xyz->Allocate(3 * 4);
-    xyz->SetNumberOfTuples(3);
-    const float corners[9] = { -1, -1, 0, 1, -1, 0, -1, 1, 0 };
-    for (vtkIdType i = 0; i < 9; ++i)
-    {
-      xyz->SetValue(i, corners[i]);
-    }
-    CHECK(xyz->GetSize() > 9);
-    vtkNew<vtkPoints> pts;
-    pts->SetData(xyz);
-    vtkNew<vtkCellArray> tris;
-    tris->Use32BitStorage();
-    const vtkIdType tri[3] = { 0, 1, 2 };
-    tris->InsertNextCell(3, tri);
-    vtkNew<vtkPolyData> sheet;
-    sheet->SetPoints(pts);
-    sheet->SetPolys(tris);
-    vtkNew<vtkEmbreeOccluderLocator> own;
-    own->SetDataSet(sheet);
-    own->Update();
-    const double dir[3] = { 0, 0, 1 }, below[3] = { -0.5, -0.5, -1 }, beyond[3] = { 0.5, 0.5, -1 },
-                 far[3] = { 3.5, 0.2, -1 };
-    auto hits = [&](const double* p0)
-    { return own->Occluders(p0, dir, 0.0, HUGE_VAL, nullptr, 0, false, 0.0, -1, nullptr); };
-    CHECK_EQ(hits(below), 1);
-    CHECK_EQ(hits(beyond), 0);
-    vtkIdType builds = own->GetNumberOfObjectBuilds();
-    pts->SetPoint(0, 1, 1, 0); // the triangle now covers the other half
-    pts->Modified();
-    sheet->Modified();
-    own->Update();
-    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
-    CHECK_EQ(hits(below), 0);
-    CHECK_EQ(hits(beyond), 1);
-
-    xyz->SetValue(0, -1.0f); // back, in place, only the data set told
-    xyz->SetValue(1, -1.0f);
-    sheet->Modified();
-    own->Update();
-    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
-    CHECK_EQ(hits(below), 1);
-    CHECK_EQ(hits(beyond), 0);
-
-    const float* before = xyz->GetPointer(0);
-    const double more[3][3] = { { 3, 0, 0 }, { 4, 0, 0 }, { 3.5, 1, 0 } };
-    for (const auto& p : more)
-    {
-      pts->InsertNextPoint(p);
-    }
-    const vtkIdType second[3] = { 3, 4, 5 };
-    tris->InsertNextCell(3, second);
-    sheet->Modified();
-    own->Update();
-    CHECK(xyz->GetPointer(0) != before || xyz->GetSize() != 12); // (grown: moved or resized)
-    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
-    CHECK_EQ(hits(below), 1);
-    CHECK_EQ(hits(far), 1);
-  }
   return test::Result("TestLeanSurface");
 }

@@ -3,7 +3,8 @@
 // scaled from 1e-25 to 1e17, hides the same share of its lines (Embree's single-precision
 // tests would overflow or vanish at either end without the locator's scaling). Occluders
 // with a coordinate that is not a finite number are refused with a message, and arrays
-// the locator traces in place are followed when they are reallocated without Modified().
+// the locator traces in place are followed however they change: edited through the
+// points, in place with only the data set told, or reallocated without Modified().
 #include "IllustrationTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -99,6 +100,70 @@ int TestOccluderScale(int, char*[])
     CHECK(std::string(locator->GetLastError()).find("not a finite number") != std::string::npos);
   }
 
+  // The locator traces float points with a spare value in place (as a scene surface's).
+  // Whatever way they change, the BVH is built again from the new positions: the VTK
+  // idiom (vtkPoints::SetPoint, then the points' Modified), the data set alone modified,
+  // or the array grown (and so moved) by a new point.
+  {
+    vtkNew<vtkFloatArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    xyz->Allocate(3 * 4);
+    xyz->SetNumberOfTuples(3);
+    const float corners[9] = { -1, -1, 0, 1, -1, 0, -1, 1, 0 };
+    for (vtkIdType i = 0; i < 9; ++i)
+    {
+      xyz->SetValue(i, corners[i]);
+    }
+    CHECK(xyz->GetSize() > 9);
+    vtkNew<vtkPoints> pts;
+    pts->SetData(xyz);
+    vtkNew<vtkCellArray> tris;
+    tris->Use32BitStorage();
+    const vtkIdType tri[3] = { 0, 1, 2 };
+    tris->InsertNextCell(3, tri);
+    vtkNew<vtkPolyData> sheet;
+    sheet->SetPoints(pts);
+    sheet->SetPolys(tris);
+    vtkNew<vtkEmbreeOccluderLocator> own;
+    own->SetDataSet(sheet);
+    own->Update();
+    const double below[3] = { -0.5, -0.5, -1 }, beyond[3] = { 0.5, 0.5, -1 },
+                 far[3] = { 3.5, 0.2, -1 };
+    CHECK_EQ(test::OccludedAlongZ(own, below), 1);
+    CHECK_EQ(test::OccludedAlongZ(own, beyond), 0);
+    vtkIdType builds = own->GetNumberOfObjectBuilds();
+    pts->SetPoint(0, 1, 1, 0); // the triangle now covers the other half
+    pts->Modified();
+    sheet->Modified();
+    own->Update();
+    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
+    CHECK_EQ(test::OccludedAlongZ(own, below), 0);
+    CHECK_EQ(test::OccludedAlongZ(own, beyond), 1);
+
+    xyz->SetValue(0, -1.0f); // back, in place, only the data set told
+    xyz->SetValue(1, -1.0f);
+    sheet->Modified();
+    own->Update();
+    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
+    CHECK_EQ(test::OccludedAlongZ(own, below), 1);
+    CHECK_EQ(test::OccludedAlongZ(own, beyond), 0);
+
+    const float* before = xyz->GetPointer(0);
+    const double more[3][3] = { { 3, 0, 0 }, { 4, 0, 0 }, { 3.5, 1, 0 } };
+    for (const auto& p : more)
+    {
+      pts->InsertNextPoint(p);
+    }
+    const vtkIdType second[3] = { 3, 4, 5 };
+    tris->InsertNextCell(3, second);
+    sheet->Modified();
+    own->Update();
+    CHECK(xyz->GetPointer(0) != before || xyz->GetSize() != 12); // (grown: moved or resized)
+    CHECK_EQ(own->GetNumberOfObjectBuilds(), ++builds);
+    CHECK_EQ(test::OccludedAlongZ(own, below), 1);
+    CHECK_EQ(test::OccludedAlongZ(own, far), 1);
+  }
+
   // Float points and 32-bit triangles traced in place, grown (and so reallocated) with
   // no Modified() at all: the next Update() builds from where they are now.
   {
@@ -124,18 +189,16 @@ int TestOccluderScale(int, char*[])
     vtkNew<vtkEmbreeOccluderLocator> locator;
     locator->SetDataSet(sheet);
     locator->Update();
-    const double dir[3] = { 0, 0, 1 }, under[3] = { 0.5, 0, -1 }, beside[3] = { 5.5, 0, -1 };
-    auto hits = [&](const double* p0)
-    { return locator->Occluders(p0, dir, 0.0, HUGE_VAL, nullptr, 0, false, 0.0, -1, nullptr); };
-    CHECK_EQ(hits(under), 1);
-    CHECK_EQ(hits(beside), 0);
+    const double under[3] = { 0.5, 0, -1 }, beside[3] = { 5.5, 0, -1 };
+    CHECK_EQ(test::OccludedAlongZ(locator, under), 1);
+    CHECK_EQ(test::OccludedAlongZ(locator, beside), 0);
     for (int i = 1; i <= 200; ++i)
     {
       square(5.0 * i, 0.0); // the arrays grow far beyond their first buffers
     }
     locator->Update();
-    CHECK_EQ(hits(under), 1);
-    CHECK_EQ(hits(beside), 1);
+    CHECK_EQ(test::OccludedAlongZ(locator, under), 1);
+    CHECK_EQ(test::OccludedAlongZ(locator, beside), 1);
   }
   return test::Result("TestOccluderScale");
 }

@@ -240,12 +240,9 @@ int TestSceneIncremental(int, char*[])
     vtkNew<vtkEmbreeOccluderLocator> own;
     own->SetDataSet(sheet);
     own->Update();
-    const double dir[3] = { 0, 0, 1 }, inLeft[3] = { -0.5, 0.5, -1 },
-                 inRight[3] = { 0.5, -0.5, -1 };
-    auto hits = [&](const double* p0)
-    { return own->Occluders(p0, dir, 0.0, HUGE_VAL, nullptr, 0, false, 0.0, -1, nullptr); };
-    CHECK_EQ(hits(inLeft), 1);
-    CHECK_EQ(hits(inRight), 0);
+    const double inLeft[3] = { -0.5, 0.5, -1 }, inRight[3] = { 0.5, -0.5, -1 };
+    CHECK_EQ(test::OccludedAlongZ(own, inLeft), 1);
+    CHECK_EQ(test::OccludedAlongZ(own, inRight), 0);
     const vtkIdType builds = own->GetNumberOfObjectBuilds();
     vtkDataArray* conn = tris->GetConnectivityArray();
     CHECK(conn->GetDataType() == VTK_TYPE_INT32);
@@ -257,8 +254,8 @@ int TestSceneIncremental(int, char*[])
     sheet->Modified();
     own->Update();
     CHECK_EQ(own->GetNumberOfObjectBuilds(), builds + 1);
-    CHECK_EQ(hits(inLeft), 0);
-    CHECK_EQ(hits(inRight), 1);
+    CHECK_EQ(test::OccludedAlongZ(own, inLeft), 0);
+    CHECK_EQ(test::OccludedAlongZ(own, inRight), 1);
   }
   return test::Result("TestSceneIncremental");
 }
