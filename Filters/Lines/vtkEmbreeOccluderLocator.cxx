@@ -910,14 +910,36 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     double* b = inst.Bounds;
     b[0] = b[2] = b[4] = HUGE_VAL;
     b[1] = b[3] = b[5] = -HUGE_VAL;
-    for (size_t k = 3 * static_cast<size_t>(inst.FirstTri);
-         k < 3 * static_cast<size_t>(inst.FirstTri + inst.NumTris); ++k)
     {
-      const float* v = impl.Buf->Vertex + 3 * static_cast<size_t>(impl.Buf->Index[k]);
-      for (int c = 0; c < 3; ++c)
+      // The float corners' box (min and max are exact, so the threads do not matter).
+      struct Box
       {
-        b[2 * c] = std::min(b[2 * c], static_cast<double>(v[c]));
-        b[2 * c + 1] = std::max(b[2 * c + 1], static_cast<double>(v[c]));
+        float B[6] = { HUGE_VALF, -HUGE_VALF, HUGE_VALF, -HUGE_VALF, HUGE_VALF, -HUGE_VALF };
+      };
+      vtkSMPThreadLocal<Box> boxes;
+      const unsigned int* index = impl.Buf->Index;
+      const float* vertex = impl.Buf->Vertex;
+      vtkSMPTools::For(3 * inst.FirstTri, 3 * (inst.FirstTri + inst.NumTris),
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          float* box = boxes.Local().B;
+          for (vtkIdType k = begin; k < end; ++k)
+          {
+            const float* v = vertex + 3 * static_cast<size_t>(index[k]);
+            for (int c = 0; c < 3; ++c)
+            {
+              box[2 * c] = std::min(box[2 * c], v[c]);
+              box[2 * c + 1] = std::max(box[2 * c + 1], v[c]);
+            }
+          }
+        });
+      for (const Box& box : boxes)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          b[2 * c] = std::min(b[2 * c], static_cast<double>(box.B[2 * c]));
+          b[2 * c + 1] = std::max(b[2 * c + 1], static_cast<double>(box.B[2 * c + 1]));
+        }
       }
     }
     if (!Traceable(b))

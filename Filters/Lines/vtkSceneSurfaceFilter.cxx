@@ -79,9 +79,9 @@ inline double Norm(const Vec3& a)
 // (3 a triangle) and their neighbours must stay within one.
 constexpr vtkIdType MaximumIds = INT32_MAX / 4;
 
-// Hash of an exact position (coordinates read from floats have zero low bits, and the
-// table indexes by the low bits: a splitmix64 avalanche spreads them).
-size_t HashPosition(const double x[3])
+// Hash of an exact position (coordinates read from floats have zero low bits: a
+// splitmix64 avalanche spreads them over every bit).
+uint64_t HashPosition(const double x[3])
 {
   uint64_t h = 1469598103934665603ull;
   for (int k = 0; k < 3; ++k)
@@ -95,7 +95,7 @@ size_t HashPosition(const double x[3])
   h ^= h >> 27;
   h *= 0x94d049bb133111ebull;
   h ^= h >> 31;
-  return static_cast<size_t>(h);
+  return h;
 }
 
 // Where one object's points and faces lie in a mesh or an output.
@@ -117,8 +117,7 @@ struct Mesh
   std::vector<vtkIdType> PointKeys, TriCell, TriKeys;
   std::vector<std::string> Names;
   bool AllFloat = true;
-  NormalArrays Normals;                   // which normals the output holds
-  std::vector<int> RowStart, VertexFaces; // vertex -> faces (compressed rows)
+  NormalArrays Normals; // which normals the output holds
   // Once the output is allocated (AllocateOutput) the points, faces and their objects
   // are read from its arrays, and Points, Tris and TriObject are released (the peak
   // memory of the stages after welding).
@@ -257,12 +256,8 @@ struct WeldAndTriangulate
     };
     struct Key
     {
-      uint64_t Hash;
+      uint32_t Hash; // 32 bits of HashPosition: a few more positions share one, told apart below
       int Index;
-      bool operator<(const Key& o) const
-      {
-        return this->Hash < o.Hash || (this->Hash == o.Hash && this->Index < o.Index);
-      }
     };
     std::vector<Key> keys(static_cast<size_t>(np));
     struct Local
@@ -288,7 +283,9 @@ struct WeldAndTriangulate
           {
             l.Bad = std::min(l.Bad, i);
           }
-          keys[static_cast<size_t>(i)] = { HashPosition(x), static_cast<int>(i) };
+          const uint64_t h = HashPosition(x);
+          keys[static_cast<size_t>(i)] = { static_cast<uint32_t>(h ^ (h >> 32)),
+            static_cast<int>(i) };
         }
       });
     vtkIdType bad = std::numeric_limits<vtkIdType>::max();
@@ -318,7 +315,29 @@ struct WeldAndTriangulate
       }
       return false;
     }
-    vtkSMPTools::Sort(keys.begin(), keys.end());
+    // By hash, and by index within one hash: a radix sort of two 16-bit digits, stable
+    // (the keys are made in index order).
+    {
+      std::vector<Key> sorted(keys.size());
+      std::vector<size_t> start(65537);
+      for (int shift = 0; shift < 32; shift += 16)
+      {
+        std::fill(start.begin(), start.end(), 0);
+        for (const Key& k : keys)
+        {
+          ++start[((k.Hash >> shift) & 0xffff) + 1];
+        }
+        for (size_t d = 0; d < 65536; ++d)
+        {
+          start[d + 1] += start[d];
+        }
+        for (const Key& k : keys)
+        {
+          sorted[start[(k.Hash >> shift) & 0xffff]++] = k;
+        }
+        keys.swap(sorted);
+      }
+    }
     // Runs of one hash: each point's representative, the first point at its position.
     std::vector<int> rep(static_cast<size_t>(np));
     vtkSMPTools::For(0, np,
@@ -814,163 +833,187 @@ struct FaceNormals
   }
 };
 
-// ---- Stage 3: vertex-to-face adjacency (compressed rows) and area-weighted vertex
-// normals (a serial scatter, so that the sums are deterministic; only when the output
-// holds them).
-void VertexFacesAndNormals(Mesh& m)
+// ---- Stage 3: area-weighted vertex normals (only when the output holds them). Every
+// vertex sums its faces in face order, as one serial pass would, so the normals do not
+// depend on the threads: the vertices are split into ranges, and the thread of a range
+// goes over every face and adds to the vertices of its range only.
+void VertexNormals(Mesh& m)
 {
-  const int numPoints = m.NumPoints;
+  const vtkIdType numPoints = m.NumPoints;
   const int numTris = m.NumFaces;
-  m.RowStart.assign(static_cast<size_t>(numPoints) + 1, 0);
-  for (int f = 0; f < numTris; ++f)
-  {
-    const Tri& t = m.Faces[f];
-    ++m.RowStart[t[0] + 1];
-    ++m.RowStart[t[1] + 1];
-    ++m.RowStart[t[2] + 1];
-  }
-  for (int i = 0; i < numPoints; ++i)
-  {
-    m.RowStart[i + 1] += m.RowStart[i];
-  }
-  m.VertexFaces.assign(static_cast<size_t>(m.RowStart[numPoints]), 0);
-  std::vector<int> fill(m.RowStart.begin(), m.RowStart.end() - 1);
-  for (int f = 0; f < numTris; ++f)
-  {
-    for (int k = 0; k < 3; ++k)
+  const vtkIdType parts = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
+  vtkSMPTools::For(0, parts, 1,
+    [&](vtkIdType p0, vtkIdType p1)
     {
-      m.VertexFaces[fill[m.Faces[f][k]]++] = f;
-    }
-  }
-  if (!m.VertexNormals)
-  {
-    return;
-  }
-  std::fill(m.VertexNormals, m.VertexNormals + 3 * static_cast<size_t>(numPoints), 0.0);
-  for (int f = 0; f < numTris; ++f)
-  {
-    const Tri& t = m.Faces[f];
-    const Vec3 n = m.AreaVector(t);
-    for (int k = 0; k < 3; ++k)
-    {
-      double* v = m.VertexNormals + 3 * static_cast<size_t>(t[k]);
-      v[0] += n[0];
-      v[1] += n[1];
-      v[2] += n[2];
-    }
-  }
-  vtkSMPTools::For(0, numPoints,
-    [&](int begin, int end)
-    {
-      for (int v = begin; v < end; ++v)
+      for (vtkIdType p = p0; p < p1; ++p)
       {
-        double* s = m.VertexNormals + 3 * static_cast<size_t>(v);
-        const double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-        for (int k = 0; k < 3; ++k)
+        const int lo = static_cast<int>(numPoints * p / parts);
+        const int hi = static_cast<int>(numPoints * (p + 1) / parts);
+        double* normals = m.VertexNormals;
+        std::fill(
+          normals + 3 * static_cast<size_t>(lo), normals + 3 * static_cast<size_t>(hi), 0.0);
+        for (int f = 0; f < numTris; ++f)
         {
-          s[k] = l > 0 ? s[k] / l : 0.0;
+          const Tri& t = m.Faces[f];
+          const bool in[3] = { t[0] >= lo && t[0] < hi, t[1] >= lo && t[1] < hi,
+            t[2] >= lo && t[2] < hi };
+          if (!(in[0] || in[1] || in[2]))
+          {
+            continue;
+          }
+          const Vec3 n = m.AreaVector(t);
+          for (int k = 0; k < 3; ++k)
+          {
+            if (in[k])
+            {
+              double* v = normals + 3 * static_cast<size_t>(t[k]);
+              v[0] += n[0];
+              v[1] += n[1];
+              v[2] += n[2];
+            }
+          }
+        }
+        for (int v = lo; v < hi; ++v)
+        {
+          double* s = normals + 3 * static_cast<size_t>(v);
+          const double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+          for (int k = 0; k < 3; ++k)
+          {
+            s[k] = l > 0 ? s[k] / l : 0.0;
+          }
         }
       }
     });
 }
 
-// ---- Stage 4: the faces around every edge. Each edge (a, b), a < b, is looked at from
-// vertex a only, so every slot (face, edge) is written by one thread.
+// ---- Stage 4: the faces around every edge. Each side of a face (slot k runs from
+// corner k to corner k + 1) is listed under the lower of its two ends, so a vertex's list
+// holds the sides of the edges it is the lower end of; sorted by other end and face, the
+// sides of one edge are together, lowest face first. Each slot is in one list, so it is
+// written by one thread.
+struct EdgeSides
+{
+  std::vector<int> RowStart;   // per vertex, into Sides
+  std::vector<uint32_t> Sides; // (face << 2) | slot; faces are below 2^29
+
+  void List(const Mesh& m)
+  {
+    static_assert(MaximumIds < (1 << 29), "a face and its slot fit 32 bits");
+    const size_t numPoints = static_cast<size_t>(m.NumPoints);
+    const int numTris = m.NumFaces;
+    this->RowStart.assign(numPoints + 1, 0);
+    for (int f = 0; f < numTris; ++f)
+    {
+      const Tri& t = m.Faces[f];
+      ++this->RowStart[std::min(t[0], t[1]) + 1];
+      ++this->RowStart[std::min(t[1], t[2]) + 1];
+      ++this->RowStart[std::min(t[2], t[0]) + 1];
+    }
+    for (size_t i = 0; i < numPoints; ++i)
+    {
+      this->RowStart[i + 1] += this->RowStart[i];
+    }
+    this->Sides.resize(static_cast<size_t>(this->RowStart[numPoints]));
+    std::vector<int> fill(this->RowStart.begin(), this->RowStart.end() - 1);
+    for (int f = 0; f < numTris; ++f)
+    {
+      const Tri& t = m.Faces[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Sides[fill[std::min(t[k], t[(k + 1) % 3])]++] = (static_cast<uint32_t>(f) << 2) | k;
+      }
+    }
+  }
+};
+
 struct EdgeTopology
 {
   Mesh& M;
+  const EdgeSides& E;
   vtkIllustration::AbortCheck& Abort;
-  struct Incident
-  {
-    int Other; // the edge's other end
-    int Face;
-    int Slot;     // edge k of the face runs from corner k to corner k + 1
-    bool Forward; // the face runs a -> Other along this edge
-  };
-  vtkSMPThreadLocal<std::vector<Incident>> Local;
+  vtkSMPThreadLocal<std::vector<uint64_t>> Local;
+
+  // One side of an edge from its lower end a, as a sort key:
+  // (other end << 32) | (face << 3) | (slot << 1) | forward (the face runs a -> other).
+  static int Other(uint64_t side) { return static_cast<int>(side >> 32); }
+  static int Face(uint64_t side) { return static_cast<int>((side >> 3) & 0x1fffffff); }
+  static int Slot(uint64_t side) { return static_cast<int>((side >> 1) & 3); }
+  static bool Forward(uint64_t side) { return (side & 1) != 0; }
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    std::vector<Incident>& inc = this->Local.Local();
+    std::vector<uint64_t>& row = this->Local.Local();
     for (vtkIdType a = begin; a < end; ++a)
     {
       if ((a - begin) % 65536 == 0 && this->Abort())
       {
         return;
       }
-      inc.clear();
-      for (int j = this->M.RowStart[a]; j < this->M.RowStart[a + 1]; ++j)
+      row.clear();
+      for (int j = this->E.RowStart[a]; j < this->E.RowStart[a + 1]; ++j)
       {
-        const int f = this->M.VertexFaces[j];
+        const uint32_t code = this->E.Sides[j];
+        const int f = static_cast<int>(code >> 2), k = static_cast<int>(code & 3);
         const Tri& t = this->M.Faces[f];
-        const int k = t[0] == a ? 0 : (t[1] == a ? 1 : 2);
-        const int next = t[(k + 1) % 3], prev = t[(k + 2) % 3];
-        if (next > a)
-        {
-          inc.push_back({ next, f, k, true });
-        }
-        if (prev > a)
-        {
-          inc.push_back({ prev, f, (k + 2) % 3, false });
-        }
+        const bool forward = t[k] == a;
+        row.push_back((static_cast<uint64_t>(forward ? t[(k + 1) % 3] : t[k]) << 32) |
+          (static_cast<uint64_t>(code) << 1) | (forward ? 1u : 0u));
       }
-      // By (Other, Face), unique: an insertion sort for the usual short rows (about six),
+      // Unique keys: an insertion sort for the usual short lists (about three),
       // std::sort for a vertex of many faces (a fan's centre).
-      auto before = [](const Incident& x, const Incident& y)
-      { return x.Other < y.Other || (x.Other == y.Other && x.Face < y.Face); };
-      if (inc.size() > 24)
+      const size_t n = row.size();
+      if (n > 24)
       {
-        std::sort(inc.begin(), inc.end(), before);
+        std::sort(row.begin(), row.end());
       }
       else
       {
-        for (size_t i = 1; i < inc.size(); ++i)
+        for (size_t i = 1; i < n; ++i)
         {
-          const Incident x = inc[i];
+          const uint64_t x = row[i];
           size_t j = i;
-          for (; j > 0 && before(x, inc[j - 1]); --j)
+          for (; j > 0 && x < row[j - 1]; --j)
           {
-            inc[j] = inc[j - 1];
+            row[j] = row[j - 1];
           }
-          inc[j] = x;
+          row[j] = x;
         }
       }
-      for (size_t i = 0; i < inc.size();)
+      for (size_t i = 0; i < n;)
       {
         size_t j = i + 1;
-        while (j < inc.size() && inc[j].Other == inc[i].Other)
+        while (j < n && Other(row[j]) == Other(row[i]))
         {
           ++j;
         }
-        this->Classify(inc, i, j);
+        this->Classify(row.data() + i, j - i);
         i = j;
       }
     }
   }
 
-  void Set(const Incident& x, int neighbor, unsigned char bits)
+  void Set(uint64_t side, int neighbor, unsigned char bits)
   {
-    this->M.Neighbors[3 * static_cast<size_t>(x.Face) + x.Slot] = neighbor;
-    this->M.Classes[3 * static_cast<size_t>(x.Face) + x.Slot] = bits;
+    const size_t slot = 3 * static_cast<size_t>(Face(side)) + Slot(side);
+    this->M.Neighbors[slot] = neighbor;
+    this->M.Classes[slot] = bits;
   }
 
-  // The faces inc[i, j) share one edge; the first has the lowest id.
-  void Classify(const std::vector<Incident>& inc, size_t i, size_t j)
+  // The n sides of one edge; the first is of the lowest face.
+  void Classify(const uint64_t* sides, size_t n)
   {
     using S = vtkSceneSurfaceFilter;
-    const Incident& first = inc[i];
-    if (j - i == 1)
+    if (n == 1)
     {
-      this->Set(first, -1, S::BOUNDARY | S::REPRESENTATIVE);
+      this->Set(sides[0], -1, S::BOUNDARY | S::REPRESENTATIVE);
       return;
     }
-    const unsigned char nonManifold = j - i > 2 ? S::NON_MANIFOLD : 0;
-    for (size_t p = i; p < j; ++p)
+    const unsigned char nonManifold = n > 2 ? S::NON_MANIFOLD : 0;
+    for (size_t p = 0; p < n; ++p)
     {
-      const Incident& x = inc[p];
-      const Incident& other = p == i ? inc[i + 1] : first;
-      const unsigned char flip = x.Forward == other.Forward ? S::FLIP : 0;
-      this->Set(x, other.Face, nonManifold | flip | (p == i ? S::REPRESENTATIVE : 0));
+      const uint64_t other = p == 0 ? sides[1] : sides[0];
+      const unsigned char flip = Forward(sides[p]) == Forward(other) ? S::FLIP : 0;
+      this->Set(sides[p], Face(other), nonManifold | flip | (p == 0 ? S::REPRESENTATIVE : 0));
     }
   }
 };
@@ -1710,11 +1753,18 @@ int vtkSceneSurfaceFilter::RequestData(
     FaceNormals faceNormals{ mesh };
     vtkSMPTools::For(0, numTris, faceNormals);
   }
-  VertexFacesAndNormals(mesh);
+  if (mesh.VertexNormals)
+  {
+    VertexNormals(mesh);
+  }
   this->UpdateProgress(0.5);
 
-  EdgeTopology topology{ mesh, abort, {} };
+  EdgeSides sides;
+  sides.List(mesh);
+  EdgeTopology topology{ mesh, sides, abort, {} };
   vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.NumPoints), topology);
+  std::vector<uint32_t>().swap(sides.Sides);
+  std::vector<int>().swap(sides.RowStart);
   if (abort())
   {
     output->Initialize(); // nothing half-made goes downstream
@@ -1724,8 +1774,6 @@ int vtkSceneSurfaceFilter::RequestData(
   {
     OrientVertexNormals(mesh);
   }
-  std::vector<int>().swap(mesh.VertexFaces);
-  std::vector<int>().swap(mesh.RowStart);
   this->NumberOfRebuiltObjects =
     static_cast<vtkIdType>(std::count(reused.begin(), reused.end(), 0));
   std::vector<Range> placed = welded;
