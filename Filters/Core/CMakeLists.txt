@@ -13,6 +13,7 @@ set(headers
   vtkIllustrationParameters.h
   vtkIllustrationPieces.h
   vtkIllustrationProjection.h
+  vtkIllustrationScratch.h
   vtkIllustrationSetters.h)
 
 # Helpers of the modules' own code (namespace vtkIllustration): installed for modules

@@ -9,6 +9,7 @@
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
+#include "vtkIllustrationScratch.h"
 #include "vtkIllustrationView.h"
 #include "vtkSceneSurfaceFilter.h"
 
@@ -84,7 +85,7 @@ struct World
   const double* Points = nullptr;        // 3 per point
   const double* FaceNormals = nullptr;   // 3 per face, unit (computed without the scene's)
   const double* VertexNormals = nullptr; // 3 per point, unit (smooth contours only)
-  std::vector<double> PointStore, FaceNormalStore, VertexNormalStore;
+  vtkIllustration::Scratch<double> PointStore, FaceNormalStore, VertexNormalStore;
   const int* Tris = nullptr;      // 3 per face
   const int* Neighbors = nullptr; // 3 per face
   const unsigned char* Classes = nullptr;

@@ -6,6 +6,7 @@
 #include "vtkIllustrationFaceNormal.h"
 #include "vtkIllustrationObjects.h"
 #include "vtkIllustrationPieces.h"
+#include "vtkIllustrationScratch.h"
 #include "vtkIllustrationTriangulate.h"
 
 #include "vtkCellArray.h"
@@ -107,8 +108,8 @@ struct Range
 // The scene as the stages below build it.
 struct Mesh
 {
-  std::vector<Vec3> Points;
-  std::vector<Tri> Tris;
+  vtkIllustration::Scratch<Vec3> Points; // (resized, then filled in parallel)
+  vtkIllustration::Scratch<Tri> Tris;
   std::vector<int> TriObject;
   std::vector<double> TriLabel; // empty without a label array
   // Distributed runs (Keyed): per point the smallest input global id welded into it, per
@@ -259,7 +260,7 @@ struct WeldAndTriangulate
       uint32_t Hash; // 32 bits of HashPosition: a few more positions share one, told apart below
       int Index;
     };
-    std::vector<Key> keys(static_cast<size_t>(np));
+    vtkIllustration::Scratch<Key> keys(static_cast<size_t>(np));
     struct Local
     {
       double Lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, Hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
@@ -318,7 +319,7 @@ struct WeldAndTriangulate
     // By hash, and by index within one hash: a radix sort of two 16-bit digits, stable
     // (the keys are made in index order).
     {
-      std::vector<Key> sorted(keys.size());
+      vtkIllustration::Scratch<Key> sorted(keys.size());
       std::vector<size_t> start(65537);
       for (int shift = 0; shift < 32; shift += 16)
       {
@@ -339,7 +340,7 @@ struct WeldAndTriangulate
       }
     }
     // Runs of one hash: each point's representative, the first point at its position.
-    std::vector<int> rep(static_cast<size_t>(np));
+    vtkIllustration::Scratch<int> rep(static_cast<size_t>(np));
     vtkSMPTools::For(0, np,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -383,7 +384,7 @@ struct WeldAndTriangulate
           r = q;
         }
       });
-    std::vector<Key>().swap(keys);
+    vtkIllustration::Scratch<Key>().swap(keys);
     // Representatives numbered in index order.
     const int base = static_cast<int>(this->M.Points.size());
     int count = 0;
@@ -893,8 +894,8 @@ void VertexNormals(Mesh& m)
 // written by one thread.
 struct EdgeSides
 {
-  std::vector<int> RowStart;   // per vertex, into Sides
-  std::vector<uint32_t> Sides; // (face << 2) | slot; faces are below 2^29
+  std::vector<int> RowStart;                // per vertex, into Sides
+  vtkIllustration::Scratch<uint32_t> Sides; // (face << 2) | slot; faces are below 2^29
 
   void List(const Mesh& m)
   {
@@ -1399,13 +1400,13 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   neighbors->SetNumberOfComponents(3);
   neighbors->SetNumberOfTuples(numTris);
   a.Neighbors = neighbors->GetPointer(0);
-  std::fill(a.Neighbors, a.Neighbors + 3 * numTris, -1);
+  vtkSMPTools::Fill(a.Neighbors, a.Neighbors + 3 * numTris, -1);
   vtkNew<vtkUnsignedCharArray> classes;
   classes->SetName(vtkIllustration::EdgeClassesArray);
   classes->SetNumberOfComponents(3);
   classes->SetNumberOfTuples(numTris);
   a.Classes = classes->GetPointer(0);
-  std::fill(a.Classes, a.Classes + 3 * numTris, static_cast<unsigned char>(0));
+  vtkSMPTools::Fill(a.Classes, a.Classes + 3 * numTris, static_cast<unsigned char>(0));
 
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, conn);
@@ -1506,8 +1507,8 @@ void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
     m.DoubleXYZ = m.AllFloat ? nullptr : static_cast<const double*>(a.Points->GetVoidPointer(0));
     m.Faces = reinterpret_cast<const Tri*>(a.Conn);
     m.FaceObjects = a.Objects;
-    std::vector<Vec3>().swap(m.Points);
-    std::vector<Tri>().swap(m.Tris);
+    vtkIllustration::Scratch<Vec3>().swap(m.Points);
+    vtkIllustration::Scratch<Tri>().swap(m.Tris);
     std::vector<int>().swap(m.TriObject);
   };
   OutputArrays a =
@@ -1763,7 +1764,7 @@ int vtkSceneSurfaceFilter::RequestData(
   sides.List(mesh);
   EdgeTopology topology{ mesh, sides, abort, {} };
   vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.NumPoints), topology);
-  std::vector<uint32_t>().swap(sides.Sides);
+  vtkIllustration::Scratch<uint32_t>().swap(sides.Sides);
   std::vector<int>().swap(sides.RowStart);
   if (abort())
   {
