@@ -897,33 +897,66 @@ struct EdgeSides
   std::vector<int> RowStart;                // per vertex, into Sides
   vtkIllustration::Scratch<uint32_t> Sides; // (face << 2) | slot; faces are below 2^29
 
+  // In parallel, and the same lists for any number of threads: the faces are split into
+  // a few consecutive parts, each counts its sides per vertex, and each vertex's list
+  // takes the parts' sides in part order, so every list is in face order.
   void List(const Mesh& m)
   {
     static_assert(MaximumIds < (1 << 29), "a face and its slot fit 32 bits");
-    const size_t numPoints = static_cast<size_t>(m.NumPoints);
-    const int numTris = m.NumFaces;
-    this->RowStart.assign(numPoints + 1, 0);
-    for (int f = 0; f < numTris; ++f)
-    {
-      const Tri& t = m.Faces[f];
-      ++this->RowStart[std::min(t[0], t[1]) + 1];
-      ++this->RowStart[std::min(t[1], t[2]) + 1];
-      ++this->RowStart[std::min(t[2], t[0]) + 1];
-    }
-    for (size_t i = 0; i < numPoints; ++i)
-    {
-      this->RowStart[i + 1] += this->RowStart[i];
-    }
-    this->Sides.resize(static_cast<size_t>(this->RowStart[numPoints]));
-    std::vector<int> fill(this->RowStart.begin(), this->RowStart.end() - 1);
-    for (int f = 0; f < numTris; ++f)
-    {
-      const Tri& t = m.Faces[f];
-      for (int k = 0; k < 3; ++k)
+    const vtkIdType numPoints = m.NumPoints;
+    const vtkIdType numTris = m.NumFaces;
+    const vtkIdType parts = std::max<vtkIdType>(
+      1, std::min<vtkIdType>({ vtkSMPTools::GetEstimatedNumberOfThreads(), 4, numTris / 65536 }));
+    // cursor[p * numPoints + v]: part p's count of vertex v's sides, then where they go.
+    vtkIllustration::Scratch<int> cursor(static_cast<size_t>(parts * numPoints));
+    vtkSMPTools::For(0, parts, 1,
+      [&](vtkIdType p0, vtkIdType p1)
       {
-        this->Sides[fill[std::min(t[k], t[(k + 1) % 3])]++] = (static_cast<uint32_t>(f) << 2) | k;
+        for (vtkIdType p = p0; p < p1; ++p)
+        {
+          int* count = cursor.data() + p * numPoints;
+          std::fill(count, count + numPoints, 0);
+          for (vtkIdType f = numTris * p / parts; f < numTris * (p + 1) / parts; ++f)
+          {
+            const Tri& t = m.Faces[f];
+            ++count[std::min(t[0], t[1])];
+            ++count[std::min(t[1], t[2])];
+            ++count[std::min(t[2], t[0])];
+          }
+        }
+      });
+    this->RowStart.resize(static_cast<size_t>(numPoints) + 1);
+    int at = 0;
+    for (vtkIdType v = 0; v < numPoints; ++v)
+    {
+      this->RowStart[v] = at;
+      for (vtkIdType p = 0; p < parts; ++p)
+      {
+        int& c = cursor[p * numPoints + v];
+        const int n = c;
+        c = at;
+        at += n;
       }
     }
+    this->RowStart[numPoints] = at;
+    this->Sides.resize(static_cast<size_t>(at));
+    vtkSMPTools::For(0, parts, 1,
+      [&](vtkIdType p0, vtkIdType p1)
+      {
+        for (vtkIdType p = p0; p < p1; ++p)
+        {
+          int* fill = cursor.data() + p * numPoints;
+          for (vtkIdType f = numTris * p / parts; f < numTris * (p + 1) / parts; ++f)
+          {
+            const Tri& t = m.Faces[f];
+            for (int k = 0; k < 3; ++k)
+            {
+              this->Sides[fill[std::min(t[k], t[(k + 1) % 3])]++] =
+                (static_cast<uint32_t>(f) << 2) | k;
+            }
+          }
+        }
+      });
   }
 };
 

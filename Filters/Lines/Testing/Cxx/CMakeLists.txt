@@ -12,6 +12,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestSmoothContourOutline.cxx
   TestSphereBehindBox.cxx
   TestSuggestiveContours.cxx
+  TestSurfaceThreads.cxx
   TestSurfaceIntersections.cxx
   TestVisibilityOracle.cxx)
 vtk_test_cxx_executable(vtkIllustrationLinesCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
