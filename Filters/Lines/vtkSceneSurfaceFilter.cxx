@@ -110,7 +110,6 @@ struct Mesh
 {
   vtkIllustration::Scratch<Vec3> Points; // (resized, then filled in parallel)
   vtkIllustration::Scratch<Tri> Tris;
-  std::vector<int> TriObject;
   std::vector<double> TriLabel; // empty without a label array
   // Distributed runs (Keyed): per point the smallest input global id welded into it, per
   // face its input cell (TriCell, while welding) and that cell's global id (-1: none).
@@ -120,8 +119,8 @@ struct Mesh
   bool AllFloat = true;
   NormalArrays Normals; // which normals the output holds
   // Once the output is allocated (AllocateOutput) the points, faces and their objects
-  // are read from its arrays, and Points, Tris and TriObject are released (the peak
-  // memory of the stages after welding).
+  // are read from its arrays, and Points and Tris are released (the peak memory of the
+  // stages after welding). Each object's faces are one run (WeldAndTriangulate::Ranges).
   const float* FloatXYZ = nullptr;   // 3 per point, when the output's points are floats
   const double* DoubleXYZ = nullptr; // otherwise
   const Tri* Faces = nullptr;        // the output's connectivity (the same layout)
@@ -524,7 +523,6 @@ struct WeldAndTriangulate
     }
     const bool useLabels = this->LabelArrayName && *this->LabelArrayName;
     this->M.Tris.resize(first + at.back());
-    this->M.TriObject.resize(first + at.back(), static_cast<int>(object));
     if (this->M.Keyed)
     {
       this->M.TriCell.resize(first + at.back());
@@ -625,7 +623,6 @@ struct WeldAndTriangulate
       }
     }
     this->M.Tris.reserve(estimate);
-    this->M.TriObject.reserve(estimate);
     const bool useLabels = this->LabelArrayName && *this->LabelArrayName;
     vtkNew<vtkPolygon> polygon;
     vtkNew<vtkIdList> triIds;
@@ -710,7 +707,6 @@ struct WeldAndTriangulate
           return; // zero area
         }
         this->M.Tris.push_back({ ga, gb, gc });
-        this->M.TriObject.push_back(static_cast<int>(object));
         if (this->M.Keyed)
         {
           this->M.TriCell.push_back(cellId);
@@ -1477,10 +1473,11 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
     numPoints, numTris, allFloat, labels, keyed, normals, objectNames, out, [](OutputArrays&) {});
 }
 
-// The output of the welded mesh `m`: its points, faces, objects, labels and keys copied
-// (and the mesh's copies released before the stages' arrays are made), the arrays of the
-// later stages pointed to by `m`, which reads the output's points and faces from then on.
-void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
+// The output of the welded mesh `m`: its points, faces, labels and keys copied (and the
+// mesh's copies released before the stages' arrays are made), each face's object from
+// the objects' runs of faces `objects`, the arrays of the later stages pointed to by
+// `m`, which reads the output's points and faces from then on.
+void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtkPolyData* out)
 {
   const vtkIdType numPoints = static_cast<vtkIdType>(m.Points.size());
   const vtkIdType numTris = static_cast<vtkIdType>(m.Tris.size());
@@ -1524,9 +1521,13 @@ void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
           a.Conn[3 * f] = m.Tris[f][0];
           a.Conn[3 * f + 1] = m.Tris[f][1];
           a.Conn[3 * f + 2] = m.Tris[f][2];
-          a.Objects[f] = m.TriObject[f];
         }
       });
+    for (size_t o = 0; o < objects.size(); ++o)
+    {
+      int* first = a.Objects + objects[o].FirstTri;
+      vtkSMPTools::Fill(first, first + objects[o].NumTris, static_cast<int>(o));
+    }
     if (labels)
     {
       std::copy(m.TriLabel.begin(), m.TriLabel.end(), a.Labels);
@@ -1542,7 +1543,6 @@ void AllocateOutput(Mesh& m, bool labels, vtkPolyData* out)
     m.FaceObjects = a.Objects;
     vtkIllustration::Scratch<Vec3>().swap(m.Points);
     vtkIllustration::Scratch<Tri>().swap(m.Tris);
-    std::vector<int>().swap(m.TriObject);
   };
   OutputArrays a =
     AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Normals, m.Names, out, fill);
@@ -1781,7 +1781,7 @@ int vtkSceneSurfaceFilter::RequestData(
   vtkNew<vtkPolyData> scratch;
   vtkPolyData* fresh = anyReused ? scratch.Get() : output;
   const vtkIdType numTris = static_cast<vtkIdType>(mesh.Tris.size());
-  AllocateOutput(mesh, useLabels, fresh);
+  AllocateOutput(mesh, welded, useLabels, fresh);
   if (mesh.FaceNormals)
   {
     FaceNormals faceNormals{ mesh };
