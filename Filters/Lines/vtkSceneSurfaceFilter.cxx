@@ -105,10 +105,41 @@ struct Range
   vtkIdType FirstPoint = 0, NumPoints = 0, FirstTri = 0, NumTris = 0;
 };
 
+// The welded points: in single precision when every input point is (half the memory),
+// read back as doubles (exactly). Resized, then filled in parallel.
+struct WeldedPoints
+{
+  bool Float = true;
+  vtkIllustration::Scratch<std::array<float, 3>> F;
+  vtkIllustration::Scratch<Vec3> D;
+  size_t size() const { return this->Float ? this->F.size() : this->D.size(); }
+  void resize(size_t n) { this->Float ? this->F.resize(n) : this->D.resize(n); }
+  void Set(size_t i, const double x[3])
+  {
+    if (this->Float)
+    {
+      this->F[i] = { static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]) };
+    }
+    else
+    {
+      this->D[i] = { x[0], x[1], x[2] };
+    }
+  }
+  Vec3 operator[](size_t i) const
+  {
+    return this->Float ? Vec3{ this->F[i][0], this->F[i][1], this->F[i][2] } : this->D[i];
+  }
+  void Release()
+  {
+    decltype(this->F)().swap(this->F);
+    decltype(this->D)().swap(this->D);
+  }
+};
+
 // The scene as the stages below build it.
 struct Mesh
 {
-  vtkIllustration::Scratch<Vec3> Points; // (resized, then filled in parallel)
+  WeldedPoints Points;
   vtkIllustration::Scratch<Tri> Tris;
   std::vector<double> TriLabel; // empty without a label array
   // Distributed runs (Keyed): per point the smallest input global id welded into it, per
@@ -404,7 +435,7 @@ struct WeldAndTriangulate
           {
             double x[3];
             position(i, x);
-            this->M.Points[welded[i]] = { x[0], x[1], x[2] };
+            this->M.Points.Set(static_cast<size_t>(welded[i]), x);
           }
           else
           {
@@ -1500,7 +1531,7 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
           {
             for (int k = 0; k < 3; ++k)
             {
-              xyz[3 * v + k] = static_cast<float>(m.Points[v][k]);
+              xyz[3 * v + k] = m.Points.F[v][k];
             }
           }
         });
@@ -1510,7 +1541,7 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
       double* xyz = static_cast<double*>(a.Points->GetVoidPointer(0));
       for (vtkIdType i = 0; i < numPoints; ++i)
       {
-        std::copy(m.Points[i].begin(), m.Points[i].end(), xyz + 3 * i);
+        std::copy(m.Points.D[i].begin(), m.Points.D[i].end(), xyz + 3 * i);
       }
     }
     vtkSMPTools::For(0, numTris,
@@ -1541,7 +1572,7 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
     m.DoubleXYZ = m.AllFloat ? nullptr : static_cast<const double*>(a.Points->GetVoidPointer(0));
     m.Faces = reinterpret_cast<const Tri*>(a.Conn);
     m.FaceObjects = a.Objects;
-    vtkIllustration::Scratch<Vec3>().swap(m.Points);
+    m.Points.Release();
     vtkIllustration::Scratch<Tri>().swap(m.Tris);
   };
   OutputArrays a =
@@ -1749,6 +1780,7 @@ int vtkSceneSurfaceFilter::RequestData(
     vtkPoints* pts = leaf.Data->GetPoints();
     mesh.AllFloat &= !pts || pts->GetDataType() == VTK_FLOAT;
   }
+  mesh.Points.Float = mesh.AllFloat;
   std::vector<Range> welded(leaves.size());
   WeldAndTriangulate weld{ leaves, this->LabelArrayName, this, mesh, reused, welded, {}, {} };
   const bool ok = weld(abort);
