@@ -9,6 +9,8 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
@@ -48,8 +50,36 @@ void ForEachPoint(vtkDataObject* data, Fn&& fn)
     {
       return;
     }
+    // Float and double points are read in place (no virtual call a point).
+    auto* ps = vtkPointSet::SafeDownCast(ds);
+    vtkDataArray* data = ps && ps->GetPoints() ? ps->GetPoints()->GetData() : nullptr;
+    const vtkIdType n = ds->GetNumberOfPoints();
     double p[3];
-    for (vtkIdType i = 0; i < ds->GetNumberOfPoints(); ++i)
+    if (data && data->GetNumberOfComponents() == 3 && data->GetNumberOfTuples() == n)
+    {
+      if (auto* f = vtkFloatArray::FastDownCast(data))
+      {
+        const float* x = f->GetPointer(0);
+        for (vtkIdType i = 0; i < n; ++i, x += 3)
+        {
+          p[0] = x[0];
+          p[1] = x[1];
+          p[2] = x[2];
+          fn(p);
+        }
+        return;
+      }
+      if (auto* d = vtkDoubleArray::FastDownCast(data))
+      {
+        const double* x = d->GetPointer(0);
+        for (vtkIdType i = 0; i < n; ++i, x += 3)
+        {
+          fn(x);
+        }
+        return;
+      }
+    }
+    for (vtkIdType i = 0; i < n; ++i)
     {
       ds->GetPoint(i, p);
       fn(p);
