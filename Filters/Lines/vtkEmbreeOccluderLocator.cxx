@@ -911,29 +911,40 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     b[0] = b[2] = b[4] = HUGE_VAL;
     b[1] = b[3] = b[5] = -HUGE_VAL;
     {
-      // The float corners' box (min and max are exact, so the threads do not matter).
+      // The float corners' box (min and max are exact, so the threads do not matter); in
+      // parallel for a large object only (a scene of many small ones goes object by object).
       struct Box
       {
         float B[6] = { HUGE_VALF, -HUGE_VALF, HUGE_VALF, -HUGE_VALF, HUGE_VALF, -HUGE_VALF };
       };
-      vtkSMPThreadLocal<Box> boxes;
       const unsigned int* index = impl.Buf->Index;
       const float* vertex = impl.Buf->Vertex;
-      vtkSMPTools::For(3 * inst.FirstTri, 3 * (inst.FirstTri + inst.NumTris),
-        [&](vtkIdType begin, vtkIdType end)
+      auto grow = [index, vertex](vtkIdType begin, vtkIdType end, Box& box)
+      {
+        for (vtkIdType k = begin; k < end; ++k)
         {
-          float* box = boxes.Local().B;
-          for (vtkIdType k = begin; k < end; ++k)
+          const float* v = vertex + 3 * static_cast<size_t>(index[k]);
+          for (int c = 0; c < 3; ++c)
           {
-            const float* v = vertex + 3 * static_cast<size_t>(index[k]);
-            for (int c = 0; c < 3; ++c)
-            {
-              box[2 * c] = std::min(box[2 * c], v[c]);
-              box[2 * c + 1] = std::max(box[2 * c + 1], v[c]);
-            }
+            box.B[2 * c] = std::min(box.B[2 * c], v[c]);
+            box.B[2 * c + 1] = std::max(box.B[2 * c + 1], v[c]);
           }
-        });
-      for (const Box& box : boxes)
+        }
+      };
+      const vtkIdType begin = 3 * inst.FirstTri, end = 3 * (inst.FirstTri + inst.NumTris);
+      std::vector<Box> found(1);
+      if (inst.NumTris > 65536)
+      {
+        vtkSMPThreadLocal<Box> boxes;
+        vtkSMPTools::For(
+          begin, end, [&](vtkIdType b0, vtkIdType b1) { grow(b0, b1, boxes.Local()); });
+        found.assign(boxes.begin(), boxes.end());
+      }
+      else
+      {
+        grow(begin, end, found[0]);
+      }
+      for (const Box& box : found)
       {
         for (int c = 0; c < 3; ++c)
         {

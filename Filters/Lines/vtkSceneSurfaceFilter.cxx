@@ -346,8 +346,16 @@ struct WeldAndTriangulate
       }
       return false;
     }
-    // By hash, and by index within one hash: a radix sort of two 16-bit digits, stable
-    // (the keys are made in index order).
+    // By hash, and by index within one hash: for many points a radix sort of two 16-bit
+    // digits, stable (the keys are made in index order); for few (an object of a large
+    // scene), a comparison sort, which does not go over 2^16 digits twice.
+    if (np < 65536)
+    {
+      std::sort(keys.begin(), keys.end(),
+        [](const Key& a, const Key& b)
+        { return a.Hash < b.Hash || (a.Hash == b.Hash && a.Index < b.Index); });
+    }
+    else
     {
       vtkIllustration::Scratch<Key> sorted(keys.size());
       std::vector<size_t> start(65537);
@@ -1557,7 +1565,14 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
     for (size_t o = 0; o < objects.size(); ++o)
     {
       int* first = a.Objects + objects[o].FirstTri;
-      vtkSMPTools::Fill(first, first + objects[o].NumTris, static_cast<int>(o));
+      if (objects[o].NumTris > 65536) // (threads only for a large object)
+      {
+        vtkSMPTools::Fill(first, first + objects[o].NumTris, static_cast<int>(o));
+      }
+      else
+      {
+        std::fill(first, first + objects[o].NumTris, static_cast<int>(o));
+      }
     }
     if (labels)
     {
