@@ -10,10 +10,10 @@ set(headers
   vtkIllustrationMessages.h
   vtkIllustrationObjects.h
   vtkIllustrationOwned.h
+  vtkIllustrationParallel.h
   vtkIllustrationParameters.h
   vtkIllustrationPieces.h
   vtkIllustrationProjection.h
-  vtkIllustrationScratch.h
   vtkIllustrationSetters.h)
 
 # Helpers of the modules' own code (namespace vtkIllustration): installed for modules

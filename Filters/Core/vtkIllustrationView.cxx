@@ -52,12 +52,12 @@ void ForEachPoint(vtkDataObject* data, Fn&& fn)
     }
     // Float and double points are read in place (no virtual call a point).
     auto* ps = vtkPointSet::SafeDownCast(ds);
-    vtkDataArray* data = ps && ps->GetPoints() ? ps->GetPoints()->GetData() : nullptr;
+    vtkDataArray* xyz = ps && ps->GetPoints() ? ps->GetPoints()->GetData() : nullptr;
     const vtkIdType n = ds->GetNumberOfPoints();
     double p[3];
-    if (data && data->GetNumberOfComponents() == 3 && data->GetNumberOfTuples() == n)
+    if (xyz && xyz->GetNumberOfComponents() == 3 && xyz->GetNumberOfTuples() == n)
     {
-      if (auto* f = vtkFloatArray::FastDownCast(data))
+      if (auto* f = vtkFloatArray::FastDownCast(xyz))
       {
         const float* x = f->GetPointer(0);
         for (vtkIdType i = 0; i < n; ++i, x += 3)
@@ -69,7 +69,7 @@ void ForEachPoint(vtkDataObject* data, Fn&& fn)
         }
         return;
       }
-      if (auto* d = vtkDoubleArray::FastDownCast(data))
+      if (auto* d = vtkDoubleArray::FastDownCast(xyz))
       {
         const double* x = d->GetPointer(0);
         for (vtkIdType i = 0; i < n; ++i, x += 3)

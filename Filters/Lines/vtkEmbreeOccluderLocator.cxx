@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkEmbreeOccluderLocator.h"
+#include "vtkIllustrationParallel.h"
 
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
@@ -933,7 +934,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       };
       const vtkIdType begin = 3 * inst.FirstTri, end = 3 * (inst.FirstTri + inst.NumTris);
       std::vector<Box> found(1);
-      if (inst.NumTris > 65536)
+      if (inst.NumTris > vtkIllustration::ThreadedFrom)
       {
         vtkSMPThreadLocal<Box> boxes;
         vtkSMPTools::For(

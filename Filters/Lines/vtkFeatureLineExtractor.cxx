@@ -7,9 +7,9 @@
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFaceNormal.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationParallel.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
-#include "vtkIllustrationScratch.h"
 #include "vtkIllustrationView.h"
 #include "vtkSceneSurfaceFilter.h"
 

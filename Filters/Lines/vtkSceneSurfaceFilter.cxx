@@ -5,8 +5,8 @@
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationFaceNormal.h"
 #include "vtkIllustrationObjects.h"
+#include "vtkIllustrationParallel.h"
 #include "vtkIllustrationPieces.h"
-#include "vtkIllustrationScratch.h"
 #include "vtkIllustrationTriangulate.h"
 
 #include "vtkCellArray.h"
@@ -932,16 +932,18 @@ struct EdgeSides
   std::vector<int> RowStart;                // per vertex, into Sides
   vtkIllustration::Scratch<uint32_t> Sides; // (face << 2) | slot; faces are below 2^29
 
-  // In parallel, and the same lists for any number of threads: the faces are split into
-  // a few consecutive parts, each counts its sides per vertex, and each vertex's list
-  // takes the parts' sides in part order, so every list is in face order.
+  // In parallel without atomics: the faces are split into a few consecutive parts, each
+  // counts its sides per vertex in its own row of counts, and each vertex's list takes
+  // the parts' sides in part order (so every list is in face order, for any number of
+  // threads; EdgeTopology sorts the lists, which needs no order).
   void List(const Mesh& m)
   {
     static_assert(MaximumIds < (1 << 29), "a face and its slot fit 32 bits");
     const vtkIdType numPoints = m.NumPoints;
     const vtkIdType numTris = m.NumFaces;
-    const vtkIdType parts = std::max<vtkIdType>(
-      1, std::min<vtkIdType>({ vtkSMPTools::GetEstimatedNumberOfThreads(), 4, numTris / 65536 }));
+    const vtkIdType parts = std::max<vtkIdType>(1,
+      std::min<vtkIdType>({ vtkSMPTools::GetEstimatedNumberOfThreads(), 4,
+        numTris / vtkIllustration::ThreadedFrom }));
     // cursor[p * numPoints + v]: part p's count of vertex v's sides, then where they go.
     vtkIllustration::Scratch<int> cursor(static_cast<size_t>(parts * numPoints));
     vtkSMPTools::For(0, parts, 1,
@@ -1028,7 +1030,7 @@ struct EdgeTopology
         row.push_back((static_cast<uint64_t>(forward ? t[(k + 1) % 3] : t[k]) << 32) |
           (static_cast<uint64_t>(code) << 1) | (forward ? 1u : 0u));
       }
-      // Unique keys: an insertion sort for the usual short lists (about three),
+      // Unique keys: an insertion sort for the usual short lists (about six),
       // std::sort for a vertex of many faces (a fan's centre).
       const size_t n = row.size();
       if (n > 24)
@@ -1565,7 +1567,7 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
     for (size_t o = 0; o < objects.size(); ++o)
     {
       int* first = a.Objects + objects[o].FirstTri;
-      if (objects[o].NumTris > 65536) // (threads only for a large object)
+      if (objects[o].NumTris > vtkIllustration::ThreadedFrom)
       {
         vtkSMPTools::Fill(first, first + objects[o].NumTris, static_cast<int>(o));
       }

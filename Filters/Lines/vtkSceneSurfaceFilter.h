@@ -73,7 +73,8 @@ public:
   {
     REPRESENTATIVE = 0x01, ///< this face emits the edge
     BOUNDARY = 0x02,       ///< no other face of the object, no seam
-    NON_MANIFOLD = 0x04,   ///< three or more faces of the object; neighbour: the next one
+    NON_MANIFOLD = 0x04,   ///< three or more faces of the object; neighbour: the second
+                           ///< face for the first (lowest id), the first for the others
     SEAM = 0x08,           ///< the open edge of another object at the same positions
     FLIP = 0x80            ///< the neighbour is wound against this face
   };

@@ -1,18 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file   vtkIllustrationScratch.h
- * @brief  vtkIllustration::Scratch<T>: a std::vector whose resize leaves new numbers
- *         uninitialised, for arrays that a parallel loop fills next.
+ * @file   vtkIllustrationParallel.h
+ * @brief  Helpers of the modules' parallel loops: vtkIllustration::Scratch<T>, a
+ *         std::vector whose resize leaves new numbers uninitialised, and ThreadedFrom,
+ *         the size below which a loop runs on one thread.
  *
  * A std::vector<double> of a million triangles' normals is first zeroed by one thread,
  * which also takes every page fault of fresh memory, before the threads of vtkSMPTools
  * overwrite it. Scratch<T> skips that pass (its allocator default-initialises, which for
  * numbers is nothing), so the pages are first touched by the loop that fills them. Only
- * for arrays whose every element is written before it is read. Not wrapped: an internal
- * helper of the modules.
+ * for arrays whose every element is written before it is read.
+ *
+ * Starting vtkSMPTools' threads costs more than a loop over fewer than ThreadedFrom
+ * elements saves: a scene of many small objects goes object by object on one thread.
+ * Not wrapped: an internal helper of the modules.
  */
-#ifndef vtkIllustrationScratch_h
-#define vtkIllustrationScratch_h
+#ifndef vtkIllustrationParallel_h
+#define vtkIllustrationParallel_h
+
+#include "vtkType.h"
 
 #include <memory>
 #include <new>
@@ -49,6 +55,8 @@ struct DefaultInitAllocator : std::allocator<T>
 
 template <typename T>
 using Scratch = std::vector<T, DefaultInitAllocator<T>>;
+
+constexpr vtkIdType ThreadedFrom = 65536;
 }
 
 #endif
