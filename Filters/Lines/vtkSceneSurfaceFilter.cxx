@@ -997,6 +997,16 @@ struct EdgeSides
   }
 };
 
+// A hint to fetch `p` into the cache (nothing where the compiler has no such builtin).
+inline void Prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 struct EdgeTopology
 {
   Mesh& M;
@@ -1011,6 +1021,8 @@ struct EdgeTopology
   static int Slot(uint64_t side) { return static_cast<int>((side >> 1) & 3); }
   static bool Forward(uint64_t side) { return (side & 1) != 0; }
 
+  static constexpr vtkIdType Ahead = 8;
+
   void operator()(vtkIdType begin, vtkIdType end)
   {
     std::vector<uint64_t>& row = this->Local.Local();
@@ -1021,6 +1033,15 @@ struct EdgeTopology
         return;
       }
       row.clear();
+      if (a + Ahead < end)
+      {
+        // The faces of a list a few vertices on are fetched while this one is sorted
+        // (each side reads its face: the reads go all over the faces).
+        for (int j = this->E.RowStart[a + Ahead]; j < this->E.RowStart[a + Ahead + 1]; ++j)
+        {
+          Prefetch(&this->M.Faces[this->E.Sides[j] >> 2]);
+        }
+      }
       for (int j = this->E.RowStart[a]; j < this->E.RowStart[a + 1]; ++j)
       {
         const uint32_t code = this->E.Sides[j];
