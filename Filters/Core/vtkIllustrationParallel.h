@@ -2,8 +2,8 @@
 /**
  * @file   vtkIllustrationParallel.h
  * @brief  Helpers of the modules' parallel loops: vtkIllustration::Scratch<T>, a
- *         std::vector whose resize leaves new numbers uninitialised, and ThreadedFrom,
- *         the size below which a loop runs on one thread.
+ *         std::vector whose resize leaves new numbers uninitialised; ThreadedFrom, the
+ *         size below which a loop runs on one thread; Prefetch, a cache hint.
  *
  * A std::vector<double> of a million triangles' normals is first zeroed by one thread,
  * which also takes every page fault of fresh memory, before the threads of vtkSMPTools
@@ -13,7 +13,11 @@
  *
  * Starting vtkSMPTools' threads costs more than a loop over fewer than ThreadedFrom
  * elements saves: a scene of many small objects goes object by object on one thread.
- * Not wrapped: an internal helper of the modules.
+ *
+ * Prefetch(p) asks the processor to fetch `p` into its cache, for loops whose reads go
+ * all over an array (a face's neighbours, a vertex's faces): issued a few elements
+ * ahead, the reads overlap. Nothing where the compiler has no such builtin. Not
+ * wrapped: an internal helper of the modules.
  */
 #ifndef vtkIllustrationParallel_h
 #define vtkIllustrationParallel_h
@@ -57,6 +61,15 @@ template <typename T>
 using Scratch = std::vector<T, DefaultInitAllocator<T>>;
 
 constexpr vtkIdType ThreadedFrom = 65536;
+
+inline void Prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
 }
 
 #endif

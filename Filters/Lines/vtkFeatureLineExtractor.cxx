@@ -442,6 +442,7 @@ struct ClassifyStatic
   const double* Labels;          // per face, or null
   vtkIllustration::AbortCheck& Abort;
   unsigned char* Out; // 3 per face
+  static constexpr vtkIdType Ahead = 16;
 
   // Whether the faces' objects are placed by the same world transform (and both shown).
   bool Together(int f1, int f2) const
@@ -523,6 +524,18 @@ struct ClassifyStatic
       if ((f - begin) % 65536 == 0 && this->Abort())
       {
         return;
+      }
+      if (f + Ahead < end)
+      {
+        // The neighbours' normals (read for creases, all over the faces) a few faces on.
+        for (int k = 0; k < 3; ++k)
+        {
+          const int nb = this->W.Neighbors[3 * (f + Ahead) + k];
+          if (nb >= 0)
+          {
+            vtkIllustration::Prefetch(this->W.FaceNormals + 3 * static_cast<size_t>(nb));
+          }
+        }
       }
       const bool hidden = this->W.HiddenFace(f);
       for (int k = 0; k < 3; ++k)

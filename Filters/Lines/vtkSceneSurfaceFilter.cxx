@@ -997,16 +997,6 @@ struct EdgeSides
   }
 };
 
-// A hint to fetch `p` into the cache (nothing where the compiler has no such builtin).
-inline void Prefetch(const void* p)
-{
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p);
-#else
-  (void)p;
-#endif
-}
-
 struct EdgeTopology
 {
   Mesh& M;
@@ -1039,7 +1029,7 @@ struct EdgeTopology
         // (each side reads its face: the reads go all over the faces).
         for (int j = this->E.RowStart[a + Ahead]; j < this->E.RowStart[a + Ahead + 1]; ++j)
         {
-          Prefetch(&this->M.Faces[this->E.Sides[j] >> 2]);
+          vtkIllustration::Prefetch(&this->M.Faces[this->E.Sides[j] >> 2]);
         }
       }
       for (int j = this->E.RowStart[a]; j < this->E.RowStart[a + 1]; ++j)
