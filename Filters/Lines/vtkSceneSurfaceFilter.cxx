@@ -875,6 +875,7 @@ struct FaceNormals
 // goes over every face and adds to the vertices of its range only.
 void VertexNormals(Mesh& m)
 {
+  constexpr int Ahead = 16; // faces
   const vtkIdType numPoints = m.NumPoints;
   const int numTris = m.NumFaces;
   const vtkIdType parts = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
@@ -890,6 +891,21 @@ void VertexNormals(Mesh& m)
           normals + 3 * static_cast<size_t>(lo), normals + 3 * static_cast<size_t>(hi), 0.0);
         for (int f = 0; f < numTris; ++f)
         {
+          if (f + Ahead < numTris)
+          {
+            // The points and sums of a face a few on (all over the vertices).
+            const Tri& u = m.Faces[f + Ahead];
+            for (int k = 0; k < 3; ++k)
+            {
+              const size_t v = 3 * static_cast<size_t>(u[k]);
+              if (u[k] >= lo && u[k] < hi)
+              {
+                vtkIllustration::Prefetch(normals + v);
+              }
+              vtkIllustration::Prefetch(m.FloatXYZ ? static_cast<const void*>(m.FloatXYZ + v)
+                                                   : static_cast<const void*>(m.DoubleXYZ + v));
+            }
+          }
           const Tri& t = m.Faces[f];
           const bool in[3] = { t[0] >= lo && t[0] < hi, t[1] >= lo && t[1] < hi,
             t[2] >= lo && t[2] < hi };
@@ -938,6 +954,7 @@ struct EdgeSides
   // threads; EdgeTopology sorts the lists, which needs no order).
   void List(const Mesh& m)
   {
+    constexpr vtkIdType Ahead = 16; // faces
     static_assert(MaximumIds < (1 << 29), "a face and its slot fit 32 bits");
     const vtkIdType numPoints = m.NumPoints;
     const vtkIdType numTris = m.NumFaces;
@@ -983,8 +1000,19 @@ struct EdgeSides
         for (vtkIdType p = p0; p < p1; ++p)
         {
           int* fill = cursor.data() + p * numPoints;
-          for (vtkIdType f = numTris * p / parts; f < numTris * (p + 1) / parts; ++f)
+          const vtkIdType last = numTris * (p + 1) / parts;
+          for (vtkIdType f = numTris * p / parts; f < last; ++f)
           {
+            if (f + Ahead < last)
+            {
+              // Where the sides of a face a few on go (all over the lists).
+              const Tri& u = m.Faces[f + Ahead];
+              for (int k = 0; k < 3; ++k)
+              {
+                vtkIllustration::Prefetch(
+                  this->Sides.data() + fill[std::min(u[k], u[(k + 1) % 3])]);
+              }
+            }
             const Tri& t = m.Faces[f];
             for (int k = 0; k < 3; ++k)
             {
