@@ -205,16 +205,28 @@ inline bool SameArray(vtkAbstractArray* a, vtkAbstractArray* b)
   return true;
 }
 
-/// Whether two polydata of lines are the same, value for value: points, lines and every
-/// point and cell array (a differing array is named on the error stream).
-inline bool SameLines(vtkPolyData* a, vtkPolyData* b)
+/// Whether two polydata are the same, value for value: points, every kind of cell
+/// (vertices, lines, polygons, strips) and every point and cell array (a differing array
+/// is named on the error stream).
+inline bool SamePolyData(vtkPolyData* a, vtkPolyData* b)
 {
   bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() &&
-    a->GetNumberOfLines() == b->GetNumberOfLines() &&
     (a->GetNumberOfPoints() == 0 ||
-      SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData())) &&
-    SameArray(a->GetLines()->GetConnectivityArray(), b->GetLines()->GetConnectivityArray()) &&
-    SameArray(a->GetLines()->GetOffsetsArray(), b->GetLines()->GetOffsetsArray());
+      SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()));
+  for (int kind = 0; kind < 4; ++kind)
+  {
+    vtkCellArray* ca = kind == 0 ? a->GetVerts()
+      : kind == 1                ? a->GetLines()
+      : kind == 2                ? a->GetPolys()
+                                 : a->GetStrips();
+    vtkCellArray* cb = kind == 0 ? b->GetVerts()
+      : kind == 1                ? b->GetLines()
+      : kind == 2                ? b->GetPolys()
+                                 : b->GetStrips();
+    same &= ca->GetNumberOfCells() == cb->GetNumberOfCells() &&
+      SameArray(ca->GetConnectivityArray(), cb->GetConnectivityArray()) &&
+      SameArray(ca->GetOffsetsArray(), cb->GetOffsetsArray());
+  }
   for (vtkFieldData* fa :
     { static_cast<vtkFieldData*>(a->GetPointData()), static_cast<vtkFieldData*>(a->GetCellData()) })
   {
@@ -233,6 +245,12 @@ inline bool SameLines(vtkPolyData* a, vtkPolyData* b)
     }
   }
   return same;
+}
+
+/// Whether two polydata of lines are the same (SamePolyData).
+inline bool SameLines(vtkPolyData* a, vtkPolyData* b)
+{
+  return SamePolyData(a, b);
 }
 
 #if __has_include("vtkFeatureLineExtractor.h") // tests of modules that see Illustration::Lines

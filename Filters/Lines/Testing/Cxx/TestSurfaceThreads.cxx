@@ -104,32 +104,6 @@ vtkSmartPointer<vtkPolyData> Odd()
   return out;
 }
 
-// Whether two surfaces are the same: points, faces and every point and cell array.
-bool SameSurface(vtkPolyData* a, vtkPolyData* b)
-{
-  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() &&
-    a->GetNumberOfPolys() == b->GetNumberOfPolys() &&
-    test::SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()) &&
-    test::SameArray(a->GetPolys()->GetConnectivityArray(), b->GetPolys()->GetConnectivityArray());
-  for (vtkFieldData* fa :
-    { static_cast<vtkFieldData*>(a->GetPointData()), static_cast<vtkFieldData*>(a->GetCellData()) })
-  {
-    vtkFieldData* fb = fa == a->GetPointData() ? static_cast<vtkFieldData*>(b->GetPointData())
-                                               : static_cast<vtkFieldData*>(b->GetCellData());
-    same &= fa->GetNumberOfArrays() == fb->GetNumberOfArrays();
-    for (int i = 0; i < fa->GetNumberOfArrays(); ++i)
-    {
-      vtkAbstractArray* x = fa->GetAbstractArray(i);
-      if (!test::SameArray(x, fb->GetAbstractArray(x->GetName())))
-      {
-        std::cerr << "array " << x->GetName() << " differs" << std::endl;
-        same = false;
-      }
-    }
-  }
-  return same;
-}
-
 struct Made
 {
   vtkSmartPointer<vtkPolyData> Surface, Lines;
@@ -194,7 +168,7 @@ void Check(bool flipped)
     {
       CHECK(vtkSMPTools::GetEstimatedNumberOfThreads() > 1);
     }
-    CHECK(SameSurface(many.Surface, one.Surface));
+    CHECK(test::SamePolyData(many.Surface, one.Surface));
     CHECK(test::SameLines(many.Lines, one.Lines));
   }
   vtkSMPTools::Initialize(0);
