@@ -869,11 +869,12 @@ struct FaceNormals
   }
 };
 
-// ---- Stage 3: area-weighted vertex normals (only when the output holds them). Every
-// vertex sums its faces in face order, as one serial pass would, so the normals do not
-// depend on the threads: the vertices are split into ranges, and the thread of a range
-// goes over every face and adds to the vertices of its range only.
-void VertexNormals(Mesh& m)
+// ---- Stage 3: area-weighted vertex normals (only when the output holds them), each face
+// counted with its sign (+1 or -1; all +1 without `sign`). Every vertex sums its faces in
+// face order, as one serial pass would, so the normals do not depend on the threads:
+// the vertices are split into ranges, and the thread of a range goes over every face and
+// adds to the vertices of its range only.
+void VertexNormals(Mesh& m, const signed char* sign = nullptr)
 {
   constexpr int Ahead = 16; // faces
   const vtkIdType numPoints = m.NumPoints;
@@ -914,14 +915,15 @@ void VertexNormals(Mesh& m)
             continue;
           }
           const Vec3 n = m.AreaVector(t);
+          const double s = sign ? sign[f] : 1.0; // (1 * n and -1 * n are exact)
           for (int k = 0; k < 3; ++k)
           {
             if (in[k])
             {
               double* v = normals + 3 * static_cast<size_t>(t[k]);
-              v[0] += n[0];
-              v[1] += n[1];
-              v[2] += n[2];
+              v[0] += s * n[0];
+              v[1] += s * n[1];
+              v[2] += s * n[2];
             }
           }
         }
@@ -1267,29 +1269,7 @@ void OrientVertexNormals(Mesh& m)
     return;
   }
   std::replace(sign.begin(), sign.end(), static_cast<signed char>(2), static_cast<signed char>(1));
-  const size_t numPoints = static_cast<size_t>(m.NumPoints);
-  std::fill(m.VertexNormals, m.VertexNormals + 3 * numPoints, 0.0);
-  for (size_t f = 0; f < numTris; ++f)
-  {
-    const Tri& t = m.Faces[f];
-    const Vec3 n = m.AreaVector(t);
-    for (int k = 0; k < 3; ++k)
-    {
-      double* v = m.VertexNormals + 3 * static_cast<size_t>(t[k]);
-      v[0] += sign[f] * n[0];
-      v[1] += sign[f] * n[1];
-      v[2] += sign[f] * n[2];
-    }
-  }
-  for (size_t v = 0; v < numPoints; ++v)
-  {
-    double* s = m.VertexNormals + 3 * v;
-    const double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-    for (int k = 0; k < 3; ++k)
-    {
-      s[k] = l > 0 ? s[k] / l : 0.0;
-    }
-  }
+  VertexNormals(m, sign.data());
 }
 
 // ---- Stage 5: seams. Boundary edges of different objects at the same positions
