@@ -209,23 +209,15 @@ void ComputeFaceNormals(vtkPolyData* in, const int* tris, vtkIdType numTris, dou
       points->GetTuple(v, converted.data() + 3 * v);
     }
   }
-  const float* xf = floats ? floats->GetPointer(0) : nullptr;
-  const double* xd = doubles ? doubles->GetPointer(0) : converted.data();
-  vtkSMPTools::For(0, numTris,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType f = begin; f < end; ++f)
-      {
-        if (xf)
-        {
-          vtkIllustration::UnitFaceNormal(xf, tris + 3 * f, out + 3 * f);
-        }
-        else
-        {
-          vtkIllustration::UnitFaceNormal(xd, tris + 3 * f, out + 3 * f);
-        }
-      }
-    });
+  if (floats)
+  {
+    vtkIllustration::UnitFaceNormals(floats->GetPointer(0), tris, numTris, out);
+  }
+  else
+  {
+    vtkIllustration::UnitFaceNormals(
+      doubles ? doubles->GetPointer(0) : converted.data(), tris, numTris, out);
+  }
 }
 
 // World positions and normals: the scene's own when no object moves; otherwise each

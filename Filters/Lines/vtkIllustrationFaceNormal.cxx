@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationFaceNormal.h"
 
+#include "vtkSMPTools.h"
+
 #include <cmath>
 #include <cstddef>
 
@@ -23,17 +25,30 @@ void UnitNormal(const T* xyz, const int* tri, double out[3])
   out[1] = n[1] / l;
   out[2] = n[2] / l;
 }
+
+template <typename T>
+void UnitNormals(const T* xyz, const int* tris, vtkIdType numTris, double* out)
+{
+  vtkSMPTools::For(0, numTris,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        UnitNormal(xyz, tris + 3 * f, out + 3 * f);
+      }
+    });
+}
 }
 
 namespace vtkIllustration
 {
-void UnitFaceNormal(const float* xyz, const int* tri, double out[3])
+void UnitFaceNormals(const float* xyz, const int* tris, vtkIdType numTris, double* out)
 {
-  UnitNormal(xyz, tri, out);
+  UnitNormals(xyz, tris, numTris, out);
 }
 
-void UnitFaceNormal(const double* xyz, const int* tri, double out[3])
+void UnitFaceNormals(const double* xyz, const int* tris, vtkIdType numTris, double* out)
 {
-  UnitNormal(xyz, tri, out);
+  UnitNormals(xyz, tris, numTris, out);
 }
 }

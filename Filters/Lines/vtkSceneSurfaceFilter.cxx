@@ -847,27 +847,7 @@ struct WeldAndTriangulate
   }
 };
 
-// ---- Stage 2: unit face normals.
-struct FaceNormals
-{
-  Mesh& M;
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    const int* tris = reinterpret_cast<const int*>(this->M.Faces);
-    for (vtkIdType f = begin; f < end; ++f)
-    {
-      double* out = this->M.FaceNormals + 3 * f;
-      if (this->M.FloatXYZ)
-      {
-        vtkIllustration::UnitFaceNormal(this->M.FloatXYZ, tris + 3 * f, out);
-      }
-      else
-      {
-        vtkIllustration::UnitFaceNormal(this->M.DoubleXYZ, tris + 3 * f, out);
-      }
-    }
-  }
-};
+// ---- Stage 2: unit face normals, vtkIllustration::UnitFaceNormals (the extractor's).
 
 // ---- Stage 3: area-weighted vertex normals (only when the output holds them), each face
 // counted with its sign (+1 or -1; all +1 without `sign`). Every vertex sums its faces in
@@ -1852,8 +1832,15 @@ int vtkSceneSurfaceFilter::RequestData(
   AllocateOutput(mesh, welded, useLabels, fresh);
   if (mesh.FaceNormals)
   {
-    FaceNormals faceNormals{ mesh };
-    vtkSMPTools::For(0, numTris, faceNormals);
+    const int* tris = reinterpret_cast<const int*>(mesh.Faces);
+    if (mesh.FloatXYZ)
+    {
+      vtkIllustration::UnitFaceNormals(mesh.FloatXYZ, tris, numTris, mesh.FaceNormals);
+    }
+    else
+    {
+      vtkIllustration::UnitFaceNormals(mesh.DoubleXYZ, tris, numTris, mesh.FaceNormals);
+    }
   }
   if (mesh.VertexNormals)
   {
