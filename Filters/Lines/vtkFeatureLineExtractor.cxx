@@ -125,6 +125,8 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
   vtkUnsignedCharArray*& classes, vtkDoubleArray*& faceNormals, vtkDoubleArray*& vertexNormals,
   bool checkIds)
 {
+  const char* notScene =
+    "the input is not a scene surface (run vtkSceneSurfaceFilter on the meshes first)";
   vtkCellData* cd = in->GetCellData();
   objects = vtkIntArray::SafeDownCast(cd->GetArray(vtkIllustration::ObjectIdArray));
   neighbors = vtkIntArray::SafeDownCast(cd->GetArray(vtkIllustration::EdgeNeighborsArray));
@@ -148,7 +150,7 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
         vertexNormals->GetNumberOfComponents() != 3)) ||
     in->GetPolys()->IsStorage64Bit())
   {
-    return "the input is not a scene surface (run vtkSceneSurfaceFilter on the meshes first)";
+    return notScene;
   }
   if (!checkIds)
   {
@@ -156,7 +158,7 @@ std::string ReadScene(vtkPolyData* in, vtkIntArray*& objects, vtkIntArray*& neig
   }
   if (n > 0 && in->GetPolys()->IsHomogeneous() != 3) // (a pass over the cells: once)
   {
-    return "the input is not a scene surface (run vtkSceneSurfaceFilter on the meshes first)";
+    return notScene;
   }
   // The ids the stages index with: points of the triangles, faces across the edges,
   // objects (all checked once, so that a hand-edited surface is refused, not read past).
@@ -1789,7 +1791,7 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
   const StaticEdgeSettings settings{ this->ExtractBorders, this->ExtractCreases,
     this->ExtractBoundaries, this->ExtractNonManifold, open != nullptr,
     std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle)) };
-  const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy);
+  const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy); // (and the caches below)
   if (!(fixed.Key == key) || !(fixed.For == settings) ||
     fixed.Slots.size() != 3 * static_cast<size_t>(w.NumTris))
   {
@@ -1868,7 +1870,6 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
     // Curvature does not depend on the view: computed again only for other geometry or
     // other transforms.
     CurvatureCache& cache = *this->Curvatures;
-    const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy);
     if (!(cache.Key == key) || cache.Smoothing != this->CurvatureSmoothing)
     {
       cache.Smoothing = this->CurvatureSmoothing;
@@ -1915,7 +1916,6 @@ int vtkFeatureLineExtractor::Extract(vtkPolyData* input, vtkPolyData* output, Op
     // They do not depend on the view: computed again only for other geometry, other
     // transforms or another choice.
     IntersectionCache& cache = *this->Intersections;
-    const SceneKey key = SceneKey::Of(input, this->ObjectHierarchy);
     if (!(cache.Key == key) || cache.Within != this->IntersectionsWithinObjects)
     {
       cache.Key = SceneKey();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkIllustrationFaceNormal.h
- * @brief  Private to the Lines module: the one unit normal of a scene surface's faces,
+ * @brief  Private to the Lines module: the unit normals of a scene surface's faces,
  *         computed by vtkSceneSurfaceFilter (its Normals cell array) and, when the
  *         surface is made without that array, by vtkFeatureLineExtractor, bit for bit
  *         the same (one definition, in vtkIllustrationFaceNormal.cxx, so that no compiler
