@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkEmbreeOccluderLocator.h"
-#include "vtkIllustrationParallel.h"
 
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationParallel.h"
 #include "vtkIllustrationTriangulate.h"
 
 #include "vtkCellArray.h"
@@ -31,7 +31,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <memory>

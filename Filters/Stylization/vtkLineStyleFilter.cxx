@@ -31,7 +31,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -1431,21 +1430,18 @@ void vtkLineStyleFilter::WarnUnmatchedObjectSettings(vtkStringArray* names)
   {
     return; // (lines without object names: settings are by number)
   }
+  // The keys ResolveObject looks an object up by: its name and its number.
   std::set<std::string> known;
   for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
   {
     known.insert(names->GetValue(i));
+    known.insert(std::to_string(i));
   }
   std::vector<std::string> unmatched;
   for (const auto& kv : this->Objects)
   {
     const std::string& name = kv.first;
-    // A number names an object by its id, as ResolveObject looks it up.
-    char* end = nullptr;
-    const long number = std::strtol(name.c_str(), &end, 10);
-    const bool isNumber = !name.empty() && end && *end == '\0' && number >= 0 &&
-      number < names->GetNumberOfValues() && std::to_string(number) == name;
-    if (!known.count(name) && !isNumber &&
+    if (!known.count(name) &&
       !(this->ObjectHierarchy && this->ObjectHierarchy->HasNode(name.c_str())) &&
       this->UnmatchedWarned.insert(name).second)
     {
