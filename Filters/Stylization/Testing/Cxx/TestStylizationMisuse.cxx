@@ -243,6 +243,12 @@ int TestStylizationMisuse(int, char*[])
     strokes->Modified();
     strokes->Update();
     CHECK_EQ(errors->Messages.size(), static_cast<size_t>(1)); // once
+    // "01" and "7" are no object's number ("1" is; there are two objects).
+    strokes->SetObjectWidth("01", 2.0);
+    strokes->SetObjectWidth("7", 2.0);
+    strokes->Update();
+    CHECK_EQ(errors->Messages.size(), static_cast<size_t>(2));
+    CHECK(errors->Saw("'01', '7'"));
   }
 
   // ---- Per-object settings modify the filter only when they change.
