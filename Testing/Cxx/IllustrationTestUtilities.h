@@ -186,6 +186,19 @@ inline vtkSmartPointer<vtkCamera> MakeCamera(
   return cam;
 }
 
+/// One triangle (point ids `tri`) of `points` as a polydata whose cells use 32-bit
+/// storage, as a scene surface's (a locator traces such cells in place).
+inline vtkSmartPointer<vtkPolyData> OneTriangle(vtkPoints* points, const vtkIdType tri[3])
+{
+  vtkNew<vtkCellArray> tris;
+  tris->Use32BitStorage();
+  tris->InsertNextCell(3, tri);
+  auto sheet = vtkSmartPointer<vtkPolyData>::New();
+  sheet->SetPoints(points);
+  sheet->SetPolys(tris);
+  return sheet;
+}
+
 /// Whether two arrays hold the same values (type, components and every value).
 inline bool SameArray(vtkAbstractArray* a, vtkAbstractArray* b)
 {

@@ -117,13 +117,9 @@ int TestOccluderScale(int, char*[])
     CHECK(xyz->GetSize() > 9);
     vtkNew<vtkPoints> pts;
     pts->SetData(xyz);
-    vtkNew<vtkCellArray> tris;
-    tris->Use32BitStorage();
     const vtkIdType tri[3] = { 0, 1, 2 };
-    tris->InsertNextCell(3, tri);
-    vtkNew<vtkPolyData> sheet;
-    sheet->SetPoints(pts);
-    sheet->SetPolys(tris);
+    auto sheet = test::OneTriangle(pts, tri);
+    vtkCellArray* tris = sheet->GetPolys();
     vtkNew<vtkEmbreeOccluderLocator> own;
     own->SetDataSet(sheet);
     own->Update();

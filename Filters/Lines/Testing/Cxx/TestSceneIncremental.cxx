@@ -230,13 +230,9 @@ int TestSceneIncremental(int, char*[])
         pts->InsertNextPoint(x, y, 0.0); // 0 (-1,-1), 1 (-1,1), 2 (1,-1), 3 (1,1)
       }
     }
-    vtkNew<vtkCellArray> tris;
-    tris->Use32BitStorage(); // (as a scene surface's)
     const vtkIdType left[3] = { 0, 1, 3 }, other[3] = { 0, 2, 3 };
-    tris->InsertNextCell(3, left);
-    vtkNew<vtkPolyData> sheet;
-    sheet->SetPoints(pts);
-    sheet->SetPolys(tris);
+    auto sheet = test::OneTriangle(pts, left); // (32-bit cells, as a scene surface's)
+    vtkCellArray* tris = sheet->GetPolys();
     vtkNew<vtkEmbreeOccluderLocator> own;
     own->SetDataSet(sheet);
     own->Update();
