@@ -859,7 +859,9 @@ void VertexNormals(Mesh& m, const signed char* sign = nullptr)
   constexpr int Ahead = 16; // faces
   const vtkIdType numPoints = m.NumPoints;
   const int numTris = m.NumFaces;
-  const vtkIdType parts = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
+  const vtkIdType parts = std::max<vtkIdType>(1,
+    std::min<vtkIdType>(
+      { vtkSMPTools::GetEstimatedNumberOfThreads(), 8, numTris / vtkIllustration::ThreadedFrom }));
   vtkSMPTools::For(0, parts, 1,
     [&](vtkIdType p0, vtkIdType p1)
     {
