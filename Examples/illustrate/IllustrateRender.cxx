@@ -2,6 +2,7 @@
 #include "IllustrateRender.h"
 
 #include "vtkConnectedPartsFilter.h"
+#include "vtkEmbreeOccluderLocator.h"
 #include "vtkExecutive.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
@@ -1191,6 +1192,8 @@ struct Drawing
     {
       this->LeanOneDrawing();
     }
+    // One view: BVHs of only the faces that can hide these lines (the same drawing).
+    this->Visibility->SetCullOccluders(oneDrawing);
     for (const Step& s : steps)
     {
       std::string error;
@@ -1532,6 +1535,7 @@ struct Drawing
     // Of the visible lines, those seen through a context object (--context).
     s["through_context_length"] = LineLength(lines, vtkIllustration::VISIBLE_THROUGH_CONTEXT);
     s["rays"] = this->Visibility->GetNumberOfRays();
+    s["traced_triangles"] = this->Visibility->GetLocator()->GetNumberOfTracedTriangles();
     s["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
     nlohmann::ordered_json times;
     for (const char* key :

@@ -121,6 +121,31 @@ public:
     dir[2] = d[2] * s;
   }
 
+  /// Whether `other` projects every point as this one does (the same matrix, eye,
+  /// direction and image).
+  bool SameAs(const Projection& other) const
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        if (this->M[i][j] != other.M[i][j])
+        {
+          return false;
+        }
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (this->Eye[k] != other.Eye[k] || this->Direction[k] != other.Direction[k])
+      {
+        return false;
+      }
+    }
+    return this->Parallel == other.Parallel && this->MinDepth == other.MinDepth &&
+      this->Width == other.Width && this->Height == other.Height;
+  }
+
   bool IsParallel() const { return this->Parallel; }
   const double* GetEye() const { return this->Eye; }
   const double* GetDirection() const { return this->Direction; }

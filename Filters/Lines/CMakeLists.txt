@@ -8,7 +8,8 @@ set(classes
 
 vtk_module_add_module(Illustration::Lines
   CLASSES ${classes}
-  SOURCES vtkIllustrationFaceNormal.cxx vtkSurfaceCurvature.cxx vtkSurfaceIntersections.cxx
-  PRIVATE_HEADERS vtkIllustrationFaceNormal.h vtkIllustrationTriangulate.h vtkSurfaceCurvature.h
-    vtkSurfaceIntersections.h)
+  SOURCES vtkIllustrationFaceNormal.cxx vtkIllustrationRayRegion.cxx vtkSurfaceCurvature.cxx
+    vtkSurfaceIntersections.cxx
+  PRIVATE_HEADERS vtkIllustrationFaceNormal.h vtkIllustrationRayRegion.h
+    vtkIllustrationTriangulate.h vtkSurfaceCurvature.h vtkSurfaceIntersections.h)
 vtk_module_link(Illustration::Lines PRIVATE embree)

@@ -4,6 +4,7 @@
 #include "vtkIllustrationArrayNames.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationParallel.h"
+#include "vtkIllustrationRayRegion.h"
 #include "vtkIllustrationTriangulate.h"
 
 #include "vtkCellArray.h"
@@ -39,6 +40,8 @@
 
 vtkStandardNewMacro(vtkEmbreeOccluderLocator);
 vtkCxxSetObjectMacro(vtkEmbreeOccluderLocator, ObjectHierarchy, vtkIllustrationObjectHierarchy);
+
+using vtkIllustration::RayRegion;
 
 namespace
 {
@@ -109,6 +112,7 @@ struct Buffers
   HeldArray Shared;
   const unsigned int* Index = nullptr; // the triangles in use: Indices' or Shared's
   size_t NumIndices = 0;
+  size_t NumPoints = 0;           // of Vertex
   double Origin[3] = { 0, 0, 0 }; // of the vertices, in the data set's coordinates
   double Scale = 1.0;             // a power of two: a vertex is (x - Origin) / Scale
 
@@ -252,6 +256,23 @@ struct Instance
   // or an earlier build's when the object did not change since then.
   std::shared_ptr<const Buffers> Built;
   vtkIdType BuiltFirstTri = 0;
+  // Culled to a ray region: the triangles in its BVH (their corners, and which of the
+  // object's triangles each is). Null: all of them.
+  struct Culled
+  {
+    std::vector<unsigned int> Indices; // 3 a triangle
+    std::vector<unsigned int> Tri;     // from FirstTri
+  };
+  std::shared_ptr<const Culled> Kept;
+  // The object's triangle (from FirstTri) that Embree's primitive `prim` is.
+  vtkIdType TriangleOf(unsigned int prim) const
+  {
+    return this->Kept ? static_cast<vtkIdType>(this->Kept->Tri[prim]) : prim;
+  }
+  vtkIdType TracedTriangles() const
+  {
+    return this->Kept ? static_cast<vtkIdType>(this->Kept->Tri.size()) : this->NumTris;
+  }
 };
 
 // Whether a box is one Embree can build and trace in single precision: finite, within
@@ -290,6 +311,10 @@ struct OccluderData
   double WorldOrigin[3] = { 0, 0, 0 }; // of the rays' frame (see UpdateTransforms)
   bool AnyContext = false;             // an object that does not occlude
   std::string Error;
+  // The ray region of the next builds (SetRayRegion), and the one the current BVHs were
+  // culled to (null: they are whole).
+  std::shared_ptr<const vtkIllustration::RayRegion> Region;
+  std::shared_ptr<const vtkIllustration::RayRegion> CulledFor;
 
   static void Release(Instance& inst)
   {
@@ -340,6 +365,7 @@ struct OccluderData
       this->Bounds[k] = k % 2 ? -HUGE_VAL : HUGE_VAL;
     }
     this->AnyContext = false;
+    this->CulledFor = nullptr;
   }
 
   void Release()
@@ -435,6 +461,136 @@ struct vtkEmbreeOccluderLocator::Internals : OccluderData
 
 namespace
 {
+// The world transform (row-major) of `object` in `hierarchy`: identity for an object
+// without a name or without a hierarchy.
+void WorldTransform(vtkIllustrationObjectHierarchy* hierarchy,
+  const std::vector<std::string>& names, int object, double m[16])
+{
+  std::copy(Identity, Identity + 16, m);
+  if (hierarchy && object >= 0 && object < static_cast<int>(names.size()))
+  {
+    hierarchy->GetWorldTransform(names[object].c_str(), m);
+  }
+}
+
+// The triangles of `inst`, placed by `m`, that can stop a ray of `region`; null when
+// every one can (the BVH is then built from the data set's triangles in place). Objects
+// that are not moved read their corners' grid positions from `grid` (2 a point, NaN at
+// or behind the eye), made on first use for all the points.
+std::shared_ptr<const Instance::Culled> CullTo(const OccluderData& impl, const Instance& inst,
+  const double m[16], const RayRegion& region, vtkIllustration::Scratch<float>& grid)
+{
+  const bool identity = std::equal(m, m + 16, Identity);
+  const size_t numPoints = impl.Buf->NumPoints;
+  if (identity && grid.empty() && numPoints > 0)
+  {
+    grid.resize(2 * numPoints);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(numPoints),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType v = begin; v < end; ++v)
+        {
+          double x[3];
+          impl.Point(static_cast<size_t>(v), x);
+          float* g = grid.data() + 2 * v;
+          if (!region.ToGrid(x, g[0], g[1]))
+          {
+            g[0] = g[1] = std::numeric_limits<float>::quiet_NaN(); // kept
+          }
+        }
+      });
+  }
+  const unsigned int* index = impl.Buf->Index + 3 * static_cast<size_t>(inst.FirstTri);
+  auto canStop = [&](vtkIdType t)
+  {
+    const unsigned int* tri = index + 3 * t;
+    if (identity)
+    {
+      const float* a = grid.data() + 2 * static_cast<size_t>(tri[0]);
+      const float* b = grid.data() + 2 * static_cast<size_t>(tri[1]);
+      const float* c = grid.data() + 2 * static_cast<size_t>(tri[2]);
+      const float gx[3] = { a[0], b[0], c[0] }, gy[3] = { a[1], b[1], c[1] };
+      return region.CanStopGrid(gx, gy); // (NaN: kept)
+    }
+    double c[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double x[3];
+      impl.Point(tri[k], x);
+      for (int r = 0; r < 3; ++r)
+      {
+        c[k][r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+      }
+    }
+    return region.CanStop(c[0], c[1], c[2]);
+  };
+  // In chunks: each one's kept triangles counted, then written from its offset.
+  const vtkIdType n = inst.NumTris;
+  const vtkIdType chunk = 16384;
+  const vtkIdType numChunks = (n + chunk - 1) / chunk;
+  vtkIllustration::Scratch<unsigned char> keep(static_cast<size_t>(n));
+  std::vector<vtkIdType> offset(static_cast<size_t>(numChunks) + 1, 0);
+  auto forChunks = [&](auto&& body)
+  {
+    auto run = [&](vtkIdType c0, vtkIdType c1)
+    {
+      for (vtkIdType c = c0; c < c1; ++c)
+      {
+        body(c, c * chunk, std::min(n, (c + 1) * chunk));
+      }
+    };
+    if (n > vtkIllustration::ThreadedFrom)
+    {
+      vtkSMPTools::For(0, numChunks, 1, run);
+    }
+    else
+    {
+      run(0, numChunks);
+    }
+  };
+  forChunks(
+    [&](vtkIdType c, vtkIdType begin, vtkIdType end)
+    {
+      vtkIdType kept = 0;
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const bool k = canStop(t);
+        keep[static_cast<size_t>(t)] = k ? 1 : 0;
+        kept += k ? 1 : 0;
+      }
+      offset[static_cast<size_t>(c) + 1] = kept;
+    });
+  for (size_t c = 0; c < static_cast<size_t>(numChunks); ++c)
+  {
+    offset[c + 1] += offset[c];
+  }
+  const vtkIdType kept = offset.back();
+  if (kept == n)
+  {
+    return nullptr;
+  }
+  auto culled = std::make_shared<Instance::Culled>();
+  culled->Indices.resize(3 * static_cast<size_t>(kept));
+  culled->Tri.resize(static_cast<size_t>(kept));
+  forChunks(
+    [&](vtkIdType c, vtkIdType begin, vtkIdType end)
+    {
+      size_t at = static_cast<size_t>(offset[static_cast<size_t>(c)]);
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        if (keep[static_cast<size_t>(t)])
+        {
+          std::copy(index + 3 * t, index + 3 * t + 3, culled->Indices.data() + 3 * at);
+          culled->Tri[at++] = static_cast<unsigned int>(t);
+        }
+      }
+    });
+  return culled;
+}
+}
+
+namespace
+{
 // Intersect context extended with the faces a ray must ignore and, when counting
 // surfaces, the distinct hit distances seen so far.
 struct RayContext
@@ -466,7 +622,8 @@ namespace
 bool ExactHit(const RayContext* rc, const Instance& inst, unsigned int prim, double& t)
 {
   const auto& impl = *rc->Impl;
-  const unsigned int* tri = impl.Buf->Index + 3 * (static_cast<size_t>(inst.FirstTri) + prim);
+  const unsigned int* tri =
+    impl.Buf->Index + 3 * static_cast<size_t>(inst.FirstTri + inst.TriangleOf(prim));
   double v[3][3];
   for (int c = 0; c < 3; ++c)
   {
@@ -539,7 +696,7 @@ void RayFilter(const RTCFilterFunctionNArguments* args)
       args->valid[i] = 0; // a context object hides only its own lines
       continue;
     }
-    const vtkIdType tri = inst.FirstTri + prim;
+    const vtkIdType tri = inst.FirstTri + inst.TriangleOf(prim);
     const vtkIdType face = impl.TriCell.empty() ? tri : impl.TriCell[tri];
     bool ignored = false;
     for (int k = 0; k < rc->NumIgnore; ++k)
@@ -615,6 +772,28 @@ vtkIdType vtkEmbreeOccluderLocator::GetNumberOfTriangles() const
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkEmbreeOccluderLocator::GetNumberOfTracedTriangles() const
+{
+  if (!this->Impl->CulledFor)
+  {
+    return this->GetNumberOfTriangles();
+  }
+  vtkIdType traced = 0;
+  for (const Instance& inst : this->Impl->Instances)
+  {
+    traced += inst.TracedTriangles();
+  }
+  return traced;
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::SetRayRegion(
+  std::shared_ptr<const vtkIllustration::RayRegion> region)
+{
+  this->Impl->Region = std::move(region);
+}
+
+//------------------------------------------------------------------------------
 bool vtkEmbreeOccluderLocator::HasContextObjects() const
 {
   return this->Impl->AnyContext;
@@ -652,14 +831,21 @@ void vtkEmbreeOccluderLocator::Update()
   // the arrays read in place are looked at as well: one reallocated (grown, squeezed)
   // without a Modified() would otherwise be read where it was.
   const Internals& impl = *this->Impl;
+  const bool moved =
+    this->ObjectHierarchy && this->ObjectHierarchy->GetMTime() > impl.TransformsFor;
   if (this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime ||
     (!impl.Top && this->GetMTime() > this->BuildTime) ||
     (impl.Top && impl.Buf->AnyInPlaceChanged()))
   {
-    this->BuildLocator();
+    this->Build(true);
   }
-  else if (this->Impl->Top && this->ObjectHierarchy &&
-    this->ObjectHierarchy->GetMTime() > this->Impl->TransformsFor)
+  else if (impl.Top && impl.CulledFor &&
+    (moved || !impl.Region || !impl.Region->SameAs(*impl.CulledFor)))
+  {
+    // BVHs culled to other rays, or to objects placed otherwise: whole ones from now on.
+    this->Build(false);
+  }
+  else if (impl.Top && moved)
   {
     if (!this->UpdateTransforms())
     {
@@ -672,7 +858,14 @@ void vtkEmbreeOccluderLocator::Update()
 //------------------------------------------------------------------------------
 void vtkEmbreeOccluderLocator::BuildLocator()
 {
+  this->Build(true);
+}
+
+//------------------------------------------------------------------------------
+void vtkEmbreeOccluderLocator::Build(bool cull)
+{
   Internals& impl = *this->Impl;
+  const std::shared_ptr<const vtkIllustration::RayRegion> region = cull ? impl.Region : nullptr;
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   // The objects of the last build: an object whose triangles have the same float
@@ -736,6 +929,7 @@ void vtkEmbreeOccluderLocator::BuildLocator()
       impl.ReleaseScenes();
       return;
     }
+    impl.Buf->NumPoints = static_cast<size_t>(numPoints);
     double bounds[6];
     pd->GetPoints()->GetBounds(bounds);
     LocalOrigin(bounds, impl.Buf->Origin);
@@ -870,10 +1064,11 @@ void vtkEmbreeOccluderLocator::BuildLocator()
   rtcSetSceneBuildQuality(impl.Top, quality);
   impl.BuiltQuality = this->BuildQuality;
   const std::shared_ptr<const Buffers> current = impl.Buf;
+  vtkIllustration::Scratch<float> pointGrid; // for culling (CullTo)
   // Whether `old` was built from the same triangles as `inst`, corner for corner.
   auto unchanged = [&current](const Instance& old, const Instance& inst)
   {
-    if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
+    if (!old.Scene || old.Kept || old.Object != inst.Object || old.NumTris != inst.NumTris ||
       !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin) ||
       old.Built->Scale != current->Scale || old.Built->SharedChanged() ||
       old.Built->SharesWith(*current))
@@ -974,21 +1169,37 @@ void vtkEmbreeOccluderLocator::BuildLocator()
     {
       inst.Built = current;
       inst.BuiltFirstTri = inst.FirstTri;
+      if (region)
+      {
+        double m[16];
+        WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, m);
+        inst.Kept = CullTo(impl, inst, m, *region, pointGrid);
+      }
+      const unsigned int* index = inst.Kept
+        ? inst.Kept->Indices.data()
+        : impl.Buf->Index + 3 * static_cast<size_t>(inst.FirstTri);
+      const size_t traced = static_cast<size_t>(inst.TracedTriangles());
       inst.Scene = rtcNewScene(impl.Device);
       rtcSetSceneFlags(inst.Scene, flags);
       rtcSetSceneBuildQuality(inst.Scene, quality);
-      RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-        impl.Buf->Vertex, 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
-      rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, impl.Buf->Index,
-        3 * sizeof(unsigned int) * static_cast<size_t>(inst.FirstTri), 3 * sizeof(unsigned int),
-        static_cast<size_t>(inst.NumTris));
-      rtcSetGeometryBuildQuality(geom, quality);
-      rtcCommitGeometry(geom);
-      rtcAttachGeometry(inst.Scene, geom);
-      rtcReleaseGeometry(geom);
-      rtcCommitScene(inst.Scene);
+      if (traced > 0)
+      {
+        RTCGeometry geom = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+          impl.Buf->Vertex, 0, 3 * sizeof(float), static_cast<size_t>(numPoints));
+        rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, index, 0,
+          3 * sizeof(unsigned int), traced);
+        rtcSetGeometryBuildQuality(geom, quality);
+        rtcCommitGeometry(geom);
+        rtcAttachGeometry(inst.Scene, geom);
+        rtcReleaseGeometry(geom);
+      }
+      rtcCommitScene(inst.Scene); // (empty when no triangle of the object can stop a ray)
       ++this->NumberOfObjectBuilds;
+      if (inst.Kept)
+      {
+        impl.CulledFor = region;
+      }
     }
     inst.Geometry = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst.Geometry, inst.Scene);
@@ -1180,13 +1391,9 @@ bool vtkEmbreeOccluderLocator::UpdateTransforms()
   for (Instance& inst : impl.Instances)
   {
     double* m = inst.Transform;
-    std::copy(Identity, Identity + 16, m);
+    WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, m);
     const bool named = this->ObjectHierarchy && inst.Object >= 0 &&
       inst.Object < static_cast<int>(impl.Names.size());
-    if (named)
-    {
-      this->ObjectHierarchy->GetWorldTransform(impl.Names[inst.Object].c_str(), m);
-    }
     const bool hidden = named && this->ObjectHierarchy->IsHidden(impl.Names[inst.Object].c_str());
     inst.Occludes = !named || this->ObjectHierarchy->GetOccludes(impl.Names[inst.Object].c_str());
     if (hidden != inst.Hidden)
@@ -1452,6 +1659,9 @@ void vtkEmbreeOccluderLocator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSceneCommits: " << this->NumberOfSceneCommits << "\n";
   os << indent << "LastBuildSeconds: " << this->LastBuildSeconds << "\n";
   os << indent << "Triangles: " << this->GetNumberOfTriangles() << "\n";
+  os << indent << "TracedTriangles: " << this->GetNumberOfTracedTriangles()
+     << (this->Impl->CulledFor ? " (culled to a ray region)" : "") << "\n";
+  os << indent << "RayRegion: " << (this->Impl->Region ? "set" : "(none)") << "\n";
   os << indent << "LastError: " << (this->Impl->Error.empty() ? "(none)" : this->Impl->Error)
      << "\n";
 }

@@ -48,6 +48,10 @@
 
 class vtkIllustrationObjectHierarchy;
 class vtkPolyData;
+namespace vtkIllustration
+{
+class RayRegion;
+}
 
 class VTKILLUSTRATIONLINES_EXPORT vtkEmbreeOccluderLocator : public vtkLocator
 {
@@ -83,7 +87,7 @@ public:
   /// leave the locator empty (GetLastError()).
   void Update() override;
 
-  /// Build the BVHs from the data set (always).
+  /// Build the BVHs from the data set (always; culled when a ray region is set).
   void BuildLocator() override;
 
   void FreeSearchStructure() override;
@@ -127,6 +131,20 @@ public:
   /// Whether an object of the last build does not occlude (a context object).
   bool HasContextObjects() const;
 
+  /// Culling (C++ only; vtkLineVisibilityFilter::SetCullOccluders): where in the image
+  /// the rays of the next traces start (vtkIllustrationRayRegion.h, internal to the
+  /// module). Null (the default): anywhere. A build while a region is set puts into each
+  /// object's BVH only the triangles that can stop a ray of that region (the same hits,
+  /// in a fraction of the time for one drawing). Those BVHs serve that region alone:
+  /// when Update() finds the region or the object hierarchy changed, and nothing else
+  /// did, it builds every object whole (as without a region), and keeps those BVHs for
+  /// any later region. Setting it does not modify the locator.
+  VTK_WRAPEXCLUDE void SetRayRegion(std::shared_ptr<const vtkIllustration::RayRegion> region);
+
+  /// Triangles in the BVHs of the last build: GetNumberOfTriangles(), or fewer when they
+  /// were culled to a ray region.
+  vtkIdType GetNumberOfTracedTriangles() const;
+
   /// Includes the object hierarchy's modification time.
   vtkMTimeType GetMTime() override;
 
@@ -145,6 +163,7 @@ private:
   void operator=(const vtkEmbreeOccluderLocator&) = delete;
 
   bool UpdateTransforms();
+  void Build(bool cull);
   bool Triangulate(vtkPolyData* pd);
 
   struct Internals;

@@ -8,6 +8,7 @@
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkIllustrationPieces.h"
 #include "vtkIllustrationProjection.h"
+#include "vtkIllustrationRayRegion.h"
 #include "vtkIllustrationView.h"
 
 #include "vtkCellArray.h"
@@ -38,6 +39,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -866,7 +868,18 @@ int vtkLineVisibilityFilter::RequestData(
     return 1;
   }
 
-  // ---- The occluders: the locator rebuilds only what changed.
+  // ---- The occluders: the locator rebuilds only what changed (culled to these lines'
+  // rays when asked).
+  std::shared_ptr<vtkIllustration::RayRegion> region;
+  if (this->CullOccluders)
+  {
+    region = std::make_shared<vtkIllustration::RayRegion>();
+    if (!region->Build(Projection(this->View), lines))
+    {
+      region = nullptr;
+    }
+  }
+  this->Locator->SetRayRegion(region);
   this->Locator->SetDataSet(occluders);
   this->Locator->SetObjectHierarchy(this->ObjectHierarchy);
   this->Locator->Update();
@@ -1042,6 +1055,7 @@ void vtkLineVisibilityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeQuantitativeInvisibility: " << this->ComputeQuantitativeInvisibility
      << "\n";
   os << indent << "UseFaceIds: " << this->UseFaceIds << "\n";
+  os << indent << "CullOccluders: " << this->CullOccluders << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
   os << indent << "NumberOfRounds: " << this->NumberOfRounds << "\n";
   os << indent << "BuildSeconds: " << this->BuildSeconds << "\n";

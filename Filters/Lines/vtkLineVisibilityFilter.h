@@ -155,6 +155,23 @@ public:
   ///@}
 
   ///@{
+  /// Build the occluders' BVHs from only the triangles that can hide a point of these
+  /// lines in this view: those whose image comes within a pixel or two of the lines'
+  /// (every ray runs from a line point straight towards the eye, so it stays on that
+  /// point's image). The drawing is the same; a single drawing of a large mesh is much
+  /// faster, since the BVH build is most of its visibility stage. Those BVHs serve only
+  /// these lines in this view: when the filter executes again for other lines, another
+  /// view or moved objects (and the occluders are the same), the locator builds the
+  /// whole BVHs once and keeps them, as it does with this off, so a camera move then
+  /// costs no build. A view whose rays cannot be told this way (a line point at or
+  /// behind the eye) builds them whole. Default: off (interactive views and animations
+  /// keep one BVH for every view); `illustrate render` turns it on.
+  vtkSetMacro(CullOccluders, bool);
+  vtkGetMacro(CullOccluders, bool);
+  vtkBooleanMacro(CullOccluders, bool);
+  ///@}
+
+  ///@{
   /// Statistics of the last execution: rays traced, seconds spent building BVHs (0 when
   /// the locator was up to date) and tracing, and the rounds of a distributed trace (the
   /// values summed over the processes in each; 0 in one process).
@@ -198,6 +215,7 @@ protected:
   double SmoothContourClearance = 1.5;
   bool ComputeQuantitativeInvisibility = false;
   bool UseFaceIds = true;
+  bool CullOccluders = false;
   vtkIdType NumberOfRays = 0;
   int NumberOfRounds = 0;
   double BuildSeconds = 0.0;

@@ -75,6 +75,41 @@ check(surface.GetOutput().GetMTime() == surface_time, "the scene stage is not re
 check(extractor.GetOutput().GetMTime() > surface_time, "extraction re-executed")
 check(visibility.GetLocator().GetNumberOfObjectBuilds() == builds, "no BVH build for a camera move")
 
+# Occluders culled to the lines' rays (one drawing): the same pieces, from fewer triangles.
+ball = vtkSphereSource()
+ball.SetCenter(0.4, 0.2, -1.2)
+ball.SetThetaResolution(120)
+ball.SetPhiResolution(60)
+pair = vtkMultiBlockDataSet()
+pair.SetBlock(0, cube.GetOutput())
+ball.Update()
+pair.SetBlock(1, ball.GetOutput())
+scene = vtkSceneSurfaceFilter()
+scene.SetInputData(pair)
+scene_lines = vtkFeatureLineExtractor()
+scene_lines.SetInputConnection(scene.GetOutputPort())
+scene_lines.SetView(view)
+scene_paths = vtkFeatureLineChainer()
+scene_paths.SetInputConnection(scene_lines.GetOutputPort())
+drawn = {}
+for cull in (False, True):
+    v = vtkLineVisibilityFilter()
+    v.SetInputConnection(scene_paths.GetOutputPort())
+    v.SetOccluderConnection(scene.GetOutputPort())
+    v.SetView(view)
+    v.SetCullOccluders(cull)
+    v.Update()
+    o = v.GetOutput()
+    drawn[cull] = (o.GetNumberOfPoints(), o.GetNumberOfLines(),
+                   [o.GetCellData().GetArray("Visible").GetValue(i) for i in range(o.GetNumberOfCells())],
+                   [o.GetPoint(i) for i in range(o.GetNumberOfPoints())],
+                   v.GetLocator().GetNumberOfTracedTriangles(), v.GetLocator().GetNumberOfTriangles())
+check(drawn[True][:4] == drawn[False][:4], "culled occluders: the same pieces")
+check(drawn[False][2].count(0) > 0, "culled occluders: some pieces hidden")
+check(drawn[False][4] == drawn[False][5], "every triangle traced without culling")
+check(0 < drawn[True][4] < drawn[True][5] // 2,
+      "culled occluders: fewer triangles traced (%d of %d)" % drawn[True][4:])
+
 # Effects from Python: a sphere on Width, re-evaluated alone when it changes.
 from vtkillustration import vtkIllustrativeEffectFilter, vtkSphereEffect
 sphere = vtkSphereEffect()

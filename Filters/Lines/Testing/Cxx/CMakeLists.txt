@@ -7,6 +7,7 @@ vtk_add_test_cxx(vtkIllustrationLinesCxxTests tests
   TestExtractorCache.cxx
   TestFrameCoherence.cxx
   TestLeanSurface.cxx
+  TestOccluderCulling.cxx
   TestRealMeshes.cxx
   TestSceneIncremental.cxx
   TestSmoothContourOutline.cxx
