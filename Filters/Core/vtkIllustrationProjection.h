@@ -121,6 +121,32 @@ public:
     dir[2] = d[2] * s;
   }
 
+  /// Whether every ray towards the viewer (TowardsViewer) stays on the image of its start:
+  /// the projection meets at the eye (perspective: the rows of x, y and w vanish there) or
+  /// runs along the view direction (parallel: they do not change along it), within
+  /// 1e-12 of their size. True for vtkCamera's own projections, window centre and off-axis
+  /// screens included; false for a shear of a parallel view or an explicit projection
+  /// matrix whose centre is elsewhere.
+  bool RaysKeepTheirImage() const
+  {
+    const double* e = this->Eye;
+    const double* d = this->Direction;
+    const double eye = std::fabs(e[0]) + std::fabs(e[1]) + std::fabs(e[2]);
+    for (int i : { 0, 1, 3 })
+    {
+      const double* r = this->M[i];
+      const double size = std::fabs(r[0]) + std::fabs(r[1]) + std::fabs(r[2]);
+      const double off = this->Parallel ? r[0] * d[0] + r[1] * d[1] + r[2] * d[2]
+                                        : r[0] * e[0] + r[1] * e[1] + r[2] * e[2] + r[3];
+      const double scale = this->Parallel ? size : size * eye + std::fabs(r[3]);
+      if (!(std::fabs(off) <= 1e-12 * scale))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   /// Whether `other` projects every point as this one does (the same matrix, eye,
   /// direction and image).
   bool SameAs(const Projection& other) const
@@ -147,6 +173,12 @@ public:
   }
 
   bool IsParallel() const { return this->Parallel; }
+  /// Row i of the world-to-clip matrix (4 numbers), the least depth in front of the eye,
+  /// and the image size.
+  const double* GetRow(int i) const { return this->M[i]; }
+  double GetMinDepth() const { return this->MinDepth; }
+  int GetWidth() const { return this->Width; }
+  int GetHeight() const { return this->Height; }
   const double* GetEye() const { return this->Eye; }
   const double* GetDirection() const { return this->Direction; }
 

@@ -264,6 +264,9 @@ struct Instance
     std::vector<unsigned int> Tri;     // from FirstTri
   };
   std::shared_ptr<const Culled> Kept;
+  // With Kept: the ray region and the world transform (row-major) it was culled for.
+  std::shared_ptr<const vtkIllustration::RayRegion> CulledFor;
+  double CullTransform[16];
   // The object's triangle (from FirstTri) that Embree's primitive `prim` is.
   vtkIdType TriangleOf(unsigned int prim) const
   {
@@ -554,6 +557,14 @@ std::shared_ptr<const Instance::Culled> CullTo(const OccluderData& impl, const I
       vtkIdType kept = 0;
       for (vtkIdType t = begin; t < end; ++t)
       {
+        if (identity && t + 16 < end)
+        {
+          // The corners' grid positions lie all over: fetched a few triangles ahead.
+          const unsigned int* ahead = index + 3 * (t + 16);
+          vtkIllustration::Prefetch(grid.data() + 2 * static_cast<size_t>(ahead[0]));
+          vtkIllustration::Prefetch(grid.data() + 2 * static_cast<size_t>(ahead[1]));
+          vtkIllustration::Prefetch(grid.data() + 2 * static_cast<size_t>(ahead[2]));
+        }
         const bool k = canStop(t);
         keep[static_cast<size_t>(t)] = k ? 1 : 0;
         kept += k ? 1 : 0;
@@ -605,8 +616,11 @@ struct RayContext
   // hits), and whether it crossed one.
   bool NoteContext = false;
   bool CrossedContext = false;
+  // When counting: the nearest hits (up to MaxHits, sorted), whichever order Embree
+  // reports them in.
+  static constexpr int MaxHits = 256;
   int NumHits = 0;
-  float Hits[64];
+  float Hits[MaxHits];
   float MergeDistance = 0.f;
   // The ray in double precision, to confirm Embree's float hits.
   double Org[3], Dir[3];
@@ -672,6 +686,24 @@ bool ExactHit(const RayContext* rc, const Instance& inst, unsigned int prim, dou
   return t > rc->TNear && t < rc->TFar;
 }
 
+// The distinct surfaces among the hits of a counting ray, nearest first: a hit within the
+// merge distance of the nearest hit of the surface before it is that surface (a ray
+// through a shared edge meets both triangles at the same distance). At most 64.
+int SurfacesHit(const RayContext& rc)
+{
+  int surfaces = 0;
+  float first = 0.f;
+  for (int k = 0; k < rc.NumHits && surfaces < 64; ++k)
+  {
+    if (surfaces == 0 || rc.Hits[k] - first > rc.MergeDistance)
+    {
+      ++surfaces;
+      first = rc.Hits[k];
+    }
+  }
+  return surfaces;
+}
+
 void RayFilter(const RTCFilterFunctionNArguments* args)
 {
   RayContext* rc = reinterpret_cast<RayContext*>(args->context);
@@ -717,18 +749,21 @@ void RayFilter(const RTCFilterFunctionNArguments* args)
     }
     if (rc->Count)
     {
-      // Keep traversing: record the hit and reject it. A ray through a shared edge
-      // reports both triangles at the same distance: count them once.
+      // Keep traversing: record the hit (among the nearest MaxHits, in order) and reject
+      // it; the surfaces are counted once every hit is in (SurfacesHit).
       const float t = static_cast<float>(exact);
-      bool seen = false;
-      for (int k = 0; k < rc->NumHits && !seen; ++k)
+      int at = rc->NumHits < RayContext::MaxHits ? rc->NumHits++ : RayContext::MaxHits;
+      if (at == RayContext::MaxHits && !(t < rc->Hits[RayContext::MaxHits - 1]))
       {
-        seen = std::fabs(rc->Hits[k] - t) <= rc->MergeDistance;
+        args->valid[i] = 0; // beyond the nearest MaxHits
+        continue;
       }
-      if (!seen && rc->NumHits < 64)
+      at = std::min(at, RayContext::MaxHits - 1);
+      for (; at > 0 && rc->Hits[at - 1] > t; --at)
       {
-        rc->Hits[rc->NumHits++] = t;
+        rc->Hits[at] = rc->Hits[at - 1];
       }
+      rc->Hits[at] = t;
       args->valid[i] = 0;
     }
   }
@@ -840,7 +875,7 @@ void vtkEmbreeOccluderLocator::Update()
     this->Build(true);
   }
   else if (impl.Top && impl.CulledFor &&
-    (moved || !impl.Region || !impl.Region->SameAs(*impl.CulledFor)))
+    (!impl.Region || !impl.Region->SameAs(*impl.CulledFor) || (moved && this->CulledMoved())))
   {
     // BVHs culled to other rays, or to objects placed otherwise: whole ones from now on.
     this->Build(false);
@@ -1066,9 +1101,19 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
   const std::shared_ptr<const Buffers> current = impl.Buf;
   vtkIllustration::Scratch<float> pointGrid; // for culling (CullTo)
   // Whether `old` was built from the same triangles as `inst`, corner for corner.
-  auto unchanged = [&current](const Instance& old, const Instance& inst)
+  // (A culled one only for the same rays, the object placed as it was.)
+  auto unchanged = [&](const Instance& old, const Instance& inst)
   {
-    if (!old.Scene || old.Kept || old.Object != inst.Object || old.NumTris != inst.NumTris ||
+    if (old.Kept)
+    {
+      double m[16];
+      WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, m);
+      if (!region || !old.CulledFor->SameAs(*region) || !std::equal(m, m + 16, old.CullTransform))
+      {
+        return false;
+      }
+    }
+    if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
       !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin) ||
       old.Built->Scale != current->Scale || old.Built->SharedChanged() ||
       old.Built->SharesWith(*current))
@@ -1161,6 +1206,9 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
         inst.Scene = old.Scene;
         inst.Built = old.Built;
         inst.BuiltFirstTri = old.BuiltFirstTri;
+        inst.Kept = old.Kept;
+        inst.CulledFor = old.Kept ? region : nullptr;
+        std::copy(old.CullTransform, old.CullTransform + 16, inst.CullTransform);
         old.Scene = nullptr;
         break;
       }
@@ -1171,9 +1219,9 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
       inst.BuiltFirstTri = inst.FirstTri;
       if (region)
       {
-        double m[16];
-        WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, m);
-        inst.Kept = CullTo(impl, inst, m, *region, pointGrid);
+        WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, inst.CullTransform);
+        inst.Kept = CullTo(impl, inst, inst.CullTransform, *region, pointGrid);
+        inst.CulledFor = inst.Kept ? region : nullptr;
       }
       const unsigned int* index = inst.Kept
         ? inst.Kept->Indices.data()
@@ -1196,10 +1244,10 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
       }
       rtcCommitScene(inst.Scene); // (empty when no triangle of the object can stop a ray)
       ++this->NumberOfObjectBuilds;
-      if (inst.Kept)
-      {
-        impl.CulledFor = region;
-      }
+    }
+    if (inst.Kept)
+    {
+      impl.CulledFor = region;
     }
     inst.Geometry = rtcNewGeometry(impl.Device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst.Geometry, inst.Scene);
@@ -1370,6 +1418,21 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkEmbreeOccluderLocator::CulledMoved() const
+{
+  for (const Instance& inst : this->Impl->Instances)
+  {
+    double m[16];
+    WorldTransform(this->ObjectHierarchy, this->Impl->Names, inst.Object, m);
+    if (inst.Kept && !std::equal(m, m + 16, inst.CullTransform))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -1594,7 +1657,7 @@ int vtkEmbreeOccluderLocator::Occluders(const double p[3], const double dir[3], 
     {
       *throughContext = rc.NumHits == 0 && rc.CrossedContext;
     }
-    return rc.NumHits;
+    return SurfacesHit(rc);
   }
   rtcOccluded1(impl.Top, &rc.Context, &rh.ray);
   const int hidden = rh.ray.tfar < 0.f ? 1 : 0;

@@ -44,7 +44,7 @@
 #include "vtkLocator.h"
 #include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
 
-#include <memory> // for std::unique_ptr
+#include <memory> // for std::unique_ptr, std::shared_ptr
 
 class vtkIllustrationObjectHierarchy;
 class vtkPolyData;
@@ -118,8 +118,10 @@ public:
   /// Surfaces between `p` and the viewer along the unit direction `dir`, hits in
   /// (tnear, tfar) only, ignoring the faces (cells of the data set) `ignore` (numIgnore
   /// of them, at most 4; negative ids are skipped). count false: 1 at the first hit, else 0. count
-  /// true: the number of distinct surfaces (hits closer than mergeDistance to one another count
-  /// once; at most 64). `object` is the ObjectId of the line the ray starts from: objects
+  /// true: the number of distinct surfaces, at most 64: the hits are taken nearest first (the
+  /// nearest 256), and one within mergeDistance of the nearest hit of the surface before it is
+  /// that surface (a ray through a shared edge meets both faces), whichever order the BVH
+  /// finds them in. `object` is the ObjectId of the line the ray starts from: objects
   /// that do not occlude (vtkIllustrationObjectHierarchy::SetOccludes) hide only their own
   /// lines (-1: none of them hides anything). When `throughContext` is given, it is set
   /// to whether the ray, hidden by nothing, crosses a context surface of another object
@@ -135,10 +137,13 @@ public:
   /// the rays of the next traces start (vtkIllustrationRayRegion.h, internal to the
   /// module). Null (the default): anywhere. A build while a region is set puts into each
   /// object's BVH only the triangles that can stop a ray of that region (the same hits,
-  /// in a fraction of the time for one drawing). Those BVHs serve that region alone:
-  /// when Update() finds the region or the object hierarchy changed, and nothing else
-  /// did, it builds every object whole (as without a region), and keeps those BVHs for
-  /// any later region. Setting it does not modify the locator.
+  /// in a fraction of the time for one drawing). Those BVHs serve that region alone, and
+  /// their objects placed as they were: when Update() finds another region (or none) or
+  /// an object moved, and nothing else changed, it builds every object whole (as without
+  /// a region) and keeps those BVHs for any later region; an object's visibility or
+  /// occluding flag changes no BVH. When the data set changes, an unchanged object keeps
+  /// its BVH if it is whole, or culled for the same region and placement. Setting it does
+  /// not modify the locator.
   VTK_WRAPEXCLUDE void SetRayRegion(std::shared_ptr<const vtkIllustration::RayRegion> region);
 
   /// Triangles in the BVHs of the last build: GetNumberOfTriangles(), or fewer when they
@@ -164,6 +169,7 @@ private:
 
   bool UpdateTransforms();
   void Build(bool cull);
+  bool CulledMoved() const; // whether an object of culled BVHs has another transform now
   bool Triangulate(vtkPolyData* pd);
 
   struct Internals;

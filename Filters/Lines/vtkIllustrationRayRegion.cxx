@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vtkIllustration
 {
@@ -19,7 +20,8 @@ namespace
 constexpr double MinCell = 1.0;
 constexpr double MaxCellsAcross = 1024.0;
 constexpr double MaxCellsMarked = 16.0 * 1024 * 1024;
-// A segment marks the cells it passes within this many cells of (rounding).
+// A segment marks the cells it passes within this many cells of (and more where its
+// points' coordinates are coarse for the pixels: a model far from the origin).
 constexpr double Reach = 0.01;
 }
 
@@ -32,10 +34,50 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
   this->Sum.clear();
   this->Blocks.clear();
   vtkPoints* points = lines ? lines->GetPoints() : nullptr;
-  if (!points || lines->GetNumberOfLines() == 0)
+  if (!points || lines->GetNumberOfLines() == 0 || points->GetNumberOfPoints() == 0)
   {
     return false;
   }
+  // The rays must keep the image of their start (a camera whose projection meets at its
+  // position, or runs along its direction).
+  if (!this->View.RaysKeepTheirImage())
+  {
+    return false;
+  }
+  // Projected about the eye (perspective: the rows of x, y and w vanish there, exactly
+  // so here) or about the lines' centre (parallel).
+  const bool parallel = this->View.IsParallel();
+  if (parallel)
+  {
+    double b[6];
+    points->GetBounds(b);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Origin[k] = 0.5 * (b[2 * k] + b[2 * k + 1]);
+    }
+  }
+  else
+  {
+    std::copy(this->View.GetEye(), this->View.GetEye() + 3, this->Origin);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* r = this->View.GetRow(i < 2 ? i : 3);
+    std::copy(r, r + 3, this->Rows[i]);
+    this->Offset[i] = parallel
+      ? r[0] * this->Origin[0] + r[1] * this->Origin[1] + r[2] * this->Origin[2] + r[3]
+      : 0.0;
+  }
+  // A ray starts where the trace puts it, up to the rounding of its coordinates: at most
+  // a few units in their last place off its segment. In pixels, at the point nearest the
+  // eye (the largest pixels per unit), that widens what a segment marks.
+  double largest = std::max(
+    { std::fabs(this->Origin[0]), std::fabs(this->Origin[1]), std::fabs(this->Origin[2]) });
+  double perUnit = 0.0; // pixels per world unit, at most, at the lines' points
+  const double w = this->View.GetWidth(), h = this->View.GetHeight();
+  auto rowSize = [this](int i) {
+    return std::fabs(this->Rows[i][0]) + std::fabs(this->Rows[i][1]) + std::fabs(this->Rows[i][2]);
+  };
   // The image position of every point a segment uses.
   const vtkIdType numPoints = points->GetNumberOfPoints();
   std::vector<double> xy(2 * static_cast<size_t>(numPoints));
@@ -61,11 +103,20 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
       {
         double p[3];
         points->GetPoint(id, p);
-        if (!this->View.ToImage(p, q[0], q[1]) || !std::isfinite(q[0]) || !std::isfinite(q[1]))
+        if (!this->ToImage(p, q[0], q[1]) || !std::isfinite(q[0]) || !std::isfinite(q[1]))
         {
           return false; // at or behind the eye: its segments' rays project anywhere
         }
         projected[static_cast<size_t>(id)] = 1;
+        const double d[3] = { p[0] - this->Origin[0], p[1] - this->Origin[1],
+          p[2] - this->Origin[2] };
+        const double depth = std::fabs(this->Rows[2][0] * d[0] + this->Rows[2][1] * d[1] +
+          this->Rows[2][2] * d[2] + this->Offset[2]);
+        const double nx = std::fabs(2.0 * q[0] / w - 1.0), ny = std::fabs(1.0 - 2.0 * q[1] / h);
+        perUnit = std::max(perUnit,
+          0.5 * std::max(w * (rowSize(0) + nx * rowSize(2)), h * (rowSize(1) + ny * rowSize(2))) /
+            depth);
+        largest = std::max({ largest, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2]) });
         x0 = std::min(x0, q[0]);
         x1 = std::max(x1, q[0]);
         y0 = std::min(y0, q[1]);
@@ -85,33 +136,13 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
     return false;
   }
 
-  // The rays must project to their start: a point half-way to the eye (or further
-  // along a parallel view) lands where the point does.
-  {
-    double p[3], dir[3], dist, a[2], b[2];
-    points->GetPoint(first, p);
-    this->View.TowardsViewer(p, dir, dist);
-    for (double t : { 0.5, 0.999 })
-    {
-      const double along = std::isfinite(dist)
-        ? t * dist
-        : 4.0 * t * (1.0 + std::fabs(p[0]) + std::fabs(p[1]) + std::fabs(p[2]));
-      const double q[3] = { p[0] + along * dir[0], p[1] + along * dir[1], p[2] + along * dir[2] };
-      a[0] = xy[2 * first];
-      a[1] = xy[2 * first + 1];
-      if (!this->View.ToImage(q, b[0], b[1]) ||
-        !(std::fabs(a[0] - b[0]) + std::fabs(a[1] - b[1]) <= 1e-3))
-      {
-        return false;
-      }
-    }
-  }
-
   // The grid: two cells of margin on every side.
   this->Cell = std::max(MinCell, extent / MaxCellsAcross);
-  if (!(length / this->Cell < MaxCellsMarked))
+  const double rounding = 16.0 * std::numeric_limits<double>::epsilon() * largest * perUnit;
+  const double reach = Reach + rounding / this->Cell;
+  if (!(length / this->Cell < MaxCellsMarked) || !(reach <= 1.0))
   {
-    return false;
+    return false; // too long to mark, or too coarse a precision to tell the cells
   }
   this->X0 = x0 - 2.0 * this->Cell;
   this->Y0 = y0 - 2.0 * this->Cell;
@@ -120,16 +151,16 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
   const size_t nx = static_cast<size_t>(this->NX);
   const size_t ny = static_cast<size_t>(this->NY);
   std::vector<unsigned char> mark(nx * ny, 0);
-  // Every cell that a segment (in grid units) meets, or passes within Reach of: those
+  // Every cell that a segment (in grid units) meets, or passes within `reach` of: those
   // of its box whose corners do not all lie on one side of it. A long segment goes in
   // pieces of at most 8 cells, so that the boxes stay small.
   auto markSegment = [&](double ax, double ay, double bx, double by)
   {
     const double dx = bx - ax, dy = by - ay;
-    const int i0 = std::max(0, static_cast<int>(std::floor(std::min(ax, bx) - Reach)));
-    const int i1 = std::min(this->NX - 1, static_cast<int>(std::floor(std::max(ax, bx) + Reach)));
-    const int j0 = std::max(0, static_cast<int>(std::floor(std::min(ay, by) - Reach)));
-    const int j1 = std::min(this->NY - 1, static_cast<int>(std::floor(std::max(ay, by) + Reach)));
+    const int i0 = std::max(0, static_cast<int>(std::floor(std::min(ax, bx) - reach)));
+    const int i1 = std::min(this->NX - 1, static_cast<int>(std::floor(std::max(ax, bx) + reach)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(std::min(ay, by) - reach)));
+    const int j1 = std::min(this->NY - 1, static_cast<int>(std::floor(std::max(ay, by) + reach)));
     for (int j = j0; j <= j1; ++j)
     {
       for (int i = i0; i <= i1; ++i)
@@ -137,8 +168,8 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
         int below = 0, above = 0;
         for (int c = 0; c < 4; ++c)
         {
-          const double cx = i + (c & 1 ? 1.0 + Reach : -Reach) - ax;
-          const double cy = j + (c & 2 ? 1.0 + Reach : -Reach) - ay;
+          const double cx = i + (c & 1 ? 1.0 + reach : -reach) - ax;
+          const double cy = j + (c & 2 ? 1.0 + reach : -reach) - ay;
           const double side = dx * cy - dy * cx;
           below += side < 0 ? 1 : 0;
           above += side > 0 ? 1 : 0;
@@ -200,70 +231,6 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
 }
 
 //------------------------------------------------------------------------------
-bool RayRegion::ToGrid(const double p[3], float& gx, float& gy) const
-{
-  double x, y;
-  if (!this->View.ToImage(p, x, y))
-  {
-    return false;
-  }
-  gx = static_cast<float>((x - this->X0) / this->Cell);
-  gy = static_cast<float>((y - this->Y0) / this->Cell);
-  return true;
-}
-
-//------------------------------------------------------------------------------
-bool RayRegion::CanStopGrid(const float gx[3], const float gy[3]) const
-{
-  if (this->Sum.empty())
-  {
-    return true;
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    if (!(std::fabs(gx[k]) <= 1e30f && std::fabs(gy[k]) <= 1e30f))
-    {
-      return true; // not a number (a corner at or behind the eye), or beyond any grid: kept
-    }
-  }
-  const float xmin = std::min({ gx[0], gx[1], gx[2] }), xmax = std::max({ gx[0], gx[1], gx[2] });
-  const float ymin = std::min({ gy[0], gy[1], gy[2] }), ymax = std::max({ gy[0], gy[1], gy[2] });
-  // A little wider than the triangle: single-precision grid positions (about 1e-4 of a
-  // cell), and hits confirmed within 1e-9 of its edges.
-  const float pad = 1e-3f * (xmax - xmin + ymax - ymin + 1.0f);
-  // The cell of v, for v clamped to [-1, n] (-1 and n: beside the grid).
-  auto cell = [](float v, int n)
-  { return static_cast<int>(std::min(std::max(v, -1.0f), static_cast<float>(n)) + 1.0f) - 1; };
-  int i0 = cell(xmin - pad, this->NX), i1 = cell(xmax + pad, this->NX);
-  int j0 = cell(ymin - pad, this->NY), j1 = cell(ymax + pad, this->NY);
-  if (i1 < 0 || j1 < 0 || i0 >= this->NX || j0 >= this->NY)
-  {
-    return false; // beside the grid, which holds every marked cell
-  }
-  i0 = std::max(i0, 0);
-  j0 = std::max(j0, 0);
-  i1 = std::min(i1, this->NX - 1);
-  j1 = std::min(j1, this->NY - 1);
-  // Most triangles are far from every line: their blocks have no marked cell.
-  bool near = false;
-  for (int bj = j0 >> BlockShift; bj <= j1 >> BlockShift && !near; ++bj)
-  {
-    for (int bi = i0 >> BlockShift; bi <= i1 >> BlockShift && !near; ++bi)
-    {
-      near = this->Blocks[static_cast<size_t>(bj) * static_cast<size_t>(this->BX) + bi] != 0;
-    }
-  }
-  if (!near)
-  {
-    return false;
-  }
-  const size_t w = static_cast<size_t>(this->NX) + 1;
-  const std::uint32_t* s = this->Sum.data();
-  const size_t a = static_cast<size_t>(j0) * w, b = static_cast<size_t>(j1 + 1) * w;
-  return s[b + i1 + 1] + s[a + i0] != s[a + i1 + 1] + s[b + i0];
-}
-
-//------------------------------------------------------------------------------
 bool RayRegion::CanStop(const double a[3], const double b[3], const double c[3]) const
 {
   float gx[3], gy[3];
@@ -278,8 +245,9 @@ bool RayRegion::CanStop(const double a[3], const double b[3], const double c[3])
 //------------------------------------------------------------------------------
 bool RayRegion::SameAs(const RayRegion& other) const
 {
-  return this->View.SameAs(other.View) && this->X0 == other.X0 && this->Y0 == other.Y0 &&
-    this->Cell == other.Cell && this->NX == other.NX && this->NY == other.NY &&
-    this->Sum == other.Sum;
+  return this->View.SameAs(other.View) &&
+    std::equal(this->Origin, this->Origin + 3, other.Origin) && this->X0 == other.X0 &&
+    this->Y0 == other.Y0 && this->Cell == other.Cell && this->NX == other.NX &&
+    this->NY == other.NY && this->Sum == other.Sum;
 }
 }

@@ -156,16 +156,17 @@ public:
 
   ///@{
   /// Build the occluders' BVHs from only the triangles that can hide a point of these
-  /// lines in this view: those whose image comes within a pixel or two of the lines'
-  /// (every ray runs from a line point straight towards the eye, so it stays on that
-  /// point's image). The drawing is the same; a single drawing of a large mesh is much
-  /// faster, since the BVH build is most of its visibility stage. Those BVHs serve only
-  /// these lines in this view: when the filter executes again for other lines, another
-  /// view or moved objects (and the occluders are the same), the locator builds the
-  /// whole BVHs once and keeps them, as it does with this off, so a camera move then
-  /// costs no build. A view whose rays cannot be told this way (a line point at or
-  /// behind the eye) builds them whole. Default: off (interactive views and animations
-  /// keep one BVH for every view); `illustrate render` turns it on.
+  /// lines in this view: those whose image meets one of the cells (of about a pixel)
+  /// that the lines' images pass through. Every ray runs from a line point straight
+  /// towards the eye, so it stays on that point's image: the drawing is the same, and
+  /// the BVH build, most of the visibility stage of one drawing of a large mesh, takes a
+  /// fraction of its time. Those BVHs serve only these rays: when the filter executes
+  /// again for other lines, another view or objects moved otherwise, and the occluders
+  /// are the same, the locator builds whole BVHs once and keeps them for every later
+  /// view, as with this off. A view whose rays cannot be told this way (a line point at
+  /// or behind the eye, a projection that does not meet at the camera's position) gets
+  /// whole BVHs. Default: off (an interactive view or an animation keeps one BVH for
+  /// every view); `illustrate render` turns it on.
   vtkSetMacro(CullOccluders, bool);
   vtkGetMacro(CullOccluders, bool);
   vtkBooleanMacro(CullOccluders, bool);

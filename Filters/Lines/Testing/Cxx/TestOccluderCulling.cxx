@@ -7,10 +7,14 @@
 // (culled again), and a view it cannot cull for (lines behind the eye: whole).
 #include "IllustrationTestUtilities.h"
 
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkEmbreeOccluderLocator.h"
 #include "vtkIllustrationObjectHierarchy.h"
 #include "vtkInformation.h"
+#include "vtkLineVisibilityFilter.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPlaneSource.h"
 #include "vtkPoints.h"
@@ -99,6 +103,68 @@ struct Pair
   vtkIdType All() { return this->Locator()->GetNumberOfTriangles(); }
   vtkIdType Builds() { return this->Locator()->GetNumberOfObjectBuilds(); }
 };
+
+// Six 40 x 40 sheets stacked closer than the merge distance (1e-7 of the diagonal), each a
+// 0.3 to 0.9 of it above the one below, and short lines under them: a ray meets a chain
+// of hits that one surface counted nearest first sees as two.
+void CheckStackedSheets()
+{
+  vtkNew<vtkAppendPolyData> sheets;
+  const double merge = 1e-7 * 2.0 * std::sqrt(2.0);
+  unsigned int seed = 12345;
+  auto uniform = [&seed](double lo, double hi)
+  {
+    seed = seed * 1103515245u + 12345u;
+    return lo + (hi - lo) * ((seed >> 8) & 0xFFFF) / 65535.0;
+  };
+  double z = 0.0;
+  for (int k = 0; k < 6; ++k)
+  {
+    vtkNew<vtkPlaneSource> sheet;
+    sheet->SetResolution(40, 40);
+    sheet->SetOrigin(-1, -1, 0);
+    sheet->SetPoint1(1, -1, 0);
+    sheet->SetPoint2(-1, 1, 0);
+    sheet->SetCenter(uniform(-1e-3, 1e-3), uniform(-1e-3, 1e-3), z);
+    z += uniform(0.3, 0.9) * merge;
+    sheets->AddInputConnection(sheet->GetOutputPort());
+  }
+  sheets->Update();
+  auto lines = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cells;
+  for (int i = 0; i < 40; ++i)
+  {
+    const double x = uniform(-0.8, 0.8), y = uniform(-0.8, 0.8);
+    const vtkIdType a = pts->InsertNextPoint(x, y, -0.5);
+    const vtkIdType b =
+      pts->InsertNextPoint(x + uniform(-0.05, 0.05), y + uniform(-0.05, 0.05), -0.5);
+    const vtkIdType ids[2] = { a, b };
+    cells->InsertNextCell(2, ids);
+  }
+  lines->SetPoints(pts);
+  lines->SetLines(cells);
+  const double eye[3] = { 0.01, 0.02, 5 }, focal[3] = { 0, 0, 0 };
+  vtkNew<vtkIllustrationView> view;
+  view->SetCamera(test::MakeCamera(eye, focal));
+  view->SetImageSize(800, 800);
+  vtkNew<vtkLineVisibilityFilter> whole, culled;
+  for (vtkLineVisibilityFilter* f : { whole.Get(), culled.Get() })
+  {
+    f->SetInputData(lines);
+    f->SetOccluderData(sheets->GetOutput());
+    f->SetView(view);
+    f->ComputeQuantitativeInvisibilityOn();
+    f->SetMinimumPieceLength(0);
+  }
+  culled->CullOccludersOn();
+  whole->Update();
+  culled->Update();
+  CHECK(culled->GetLocator()->GetNumberOfTracedTriangles() <
+    culled->GetLocator()->GetNumberOfTriangles() / 4);
+  CHECK(whole->GetOutput()->GetNumberOfLines() >= 40);
+  CHECK(test::SameLines(culled->GetOutput(), whole->GetOutput()));
+}
 
 vtkSmartPointer<vtkCamera> Parallel(const double eye[3], const double focal[3], double scale)
 {
@@ -197,6 +263,38 @@ int TestOccluderCulling(int, char*[])
   again.CheckSame("moved box");
   CHECK_EQ(again.Traced(), again.All());
 
+  // A fresh culled build; the occluders modified without a change (the same lines, the
+  // same rays): every object keeps its culled BVH; an object's occluding flag changes no
+  // BVH; the ball deformed again changes its lines, so the objects are culled again.
+  {
+    Pair same(scene, camera);
+    same.CheckSame("perspective, a fresh pair");
+    const vtkIdType first = same.Builds();
+    pts->Modified();
+    ball->Modified();
+    scene->Modified();
+    same.CheckSame("modified, not changed");
+    CHECK_EQ(same.Builds(), first);
+    CHECK(same.Traced() < same.All() / 2);
+    same.Hierarchy->SetOccludes("left", false);
+    same.CheckSame("a context plate");
+    CHECK_EQ(same.Builds(), first);
+    CHECK(same.Traced() < same.All() / 2);
+    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      pts->GetPoint(i, x);
+      x[0] += 0.1 * x[1];
+      pts->SetPoint(i, x);
+    }
+    pts->Modified();
+    ball->Modified();
+    scene->Modified();
+    same.CheckSame("deformed ball, same view");
+    CHECK(same.Builds() > first);
+    CHECK(same.Traced() < same.All() / 2);
+  }
+
   // ---- A view it cannot cull for: the eye among the hills, lines behind it.
   {
     const double inside[3] = { 0.3, -0.5, 0.45 }, ahead[3] = { 0.3, 2.0, 0.1 };
@@ -205,5 +303,47 @@ int TestOccluderCulling(int, char*[])
     CHECK_EQ(among.Traced(), among.All());
   }
 
+  // ---- A projection that does not meet at the camera's position (an explicit matrix
+  // centred 2 units behind it): whole BVHs.
+  {
+    auto offAxis = test::MakeCamera(low, focal);
+    vtkNew<vtkMatrix4x4> shift, centred;
+    shift->SetElement(2, 3, -2.0);
+    vtkMatrix4x4::Multiply4x4(
+      offAxis->GetProjectionTransformMatrix(800.0 / 600, -1, 1), shift, centred);
+    offAxis->SetExplicitProjectionTransformMatrix(centred);
+    offAxis->UseExplicitProjectionTransformMatrixOn();
+    Pair explicitly(scene, offAxis);
+    explicitly.CheckSame("explicit projection, centred behind the eye");
+    CHECK_EQ(explicitly.Traced(), explicitly.All());
+  }
+
+  // ---- Far from the origin: projected about the eye, the same drawing still culled.
+  {
+    auto far = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    far->DeepCopy(scene);
+    const double offset[3] = { 3e6, -1e6, 2e6 };
+    for (unsigned int b = 0; b < far->GetNumberOfBlocks(); ++b)
+    {
+      vtkPoints* bp = vtkPolyData::SafeDownCast(far->GetBlock(b))->GetPoints();
+      vtkNew<vtkPoints> shifted;
+      shifted->SetDataTypeToDouble();
+      shifted->SetNumberOfPoints(bp->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < bp->GetNumberOfPoints(); ++i)
+      {
+        double x[3];
+        bp->GetPoint(i, x);
+        shifted->SetPoint(i, x[0] + offset[0], x[1] + offset[1], x[2] + offset[2]);
+      }
+      vtkPolyData::SafeDownCast(far->GetBlock(b))->SetPoints(shifted);
+    }
+    const double farLow[3] = { low[0] + offset[0], low[1] + offset[1], low[2] + offset[2] };
+    const double farFocal[3] = { focal[0] + offset[0], focal[1] + offset[1], focal[2] + offset[2] };
+    Pair distant(far, test::MakeCamera(farLow, farFocal));
+    distant.CheckSame("3e6 from the origin");
+    CHECK(distant.Traced() < distant.All() / 2);
+  }
+
+  CheckStackedSheets();
   return test::Result("TestOccluderCulling");
 }
