@@ -58,6 +58,7 @@ int main(int argc, char* argv[])
   visibility->SetInputConnection(paths->GetOutputPort());
   visibility->SetOccluderConnection(surface->GetOutputPort());
   visibility->SetView(view);
+  visibility->CullOccludersOn(); // one drawing: BVHs of only the faces that can hide a line
 
   vtkNew<vtkLineStyleFilter> strokes;
   strokes->SetInputConnection(visibility->GetOutputPort());

@@ -39,6 +39,7 @@ visibility = vtkLineVisibilityFilter()
 visibility.SetInputConnection(paths.GetOutputPort())
 visibility.SetOccluderConnection(surface.GetOutputPort())
 visibility.SetView(view)
+visibility.CullOccludersOn()  # one drawing: BVHs of only the faces that can hide a line
 strokes = vtkLineStyleFilter()
 strokes.SetInputConnection(visibility.GetOutputPort())
 strokes.SetView(view)

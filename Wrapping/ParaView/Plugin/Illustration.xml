@@ -541,6 +541,15 @@
                          default_values="0">
         <BooleanDomain name="bool" />
       </IntVectorProperty>
+      <IntVectorProperty name="CullOccluders" command="SetCullOccluders" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Build the occluders' BVHs from only the faces that can hide these lines in this
+          view (the same drawing, faster for one view of a large mesh). The first camera
+          move after it builds the whole BVHs once. Off: one BVH for every view.
+        </Documentation>
+      </IntVectorProperty>
       <!-- Statistics of the last execution (rank 0's under MPI). -->
       <IdTypeVectorProperty name="NumberOfRays" command="GetNumberOfRays"
                             information_only="1" number_of_elements="1" default_values="0" />
