@@ -278,6 +278,9 @@ struct Visibility
   }
 };
 
+// Occluders of fewer faces are not culled (CullOccluders).
+constexpr vtkIdType CullFrom = 65536;
+
 // A value not known yet: a distributed run asks every process for it first.
 constexpr int Unknown = std::numeric_limits<int>::min();
 
@@ -870,8 +873,9 @@ int vtkLineVisibilityFilter::RequestData(
 
   // ---- The occluders: the locator rebuilds only what changed (culled to these lines'
   // rays when asked).
+  // (A smaller scene's whole BVHs take a few milliseconds, less than culling them.)
   std::shared_ptr<vtkIllustration::RayRegion> region;
-  if (this->CullOccluders)
+  if (this->CullOccluders && occluders && occluders->GetNumberOfCells() >= CullFrom)
   {
     region = std::make_shared<vtkIllustration::RayRegion>();
     if (!region->Build(Projection(this->View), lines))

@@ -165,8 +165,9 @@ public:
   /// are the same, the locator builds whole BVHs once and keeps them for every later
   /// view, as with this off. A view whose rays cannot be told this way (a line point at
   /// or behind the eye, a projection that does not meet at the camera's position) gets
-  /// whole BVHs. Default: off (an interactive view or an animation keeps one BVH for
-  /// every view); `illustrate render` turns it on.
+  /// whole BVHs, as do occluders of fewer than 65,536 faces (their whole BVHs take a few
+  /// milliseconds, less than culling). Default: off (an interactive view or an animation
+  /// keeps one BVH for every view); `illustrate render` turns it on.
   vtkSetMacro(CullOccluders, bool);
   vtkGetMacro(CullOccluders, bool);
   vtkBooleanMacro(CullOccluders, bool);

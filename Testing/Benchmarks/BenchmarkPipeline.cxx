@@ -10,6 +10,7 @@
 // VTK 9.1's vtkLoopSubdivisionFilter refuses Suzanne (a boundary vertex it cannot
 // subdivide), so the ~1M case is the twice-subdivided bunny.
 #include "vtkCamera.h"
+#include "vtkEmbreeOccluderLocator.h"
 #include "vtkFeatureLineChainer.h"
 #include "vtkFeatureLineExtractor.h"
 #include "vtkIllustrationView.h"
@@ -250,6 +251,22 @@ int main(int argc, char* argv[])
     const double tWrite = Since(t);
     std::remove(svg.c_str());
     const double tBuild = vis->GetBuildSeconds();
+    // The same visibility with culled occluders (CullOccluders: one drawing), on a filter
+    // of its own: the same pieces.
+    vtkNew<vtkLineVisibilityFilter> culled;
+    culled->SetInputConnection(ch->GetOutputPort());
+    culled->SetOccluderConnection(scene->GetOutputPort());
+    culled->SetView(view);
+    culled->CullOccludersOn();
+    t = Clock::now();
+    culled->Update();
+    const double tCulled = Since(t);
+    if (culled->GetOutput()->GetNumberOfLines() != vis->GetOutput()->GetNumberOfLines() ||
+      culled->GetOutput()->GetNumberOfPoints() != vis->GetOutput()->GetNumberOfPoints())
+    {
+      std::cerr << "culled occluders gave other pieces for " << c.File << std::endl;
+      return 1;
+    }
     // After a camera move: extraction (the scene stage is not re-executed), chaining and
     // visibility (the BVH is kept).
     camera->Azimuth(10);
@@ -263,13 +280,16 @@ int main(int argc, char* argv[])
       "%s\n  {\"mesh\": \"%s\", \"subdivisions\": %d, \"triangles\": %ld, \"edges\": %lld, "
       "\"paths\": %lld, \"rays\": %lld, \"read\": %.4f, \"extract\": %.4f, \"chain\": %.4f, "
       "\"visibility\": %.4f, \"bvh_build\": %.4f, \"write_svg\": %.4f, \"total\": %.4f, "
-      "\"scene_stage\": %.4f, "
+      "\"scene_stage\": %.4f, \"visibility_culled\": %.4f, \"bvh_build_culled\": %.4f, "
+      "\"traced_triangles_culled\": %lld, "
       "\"retrace_after_camera_move\": %.4f, \"triangles_per_second\": %.0f}",
       first ? "" : ",", c.File, c.Levels, tris,
       static_cast<long long>(ex->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(ch->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(vis->GetNumberOfRays()), tRead, tExtract, tChain, tVis, tBuild, tWrite,
-      total, tScene, tRetrace, tris / total);
+      total, tScene, tCulled, culled->GetBuildSeconds(),
+      static_cast<long long>(culled->GetLocator()->GetNumberOfTracedTriangles()), tRetrace,
+      tris / total);
     std::cout << buf << std::flush;
     first = false;
   }

@@ -78,8 +78,8 @@ check(visibility.GetLocator().GetNumberOfObjectBuilds() == builds, "no BVH build
 # Occluders culled to the lines' rays (one drawing): the same pieces, from fewer triangles.
 ball = vtkSphereSource()
 ball.SetCenter(0.4, 0.2, -1.2)
-ball.SetThetaResolution(120)
-ball.SetPhiResolution(60)
+ball.SetThetaResolution(300)
+ball.SetPhiResolution(150)  # (culled from 65,536 faces)
 pair = vtkMultiBlockDataSet()
 pair.SetBlock(0, cube.GetOutput())
 ball.Update()

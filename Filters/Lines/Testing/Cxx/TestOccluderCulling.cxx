@@ -104,7 +104,7 @@ struct Pair
   vtkIdType Builds() { return this->Locator()->GetNumberOfObjectBuilds(); }
 };
 
-// Six 40 x 40 sheets stacked closer than the merge distance (1e-7 of the diagonal), each a
+// Six 110 x 110 sheets stacked closer than the merge distance (1e-7 of the diagonal), each a
 // 0.3 to 0.9 of it above the one below, and short lines under them: a ray meets a chain
 // of hits that one surface counted nearest first sees as two.
 void CheckStackedSheets()
@@ -121,7 +121,7 @@ void CheckStackedSheets()
   for (int k = 0; k < 6; ++k)
   {
     vtkNew<vtkPlaneSource> sheet;
-    sheet->SetResolution(40, 40);
+    sheet->SetResolution(110, 110);
     sheet->SetOrigin(-1, -1, 0);
     sheet->SetPoint1(1, -1, 0);
     sheet->SetPoint2(-1, 1, 0);
@@ -293,6 +293,16 @@ int TestOccluderCulling(int, char*[])
     same.CheckSame("deformed ball, same view");
     CHECK(same.Builds() > first);
     CHECK(same.Traced() < same.All() / 2);
+  }
+
+  // ---- Occluders of fewer than 65,536 faces are not culled: the box, ball and plates
+  // alone.
+  {
+    auto small = test::BoxBallPlates(160, 80);
+    Pair few(small, camera);
+    few.Culled.Run();
+    CHECK(few.All() < 65536);
+    CHECK_EQ(few.Traced(), few.All());
   }
 
   // ---- A view it cannot cull for: the eye among the hills, lines behind it.
