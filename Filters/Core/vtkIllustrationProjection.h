@@ -124,8 +124,9 @@ public:
   /// Whether every ray towards the viewer (TowardsViewer) stays on the image of its start:
   /// the projection meets at the eye (perspective: the rows of x, y and w vanish there) or
   /// runs along the view direction (parallel: they do not change along it), within
-  /// 1e-12 of their size. True for vtkCamera's own projections, window centre and off-axis
-  /// screens included; false for a shear of a parallel view or an explicit projection
+  /// 1e-12 of their size, with a constant, positive w in a parallel view. True for
+  /// vtkCamera's own projections, window centre included; false for a shear of a parallel
+  /// view, an off-axis eye away from the camera's position, or an explicit projection
   /// matrix whose centre is elsewhere.
   bool RaysKeepTheirImage() const
   {
@@ -144,7 +145,11 @@ public:
         return false;
       }
     }
-    return true;
+    // Parallel: a w that does not change across the view either (and is positive), so
+    // that no point is seen mirrored.
+    const double* r = this->M[3];
+    return !this->Parallel ||
+      (r[3] > 0 && std::fabs(r[0]) + std::fabs(r[1]) + std::fabs(r[2]) <= 1e-12 * r[3]);
   }
 
   /// Whether `other` projects every point as this one does (the same matrix, eye,

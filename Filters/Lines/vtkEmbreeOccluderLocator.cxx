@@ -266,7 +266,7 @@ struct Instance
   std::shared_ptr<const Culled> Kept;
   // With Kept: the ray region and the world transform (row-major) it was culled for.
   std::shared_ptr<const vtkIllustration::RayRegion> CulledFor;
-  double CullTransform[16];
+  double CullTransform[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
   // The object's triangle (from FirstTri) that Embree's primitive `prim` is.
   vtkIdType TriangleOf(unsigned int prim) const
   {
@@ -478,7 +478,7 @@ void WorldTransform(vtkIllustrationObjectHierarchy* hierarchy,
 
 // The triangles of `inst`, placed by `m`, that can stop a ray of `region`; null when
 // every one can (the BVH is then built from the data set's triangles in place). Objects
-// that are not moved read their corners' grid positions from `grid` (2 a point, NaN at
+// that are not moved read their corners' grid positions and depths from `grid` (3 a point, NaN at
 // or behind the eye), made on first use for all the points.
 std::shared_ptr<const Instance::Culled> CullTo(const OccluderData& impl, const Instance& inst,
   const double m[16], const RayRegion& region, vtkIllustration::Scratch<float>& grid)
@@ -487,7 +487,7 @@ std::shared_ptr<const Instance::Culled> CullTo(const OccluderData& impl, const I
   const size_t numPoints = impl.Buf->NumPoints;
   if (identity && grid.empty() && numPoints > 0)
   {
-    grid.resize(2 * numPoints);
+    grid.resize(3 * numPoints);
     vtkSMPTools::For(0, static_cast<vtkIdType>(numPoints),
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -495,10 +495,10 @@ std::shared_ptr<const Instance::Culled> CullTo(const OccluderData& impl, const I
         {
           double x[3];
           impl.Point(static_cast<size_t>(v), x);
-          float* g = grid.data() + 2 * v;
-          if (!region.ToGrid(x, g[0], g[1]))
+          float* g = grid.data() + 3 * v;
+          if (!region.ToGrid(x, g[0], g[1], g[2]))
           {
-            g[0] = g[1] = std::numeric_limits<float>::quiet_NaN(); // kept
+            g[0] = g[1] = g[2] = std::numeric_limits<float>::quiet_NaN(); // kept
           }
         }
       });
@@ -509,11 +509,12 @@ std::shared_ptr<const Instance::Culled> CullTo(const OccluderData& impl, const I
     const unsigned int* tri = index + 3 * t;
     if (identity)
     {
-      const float* a = grid.data() + 2 * static_cast<size_t>(tri[0]);
-      const float* b = grid.data() + 2 * static_cast<size_t>(tri[1]);
-      const float* c = grid.data() + 2 * static_cast<size_t>(tri[2]);
+      const float* a = grid.data() + 3 * static_cast<size_t>(tri[0]);
+      const float* b = grid.data() + 3 * static_cast<size_t>(tri[1]);
+      const float* c = grid.data() + 3 * static_cast<size_t>(tri[2]);
       const float gx[3] = { a[0], b[0], c[0] }, gy[3] = { a[1], b[1], c[1] };
-      return region.CanStopGrid(gx, gy); // (NaN: kept)
+      const float gw[3] = { a[2], b[2], c[2] };
+      return region.CanStopGrid(gx, gy, gw); // (NaN: kept)
     }
     double c[3][3];
     for (int k = 0; k < 3; ++k)
@@ -561,9 +562,9 @@ std::shared_ptr<const Instance::Culled> CullTo(const OccluderData& impl, const I
         {
           // The corners' grid positions lie all over: fetched a few triangles ahead.
           const unsigned int* ahead = index + 3 * (t + 16);
-          vtkIllustration::Prefetch(grid.data() + 2 * static_cast<size_t>(ahead[0]));
-          vtkIllustration::Prefetch(grid.data() + 2 * static_cast<size_t>(ahead[1]));
-          vtkIllustration::Prefetch(grid.data() + 2 * static_cast<size_t>(ahead[2]));
+          vtkIllustration::Prefetch(grid.data() + 3 * static_cast<size_t>(ahead[0]));
+          vtkIllustration::Prefetch(grid.data() + 3 * static_cast<size_t>(ahead[1]));
+          vtkIllustration::Prefetch(grid.data() + 3 * static_cast<size_t>(ahead[2]));
         }
         const bool k = canStop(t);
         keep[static_cast<size_t>(t)] = k ? 1 : 0;
@@ -1102,17 +1103,16 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
   vtkIllustration::Scratch<float> pointGrid; // for culling (CullTo)
   // Whether `old` was built from the same triangles as `inst`, corner for corner.
   // (A culled one only for the same rays, the object placed as it was.)
+  // The previous build's culled objects were all culled for one region: whether it is
+  // this build's, asked once.
+  const vtkIllustration::RayRegion* previousRegion = nullptr;
+  for (const Instance& old : previous.Instances)
+  {
+    previousRegion = old.Kept ? old.CulledFor.get() : previousRegion;
+  }
+  const bool sameRegion = region && previousRegion && previousRegion->SameAs(*region);
   auto unchanged = [&](const Instance& old, const Instance& inst)
   {
-    if (old.Kept)
-    {
-      double m[16];
-      WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, m);
-      if (!region || !old.CulledFor->SameAs(*region) || !std::equal(m, m + 16, old.CullTransform))
-      {
-        return false;
-      }
-    }
     if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
       !std::equal(old.Built->Origin, old.Built->Origin + 3, current->Origin) ||
       old.Built->Scale != current->Scale || old.Built->SharedChanged() ||
@@ -1120,19 +1120,36 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
     {
       return false; // (an array changed in place no longer says what the BVH was built from)
     }
+    if (old.Kept)
+    {
+      // Culled: for the same rays, the object placed as it was, and (as it was culled in
+      // double precision) the same double corners.
+      double m[16];
+      WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, m);
+      if (!sameRegion || old.CulledFor.get() != previousRegion ||
+        !std::equal(m, m + 16, old.CullTransform) ||
+        (old.Built->ExactPoints == nullptr) != (current->ExactPoints == nullptr))
+      {
+        return false;
+      }
+    }
     const unsigned int* a = old.Built->Index + 3 * old.BuiltFirstTri;
     const unsigned int* b = current->Index + 3 * inst.FirstTri;
     const float* va = old.Built->Vertex;
     const float* vb = current->Vertex;
+    const double* da = old.Kept ? old.Built->ExactPoints : nullptr;
+    const double* db = current->ExactPoints;
     std::atomic<bool> same(true);
     vtkSMPTools::For(0, 3 * inst.NumTris,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType k = begin; k < end && same; ++k)
         {
-          const float* x = va + 3 * static_cast<size_t>(a[k]);
-          const float* y = vb + 3 * static_cast<size_t>(b[k]);
-          if (x[0] != y[0] || x[1] != y[1] || x[2] != y[2])
+          const size_t i = 3 * static_cast<size_t>(a[k]), j = 3 * static_cast<size_t>(b[k]);
+          const float* x = va + i;
+          const float* y = vb + j;
+          if (x[0] != y[0] || x[1] != y[1] || x[2] != y[2] ||
+            (da && (da[i] != db[j] || da[i + 1] != db[j + 1] || da[i + 2] != db[j + 2])))
           {
             same = false;
           }

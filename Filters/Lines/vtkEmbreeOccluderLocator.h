@@ -19,6 +19,11 @@
  * precision, in the same order) as in the last build keeps its BVH: only the objects
  * that deform or are replaced by other geometry are built again.
  *
+ * For one drawing, a ray region (SetRayRegion, set by vtkLineVisibilityFilter's
+ * CullOccluders) lets a build put into each BVH only the triangles that can stop a ray
+ * of that region; such BVHs answer only those rays, and Update() replaces them by whole
+ * ones when the region or an object's placement changes.
+ *
  * The data set's 32-bit triangle connectivity, and its float points when their array has
  * room for one spare point (vtkSceneSurfaceFilter allocates it so), are traced in place,
  * without a copy: the locator holds them. Changed in place (their arrays' or owners'
@@ -82,9 +87,10 @@ public:
   vtkGetObjectMacro(ObjectHierarchy, vtkIllustrationObjectHierarchy);
   ///@}
 
-  /// Rebuild when the data set or the locator changed; otherwise move the instances
-  /// when the object hierarchy changed. Errors are reported with vtkErrorMacro and
-  /// leave the locator empty (GetLastError()).
+  /// Rebuild when the data set or the locator changed; build whole BVHs when the current
+  /// ones are culled for another ray region (or none) or a culled object moved; otherwise
+  /// move the instances when the object hierarchy changed. Errors are reported with
+  /// vtkErrorMacro and leave the locator empty (GetLastError()).
   void Update() override;
 
   /// Build the BVHs from the data set (always; culled when a ray region is set).
@@ -125,7 +131,11 @@ public:
   /// that do not occlude (vtkIllustrationObjectHierarchy::SetOccludes) hide only their own
   /// lines (-1: none of them hides anything). When `throughContext` is given, it is set
   /// to whether the ray, hidden by nothing, crosses a context surface of another object
-  /// (the line is seen through it). Thread-safe after Update().
+  /// (the line is seen through it). Thread-safe after Update(). After a culled build
+  /// (SetRayRegion) only rays that start in that region and run towards the viewer are
+  /// answered as a whole build would. (With HIGH_QUALITY, Embree may report a hit twice:
+  /// the same distance, counted once, but a ray of more than 256 hits may then count
+  /// its far ones differently.)
   VTK_WRAPEXCLUDE int Occluders(const double p[3], const double dir[3], double tnear, double tfar,
     const vtkIdType* ignore, int numIgnore, bool count, double mergeDistance, int object = -1,
     bool* throughContext = nullptr) const;

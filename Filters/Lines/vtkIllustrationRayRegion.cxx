@@ -60,6 +60,8 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
   {
     std::copy(this->View.GetEye(), this->View.GetEye() + 3, this->Origin);
   }
+  const double* dir = this->View.GetDirection();
+  const double unit = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
   for (int i = 0; i < 3; ++i)
   {
     const double* r = this->View.GetRow(i < 2 ? i : 3);
@@ -67,6 +69,16 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
     this->Offset[i] = parallel
       ? r[0] * this->Origin[0] + r[1] * this->Origin[1] + r[2] * this->Origin[2] + r[3]
       : 0.0;
+    if (parallel && unit > 0)
+    {
+      // Rays are endless in a parallel view: what is left of the rows along the view
+      // direction (at most 1e-12 of them) is taken out, so that none drifts off its image.
+      const double along = (r[0] * dir[0] + r[1] * dir[1] + r[2] * dir[2]) / unit;
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Rows[i][k] -= along * dir[k];
+      }
+    }
   }
   // A ray starts where the trace puts it, up to the rounding of its coordinates: at most
   // a few units in their last place off its segment. In pixels, at the point nearest the
@@ -103,15 +115,12 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
       {
         double p[3];
         points->GetPoint(id, p);
-        if (!this->ToImage(p, q[0], q[1]) || !std::isfinite(q[0]) || !std::isfinite(q[1]))
+        double depth;
+        if (!this->ToImage(p, q[0], q[1], depth) || !std::isfinite(q[0]) || !std::isfinite(q[1]))
         {
           return false; // at or behind the eye: its segments' rays project anywhere
         }
         projected[static_cast<size_t>(id)] = 1;
-        const double d[3] = { p[0] - this->Origin[0], p[1] - this->Origin[1],
-          p[2] - this->Origin[2] };
-        const double depth = std::fabs(this->Rows[2][0] * d[0] + this->Rows[2][1] * d[1] +
-          this->Rows[2][2] * d[2] + this->Offset[2]);
         const double nx = std::fabs(2.0 * q[0] / w - 1.0), ny = std::fabs(1.0 - 2.0 * q[1] / h);
         perUnit = std::max(perUnit,
           0.5 * std::max(w * (rowSize(0) + nx * rowSize(2)), h * (rowSize(1) + ny * rowSize(2))) /
@@ -233,18 +242,22 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
 //------------------------------------------------------------------------------
 bool RayRegion::CanStop(const double a[3], const double b[3], const double c[3]) const
 {
-  float gx[3], gy[3];
-  if (!this->ToGrid(a, gx[0], gy[0]) || !this->ToGrid(b, gx[1], gy[1]) ||
-    !this->ToGrid(c, gx[2], gy[2]))
+  float gx[3], gy[3], gw[3];
+  if (!this->ToGrid(a, gx[0], gy[0], gw[0]) || !this->ToGrid(b, gx[1], gy[1], gw[1]) ||
+    !this->ToGrid(c, gx[2], gy[2], gw[2]))
   {
     return true; // a corner at or behind the eye: kept
   }
-  return this->CanStopGrid(gx, gy);
+  return this->CanStopGrid(gx, gy, gw);
 }
 
 //------------------------------------------------------------------------------
 bool RayRegion::SameAs(const RayRegion& other) const
 {
+  if (this == &other)
+  {
+    return true;
+  }
   return this->View.SameAs(other.View) &&
     std::equal(this->Origin, this->Origin + 3, other.Origin) && this->X0 == other.X0 &&
     this->Y0 == other.Y0 && this->Cell == other.Cell && this->NX == other.NX &&

@@ -15,10 +15,14 @@
  * through (or within 0.01 of a cell of) are marked. A triangle can stop a ray when its
  * projected box, widened by a thousandth of its size and of a cell, meets a marked cell
  * (a block mask, then a summed-area table, answer that in a few reads), or when a
- * corner lies at or behind the eye. Build() refuses (no culling) when a line point lies
- * at or behind the eye, when the rays do not keep their start's image (a camera whose
- * projection does not meet at its position: Projection::RaysKeepTheirImage), or when the
- * lines are too long to mark cheaply.
+ * corner lies at or behind the eye, or when its corners' depths differ more than
+ * 1e5 times (hits are confirmed within 1e-9 of a triangle's edges, which grows in the
+ * image with that ratio). Build() refuses (no culling) when there are no line segments
+ * or a line refers to a point that does not exist, when a line point lies at or behind
+ * the eye, when the rays do not keep their start's image (a camera whose projection does
+ * not meet at its position: Projection::RaysKeepTheirImage), when the lines span 1e7
+ * pixels or more or are too long to mark cheaply, or when the coordinates' rounding is
+ * more than a cell in the image (a small model far from the origin).
  */
 #ifndef vtkIllustrationRayRegion_h
 #define vtkIllustrationRayRegion_h
@@ -45,11 +49,11 @@ public:
   /// Whether a ray of the region can meet the triangle of world corners a, b, c.
   bool CanStop(const double a[3], const double b[3], const double c[3]) const;
 
-  /// The same in two steps: the grid coordinates of a world point (false: at or behind
-  /// the eye, where a triangle is kept), and whether a ray can meet the triangle whose
-  /// corners have grid coordinates gx, gy.
-  bool ToGrid(const double p[3], float& gx, float& gy) const;
-  bool CanStopGrid(const float gx[3], const float gy[3]) const;
+  /// The same in two steps: the grid coordinates and depth of a world point (false: at
+  /// or behind the eye, or beyond any grid, where a triangle is kept), and whether a ray
+  /// can meet the triangle whose corners have grid coordinates gx, gy and depths gw.
+  bool ToGrid(const double p[3], float& gx, float& gy, float& gw) const;
+  bool CanStopGrid(const float gx[3], const float gy[3], const float gw[3]) const;
 
   /// Whether the two regions are the same (the same view, grid and marked cells).
   bool SameAs(const RayRegion& other) const;
@@ -59,9 +63,9 @@ public:
   vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->NX) * this->NY; }
 
 private:
-  /// The image position of a world point, projected about Origin (false: at or behind
-  /// the eye).
-  bool ToImage(const double p[3], double& x, double& y) const;
+  /// The image position of a world point, projected about Origin, and its depth (1 in a
+  /// parallel view); false: at or behind the eye.
+  bool ToImage(const double p[3], double& x, double& y, double& w) const;
 
   Projection View;
   // The projection about a point of the scene, Origin (the eye, in perspective): the rows
@@ -80,7 +84,7 @@ private:
   std::vector<unsigned char> Blocks; // BX x BY: 1 where a cell is marked
 };
 
-inline bool RayRegion::ToImage(const double p[3], double& x, double& y) const
+inline bool RayRegion::ToImage(const double p[3], double& x, double& y, double& w) const
 {
   const double d[3] = { p[0] - this->Origin[0], p[1] - this->Origin[1], p[2] - this->Origin[2] };
   double h[3];
@@ -89,28 +93,36 @@ inline bool RayRegion::ToImage(const double p[3], double& x, double& y) const
     h[i] =
       this->Rows[i][0] * d[0] + this->Rows[i][1] * d[1] + this->Rows[i][2] * d[2] + this->Offset[i];
   }
-  if (!this->View.IsParallel() && !(h[2] > this->View.GetMinDepth()))
+  if (!(h[2] > (this->View.IsParallel() ? 0.0 : this->View.GetMinDepth())))
   {
     return false;
   }
   x = (h[0] / h[2] + 1.0) * 0.5 * this->View.GetWidth();
   y = (1.0 - h[1] / h[2]) * 0.5 * this->View.GetHeight();
+  w = h[2];
   return true;
 }
 
-inline bool RayRegion::ToGrid(const double p[3], float& gx, float& gy) const
+inline bool RayRegion::ToGrid(const double p[3], float& gx, float& gy, float& gw) const
 {
-  double x, y;
-  if (!this->ToImage(p, x, y))
+  double x, y, w;
+  if (!this->ToImage(p, x, y, w))
   {
     return false;
   }
-  gx = static_cast<float>((x - this->X0) / this->Cell);
-  gy = static_cast<float>((y - this->Y0) / this->Cell);
+  x = (x - this->X0) / this->Cell;
+  y = (y - this->Y0) / this->Cell;
+  if (!(std::fabs(x) <= 1e30 && std::fabs(y) <= 1e30 && w <= 1e30))
+  {
+    return false; // (beyond what a float holds)
+  }
+  gx = static_cast<float>(x);
+  gy = static_cast<float>(y);
+  gw = static_cast<float>(w);
   return true;
 }
 
-inline bool RayRegion::CanStopGrid(const float gx[3], const float gy[3]) const
+inline bool RayRegion::CanStopGrid(const float gx[3], const float gy[3], const float gw[3]) const
 {
   if (this->Sum.empty())
   {
@@ -122,6 +134,12 @@ inline bool RayRegion::CanStopGrid(const float gx[3], const float gy[3]) const
     {
       return true; // not a number (a corner at or behind the eye), or beyond any grid: kept
     }
+  }
+  // A hit is confirmed within 1e-9 of the triangle's edges: in the image that grows
+  // with the ratio of its corners' depths. Beyond 1e5 (a corner almost at the eye), kept.
+  if (std::max({ gw[0], gw[1], gw[2] }) > 1e5f * std::min({ gw[0], gw[1], gw[2] }))
+  {
+    return true;
   }
   const float xmin = std::min({ gx[0], gx[1], gx[2] }), xmax = std::max({ gx[0], gx[1], gx[2] });
   const float ymin = std::min({ gy[0], gy[1], gy[2] }), ymax = std::max({ gy[0], gy[1], gy[2] });

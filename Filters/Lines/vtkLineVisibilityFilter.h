@@ -156,18 +156,17 @@ public:
 
   ///@{
   /// Build the occluders' BVHs from only the triangles that can hide a point of these
-  /// lines in this view: those whose image meets one of the cells (of about a pixel)
-  /// that the lines' images pass through. Every ray runs from a line point straight
-  /// towards the eye, so it stays on that point's image: the drawing is the same, and
-  /// the BVH build, most of the visibility stage of one drawing of a large mesh, takes a
-  /// fraction of its time. Those BVHs serve only these rays: when the filter executes
-  /// again for other lines, another view or objects moved otherwise, and the occluders
-  /// are the same, the locator builds whole BVHs once and keeps them for every later
-  /// view, as with this off. A view whose rays cannot be told this way (a line point at
-  /// or behind the eye, a projection that does not meet at the camera's position) gets
-  /// whole BVHs, as do occluders of fewer than 65,536 faces (their whole BVHs take a few
-  /// milliseconds, less than culling). Default: off (an interactive view or an animation
-  /// keeps one BVH for every view); `illustrate render` turns it on.
+  /// lines in this view: those whose image meets one of the cells (of a pixel, larger when
+  /// the lines span more than 1,024 pixels) that the lines' images pass through. Every ray runs
+  /// from a line point straight towards the eye, so it stays on that point's image: the drawing is
+  /// the same, and the BVH build, most of the visibility stage of one drawing of a large mesh,
+  /// takes a fraction of its time. Those BVHs serve only these rays: when the filter executes again
+  /// for other lines, another view or objects moved otherwise, and the occluders are the same, the
+  /// locator builds whole BVHs once and keeps them for every later view, as with this off. A view
+  /// whose rays cannot be told this way (a line point at or behind the eye, a projection that does
+  /// not meet at the camera's position) gets whole BVHs, as do occluders of fewer than 65,536 faces
+  /// (their whole BVHs take a few milliseconds, less than culling). Default: off (an interactive
+  /// view or an animation keeps one BVH for every view); `illustrate render` turns it on.
   vtkSetMacro(CullOccluders, bool);
   vtkGetMacro(CullOccluders, bool);
   vtkBooleanMacro(CullOccluders, bool);
