@@ -166,6 +166,23 @@ void CheckStackedSheets()
   CHECK(test::SameLines(culled->GetOutput(), whole->GetOutput()));
 }
 
+// Shear a block's points in place (coordinate `to` += k * coordinate `from`), and say so.
+void Shear(vtkMultiBlockDataSet* scene, unsigned int block, double k, int to, int from)
+{
+  auto* pd = vtkPolyData::SafeDownCast(scene->GetBlock(block));
+  vtkPoints* pts = pd->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    pts->GetPoint(i, x);
+    x[to] += k * x[from];
+    pts->SetPoint(i, x);
+  }
+  pts->Modified();
+  pd->Modified();
+  scene->Modified();
+}
+
 vtkSmartPointer<vtkCamera> Parallel(const double eye[3], const double focal[3], double scale)
 {
   auto camera = test::MakeCamera(eye, focal);
@@ -240,18 +257,7 @@ int TestOccluderCulling(int, char*[])
   CHECK_EQ(again.Traced(), again.All());
 
   // New occluders (the ball deformed): culled again, as the view asks.
-  auto* ball = vtkPolyData::SafeDownCast(scene->GetBlock(1));
-  vtkPoints* pts = ball->GetPoints();
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    pts->GetPoint(i, x);
-    x[1] += 0.2 * x[0];
-    pts->SetPoint(i, x);
-  }
-  pts->Modified();
-  ball->Modified();
-  scene->Modified();
+  Shear(scene, 1, 0.2, 1, 0);
   builds = again.Builds();
   again.CheckSame("deformed ball");
   CHECK_EQ(again.Builds(), builds + 1); // (the others keep their whole BVHs)
@@ -270,9 +276,7 @@ int TestOccluderCulling(int, char*[])
     Pair same(scene, camera);
     same.CheckSame("perspective, a fresh pair");
     const vtkIdType first = same.Builds();
-    pts->Modified();
-    ball->Modified();
-    scene->Modified();
+    Shear(scene, 1, 0.0, 0, 1); // (modified, the same points)
     same.CheckSame("modified, not changed");
     CHECK_EQ(same.Builds(), first);
     CHECK(same.Traced() < same.All() / 2);
@@ -280,16 +284,7 @@ int TestOccluderCulling(int, char*[])
     same.CheckSame("a context plate");
     CHECK_EQ(same.Builds(), first);
     CHECK(same.Traced() < same.All() / 2);
-    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-    {
-      double x[3];
-      pts->GetPoint(i, x);
-      x[0] += 0.1 * x[1];
-      pts->SetPoint(i, x);
-    }
-    pts->Modified();
-    ball->Modified();
-    scene->Modified();
+    Shear(scene, 1, 0.1, 0, 1);
     same.CheckSame("deformed ball, same view");
     CHECK(same.Builds() > first);
     CHECK(same.Traced() < same.All() / 2);
