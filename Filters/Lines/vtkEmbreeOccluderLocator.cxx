@@ -869,9 +869,7 @@ void vtkEmbreeOccluderLocator::Update()
   const Internals& impl = *this->Impl;
   const bool moved =
     this->ObjectHierarchy && this->ObjectHierarchy->GetMTime() > impl.TransformsFor;
-  if (this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime ||
-    (!impl.Top && this->GetMTime() > this->BuildTime) ||
-    (impl.Top && impl.Buf->AnyInPlaceChanged()))
+  if (this->OccludersChanged())
   {
     this->Build(true);
   }
@@ -889,6 +887,21 @@ void vtkEmbreeOccluderLocator::Update()
       this->Impl->ReleaseScenes();
     }
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkEmbreeOccluderLocator::OccludersChanged()
+{
+  const Internals& impl = *this->Impl;
+  return this->MTime > this->BuildTime || this->DataSet->GetMTime() > this->BuildTime ||
+    (!impl.Top && this->GetMTime() > this->BuildTime) ||
+    (impl.Top && impl.Buf->AnyInPlaceChanged());
+}
+
+//------------------------------------------------------------------------------
+bool vtkEmbreeOccluderLocator::WouldUseRayRegion()
+{
+  return !this->DataSet || this->OccludersChanged() || this->Impl->CulledFor;
 }
 
 //------------------------------------------------------------------------------
@@ -1101,8 +1114,6 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
   impl.BuiltQuality = this->BuildQuality;
   const std::shared_ptr<const Buffers> current = impl.Buf;
   vtkIllustration::Scratch<float> pointGrid; // for culling (CullTo)
-  // Whether `old` was built from the same triangles as `inst`, corner for corner.
-  // (A culled one only for the same rays, the object placed as it was.)
   // The previous build's culled objects were all culled for one region: whether it is
   // this build's, asked once.
   const vtkIllustration::RayRegion* previousRegion = nullptr;
@@ -1111,6 +1122,8 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
     previousRegion = old.Kept ? old.CulledFor.get() : previousRegion;
   }
   const bool sameRegion = region && previousRegion && previousRegion->SameAs(*region);
+  // Whether `old` was built from the same triangles as `inst`, corner for corner (a
+  // culled one only for the same rays, the object placed as it was).
   auto unchanged = [&](const Instance& old, const Instance& inst)
   {
     if (!old.Scene || old.Object != inst.Object || old.NumTris != inst.NumTris ||
@@ -1126,8 +1139,7 @@ void vtkEmbreeOccluderLocator::Build(bool cull)
       // double precision) the same double corners.
       double m[16];
       WorldTransform(this->ObjectHierarchy, impl.Names, inst.Object, m);
-      if (!sameRegion || old.CulledFor.get() != previousRegion ||
-        !std::equal(m, m + 16, old.CullTransform) ||
+      if (!sameRegion || !std::equal(m, m + 16, old.CullTransform) ||
         (old.Built->ExactPoints == nullptr) != (current->ExactPoints == nullptr))
       {
         return false;
@@ -1442,11 +1454,14 @@ bool vtkEmbreeOccluderLocator::CulledMoved() const
 {
   for (const Instance& inst : this->Impl->Instances)
   {
-    double m[16];
-    WorldTransform(this->ObjectHierarchy, this->Impl->Names, inst.Object, m);
-    if (inst.Kept && !std::equal(m, m + 16, inst.CullTransform))
+    if (inst.Kept)
     {
-      return true;
+      double m[16];
+      WorldTransform(this->ObjectHierarchy, this->Impl->Names, inst.Object, m);
+      if (!std::equal(m, m + 16, inst.CullTransform))
+      {
+        return true;
+      }
     }
   }
   return false;

@@ -156,6 +156,11 @@ public:
   /// not modify the locator.
   VTK_WRAPEXCLUDE void SetRayRegion(std::shared_ptr<const vtkIllustration::RayRegion> region);
 
+  /// Whether the next Update() reads the ray region: it builds (the data set or the
+  /// locator changed), or the current BVHs are culled (and the region says whether they
+  /// still serve). Otherwise the region is not looked at, and a caller need not make one.
+  bool WouldUseRayRegion();
+
   /// Triangles in the BVHs of the last build: GetNumberOfTriangles(), or fewer when they
   /// were culled to a ray region.
   vtkIdType GetNumberOfTracedTriangles() const;
@@ -179,6 +184,7 @@ private:
 
   bool UpdateTransforms();
   void Build(bool cull);
+  bool OccludersChanged();  // whether Update() builds: the data set or the locator changed
   bool CulledMoved() const; // whether an object of culled BVHs has another transform now
   bool Triangulate(vtkPolyData* pd);
 

@@ -30,7 +30,6 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
 {
   this->View = view;
   this->NX = this->NY = 0;
-  this->Marked = 0;
   this->Sum.clear();
   this->Blocks.clear();
   vtkPoints* points = lines ? lines->GetPoints() : nullptr;
@@ -96,7 +95,6 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
   std::vector<char> projected(static_cast<size_t>(numPoints), 0);
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
   double length = 0.0; // of the projected segments, in pixels
-  vtkIdType first = -1;
   auto iter = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
   {
@@ -130,7 +128,6 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
         x1 = std::max(x1, q[0]);
         y0 = std::min(y0, q[1]);
         y1 = std::max(y1, q[1]);
-        first = first < 0 ? id : first;
       }
       if (k > 0)
       {
@@ -140,7 +137,7 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
     }
   }
   const double extent = std::max(x1 - x0, y1 - y0);
-  if (first < 0 || !(extent < 1e7))
+  if (!(x1 >= x0) || !(extent < 1e7)) // (no segment, or spanning too much)
   {
     return false;
   }
@@ -234,7 +231,6 @@ bool RayRegion::Build(const Projection& view, vtkPolyData* lines)
       row += mark[j * nx + i];
       this->Sum[(j + 1) * (nx + 1) + i + 1] = this->Sum[j * (nx + 1) + i + 1] + row;
     }
-    this->Marked += row;
   }
   return true;
 }

@@ -58,10 +58,6 @@ public:
   /// Whether the two regions are the same (the same view, grid and marked cells).
   bool SameAs(const RayRegion& other) const;
 
-  /// Marked cells, and cells of the grid.
-  vtkIdType GetNumberOfMarkedCells() const { return this->Marked; }
-  vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->NX) * this->NY; }
-
 private:
   /// The image position of a world point, projected about Origin, and its depth (1 in a
   /// parallel view); false: at or behind the eye.
@@ -77,7 +73,6 @@ private:
   double Offset[3] = { 0, 0, 1 };
   double X0 = 0, Y0 = 0, Cell = 1; // the grid's corner and cell size, in pixels
   int NX = 0, NY = 0;
-  vtkIdType Marked = 0;
   std::vector<std::uint32_t> Sum;      // (NX + 1) x (NY + 1): marked cells below and left
   static constexpr int BlockShift = 4; // blocks of 16 x 16 cells
   int BX = 0, BY = 0;

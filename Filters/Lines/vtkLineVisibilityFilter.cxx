@@ -874,8 +874,11 @@ int vtkLineVisibilityFilter::RequestData(
   // ---- The occluders: the locator rebuilds only what changed (culled to these lines'
   // rays when asked).
   // (A smaller scene's whole BVHs take a few milliseconds, less than culling them.)
+  this->Locator->SetDataSet(occluders);
+  this->Locator->SetObjectHierarchy(this->ObjectHierarchy);
   std::shared_ptr<vtkIllustration::RayRegion> region;
-  if (this->CullOccluders && occluders && occluders->GetNumberOfCells() >= CullFrom)
+  if (this->CullOccluders && occluders && occluders->GetNumberOfCells() >= CullFrom &&
+    this->Locator->WouldUseRayRegion())
   {
     region = std::make_shared<vtkIllustration::RayRegion>();
     if (!region->Build(Projection(this->View), lines))
@@ -884,8 +887,6 @@ int vtkLineVisibilityFilter::RequestData(
     }
   }
   this->Locator->SetRayRegion(region);
-  this->Locator->SetDataSet(occluders);
-  this->Locator->SetObjectHierarchy(this->ObjectHierarchy);
   this->Locator->Update();
   const bool built = !*this->Locator->GetLastError();
   if (!built)
