@@ -148,27 +148,16 @@ struct Buffers
 std::string CheckTraceable(vtkDataArray* points)
 {
   const vtkIdType n = points->GetNumberOfTuples();
-  std::atomic<vtkIdType> firstBad(n);
   const auto tuples = vtk::DataArrayTupleRange<3>(points);
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
+  const vtkIdType bad = vtkIllustration::FirstWhere(n,
+    [&](vtkIdType i)
     {
-      for (vtkIdType i = begin; i < end && begin < firstBad.load(); ++i)
-      {
-        const double x = tuples[i][0], y = tuples[i][1], z = tuples[i][2];
-        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-        {
-          vtkIdType seen = firstBad.load();
-          while (i < seen && !firstBad.compare_exchange_weak(seen, i))
-          {
-          }
-          return;
-        }
-      }
+      const double x = tuples[i][0], y = tuples[i][1], z = tuples[i][2];
+      return !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z);
     });
-  if (firstBad.load() < n)
+  if (bad < n)
   {
-    return "occluder point " + std::to_string(static_cast<long long>(firstBad.load())) +
+    return "occluder point " + std::to_string(static_cast<long long>(bad)) +
       " has a coordinate that is not a finite number";
   }
   return std::string();

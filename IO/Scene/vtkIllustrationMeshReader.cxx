@@ -4,6 +4,7 @@
 #include "vtkIllustrationMessages.h"
 
 #include "vtkIllustrationObjects.h"
+#include "vtkIllustrationParallel.h"
 
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
@@ -11,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkExecutive.h"
+#include "vtkFloatArray.h"
 #include "vtkIllustrationGLTFReader.h"
 #include "vtkIllustrationPLYReader.h"
 #include "vtkInformation.h"
@@ -211,28 +213,41 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
   {
     return "the mesh has no polygons";
   }
-  vtkPoints* pts = pd->GetPoints();
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    pts->GetPoint(i, x);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      return "point " + std::to_string(i) + " has a NaN or infinite coordinate";
-    }
-  }
+  // The points and ids are checked in parallel; a message names the first bad one.
+  vtkDataArray* xyz = pd->GetPoints()->GetData();
   const vtkIdType np = pd->GetNumberOfPoints();
+  auto* floats = xyz->GetNumberOfComponents() == 3 ? vtkFloatArray::FastDownCast(xyz) : nullptr;
+  const float* f = floats ? floats->GetPointer(0) : nullptr;
+  const vtkIdType badPoint = vtkIllustration::FirstWhere(np,
+    [&](vtkIdType i)
+    {
+      double x[3];
+      if (f)
+      {
+        x[0] = f[3 * i];
+        x[1] = f[3 * i + 1];
+        x[2] = f[3 * i + 2];
+      }
+      else
+      {
+        xyz->GetTuple(i, x);
+      }
+      return !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]);
+    });
+  if (badPoint < np)
+  {
+    return "point " + std::to_string(badPoint) + " has a NaN or infinite coordinate";
+  }
   vtkCellArray* polys = pd->GetPolys();
   auto checkIds = [&](auto* conn) -> std::string
   {
     const auto* ids = conn->GetPointer(0);
     const vtkIdType n = conn->GetNumberOfValues();
-    for (vtkIdType i = 0; i < n; ++i)
+    const vtkIdType bad =
+      vtkIllustration::FirstWhere(n, [&](vtkIdType i) { return ids[i] < 0 || ids[i] >= np; });
+    if (bad < n)
     {
-      if (ids[i] < 0 || ids[i] >= np)
-      {
-        return "a polygon refers to point " + std::to_string(ids[i]) + ", which does not exist";
-      }
+      return "a polygon refers to point " + std::to_string(ids[bad]) + ", which does not exist";
     }
     return std::string();
   };

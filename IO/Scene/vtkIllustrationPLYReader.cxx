@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkIllustrationPLYReader.h"
 
+#include "vtkIllustrationParallel.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -17,6 +19,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -782,9 +785,70 @@ void ReadBinary(const unsigned char* data, size_t size, const Header& h, bool sw
     const bool plain = isFace && PlainFaces(e, swap);
     if (plain)
     {
-      // Two passes: the lengths (to size the arrays once), then the indices, straight
-      // into the cell array's own arrays.
       const size_t start = pos;
+      const bool isSigned = e.Props[0].Scalar == INT32;
+      const uint32_t vertexCount = static_cast<uint32_t>(faces.Vertices);
+      // A corner's id, checked (Index throws for the first one that names no vertex).
+      auto bad = [&](long long face, uint32_t id)
+      {
+        int32_t s;
+        std::memcpy(&s, &id, 4);
+        faces.Index(face, isSigned ? static_cast<double>(s) : static_cast<double>(id));
+      };
+      vtkNew<vtkTypeInt32Array> offsets, conn;
+      // Faces of one length n (all triangles, say): the rows lie 1 + 4n bytes apart
+      // exactly when every row's length byte at those places is n (the walk below would
+      // step from one to the next), which is checked, and the rows read, in parallel.
+      const unsigned n0 = pos < size ? data[pos] : 0;
+      const size_t row = 1 + 4ull * n0;
+      const vtkIdType count = static_cast<vtkIdType>(e.Count);
+      bool uniform = n0 > 0 && count > 0 && (size - pos) / row >= static_cast<size_t>(count) &&
+        static_cast<double>(n0) * static_cast<double>(count) <
+          static_cast<double>(std::numeric_limits<int32_t>::max());
+      uniform = uniform &&
+        vtkIllustration::FirstWhere(count,
+          [&](vtkIdType i) { return data[start + row * static_cast<size_t>(i)] != n0; }) == count;
+      if (uniform)
+      {
+        offsets->SetNumberOfValues(count + 1);
+        conn->SetNumberOfValues(count * static_cast<vtkIdType>(n0));
+        int32_t* o = offsets->GetPointer(0);
+        int32_t* c = conn->GetPointer(0);
+        std::atomic<bool> anyBad(false); // a corner that names no vertex
+        vtkSMPTools::For(0, count,
+          [&](vtkIdType begin, vtkIdType end)
+          {
+            for (vtkIdType i = begin; i < end; ++i)
+            {
+              const unsigned char* r = data + start + row * static_cast<size_t>(i) + 1;
+              o[i] = static_cast<int32_t>(i * n0);
+              for (unsigned k = 0; k < n0; ++k)
+              {
+                uint32_t id;
+                std::memcpy(&id, r + 4 * k, 4);
+                c[i * n0 + k] = static_cast<int32_t>(id);
+                if (id >= vertexCount)
+                {
+                  anyBad.store(true, std::memory_order_relaxed);
+                }
+              }
+            }
+          });
+        if (anyBad.load())
+        {
+          const vtkIdType corners = count * static_cast<vtkIdType>(n0);
+          const vtkIdType corner = vtkIllustration::FirstWhere(
+            corners, [&](vtkIdType j) { return static_cast<uint32_t>(c[j]) >= vertexCount; });
+          bad(corner / n0, static_cast<uint32_t>(c[corner]));
+        }
+        o[count] = static_cast<int32_t>(count * n0);
+        pos = start + row * static_cast<size_t>(count);
+        faces.Direct = vtkSmartPointer<vtkCellArray>::New();
+        faces.Direct->SetData(offsets, conn);
+        continue;
+      }
+      // Otherwise two passes: the lengths (to size the arrays once), then the indices,
+      // straight into the cell array's own arrays.
       size_t total = 0;
       for (long long i = 0; i < e.Count; ++i)
       {
@@ -804,9 +868,6 @@ void ReadBinary(const unsigned char* data, size_t size, const Header& h, bool sw
       {
         throw Failure("the PLY faces have more than 2^31 corners in all");
       }
-      const bool isSigned = e.Props[0].Scalar == INT32;
-      const uint32_t vertexCount = static_cast<uint32_t>(faces.Vertices);
-      vtkNew<vtkTypeInt32Array> offsets, conn;
       offsets->SetNumberOfValues(static_cast<vtkIdType>(e.Count) + 1);
       conn->SetNumberOfValues(static_cast<vtkIdType>(total));
       int32_t* o = offsets->GetPointer(0);
@@ -823,9 +884,7 @@ void ReadBinary(const unsigned char* data, size_t size, const Header& h, bool sw
           std::memcpy(&id, data + at, 4);
           if (id >= vertexCount)
           {
-            int32_t s;
-            std::memcpy(&s, &id, 4);
-            faces.Index(i, isSigned ? static_cast<double>(s) : static_cast<double>(id));
+            bad(i, id);
           }
           c[filled++] = static_cast<int32_t>(id);
         }

@@ -112,7 +112,8 @@ bool Same(vtkPolyData* ours, vtkPolyData* vtk, const std::string& what)
   return same;
 }
 
-// A mesh written as ASCII or binary PLY, with the given vertex properties.
+// A mesh written as ASCII or binary PLY, with the given vertex properties; its faces'
+// lengths as `count` ("ushort" or "uchar").
 struct Mesh
 {
   std::vector<std::array<double, 3>> Points;
@@ -132,7 +133,8 @@ void Put(std::string& out, T v, bool big)
 }
 
 std::string Ply(const Mesh& m, const std::string& format, const std::string& coord = "float",
-  const std::string& eol = "\n", const std::string& before = "")
+  const std::string& eol = "\n", const std::string& before = "",
+  const std::string& count = "ushort")
 {
   std::string h = before + "ply" + eol + "format " + format + " 1.0" + eol + "comment test" + eol +
     "element vertex " + std::to_string(m.Points.size()) + eol;
@@ -141,8 +143,8 @@ std::string Ply(const Mesh& m, const std::string& format, const std::string& coo
     h += "property " + coord + " " + c + eol;
   }
   h += "property uchar red" + eol + "property uchar green" + eol + "property uchar blue" + eol;
-  h += "element face " + std::to_string(m.Faces.size()) + eol +
-    "property list ushort int vertex_indices" + eol + "end_header" + eol;
+  h += "element face " + std::to_string(m.Faces.size()) + eol + "property list " + count +
+    " int vertex_indices" + eol + "end_header" + eol;
   if (format == "ascii")
   {
     for (size_t i = 0; i < m.Points.size(); ++i)
@@ -183,7 +185,14 @@ std::string Ply(const Mesh& m, const std::string& format, const std::string& coo
   }
   for (const auto& f : m.Faces)
   {
-    Put(h, static_cast<uint16_t>(f.size()), big);
+    if (count == "uchar")
+    {
+      Put(h, static_cast<uint8_t>(f.size()), big);
+    }
+    else
+    {
+      Put(h, static_cast<uint16_t>(f.size()), big);
+    }
     for (int v : f)
     {
       Put(h, static_cast<int32_t>(v), big);
@@ -338,6 +347,77 @@ int TestPLYReader(int, char*[])
     CHECK_EQ(error, std::string());
     CHECK(
       read->GetNumberOfPolys() == 1 && read->GetPoint(1)[0] == 1.0 && read->GetPoint(2)[1] == 1.0);
+  }
+
+  // ---- Faces of one length with uchar lengths and int indices (the usual binary PLY) are
+  // read in parallel: the polygons are VTK's, the first bad index is the one named, and
+  // a file whose lengths vary (only its last face) is read one face at a time, alike.
+  // 90,000 points and 178,802 triangles or 89,401 quads: enough for several threads.
+  {
+    Mesh triangles, quads;
+    const int side = 300;
+    for (int j = 0; j < side; ++j)
+    {
+      for (int i = 0; i < side; ++i)
+      {
+        const std::array<double, 3> x = { 0.01 * i, 0.01 * j, 0.001 * ((i * j) % 17) };
+        triangles.Points.push_back(x);
+        quads.Points.push_back(x);
+      }
+    }
+    for (int j = 0; j + 1 < side; ++j)
+    {
+      for (int i = 0; i + 1 < side; ++i)
+      {
+        const int v = j * side + i;
+        triangles.Faces.push_back({ v, v + 1, v + side + 1 });
+        triangles.Faces.push_back({ v, v + side + 1, v + side });
+        quads.Faces.push_back({ v, v + 1, v + side + 1, v + side });
+      }
+    }
+    Mesh mixed = triangles;
+    mixed.Faces.back() = { 0, 1, side + 1, side };
+    struct Case
+    {
+      const char* What;
+      const Mesh* M;
+    };
+    for (const Case& c : { Case{ "triangles", &triangles }, Case{ "quads", &quads },
+           Case{ "triangles and a last quad", &mixed } })
+    {
+      const std::string path = TempName("uniform");
+      Write(path, Ply(*c.M, "binary_little_endian", "float", "\n", "", "uchar"));
+      vtkNew<vtkIllustrationPLYReader> ours;
+      ours->SetFileName(path.c_str());
+      ours->Update();
+      vtkNew<vtkPLYReader> vtk;
+      vtk->SetFileName(path.c_str());
+      vtk->Update();
+      std::remove(path.c_str());
+      CHECK_EQ(std::string(ours->GetLastError()), std::string());
+      CHECK_EQ(ours->GetOutput()->GetNumberOfPolys(), static_cast<vtkIdType>(c.M->Faces.size()));
+      CHECK(Same(ours->GetOutput(), vtk->GetOutput(), c.What));
+    }
+    // Indices that name no vertex at faces 150,000 and 100,000: the first is named.
+    Mesh bad = triangles;
+    bad.Faces[150000][0] = -5;
+    bad.Faces[100000][2] = side * side;
+    std::string error;
+    auto read = Read(Ply(bad, "binary_little_endian", "float", "\n", "", "uchar"), error);
+    CHECK(
+      error.find("face 100000 refers to vertex 90000, which does not exist") != std::string::npos);
+    CHECK_EQ(read->GetNumberOfPoints(), vtkIdType(0));
+    bad.Faces[100000][2] = 7;
+    read = Read(Ply(bad, "binary_little_endian", "float", "\n", "", "uchar"), error);
+    CHECK(error.find("face 150000 refers to vertex -5") != std::string::npos);
+    // Cut in the middle of the faces, or a byte short: truncated.
+    const std::string whole = Ply(triangles, "binary_little_endian", "float", "\n", "", "uchar");
+    for (size_t cut : { whole.size() / 2 + 3, whole.size() - 1 })
+    {
+      read = Read(whole.substr(0, cut), error);
+      CHECK(error.find("truncated") != std::string::npos);
+      CHECK_EQ(read->GetNumberOfPoints(), vtkIdType(0));
+    }
   }
 
   // ---- Malformed files: a message each, an empty output.
