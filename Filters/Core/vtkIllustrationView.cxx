@@ -4,6 +4,7 @@
 #include "vtkIllustrationSetters.h"
 
 #include "vtkIllustrationOwned.h"
+#include "vtkIllustrationParallel.h"
 
 #include "vtkCamera.h"
 #include "vtkCompositeDataIterator.h"
@@ -15,6 +16,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -40,9 +42,13 @@ const NamedView NamedViews[] = {
   { "iso", { 1, 1, 1 }, { 0, 1, 0 } }, // normalised below
 };
 
-// Calls fn(point) for every point of a data set or of the leaves of a composite.
-template <typename Fn>
-void ForEachPoint(vtkDataObject* data, Fn&& fn)
+// Folds every point of a data set or of the leaves of a composite into `acc`, with
+// fn(acc, point). A large data set of float or double points goes in parallel: runs of
+// consecutive points are each folded into a copy of `acc`, and the copies are merged
+// into it in point order with merge(acc, run). That is one serial pass's result when
+// fn and merge take minima and maxima that keep the first value met on ties.
+template <typename Acc, typename Fn, typename Merge>
+void FoldPoints(vtkDataObject* data, Acc& acc, const Fn& fn, const Merge& merge)
 {
   auto visit = [&](vtkDataSet* ds)
   {
@@ -54,35 +60,62 @@ void ForEachPoint(vtkDataObject* data, Fn&& fn)
     auto* ps = vtkPointSet::SafeDownCast(ds);
     vtkDataArray* xyz = ps && ps->GetPoints() ? ps->GetPoints()->GetData() : nullptr;
     const vtkIdType n = ds->GetNumberOfPoints();
-    double p[3];
-    if (xyz && xyz->GetNumberOfComponents() == 3 && xyz->GetNumberOfTuples() == n)
+    const bool shaped = xyz && xyz->GetNumberOfComponents() == 3 && xyz->GetNumberOfTuples() == n;
+    const float* floats = shaped && vtkFloatArray::FastDownCast(xyz)
+      ? vtkFloatArray::FastDownCast(xyz)->GetPointer(0)
+      : nullptr;
+    const double* doubles = shaped && vtkDoubleArray::FastDownCast(xyz)
+      ? vtkDoubleArray::FastDownCast(xyz)->GetPointer(0)
+      : nullptr;
+    if (!floats && !doubles)
     {
-      if (auto* f = vtkFloatArray::FastDownCast(xyz))
+      double p[3];
+      for (vtkIdType i = 0; i < n; ++i)
       {
-        const float* x = f->GetPointer(0);
-        for (vtkIdType i = 0; i < n; ++i, x += 3)
-        {
-          p[0] = x[0];
-          p[1] = x[1];
-          p[2] = x[2];
-          fn(p);
-        }
-        return;
+        ds->GetPoint(i, p);
+        fn(acc, p);
       }
-      if (auto* d = vtkDoubleArray::FastDownCast(xyz))
-      {
-        const double* x = d->GetPointer(0);
-        for (vtkIdType i = 0; i < n; ++i, x += 3)
-        {
-          fn(x);
-        }
-        return;
-      }
+      return;
     }
-    for (vtkIdType i = 0; i < n; ++i)
+    auto fold = [&](vtkIdType begin, vtkIdType end, Acc& into)
     {
-      ds->GetPoint(i, p);
-      fn(p);
+      if (floats)
+      {
+        double p[3];
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          p[0] = floats[3 * i];
+          p[1] = floats[3 * i + 1];
+          p[2] = floats[3 * i + 2];
+          fn(into, p);
+        }
+      }
+      else
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          fn(into, doubles + 3 * i);
+        }
+      }
+    };
+    const vtkIdType runs = std::min<vtkIdType>(8, n / vtkIllustration::ThreadedFrom);
+    if (runs < 2)
+    {
+      fold(0, n, acc);
+      return;
+    }
+    std::vector<Acc> folded(static_cast<size_t>(runs), acc);
+    vtkSMPTools::For(0, runs, 1,
+      [&](vtkIdType r0, vtkIdType r1)
+      {
+        for (vtkIdType r = r0; r < r1; ++r)
+        {
+          fold(n * r / runs, n * (r + 1) / runs, folded[static_cast<size_t>(r)]);
+        }
+      });
+    for (const Acc& run : folded)
+    {
+      merge(acc, run);
     }
   };
   if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
@@ -387,34 +420,43 @@ bool vtkIllustrationView::FrameScene(
   const double trueUp[3] = { back[1] * right[2] - back[2] * right[1],
     back[2] * right[0] - back[0] * right[2], back[0] * right[1] - back[1] * right[0] };
   const double c0[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  auto forEachPoint = [&](auto&& fn)
+  // Folds fn(acc, right, up, depth) over the finite points (see FoldPoints).
+  auto foldPoints = [&](auto& acc, auto&& fn, auto&& merge)
   {
-    ForEachPoint(scene,
-      [&](const double p[3])
+    FoldPoints(
+      scene, acc,
+      [&](auto& into, const double p[3])
       {
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
         {
           return; // not drawable: the scene stage refuses it
         }
         const double d[3] = { p[0] - c0[0], p[1] - c0[1], p[2] - c0[2] };
-        fn(d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
+        fn(into, d[0] * right[0] + d[1] * right[1] + d[2] * right[2],
           d[0] * trueUp[0] + d[1] * trueUp[1] + d[2] * trueUp[2],
           d[0] * back[0] + d[1] * back[1] + d[2] * back[2]);
-      });
+      },
+      merge);
   };
-  // Centre the projected extents, then fit them.
-  double rMin = HUGE_VAL, rMax = -HUGE_VAL, uMin = HUGE_VAL, uMax = -HUGE_VAL;
-  double zMin = HUGE_VAL, zMax = -HUGE_VAL; // depth, for the perspective fit below
-  forEachPoint(
-    [&](double r, double u, double z)
+  // Centre the projected extents, then fit them. The extents of (right, up, depth):
+  // minima, then maxima.
+  std::array<double, 6> extents = { HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  auto widen = [](std::array<double, 6>& e, const std::array<double, 6>& by)
+  {
+    for (int k = 0; k < 3; ++k)
     {
-      rMin = std::min(rMin, r);
-      rMax = std::max(rMax, r);
-      uMin = std::min(uMin, u);
-      uMax = std::max(uMax, u);
-      zMin = std::min(zMin, z);
-      zMax = std::max(zMax, z);
-    });
+      e[k] = std::min(e[k], by[k]);
+      e[k + 3] = std::max(e[k + 3], by[k + 3]);
+    }
+  };
+  foldPoints(
+    extents,
+    [&](std::array<double, 6>& e, double r, double u, double z) {
+      widen(e, { r, u, z, r, u, z });
+    },
+    widen);
+  double rMin = extents[0], uMin = extents[1], zMin = extents[2];
+  double rMax = extents[3], uMax = extents[4], zMax = extents[5];
   if (!(rMax >= rMin))
   {
     rMin = uMin = -1;
@@ -436,12 +478,14 @@ bool vtkIllustrationView::FrameScene(
     std::max(floor, std::max(0.5 * (uMax - uMin), 0.5 * (rMax - rMin) / aspect));
   // Perspective: the distance at which every point lies inside the frustum.
   double dist = 0.0;
-  forEachPoint(
-    [&](double r, double u, double z)
+  foldPoints(
+    dist,
+    [&](double& d, double r, double u, double z)
     {
-      dist = std::max(dist, z + margin * std::fabs(r - rc) / tanH);
-      dist = std::max(dist, z + margin * std::fabs(u - uc) / tanV);
-    });
+      d = std::max(d, z + margin * std::fabs(r - rc) / tanH);
+      d = std::max(d, z + margin * std::fabs(u - uc) / tanV);
+    },
+    [](double& d, double by) { d = std::max(d, by); });
   dist = std::max(dist, margin * extent / tanV);
   double focal[3] = { c[0], c[1], c[2] };
   double eye[3] = { c[0] + dist * dir[0], c[1] + dist * dir[1], c[2] + dist * dir[2] };
@@ -460,24 +504,37 @@ bool vtkIllustrationView::FrameScene(
       double Lo[2] = { HUGE_VAL, HUGE_VAL }, Hi[2] = { -HUGE_VAL, -HUGE_VAL };
       double ZLo[2] = { 0, 0 }, ZHi[2] = { 0, 0 };
     };
+    // A slice's extremes keep the first point met on ties (and so do their merges).
+    auto extend = [](Slice& sl, int k, double lo, double zLo, double hi, double zHi)
+    {
+      if (lo < sl.Lo[k])
+      {
+        sl.Lo[k] = lo;
+        sl.ZLo[k] = zLo;
+      }
+      if (hi > sl.Hi[k])
+      {
+        sl.Hi[k] = hi;
+        sl.ZHi[k] = zHi;
+      }
+    };
     std::vector<Slice> slices(bins);
-    forEachPoint(
-      [&](double r, double u, double z)
+    foldPoints(
+      slices,
+      [&](std::vector<Slice>& into, double r, double u, double z)
       {
         const double at = std::min(static_cast<double>(bins - 1), (z - zMin) / zSpan * bins);
-        Slice& sl = slices[at > 0 ? static_cast<size_t>(at) : 0];
-        const double v[2] = { r, u };
-        for (int k = 0; k < 2; ++k)
+        Slice& sl = into[at > 0 ? static_cast<size_t>(at) : 0];
+        extend(sl, 0, r, z, r, z);
+        extend(sl, 1, u, z, u, z);
+      },
+      [&](std::vector<Slice>& into, const std::vector<Slice>& by)
+      {
+        for (size_t b = 0; b < into.size(); ++b)
         {
-          if (v[k] < sl.Lo[k])
+          for (int k = 0; k < 2; ++k)
           {
-            sl.Lo[k] = v[k];
-            sl.ZLo[k] = z;
-          }
-          if (v[k] > sl.Hi[k])
-          {
-            sl.Hi[k] = v[k];
-            sl.ZHi[k] = z;
+            extend(into[b], k, by[b].Lo[k], by[b].ZLo[k], by[b].Hi[k], by[b].ZHi[k]);
           }
         }
       });

@@ -6,6 +6,7 @@
 #include "vtkPolyData.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCamera.h"
 #include "vtkCubeSource.h"
 #include "vtkIllustrationProjection.h"
 #include "vtkIllustrationView.h"
@@ -191,6 +192,55 @@ int TestIllustrationView(int, char*[])
     CHECK(!view->FrameScene(dir, along, pair, true)); // up along the direction
     const double zero[3] = { 0, 0, 0 };
     CHECK(!view->FrameScene(zero, up, pair, true));
+  }
+  // ---- Framing a large data set goes over its points in parallel runs: the camera is
+  // the one of the same points in blocks of 10,000 (each framed on one thread, in
+  // order), to the bit, perspective and parallel, float and double points. Seen along z,
+  // the points tie often (integer x and y, fine depths): which of two equal extremes a
+  // depth slice keeps is the first met, in parallel too.
+  for (int type : { VTK_FLOAT, VTK_DOUBLE })
+  {
+    const vtkIdType n = 300000, block = 10000;
+    vtkNew<vtkPoints> all;
+    all->SetDataType(type);
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    for (vtkIdType b = 0; b < n / block; ++b)
+    {
+      vtkNew<vtkPoints> part;
+      part->SetDataType(type);
+      for (vtkIdType i = b * block; i < (b + 1) * block; ++i)
+      {
+        const double x[3] = { static_cast<double>((i * 7919) % 41),
+          static_cast<double>((i * 104729) % 37), 1e-4 * static_cast<double>((i * 13) % 99991) };
+        all->InsertNextPoint(x);
+        part->InsertNextPoint(x);
+      }
+      vtkNew<vtkPolyData> pd;
+      pd->SetPoints(part);
+      blocks->SetBlock(static_cast<unsigned int>(b), pd);
+    }
+    vtkNew<vtkPolyData> whole;
+    whole->SetPoints(all);
+    for (int c = 0; c < 4; ++c)
+    {
+      const bool parallel = c % 2 == 1;
+      const double dir[3] = { c < 2 ? 1 : 0, c < 2 ? 0.7 : 0, c < 2 ? 0.4 : 1 };
+      const double up[3] = { 0, 1, 0 };
+      vtkNew<vtkIllustrationView> one, many;
+      one->SetImageSize(640, 480);
+      many->SetImageSize(640, 480);
+      CHECK(one->FrameScene(dir, up, whole, parallel));
+      CHECK(many->FrameScene(dir, up, blocks, parallel));
+      vtkCamera* a = one->GetCamera();
+      vtkCamera* b = many->GetCamera();
+      for (int k = 0; k < 3; ++k)
+      {
+        CHECK_EQ(a->GetPosition()[k], b->GetPosition()[k]);
+        CHECK_EQ(a->GetFocalPoint()[k], b->GetFocalPoint()[k]);
+      }
+      CHECK_EQ(a->GetParallelScale(), b->GetParallelScale());
+      CHECK_EQ(a->GetViewAngle(), b->GetViewAngle());
+    }
   }
   return test::Result("TestIllustrationView");
 }
