@@ -348,8 +348,11 @@ struct WeldAndTriangulate
     }
     // By hash, and by index within one hash: for many points a radix sort of two 16-bit
     // digits, stable (the keys are made in index order); for few (an object of a large
-    // scene), a comparison sort, which does not go over 2^16 digits twice.
-    if (np < 65536)
+    // scene), a comparison sort, which does not go over 2^16 digits twice. The radix
+    // passes go in parallel over a few consecutive parts of the keys: each part counts
+    // its digits, and each digit's keys are laid out part by part, so every pass is
+    // stable whatever the number of parts.
+    if (np < vtkIllustration::ThreadedFrom)
     {
       std::sort(keys.begin(), keys.end(),
         [](const Key& a, const Key& b)
@@ -357,23 +360,53 @@ struct WeldAndTriangulate
     }
     else
     {
+      constexpr size_t Digits = 65536;
+      const vtkIdType parts = std::max<vtkIdType>(1,
+        std::min<vtkIdType>(
+          { vtkSMPTools::GetEstimatedNumberOfThreads(), 8, np / vtkIllustration::ThreadedFrom }));
       vtkIllustration::Scratch<Key> sorted(keys.size());
-      std::vector<size_t> start(65537);
+      // start[p * Digits + d]: part p's count of digit d, then where its next key goes.
+      std::vector<size_t> start(static_cast<size_t>(parts) * Digits);
       for (int shift = 0; shift < 32; shift += 16)
       {
-        std::fill(start.begin(), start.end(), 0);
-        for (const Key& k : keys)
+        auto digit = [shift](const Key& k) { return (k.Hash >> shift) & 0xffff; };
+        vtkSMPTools::For(0, parts, 1,
+          [&](vtkIdType p0, vtkIdType p1)
+          {
+            for (vtkIdType p = p0; p < p1; ++p)
+            {
+              size_t* count = start.data() + static_cast<size_t>(p) * Digits;
+              std::fill(count, count + Digits, 0);
+              for (vtkIdType i = np * p / parts; i < np * (p + 1) / parts; ++i)
+              {
+                ++count[digit(keys[static_cast<size_t>(i)])];
+              }
+            }
+          });
+        size_t at = 0;
+        for (size_t d = 0; d < Digits; ++d)
         {
-          ++start[((k.Hash >> shift) & 0xffff) + 1];
+          for (vtkIdType p = 0; p < parts; ++p)
+          {
+            size_t& c = start[static_cast<size_t>(p) * Digits + d];
+            const size_t n = c;
+            c = at;
+            at += n;
+          }
         }
-        for (size_t d = 0; d < 65536; ++d)
-        {
-          start[d + 1] += start[d];
-        }
-        for (const Key& k : keys)
-        {
-          sorted[start[(k.Hash >> shift) & 0xffff]++] = k;
-        }
+        vtkSMPTools::For(0, parts, 1,
+          [&](vtkIdType p0, vtkIdType p1)
+          {
+            for (vtkIdType p = p0; p < p1; ++p)
+            {
+              size_t* next = start.data() + static_cast<size_t>(p) * Digits;
+              for (vtkIdType i = np * p / parts; i < np * (p + 1) / parts; ++i)
+              {
+                const Key& k = keys[static_cast<size_t>(i)];
+                sorted[next[digit(k)]++] = k;
+              }
+            }
+          });
         keys.swap(sorted);
       }
     }
@@ -929,8 +962,17 @@ void VertexNormals(Mesh& m, const signed char* sign = nullptr)
 // written by one thread.
 struct EdgeSides
 {
-  std::vector<int> RowStart;                // per vertex, into Sides
-  vtkIllustration::Scratch<uint32_t> Sides; // (face << 2) | slot; faces are below 2^29
+  std::vector<int> RowStart; // per vertex, into Sides
+  // One side of an edge from its lower end a, as a sort key:
+  // (other end << 32) | (face << 3) | (slot << 1) | forward (the face runs a -> other).
+  vtkIllustration::Scratch<uint64_t> Sides;
+
+  static uint64_t Side(int a, int b, vtkIdType face, int slot)
+  {
+    const bool forward = a < b;
+    return (static_cast<uint64_t>(forward ? b : a) << 32) | (static_cast<uint64_t>(face) << 3) |
+      (static_cast<uint64_t>(slot) << 1) | (forward ? 1u : 0u);
+  }
 
   // In parallel without atomics: the faces are split into a few consecutive parts, each
   // counts its sides per vertex in its own row of counts, and each vertex's list takes
@@ -939,7 +981,8 @@ struct EdgeSides
   void List(const Mesh& m)
   {
     constexpr vtkIdType Ahead = 16; // faces
-    static_assert(MaximumIds < (1 << 29), "a face and its slot fit 32 bits");
+    static_assert(
+      MaximumIds < (1 << 29), "a face, its slot and direction fit a side's low 32 bits");
     const vtkIdType numPoints = m.NumPoints;
     const vtkIdType numTris = m.NumFaces;
     const vtkIdType parts = std::max<vtkIdType>(1,
@@ -1000,8 +1043,8 @@ struct EdgeSides
             const Tri& t = m.Faces[f];
             for (int k = 0; k < 3; ++k)
             {
-              this->Sides[fill[std::min(t[k], t[(k + 1) % 3])]++] =
-                (static_cast<uint32_t>(f) << 2) | k;
+              const int a = t[k], b = t[(k + 1) % 3];
+              this->Sides[fill[std::min(a, b)]++] = Side(a, b, f, k);
             }
           }
         }
@@ -1012,53 +1055,29 @@ struct EdgeSides
 struct EdgeTopology
 {
   Mesh& M;
-  const EdgeSides& E;
+  EdgeSides& E;
   vtkIllustration::AbortCheck& Abort;
-  vtkSMPThreadLocal<std::vector<uint64_t>> Local;
 
-  // One side of an edge from its lower end a, as a sort key:
-  // (other end << 32) | (face << 3) | (slot << 1) | forward (the face runs a -> other).
   static int Other(uint64_t side) { return static_cast<int>(side >> 32); }
   static int Face(uint64_t side) { return static_cast<int>((side >> 3) & 0x1fffffff); }
   static int Slot(uint64_t side) { return static_cast<int>((side >> 1) & 3); }
   static bool Forward(uint64_t side) { return (side & 1) != 0; }
 
-  static constexpr vtkIdType Ahead = 8;
-
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    std::vector<uint64_t>& row = this->Local.Local();
     for (vtkIdType a = begin; a < end; ++a)
     {
       if ((a - begin) % 65536 == 0 && this->Abort())
       {
         return;
       }
-      row.clear();
-      if (a + Ahead < end)
-      {
-        // The faces of a list a few vertices on are fetched while this one is sorted
-        // (each side reads its face: the reads go all over the faces).
-        for (int j = this->E.RowStart[a + Ahead]; j < this->E.RowStart[a + Ahead + 1]; ++j)
-        {
-          vtkIllustration::Prefetch(&this->M.Faces[this->E.Sides[j] >> 2]);
-        }
-      }
-      for (int j = this->E.RowStart[a]; j < this->E.RowStart[a + 1]; ++j)
-      {
-        const uint32_t code = this->E.Sides[j];
-        const int f = static_cast<int>(code >> 2), k = static_cast<int>(code & 3);
-        const Tri& t = this->M.Faces[f];
-        const bool forward = t[k] == a;
-        row.push_back((static_cast<uint64_t>(forward ? t[(k + 1) % 3] : t[k]) << 32) |
-          (static_cast<uint64_t>(code) << 1) | (forward ? 1u : 0u));
-      }
-      // Unique keys: an insertion sort for the usual short lists (about six),
-      // std::sort for a vertex of many faces (a fan's centre).
-      const size_t n = row.size();
+      // Unique keys, sorted in place: an insertion sort for the usual short lists
+      // (about six), std::sort for a vertex of many faces (a fan's centre).
+      uint64_t* row = this->E.Sides.data() + this->E.RowStart[a];
+      const size_t n = static_cast<size_t>(this->E.RowStart[a + 1] - this->E.RowStart[a]);
       if (n > 24)
       {
-        std::sort(row.begin(), row.end());
+        std::sort(row, row + n);
       }
       else
       {
@@ -1080,7 +1099,7 @@ struct EdgeTopology
         {
           ++j;
         }
-        this->Classify(row.data() + i, j - i);
+        this->Classify(row + i, j - i);
         i = j;
       }
     }
@@ -1852,9 +1871,9 @@ int vtkSceneSurfaceFilter::RequestData(
 
   EdgeSides sides;
   sides.List(mesh);
-  EdgeTopology topology{ mesh, sides, abort, {} };
+  EdgeTopology topology{ mesh, sides, abort };
   vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.NumPoints), topology);
-  vtkIllustration::Scratch<uint32_t>().swap(sides.Sides);
+  vtkIllustration::Scratch<uint64_t>().swap(sides.Sides);
   std::vector<int>().swap(sides.RowStart);
   if (abort())
   {
