@@ -31,7 +31,6 @@
 #include "vtkType.h"
 
 #include <atomic>
-
 #include <memory>
 #include <new>
 #include <type_traits>

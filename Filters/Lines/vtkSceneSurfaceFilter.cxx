@@ -105,42 +105,98 @@ struct Range
   vtkIdType FirstPoint = 0, NumPoints = 0, FirstTri = 0, NumTris = 0;
 };
 
+// Sets the number of tuples of `a`, keeping its values (SetNumberOfTuples alone drops
+// them when the array grows beyond what it has allocated).
+void SetTuplesKeeping(vtkDataArray* a, vtkIdType n)
+{
+  if (n * a->GetNumberOfComponents() > a->GetSize())
+  {
+    a->Resize(n);
+  }
+  a->SetNumberOfTuples(n);
+}
+
 // The welded points: in single precision when every input point is (half the memory),
-// read back as doubles (exactly). Resized, then filled in parallel.
+// read back as doubles (exactly). Resized, then filled in parallel. They are kept in the
+// VTK array that becomes the output's points (no copy).
 struct WeldedPoints
 {
   bool Float = true;
-  vtkIllustration::Scratch<std::array<float, 3>> F;
-  vtkIllustration::Scratch<Vec3> D;
-  size_t size() const { return this->Float ? this->F.size() : this->D.size(); }
-  void resize(size_t n) { this->Float ? this->F.resize(n) : this->D.resize(n); }
+  vtkSmartPointer<vtkDataArray> Array; // a vtkFloatArray or vtkDoubleArray of 3 components
+  size_t size() const
+  {
+    return this->Array ? static_cast<size_t>(this->Array->GetNumberOfTuples()) : 0;
+  }
+  void resize(size_t n)
+  {
+    if (!this->Array)
+    {
+      this->Array = vtk::TakeSmartPointer(
+        this->Float ? static_cast<vtkDataArray*>(vtkFloatArray::New()) : vtkDoubleArray::New());
+      this->Array->SetNumberOfComponents(3);
+    }
+    SetTuplesKeeping(this->Array, static_cast<vtkIdType>(n));
+    this->F = this->Float ? static_cast<vtkFloatArray*>(this->Array.Get())->GetPointer(0) : nullptr;
+    this->D =
+      this->Float ? nullptr : static_cast<vtkDoubleArray*>(this->Array.Get())->GetPointer(0);
+  }
   void Set(size_t i, const double x[3])
   {
     if (this->Float)
     {
-      this->F[i] = { static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]) };
+      for (int k = 0; k < 3; ++k)
+      {
+        this->F[3 * i + k] = static_cast<float>(x[k]);
+      }
     }
     else
     {
-      this->D[i] = { x[0], x[1], x[2] };
+      std::copy(x, x + 3, this->D + 3 * i);
     }
   }
   Vec3 operator[](size_t i) const
   {
-    return this->Float ? Vec3{ this->F[i][0], this->F[i][1], this->F[i][2] } : this->D[i];
+    return this->Float ? Vec3{ this->F[3 * i], this->F[3 * i + 1], this->F[3 * i + 2] }
+                       : Vec3{ this->D[3 * i], this->D[3 * i + 1], this->D[3 * i + 2] };
   }
   void Release()
   {
-    decltype(this->F)().swap(this->F);
-    decltype(this->D)().swap(this->D);
+    this->Array = nullptr;
+    this->F = nullptr;
+    this->D = nullptr;
   }
+
+private:
+  float* F = nullptr; // the array's values (after each resize)
+  double* D = nullptr;
+};
+
+// The welded faces (3 point ids each), kept in the VTK array that becomes the output's
+// connectivity (no copy). Reserve before the first face; resize and push_back keep what
+// is there.
+struct WeldedTris
+{
+  vtkSmartPointer<vtkTypeInt32Array> Ids = vtkSmartPointer<vtkTypeInt32Array>::New();
+  size_t size() const { return static_cast<size_t>(this->Ids->GetNumberOfValues() / 3); }
+  void reserve(size_t n) { this->Ids->Allocate(3 * static_cast<vtkIdType>(n)); }
+  void resize(size_t n) { SetTuplesKeeping(this->Ids, 3 * static_cast<vtkIdType>(n)); }
+  void push_back(const Tri& t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Ids->InsertNextValue(t[k]);
+    }
+  }
+  Tri* data() { return reinterpret_cast<Tri*>(this->Ids->GetPointer(0)); }
+  Tri& operator[](size_t f) { return this->data()[f]; }
+  void Release() { this->Ids = vtkSmartPointer<vtkTypeInt32Array>::New(); }
 };
 
 // The scene as the stages below build it.
 struct Mesh
 {
   WeldedPoints Points;
-  vtkIllustration::Scratch<Tri> Tris;
+  WeldedTris Tris;
   std::vector<double> TriLabel; // empty without a label array
   // Distributed runs (Keyed): per point the smallest input global id welded into it, per
   // face its input cell (TriCell, while welding) and that cell's global id (-1: none).
@@ -603,6 +659,7 @@ struct WeldAndTriangulate
     {
       this->M.TriLabel.resize(first + at.back());
     }
+    Tri* tris = this->M.Tris.data();
     vtkSMPTools::For(0, numBlocks,
       [&](vtkIdType b0, vtkIdType b1)
       {
@@ -613,8 +670,7 @@ struct WeldAndTriangulate
           {
             if (keep[k])
             {
-              this->M.Tris[out] = { welded[id(3 * k)], welded[id(3 * k + 1)],
-                welded[id(3 * k + 2)] };
+              tris[out] = { welded[id(3 * k)], welded[id(3 * k + 1)], welded[id(3 * k + 2)] };
               if (this->M.Keyed)
               {
                 this->M.TriCell[out] = polyOffset + k;
@@ -965,8 +1021,13 @@ struct EdgeSides
   std::vector<int> RowStart; // per vertex, into Sides
   // One side of an edge from its lower end a, as a sort key:
   // (other end << 32) | (face << 3) | (slot << 1) | forward (the face runs a -> other).
-  vtkIllustration::Scratch<uint64_t> Sides;
+  // Three a face: as many bytes as the faces' normals (three doubles), whose array holds
+  // them until the normals are computed (`room` in List), when the output has one.
+  uint64_t* Sides = nullptr;
+  vtkIllustration::Scratch<uint64_t> Own; // the sides without that room
 
+  // The side from corner a to corner b (a != b: the scene has no face with a repeated
+  // corner), of slot `slot` of `face`.
   static uint64_t Side(int a, int b, vtkIdType face, int slot)
   {
     const bool forward = a < b;
@@ -978,7 +1039,7 @@ struct EdgeSides
   // counts its sides per vertex in its own row of counts, and each vertex's list takes
   // the parts' sides in part order (so every list is in face order, for any number of
   // threads; EdgeTopology sorts the lists, which needs no order).
-  void List(const Mesh& m)
+  void List(const Mesh& m, void* room)
   {
     constexpr vtkIdType Ahead = 16; // faces
     static_assert(
@@ -1020,7 +1081,16 @@ struct EdgeSides
       }
     }
     this->RowStart[numPoints] = at;
-    this->Sides.resize(static_cast<size_t>(at));
+    // (Every slot of every face is one side: `at` is 3 a face.)
+    if (room)
+    {
+      this->Sides = static_cast<uint64_t*>(room);
+    }
+    else
+    {
+      this->Own.resize(static_cast<size_t>(at));
+      this->Sides = this->Own.data();
+    }
     vtkSMPTools::For(0, parts, 1,
       [&](vtkIdType p0, vtkIdType p1)
       {
@@ -1036,8 +1106,7 @@ struct EdgeSides
               const Tri& u = m.Faces[f + Ahead];
               for (int k = 0; k < 3; ++k)
               {
-                vtkIllustration::Prefetch(
-                  this->Sides.data() + fill[std::min(u[k], u[(k + 1) % 3])]);
+                vtkIllustration::Prefetch(this->Sides + fill[std::min(u[k], u[(k + 1) % 3])]);
               }
             }
             const Tri& t = m.Faces[f];
@@ -1073,7 +1142,7 @@ struct EdgeTopology
       }
       // Unique keys, sorted in place: an insertion sort for the usual short lists
       // (about six), std::sort for a vertex of many faces (a fan's centre).
-      uint64_t* row = this->E.Sides.data() + this->E.RowStart[a];
+      uint64_t* row = this->E.Sides + this->E.RowStart[a];
       const size_t n = static_cast<size_t>(this->E.RowStart[a + 1] - this->E.RowStart[a]);
       if (n > 24)
       {
@@ -1404,27 +1473,74 @@ struct OutputArrays
   }
 };
 
-// Allocate the output's arrays for the sizes given (normals, neighbours and classes
-// left for the stages to fill; only the `normals` asked for) and name the objects. `filled(a)` runs
-// once the points, connectivity, objects, labels and keys are allocated and before the stages'
-// arrays are: it fills them and frees what they were made from, whose memory the stages' arrays
-// then reuse (the peak of the whole filter).
+// The Normals point and cell arrays of `out` that `normals` asks for (left for the
+// stages to fill), pointed to by `a`. The scene stage allocates the cell normals before
+// the edge topology, whose lists of sides they hold until the normals are computed,
+// and the point normals after it, so that those and the lists are never held at once
+// (the filter's peak).
+void AllocateNormals(NormalArrays normals, vtkPolyData* out, OutputArrays& a)
+{
+  // A Normals array of `n` tuples when `wanted` (its values at `at`), else none.
+  auto newNormals = [](bool wanted, vtkIdType n, double*& at)
+  {
+    vtkSmartPointer<vtkDoubleArray> array;
+    if (wanted)
+    {
+      array = vtkSmartPointer<vtkDoubleArray>::New();
+      array->SetName(vtkIllustration::NormalsArray);
+      array->SetNumberOfComponents(3);
+      array->SetNumberOfTuples(n);
+      at = array->GetPointer(0);
+    }
+    return array;
+  };
+  if (normals.Vertices)
+  {
+    out->GetPointData()->SetNormals(newNormals(true, a.NumPoints, a.VertexNormals));
+  }
+  if (normals.Faces)
+  {
+    out->GetCellData()->SetNormals(newNormals(true, a.NumTris, a.FaceNormals));
+  }
+}
+
+// Allocate the output's arrays for the sizes given (neighbours, classes and, with
+// `withNormals`, the `normals` asked for, left for the stages to fill) and name the
+// objects. `filled(a)` runs once the points, connectivity, objects, labels and keys are
+// allocated and before the stages' arrays are: it fills them and frees what they were
+// made from, whose memory the stages' arrays then reuse (the peak of the whole filter).
+// The points and connectivity are `madePoints` and `madeConn` when given (adopted).
 template <typename FilledFn>
 OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloat, bool labels,
   bool keyed, NormalArrays normals, const std::vector<std::string>& objectNames, vtkPolyData* out,
-  FilledFn&& filled)
+  FilledFn&& filled, bool withNormals = true, vtkDataArray* madePoints = nullptr,
+  vtkTypeInt32Array* madeConn = nullptr)
 {
   OutputArrays a;
   a.NumPoints = numPoints;
   a.NumTris = numTris;
   vtkNew<vtkPoints> points;
   points->SetDataType(allFloat ? VTK_FLOAT : VTK_DOUBLE);
+  if (madePoints)
+  {
+    points->SetData(madePoints); // the welded points themselves
+  }
   if (allFloat)
   {
     // One point's room to spare (zero): vtkEmbreeOccluderLocator then traces against the
     // float points in place (Embree reads 16 bytes at the last one) instead of copying.
     auto* xyz = vtkFloatArray::SafeDownCast(points->GetData());
-    xyz->Allocate(3 * (numPoints + 1));
+    if (xyz->GetSize() < 3 * (numPoints + 1))
+    {
+      if (madePoints)
+      {
+        xyz->Resize(numPoints + 1); // (keeps the points, and their number)
+      }
+      else
+      {
+        xyz->Allocate(3 * (numPoints + 1));
+      }
+    }
     std::fill_n(xyz->GetPointer(0) + 3 * numPoints, 3, 0.0f);
   }
   points->SetNumberOfPoints(numPoints);
@@ -1432,8 +1548,12 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
 
   vtkNew<vtkTypeInt32Array> offsets;
   offsets->SetNumberOfValues(numTris + 1);
-  vtkNew<vtkTypeInt32Array> conn;
-  conn->SetNumberOfValues(3 * numTris);
+  vtkSmartPointer<vtkTypeInt32Array> conn = madeConn;
+  if (!conn)
+  {
+    conn = vtkSmartPointer<vtkTypeInt32Array>::New();
+    conn->SetNumberOfValues(3 * numTris);
+  }
   a.Conn = conn->GetPointer(0);
   {
     int* off = offsets->GetPointer(0);
@@ -1469,22 +1589,6 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   }
   filled(a);
 
-  // A Normals array of `n` tuples when `wanted` (its values at `at`), else none.
-  auto newNormals = [](bool wanted, vtkIdType n, double*& at)
-  {
-    vtkSmartPointer<vtkDoubleArray> array;
-    if (wanted)
-    {
-      array = vtkSmartPointer<vtkDoubleArray>::New();
-      array->SetName(vtkIllustration::NormalsArray);
-      array->SetNumberOfComponents(3);
-      array->SetNumberOfTuples(n);
-      at = array->GetPointer(0);
-    }
-    return array;
-  };
-  const auto pointNormals = newNormals(normals.Vertices, numPoints, a.VertexNormals);
-  const auto faceNormals = newNormals(normals.Faces, numTris, a.FaceNormals);
   vtkNew<vtkIntArray> neighbors;
   neighbors->SetName(vtkIllustration::EdgeNeighborsArray);
   neighbors->SetNumberOfComponents(3);
@@ -1502,10 +1606,8 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   polys->SetData(offsets, conn);
   out->SetPoints(points);
   out->SetPolys(polys);
-  out->GetPointData()->SetNormals(pointNormals); // (null when not asked for: none)
   vtkCellData* cd = out->GetCellData();
   cd->AddArray(objects);
-  cd->SetNormals(faceNormals);
   cd->AddArray(neighbors);
   cd->AddArray(classes);
   if (labels)
@@ -1524,6 +1626,10 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
     names->InsertNextValue(n);
   }
   out->GetFieldData()->AddArray(names);
+  if (withNormals)
+  {
+    AllocateNormals(normals, out, a);
+  }
   return a;
 }
 
@@ -1534,8 +1640,9 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
     numPoints, numTris, allFloat, labels, keyed, normals, objectNames, out, [](OutputArrays&) {});
 }
 
-// The output of the welded mesh `m`: its points, faces, labels and keys copied (and the
-// mesh's copies released before the stages' arrays are made), each face's object from
+// The output of the welded mesh `m`: its points and faces are the welded arrays
+// themselves, its labels and keys copied (and the mesh's copies released before the
+// stages' arrays are made), each face's object from
 // the objects' runs of faces `objects`, the arrays of the later stages pointed to by
 // `m`, which reads the output's points and faces from then on.
 void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtkPolyData* out)
@@ -1551,39 +1658,6 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
       std::vector<vtkIdType>().swap(m.PointKeys);
       std::vector<vtkIdType>().swap(m.TriKeys);
     }
-    if (m.AllFloat)
-    {
-      float* xyz = static_cast<float*>(a.Points->GetVoidPointer(0));
-      vtkSMPTools::For(0, numPoints,
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType v = begin; v < end; ++v)
-          {
-            for (int k = 0; k < 3; ++k)
-            {
-              xyz[3 * v + k] = m.Points.F[v][k];
-            }
-          }
-        });
-    }
-    else
-    {
-      double* xyz = static_cast<double*>(a.Points->GetVoidPointer(0));
-      for (vtkIdType i = 0; i < numPoints; ++i)
-      {
-        std::copy(m.Points.D[i].begin(), m.Points.D[i].end(), xyz + 3 * i);
-      }
-    }
-    vtkSMPTools::For(0, numTris,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType f = begin; f < end; ++f)
-        {
-          a.Conn[3 * f] = m.Tris[f][0];
-          a.Conn[3 * f + 1] = m.Tris[f][1];
-          a.Conn[3 * f + 2] = m.Tris[f][2];
-        }
-      });
     for (size_t o = 0; o < objects.size(); ++o)
     {
       int* first = a.Objects + objects[o].FirstTri;
@@ -1609,13 +1683,16 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
     m.DoubleXYZ = m.AllFloat ? nullptr : static_cast<const double*>(a.Points->GetVoidPointer(0));
     m.Faces = reinterpret_cast<const Tri*>(a.Conn);
     m.FaceObjects = a.Objects;
-    m.Points.Release();
-    vtkIllustration::Scratch<Tri>().swap(m.Tris);
+    m.Points.Release(); // (the output holds them)
+    m.Tris.Release();
   };
-  OutputArrays a =
-    AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Normals, m.Names, out, fill);
-  m.VertexNormals = a.VertexNormals;
-  m.FaceNormals = a.FaceNormals;
+  // The output's points and connectivity are the welded ones (an empty scene has none).
+  if (!m.Points.Array)
+  {
+    m.Points.resize(0);
+  }
+  OutputArrays a = AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Normals,
+    m.Names, out, fill, false, m.Points.Array, m.Tris.Ids);
   m.Neighbors = a.Neighbors;
   m.Classes = a.Classes;
 }
@@ -1851,6 +1928,25 @@ int vtkSceneSurfaceFilter::RequestData(
   vtkPolyData* fresh = anyReused ? scratch.Get() : output;
   const vtkIdType numTris = static_cast<vtkIdType>(mesh.Tris.size());
   AllocateOutput(mesh, welded, useLabels, fresh);
+  OutputArrays normals;
+  normals.NumPoints = mesh.NumPoints;
+  normals.NumTris = mesh.NumFaces;
+  AllocateNormals(NormalArrays{ mesh.Normals.Faces, false }, fresh, normals);
+  mesh.FaceNormals = normals.FaceNormals;
+  static_assert(sizeof(uint64_t) == sizeof(double), "a face's sides fill its normal");
+  EdgeSides sides;
+  sides.List(mesh, mesh.FaceNormals);
+  EdgeTopology topology{ mesh, sides, abort };
+  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.NumPoints), topology);
+  vtkIllustration::Scratch<uint64_t>().swap(sides.Own);
+  std::vector<int>().swap(sides.RowStart);
+  if (abort())
+  {
+    output->Initialize(); // nothing half-made goes downstream
+    return 1;
+  }
+  AllocateNormals(NormalArrays{ false, mesh.Normals.Vertices }, fresh, normals);
+  mesh.VertexNormals = normals.VertexNormals;
   if (mesh.FaceNormals)
   {
     const int* tris = reinterpret_cast<const int*>(mesh.Faces);
@@ -1868,18 +1964,6 @@ int vtkSceneSurfaceFilter::RequestData(
     VertexNormals(mesh);
   }
   this->UpdateProgress(0.5);
-
-  EdgeSides sides;
-  sides.List(mesh);
-  EdgeTopology topology{ mesh, sides, abort };
-  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.NumPoints), topology);
-  vtkIllustration::Scratch<uint64_t>().swap(sides.Sides);
-  std::vector<int>().swap(sides.RowStart);
-  if (abort())
-  {
-    output->Initialize(); // nothing half-made goes downstream
-    return 1;
-  }
   if (mesh.VertexNormals)
   {
     OrientVertexNormals(mesh);
