@@ -966,16 +966,20 @@ void VertexNormals(Mesh& m, const signed char* sign = nullptr)
           if (f + Ahead < numTris)
           {
             // The points and sums of a face a few on (all over the vertices).
+            // (Only those of a face with a corner in this range: the others are skipped.)
             const Tri& u = m.Faces[f + Ahead];
-            for (int k = 0; k < 3; ++k)
+            if ((u[0] >= lo && u[0] < hi) || (u[1] >= lo && u[1] < hi) || (u[2] >= lo && u[2] < hi))
             {
-              const size_t v = 3 * static_cast<size_t>(u[k]);
-              if (u[k] >= lo && u[k] < hi)
+              for (int k = 0; k < 3; ++k)
               {
-                vtkIllustration::Prefetch(normals + v);
+                const size_t v = 3 * static_cast<size_t>(u[k]);
+                if (u[k] >= lo && u[k] < hi)
+                {
+                  vtkIllustration::Prefetch(normals + v);
+                }
+                vtkIllustration::Prefetch(m.FloatXYZ ? static_cast<const void*>(m.FloatXYZ + v)
+                                                     : static_cast<const void*>(m.DoubleXYZ + v));
               }
-              vtkIllustration::Prefetch(m.FloatXYZ ? static_cast<const void*>(m.FloatXYZ + v)
-                                                   : static_cast<const void*>(m.DoubleXYZ + v));
             }
           }
           const Tri& t = m.Faces[f];
