@@ -1136,6 +1136,8 @@ struct EdgeTopology
   static int Slot(uint64_t side) { return static_cast<int>((side >> 1) & 3); }
   static bool Forward(uint64_t side) { return (side & 1) != 0; }
 
+  static constexpr vtkIdType Ahead = 8; // vertices
+
   void operator()(vtkIdType begin, vtkIdType end)
   {
     for (vtkIdType a = begin; a < end; ++a)
@@ -1143,6 +1145,16 @@ struct EdgeTopology
       if ((a - begin) % 65536 == 0 && this->Abort())
       {
         return;
+      }
+      if (a + Ahead < end)
+      {
+        // Where the sides of a list a few vertices on are written (all over the faces).
+        for (int j = this->E.RowStart[a + Ahead]; j < this->E.RowStart[a + Ahead + 1]; ++j)
+        {
+          const size_t slot = 3 * static_cast<size_t>(Face(this->E.Sides[j]));
+          vtkIllustration::Prefetch(this->M.Neighbors + slot);
+          vtkIllustration::Prefetch(this->M.Classes + slot);
+        }
       }
       // Unique keys, sorted in place: an insertion sort for the usual short lists
       // (about six), std::sort for a vertex of many faces (a fan's centre).
