@@ -576,28 +576,52 @@ struct WeldAndTriangulate
     { return wide ? static_cast<vtkIdType>(offsets64[k]) : static_cast<vtkIdType>(offsets32[k]); };
     auto id = [&](vtkIdType j)
     { return wide ? static_cast<vtkIdType>(conn64[j]) : static_cast<vtkIdType>(conn32[j]); };
-    // Every cell a triangle (3 ids each, given the total) and every id a point.
+    // A cell is kept unless two corners weld together or its area is zero (decided once,
+    // in one pass with the checks: every cell a triangle, 3 ids each given the total, and
+    // every id a point). The squared length of the normal is positive exactly when its
+    // length is.
+    auto kept = [&](vtkIdType k)
+    {
+      const Tri t = { welded[id(3 * k)], welded[id(3 * k + 1)], welded[id(3 * k + 2)] };
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      {
+        return false;
+      }
+      const Vec3 n = Cross(Sub(this->M.Points[t[1]], this->M.Points[t[0]]),
+        Sub(this->M.Points[t[2]], this->M.Points[t[0]]));
+      return n[0] * n[0] + n[1] * n[1] + n[2] * n[2] > 0.0;
+    };
+    const vtkIdType block = 65536;
+    const vtkIdType numBlocks = (numCells + block - 1) / block;
+    std::vector<size_t> at(static_cast<size_t>(numBlocks) + 1, 0);
+    std::vector<unsigned char> keep(static_cast<size_t>(numCells));
     std::atomic<bool> triangles(true);
     std::atomic<vtkIdType> badCell(std::numeric_limits<vtkIdType>::max());
-    vtkSMPTools::For(0, numCells,
-      [&](vtkIdType begin, vtkIdType end)
+    vtkSMPTools::For(0, numBlocks,
+      [&](vtkIdType b0, vtkIdType b1)
       {
         vtkIdType bad = std::numeric_limits<vtkIdType>::max();
-        for (vtkIdType k = begin; k < end; ++k)
+        for (vtkIdType b = b0; b < b1; ++b)
         {
-          if (offset(k + 1) - offset(k) != 3)
+          size_t n = 0;
+          for (vtkIdType k = b * block; k < std::min(numCells, (b + 1) * block); ++k)
           {
-            triangles = false;
-            return;
-          }
-          for (vtkIdType j = 3 * k; j < 3 * k + 3; ++j)
-          {
-            const vtkIdType v = id(j);
-            if (v < 0 || v >= np)
+            if (offset(k + 1) - offset(k) != 3)
+            {
+              triangles = false;
+              return;
+            }
+            const vtkIdType v[3] = { id(3 * k), id(3 * k + 1), id(3 * k + 2) };
+            if (v[0] < 0 || v[0] >= np || v[1] < 0 || v[1] >= np || v[2] < 0 || v[2] >= np)
             {
               bad = std::min(bad, k);
+              keep[k] = 0;
+              continue;
             }
+            keep[k] = kept(k) ? 1 : 0;
+            n += keep[k];
           }
+          at[static_cast<size_t>(b) + 1] = n;
         }
         vtkIdType seen = badCell.load();
         while (bad < seen && !badCell.compare_exchange_weak(seen, bad))
@@ -614,36 +638,6 @@ struct WeldAndTriangulate
         std::to_string(badCell.load()) + " refers to a point that does not exist.";
       return -1;
     }
-    auto kept = [&](vtkIdType k, Tri& t)
-    {
-      t = { welded[id(3 * k)], welded[id(3 * k + 1)], welded[id(3 * k + 2)] };
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      {
-        return false;
-      }
-      const Vec3 n = Cross(Sub(this->M.Points[t[1]], this->M.Points[t[0]]),
-        Sub(this->M.Points[t[2]], this->M.Points[t[0]]));
-      return Norm(n) > 0.0; // not of zero area
-    };
-    const vtkIdType block = 65536;
-    const vtkIdType numBlocks = (numCells + block - 1) / block;
-    std::vector<size_t> at(static_cast<size_t>(numBlocks) + 1, 0);
-    std::vector<unsigned char> keep(static_cast<size_t>(numCells)); // (decided once)
-    vtkSMPTools::For(0, numBlocks,
-      [&](vtkIdType b0, vtkIdType b1)
-      {
-        for (vtkIdType b = b0; b < b1; ++b)
-        {
-          size_t n = 0;
-          Tri t;
-          for (vtkIdType k = b * block; k < std::min(numCells, (b + 1) * block); ++k)
-          {
-            keep[k] = kept(k, t) ? 1 : 0;
-            n += keep[k];
-          }
-          at[static_cast<size_t>(b) + 1] = n;
-        }
-      });
     const size_t first = this->M.Tris.size();
     for (size_t b = 0; b < static_cast<size_t>(numBlocks); ++b)
     {
