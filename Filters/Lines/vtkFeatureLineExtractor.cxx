@@ -570,10 +570,12 @@ struct ClassifyEdges
           continue;
         }
         const int face = static_cast<int>(f);
-        const int a = this->W.Tris[3 * f + k], b = this->W.Tris[3 * f + (k + 1) % 3];
+        // The edge's ends, read only for an edge that is kept (most pairs of faces
+        // face the same way).
+        auto corner = [&](int j) { return this->W.Tris[3 * f + (k + j) % 3]; };
         if (s & OPEN_SLOT)
         {
-          FeatureEdge e{ a, b, face, -1, false, E::BOUNDARY, 1u << E::BOUNDARY };
+          FeatureEdge e{ corner(0), corner(1), face, -1, false, E::BOUNDARY, 1u << E::BOUNDARY };
           e.Open = true;
           out.push_back(e);
           continue;
@@ -595,6 +597,7 @@ struct ClassifyEdges
         {
           continue;
         }
+        const int a = corner(0), b = corner(1);
         FeatureEdge e{ std::min(a, b), std::max(a, b), face, nb, flip, 0, flags };
         // Types anchored on the model win over the view's contours, so an edge keeps its
         // type (and its path) from frame to frame; CONTOUR stays in its flags.
