@@ -105,13 +105,14 @@ struct Range
   vtkIdType FirstPoint = 0, NumPoints = 0, FirstTri = 0, NumTris = 0;
 };
 
-// Sets the number of tuples of `a`, keeping its values (SetNumberOfTuples alone drops
-// them when the array grows beyond what it has allocated).
-void SetTuplesKeeping(vtkDataArray* a, vtkIdType n)
+// Sets the number of tuples of `a` to n, keeping its values (SetNumberOfTuples alone
+// drops them when the array grows beyond what it has allocated), with room for at least
+// `room` tuples allocated.
+void SetTuplesKeeping(vtkDataArray* a, vtkIdType n, vtkIdType room)
 {
-  if (n * a->GetNumberOfComponents() > a->GetSize())
+  if (room * a->GetNumberOfComponents() > a->GetSize())
   {
-    a->Resize(n);
+    a->Resize(room);
   }
   a->SetNumberOfTuples(n);
 }
@@ -135,7 +136,8 @@ struct WeldedPoints
         this->Float ? static_cast<vtkDataArray*>(vtkFloatArray::New()) : vtkDoubleArray::New());
       this->Array->SetNumberOfComponents(3);
     }
-    SetTuplesKeeping(this->Array, static_cast<vtkIdType>(n));
+    // (A point's room to spare: see AllocateArrays.)
+    SetTuplesKeeping(this->Array, static_cast<vtkIdType>(n), static_cast<vtkIdType>(n) + 1);
     this->F = this->Float ? static_cast<vtkFloatArray*>(this->Array.Get())->GetPointer(0) : nullptr;
     this->D =
       this->Float ? nullptr : static_cast<vtkDoubleArray*>(this->Array.Get())->GetPointer(0);
@@ -179,7 +181,10 @@ struct WeldedTris
   vtkSmartPointer<vtkTypeInt32Array> Ids = vtkSmartPointer<vtkTypeInt32Array>::New();
   size_t size() const { return static_cast<size_t>(this->Ids->GetNumberOfValues() / 3); }
   void reserve(size_t n) { this->Ids->Allocate(3 * static_cast<vtkIdType>(n)); }
-  void resize(size_t n) { SetTuplesKeeping(this->Ids, 3 * static_cast<vtkIdType>(n)); }
+  void resize(size_t n)
+  {
+    SetTuplesKeeping(this->Ids, 3 * static_cast<vtkIdType>(n), 3 * static_cast<vtkIdType>(n));
+  }
   void push_back(const Tri& t)
   {
     for (int k = 0; k < 3; ++k)
