@@ -161,6 +161,20 @@ struct WeldedPoints
     return this->Float ? Vec3{ this->F[3 * i], this->F[3 * i + 1], this->F[3 * i + 2] }
                        : Vec3{ this->D[3 * i], this->D[3 * i + 1], this->D[3 * i + 2] };
   }
+  // Exactly the room the output keeps: the points and, in single precision, one spare
+  // (growing over several objects may have left more).
+  void Trim()
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->size()) + (this->Float ? 1 : 0);
+    if (this->Array && this->Array->GetSize() > 3 * n)
+    {
+      this->Array->Resize(n); // (keeps the points and their number)
+      this->F =
+        this->Float ? static_cast<vtkFloatArray*>(this->Array.Get())->GetPointer(0) : nullptr;
+      this->D =
+        this->Float ? nullptr : static_cast<vtkDoubleArray*>(this->Array.Get())->GetPointer(0);
+    }
+  }
   void Release()
   {
     this->Array = nullptr;
@@ -193,6 +207,14 @@ struct WeldedTris
     }
   }
   Tri* data() { return reinterpret_cast<Tri*>(this->Ids->GetPointer(0)); }
+  // Exactly the room the faces need (see WeldedPoints::Trim).
+  void Trim()
+  {
+    if (this->Ids->GetSize() > this->Ids->GetNumberOfValues())
+    {
+      this->Ids->Resize(this->Ids->GetNumberOfValues());
+    }
+  }
   Tri& operator[](size_t f) { return this->data()[f]; }
   void Release() { this->Ids = vtkSmartPointer<vtkTypeInt32Array>::New(); }
 };
@@ -1706,6 +1728,8 @@ void AllocateOutput(Mesh& m, const std::vector<Range>& objects, bool labels, vtk
   {
     m.Points.resize(0);
   }
+  m.Points.Trim();
+  m.Tris.Trim();
   OutputArrays a = AllocateArrays(numPoints, numTris, m.AllFloat, labels, m.Keyed, m.Normals,
     m.Names, out, fill, false, m.Points.Array, m.Tris.Ids);
   m.Neighbors = a.Neighbors;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A scene surface made lean (no face normals, no vertex normals, no reuse) draws the same
 // lines as a full one, array for array, also with a moved object; the extractor refuses
-// smooth contours without vertex normals.
+// smooth contours without vertex normals. Either surface holds no more memory than its
+// points and faces need.
 #include "IllustrationTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -77,6 +78,16 @@ void CheckScene(bool doubles)
     ls->GetCellData()->GetArray("EdgeNeighbors"), fs->GetCellData()->GetArray("EdgeNeighbors")));
   CHECK(test::SameArray(
     ls->GetCellData()->GetArray("EdgeClasses"), fs->GetCellData()->GetArray("EdgeClasses")));
+
+  // The points and connectivity, grown over the four objects, hold exactly the room they
+  // need: float points one point to spare (Embree reads 16 bytes at the last), doubles none.
+  for (vtkPolyData* surface : { fs, ls })
+  {
+    vtkDataArray* xyz = surface->GetPoints()->GetData();
+    CHECK_EQ(xyz->GetSize(), 3 * (surface->GetNumberOfPoints() + (doubles ? 0 : 1)));
+    vtkDataArray* conn = surface->GetPolys()->GetConnectivityArray();
+    CHECK_EQ(conn->GetSize(), conn->GetNumberOfValues());
+  }
 
   // Without reuse the filter holds nothing of its output: the output alone refers to its
   // arrays. With reuse, the filter keeps them for the next execution.
