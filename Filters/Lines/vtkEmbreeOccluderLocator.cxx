@@ -1381,6 +1381,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
   vtkNew<vtkPolygon> polygon;
   vtkNew<vtkIdList> triIds;
   std::vector<std::array<vtkIdType, 3>> local;
+  vtkIllustration::EarCutBudget budget;
   vtkIdType cell = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
   auto iter = vtk::TakeSmartPointer(polys->NewIterator());
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cell)
@@ -1404,7 +1405,7 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
         return false;
       }
     }
-    vtkIllustration::TriangulatePolygon(n, ids, pd->GetPoints(), polygon, triIds, local);
+    vtkIllustration::TriangulatePolygon(n, ids, pd->GetPoints(), polygon, triIds, local, &budget);
     for (const auto& t : local)
     {
       if (!add(t[0], t[1], t[2], cell))
@@ -1428,6 +1429,10 @@ bool vtkEmbreeOccluderLocator::Triangulate(vtkPolyData* pd)
         return false;
       }
     }
+  }
+  if (budget.Fanned > 0)
+  {
+    vtkWarningMacro(<< vtkIllustration::FannedPolygons(budget.Fanned));
   }
   impl.Buf->UseOwnIndices();
   if (impl.Buf->NumIndices / 3 > static_cast<size_t>(limit))

@@ -14,14 +14,34 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 #include <vector>
 
 namespace vtkIllustration
 {
+// What ear cutting may still spend on the polygons of one execution, in corners squared
+// (its time grows with the square of a polygon's corners, about 10 ns each): the default
+// is some seconds. Polygons past it are fanned, and counted.
+struct EarCutBudget
+{
+  double Left = 5e8;
+  vtkIdType Fanned = 0;
+};
+
+// What to say when `fanned` polygons went past the budget.
+inline std::string FannedPolygons(vtkIdType fanned)
+{
+  return std::to_string(fanned) +
+    " polygon(s) of many corners were fanned instead of ear-cut (ear cutting every one "
+    "would take minutes); where such a polygon is not convex, its triangles overlap.";
+}
+
 // Triangles of one polygon (local indices into ids): a quad along its shorter diagonal,
-// larger polygons by vtkPolygon's ear cutting, a fan where that fails.
+// larger polygons by vtkPolygon's ear cutting, a fan where that fails or where `budget`
+// (when given) has not the polygon's corners squared left. A fan of a polygon that is not
+// convex overlaps itself.
 inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts, vtkPolygon* poly,
-  vtkIdList* out, std::vector<std::array<vtkIdType, 3>>& tris)
+  vtkIdList* out, std::vector<std::array<vtkIdType, 3>>& tris, EarCutBudget* budget = nullptr)
 {
   tris.clear();
   if (n < 3)
@@ -53,11 +73,22 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
     return;
   }
   // Ear cutting takes time quadratic in the corners: a polygon of thousands (a malformed
-  // or exotic file) is fanned instead, in a moment.
+  // or exotic file) is fanned instead, in a moment, and so is every polygon once the
+  // budget is spent (tens of thousands of polygons of hundreds of corners).
+  const double work = static_cast<double>(n) * static_cast<double>(n);
+  const bool afford = n <= 2048 && (!budget || budget->Left >= work);
+  if (budget && afford)
+  {
+    budget->Left -= work;
+  }
+  else if (budget && n <= 2048)
+  {
+    ++budget->Fanned;
+  }
   poly->Initialize(
     static_cast<int>(std::min<vtkIdType>(n, 2048)), const_cast<vtkIdType*>(ids), pts);
   out->Reset();
-  if (n <= 2048 && poly->Triangulate(out) && out->GetNumberOfIds() >= 3)
+  if (afford && poly->Triangulate(out) && out->GetNumberOfIds() >= 3)
   {
     for (vtkIdType i = 0; i + 2 < out->GetNumberOfIds(); i += 3)
     {

@@ -271,6 +271,7 @@ struct WeldAndTriangulate
   std::vector<Range>& Ranges;      // of every welded object in M
   std::string Error;
   std::vector<std::string> Warnings;
+  vtkIllustration::EarCutBudget Budget; // for every object's polygons
 
   // Single-precision points far from the origin for their object's size are rounded to a
   // coarse grid (1 unit apart at 1e7): the drawing shows that rounding, so the user hears why.
@@ -899,7 +900,8 @@ struct WeldAndTriangulate
           {
             return false;
           }
-          vtkIllustration::TriangulatePolygon(n, ids, pts, polygon, triIds, localTris);
+          vtkIllustration::TriangulatePolygon(
+            n, ids, pts, polygon, triIds, localTris, &this->Budget);
           for (const auto& t : localTris)
           {
             addTri(t[0], t[1], t[2], polyOffset + k);
@@ -1935,9 +1937,13 @@ int vtkSceneSurfaceFilter::RequestData(
   }
   mesh.Points.Float = mesh.AllFloat;
   std::vector<Range> welded(leaves.size());
-  WeldAndTriangulate weld{ leaves, this->LabelArrayName, this, mesh, reused, welded, {}, {} };
+  WeldAndTriangulate weld{ leaves, this->LabelArrayName, this, mesh, reused, welded, {}, {}, {} };
   const bool ok = weld(abort);
   std::vector<vtkIdType>().swap(mesh.TriCell);
+  if (weld.Budget.Fanned > 0)
+  {
+    weld.Warnings.push_back(vtkIllustration::FannedPolygons(weld.Budget.Fanned));
+  }
   for (const std::string& w : weld.Warnings)
   {
     vtkWarningMacro(<< w);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Misuse of the line stages gives errors, never a crash: scene surfaces whose arrays or
 // ids were edited by hand, objects whose cells refer to missing points; the connected
-// parts keep their data; the extractor follows the camera only when it draws contours.
+// parts keep their data; the extractor follows the camera only when it draws contours;
+// polygons past the ear-cutting budget (a soup of many large ones) are fanned, and counted.
 #include "IllustrationTestUtilities.h"
 
 #include "vtkAppendPolyData.h"
@@ -13,7 +14,9 @@
 #include "vtkEmbreeOccluderLocator.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkIllustrationObjectHierarchy.h"
+#include "vtkIllustrationTriangulate.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
@@ -386,6 +389,52 @@ int TestLinesMisuse(int, char*[])
     errors->Clear();
     locator->BuildLocator();
     CHECK(errors->Saw("1e18"));
+  }
+
+  // ---- The ear-cutting budget: a regular 10-gon costs 100 of it. Three are ear-cut
+  // (not a fan), the fourth is fanned and counted; triangles, quads and polygons of
+  // over 2,048 corners (always fanned) cost nothing and are not counted.
+  {
+    vtkNew<vtkPoints> pts;
+    for (int i = 0; i < 3000; ++i)
+    {
+      const double a = 2 * vtkMath::Pi() * i / 3000.0;
+      pts->InsertNextPoint(std::cos(a), std::sin(a), 0);
+    }
+    std::vector<vtkIdType> ten, big;
+    for (int i = 0; i < 10; ++i)
+    {
+      ten.push_back(300 * i);
+    }
+    for (int i = 0; i < 3000; ++i)
+    {
+      big.push_back(i);
+    }
+    std::vector<std::array<vtkIdType, 3>> fan, tris;
+    for (vtkIdType i = 1; i + 1 < 10; ++i)
+    {
+      fan.push_back({ ten[0], ten[i], ten[i + 1] });
+    }
+    vtkNew<vtkPolygon> polygon;
+    vtkNew<vtkIdList> ids;
+    vtkIllustration::EarCutBudget budget;
+    budget.Left = 300;
+    for (int k = 0; k < 4; ++k)
+    {
+      vtkIllustration::TriangulatePolygon(10, ten.data(), pts, polygon, ids, tris, &budget);
+      CHECK_EQ(tris.size(), size_t(8));
+      CHECK((tris == fan) == (k == 3));
+    }
+    CHECK_EQ(budget.Fanned, vtkIdType(1));
+    CHECK_EQ(budget.Left, 0.0);
+    const vtkIdType quad[4] = { 0, 750, 1500, 2250 };
+    vtkIllustration::TriangulatePolygon(4, quad, pts, polygon, ids, tris, &budget);
+    CHECK_EQ(tris.size(), size_t(2));
+    vtkIllustration::TriangulatePolygon(3000, big.data(), pts, polygon, ids, tris, &budget);
+    CHECK_EQ(tris.size(), size_t(2998));
+    CHECK_EQ(budget.Fanned, vtkIdType(1));
+    CHECK(
+      vtkIllustration::FannedPolygons(1).find("fanned instead of ear-cut") != std::string::npos);
   }
 
   return test::Result("TestLinesMisuse");
