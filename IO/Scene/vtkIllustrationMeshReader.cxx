@@ -234,11 +234,32 @@ std::string CheckObject(vtkPolyData* pd, long& triangles)
       }
       return !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]);
     });
+  vtkCellArray* polys = pd->GetPolys();
   if (badPoint < np)
   {
-    return "point " + std::to_string(badPoint) + " has a NaN or infinite coordinate";
+    // The first polygon with that corner, which the user can find where the reader's
+    // point numbers are not the file's (an STL file's, whose points are merged).
+    auto polygonOf = [&](auto* offsets, auto* conn) -> vtkIdType
+    {
+      const auto* ids = conn->GetPointer(0);
+      const vtkIdType n = conn->GetNumberOfValues();
+      const vtkIdType at =
+        vtkIllustration::FirstWhere(n, [&](vtkIdType i) { return ids[i] == badPoint; });
+      if (at >= n)
+      {
+        return -1;
+      }
+      const auto* first = offsets->GetPointer(0);
+      const auto* last = first + offsets->GetNumberOfValues();
+      return static_cast<vtkIdType>(std::upper_bound(first, last, at) - first) - 1;
+    };
+    const vtkIdType polygon = polys->IsStorage64Bit()
+      ? polygonOf(polys->GetOffsetsArray64(), polys->GetConnectivityArray64())
+      : polygonOf(polys->GetOffsetsArray32(), polys->GetConnectivityArray32());
+    return "point " + std::to_string(badPoint) +
+      (polygon >= 0 ? " (a corner of polygon " + std::to_string(polygon) + ")" : std::string()) +
+      " has a NaN or infinite coordinate";
   }
-  vtkCellArray* polys = pd->GetPolys();
   auto checkIds = [&](auto* conn) -> std::string
   {
     const auto* ids = conn->GetPointer(0);

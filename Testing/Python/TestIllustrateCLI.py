@@ -1140,6 +1140,8 @@ with tempfile.TemporaryDirectory() as tmp:
                          "property list uchar int vertex_indices\nend_header\n"
                          "0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n")
     expect_error("NaN coordinate", ["render", nan, "-o", out], "nan.ply", out=out)
+    expect_error("NaN coordinate's polygon", ["render", nan, "-o", out],
+                 "point 1 (a corner of polygon 0) has a NaN", out=out)
     empty = os.path.join(tmp, "empty.ply")
     open(empty, "w").write("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
                            "property float y\nproperty float z\nelement face 0\n"
