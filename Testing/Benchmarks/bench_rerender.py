@@ -12,9 +12,8 @@ import statistics
 import sys
 import time
 
-from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationMeshReader,
-                             vtkIllustrationView, vtkIllustrativeEffectFilter, vtkLineVisibilityFilter,
-                             vtkSceneSurfaceFilter, vtkSphereEffect)
+from vtkillustration import vtkIllustrationMeshReader, vtkIllustrationView, vtkSphereEffect
+from vtkillustration.pipeline import DrawingPipeline
 
 mesh = sys.argv[1]
 n = int(sys.argv[2]) if len(sys.argv) > 2 else 10
@@ -23,28 +22,14 @@ reader.SetFileName(mesh)
 reader.Update()
 view = vtkIllustrationView()
 view.SetNamedView("iso", reader.GetOutputDataObject(0), True)
-surface = vtkSceneSurfaceFilter()
-surface.SetInputConnection(reader.GetOutputPort())
-lines = vtkFeatureLineExtractor()
-lines.SetInputConnection(surface.GetOutputPort())
-lines.SetView(view)
-paths = vtkFeatureLineChainer()
-paths.SetInputConnection(lines.GetOutputPort())
-visibility = vtkLineVisibilityFilter()
-visibility.SetInputConnection(paths.GetOutputPort())
-visibility.SetOccluderConnection(surface.GetOutputPort())
-visibility.SetView(view)
 bounds = [0.0] * 6
 reader.GetOutputDataObject(0).GetBounds(bounds)
 x0, x1, y0, y1, z0, z1 = bounds
 sphere = vtkSphereEffect()
 sphere.SetCenter((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2)
 sphere.SetRadius((x1 - x0) / 3)
-effects = vtkIllustrativeEffectFilter()
-effects.SetInputConnection(visibility.GetOutputPort())
-effects.SetSurfaceConnection(surface.GetOutputPort())
-effects.SetView(view)
-effects.SetEffect(sphere)
+pipeline = DrawingPipeline(reader.GetOutputPort(), view, effect=sphere)
+effects = pipeline.effects  # (the strokes are not drawn here)
 
 t = time.perf_counter()
 effects.Update()

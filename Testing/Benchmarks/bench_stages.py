@@ -15,8 +15,8 @@ import statistics
 import sys
 import time
 
-from vtkillustration import (vtkFeatureLineChainer, vtkFeatureLineExtractor, vtkIllustrationMeshReader,
-                             vtkIllustrationView, vtkLineVisibilityFilter, vtkSceneSurfaceFilter)
+from vtkillustration import vtkIllustrationMeshReader, vtkIllustrationView
+from vtkillustration.pipeline import DrawingPipeline
 
 mesh = sys.argv[1]
 n = int(sys.argv[2]) if len(sys.argv) > 2 else 5
@@ -28,26 +28,16 @@ view = vtkIllustrationView()
 view.SetNamedView("iso", reader.GetOutputDataObject(0), True)
 times = {k: [] for k in ("scene", "extract", "chain", "visibility", "total")}
 for _ in range(n):
-    surface = vtkSceneSurfaceFilter()
-    surface.SetInputConnection(reader.GetOutputPort())
-    lines = vtkFeatureLineExtractor()
-    lines.SetInputConnection(surface.GetOutputPort())
-    lines.SetView(view)
-    paths = vtkFeatureLineChainer()
-    paths.SetInputConnection(lines.GetOutputPort())
-    visibility = vtkLineVisibilityFilter()
-    visibility.SetInputConnection(paths.GetOutputPort())
-    visibility.SetOccluderConnection(surface.GetOutputPort())
-    visibility.SetView(view)
-    visibility.SetCullOccluders(cull)
+    p = DrawingPipeline(reader.GetOutputPort(), view)  # (its strokes are not drawn here)
+    p.visibility.SetCullOccluders(cull)
     t0 = time.perf_counter()
-    surface.Update()
+    p.surface.Update()
     t1 = time.perf_counter()
-    lines.Update()
+    p.lines.Update()
     t2 = time.perf_counter()
-    paths.Update()
+    p.paths.Update()
     t3 = time.perf_counter()
-    visibility.Update()
+    p.visibility.Update()
     t4 = time.perf_counter()
     for key, value in zip(times, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t4 - t0)):
         times[key].append(value)
