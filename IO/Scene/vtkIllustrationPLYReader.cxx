@@ -843,52 +843,52 @@ void ReadBinary(const unsigned char* data, size_t size, const Header& h, bool sw
         }
         o[count] = static_cast<int32_t>(count * n0);
         pos = start + row * static_cast<size_t>(count);
-        faces.Direct = vtkSmartPointer<vtkCellArray>::New();
-        faces.Direct->SetData(offsets, conn);
-        continue;
       }
-      // Otherwise two passes: the lengths (to size the arrays once), then the indices,
-      // straight into the cell array's own arrays.
-      size_t total = 0;
-      for (long long i = 0; i < e.Count; ++i)
+      else
       {
-        if (pos >= size)
+        // Otherwise two passes: the lengths (to size the arrays once), then the indices,
+        // straight into the cell array's own arrays.
+        size_t total = 0;
+        for (long long i = 0; i < e.Count; ++i)
         {
-          throw truncated(e);
-        }
-        const unsigned n = data[pos++];
-        if (size - pos < 4ull * n)
-        {
-          throw truncated(e);
-        }
-        pos += 4ull * n;
-        total += n;
-      }
-      if (total >= static_cast<size_t>(std::numeric_limits<int32_t>::max()))
-      {
-        throw Failure("the PLY faces have more than 2^31 corners in all");
-      }
-      offsets->SetNumberOfValues(static_cast<vtkIdType>(e.Count) + 1);
-      conn->SetNumberOfValues(static_cast<vtkIdType>(total));
-      int32_t* o = offsets->GetPointer(0);
-      int32_t* c = conn->GetPointer(0);
-      size_t at = start;
-      int32_t filled = 0;
-      o[0] = 0;
-      for (long long i = 0; i < e.Count; ++i)
-      {
-        const unsigned n = data[at++];
-        for (unsigned k = 0; k < n; ++k, at += 4)
-        {
-          uint32_t id;
-          std::memcpy(&id, data + at, 4);
-          if (id >= vertexCount)
+          if (pos >= size)
           {
-            bad(i, id);
+            throw truncated(e);
           }
-          c[filled++] = static_cast<int32_t>(id);
+          const unsigned n = data[pos++];
+          if (size - pos < 4ull * n)
+          {
+            throw truncated(e);
+          }
+          pos += 4ull * n;
+          total += n;
         }
-        o[i + 1] = filled;
+        if (total >= static_cast<size_t>(std::numeric_limits<int32_t>::max()))
+        {
+          throw Failure("the PLY faces have more than 2^31 corners in all");
+        }
+        offsets->SetNumberOfValues(static_cast<vtkIdType>(e.Count) + 1);
+        conn->SetNumberOfValues(static_cast<vtkIdType>(total));
+        int32_t* o = offsets->GetPointer(0);
+        int32_t* c = conn->GetPointer(0);
+        size_t at = start;
+        int32_t filled = 0;
+        o[0] = 0;
+        for (long long i = 0; i < e.Count; ++i)
+        {
+          const unsigned n = data[at++];
+          for (unsigned k = 0; k < n; ++k, at += 4)
+          {
+            uint32_t id;
+            std::memcpy(&id, data + at, 4);
+            if (id >= vertexCount)
+            {
+              bad(i, id);
+            }
+            c[filled++] = static_cast<int32_t>(id);
+          }
+          o[i + 1] = filled;
+        }
       }
       faces.Direct = vtkSmartPointer<vtkCellArray>::New();
       faces.Direct->SetData(offsets, conn);
