@@ -138,9 +138,7 @@ struct WeldedPoints
     }
     // (A point's room to spare: see AllocateArrays.)
     SetTuplesKeeping(this->Array, static_cast<vtkIdType>(n), static_cast<vtkIdType>(n) + 1);
-    this->F = this->Float ? static_cast<vtkFloatArray*>(this->Array.Get())->GetPointer(0) : nullptr;
-    this->D =
-      this->Float ? nullptr : static_cast<vtkDoubleArray*>(this->Array.Get())->GetPointer(0);
+    this->Values();
   }
   void Set(size_t i, const double x[3])
   {
@@ -169,10 +167,7 @@ struct WeldedPoints
     if (this->Array && this->Array->GetSize() > 3 * n)
     {
       this->Array->Resize(n); // (keeps the points and their number)
-      this->F =
-        this->Float ? static_cast<vtkFloatArray*>(this->Array.Get())->GetPointer(0) : nullptr;
-      this->D =
-        this->Float ? nullptr : static_cast<vtkDoubleArray*>(this->Array.Get())->GetPointer(0);
+      this->Values();
     }
   }
   void Release()
@@ -185,6 +180,12 @@ struct WeldedPoints
 private:
   float* F = nullptr; // the array's values (after each resize)
   double* D = nullptr;
+  void Values()
+  {
+    this->F = this->Float ? static_cast<vtkFloatArray*>(this->Array.Get())->GetPointer(0) : nullptr;
+    this->D =
+      this->Float ? nullptr : static_cast<vtkDoubleArray*>(this->Array.Get())->GetPointer(0);
+  }
 };
 
 // The welded faces (3 point ids each), kept in the VTK array that becomes the output's
@@ -1519,27 +1520,23 @@ struct OutputArrays
 // (the filter's peak).
 void AllocateNormals(NormalArrays normals, vtkPolyData* out, OutputArrays& a)
 {
-  // A Normals array of `n` tuples when `wanted` (its values at `at`), else none.
-  auto newNormals = [](bool wanted, vtkIdType n, double*& at)
+  // A Normals array of `n` tuples (its values at `at`).
+  auto newNormals = [](vtkIdType n, double*& at)
   {
-    vtkSmartPointer<vtkDoubleArray> array;
-    if (wanted)
-    {
-      array = vtkSmartPointer<vtkDoubleArray>::New();
-      array->SetName(vtkIllustration::NormalsArray);
-      array->SetNumberOfComponents(3);
-      array->SetNumberOfTuples(n);
-      at = array->GetPointer(0);
-    }
-    return array;
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(vtkIllustration::NormalsArray);
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(n);
+    at = array->GetPointer(0);
+    return vtkSmartPointer<vtkDoubleArray>(array);
   };
   if (normals.Vertices)
   {
-    out->GetPointData()->SetNormals(newNormals(true, a.NumPoints, a.VertexNormals));
+    out->GetPointData()->SetNormals(newNormals(a.NumPoints, a.VertexNormals));
   }
   if (normals.Faces)
   {
-    out->GetCellData()->SetNormals(newNormals(true, a.NumTris, a.FaceNormals));
+    out->GetCellData()->SetNormals(newNormals(a.NumTris, a.FaceNormals));
   }
 }
 
@@ -1568,17 +1565,11 @@ OutputArrays AllocateArrays(vtkIdType numPoints, vtkIdType numTris, bool allFloa
   {
     // One point's room to spare (zero): vtkEmbreeOccluderLocator then traces against the
     // float points in place (Embree reads 16 bytes at the last one) instead of copying.
+    // (The welded points have that room already: WeldedPoints.)
     auto* xyz = vtkFloatArray::SafeDownCast(points->GetData());
     if (xyz->GetSize() < 3 * (numPoints + 1))
     {
-      if (madePoints)
-      {
-        xyz->Resize(numPoints + 1); // (keeps the points, and their number)
-      }
-      else
-      {
-        xyz->Allocate(3 * (numPoints + 1));
-      }
+      xyz->Resize(numPoints + 1); // (keeps any points, and their number)
     }
     std::fill_n(xyz->GetPointer(0) + 3 * numPoints, 3, 0.0f);
   }
