@@ -5,7 +5,8 @@
 # iso view, 1024 x 1024). Prints, per mesh, the wall seconds (min / median / max), the
 # median of each stage (from --stats), the peak memory, and both per million triangles:
 # flat columns mean the cost grows with the mesh and no faster. The read stage is set
-# against its floor, the file's bytes at 10 GB/s. See Docs/UserGuide.md, "Performance".
+# against its floor, the file's bytes at 10 GB/s. Then each stage's min / median / max.
+# See Docs/UserGuide.md, "Performance".
 #   Testing/Benchmarks/bench_scale.sh [BUILD_DIR] [RUNS] [WORK_DIR] [LEVELS...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -34,6 +35,7 @@ stages = ("read", "extract", "visibility", "style", "write")
 print("%10s %6s %6s %6s | %s | %7s %6s | %8s %8s | %s" % (
     "triangles", "min s", "med s", "max s", " ".join("%7s" % s[:7] for s in stages), "peakMiB",
     "MiB/Mt", "s/Mtri", "readflr", "stats"))
+per_stage = []  # (triangles, {stage: seconds of every run})
 for mesh in meshes:
     walls, peaks, times, triangles = [], [], {}, 0
     out, stats = os.path.join(work, "scale.svg"), os.path.join(work, "scale.json")
@@ -57,4 +59,11 @@ for mesh in meshes:
         triangles, min(walls), med, max(walls),
         " ".join("%7.3f" % statistics.median(times.get(k, [0])) for k in stages),
         max(peaks), max(peaks) / mt, med / mt, floor, os.path.basename(mesh)))
+    per_stage.append((triangles, times))
+print("\nper stage, min / median / max s:")
+print("%10s | %s" % ("triangles", " | ".join("%-20s" % s for s in stages)))
+for triangles, times in per_stage:
+    print("%10d | %s" % (triangles, " | ".join(
+        "%6.3f %6.3f %6.3f" % (min(v), statistics.median(v), max(v))
+        for v in (times.get(k, [0]) for k in stages))))
 PY

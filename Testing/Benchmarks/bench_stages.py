@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """In-process stage benchmark from Python (not a test): a mesh read once, then drawn N
 times by a fresh pipeline each time (scene stage, extraction, chaining, visibility with
-occluder culling on or off). Prints the median and the fastest seconds of each stage,
-and of the four together, as JSON. Pair two builds by running this script from each in
+occluder culling on or off). Prints the median, the fastest and the slowest seconds of
+each stage, and of the four together, as JSON. Pair two builds by running this script from each in
 turn (for example under farm-bench), and compare the medians.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \\
@@ -43,4 +43,5 @@ for _ in range(n):
         times[key].append(value)
 print(json.dumps({"mesh": mesh, "drawings": n, "cull": cull,
                   "median": {k: round(statistics.median(v), 4) for k, v in times.items()},
-                  "fastest": {k: round(min(v), 4) for k, v in times.items()}}))
+                  "fastest": {k: round(min(v), 4) for k, v in times.items()},
+                  "slowest": {k: round(max(v), 4) for k, v in times.items()}}))
