@@ -997,9 +997,15 @@ struct Drawing
       vtkMath::Cross(up, dir, right);
       rotate(dir, right, -this->O.Elevation);
       rotate(up, right, -this->O.Elevation);
-      if (!this->View->FrameScene(dir, up, framed, this->O.Parallel))
+      if (!vtkIllustrationView::CanLookAlong(dir, up))
       {
         return UsageError("--up must be neither zero nor along the view direction");
+      }
+      if (!this->View->FrameScene(dir, up, framed, this->O.Parallel))
+      {
+        return Fail(JoinFiles(this->O.Meshes),
+          "the points lie too far apart to frame (a camera that sees them all would lie "
+          "beyond double precision); drawable points lie within +-1e18");
       }
       // Labels need room beside the drawing: it takes the middle two thirds.
       const double zoom = this->O.Zoom * this->LabelZoom;

@@ -372,20 +372,28 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
 }
 
 //------------------------------------------------------------------------------
+bool vtkIllustrationView::CanLookAlong(const double towardsEye[3], const double up[3])
+{
+  const double* dir = towardsEye;
+  const double dl = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  const double cross[3] = { up[1] * dir[2] - up[2] * dir[1], up[2] * dir[0] - up[0] * dir[2],
+    up[0] * dir[1] - up[1] * dir[0] };
+  return dl > 0 && std::isfinite(dl) &&
+    cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2] > 1e-24 * dl * dl &&
+    std::isfinite(up[0] + up[1] + up[2]);
+}
+
+//------------------------------------------------------------------------------
 bool vtkIllustrationView::FrameScene(
   const double towardsEye[3], const double viewUp[3], vtkDataObject* scene, bool parallel)
 {
-  double dir[3] = { towardsEye[0], towardsEye[1], towardsEye[2] };
-  const double dl = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-  const double up[3] = { viewUp[0], viewUp[1], viewUp[2] };
-  const double cross[3] = { up[1] * dir[2] - up[2] * dir[1], up[2] * dir[0] - up[0] * dir[2],
-    up[0] * dir[1] - up[1] * dir[0] };
-  if (!(dl > 0) || !std::isfinite(dl) ||
-    !(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2] > 1e-24 * dl * dl) ||
-    !std::isfinite(up[0] + up[1] + up[2]))
+  if (!CanLookAlong(towardsEye, viewUp))
   {
     return false; // no direction, or an up along it
   }
+  double dir[3] = { towardsEye[0], towardsEye[1], towardsEye[2] };
+  const double dl = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  const double up[3] = { viewUp[0], viewUp[1], viewUp[2] };
   for (double& v : dir)
   {
     v /= dl;
@@ -637,6 +645,10 @@ bool vtkIllustrationView::FrameScene(
         eye[k] = focal[k] + far * back[k];
       }
     }
+  }
+  if (!std::isfinite(focal[0] + focal[1] + focal[2] + eye[0] + eye[1] + eye[2] + extent))
+  {
+    return false; // points so far apart that the framing camera overflows
   }
   vtkCamera* camera = this->Camera;
   camera->SetFocalPoint(focal);

@@ -1128,6 +1128,14 @@ with tempfile.TemporaryDirectory() as tmp:
     open(far, "wb").write(ply([(0, 0, 0), (1, 0, 0), (0, 1, 0), (1e20, 0, 0), (1e20 + 1e6, 0, 0), (1e20, 1e6, 0)],
                               [(0, 1, 2), (3, 4, 5)]))
     expect_error("coordinates beyond 1e18", ["render", far, "-o", out], "1e18", out=out)
+    # Points so far apart that no camera in double precision frames them: said so (the
+    # named view's framing once gave a NaN camera here), not blamed on --up.
+    unframable = os.path.join(tmp, "unframable.ply")
+    open(unframable, "wb").write(ply([(-1.7e308, -1.7e308, 0), (1.7e308, 1.7e308, 0), (1.7e308, -1.7e308, 1e308)],
+                                     [(0, 1, 2)], vertex_props="property double x\nproperty double y\n"
+                                     "property double z\n"))
+    expect_error("points too far apart to frame", ["render", unframable, "-o", out], "too far apart to frame",
+                 out=out)
     tiny = os.path.join(tmp, "tiny.ply")
     open(tiny, "wb").write(ply([(0, 0, 0), (1e-42, 0, 0), (0, 1e-42, 0), (0, 0, 1e-42)],
                                [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)], fmt="binary"))

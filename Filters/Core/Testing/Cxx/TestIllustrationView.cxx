@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkIllustrationView: never without a camera, the camera's own modification time,
-// named views of an empty scene, clipping ranges from unusable bounds.
+// named views of an empty scene and of points too far apart, clipping ranges from
+// unusable bounds.
 #include "IllustrationTestUtilities.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -69,6 +70,47 @@ int TestIllustrationView(int, char*[])
     CHECK(view->Validate().empty());
     CHECK(!view->SetNamedView("sideways", nothing, false));
     CHECK(!view->SetNamedView(nullptr, nothing, false));
+  }
+
+  // Points too far apart to frame (the camera that sees them would overflow) are refused,
+  // the camera left as it was; points 1e300 apart are framed with a finite camera.
+  // CanLookAlong says when a direction and an up make a view.
+  {
+    for (const double far : { 1.7e308, 1e300 })
+    {
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble();
+      points->InsertNextPoint(-far, -far, -far);
+      points->InsertNextPoint(far, far, far);
+      points->InsertNextPoint(far, -far, 0);
+      vtkNew<vtkPolyData> huge;
+      huge->SetPoints(points);
+      for (const bool parallel : { false, true })
+      {
+        vtkNew<vtkIllustrationView> view;
+        view->GetCamera()->SetPosition(1, 2, 3);
+        const bool framed = view->SetNamedView("iso", huge, parallel);
+        double p[3], f[3];
+        view->GetCamera()->GetPosition(p);
+        view->GetCamera()->GetFocalPoint(f);
+        CHECK(std::isfinite(p[0] + p[1] + p[2] + f[0] + f[1] + f[2]));
+        CHECK_EQ(framed, far < 1e305);
+        if (!framed)
+        {
+          CHECK_EQ(p[0], 1.0);
+          CHECK_EQ(p[2], 3.0);
+        }
+      }
+    }
+    const double z[3] = { 0, 0, 1 }, y[3] = { 0, 1, 0 }, zero[3] = { 0, 0, 0 };
+    const double inf[3] = { 0, HUGE_VAL, 0 }, nearlyZ[3] = { 1e-13, 0, 1 };
+    CHECK(vtkIllustrationView::CanLookAlong(z, y));
+    CHECK(!vtkIllustrationView::CanLookAlong(z, z));
+    CHECK(!vtkIllustrationView::CanLookAlong(z, nearlyZ));
+    CHECK(!vtkIllustrationView::CanLookAlong(zero, y));
+    CHECK(!vtkIllustrationView::CanLookAlong(z, zero));
+    CHECK(!vtkIllustrationView::CanLookAlong(z, inf));
+    CHECK(!vtkIllustrationView::CanLookAlong(inf, y));
   }
 
   // A named view frames a real scene; unusable bounds leave the clipping range as it is.
@@ -224,7 +266,7 @@ int TestIllustrationView(int, char*[])
     for (int c = 0; c < 4; ++c)
     {
       const bool parallel = c % 2 == 1;
-      const double dir[3] = { c < 2 ? 1 : 0, c < 2 ? 0.7 : 0, c < 2 ? 0.4 : 1 };
+      const double dir[3] = { c < 2 ? 1.0 : 0.0, c < 2 ? 0.7 : 0.0, c < 2 ? 0.4 : 1.0 };
       const double up[3] = { 0, 1, 0 };
       vtkNew<vtkIllustrationView> one, many;
       one->SetImageSize(640, 480);
