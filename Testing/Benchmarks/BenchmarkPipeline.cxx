@@ -1,7 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark of the line-drawing stages (not a test): meshes from ~10k to ~1M triangles,
 // made by refining shared meshes with vtkLoopSubdivisionFilter. Prints one JSON object
-// with the time of each stage and triangles per second.
+// with the time of each stage and triangles per second, in seconds: read (vtkPLYReader),
+// extract (the scene stage, also given alone as scene_stage, and the extractor), chain,
+// visibility (whole BVHs; bvh_build of it), write_svg, total (of those); then
+// visibility_culled (a second visibility filter with CullOccluders, as `illustrate
+// render` draws; bvh_build_culled of it), scene_to_visibility_culled (extract, chain and
+// visibility_culled: a drawing's stages in process) and retrace_after_camera_move. The
+// camera is the benchmark's own: perspective, 30 degrees, from (1.6, 1.6, 2.6) times the
+// box's half diagonal off its centre. DIR (default: the configured ILLUSTRATION_DATA_DIR)
+// holds the shared meshes/.
 //
 //   BenchmarkPipeline [--data DIR] [--max-triangles N] [--threads N]
 //   BenchmarkPipeline [--levels N] --write-large OUT.ply   (the bunny Loop-subdivided N
@@ -35,6 +43,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -50,6 +59,8 @@ double Since(Clock::time_point t)
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// The polygons of a PLY file; exits with a message when there are none (no such file, or
+// not the shared data folder).
 vtkSmartPointer<vtkPolyData> Read(const std::string& path)
 {
   vtkNew<vtkPLYReader> r;
@@ -57,6 +68,13 @@ vtkSmartPointer<vtkPolyData> Read(const std::string& path)
   r->Update();
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->ShallowCopy(r->GetOutput());
+  if (pd->GetNumberOfPolys() == 0)
+  {
+    std::cerr << "BenchmarkPipeline: no triangles read from " << path
+              << " (give the shared data folder, which holds meshes/, with --data DIR)"
+              << std::endl;
+    std::exit(1);
+  }
   return pd;
 }
 
@@ -134,6 +152,7 @@ int main(int argc, char* argv[])
   std::string data = ILLUSTRATION_DATA_DIR;
   long maxTriangles = 1200000;
   int levels = 2; // of --write-large: 1,111,216 triangles; 3: 4.4 M; 4: 17.8 M
+  std::string writeLarge;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -160,15 +179,7 @@ int main(int argc, char* argv[])
     }
     else if (a == "--write-large" && i + 1 < argc)
     {
-      auto s = Subdivide(Read(data + "/meshes/stanford_bunny.ply"), levels);
-      vtkNew<vtkPLYWriter> w;
-      w->SetInputData(s);
-      w->SetFileName(argv[++i]);
-      w->SetFileTypeToBinary();
-      w->Write();
-      std::cout << "{\"written\": \"" << argv[i] << "\", \"triangles\": " << s->GetNumberOfPolys()
-                << "}" << std::endl;
-      return 0;
+      writeLarge = argv[++i];
     }
     else
     {
@@ -177,6 +188,25 @@ int main(int argc, char* argv[])
                 << std::endl;
       return 2;
     }
+  }
+  if (!writeLarge.empty())
+  {
+    auto s = Subdivide(Read(data + "/meshes/stanford_bunny.ply"), levels);
+    vtkNew<vtkPLYWriter> w;
+    w->SetInputData(s);
+    w->SetFileName(writeLarge.c_str());
+    w->SetFileTypeToBinary();
+    // vtkPLYWriter reports a file it cannot open only in its log: the file must be there
+    // afterwards.
+    std::remove(writeLarge.c_str());
+    if (w->Write() != 1 || w->GetErrorCode() != 0 || !std::ifstream(writeLarge).good())
+    {
+      std::cerr << "BenchmarkPipeline: cannot write " << writeLarge << std::endl;
+      return 1;
+    }
+    std::cout << "{\"written\": \"" << writeLarge << "\", \"triangles\": " << s->GetNumberOfPolys()
+              << "}" << std::endl;
+    return 0;
   }
 
   struct Case
@@ -281,15 +311,15 @@ int main(int argc, char* argv[])
       "\"paths\": %lld, \"rays\": %lld, \"read\": %.4f, \"extract\": %.4f, \"chain\": %.4f, "
       "\"visibility\": %.4f, \"bvh_build\": %.4f, \"write_svg\": %.4f, \"total\": %.4f, "
       "\"scene_stage\": %.4f, \"visibility_culled\": %.4f, \"bvh_build_culled\": %.4f, "
-      "\"traced_triangles_culled\": %lld, "
+      "\"traced_triangles_culled\": %lld, \"scene_to_visibility_culled\": %.4f, "
       "\"retrace_after_camera_move\": %.4f, \"triangles_per_second\": %.0f}",
       first ? "" : ",", c.File, c.Levels, tris,
       static_cast<long long>(ex->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(ch->GetOutput()->GetNumberOfLines()),
       static_cast<long long>(vis->GetNumberOfRays()), tRead, tExtract, tChain, tVis, tBuild, tWrite,
       total, tScene, tCulled, culled->GetBuildSeconds(),
-      static_cast<long long>(culled->GetLocator()->GetNumberOfTracedTriangles()), tRetrace,
-      tris / total);
+      static_cast<long long>(culled->GetLocator()->GetNumberOfTracedTriangles()),
+      tExtract + tChain + tCulled, tRetrace, tris / total);
     std::cout << buf << std::flush;
     first = false;
   }

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # How the whole process grows with the mesh (not a test): the bunny Loop-subdivided 2, 3
 # and 4 times (1.1 M, 4.4 M and 17.8 M triangles; binary PLY, made by BenchmarkPipeline
-# once and kept in WORK_DIR), each drawn to SVG by `illustrate render` RUNS times (ortho
-# iso view, 1024 x 1024). Prints, per mesh, the wall seconds (min / median / max), the
-# median of each stage (from --stats), the peak memory, and both per million triangles:
-# flat columns mean the cost grows with the mesh and no faster. The read stage is set
-# against its floor, the file's bytes at 10 GB/s. Then each stage's min / median / max.
-# See Docs/UserGuide.md, "Performance".
-#   Testing/Benchmarks/bench_scale.sh [BUILD_DIR] [RUNS] [WORK_DIR] [LEVELS...]
+# once and kept in WORK_DIR), each drawn to SVG by `illustrate render` RUNS times (iso
+# view, parallel projection, 1024 x 1024). Prints, per mesh: the wall seconds (min / median /
+# max); each stage's median (from --stats); the peak memory (the largest of the runs) and
+# that per million triangles; the median wall seconds per million triangles (flat columns
+# mean the cost grows with the mesh and no faster); the reading floor (the file's bytes at
+# 10 GB/s); the mesh. Then each stage's min / median / max. See Docs/UserGuide.md,
+# "Performance". The bunny is made from ILLUSTRATION_DATA_DIR/meshes/stanford_bunny.ply
+# (default: the folder the build was configured with).
+#   [ILLUSTRATION_DATA_DIR=DIR] Testing/Benchmarks/bench_scale.sh [BUILD_DIR] [RUNS] [WORK_DIR] [LEVELS...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD=$(cd "${1:-build}" && pwd)
@@ -16,11 +18,19 @@ WORK=${3:-${TMPDIR:-/tmp}/illustrate-bench}
 shift $(($# < 3 ? $# : 3))
 LEVELS=("$@")
 [ ${#LEVELS[@]} -gt 0 ] || LEVELS=(2 3 4)
-DATA=${ILLUSTRATION_DATA_DIR:-$(pwd)/../shared/data}
+# The shared data (its meshes/stanford_bunny.ply makes the bunnies): ILLUSTRATION_DATA_DIR,
+# else the folder the build was configured with, else ../shared/data beside the project.
+DATA=${ILLUSTRATION_DATA_DIR:-$(sed -n 's/^ILLUSTRATION_DATA_DIR:PATH=//p' "$BUILD/CMakeCache.txt" 2>/dev/null)}
+DATA=${DATA:-$(pwd)/../shared/data}
 mkdir -p "$WORK"
 meshes=()
 for level in "${LEVELS[@]}"; do
   mesh="$WORK/bunny_loop$level.ply"
+  if [ ! -s "$mesh" ] && [ ! -s "$DATA/meshes/stanford_bunny.ply" ]; then
+    echo "bench_scale.sh: cannot make $mesh: no $DATA/meshes/stanford_bunny.ply (set" \
+      "ILLUSTRATION_DATA_DIR to the shared data folder)" >&2
+    exit 1
+  fi
   if [ ! -s "$mesh" ]; then
     # (vtkPLYWriter names a file without the .ply extension NAME.ply)
     "$BUILD/bin/BenchmarkPipeline" --data "$DATA" --levels "$level" --write-large "$mesh.part.ply" >/dev/null
@@ -34,7 +44,7 @@ exe, runs, work, meshes = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4
 stages = ("read", "extract", "visibility", "style", "write")
 print("%10s %6s %6s %6s | %s | %7s %6s | %8s %8s | %s" % (
     "triangles", "min s", "med s", "max s", " ".join("%7s" % s[:7] for s in stages), "peakMiB",
-    "MiB/Mt", "s/Mtri", "readflr", "stats"))
+    "MiB/Mt", "s/Mtri", "readflr", "mesh"))
 per_stage = []  # (triangles, {stage: seconds of every run})
 for mesh in meshes:
     walls, peaks, times, triangles = [], [], {}, 0
