@@ -28,6 +28,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -135,32 +136,58 @@ std::string CheckStl(const std::string& path, long long fileSize)
   return "truncated or malformed binary STL (its header does not match its size)";
 }
 
-// VTK's OBJ reader reads words as zeros and wraps overflowing indices: every vertex
-// must be finite numbers and every face index a vertex that exists.
+// VTK's OBJ reader reads words as zeros, wraps overflowing indices and indexes its
+// texture coordinates and normals without a check (a face naming one that does not exist
+// crashes it): every vertex must be finite numbers, and every corner of a face, line or
+// point a vertex (and texture coordinate, normal) that exists. Lines are read as VTK 9.1
+// reads them: blanks before the command, a backslash at a line's end continuing it.
 std::string CheckObj(const std::string& path)
 {
+  // The command of a line (its first word) and where its words start.
+  auto command = [](const std::string& line, size_t& rest)
+  {
+    size_t b = 0;
+    while (b < line.size() && std::isspace(static_cast<unsigned char>(line[b])))
+    {
+      ++b;
+    }
+    size_t e = b;
+    while (e < line.size() && !std::isspace(static_cast<unsigned char>(line[e])))
+    {
+      ++e;
+    }
+    rest = e;
+    return line.substr(b, e - b);
+  };
   std::ifstream in(path, std::ios::binary);
-  long long vertices = 0;
+  long long total[3] = { 0, 0, 0 }; // v, vt, vn lines
   for (std::string line; std::getline(in, line);)
   {
-    if (line.size() >= 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t'))
-    {
-      ++vertices;
-    }
+    size_t rest;
+    const std::string cmd = command(line, rest);
+    total[0] += cmd == "v";
+    total[1] += cmd == "vt";
+    total[2] += cmd == "vn";
   }
   in.clear();
   in.seekg(0);
-  long long number = 0, seen = 0;
+  static const char* const kinds[3] = { "vertex", "texture coordinate", "normal" };
+  long long number = 0, seen[3] = { 0, 0, 0 };
   for (std::string line; std::getline(in, line);)
   {
     ++number;
-    const bool vertex = line.size() >= 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t');
-    const bool face = line.size() >= 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t');
-    if (!vertex && !face)
+    size_t rest;
+    const std::string cmd = command(line, rest);
+    const bool vertex = cmd == "v";
+    const bool corners = cmd == "f" || cmd == "l" || cmd == "p";
+    seen[1] += cmd == "vt";
+    seen[2] += cmd == "vn";
+    if (!vertex && !corners)
     {
       continue;
     }
-    std::istringstream words(line.substr(2));
+    const std::string at = "line " + std::to_string(number) + ": ";
+    std::istringstream words(line.substr(rest));
     std::string w;
     int count = 0;
     while (words >> w)
@@ -171,21 +198,69 @@ std::string CheckObj(const std::string& path)
         const double v = std::strtod(w.c_str(), &end);
         if (count < 3 && (*end != '\0' || !std::isfinite(v)))
         {
-          return "line " + std::to_string(number) +
-            ": a vertex coordinate is not a finite number ('" + w.substr(0, 40) + "')";
+          return at + "a vertex coordinate is not a finite number ('" + w.substr(0, 40) + "')";
+        }
+        ++count;
+        continue;
+      }
+      if (w == "\\" && !(words >> std::ws).good())
+      {
+        // A backslash ending the line: the corners go on on the next one.
+        if (!std::getline(in, line))
+        {
+          return at + "a backslash continues the last line of the file";
+        }
+        ++number;
+        words.clear();
+        words.str(line);
+        continue;
+      }
+      if (w[0] == '#')
+      {
+        return at + "a comment after the corners ('" + w.substr(0, 40) +
+          "'): VTK's OBJ reader reads only comments on lines of their own";
+      }
+      // v, v/vt, v//vn or v/vt/vn (a line's corners: v or v/vt), each a non-zero integer.
+      std::string part[3];
+      int parts = 1;
+      for (char c : w)
+      {
+        if (c == '/')
+        {
+          if (++parts > 3)
+          {
+            break;
+          }
+        }
+        else
+        {
+          part[parts - 1] += c;
         }
       }
-      else
+      const bool form = parts <= 3 && !part[0].empty() &&
+        (parts == 1 || (parts == 2 && !part[1].empty()) ||
+          (parts == 3 && !part[2].empty() && cmd == "f"));
+      if (!form)
       {
-        const std::string first = w.substr(0, w.find('/'));
+        return at + "'" + w.substr(0, 40) +
+          "' is not a corner (v, v/vt, v//vn or v/vt/vn, each a number)";
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        if (part[k].empty())
+        {
+          continue;
+        }
         char* end = nullptr;
         errno = 0;
-        const long long i = std::strtoll(first.c_str(), &end, 10);
-        const long long id = i < 0 ? seen + i + 1 : i;
-        if (first.empty() || *end != '\0' || errno == ERANGE || i == 0 || id < 1 || id > vertices)
+        const long long i = std::strtoll(part[k].c_str(), &end, 10);
+        // Positive: of the whole file (VTK reads every one before it places the faces);
+        // negative: counted back from the last one before this line.
+        const long long id = i < 0 ? (k == 0 ? seen[0] : seen[k]) + i + 1 : i;
+        if (*end != '\0' || errno == ERANGE || i == 0 || id < 1 || id > total[k])
         {
-          return "line " + std::to_string(number) + ": face index '" + first.substr(0, 40) +
-            "' is not a vertex that exists";
+          return at + (k == 0 ? "face index" : std::string(kinds[k]) + " index") + " '" +
+            part[k].substr(0, 40) + "' is not a " + kinds[k] + " that exists";
         }
       }
       ++count;
@@ -194,9 +269,9 @@ std::string CheckObj(const std::string& path)
     {
       if (count < 3)
       {
-        return "line " + std::to_string(number) + ": a vertex has fewer than 3 coordinates";
+        return at + "a vertex has fewer than 3 coordinates";
       }
-      ++seen;
+      ++seen[0];
     }
   }
   return std::string();

@@ -217,6 +217,37 @@ with tempfile.TemporaryDirectory() as tmp:
     open(broken, "wb").write(b"\xef\xbb\xbf" + obj_text.replace("f 1 2 4", "f 1 2 9").encode().replace(b"\n", b"\r"))
     expect_error("a CR-only OBJ with a bad index", ["render", broken, "-o", os.path.join(tmp, "b.svg")],
                  broken + ": line 6: face index '9'")
+    # OBJ corners are checked as VTK's reader will read them: texture coordinates and
+    # normals that do not exist crashed it (a byte-order mark makes a temporary copy too);
+    # blanks before a command and a backslash continuing a line are read as VTK reads them.
+    vt_vn = "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n"
+    good_objs = {
+        "indented": "".join("  v %g %g %g\n" % p for p in tet) + obj_text.split("\n", 4)[4],
+        "continued": obj_text.replace("f 1 3 2\n", "f 1 3 \\\n  2\n"),
+        "negative_vt_vn": "".join("v %g %g %g\n" % p for p in tet) + vt_vn + "".join(
+            "f %d/-3/-1 %d/-2/-1 %d/-1/-1\n" % tuple(i + 1 for i in t) for t in tris),
+    }
+    good_objs["vt_vn"] = "".join("v %g %g %g\n" % p for p in tet) + vt_vn + "".join(
+        "f %d/1/1 %d/2/1 %d/3/1\n" % tuple(i + 1 for i in t) for t in tris)
+    for name, text in sorted(good_objs.items()):
+        mesh = os.path.join(tmp, "good_%s.obj" % name)
+        open(mesh, "wb").write(b"\xef\xbb\xbf" + text.encode())
+        st_file = mesh + ".json"
+        rc, _, stderr = run("render", mesh, "-o", mesh + ".svg", "--stats", st_file, "--quiet")
+        check(rc == 0 and json.load(open(st_file))["triangles"] == 4,
+              "OBJ %s reads as 4 triangles (%s)" % (name, stderr))
+    bad_objs = {
+        "vt_past_end": (vt_vn + obj_text.replace("f 1 3 2", "f 1/1 3/2 2/4"), "texture coordinate index '4'"),
+        "vt_zero": (vt_vn + obj_text.replace("f 1 3 2", "f 1/0 3/2 2/3"), "texture coordinate index '0'"),
+        "vn_missing": (obj_text.replace("f 1 3 2", "f 1//1 3//1 2//1"), "normal index '1'"),
+        "vn_negative": (vt_vn + obj_text.replace("f 1 3 2", "f 1//-2 3//-2 2//-2"), "normal index '-2'"),
+        "empty_vt": (vt_vn + obj_text.replace("f 1 3 2", "f 1/ 3/ 2/"), "'1/' is not a corner"),
+        "comment_after": (obj_text.replace("f 1 3 2", "f 1 3 2 # one"), "a comment after the corners"),
+    }
+    for name, (text, message) in sorted(bad_objs.items()):
+        mesh = os.path.join(tmp, "bad_%s.obj" % name)
+        open(mesh, "wb").write(b"\xef\xbb\xbf" + text.encode())
+        expect_error("OBJ " + name, ["render", mesh, "-o", os.path.join(tmp, "b.svg")], message)
     check(not os.listdir(copies), "no temporary text copies left (%r)" % os.listdir(copies))
     if saved_tmpdir is None:
         del os.environ["TMPDIR"]
