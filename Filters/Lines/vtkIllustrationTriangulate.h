@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -21,25 +23,145 @@ namespace vtkIllustration
 {
 // What ear cutting may still spend on the polygons of one execution, in corners squared
 // (its time grows with the square of a polygon's corners, about 10 ns each): the default
-// is some seconds. Polygons past it are fanned, and counted.
+// is some seconds. Polygons past it are fanned; Fanned counts the fans that overlap.
 struct EarCutBudget
 {
   double Left = 5e8;
-  vtkIdType Fanned = 0;
+  vtkIdType Fanned = 0; // polygons that are not convex and were fanned
 };
 
-// What to say when `fanned` polygons went past the budget.
+// What to say when `fanned` polygons that are not convex were fanned.
 inline std::string FannedPolygons(vtkIdType fanned)
 {
   return std::to_string(fanned) +
-    " polygon(s) of many corners were fanned instead of ear-cut (ear cutting every one "
-    "would take minutes); where such a polygon is not convex, its triangles overlap.";
+    " polygon(s) that are not convex were fanned instead of ear-cut (of more than 2,048 "
+    "corners, past the ear-cutting budget, or where ear cutting failed): their triangles "
+    "overlap, so the drawing may show wrong lines there. Triangulate them before.";
 }
 
-// Triangles of one polygon (local indices into ids): a quad along its shorter diagonal,
-// larger polygons by vtkPolygon's ear cutting, a fan where that fails or where `budget`
-// (when given) has not the polygon's corners squared left. A fan of a polygon that is not
-// convex overlaps itself.
+// Whether the polygon of corners ids (n of them) turns one way about its Newell normal
+// everywhere (straight corners allowed): a fan of it then covers it once.
+inline bool IsConvex(vtkIdType n, const vtkIdType* ids, vtkPoints* pts)
+{
+  std::vector<std::array<double, 3>> p(static_cast<size_t>(n));
+  double normal[3] = { 0, 0, 0 };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pts->GetPoint(ids[i], p[static_cast<size_t>(i)].data());
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* a = p[static_cast<size_t>(i)].data();
+    const double* b = p[static_cast<size_t>((i + 1) % n)].data();
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* a = p[static_cast<size_t>(i)].data();
+    const double* b = p[static_cast<size_t>((i + 1) % n)].data();
+    const double* c = p[static_cast<size_t>((i + 2) % n)].data();
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - b[0], c[1] - b[1], c[2] - b[2] };
+    double turn[3];
+    vtkMath::Cross(u, v, turn);
+    if (vtkMath::Dot(turn, normal) < 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Ear clipping in the polygon's plane (the Newell normal's largest axis dropped), for
+// the polygons vtkPolygon's ear cutting gives up on: an ear is a corner that turns the
+// polygon's way and whose triangle holds no other corner. Appends the triangles and
+// returns true, or false (nothing appended) when no ear is left before the end (a
+// polygon that crosses itself).
+inline bool ClipEars(
+  vtkIdType n, const vtkIdType* ids, vtkPoints* pts, std::vector<std::array<vtkIdType, 3>>& tris)
+{
+  std::vector<std::array<double, 3>> p(static_cast<size_t>(n));
+  double normal[3] = { 0, 0, 0 };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pts->GetPoint(ids[i], p[static_cast<size_t>(i)].data());
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* a = p[static_cast<size_t>(i)].data();
+    const double* b = p[static_cast<size_t>((i + 1) % n)].data();
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  int drop = 0;
+  for (int k = 1; k < 3; ++k)
+  {
+    drop = std::fabs(normal[k]) > std::fabs(normal[drop]) ? k : drop;
+  }
+  if (!(std::fabs(normal[drop]) > 0))
+  {
+    return false;
+  }
+  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
+  const double sense = normal[drop] > 0 ? 1.0 : -1.0; // the polygon turns this way in (u, v)
+  auto turn = [&](size_t a, size_t b, size_t c)
+  {
+    return sense *
+      ((p[b][u] - p[a][u]) * (p[c][v] - p[a][v]) - (p[b][v] - p[a][v]) * (p[c][u] - p[a][u]));
+  };
+  std::vector<size_t> left(static_cast<size_t>(n));
+  for (size_t i = 0; i < left.size(); ++i)
+  {
+    left[i] = i;
+  }
+  std::vector<std::array<vtkIdType, 3>> made;
+  while (left.size() > 3)
+  {
+    bool clipped = false;
+    for (size_t i = 0; i < left.size() && !clipped; ++i)
+    {
+      const size_t a = left[(i + left.size() - 1) % left.size()], b = left[i],
+                   c = left[(i + 1) % left.size()];
+      if (!(turn(a, b, c) > 0))
+      {
+        continue; // reflex or straight
+      }
+      bool empty = true;
+      for (size_t q : left)
+      {
+        if (q != a && q != b && q != c && turn(a, b, q) >= 0 && turn(b, c, q) >= 0 &&
+          turn(c, a, q) >= 0)
+        {
+          empty = false;
+          break;
+        }
+      }
+      if (empty)
+      {
+        made.push_back({ ids[a], ids[b], ids[c] });
+        left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+        clipped = true;
+      }
+    }
+    if (!clipped)
+    {
+      return false;
+    }
+  }
+  made.push_back({ ids[left[0]], ids[left[1]], ids[left[2]] });
+  tris.insert(tris.end(), made.begin(), made.end());
+  return true;
+}
+
+// Triangles of one polygon (local indices into ids): a quad along its shorter diagonal
+// unless only the other keeps both halves facing the quad's way (a concave quad: the
+// diagonal from its reflex corner), larger polygons by vtkPolygon's ear cutting (ClipEars
+// where that gives up), a fan where both fail or where `budget` (when given) has not the
+// polygon's corners squared left. A fan of a polygon that is not convex overlaps itself: such fans
+// are counted in `budget`.
 inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts, vtkPolygon* poly,
   vtkIdList* out, std::vector<std::array<vtkIdType, 3>>& tris, EarCutBudget* budget = nullptr)
 {
@@ -60,7 +182,29 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
     {
       pts->GetPoint(ids[i], p[i]);
     }
-    if (vtkMath::Distance2BetweenPoints(p[0], p[2]) <= vtkMath::Distance2BetweenPoints(p[1], p[3]))
+    // The quad's Newell normal, and whether the halves of each diagonal face its way.
+    double normal[3] = { 0, 0, 0 };
+    for (int i = 0; i < 4; ++i)
+    {
+      const double* a = p[i];
+      const double* b = p[(i + 1) % 4];
+      normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    auto faces = [&](int a, int b, int c)
+    {
+      const double u[3] = { p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2] };
+      const double v[3] = { p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2] };
+      double w[3];
+      vtkMath::Cross(u, v, w);
+      return vtkMath::Dot(w, normal) > 0;
+    };
+    const bool along02 = faces(0, 1, 2) && faces(0, 2, 3);
+    const bool along13 = faces(0, 1, 3) && faces(1, 2, 3);
+    const bool shorter02 =
+      vtkMath::Distance2BetweenPoints(p[0], p[2]) <= vtkMath::Distance2BetweenPoints(p[1], p[3]);
+    if (along02 == along13 ? shorter02 : along02)
     {
       tris.push_back({ ids[0], ids[1], ids[2] });
       tris.push_back({ ids[0], ids[2], ids[3] });
@@ -81,10 +225,6 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
   {
     budget->Left -= work;
   }
-  else if (budget && n <= 2048)
-  {
-    ++budget->Fanned;
-  }
   poly->Initialize(
     static_cast<int>(std::min<vtkIdType>(n, 2048)), const_cast<vtkIdType*>(ids), pts);
   out->Reset();
@@ -95,6 +235,24 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
       tris.push_back({ ids[out->GetId(i)], ids[out->GetId(i + 1)], ids[out->GetId(i + 2)] });
     }
     return;
+  }
+  // Clipping ears takes up to corners cubed (each ear found among the corners left, each
+  // tested against them), about 1 ns each: charged to the budget as an eighth of that.
+  const double clip = work * static_cast<double>(n) / 8.0;
+  if (afford && (budget ? budget->Left >= clip : n <= 256))
+  {
+    if (budget)
+    {
+      budget->Left -= clip;
+    }
+    if (ClipEars(n, ids, pts, tris))
+    {
+      return;
+    }
+  }
+  if (budget && !IsConvex(n, ids, pts))
+  {
+    ++budget->Fanned;
   }
   for (vtkIdType i = 1; i + 1 < n; ++i)
   {

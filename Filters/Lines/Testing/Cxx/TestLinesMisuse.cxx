@@ -391,29 +391,33 @@ int TestLinesMisuse(int, char*[])
     CHECK(errors->Saw("1e18"));
   }
 
-  // ---- The ear-cutting budget: a regular 10-gon costs 100 of it. Three are ear-cut
-  // (not a fan), the fourth is fanned and counted; triangles, quads and polygons of
-  // over 2,048 corners (always fanned) cost nothing and are not counted.
+  // ---- The ear-cutting budget: a 10-gon costs 100 of it. Three stars are ear-cut (not a
+  // fan), the fourth is fanned and counted (it is not convex: its fan overlaps);
+  // triangles, quads and polygons of over 2,048 corners (always fanned) cost nothing, and
+  // a fan is counted only where the polygon is not convex.
   {
     vtkNew<vtkPoints> pts;
     for (int i = 0; i < 3000; ++i)
     {
       const double a = 2 * vtkMath::Pi() * i / 3000.0;
-      pts->InsertNextPoint(std::cos(a), std::sin(a), 0);
+      const double r = i % 2 ? 0.5 : 1.0; // odd points inside: a star of 1,500 tips
+      pts->InsertNextPoint(r * std::cos(a), r * std::sin(a), 0);
+      pts->InsertNextPoint(std::cos(a), std::sin(a), 1); // a circle, convex
     }
-    std::vector<vtkIdType> ten, big;
+    std::vector<vtkIdType> star, circle, starBig;
     for (int i = 0; i < 10; ++i)
     {
-      ten.push_back(300 * i);
+      star.push_back(2 * (300 * i + (i % 2))); // tips and notches alternate
     }
     for (int i = 0; i < 3000; ++i)
     {
-      big.push_back(i);
+      circle.push_back(2 * i + 1);
+      starBig.push_back(2 * i);
     }
     std::vector<std::array<vtkIdType, 3>> fan, tris;
     for (vtkIdType i = 1; i + 1 < 10; ++i)
     {
-      fan.push_back({ ten[0], ten[i], ten[i + 1] });
+      fan.push_back({ star[0], star[i], star[i + 1] });
     }
     vtkNew<vtkPolygon> polygon;
     vtkNew<vtkIdList> ids;
@@ -421,20 +425,87 @@ int TestLinesMisuse(int, char*[])
     budget.Left = 300;
     for (int k = 0; k < 4; ++k)
     {
-      vtkIllustration::TriangulatePolygon(10, ten.data(), pts, polygon, ids, tris, &budget);
+      vtkIllustration::TriangulatePolygon(10, star.data(), pts, polygon, ids, tris, &budget);
       CHECK_EQ(tris.size(), size_t(8));
       CHECK((tris == fan) == (k == 3));
     }
     CHECK_EQ(budget.Fanned, vtkIdType(1));
     CHECK_EQ(budget.Left, 0.0);
-    const vtkIdType quad[4] = { 0, 750, 1500, 2250 };
-    vtkIllustration::TriangulatePolygon(4, quad, pts, polygon, ids, tris, &budget);
-    CHECK_EQ(tris.size(), size_t(2));
-    vtkIllustration::TriangulatePolygon(3000, big.data(), pts, polygon, ids, tris, &budget);
+    CHECK(!vtkIllustration::IsConvex(10, star.data(), pts));
+    CHECK(vtkIllustration::IsConvex(3000, circle.data(), pts));
+    vtkIllustration::TriangulatePolygon(3000, circle.data(), pts, polygon, ids, tris, &budget);
     CHECK_EQ(tris.size(), size_t(2998));
-    CHECK_EQ(budget.Fanned, vtkIdType(1));
-    CHECK(
-      vtkIllustration::FannedPolygons(1).find("fanned instead of ear-cut") != std::string::npos);
+    CHECK_EQ(budget.Fanned, vtkIdType(1)); // a convex fan is right
+    vtkIllustration::TriangulatePolygon(3000, starBig.data(), pts, polygon, ids, tris, &budget);
+    CHECK_EQ(tris.size(), size_t(2998));
+    CHECK_EQ(budget.Fanned, vtkIdType(2)); // this one overlaps
+    CHECK(vtkIllustration::FannedPolygons(2).find("not convex were fanned") != std::string::npos);
+
+    // Quads: along the shorter diagonal when both keep the quad's facing; a concave quad
+    // (a dart) along the diagonal from its reflex corner, the other would fold over.
+    vtkNew<vtkPoints> q;
+    q->InsertNextPoint(0, 0, 0);
+    q->InsertNextPoint(5, 1, 0);
+    q->InsertNextPoint(0, 2, 0);
+    q->InsertNextPoint(1, 1, 0); // reflex: the shorter diagonal 1-3 would lie outside
+    q->InsertNextPoint(3, 0, 0);
+    q->InsertNextPoint(4, 3, 0);
+    q->InsertNextPoint(0, 3, 0); // with 0 and 4: a convex quad, 0-5 the longer diagonal
+    const vtkIdType dart[4] = { 0, 1, 2, 3 };
+    vtkIllustration::TriangulatePolygon(4, dart, q, polygon, ids, tris);
+    const std::vector<std::array<vtkIdType, 3>> inner = { { 1, 2, 3 }, { 0, 1, 3 } };
+    CHECK(tris.size() == 2 && (tris[0] == inner[1] || tris[0] == inner[0]) &&
+      (tris[1] == inner[0] || tris[1] == inner[1]) && tris[0] != tris[1]);
+    const vtkIdType square[4] = { 0, 4, 5, 6 };
+    vtkIllustration::TriangulatePolygon(4, square, q, polygon, ids, tris);
+    const std::vector<std::array<vtkIdType, 3>> shorter = { { 0, 4, 6 }, { 4, 5, 6 } };
+    CHECK(tris == shorter);
+
+    // A planar 7-gon with three reflex corners (from a shared CAD mesh) that vtkPolygon's
+    // ear cutting gives up on: its ears are clipped instead of fanned (the fan overlaps),
+    // the triangles cover its area once, all facing its way; nothing is counted.
+    const double corners[7][3] = { { 14.421860694885254, 3.2883620262145996, 1.1331510543823242 },
+      { 14.806594848632812, 3.2928969860076904, 1.136206030845642 },
+      { 14.80659294128418, 3.446134090423584, 0.6046620011329651 },
+      { 14.750779151916504, 3.445375919342041, 0.6045119762420654 },
+      { 14.748297691345215, 3.4427330493927, 0.6132190227508545 },
+      { 14.609171867370605, 3.3610029220581055, 0.8902559876441956 },
+      { 14.421940803527832, 3.2884390354156494, 1.1330809593200684 } };
+    vtkNew<vtkPoints> seven;
+    std::vector<vtkIdType> sevenIds;
+    for (const auto& c : corners)
+    {
+      sevenIds.push_back(seven->InsertNextPoint(c));
+    }
+    polygon->Initialize(7, sevenIds.data(), seven);
+    ids->Reset();
+    const bool vtkCut = polygon->Triangulate(ids) && ids->GetNumberOfIds() >= 3;
+    CHECK(!vtkCut); // (else this case no longer tests the clipping)
+    vtkIllustration::EarCutBudget clipBudget;
+    vtkIllustration::TriangulatePolygon(7, sevenIds.data(), seven, polygon, ids, tris, &clipBudget);
+    CHECK_EQ(tris.size(), size_t(5));
+    CHECK_EQ(clipBudget.Fanned, vtkIdType(0));
+    double normal[3];
+    vtkPolygon::ComputeNormal(seven, normal);
+    double area = 0.0;
+    bool facing = true;
+    for (const auto& t : tris)
+    {
+      double a[3], b[3], c[3], u[3], v[3], w[3];
+      seven->GetPoint(t[0], a);
+      seven->GetPoint(t[1], b);
+      seven->GetPoint(t[2], c);
+      for (int k = 0; k < 3; ++k)
+      {
+        u[k] = b[k] - a[k];
+        v[k] = c[k] - a[k];
+      }
+      vtkMath::Cross(u, v, w);
+      facing &= vtkMath::Dot(w, normal) > 0;
+      area += 0.5 * vtkMath::Norm(w);
+    }
+    CHECK(facing);
+    CHECK_NEAR(area, vtkPolygon::ComputeArea(seven, 7, sevenIds.data(), normal), 1e-5);
   }
 
   return test::Result("TestLinesMisuse");
