@@ -115,20 +115,22 @@ std::string CheckStl(const std::string& path, long long fileSize)
   {
     return n == 0 ? "the mesh has no triangles" : std::string();
   }
-  if (got >= 5 && std::string(head, 5) == "solid")
+  // ASCII ("solid" in any case, after blanks, as VTK's reader takes it), unless it is a
+  // binary STL whose header happens to start so (and is then truncated): text has no
+  // control bytes (a name may be UTF-8) and has facets.
+  std::ifstream text(path, std::ios::binary);
+  std::string start(4096, '\0');
+  text.read(&start[0], static_cast<std::streamsize>(start.size()));
+  start.resize(static_cast<size_t>(text.gcount()));
+  const size_t first = start.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && Lower(start.substr(first, 5)) == "solid")
   {
-    // ASCII, unless it is a binary STL whose header happens to start with "solid" (and
-    // is then truncated): text has no control bytes and has facets.
-    std::ifstream text(path, std::ios::binary);
-    std::string start(4096, '\0');
-    text.read(&start[0], static_cast<std::streamsize>(start.size()));
-    start.resize(static_cast<size_t>(text.gcount()));
     bool printable = true;
     for (unsigned char c : start)
     {
-      printable &= c == '\n' || c == '\r' || c == '\t' || (c >= 32 && c < 127);
+      printable &= c == '\n' || c == '\r' || c == '\t' || c >= 32;
     }
-    if (printable && (start.find("facet") != std::string::npos || start.size() < 4096))
+    if (printable && (Lower(start).find("facet") != std::string::npos || start.size() < 4096))
     {
       return std::string();
     }

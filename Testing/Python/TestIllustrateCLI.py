@@ -202,6 +202,9 @@ with tempfile.TemporaryDirectory() as tmp:
         variants["bom." + ext] = b"\xef\xbb\xbf" + text
         variants["cr." + ext] = text.replace(b"\n", b"\r")
         variants["bomcr." + ext] = b"\xef\xbb\xbf" + text.replace(b"\n", b"\r")
+    # ASCII STL as VTK's reader takes it: keywords in any case, blanks first, a UTF-8 name.
+    variants["upper.stl"] = stl_text.upper().encode()
+    variants["indented.stl"] = ("  \n\t" + stl_text.replace("solid t", "solid Gehäuse 1")).encode()
     head_end = ply_bin.index(b"end_header\n") + 11
     variants["crbin.ply"] = ply_bin[:head_end].replace(b"\n", b"\r") + ply_bin[head_end:]
     variants["bombin.ply"] = b"\xef\xbb\xbf" + ply_bin
