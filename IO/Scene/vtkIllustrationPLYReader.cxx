@@ -1001,6 +1001,38 @@ struct Words
     this->Pos = end;
     return v;
   }
+
+  // A row ends its line (as VTK's reader reads rows, a line each): only blanks are left
+  // before the line's end. More values there mean a header that does not say what the
+  // rows hold, whose values would be read out of step.
+  void EndRow(const Element& e, long long row)
+  {
+    size_t at = this->Pos;
+    while (at < this->Size && (this->Data[at] == ' ' || this->Data[at] == '\t'))
+    {
+      ++at;
+    }
+    if (at < this->Size && this->Data[at] != '\n' && this->Data[at] != '\r') // (CR ends lines too)
+    {
+      throw Failure("element '" + e.Name + "' " + std::to_string(row) +
+        " has more values on its line than its properties take (the header does not "
+        "describe the rows)");
+    }
+  }
+
+  // Nothing but blanks is left after the last element.
+  void End() const
+  {
+    for (size_t at = this->Pos; at < this->Size; ++at)
+    {
+      const unsigned char c = this->Data[at];
+      if (c != ' ' && c != '\t' && c != '\r' && c != '\n')
+      {
+        throw Failure("the file holds values after its last element (the header's counts "
+                      "are fewer than the rows)");
+      }
+    }
+  }
 };
 
 void ReadASCII(const unsigned char* data, size_t size, const Header& h, int vertexIndex,
@@ -1052,8 +1084,10 @@ void ReadASCII(const unsigned char* data, size_t size, const Header& h, int vert
       {
         faces.EndFace(i, e, scalars);
       }
+      words.EndRow(e, i);
     }
   }
+  words.End();
 }
 }
 

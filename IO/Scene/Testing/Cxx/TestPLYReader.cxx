@@ -492,6 +492,16 @@ int TestPLYReader(int, char*[])
       { "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty "
         "float z\nend_header\n0 1e400 0\n",
         "out of range ('1e400'" },
+      // ASCII rows are lines: more values on a line than the header's properties (which
+      // read out of step drew garbage), or values after the last element, are refused.
+      { "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+        "end_header\n0 0 0 0\n1 0 0 0\n0 1 0 0\n3 0 1 2\n",
+        "element 'vertex' 0 has more values on its line" },
+      { "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 \t\r\n3 0 2 1\n",
+        "values after its last element" },
     };
     for (const Bad& b : bad)
     {
