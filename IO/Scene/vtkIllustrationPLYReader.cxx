@@ -1150,6 +1150,14 @@ int vtkIllustrationPLYReader::RequestData(
       {
         faceIndex = static_cast<int>(i);
       }
+      if (h.Elements[i].Name == "tristrips" && h.Elements[i].Count > 0)
+      {
+        // Surface that is not read (VTK's reader leaves it out too): a drawing without
+        // it would miss parts of the model.
+        throw Failure("the file holds triangle strips (a 'tristrips' element of " +
+          std::to_string(h.Elements[i].Count) +
+          " rows), which are not read: save the mesh with faces only");
+      }
     }
     if (vertexIndex < 0)
     {

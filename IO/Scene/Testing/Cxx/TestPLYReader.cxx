@@ -502,6 +502,12 @@ int TestPLYReader(int, char*[])
         "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
         "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 \t\r\n3 0 2 1\n",
         "values after its last element" },
+      // Triangle strips are not read: said, rather than a drawing with parts missing.
+      { "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+        "element tristrips 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 "
+        "0\n0 1 0\n1 1 0\n3 0 1 2\n4 1 3 2 0\n",
+        "a 'tristrips' element of 1 rows), which are not read" },
     };
     for (const Bad& b : bad)
     {
