@@ -1004,8 +1004,10 @@ struct Drawing
       if (!this->View->FrameScene(dir, up, framed, this->O.Parallel))
       {
         return Fail(JoinFiles(this->O.Meshes),
-          "the points lie too far apart to frame (a camera that sees them all would lie "
-          "beyond double precision); drawable points lie within +-1e18");
+          "the points cannot be framed: they lie too far apart (a camera that sees them all "
+          "would lie beyond double precision) or too close together (VTK's camera stays 1e-20 "
+          "or more from what it looks at); drawable models lie within +-1e18 and are more "
+          "than about 1e-19 across (scale the model)");
       }
       // Labels need room beside the drawing: it takes the middle two thirds.
       const double zoom = this->O.Zoom * this->LabelZoom;

@@ -626,7 +626,9 @@ bool vtkIllustrationView::FrameScene(
       extremes(offset, mx, mn);
       return 0.5 * (mx - mn);
     };
-    double near = zMax + 1e-9 * std::max(1.0, std::fabs(zMax)), far = dist;
+    // (Just in front of the nearest point, at the scene's own scale: a model 1e-10
+    // across is not seen from 1e-9 away, which made its view almost parallel.)
+    double near = zMax + 1e-9 * std::max(extent, std::fabs(zMax)), far = dist;
     double offsets[2] = { rc, uc };
     auto halfExtent = [&](double cz, double o[2])
     { return std::max(centre(0, cz, o[0]), centre(1, cz, o[1])); };
@@ -649,6 +651,12 @@ bool vtkIllustrationView::FrameScene(
   if (!std::isfinite(focal[0] + focal[1] + focal[2] + eye[0] + eye[1] + eye[2] + extent))
   {
     return false; // points so far apart that the framing camera overflows
+  }
+  // vtkCamera keeps its position at least 1e-20 from its focal point (it moves the
+  // position back otherwise): a scene that needs a closer camera cannot be framed.
+  if (!(std::sqrt(vtkMath::Distance2BetweenPoints(eye, focal)) > 2e-20))
+  {
+    return false;
   }
   vtkCamera* camera = this->Camera;
   camera->SetFocalPoint(focal);
@@ -680,7 +688,10 @@ void vtkIllustrationView::ResetClippingRange(const double b[6])
     nearest = std::min(nearest, d);
     farthest = std::max(farthest, d);
   }
-  const double span = std::max(farthest - nearest, 1e-6);
+  // (At least a millionth of the distance: a flat scene seen edge on has no depth; not a
+  // fixed 1e-6, which is far larger than a model 1e-20 across.)
+  const double span = std::max(
+    { farthest - nearest, 1e-6 * std::max(std::fabs(farthest), std::fabs(nearest)), 1e-300 });
   farthest += 0.01 * span;
   nearest = std::max(nearest - 0.01 * span, farthest * 1e-4);
   this->Camera->SetClippingRange(nearest, farthest);

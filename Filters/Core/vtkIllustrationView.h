@@ -87,14 +87,15 @@ public:
   /// of them) from a named direction: front (looking along -Z), back, left, right, top,
   /// bottom, iso; +Y is up. The points fill the image with a 5 % margin; perspective
   /// views use a 30 degree view angle. Returns false, changing nothing, for an unknown
-  /// name or points too far apart to frame (FrameScene).
+  /// name or points too far apart or too close together to frame (FrameScene).
   bool SetNamedView(const char* name, vtkDataObject* scene, bool parallel);
 
   /// Frame every point of `scene` as SetNamedView does, looking from `towardsEye` (the
   /// direction from the scene towards the eye, any length) with `up` (not along it).
   /// Returns false, changing nothing, when CanLookAlong(towardsEye, up) is false, or when
   /// the camera that frames the points would lie beyond double precision (points some
-  /// 1e307 apart).
+  /// 1e307 apart) or closer to them than vtkCamera allows (1e-20: points some 1e-20
+  /// apart).
   bool FrameScene(
     const double towardsEye[3], const double up[3], vtkDataObject* scene, bool parallel);
 

@@ -1168,8 +1168,21 @@ with tempfile.TemporaryDirectory() as tmp:
     open(unframable, "wb").write(ply([(-1.7e308, -1.7e308, 0), (1.7e308, 1.7e308, 0), (1.7e308, -1.7e308, 1e308)],
                                      [(0, 1, 2)], vertex_props="property double x\nproperty double y\n"
                                      "property double z\n"))
-    expect_error("points too far apart to frame", ["render", unframable, "-o", out], "too far apart to frame",
+    expect_error("points too far apart to frame", ["render", unframable, "-o", out], "cannot be framed",
                  out=out)
+    # A model 1e-25 across needs a camera closer than VTK's least distance (1e-20): said so
+    # (its lines were drawn off the image); 1e-15 across is framed as at unit size.
+    for scale, framed in ((1e-25, False), (1e-15, True), (1.0, True)):
+        small = os.path.join(tmp, "small_%g.ply" % scale)
+        open(small, "wb").write(ply([(scale * x, scale * y, scale * z) for x, y, z in tet], tris,
+                                    vertex_props="property double x\nproperty double y\nproperty double z\n"))
+        if not framed:
+            expect_error("a model 1e-25 across", ["render", small, "-o", out], "too close together", out=out)
+            continue
+        rc, _, stderr = run("render", small, "-o", small + ".svg", "--quiet")
+        check(rc == 0, "a model %g across is drawn (%s)" % (scale, stderr))
+    check(open(os.path.join(tmp, "small_1e-15.ply.svg")).read() == open(os.path.join(tmp, "small_1.ply.svg")).read()
+          .replace("small_1", "small_1e-15"), "a model 1e-15 across is drawn as at unit size")
     tiny = os.path.join(tmp, "tiny.ply")
     open(tiny, "wb").write(ply([(0, 0, 0), (1e-42, 0, 0), (0, 1e-42, 0), (0, 0, 1e-42)],
                                [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)], fmt="binary"))

@@ -102,6 +102,38 @@ int TestIllustrationView(int, char*[])
         }
       }
     }
+    // Tiny scenes: framed at their own scale (the camera's offsets scale with them) down to
+    // where vtkCamera's least distance (1e-20) would move the camera; refused below.
+    {
+      double unit[3] = { 0, 0, 0 };
+      for (const double size : { 1.0, 1e-12, 1e-18, 1e-25 })
+      {
+        vtkNew<vtkPoints> points;
+        points->SetDataTypeToDouble();
+        points->InsertNextPoint(0, 0, 0);
+        points->InsertNextPoint(size, 0, 0);
+        points->InsertNextPoint(0, size, 0);
+        points->InsertNextPoint(0, 0, size);
+        vtkNew<vtkPolyData> tiny;
+        tiny->SetPoints(points);
+        vtkNew<vtkIllustrationView> view;
+        const bool framed = view->SetNamedView("iso", tiny, false);
+        CHECK_EQ(framed, size > 1e-20);
+        if (framed)
+        {
+          double p[3];
+          view->GetCamera()->GetPosition(p);
+          for (int k = 0; k < 3; ++k)
+          {
+            if (size == 1.0)
+            {
+              unit[k] = p[k];
+            }
+            CHECK_NEAR(p[k] / size, unit[k], 1e-6);
+          }
+        }
+      }
+    }
     const double z[3] = { 0, 0, 1 }, y[3] = { 0, 1, 0 }, zero[3] = { 0, 0, 0 };
     const double inf[3] = { 0, HUGE_VAL, 0 }, nearlyZ[3] = { 1e-13, 0, 1 };
     CHECK(vtkIllustrationView::CanLookAlong(z, y));
