@@ -1008,6 +1008,16 @@ int vtkIllustrationGLTFReader::Load()
         "the file requires the extension " + e.substr(0, 100) + ", which is not supported");
     }
   }
+  // An extension used, not required, that places more of the scene than the file's core
+  // says: what the drawing lacks is said.
+  for (const std::string& e : model.extensionsUsed)
+  {
+    if (e == "EXT_mesh_gpu_instancing" && this->LastWarning.empty())
+    {
+      this->LastWarning = "the file uses EXT_mesh_gpu_instancing, which is not read: each "
+                          "instanced mesh is drawn once, at its node";
+    }
+  }
   const std::string stem = Stem(name);
   const size_t nn = model.nodes.size();
   impl.Nodes.resize(nn);

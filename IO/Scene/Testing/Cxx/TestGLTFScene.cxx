@@ -511,6 +511,20 @@ void BadFiles(const std::string& dir)
     CHECK_EQ(std::string(r->GetLastError()), std::string());
     CHECK(r->GetOutput()->GetNumberOfBlocks() > 0u);
   }
+  // Instancing used (not required) is not read: the meshes are drawn once, and said so.
+  {
+    std::string text = ConstructedScene("", "");
+    text.insert(text.find('{') + 1, "\"extensionsUsed\":[\"EXT_mesh_gpu_instancing\"],");
+    const std::string path = Write(dir + "/instancing.gltf", text);
+    vtkNew<vtkIllustrationGLTFReader> r;
+    r->SetFileName(path.c_str());
+    vtkNew<test::ErrorCatcher> errors;
+    errors->Watch(r);
+    r->Update();
+    CHECK_EQ(std::string(r->GetLastError()), std::string());
+    CHECK(r->GetOutput()->GetNumberOfBlocks() > 0u);
+    CHECK(std::string(r->GetLastWarning()).find("EXT_mesh_gpu_instancing") != std::string::npos);
+  }
   // A truncated GLB.
   const std::string data = test::DataDir();
   std::ifstream in(data + "/gltf/Fox.glb", std::ios::binary);
