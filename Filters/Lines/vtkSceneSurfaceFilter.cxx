@@ -1221,8 +1221,63 @@ struct EdgeTopology
     this->M.Classes[slot] = bits;
   }
 
+  // The corner of a side's face off its edge; whether the face of `side` repeats that of
+  // `of` (a side of the same edge): the same three corners, in the same object.
+  int Apex(uint64_t side) const
+  {
+    const Tri& t = this->M.Faces[Face(side)];
+    return t[(Slot(side) + 2) % 3];
+  }
+  bool Repeats(uint64_t side, uint64_t of) const
+  {
+    return this->Apex(side) == this->Apex(of) &&
+      this->M.FaceObjects[Face(side)] == this->M.FaceObjects[Face(of)];
+  }
+
   // The n sides of one edge; the first is of the lowest face.
   void Classify(const uint64_t* sides, size_t n)
+  {
+    using S = vtkSceneSurfaceFilter;
+    if (n == 1)
+    {
+      this->Set(sides[0], -1, S::BOUNDARY | S::REPRESENTATIVE);
+      return;
+    }
+    if (n > 2 && n <= 64)
+    {
+      // A face that repeats an earlier one of its object (a mesh saved twice over, a
+      // shell duplicated: common in STL soups) adds nothing: the edge is classified among
+      // the distinct faces, and each repeat's side points at the face it repeats, as a
+      // non-manifold side that emits nothing (and that the orientation does not cross).
+      uint64_t distinct[64];
+      size_t d = 0;
+      for (size_t p = 0; p < n; ++p)
+      {
+        size_t twin = 0;
+        while (twin < d && !this->Repeats(sides[p], distinct[twin]))
+        {
+          ++twin;
+        }
+        if (twin < d)
+        {
+          this->Set(sides[p], Face(distinct[twin]), S::NON_MANIFOLD);
+        }
+        else
+        {
+          distinct[d++] = sides[p];
+        }
+      }
+      if (d < n)
+      {
+        this->ClassifyDistinct(distinct, d);
+        return;
+      }
+    }
+    this->ClassifyDistinct(sides, n);
+  }
+
+  // The n sides of one edge of distinct faces; the first is of the lowest face.
+  void ClassifyDistinct(const uint64_t* sides, size_t n)
   {
     using S = vtkSceneSurfaceFilter;
     if (n == 1)

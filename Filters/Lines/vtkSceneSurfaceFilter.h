@@ -30,7 +30,10 @@
  * - field data ObjectNames.
  *
  * Topology is per object: an edge is a manifold pair, a boundary (one face), or
- * non-manifold (more than two faces of the object). Where two objects meet along their
+ * non-manifold (more than two faces of the object). A face that repeats another of its
+ * object (the same three corners, either winding: a shell saved twice over) is left out
+ * of its edges' classes: each of its sides is NON_MANIFOLD, not REPRESENTATIVE, with the
+ * face it repeats as neighbour, so it emits no line. Where two objects meet along their
  * open edges (exactly one face of each at the same positions) the two faces are each
  * other's neighbours across a SEAM. Each edge has one REPRESENTATIVE face (its lowest
  * face id), which vtkFeatureLineExtractor emits it from. FLIP marks a neighbour wound

@@ -13,7 +13,7 @@
 
 namespace
 {
-void CheckCorner(bool parallel, vtkPolyData* cube)
+void CheckCorner(bool parallel, vtkPolyData* cube, vtkIdType triangles = 12)
 {
   const double eye[3] = { 3.0, 2.5, 2.0 }, focal[3] = { 0, 0, 0 };
   auto camera = test::MakeCamera(eye, focal);
@@ -42,7 +42,7 @@ void CheckCorner(bool parallel, vtkPolyData* cube)
   CHECK_EQ(both, 6);
   // Surface: 8 welded points, 12 triangles.
   CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPoints(), 8);
-  CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPolys(), 12);
+  CHECK_EQ(p.Surface->GetOutput()->GetNumberOfPolys(), triangles);
 
   // Chaining: three creases meet at every corner, so every edge is a path of its own.
   vtkPolyData* paths = p.Chainer->GetOutput();
@@ -122,5 +122,25 @@ int TestCubeFeatureLines(int, char*[])
   }
   flipped->SetPolys(polys);
   CheckCorner(false, flipped);
+
+  // Every face listed twice (a shell saved twice over, as STL soups often are): the
+  // second copies, some wound the other way, add no line (their edges were non-manifold,
+  // the quads' diagonals drawn). (Each copy keeps its quad's diagonal: the same
+  // triangles.)
+  vtkNew<vtkPolyData> twice;
+  twice->DeepCopy(cube);
+  vtkNew<vtkCellArray> both;
+  for (int copy = 0; copy < 2; ++copy)
+  {
+    k = 0;
+    for (cube->GetPolys()->InitTraversal(); cube->GetPolys()->GetNextCell(n, ids); ++k)
+    {
+      const vtkIdType reversed[4] = { ids[0], ids[3], ids[2], ids[1] };
+      both->InsertNextCell(n, copy == 1 && k % 2 == 1 ? reversed : ids);
+    }
+  }
+  twice->SetPolys(both);
+  CheckCorner(false, twice, 24);
+  CheckCorner(true, twice, 24);
   return test::Result("TestCubeFeatureLines");
 }
