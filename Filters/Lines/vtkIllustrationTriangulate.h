@@ -27,51 +27,67 @@ namespace vtkIllustration
 struct EarCutBudget
 {
   double Left = 5e8;
-  vtkIdType Fanned = 0; // polygons that are not convex and were fanned
+  vtkIdType Fanned = 0; // polygons fanned whose fan does not cover them once
 };
 
-// What to say when `fanned` polygons that are not convex were fanned.
+// What to say when `fanned` polygons were fanned whose fans overlap.
 inline std::string FannedPolygons(vtkIdType fanned)
 {
   return std::to_string(fanned) +
-    " polygon(s) that are not convex were fanned instead of ear-cut (of more than 2,048 "
-    "corners, past the ear-cutting budget, or where ear cutting failed): their triangles "
-    "overlap, so the drawing may show wrong lines there. Triangulate them before.";
+    " polygon(s) were fanned instead of ear-cut (of more than 2,048 corners, past the "
+    "ear-cutting budget, or crossing themselves) and their fans overlap: the drawing may "
+    "show wrong lines there. Triangulate them before.";
 }
 
-// Whether the polygon of corners ids (n of them) turns one way about its Newell normal
-// everywhere (straight corners allowed): a fan of it then covers it once.
-inline bool IsConvex(vtkIdType n, const vtkIdType* ids, vtkPoints* pts)
+// Twice the area of triangle a, b, c along `normal`'s direction (negative: it faces
+// away), and that of a polygon's Newell normal (its area, twice, along that normal).
+inline double FacingArea(const double* a, const double* b, const double* c, const double normal[3])
 {
-  std::vector<std::array<double, 3>> p(static_cast<size_t>(n));
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  double w[3];
+  vtkMath::Cross(u, v, w);
+  return vtkMath::Dot(w, normal);
+}
+
+// Whether triangles `tris` of the polygon of corners ids (n of them) cover it once: each
+// faces the polygon's way (its Newell normal) and their areas add up to the polygon's, as
+// they do for a fan of a convex polygon or for ear clipping of a simple one, and not for
+// a polygon that crosses itself or a fan of one that is not convex.
+inline bool CoverOnce(vtkIdType n, const vtkIdType* ids, vtkPoints* pts,
+  const std::array<vtkIdType, 3>* tris, size_t numTris)
+{
   double normal[3] = { 0, 0, 0 };
   for (vtkIdType i = 0; i < n; ++i)
   {
-    pts->GetPoint(ids[i], p[static_cast<size_t>(i)].data());
-  }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double* a = p[static_cast<size_t>(i)].data();
-    const double* b = p[static_cast<size_t>((i + 1) % n)].data();
+    double a[3], b[3];
+    pts->GetPoint(ids[i], a);
+    pts->GetPoint(ids[(i + 1) % n], b);
     normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
     normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
     normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
   }
-  for (vtkIdType i = 0; i < n; ++i)
+  const double area = vtkMath::Norm(normal); // twice the polygon's
+  if (!(area > 0))
   {
-    const double* a = p[static_cast<size_t>(i)].data();
-    const double* b = p[static_cast<size_t>((i + 1) % n)].data();
-    const double* c = p[static_cast<size_t>((i + 2) % n)].data();
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { c[0] - b[0], c[1] - b[1], c[2] - b[2] };
-    double turn[3];
-    vtkMath::Cross(u, v, turn);
-    if (vtkMath::Dot(turn, normal) < 0)
+    return false;
+  }
+  const double unit[3] = { normal[0] / area, normal[1] / area, normal[2] / area };
+  double sum = 0;
+  for (size_t t = 0; t < numTris; ++t)
+  {
+    double a[3], b[3], c[3];
+    pts->GetPoint(tris[t][0], a);
+    pts->GetPoint(tris[t][1], b);
+    pts->GetPoint(tris[t][2], c);
+    const double facing = FacingArea(a, b, c, unit);
+    if (facing < -1e-9 * area)
     {
       return false;
     }
+    sum += std::fabs(facing);
   }
-  return true;
+  return sum <= area * (1 + 1e-6);
 }
 
 // Ear clipping in the polygon's plane (the Newell normal's largest axis dropped), for
@@ -152,6 +168,10 @@ inline bool ClipEars(
     }
   }
   made.push_back({ ids[left[0]], ids[left[1]], ids[left[2]] });
+  if (!CoverOnce(n, ids, pts, made.data(), made.size()))
+  {
+    return false; // (a polygon that crosses itself: its last triangle is reversed)
+  }
   tris.insert(tris.end(), made.begin(), made.end());
   return true;
 }
@@ -250,13 +270,13 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
       return;
     }
   }
-  if (budget && !IsConvex(n, ids, pts))
-  {
-    ++budget->Fanned;
-  }
   for (vtkIdType i = 1; i + 1 < n; ++i)
   {
     tris.push_back({ ids[0], ids[i], ids[i + 1] });
+  }
+  if (budget && !CoverOnce(n, ids, pts, tris.data(), tris.size()))
+  {
+    ++budget->Fanned;
   }
 }
 

@@ -1008,14 +1008,15 @@ int vtkIllustrationGLTFReader::Load()
         "the file requires the extension " + e.substr(0, 100) + ", which is not supported");
     }
   }
-  // An extension used, not required, that places more of the scene than the file's core
-  // says: what the drawing lacks is said.
-  for (const std::string& e : model.extensionsUsed)
+  // An extension (not required) that places more of the scene than the file's core says:
+  // what the drawing lacks is said, when a node uses it.
+  for (size_t i = 0; i < model.nodes.size() && this->LastWarning.empty(); ++i)
   {
-    if (e == "EXT_mesh_gpu_instancing" && this->LastWarning.empty())
+    if (model.nodes[i].extensions.count("EXT_mesh_gpu_instancing"))
     {
-      this->LastWarning = "the file uses EXT_mesh_gpu_instancing, which is not read: each "
-                          "instanced mesh is drawn once, at its node";
+      this->LastWarning = "node " + std::to_string(i) +
+        " uses EXT_mesh_gpu_instancing, which is not read: each instanced mesh is drawn "
+        "once, at its node";
     }
   }
   const std::string stem = Stem(name);

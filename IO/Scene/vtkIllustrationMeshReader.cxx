@@ -36,6 +36,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <locale>
 #include <map>
 #include <sstream>
 #include <sys/stat.h>
@@ -105,6 +106,20 @@ long long BinaryStlTriangles(const char* head, long long got, long long fileSize
   return 84 + 50ll * n == fileSize ? static_cast<long long>(n) : -1;
 }
 
+// Whether VTK 9.1's STL reader reads `head` (the file's first 256 bytes or fewer) as
+// text: it does (kwsys' DetectFileType) when under 5 % of them are other than
+// 0x20-0x7F, tab, CR and LF.
+bool VtkReadsStlAsText(const std::string& head)
+{
+  const std::string first = head.substr(0, 256);
+  size_t other = 0;
+  for (unsigned char c : first)
+  {
+    other += (c >= 0x20 && c <= 0x7f) || c == '\n' || c == '\r' || c == '\t' ? 0 : 1;
+  }
+  return first.empty() || static_cast<double>(other) / static_cast<double>(first.size()) < 0.05;
+}
+
 std::string CheckStl(const std::string& path, long long fileSize)
 {
   std::ifstream in(path, std::ios::binary);
@@ -132,7 +147,10 @@ std::string CheckStl(const std::string& path, long long fileSize)
     }
     if (printable && (Lower(start).find("facet") != std::string::npos || start.size() < 4096))
     {
-      return std::string();
+      // (A name of many UTF-8 bytes would make VTK read the text as binary: such a file
+      // is read through a copy whose bytes beyond ASCII are '_', NormaliseText.)
+      return VtkReadsStlAsText(start) ? std::string()
+                                      : "an ASCII STL whose start VTK's reader takes for binary";
     }
   }
   return "truncated or malformed binary STL (its header does not match its size)";
@@ -196,9 +214,13 @@ std::string CheckObj(const std::string& path)
     {
       if (vertex)
       {
-        char* end = nullptr;
-        const double v = std::strtod(w.c_str(), &end);
-        if (count < 3 && (*end != '\0' || !std::isfinite(v)))
+        // As VTK reads them: a float from a stream (no hexadecimal, as strtod reads).
+        std::istringstream value(w);
+        value.imbue(std::locale::classic());
+        float v = 0;
+        value >> v;
+        const bool whole = !value.fail() && (value >> std::ws).eof();
+        if (count < 3 && (!whole || !std::isfinite(v)))
         {
           return at + "a vertex coordinate is not a finite number ('" + w.substr(0, 40) + "')";
         }
@@ -402,14 +424,15 @@ bool NormaliseText(const std::string& path, const std::string& ext, long long si
   const size_t brk = head.find_first_of("\r\n");
   const bool crOnly = brk != std::string::npos && head[brk] == '\r' &&
     (brk + 1 >= head.size() || head[brk + 1] != '\n');
-  if (!bom && !crOnly)
+  const bool binaryStl =
+    ext == "stl" && BinaryStlTriangles(head.data(), static_cast<long long>(head.size()), size) >= 0;
+  // An ASCII STL whose name has many UTF-8 bytes, which VTK's reader would take for binary.
+  const size_t first = head.find_first_not_of(" \t\r\n", bom ? 3 : 0);
+  const bool wideName = ext == "stl" && !binaryStl && first != std::string::npos &&
+    Lower(head.substr(first, 5)) == "solid" && !VtkReadsStlAsText(head.substr(bom ? 3 : 0));
+  if ((!bom && !crOnly && !wideName) || binaryStl)
   {
-    return true;
-  }
-  if (ext == "stl" &&
-    BinaryStlTriangles(head.data(), static_cast<long long>(head.size()), size) >= 0)
-  {
-    return true; // binary: its header is any 80 bytes
+    return true; // (binary: its header is any 80 bytes)
   }
   in.clear();
   in.seekg(0);
@@ -428,6 +451,10 @@ bool NormaliseText(const std::string& path, const std::string& ext, long long si
       data[i] = '\n';
     }
   }
+  for (size_t i = 0; wideName && i < textEnd; ++i)
+  {
+    data[i] = static_cast<unsigned char>(data[i]) >= 0x80 ? '_' : data[i];
+  }
   const char* dir = std::getenv("TMPDIR");
   std::string name = std::string(dir && *dir ? dir : "/tmp") + "/illustrate-text-XXXXXX";
   std::vector<char> buf(name.begin(), name.end());
@@ -436,7 +463,10 @@ bool NormaliseText(const std::string& path, const std::string& ext, long long si
   if (fd < 0)
   {
     error = std::string("cannot make a temporary copy without its ") +
-      (bom ? "byte-order mark" : "CR line endings") + " (" + std::strerror(errno) + ")";
+      (bom         ? "byte-order mark"
+          : crOnly ? "CR line endings"
+                   : "name's UTF-8 bytes") +
+      " (" + std::strerror(errno) + ")";
     return false;
   }
   copy = buf.data();

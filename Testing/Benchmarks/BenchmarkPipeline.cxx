@@ -191,6 +191,13 @@ int main(int argc, char* argv[])
   }
   if (!writeLarge.empty())
   {
+    if (writeLarge.size() < 4 || writeLarge.compare(writeLarge.size() - 4, 4, ".ply") != 0)
+    {
+      std::cerr << "BenchmarkPipeline: --write-large needs a name ending in .ply (vtkPLYWriter "
+                   "adds it otherwise)"
+                << std::endl;
+      return 2;
+    }
     auto s = Subdivide(Read(data + "/meshes/stanford_bunny.ply"), levels);
     vtkNew<vtkPLYWriter> w;
     w->SetInputData(s);

@@ -20,7 +20,7 @@ LEVELS=("$@")
 [ ${#LEVELS[@]} -gt 0 ] || LEVELS=(2 3 4)
 # The shared data (its meshes/stanford_bunny.ply makes the bunnies): ILLUSTRATION_DATA_DIR,
 # else the folder the build was configured with, else ../shared/data beside the project.
-DATA=${ILLUSTRATION_DATA_DIR:-$(sed -n 's/^ILLUSTRATION_DATA_DIR:PATH=//p' "$BUILD/CMakeCache.txt" 2>/dev/null)}
+DATA=${ILLUSTRATION_DATA_DIR:-$(sed -n 's/^ILLUSTRATION_DATA_DIR:PATH=//p' "$BUILD/CMakeCache.txt" 2>/dev/null || true)}
 DATA=${DATA:-$(pwd)/../shared/data}
 mkdir -p "$WORK"
 meshes=()

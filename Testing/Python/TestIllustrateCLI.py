@@ -205,6 +205,8 @@ with tempfile.TemporaryDirectory() as tmp:
     # ASCII STL as VTK's reader takes it: keywords in any case, blanks first, a UTF-8 name.
     variants["upper.stl"] = stl_text.upper().encode()
     variants["indented.stl"] = ("  \n\t" + stl_text.replace("solid t", "solid Gehäuse 1")).encode()
+    # (a name of many UTF-8 bytes, which VTK's reader would take for binary: read via a copy)
+    variants["wide_name.stl"] = stl_text.upper().replace("SOLID T", "SOLID 零件模型测试").encode()
     head_end = ply_bin.index(b"end_header\n") + 11
     variants["crbin.ply"] = ply_bin[:head_end].replace(b"\n", b"\r") + ply_bin[head_end:]
     variants["bombin.ply"] = b"\xef\xbb\xbf" + ply_bin
@@ -246,6 +248,7 @@ with tempfile.TemporaryDirectory() as tmp:
         "vn_negative": (vt_vn + obj_text.replace("f 1 3 2", "f 1//-2 3//-2 2//-2"), "normal index '-2'"),
         "empty_vt": (vt_vn + obj_text.replace("f 1 3 2", "f 1/ 3/ 2/"), "'1/' is not a corner"),
         "comment_after": (obj_text.replace("f 1 3 2", "f 1 3 2 # one"), "a comment after the corners"),
+        "hex_vertex": (obj_text.replace("v 1 0 0", "v 0x1p0 0 0"), "not a finite number ('0x1p0')"),
     }
     for name, (text, message) in sorted(bad_objs.items()):
         mesh = os.path.join(tmp, "bad_%s.obj" % name)

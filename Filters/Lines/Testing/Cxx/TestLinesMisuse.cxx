@@ -394,7 +394,7 @@ int TestLinesMisuse(int, char*[])
   // ---- The ear-cutting budget: a 10-gon costs 100 of it. Three stars are ear-cut (not a
   // fan), the fourth is fanned and counted (it is not convex: its fan overlaps);
   // triangles, quads and polygons of over 2,048 corners (always fanned) cost nothing, and
-  // a fan is counted only where the polygon is not convex.
+  // a fan is counted only where it does not cover the polygon once.
   {
     vtkNew<vtkPoints> pts;
     for (int i = 0; i < 3000; ++i)
@@ -431,15 +431,32 @@ int TestLinesMisuse(int, char*[])
     }
     CHECK_EQ(budget.Fanned, vtkIdType(1));
     CHECK_EQ(budget.Left, 0.0);
-    CHECK(!vtkIllustration::IsConvex(10, star.data(), pts));
-    CHECK(vtkIllustration::IsConvex(3000, circle.data(), pts));
+    CHECK(!vtkIllustration::CoverOnce(10, star.data(), pts, fan.data(), fan.size()));
     vtkIllustration::TriangulatePolygon(3000, circle.data(), pts, polygon, ids, tris, &budget);
     CHECK_EQ(tris.size(), size_t(2998));
     CHECK_EQ(budget.Fanned, vtkIdType(1)); // a convex fan is right
     vtkIllustration::TriangulatePolygon(3000, starBig.data(), pts, polygon, ids, tris, &budget);
     CHECK_EQ(tris.size(), size_t(2998));
     CHECK_EQ(budget.Fanned, vtkIdType(2)); // this one overlaps
-    CHECK(vtkIllustration::FannedPolygons(2).find("not convex were fanned") != std::string::npos);
+    CHECK(vtkIllustration::FannedPolygons(2).find("their fans overlap") != std::string::npos);
+
+    // A polygon that crosses itself (and a pentagram, whose corners all turn one way)
+    // cannot be cut: fanned, and counted.
+    vtkNew<vtkPoints> crossing;
+    for (const auto& c : std::vector<std::array<double, 2>>{ { 1, 3 }, { 1, 2 }, { 0, 2 }, { 4, 1 },
+           { 3, 1 }, // (crosses itself)
+           { 0, 1 }, { 0.588, -0.809 }, { -0.951, 0.309 }, { 0.951, 0.309 }, { -0.588, -0.809 } })
+    {
+      crossing->InsertNextPoint(c[0], c[1], 0);
+    }
+    const vtkIdType crossed[5] = { 0, 1, 2, 3, 4 }, pentagram[5] = { 5, 6, 7, 8, 9 };
+    vtkIllustration::EarCutBudget crossBudget;
+    for (const vtkIdType* p5 : { crossed, pentagram })
+    {
+      vtkIllustration::TriangulatePolygon(5, p5, crossing, polygon, ids, tris, &crossBudget);
+      CHECK_EQ(tris.size(), size_t(3));
+    }
+    CHECK_EQ(crossBudget.Fanned, vtkIdType(2));
 
     // Quads: along the shorter diagonal when both keep the quad's facing; a concave quad
     // (a dart) along the diagonal from its reflex corner, the other would fold over.

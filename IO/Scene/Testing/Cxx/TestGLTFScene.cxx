@@ -515,6 +515,9 @@ void BadFiles(const std::string& dir)
   {
     std::string text = ConstructedScene("", "");
     text.insert(text.find('{') + 1, "\"extensionsUsed\":[\"EXT_mesh_gpu_instancing\"],");
+    // (on the first node: the extension's attributes are not read, any will do)
+    const size_t node = text.find("\"nodes\":[{") + 10;
+    text.insert(node, "\"extensions\":{\"EXT_mesh_gpu_instancing\":{\"attributes\":{}}},");
     const std::string path = Write(dir + "/instancing.gltf", text);
     vtkNew<vtkIllustrationGLTFReader> r;
     r->SetFileName(path.c_str());
