@@ -372,15 +372,21 @@ bool vtkIllustrationView::SetNamedView(const char* name, vtkDataObject* scene, b
 }
 
 //------------------------------------------------------------------------------
-bool vtkIllustrationView::CanLookAlong(const double towardsEye[3], const double up[3])
+bool vtkIllustrationView::CanLookAlong(const double towardsEye[3], const double viewUp[3])
 {
+  // (The up scaled to a largest component of 1: its length does not matter.)
+  const double m = std::max({ std::fabs(viewUp[0]), std::fabs(viewUp[1]), std::fabs(viewUp[2]) });
+  if (!(m > 0) || !std::isfinite(m))
+  {
+    return false;
+  }
+  const double up[3] = { viewUp[0] / m, viewUp[1] / m, viewUp[2] / m };
   const double* dir = towardsEye;
   const double dl = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
   const double cross[3] = { up[1] * dir[2] - up[2] * dir[1], up[2] * dir[0] - up[0] * dir[2],
     up[0] * dir[1] - up[1] * dir[0] };
   return dl > 0 && std::isfinite(dl) &&
-    cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2] > 1e-24 * dl * dl &&
-    std::isfinite(up[0] + up[1] + up[2]);
+    cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2] > 1e-24 * dl * dl;
 }
 
 //------------------------------------------------------------------------------

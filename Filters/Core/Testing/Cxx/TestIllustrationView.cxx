@@ -143,6 +143,8 @@ int TestIllustrationView(int, char*[])
     CHECK(!vtkIllustrationView::CanLookAlong(z, zero));
     CHECK(!vtkIllustrationView::CanLookAlong(z, inf));
     CHECK(!vtkIllustrationView::CanLookAlong(inf, y));
+    const double shortUp[3] = { 0, 1e-13, 0 }; // (the up's length does not matter)
+    CHECK(vtkIllustrationView::CanLookAlong(z, shortUp));
   }
 
   // A named view frames a real scene; unusable bounds leave the clipping range as it is.
