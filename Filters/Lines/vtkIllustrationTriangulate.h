@@ -39,8 +39,24 @@ inline std::string FannedPolygons(vtkIdType fanned)
     "show wrong lines there. Triangulate them before.";
 }
 
-// Twice the area of triangle a, b, c along `normal`'s direction (negative: it faces
-// away), and that of a polygon's Newell normal (its area, twice, along that normal).
+// The Newell normal of the polygon of corners ids (n of them): its length is twice the
+// polygon's area.
+inline void NewellNormal(vtkIdType n, const vtkIdType* ids, vtkPoints* pts, double normal[3])
+{
+  normal[0] = normal[1] = normal[2] = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double a[3], b[3];
+    pts->GetPoint(ids[i], a);
+    pts->GetPoint(ids[(i + 1) % n], b);
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+}
+
+// Twice the area of triangle a, b, c along `normal` (times its length; negative: the
+// triangle faces away).
 inline double FacingArea(const double* a, const double* b, const double* c, const double normal[3])
 {
   const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
@@ -57,16 +73,8 @@ inline double FacingArea(const double* a, const double* b, const double* c, cons
 inline bool CoverOnce(vtkIdType n, const vtkIdType* ids, vtkPoints* pts,
   const std::array<vtkIdType, 3>* tris, size_t numTris)
 {
-  double normal[3] = { 0, 0, 0 };
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double a[3], b[3];
-    pts->GetPoint(ids[i], a);
-    pts->GetPoint(ids[(i + 1) % n], b);
-    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
+  double normal[3];
+  NewellNormal(n, ids, pts, normal);
   const double area = vtkMath::Norm(normal); // twice the polygon's
   if (!(area > 0))
   {
@@ -99,19 +107,12 @@ inline bool ClipEars(
   vtkIdType n, const vtkIdType* ids, vtkPoints* pts, std::vector<std::array<vtkIdType, 3>>& tris)
 {
   std::vector<std::array<double, 3>> p(static_cast<size_t>(n));
-  double normal[3] = { 0, 0, 0 };
   for (vtkIdType i = 0; i < n; ++i)
   {
     pts->GetPoint(ids[i], p[static_cast<size_t>(i)].data());
   }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double* a = p[static_cast<size_t>(i)].data();
-    const double* b = p[static_cast<size_t>((i + 1) % n)].data();
-    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
+  double normal[3];
+  NewellNormal(n, ids, pts, normal);
   int drop = 0;
   for (int k = 1; k < 3; ++k)
   {
@@ -180,8 +181,8 @@ inline bool ClipEars(
 // unless only the other keeps both halves facing the quad's way (a concave quad: the
 // diagonal from its reflex corner), larger polygons by vtkPolygon's ear cutting (ClipEars
 // where that gives up), a fan where both fail or where `budget` (when given) has not the
-// polygon's corners squared left. A fan of a polygon that is not convex overlaps itself: such fans
-// are counted in `budget`.
+// polygon's corners squared left. A fan that does not cover its polygon once (CoverOnce:
+// the polygon is not convex, or crosses itself) is counted in `budget`.
 inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts, vtkPolygon* poly,
   vtkIdList* out, std::vector<std::array<vtkIdType, 3>>& tris, EarCutBudget* budget = nullptr)
 {
@@ -202,24 +203,10 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
     {
       pts->GetPoint(ids[i], p[i]);
     }
-    // The quad's Newell normal, and whether the halves of each diagonal face its way.
-    double normal[3] = { 0, 0, 0 };
-    for (int i = 0; i < 4; ++i)
-    {
-      const double* a = p[i];
-      const double* b = p[(i + 1) % 4];
-      normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-      normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-      normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-    }
-    auto faces = [&](int a, int b, int c)
-    {
-      const double u[3] = { p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2] };
-      const double v[3] = { p[c][0] - p[a][0], p[c][1] - p[a][1], p[c][2] - p[a][2] };
-      double w[3];
-      vtkMath::Cross(u, v, w);
-      return vtkMath::Dot(w, normal) > 0;
-    };
+    // Whether the halves of each diagonal face the quad's way (its Newell normal).
+    double normal[3];
+    NewellNormal(4, ids, pts, normal);
+    auto faces = [&](int a, int b, int c) { return FacingArea(p[a], p[b], p[c], normal) > 0; };
     const bool along02 = faces(0, 1, 2) && faces(0, 2, 3);
     const bool along13 = faces(0, 1, 3) && faces(1, 2, 3);
     const bool shorter02 =
@@ -245,16 +232,18 @@ inline void TriangulatePolygon(vtkIdType n, const vtkIdType* ids, vtkPoints* pts
   {
     budget->Left -= work;
   }
-  poly->Initialize(
-    static_cast<int>(std::min<vtkIdType>(n, 2048)), const_cast<vtkIdType*>(ids), pts);
-  out->Reset();
-  if (afford && poly->Triangulate(out) && out->GetNumberOfIds() >= 3)
+  if (afford)
   {
-    for (vtkIdType i = 0; i + 2 < out->GetNumberOfIds(); i += 3)
+    poly->Initialize(static_cast<int>(n), const_cast<vtkIdType*>(ids), pts);
+    out->Reset();
+    if (poly->Triangulate(out) && out->GetNumberOfIds() >= 3)
     {
-      tris.push_back({ ids[out->GetId(i)], ids[out->GetId(i + 1)], ids[out->GetId(i + 2)] });
+      for (vtkIdType i = 0; i + 2 < out->GetNumberOfIds(); i += 3)
+      {
+        tris.push_back({ ids[out->GetId(i)], ids[out->GetId(i + 1)], ids[out->GetId(i + 2)] });
+      }
+      return;
     }
-    return;
   }
   // Clipping ears takes up to corners cubed (each ear found among the corners left, each
   // tested against them), about 1 ns each: charged to the budget as an eighth of that.
