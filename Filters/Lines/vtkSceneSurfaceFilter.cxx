@@ -1221,28 +1221,19 @@ struct EdgeTopology
     this->M.Classes[slot] = bits;
   }
 
-  // The corner of a side's face off its edge; whether the face of `side` repeats that of
-  // `of` (a side of the same edge): the same three corners, in the same object.
+  // The corner of a side's face off its edge. Two sides of one edge whose apexes agree
+  // are of faces with the same three corners (of one object: the weld gives every object
+  // points of its own).
   int Apex(uint64_t side) const
   {
     const Tri& t = this->M.Faces[Face(side)];
     return t[(Slot(side) + 2) % 3];
-  }
-  bool Repeats(uint64_t side, uint64_t of) const
-  {
-    return this->Apex(side) == this->Apex(of) &&
-      this->M.FaceObjects[Face(side)] == this->M.FaceObjects[Face(of)];
   }
 
   // The n sides of one edge; the first is of the lowest face.
   void Classify(const uint64_t* sides, size_t n)
   {
     using S = vtkSceneSurfaceFilter;
-    if (n == 1)
-    {
-      this->Set(sides[0], -1, S::BOUNDARY | S::REPRESENTATIVE);
-      return;
-    }
     if (n > 2 && n <= 64)
     {
       // A face that repeats an earlier one of its object (a mesh saved twice over, a
@@ -1254,7 +1245,7 @@ struct EdgeTopology
       for (size_t p = 0; p < n; ++p)
       {
         size_t twin = 0;
-        while (twin < d && !this->Repeats(sides[p], distinct[twin]))
+        while (twin < d && this->Apex(sides[p]) != this->Apex(distinct[twin]))
         {
           ++twin;
         }

@@ -120,6 +120,14 @@ bool VtkReadsStlAsText(const std::string& head)
   return first.empty() || static_cast<double>(other) / static_cast<double>(first.size()) < 0.05;
 }
 
+// Whether `text` starts, after blanks from `from` on, with "solid" in any case: an ASCII
+// STL, as VTK's reader takes it (unless too few of its bytes are text: VtkReadsStlAsText).
+bool StartsSolid(const std::string& text, size_t from = 0)
+{
+  const size_t first = text.find_first_not_of(" \t\r\n", from);
+  return first != std::string::npos && Lower(text.substr(first, 5)) == "solid";
+}
+
 std::string CheckStl(const std::string& path, long long fileSize)
 {
   std::ifstream in(path, std::ios::binary);
@@ -137,8 +145,7 @@ std::string CheckStl(const std::string& path, long long fileSize)
   std::string start(4096, '\0');
   text.read(&start[0], static_cast<std::streamsize>(start.size()));
   start.resize(static_cast<size_t>(text.gcount()));
-  const size_t first = start.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && Lower(start.substr(first, 5)) == "solid")
+  if (StartsSolid(start))
   {
     bool printable = true;
     for (unsigned char c : start)
@@ -280,7 +287,7 @@ std::string CheckObj(const std::string& path)
         const long long i = std::strtoll(part[k].c_str(), &end, 10);
         // Positive: of the whole file (VTK reads every one before it places the faces);
         // negative: counted back from the last one before this line.
-        const long long id = i < 0 ? (k == 0 ? seen[0] : seen[k]) + i + 1 : i;
+        const long long id = i < 0 ? seen[k] + i + 1 : i;
         if (*end != '\0' || errno == ERANGE || i == 0 || id < 1 || id > total[k])
         {
           return at + (k == 0 ? "face index" : std::string(kinds[k]) + " index") + " '" +
@@ -427,9 +434,8 @@ bool NormaliseText(const std::string& path, const std::string& ext, long long si
   const bool binaryStl =
     ext == "stl" && BinaryStlTriangles(head.data(), static_cast<long long>(head.size()), size) >= 0;
   // An ASCII STL whose name has many UTF-8 bytes, which VTK's reader would take for binary.
-  const size_t first = head.find_first_not_of(" \t\r\n", bom ? 3 : 0);
-  const bool wideName = ext == "stl" && !binaryStl && first != std::string::npos &&
-    Lower(head.substr(first, 5)) == "solid" && !VtkReadsStlAsText(head.substr(bom ? 3 : 0));
+  const bool wideName = ext == "stl" && !binaryStl && StartsSolid(head, bom ? 3 : 0) &&
+    !VtkReadsStlAsText(head.substr(bom ? 3 : 0));
   if ((!bom && !crOnly && !wideName) || binaryStl)
   {
     return true; // (binary: its header is any 80 bytes)
