@@ -26,12 +26,12 @@ mkdir -p "$WORK"
 meshes=()
 for level in "${LEVELS[@]}"; do
   mesh="$WORK/bunny_loop$level.ply"
-  if [ ! -s "$mesh" ] && [ ! -s "$DATA/meshes/stanford_bunny.ply" ]; then
-    echo "bench_scale.sh: cannot make $mesh: no $DATA/meshes/stanford_bunny.ply (set" \
-      "ILLUSTRATION_DATA_DIR to the shared data folder)" >&2
-    exit 1
-  fi
   if [ ! -s "$mesh" ]; then
+    if [ ! -s "$DATA/meshes/stanford_bunny.ply" ]; then
+      echo "bench_scale.sh: cannot make $mesh: no $DATA/meshes/stanford_bunny.ply (set" \
+        "ILLUSTRATION_DATA_DIR to the shared data folder)" >&2
+      exit 1
+    fi
     # (vtkPLYWriter names a file without the .ply extension NAME.ply)
     "$BUILD/bin/BenchmarkPipeline" --data "$DATA" --levels "$level" --write-large "$mesh.part.ply" >/dev/null
     mv "$mesh.part.ply" "$mesh"
